@@ -1,0 +1,26 @@
+package kbh.cli;
+
+import java.nio.file.Path;
+import java.time.Duration;
+import kbh.planner.KBPlanner;
+import picocli.CommandLine.Option;
+
+/** Options shared by every command that plans: which Policy-Base, and how long a query may run. */
+public final class KbOptions {
+    @Option(names = "--kb", paramLabel = "DIR",
+            description = "Policy-Base folder of .P modules (default: the bundled one of the scenario).")
+    Path kb;
+
+    @Option(names = "--time-limit", paramLabel = "MS", defaultValue = "2000",
+            description = "Time limit of one planning query in milliseconds (default: ${DEFAULT-VALUE}).")
+    long timeLimitMs;
+
+    /**
+     * @param scenario "office" or "hospital"
+     * @return a KB Planner loaded with the chosen Policy-Base
+     */
+    public KBPlanner load(String scenario) {
+        Path dir = kb != null ? kb : KbhHome.policyBase(scenario);
+        return new KBPlanner(dir, Duration.ofMillis(timeLimitMs));
+    }
+}

@@ -1,0 +1,74 @@
+package kbh.cli;
+
+import java.io.PrintWriter;
+import kbh.planner.FactsFileException;
+import kbh.planner.PlannerTimeoutException;
+import kbh.planner.PolicyException;
+import kbh.planner.PolicyLoadException;
+import kbh.planner.PrologUnavailableException;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.ScopeType;
+
+/** The {@code kbh} command line: one entry point for every way a user meets the robot. */
+@Command(name = "kbh", mixinStandardHelpOptions = true, versionProvider = Kbh.Version.class,
+        description = "KBH: a knowledge-based control system for human-centred service robots.",
+        subcommands = {PlanCommand.class, DoctorCommand.class, CommandLine.HelpCommand.class})
+public final class Kbh {
+    @Option(names = "--debug", scope = ScopeType.INHERIT, description = "Print stack traces of errors.")
+    boolean debug;
+
+    /** @param args the command line */
+    public static void main(String[] args) {
+        System.setProperty("java.awt.headless", "true");
+        System.exit(commandLine().execute(args));
+    }
+
+    /** @return the configured command line, with KBH's error handling (used by tests too) */
+    public static CommandLine commandLine() {
+        CommandLine cl = new CommandLine(new Kbh());
+        cl.setExecutionExceptionHandler(Kbh::handle);
+        return cl;
+    }
+
+    /** Turns an exception into one line naming the problem and an exit code (README, "Exit codes"). */
+    private static int handle(Exception e, CommandLine cl, CommandLine.ParseResult parsed) {
+        PrintWriter err = cl.getErr();
+        Kbh root = cl.getCommandSpec().root().userObject() instanceof Kbh k ? k : null;
+        Throwable cause = e;
+        int code;
+        if (e instanceof PrologUnavailableException) {
+            code = ExitCodes.ENVIRONMENT;
+        } else if (e instanceof PolicyLoadException || e instanceof FactsFileException
+                || e.getClass().getSimpleName().equals("WorldFileException")
+                || e.getClass().getSimpleName().equals("ScenarioFileException")) {
+            code = ExitCodes.BAD_INPUT;
+        } else if (e instanceof PlannerTimeoutException || e instanceof PolicyException) {
+            code = ExitCodes.REJECTED;
+        } else {
+            code = ExitCodes.BAD_INPUT;
+            cause = e;
+        }
+        err.println("kbh: " + cause.getMessage());
+        if (e instanceof PolicyLoadException ple && ple.errors().size() > 1) {
+            ple.errors().stream().limit(10).forEach(line -> err.println("  " + line));
+        }
+        if (root != null && root.debug) {
+            e.printStackTrace(err);
+        } else if (!(e instanceof RuntimeException) || e.getClass().getPackageName().startsWith("java.")) {
+            err.println("kbh: run with --debug for the stack trace");
+        }
+        err.flush();
+        return code;
+    }
+
+    /** Reports the version from the jar's manifest. */
+    static final class Version implements CommandLine.IVersionProvider {
+        @Override
+        public String[] getVersion() {
+            String v = Kbh.class.getPackage().getImplementationVersion();
+            return new String[] {"kbh " + (v == null ? "(development build)" : v)};
+        }
+    }
+}

@@ -1,0 +1,170 @@
+package kbh.planner;
+
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import org.jpl7.Term;
+
+/**
+ * Reads an EDB facts file that a knowledge-base administrator supplies, either
+ * as Prolog facts ({@code object(1,'Mail',ali,1,0).}) or as CSV with the same
+ * columns, and checks every value against the predicate's column types.
+ */
+public final class FactsTable {
+    /** The type of one column of an EDB predicate. */
+    public enum Type { INT, ATOM, FLAG }
+
+    /** One column: its name (CSV header) and type. */
+    public record Column(String name, Type type) {
+    }
+
+    /** One row, with where it came from for error messages. */
+    public record Row(List<Object> values, String where) {
+        /** @return column i as text */
+        public String text(int i) {
+            return values.get(i).toString();
+        }
+
+        /** @return column i as a number */
+        public long number(int i) {
+            return (Long) values.get(i);
+        }
+    }
+
+    private FactsTable() {
+    }
+
+    /**
+     * @param file a {@code .P}/{@code .pl} facts file or a {@code .csv} file
+     * @param functor the predicate name expected in a facts file
+     * @param columns the predicate's columns, in argument order
+     * @return the rows, in file order
+     * @throws FactsFileException naming file, line or fact, and what is wrong
+     */
+    public static List<Row> read(Path file, String functor, List<Column> columns) {
+        String name = file.getFileName().toString().toLowerCase(Locale.ROOT);
+        return name.endsWith(".csv") ? readCsv(file, columns) : readFacts(file, functor, columns);
+    }
+
+    private static List<Row> readFacts(Path file, String functor, List<Column> columns) {
+        List<Row> rows = new ArrayList<>();
+        for (Term t : KBPlanner.readFactsFile(file)) {
+            String where = file + ": " + t;
+            if (!t.isCompound() || !t.name().equals(functor) || t.arity() != columns.size()) {
+                throw new FactsFileException(where + ": expected " + functor + "/" + columns.size()
+                        + " facts (" + header(columns) + ")");
+            }
+            List<Object> values = new ArrayList<>();
+            for (int i = 0; i < columns.size(); i++) {
+                values.add(convert(Terms.text(t.arg(i + 1)), t.arg(i + 1).isInteger(), columns.get(i), where));
+            }
+            rows.add(new Row(values, where));
+        }
+        return rows;
+    }
+
+    private static List<Row> readCsv(Path file, List<Column> columns) {
+        List<String> lines;
+        try {
+            lines = Files.readAllLines(file, StandardCharsets.UTF_8);
+        } catch (IOException e) {
+            throw new FactsFileException(file + ": cannot read (" + e.getMessage() + ")");
+        }
+        List<Row> rows = new ArrayList<>();
+        for (int n = 0; n < lines.size(); n++) {
+            String line = lines.get(n).strip();
+            if (line.isEmpty() || line.startsWith("#") || line.startsWith("%")) {
+                continue;
+            }
+            List<String> cells = splitCsv(line);
+            String where = file + ":" + (n + 1);
+            if (rows.isEmpty() && isHeader(cells, columns)) {
+                continue;
+            }
+            if (cells.size() != columns.size()) {
+                throw new FactsFileException(where + ": expected " + columns.size() + " columns ("
+                        + header(columns) + "), found " + cells.size());
+            }
+            List<Object> values = new ArrayList<>();
+            for (int i = 0; i < columns.size(); i++) {
+                values.add(convert(cells.get(i), false, columns.get(i), where));
+            }
+            rows.add(new Row(values, where));
+        }
+        return rows;
+    }
+
+    private static Object convert(String raw, boolean isInteger, Column c, String where) {
+        String v = raw.strip();
+        switch (c.type()) {
+            case INT:
+                try {
+                    return Long.parseLong(v);
+                } catch (NumberFormatException e) {
+                    throw new FactsFileException(where + ": column " + c.name() + " must be a whole number, got '" + v + "'");
+                }
+            case FLAG:
+                if (v.equals("1") || v.equalsIgnoreCase("yes") || v.equalsIgnoreCase("true")) {
+                    return 1L;
+                }
+                if (v.equals("0") || v.equalsIgnoreCase("no") || v.equalsIgnoreCase("false")) {
+                    return 0L;
+                }
+                throw new FactsFileException(where + ": column " + c.name() + " must be 1 or 0 (yes/no), got '" + v + "'");
+            default:
+                if (v.isEmpty()) {
+                    throw new FactsFileException(where + ": column " + c.name() + " is empty");
+                }
+                return v;
+        }
+    }
+
+    private static boolean isHeader(List<String> cells, List<Column> columns) {
+        if (cells.size() != columns.size()) {
+            return false;
+        }
+        for (int i = 0; i < cells.size(); i++) {
+            if (!cells.get(i).strip().equalsIgnoreCase(columns.get(i).name())) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    private static String header(List<Column> columns) {
+        StringBuilder b = new StringBuilder();
+        for (Column c : columns) {
+            b.append(b.length() == 0 ? "" : ",").append(c.name());
+        }
+        return b.toString();
+    }
+
+    /** Splits one CSV line; double quotes may enclose a cell holding commas. */
+    static List<String> splitCsv(String line) {
+        List<String> cells = new ArrayList<>();
+        StringBuilder cur = new StringBuilder();
+        boolean quoted = false;
+        for (int i = 0; i < line.length(); i++) {
+            char ch = line.charAt(i);
+            if (ch == '"') {
+                if (quoted && i + 1 < line.length() && line.charAt(i + 1) == '"') {
+                    cur.append('"');
+                    i++;
+                } else {
+                    quoted = !quoted;
+                }
+            } else if (ch == ',' && !quoted) {
+                cells.add(cur.toString());
+                cur.setLength(0);
+            } else {
+                cur.append(ch);
+            }
+        }
+        cells.add(cur.toString());
+        return cells;
+    }
+}

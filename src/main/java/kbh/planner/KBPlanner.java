@@ -1,0 +1,177 @@
+package kbh.planner;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.time.Duration;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.Map;
+import kbh.cli.KbhHome;
+import org.jpl7.Atom;
+import org.jpl7.Compound;
+import org.jpl7.PrologException;
+import org.jpl7.Query;
+import org.jpl7.Term;
+
+/**
+ * The thesis's KB Planner: the only code in KBH that talks to the Policy-Base.
+ *
+ * <p>It loads one Policy-Base folder (XSB modules under SWI-Prolog's XSB
+ * dialect), owns the dynamic EDB (it replaces facts as requests arrive and
+ * complete) and answers queries under a time limit. The scenario-specific
+ * Strategic/Executive planning lives in {@code OfficePlanner} and
+ * {@code HospitalPlanner}, which ask their questions through this class.
+ * Every call runs on the single Prolog thread of {@link PrologEngine}.
+ */
+public final class KBPlanner {
+    /** The default limit for one planning query (issue 3: 2 s). */
+    public static final Duration DEFAULT_TIME_LIMIT = Duration.ofSeconds(2);
+
+    private static Path loadedDir;
+
+    private final PrologEngine engine;
+    private final Path policyDir;
+    private final Duration timeLimit;
+
+    /**
+     * Loads a Policy-Base folder, replacing any other one loaded before in this process.
+     *
+     * @param policyDir folder of {@code .P} modules
+     * @param timeLimit limit for each query
+     * @throws PolicyLoadException when the folder is missing or any module has an error
+     */
+    public KBPlanner(Path policyDir, Duration timeLimit) {
+        this.policyDir = policyDir.toAbsolutePath().normalize();
+        this.timeLimit = timeLimit;
+        if (!Files.isDirectory(this.policyDir)) {
+            throw new PolicyLoadException("policy folder not found: " + this.policyDir
+                    + " (give --kb DIR with the .P modules of a Policy-Base)", List.of());
+        }
+        this.engine = PrologEngine.get();
+        engine.call(this::load);
+    }
+
+    /** @return the loaded Policy-Base folder */
+    public Path policyDir() {
+        return policyDir;
+    }
+
+    /** @return the limit applied to every query */
+    public Duration timeLimit() {
+        return timeLimit;
+    }
+
+    private Void load() {
+        Path support = KbhHome.get().resolve("src/main/prolog");
+        for (String f : List.of("kbh_java.pl", "kbh_loader.pl")) {
+            Path p = support.resolve(f);
+            if (!Files.isRegularFile(p)) {
+                throw new PolicyLoadException("KBH's Prolog support file is missing: " + p
+                        + " (run KBH from its project folder or set KBH_HOME)", List.of());
+            }
+            new Query("use_module(?)", new Term[] {new Atom(p.toString())}).hasSolution();
+        }
+        synchronized (KBPlanner.class) {
+            if (loadedDir != null) {
+                new Query("kbh_java:kbh_unload_dir(?)", new Term[] {new Atom(loadedDir.toString())}).hasSolution();
+                loadedDir = null;
+            }
+        }
+        Map<String, Term> r = new Query("kbh_loader:kbh_load_policy_dir(?, Errors)",
+                new Term[] {new Atom(policyDir.toString())}).oneSolution();
+        if (r == null) {
+            throw new PolicyLoadException("the Policy-Base in " + policyDir + " did not load", List.of());
+        }
+        List<String> errors = Terms.strings(r.get("Errors"));
+        if (!errors.isEmpty()) {
+            new Query("kbh_java:kbh_unload_dir(?)", new Term[] {new Atom(policyDir.toString())}).hasSolution();
+            throw new PolicyLoadException("the Policy-Base in " + policyDir + " has errors: " + errors.get(0)
+                    + (errors.size() > 1 ? " (and " + (errors.size() - 1) + " more)" : ""), errors);
+        }
+        synchronized (KBPlanner.class) {
+            loadedDir = policyDir;
+        }
+        return null;
+    }
+
+    /**
+     * Asks for the first solution of a goal, under the time limit.
+     *
+     * @param goal goal text with {@code ?} for each argument, module-qualified
+     * @param args terms replacing the {@code ?}s in order
+     * @return the bindings of the first solution, or null when the goal fails
+     * @throws PlannerTimeoutException when the goal runs past the time limit
+     * @throws PolicyException when the goal raises a Prolog error
+     */
+    public Map<String, Term> once(String goal, Term... args) {
+        return engine.call(() -> {
+            double seconds = timeLimit.toMillis() / 1000.0;
+            Term[] all = new Term[args.length + 1];
+            all[0] = new org.jpl7.Float(seconds);
+            System.arraycopy(args, 0, all, 1, args.length);
+            try {
+                return new Query("call_with_time_limit(?, (" + goal + "))", all).oneSolution();
+            } catch (PrologException e) {
+                throw translate(goal, e);
+            }
+        });
+    }
+
+    /** @return true when the goal has a solution (see {@link #once}) */
+    public boolean holds(String goal, Term... args) {
+        return once(goal, args) != null;
+    }
+
+    /**
+     * Replaces the facts of one dynamic EDB predicate.
+     *
+     * @param module the facts module, e.g. "object_facts"
+     * @param name the predicate name, e.g. "object"
+     * @param arity its arity
+     * @param facts the new facts, each a compound name/arity
+     */
+    public void replaceFacts(String module, String name, int arity, List<Term> facts) {
+        engine.call(() -> {
+            Term indicator = new Compound("/", new Term[] {new Atom(name), new org.jpl7.Integer(arity)});
+            Term list = Term.termArrayToList(facts.toArray(new Term[0]));
+            new Query("kbh_java:kbh_replace_facts(?, ?, ?)", new Term[] {new Atom(module), indicator, list})
+                    .hasSolution();
+            return null;
+        });
+    }
+
+    /**
+     * Reads the clauses of a facts file ({@code .P} syntax) without loading it.
+     *
+     * @return the facts, directives left out
+     * @throws FactsFileException naming file and line of the first clause that does not parse
+     */
+    public static List<Term> readFactsFile(Path file) {
+        if (!Files.isRegularFile(file)) {
+            throw new FactsFileException(file + ": file not found");
+        }
+        PrologEngine engine = PrologEngine.get();
+        return engine.call(() -> {
+            Path support = KbhHome.get().resolve("src/main/prolog/kbh_java.pl");
+            new Query("use_module(?)", new Term[] {new Atom(support.toString())}).hasSolution();
+            Map<String, Term> r = new Query("kbh_java:kbh_read_terms(?, Terms, Errors)",
+                    new Term[] {new Atom(file.toAbsolutePath().toString())}).oneSolution();
+            List<String> errors = Terms.strings(r.get("Errors"));
+            if (!errors.isEmpty()) {
+                throw new FactsFileException(errors.get(0));
+            }
+            return new ArrayList<>(Arrays.asList(r.get("Terms").listToTermArray()));
+        });
+    }
+
+    private RuntimeException translate(String goal, PrologException e) {
+        Term t = e.term();
+        if (t.isAtom() && t.name().equals("time_limit_exceeded")) {
+            return new PlannerTimeoutException("the planner ran past its time limit of "
+                    + timeLimit.toMillis() + " ms on " + goal.replace("?", "_")
+                    + " (a policy that loops, or a knowledge base too large; raise --time-limit)");
+        }
+        return new PolicyException("the Policy-Base raised an error on " + goal.replace("?", "_") + ": " + t);
+    }
+}

@@ -1,0 +1,115 @@
+package kbh.planner;
+
+import java.util.concurrent.Callable;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
+import org.jpl7.JPL;
+import org.jpl7.Query;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+
+/**
+ * The one SWI-Prolog engine of the process, owned by one dedicated thread.
+ *
+ * <p>Why one thread: JPL on Debian's SWI-Prolog 9.0.4 aborts the JVM when
+ * two Java threads call into Prolog (DESIGN.md, "JPL ... measured facts"),
+ * even under a lock. Every Prolog call in KBH is therefore posted here with
+ * {@link #call(Callable)}; the caller blocks until the answer is back.
+ */
+public final class PrologEngine {
+    private static final Logger LOG = LoggerFactory.getLogger(PrologEngine.class);
+    private static PrologEngine instance;
+
+    private final ExecutorService prologThread;
+    private final String version;
+
+    private PrologEngine() {
+        prologThread = Executors.newSingleThreadExecutor(r -> {
+            Thread t = new Thread(r, "prolog");
+            t.setDaemon(true);
+            return t;
+        });
+        version = submit(PrologEngine::initOnPrologThread);
+    }
+
+    /**
+     * @return the process's engine, starting SWI-Prolog on first use
+     * @throws PrologUnavailableException when SWI-Prolog or JPL cannot be loaded
+     */
+    public static synchronized PrologEngine get() {
+        if (instance == null) {
+            instance = new PrologEngine();
+        }
+        return instance;
+    }
+
+    /** @return SWI-Prolog's version as "9.0.4" */
+    public String version() {
+        return version;
+    }
+
+    /**
+     * Runs work on the Prolog thread and waits for it.
+     *
+     * @param work code that may use JPL freely (it runs on the Prolog thread)
+     * @return what work returned
+     */
+    public <T> T call(Callable<T> work) {
+        return submit(work);
+    }
+
+    private <T> T submit(Callable<T> work) {
+        if (Thread.currentThread().getName().equals("prolog")) {
+            try {
+                return work.call();
+            } catch (RuntimeException e) {
+                throw e;
+            } catch (Exception e) {
+                throw new IllegalStateException(e);
+            }
+        }
+        Future<T> f = prologThread.submit(work);
+        try {
+            return f.get();
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new IllegalStateException("interrupted while waiting for Prolog", e);
+        } catch (ExecutionException e) {
+            Throwable cause = e.getCause();
+            if (cause instanceof RuntimeException re) {
+                throw re;
+            }
+            if (cause instanceof LinkageError le) {
+                throw new PrologUnavailableException(describe(le), le);
+            }
+            throw new IllegalStateException(cause);
+        }
+    }
+
+    private static String initOnPrologThread() {
+        try {
+            JPL.setDefaultInitArgs(new String[] {"swipl", "--no-signals", "--no-packs", "-q"});
+            JPL.init();
+        } catch (LinkageError e) {
+            throw new PrologUnavailableException(describe(e), e);
+        }
+        // Native packages such as library(time) need libswipl's symbols global;
+        // without this, loading them drops into the debugger and the JVM exits.
+        new Query("open_shared_object('libswipl.so.9', _, [global])").hasSolution();
+        new Query("set_prolog_flag(debug_on_error, false)").hasSolution();
+        new Query("set_prolog_flag(report_error, false)").hasSolution();
+        new Query("use_module(library(time))").hasSolution();
+        String v = new Query("current_prolog_flag(version, V)").oneSolution().get("V").toString();
+        int n = Integer.parseInt(v);
+        String dotted = (n / 10000) + "." + (n / 100 % 100) + "." + (n % 100);
+        LOG.debug("SWI-Prolog {} started through JPL {}", dotted, JPL.version_string());
+        return dotted;
+    }
+
+    private static String describe(LinkageError e) {
+        return "SWI-Prolog's Java interface (JPL) could not be loaded (" + e.getMessage()
+                + "). Install it: apt-get install swi-prolog-nox swi-prolog-java";
+    }
+}

@@ -1,0 +1,122 @@
+package kbh.planner.hospital;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import kbh.planner.KBPlanner;
+import kbh.planner.Terms;
+import org.jpl7.Term;
+
+/**
+ * Strategic and Executive planning of the hospital patient-care services
+ * (section 5.3): requests ordered by the user priority policy, then turned
+ * into location ids. Owns the dynamic EDB of service requests, which changes
+ * as requests arrive and complete; re-planning is asking again.
+ */
+public final class HospitalPlanner {
+    private final KBPlanner kb;
+    private List<ServiceRequest> requests = List.of();
+    private ServicePlan lastGoodPlan;
+
+    /** @param kb a KB Planner loaded with a hospital Policy-Base */
+    public HospitalPlanner(KBPlanner kb) {
+        this.kb = kb;
+    }
+
+    /** @return the underlying KB Planner */
+    public KBPlanner kb() {
+        return kb;
+    }
+
+    /** Replaces the dynamic EDB of outstanding requests. */
+    public void setRequests(List<ServiceRequest> requests) {
+        this.requests = List.copyOf(requests);
+        kb.replaceFacts("service_request_facts", "service_request", 6,
+                this.requests.stream().map(ServiceRequest::toFact).toList());
+    }
+
+    /** Takes as outstanding the requests the Policy-Base's own service_request_facts.P holds. */
+    public void adoptBundledRequests() {
+        Map<String, Term> r = kb.once(
+                "findall(r(A,B,C,D,E,F), service_request_facts:service_request(A,B,C,D,E,F), L)");
+        List<ServiceRequest> found = new ArrayList<>();
+        for (Term t : Terms.list(r.get("L"))) {
+            found.add(new ServiceRequest(t.arg(1).longValue(), Terms.text(t.arg(2)), Terms.text(t.arg(3)),
+                    Terms.text(t.arg(4)), Terms.text(t.arg(5)), Terms.text(t.arg(6))));
+        }
+        requests = List.copyOf(found);
+    }
+
+    /** @return the outstanding requests now in the EDB */
+    public List<ServiceRequest> requests() {
+        return requests;
+    }
+
+    /** Replaces the user database (static EDB). */
+    public void setUsers(List<HospitalUser> users) {
+        kb.replaceFacts("user_facts", "user", 5, users.stream().map(HospitalUser::toFact).toList());
+    }
+
+    /** @return the users the Policy-Base knows */
+    public List<HospitalUser> users() {
+        Map<String, Term> r = kb.once("findall(user(A,B,C,D,E), user_facts:user(A,B,C,D,E), L)");
+        List<HospitalUser> out = new ArrayList<>();
+        for (Term t : Terms.list(r.get("L"))) {
+            out.add(HospitalUser.fromFact(t));
+        }
+        return out;
+    }
+
+    /** @return the location names the Policy-Base knows */
+    public List<String> locations() {
+        return Terms.strings(kb.once("findall(N, location_facts:location(N), L)").get("L"));
+    }
+
+    /** @return the location id of a symbolic location name, or -1 when the Policy-Base has none */
+    public long locationId(String name) {
+        Map<String, Term> r = kb.once("location_name2id:location_id(?, Id)", Terms.atom(name));
+        return r == null ? -1 : r.get("Id").longValue();
+    }
+
+    /** @return why the Policy-Base refuses a request now in the EDB, or null when it is valid */
+    public String invalidReason(long requestId) {
+        Map<String, Term> r = kb.once("sorted_service_request:invalid_request(?, Why)", Terms.integer(requestId));
+        return r == null ? null : Terms.text(r.get("Why"));
+    }
+
+    /**
+     * Plans the outstanding requests.
+     *
+     * @return the schedule; requests refused by the Policy-Base are listed with their reasons
+     */
+    public ServicePlan plan() {
+        List<String> refused = new ArrayList<>();
+        for (ServiceRequest req : requests) {
+            String why = invalidReason(req.id());
+            if (why != null) {
+                refused.add(req.id() + ": " + why);
+            }
+        }
+        Map<String, Term> order = kb.once("sorted_service_request:sorted_service_request(Ids)");
+        Map<String, Term> locs = kb.once("service_plan:service_plan(Locs)");
+        List<Long> ids = new ArrayList<>();
+        List<Long> locations = new ArrayList<>();
+        if (order != null) {
+            for (Term t : Terms.list(order.get("Ids"))) {
+                ids.add(t.longValue());
+            }
+        }
+        if (locs != null) {
+            for (Term t : Terms.list(locs.get("Locs"))) {
+                locations.add(t.longValue());
+            }
+        }
+        lastGoodPlan = new ServicePlan(ids, locations, refused);
+        return lastGoodPlan;
+    }
+
+    /** @return the last plan computed, or null */
+    public ServicePlan lastGoodPlan() {
+        return lastGoodPlan;
+    }
+}

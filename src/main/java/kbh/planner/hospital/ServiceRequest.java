@@ -1,0 +1,36 @@
+package kbh.planner.hospital;
+
+import java.nio.file.Path;
+import java.util.List;
+import kbh.planner.FactsTable;
+import kbh.planner.FactsTable.Column;
+import kbh.planner.FactsTable.Type;
+import org.jpl7.Atom;
+import org.jpl7.Compound;
+import org.jpl7.Integer;
+import org.jpl7.Term;
+
+/**
+ * A user's request for a hospital service: the dynamic EDB fact
+ * {@code service_request(Id, Service, RequestedBy, RequestedFor, From, To)} of section 5.3.2.
+ */
+public record ServiceRequest(long id, String service, String requestedBy, String requestedFor, String from,
+        String to) {
+    /** The columns of service_request/6, as in a CSV file's header. */
+    public static final List<Column> COLUMNS = List.of(new Column("id", Type.INT), new Column("service", Type.ATOM),
+            new Column("requested_by", Type.ATOM), new Column("requested_for", Type.ATOM),
+            new Column("from", Type.ATOM), new Column("to", Type.ATOM));
+
+    /** @return the service_request/6 fact */
+    public Term toFact() {
+        return new Compound("service_request", new Term[] {new Integer(id), new Atom(service), new Atom(requestedBy),
+            new Atom(requestedFor), new Atom(from), new Atom(to)});
+    }
+
+    /** @return the requests of a facts or CSV file */
+    public static List<ServiceRequest> read(Path file) {
+        return FactsTable.read(file, "service_request", COLUMNS).stream()
+                .map(r -> new ServiceRequest(r.number(0), r.text(1), r.text(2), r.text(3), r.text(4), r.text(5)))
+                .toList();
+    }
+}

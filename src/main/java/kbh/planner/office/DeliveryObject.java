@@ -1,0 +1,33 @@
+package kbh.planner.office;
+
+import java.util.List;
+import kbh.planner.FactsTable;
+import kbh.planner.FactsTable.Column;
+import kbh.planner.FactsTable.Type;
+import org.jpl7.Atom;
+import org.jpl7.Compound;
+import org.jpl7.Integer;
+import org.jpl7.Term;
+
+/**
+ * One object of a delivery request: the dynamic EDB fact
+ * {@code object(Id, Category, Receiver, IsConfidential, IsUrgent)} of section 5.2.2.
+ */
+public record DeliveryObject(long id, String category, String receiver, boolean confidential, boolean urgent) {
+    /** The columns of object/5, as in a CSV file's header. */
+    public static final List<Column> COLUMNS = List.of(new Column("id", Type.INT), new Column("category", Type.ATOM),
+            new Column("receiver", Type.ATOM), new Column("confidential", Type.FLAG), new Column("urgent", Type.FLAG));
+
+    /** @return the object/5 fact */
+    public Term toFact() {
+        return new Compound("object", new Term[] {new Integer(id), new Atom(category), new Atom(receiver),
+            new Integer(confidential ? 1 : 0), new Integer(urgent ? 1 : 0)});
+    }
+
+    /** @return the objects of a facts or CSV file */
+    public static List<DeliveryObject> read(java.nio.file.Path file) {
+        return FactsTable.read(file, "object", COLUMNS).stream()
+                .map(r -> new DeliveryObject(r.number(0), r.text(1), r.text(2), r.number(3) == 1, r.number(4) == 1))
+                .toList();
+    }
+}

@@ -1,0 +1,47 @@
+package kbh.planner.office;
+
+import java.nio.file.Path;
+import java.util.List;
+import kbh.planner.FactsTable;
+import kbh.planner.FactsTable.Column;
+import kbh.planner.FactsTable.Type;
+import org.jpl7.Atom;
+import org.jpl7.Compound;
+import org.jpl7.Integer;
+import org.jpl7.Term;
+
+/**
+ * A member of the office staff: the static EDB fact
+ * {@code person(StaffId, Name, Designation, EmploymentStart, Room, Attendance)}.
+ */
+public record Person(String id, String name, String designation, long employmentStart, long room, String attendance) {
+    /** The columns of person/6, as in a CSV file's header. */
+    public static final List<Column> COLUMNS = List.of(new Column("id", Type.ATOM), new Column("name", Type.ATOM),
+            new Column("designation", Type.ATOM), new Column("start_date", Type.INT), new Column("room", Type.INT),
+            new Column("attendance", Type.ATOM));
+
+    /** @return true when the attendance column says the person is in */
+    public boolean present() {
+        return attendance.equalsIgnoreCase("present");
+    }
+
+    /** @return the person/6 fact */
+    public Term toFact() {
+        return new Compound("person", new Term[] {new Atom(id), new Atom(name), new Atom(designation),
+            new Integer(employmentStart), new Integer(room), new Atom(attendance)});
+    }
+
+    /** @return the persons of a facts or CSV file */
+    public static List<Person> read(Path file) {
+        return FactsTable.read(file, "person", COLUMNS).stream()
+                .map(r -> new Person(r.text(0), r.text(1), r.text(2), r.number(3), r.number(4), r.text(5)))
+                .toList();
+    }
+
+    /** @return the person/6 fact read back from Prolog */
+    static Person fromFact(Term t) {
+        return new Person(kbh.planner.Terms.text(t.arg(1)), kbh.planner.Terms.text(t.arg(2)),
+                kbh.planner.Terms.text(t.arg(3)), t.arg(4).longValue(), t.arg(5).longValue(),
+                kbh.planner.Terms.text(t.arg(6)));
+    }
+}

@@ -1,0 +1,72 @@
+/*  kbh_java.pl -- what the Java KB Planner asks of Prolog besides the policies.
+
+    Not a policy module: this file holds the plumbing the KBPlanner needs to
+    read a user's facts file, swap the dynamic EDB, and unload a Policy-Base
+    before another one is loaded.  The policies themselves stay in the XSB
+    modules under office/ and hospital/.
+*/
+:- module(kbh_java,
+          [ kbh_read_terms/3,       % +File, -Terms, -Errors
+            kbh_replace_facts/3,    % +Module, +Name/Arity, +Facts
+            kbh_unload_dir/1        % +Dir
+          ]).
+
+%!  kbh_read_terms(+File, -Terms, -Errors) is det.
+%
+%   Reads every clause of File, skipping directives such as `:- export`.
+%   Errors is a list of strings "File:Line: message", one for each clause
+%   that does not parse; reading goes on after a bad clause.
+kbh_read_terms(File, Terms, Errors) :-
+    setup_call_cleanup(open(File, read, S),
+                       read_all(S, File, Terms, Errors),
+                       close(S)).
+
+read_all(S, File, Terms, Errors) :-
+    stream_property(S, position(Before)),
+    catch(read_term(S, T, [syntax_errors(error)]), E, true),
+    (   nonvar(E)
+    ->  error_text(File, E, Msg),
+        Errors = [Msg|Es],
+        stream_property(S, position(After)),
+        (   After == Before
+        ->  Terms = [], Es = []                 % no progress: stop here
+        ;   read_all(S, File, Terms, Es)
+        )
+    ;   T == end_of_file
+    ->  Terms = [], Errors = []
+    ;   T = (:- _)
+    ->  read_all(S, File, Terms, Errors)
+    ;   Terms = [T|Ts],
+        read_all(S, File, Ts, Errors)
+    ).
+
+error_text(File, error(syntax_error(What), stream(_, Line, _, _)), Msg) :- !,
+    format(string(Msg), "~w:~w: syntax error: ~w", [File, Line, What]).
+error_text(File, error(syntax_error(What), file(_, Line, _, _)), Msg) :- !,
+    format(string(Msg), "~w:~w: syntax error: ~w", [File, Line, What]).
+error_text(File, E, Msg) :-
+    message_to_codes(E, Codes),
+    format(string(Msg), "~w: ~s", [File, Codes]).
+
+message_to_codes(E, Codes) :-
+    catch(message_to_codes_(E, Codes), _, format(codes(Codes), "~q", [E])).
+message_to_codes_(E, Codes) :-
+    '$messages':translate_message(E, Lines, []),
+    with_output_to(codes(Codes), print_message_lines(current_output, '', Lines)).
+
+%!  kbh_replace_facts(+Module, +NameArity, +Facts:list) is det.
+%
+%   Replaces the dynamic EDB predicate Module:Name/Arity by Facts, in order.
+kbh_replace_facts(Module, Name/Arity, Facts) :-
+    functor(Head, Name, Arity),
+    retractall(Module:Head),
+    forall(member(F, Facts), assertz(Module:F)).
+
+%!  kbh_unload_dir(+Dir) is det.
+%
+%   Unloads every source file loaded from Dir, so that another Policy-Base
+%   whose modules have the same names can be loaded in the same process.
+kbh_unload_dir(Dir) :-
+    atom_concat(Dir, '/', Prefix),
+    forall(( source_file(F), atom_concat(Prefix, _, F) ),
+           unload_file(F)).
