@@ -87,9 +87,9 @@
         <artifactId>maven-surefire-plugin</artifactId>
         <version>3.5.2</version>
         <configuration>
-          <!-- JPL allows one Prolog per JVM: run test classes in one forked JVM, sequentially. -->
+          <!-- JPL allows one Prolog per JVM and the office and hospital Policy-Bases share module names: each test class gets a fresh JVM. -->
           <forkCount>1</forkCount>
-          <reuseForks>true</reuseForks>
+          <reuseForks>false</reuseForks>
           <trimStackTrace>false</trimStackTrace>
           <systemPropertyVariables>
             <kbh.home>${project.basedir}</kbh.home>

@@ -1,0 +1,125 @@
+package kbh.supervisor;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.BlockingQueue;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.LinkedBlockingQueue;
+import java.util.concurrent.atomic.AtomicReference;
+import java.util.function.LongSupplier;
+import kbh.planner.PlannerTimeoutException;
+import kbh.planner.PolicyException;
+import kbh.planner.hospital.HospitalPlanner;
+import kbh.planner.hospital.ServicePlan;
+import kbh.planner.hospital.ServiceRequest;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+
+/**
+ * The planner thread of Fig. 5.3.3-2: on every change of the outstanding
+ * requests it asks the KB Planner for a new service plan. Requests are
+ * accepted here, because only the Policy-Base can say whether a request is
+ * valid (a known user, known places). Jobs run one at a time, in arrival
+ * order, so plans never interleave.
+ */
+final class PlannerThread extends Thread {
+    private static final Logger LOG = LoggerFactory.getLogger(PlannerThread.class);
+
+    private interface Job {
+        void run();
+    }
+
+    private final BlockingQueue<Job> jobs = new LinkedBlockingQueue<>();
+    private final HospitalPlanner planner;
+    private final RequestManager requests;
+    private final Timeline timeline;
+    private final LongSupplier simMillis;
+    private final AtomicReference<ServicePlan> current = new AtomicReference<>(
+            new ServicePlan(List.of(), List.of(), List.of()));
+    private volatile boolean stopping;
+
+    PlannerThread(HospitalPlanner planner, RequestManager requests, Timeline timeline, LongSupplier simMillis) {
+        super("planner");
+        setDaemon(true);
+        this.planner = planner;
+        this.requests = requests;
+        this.timeline = timeline;
+        this.simMillis = simMillis;
+    }
+
+    /** @return the plan in force */
+    ServicePlan currentPlan() {
+        return current.get();
+    }
+
+    /** Plans a new request; the future says whether it was accepted. */
+    CompletableFuture<Ack> submit(ServiceRequest r, String announcement) {
+        CompletableFuture<Ack> done = new CompletableFuture<>();
+        jobs.add(() -> done.complete(accept(r, announcement)));
+        return done;
+    }
+
+    /** Re-plans the outstanding requests (after a completion, a failure, a cancel, or on demand). */
+    CompletableFuture<ServicePlan> replan(String why) {
+        CompletableFuture<ServicePlan> done = new CompletableFuture<>();
+        jobs.add(() -> done.complete(replanNow(why)));
+        return done;
+    }
+
+    void shutdown() {
+        stopping = true;
+        jobs.add(() -> { });
+    }
+
+    @Override
+    public void run() {
+        while (!stopping) {
+            try {
+                jobs.take().run();
+            } catch (InterruptedException e) {
+                return;
+            } catch (RuntimeException e) {
+                LOG.error("planner job failed", e);
+            }
+        }
+    }
+
+    private Ack accept(ServiceRequest r, String announcement) {
+        List<ServiceRequest> trial = new ArrayList<>(requests.outstanding());
+        trial.add(r);
+        try {
+            planner.setRequests(trial);
+            String why = planner.invalidReason(r.id());
+            if (why != null) {
+                planner.setRequests(requests.outstanding());
+                requests.refuse(r, why);
+                timeline.add(simMillis.getAsLong(), "refused", "Request " + r.id() + " refused: " + why);
+                return Ack.refused(r.id(), why, current.get());
+            }
+            ServicePlan plan = planner.plan();
+            requests.accept(r);
+            current.set(plan);
+            timeline.add(simMillis.getAsLong(), "request", announcement);
+            return new Ack(true, r.id(), "request " + r.id() + " accepted", plan);
+        } catch (PlannerTimeoutException | PolicyException e) {
+            // The new request is not accepted; the plan in force stays, and the EDB goes back to it.
+            planner.setRequests(requests.outstanding());
+            requests.refuse(r, e.getMessage());
+            timeline.add(simMillis.getAsLong(), "refused", "Request " + r.id() + " refused: " + e.getMessage());
+            return Ack.refused(r.id(), e.getMessage(), current.get());
+        }
+    }
+
+    private ServicePlan replanNow(String why) {
+        try {
+            planner.setRequests(requests.outstanding());
+            ServicePlan plan = planner.plan();
+            current.set(plan);
+            return plan;
+        } catch (PlannerTimeoutException | PolicyException e) {
+            timeline.add(simMillis.getAsLong(), "planner_error", "Re-planning (" + why + ") failed, the last good plan stays: "
+                    + e.getMessage());
+            return current.get();
+        }
+    }
+}

@@ -1,0 +1,105 @@
+package kbh.supervisor;
+
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import kbh.planner.hospital.ServiceRequest;
+
+/**
+ * The Executive Supervisor's service request manager: every request it
+ * accepted, and what became of it. A request is outstanding until it is
+ * completed, failed with a reason, or cancelled; outstanding requests are
+ * exactly the dynamic EDB the planner plans. Thread-safe.
+ */
+public final class RequestManager {
+    /** What became of a request. */
+    public enum Status { OUTSTANDING, COMPLETED, FAILED, CANCELLED, REFUSED }
+
+    /** A request with its status and, when it ended without service, why. */
+    public record Entry(ServiceRequest request, Status status, String reason) {
+    }
+
+    private final Map<Long, Entry> entries = new LinkedHashMap<>();
+    private long nextId = 1;
+
+    /** @return a fresh request id, first come first served */
+    public synchronized long nextId() {
+        return nextId++;
+    }
+
+    /** Records an accepted request as outstanding. */
+    public synchronized void accept(ServiceRequest r) {
+        if (entries.containsKey(r.id())) {
+            throw new IllegalArgumentException("request " + r.id() + " was already accepted");
+        }
+        entries.put(r.id(), new Entry(r, Status.OUTSTANDING, null));
+        nextId = Math.max(nextId, r.id() + 1);
+    }
+
+    /** Records a request the policies refused, so it is reported and never planned. */
+    public synchronized void refuse(ServiceRequest r, String reason) {
+        entries.put(r.id(), new Entry(r, Status.REFUSED, reason));
+        nextId = Math.max(nextId, r.id() + 1);
+    }
+
+    /** Marks an outstanding request completed. */
+    public synchronized void complete(long id) {
+        end(id, Status.COMPLETED, null);
+    }
+
+    /** Marks an outstanding request failed, with the reason reported to people. */
+    public synchronized void fail(long id, String reason) {
+        end(id, Status.FAILED, reason);
+    }
+
+    /**
+     * Cancels a request wherever it is (queued or being served): it leaves the plan.
+     *
+     * @return false when it was not outstanding
+     */
+    public synchronized boolean cancel(long id, String by) {
+        Entry e = entries.get(id);
+        if (e == null || e.status() != Status.OUTSTANDING) {
+            return false;
+        }
+        entries.put(id, new Entry(e.request(), Status.CANCELLED, "cancelled by " + by));
+        return true;
+    }
+
+    private void end(long id, Status status, String reason) {
+        Entry e = entries.get(id);
+        if (e == null || e.status() != Status.OUTSTANDING) {
+            throw new IllegalStateException("request " + id + " is not outstanding, cannot mark it " + status);
+        }
+        entries.put(id, new Entry(e.request(), status, reason));
+    }
+
+    /** @return true when the request is still to be served */
+    public synchronized boolean isOutstanding(long id) {
+        Entry e = entries.get(id);
+        return e != null && e.status() == Status.OUTSTANDING;
+    }
+
+    /** @return the outstanding requests, in arrival order */
+    public synchronized List<ServiceRequest> outstanding() {
+        List<ServiceRequest> out = new ArrayList<>();
+        for (Entry e : entries.values()) {
+            if (e.status() == Status.OUTSTANDING) {
+                out.add(e.request());
+            }
+        }
+        return out;
+    }
+
+    /** @return the request with this id, or null */
+    public synchronized ServiceRequest get(long id) {
+        Entry e = entries.get(id);
+        return e == null ? null : e.request();
+    }
+
+    /** @return every request ever seen, in arrival order */
+    public synchronized List<Entry> all() {
+        return new ArrayList<>(entries.values());
+    }
+}

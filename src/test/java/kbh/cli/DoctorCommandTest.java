@@ -1,0 +1,26 @@
+package kbh.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import org.junit.jupiter.api.Test;
+
+/** {@code kbh doctor} passes on this machine and names a missing Policy-Base. */
+class DoctorCommandTest {
+    @Test
+    void passesHere() {
+        CliRunner r = CliRunner.run("doctor");
+        assertEquals(0, r.code(), r.out());
+        assertTrue(r.out().contains("ok    SWI-Prolog"), r.out());
+        assertTrue(r.out().contains("ok    Policy-Base hospital"), r.out());
+        assertTrue(r.out().contains("All checks passed."), r.out());
+    }
+
+    @Test
+    void failsClearlyWhenThePolicyFolderDoesNotExist() {
+        CliRunner r = CliRunner.run("doctor", "--kb", "/no/such/policies");
+        assertEquals(3, r.code(), r.out());
+        assertTrue(r.out().contains("FAIL  Policy-Base policies"), r.out());
+        assertTrue(r.out().contains("policy folder not found: /no/such/policies"), r.out());
+    }
+}

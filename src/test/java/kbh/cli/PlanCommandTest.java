@@ -1,0 +1,76 @@
+package kbh.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** {@code kbh plan}: wording, JSON, exit codes and bad input. */
+class PlanCommandTest {
+    @Test
+    void helpListsTheSubcommands() {
+        CliRunner r = CliRunner.run("--help");
+        assertEquals(0, r.code());
+        for (String sub : new String[] {"plan", "doctor"}) {
+            assertTrue(r.out().contains(sub), r.out());
+        }
+    }
+
+    @Test
+    void officeCase2InTheThesisWording() {
+        CliRunner r = CliRunner.run("plan", "office", "--case", "2");
+        assertEquals(0, r.code(), r.err());
+        assertEquals("I am going to process your request with this plan-\nPersons: [ali,lee,kim,park,smith]\n"
+                + "Locations: [8406,8408,8410]\n", r.out());
+    }
+
+    @Test
+    void rejectedRequestExitsOneWithJsonReason() {
+        CliRunner r = CliRunner.run("plan", "office", "--case", "1a", "--json");
+        assertEquals(1, r.code());
+        assertTrue(r.out().startsWith("{\"valid\":false,\"reason\":"), r.out());
+        assertTrue(r.out().contains("\"confidential_receivers\":[\"ali\",\"kim\",\"lee\"]"), r.out());
+    }
+
+    @Test
+    void objectsFromCsv(@TempDir Path dir) throws IOException {
+        Path csv = dir.resolve("objects.csv");
+        Files.writeString(csv, "id,category,receiver,confidential,urgent\n1,Mail,kim,1,0\n2,Fax,park,0,0\n");
+        CliRunner r = CliRunner.run("plan", "office", "--objects", csv.toString(), "--json");
+        assertEquals(0, r.code(), r.err());
+        assertEquals("{\"valid\":true,\"persons\":[\"kim\",\"park\"],\"locations\":[8408,8410]}\n", r.out());
+    }
+
+    @Test
+    void malformedObjectsFileExitsTwoNamingFileAndLine(@TempDir Path dir) throws IOException {
+        Path csv = dir.resolve("objects.csv");
+        Files.writeString(csv, "id,category,receiver,confidential,urgent\n1,Mail,kim,maybe,0\n");
+        CliRunner r = CliRunner.run("plan", "office", "--objects", csv.toString());
+        assertEquals(2, r.code());
+        assertTrue(r.err().contains("objects.csv:2: column confidential must be 1 or 0"), r.err());
+        Path facts = dir.resolve("objects.P");
+        Files.writeString(facts, "object(1,'Mail',kim,1,0).\nobject(2,'Fax' park,0,0).\n");
+        r = CliRunner.run("plan", "office", "--objects", facts.toString());
+        assertEquals(2, r.code());
+        assertTrue(r.err().contains("objects.P:2: syntax error"), r.err());
+    }
+
+    @Test
+    void hospitalPlanAsJson() {
+        Path requests = KbhHome.get().resolve("src/main/prolog/cases/hospital_requests.P");
+        CliRunner r = CliRunner.run("plan", "hospital", "--requests", requests.toString(), "--json");
+        assertEquals(0, r.code(), r.err());
+        assertEquals("{\"valid\":true,\"requests\":[3,2,1],\"locations\":[102,111,101,109,109,110]}\n", r.out());
+    }
+
+    @Test
+    void unknownCaseIsBadUsage() {
+        CliRunner r = CliRunner.run("plan", "office", "--case", "9");
+        assertEquals(2, r.code());
+        assertTrue(r.err().contains("unknown case '9'"), r.err());
+    }
+}
