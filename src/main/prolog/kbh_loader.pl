@@ -1,0 +1,103 @@
+/*  kbh_loader.pl -- load a Policy-Base directory (XSB .P modules) into
+    SWI-Prolog and report every load error and warning.
+
+    Not a policy: plain SWI-Prolog module used by the KB Planner (through
+    JPL) and by run_tests.pl.
+
+    Usage:
+        ?- use_module('src/main/prolog/kbh_loader').
+        ?- kbh_load_policy_dir('src/main/prolog/office', Errors).
+        Errors = [].
+
+    Each Foo.P file becomes module `Foo` (SWI-Prolog's XSB dialect names
+    the module after the file).  Loading a second directory into the same
+    process works only if its module names do not clash with those already
+    loaded (office/ and hospital/ both have explain_plan.P and kbh_lists.P,
+    so load one scenario per process; run_tests.pl starts one swipl per
+    directory).  Loading the same directory twice is harmless (files already
+    loaded are not reloaded unless changed).
+*/
+:- module(kbh_loader,
+          [ kbh_load_policy_dir/2,      % +Dir, -Errors
+            kbh_policy_files/2          % +Dir, -AbsFiles
+          ]).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(error)).
+
+:- dynamic collecting/1, collected/2.   % collecting(Id), collected(Id, String)
+
+%! kbh_policy_files(+Dir, -AbsFiles) is det.
+%  Absolute paths of the .P files of Dir, sorted by name.
+kbh_policy_files(Dir, Files) :-
+    must_be(atom, Dir),
+    absolute_file_name(Dir, AbsDir, [file_type(directory), access(read)]),
+    directory_files(AbsDir, Entries),
+    include([E]>>file_name_extension(_, 'P', E), Entries, PFiles0),
+    msort(PFiles0, PFiles),
+    maplist([E,F]>>directory_file_path(AbsDir, E, F), PFiles, Files).
+
+%! kbh_load_policy_dir(+Dir, -Errors) is det.
+%  Loads every .P file of Dir under the XSB dialect, all in one
+%  load_files/2 call (imports between the modules load the imported file
+%  first, from the importing file's own directory, so no dependency order
+%  is needed).  Errors is the list of error and warning messages raised
+%  while loading, each a string "File:Line: Kind: message" (File:Line of
+%  the clause being loaded when the position is not known otherwise);
+%  [] when all is clean.  The messages are not printed.
+kbh_load_policy_dir(Dir, Errors) :-
+    kbh_policy_files(Dir, Files),
+    (   Files == []
+    ->  format(string(E), "~w: no .P policy files in this directory", [Dir]),
+        Errors = [E]
+    ;   gensym(kbh_load_, Id),
+        setup_call_cleanup(
+            asserta(collecting(Id)),
+            catch(load_files(Files, [dialect(xsb), imports([]), if(changed)]),
+                  Ex, record_exception(Id, Ex)),
+            retractall(collecting(Id))),
+        findall(S, retract(collected(Id, S)), Errors)
+    ).
+
+record_exception(Id, Ex) :-
+    message_to_codes_(Ex, S),
+    assertz(collected(Id, S)).
+
+:- multifile user:message_hook/3.
+user:message_hook(Term, Kind, Lines) :-
+    memberchk(Kind, [error, warning]),
+    collecting(Id), !,
+    message_location(Term, Loc),
+    with_output_to(string(Msg), print_message_lines(current_output, '', Lines)),
+    split_string(Msg, "", "\n ", [Msg1]),
+    format(string(S), "~w~w: ~w", [Loc, Kind, Msg1]),
+    assertz(collected(Id, S)).
+
+message_location(Term, Loc) :-
+    (   sub_term(file(File, Line, _, _), Term), atomic(File), integer(Line)
+    ->  true
+    ;   sub_term(stream(_, Line, _, _), Term), integer(Line),
+        source_location(File, _)
+    ->  true
+    ;   source_location(File, Line)
+    ->  true
+    ;   prolog_load_context(file, File), File = File, Line = '?'
+    ->  true
+    ;   File = none
+    ),
+    (   File == none
+    ->  Loc = ""
+    ;   format(string(Loc), "~w:~w: ", [File, Line])
+    ).
+
+message_to_codes_(Ex, S) :-
+    message_to_codes(Ex, _, Codes), !,
+    string_codes(S0, Codes),
+    format(string(S), "error: ~w", [S0]).
+message_to_codes_(Ex, S) :-
+    format(string(S), "error: ~q", [Ex]).
+
+message_to_codes(Term, Kind, Codes) :-
+    Kind = error,
+    '$messages':translate_message(Term, Lines, []),
+    with_output_to(codes(Codes), print_message_lines(current_output, '', Lines)).
