@@ -19,8 +19,10 @@
 */
 :- module(kbh_loader,
           [ kbh_load_policy_dir/2,      % +Dir, -Errors
-            kbh_policy_files/2          % +Dir, -AbsFiles
+            kbh_policy_files/2,         % +Dir, -AbsFiles
+            kbh_collect_messages/2      % :Goal, -Errors
           ]).
+:- meta_predicate kbh_collect_messages(0, -).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(error)).
@@ -50,14 +52,25 @@ kbh_load_policy_dir(Dir, Errors) :-
     (   Files == []
     ->  format(string(E), "~w: no .P policy files in this directory", [Dir]),
         Errors = [E]
-    ;   gensym(kbh_load_, Id),
-        setup_call_cleanup(
-            asserta(collecting(Id)),
-            catch(load_files(Files, [dialect(xsb), imports([]), if(changed)]),
-                  Ex, record_exception(Id, Ex)),
-            retractall(collecting(Id))),
-        findall(S, retract(collected(Id, S)), Errors)
+    ;   kbh_collect_messages(
+            load_files(Files, [dialect(xsb), imports([]), if(changed)]),
+            Errors)
     ).
+
+%! kbh_collect_messages(:Goal, -Errors) is det.
+%  Runs Goal once; Errors are the error and warning messages printed
+%  meanwhile (not printed), as strings "File:Line: Kind: message", plus
+%  an exception Goal raised, or a line saying it failed.
+kbh_collect_messages(Goal, Errors) :-
+    gensym(kbh_load_, Id),
+    setup_call_cleanup(
+        asserta(collecting(Id)),
+        catch(( call(Goal) -> true
+              ; format(string(F), "goal failed: ~q", [Goal]),
+                assertz(collected(Id, F)) ),
+              Ex, record_exception(Id, Ex)),
+        retractall(collecting(Id))),
+    findall(S, retract(collected(Id, S)), Errors).
 
 record_exception(Id, Ex) :-
     message_to_codes_(Ex, S),

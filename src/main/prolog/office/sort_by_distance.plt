@@ -8,7 +8,7 @@ fixture :-
     forall(member(R, [8406,8408,8410]), assertz(room_facts:room(R))).
 
 test(nearest_first_same_room_together_in_input_order,
-     L == [ali,lee,kim,smith,park]) :-
+     [true(L == [ali,lee,kim,smith,park]), nondet]) :-
     sort_by_distance:sort_by_distance([smith,lee,park,ali,kim], L).
 test(setof_order, [true(L == [ali,kim,lee,park,smith]), nondet]) :-
     sort_by_distance:sort_by_distance([ali,kim,lee,park,smith], L).

@@ -1,0 +1,55 @@
+% plunit tests for kbh_loader.pl.  Run in a process of their own
+% (run_tests.pl does): they load a broken copy of office/senior.P whose
+% module names would clash with an already loaded office/ directory.
+:- begin_tests(kbh_loader, [setup(make_broken_dir), cleanup(remove_broken_dir)]).
+
+:- dynamic here/1, broken_dir/1.
+:- prolog_load_context(directory, D), retractall(here(_)), assertz(here(D)).
+
+make_broken_dir :-
+    here(Here),
+    tmp_file(kbh_broken, Tmp), make_directory(Tmp),
+    retractall(broken_dir(_)), assertz(broken_dir(Tmp)),
+    directory_file_path(Here, 'office/person_facts.P', PF),
+    directory_file_path(Tmp, 'person_facts.P', PF2), copy_file(PF, PF2),
+    directory_file_path(Here, 'office/senior.P', SF),
+    read_file_to_string(SF, S0, []),
+    % break it: a stray comma in a head, and a lost final period
+    once(sub_string(S0, B1, _, A1, "rank(SId, 4) :-")),
+    sub_string(S0, 0, B1, _, Pre), sub_string(S0, _, A1, 0, Post),
+    string_concat(Pre, "rank(SId, 4) :- ,", P1), string_concat(P1, Post, S1),
+    once(sub_string(S1, B2, _, A2, "SrSId = SId1.\n    % First")),
+    sub_string(S1, 0, B2, _, Pre2), sub_string(S1, _, A2, 0, Post2),
+    atomic_list_concat([Pre2, "SrSId = SId1\n    % First", Post2], S2),
+    directory_file_path(Tmp, 'senior.P', SF2),
+    setup_call_cleanup(open(SF2, write, Out), write(Out, S2), close(Out)).
+
+remove_broken_dir :-
+    broken_dir(Tmp), delete_directory_and_contents(Tmp).
+
+test(broken_copy_reports_file_and_line, true(Found == true)) :-
+    broken_dir(Tmp),
+    kbh_load_policy_dir(Tmp, Errors),
+    Errors \== [],
+    (   member(E, Errors), sub_string(E, _, _, _, "senior.P:15:"),
+        sub_string(E, _, _, _, "Syntax error")
+    ->  Found = true
+    ;   Found = Errors
+    ).
+test(every_error_names_a_file, Bad == []) :-
+    broken_dir(Tmp),
+    kbh_load_policy_dir(Tmp, Errors),     % reload: files unchanged, no errors again
+    exclude([E]>>sub_string(E, _, _, _, ".P:"), Errors, Bad).
+test(clean_dir_no_errors, Errors == []) :-
+    here(Here), directory_file_path(Here, hospital, Dir),
+    kbh_load_policy_dir(Dir, Errors).
+test(clean_dir_is_usable, L == [101,110,1001,110,101,109,110,101]) :-
+    service_plan:service_plan(L).
+test(empty_dir, [true(sub_string(E, _, _, _, "no .P policy files"))]) :-
+    tmp_file(kbh_empty, Tmp), make_directory(Tmp),
+    kbh_load_policy_dir(Tmp, [E]),
+    delete_directory(Tmp).
+test(missing_dir, [throws(error(existence_error(_, _), _))]) :-
+    kbh_load_policy_dir('/nonexistent/kbh/policy', _).
+
+:- end_tests(kbh_loader).
