@@ -1,14 +1,14 @@
 /*  kbh_java.pl -- what the Java KB Planner asks of Prolog besides the policies.
 
     Not a policy module: this file holds the plumbing the KBPlanner needs to
-    read a user's facts file, swap the dynamic EDB, and unload a Policy-Base
-    before another one is loaded.  The policies themselves stay in the XSB
+    read a user's facts file, swap the dynamic EDB, and start a Policy-Base
+    afresh.  The policies themselves stay in the XSB
     modules under office/ and hospital/.
 */
 :- module(kbh_java,
           [ kbh_read_terms/3,       % +File, -Terms, -Errors
             kbh_replace_facts/3,    % +Module, +Name/Arity, +Facts
-            kbh_unload_dir/1        % +Dir
+            kbh_reload_dir/2        % +Dir, -Errors
           ]).
 
 %!  kbh_read_terms(+File, -Terms, -Errors) is det.
@@ -62,11 +62,17 @@ kbh_replace_facts(Module, Name/Arity, Facts) :-
     retractall(Module:Head),
     forall(member(F, Facts), assertz(Module:F)).
 
-%!  kbh_unload_dir(+Dir) is det.
+%!  kbh_reload_dir(+Dir, -Errors) is det.
 %
-%   Unloads every source file loaded from Dir, so that another Policy-Base
-%   whose modules have the same names can be loaded in the same process.
-kbh_unload_dir(Dir) :-
+%   Loads the Policy-Base of Dir again, as on a fresh start: the dynamic
+%   EDB goes back to what the facts files say (a reload alone would keep
+%   the facts asserted at run time), then every file is consulted again.
+%   Errors as for kbh_loader:kbh_load_policy_dir/2.
+kbh_reload_dir(Dir, Errors) :-
     atom_concat(Dir, '/', Prefix),
-    forall(( source_file(F), atom_concat(Prefix, _, F) ),
-           unload_file(F)).
+    forall(( source_file(F), atom_concat(Prefix, _, F),
+             source_file(M:H, F), predicate_property(M:H, dynamic) ),
+           retractall(M:H)),
+    kbh_loader:kbh_policy_files(Dir, Files),
+    kbh_loader:kbh_collect_messages(
+        load_files(Files, [dialect(xsb), imports([]), if(true)]), Errors).

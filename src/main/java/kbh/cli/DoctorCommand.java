@@ -4,12 +4,10 @@ import java.io.IOException;
 import java.io.InputStream;
 import java.io.PrintWriter;
 import java.nio.file.Path;
-import java.time.Duration;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Properties;
 import java.util.concurrent.Callable;
-import kbh.planner.KBPlanner;
 import kbh.planner.PrologEngine;
 import org.jpl7.JPL;
 import org.jpl7.Query;
@@ -46,10 +44,8 @@ public final class DoctorCommand implements Callable<Integer> {
             List<Path> dirs = kbs.isEmpty()
                     ? List.of(KbhHome.policyBase("office"), KbhHome.policyBase("hospital")) : kbs;
             for (Path dir : dirs) {
-                check("Policy-Base " + dir.getFileName(), () -> {
-                    new KBPlanner(dir, Duration.ofSeconds(5));
-                    return "loads without errors from " + dir.toAbsolutePath().normalize();
-                }, "fix the file and line named above, or point --kb at a Policy-Base folder");
+                check("Policy-Base " + dir.getFileName(), () -> PolicyBaseCheck.run(dir),
+                        "fix the file and line named above, or point --kb at a Policy-Base folder");
             }
         }
         check("JBox2D", DoctorCommand::jbox2dVersion, "rebuild with mvn package (JBox2D comes from Maven)");

@@ -28,6 +28,7 @@ public final class KBPlanner {
     /** The default limit for one planning query (issue 3: 2 s). */
     public static final Duration DEFAULT_TIME_LIMIT = Duration.ofSeconds(2);
 
+    /** The Policy-Base this process has loaded; SWI-Prolog holds one set of modules per process. */
     private static Path loadedDir;
 
     private final PrologEngine engine;
@@ -72,25 +73,30 @@ public final class KBPlanner {
             }
             new Query("use_module(?)", new Term[] {new Atom(p.toString())}).hasSolution();
         }
+        String loader = "kbh_loader:kbh_load_policy_dir(?, Errors)";
         synchronized (KBPlanner.class) {
-            if (loadedDir != null) {
-                new Query("kbh_java:kbh_unload_dir(?)", new Term[] {new Atom(loadedDir.toString())}).hasSolution();
-                loadedDir = null;
+            if (policyDir.equals(loadedDir)) {
+                // Same folder again: start it afresh (EDB as in its files).
+                loader = "kbh_java:kbh_reload_dir(?, Errors)";
+            } else if (loadedDir != null) {
+                // Both folders would define modules of the same names (object_facts, senior, ...),
+                // and SWI-Prolog cannot swap a module's source file reliably in one process.
+                throw new PolicyLoadException("this process already runs the Policy-Base in " + loadedDir
+                        + "; KBH loads one Policy-Base per process (start another kbh for " + policyDir + ")",
+                        List.of());
             }
         }
-        Map<String, Term> r = new Query("kbh_loader:kbh_load_policy_dir(?, Errors)",
-                new Term[] {new Atom(policyDir.toString())}).oneSolution();
+        Map<String, Term> r = new Query(loader, new Term[] {new Atom(policyDir.toString())}).oneSolution();
+        synchronized (KBPlanner.class) {
+            loadedDir = policyDir;
+        }
         if (r == null) {
             throw new PolicyLoadException("the Policy-Base in " + policyDir + " did not load", List.of());
         }
         List<String> errors = Terms.strings(r.get("Errors"));
         if (!errors.isEmpty()) {
-            new Query("kbh_java:kbh_unload_dir(?)", new Term[] {new Atom(policyDir.toString())}).hasSolution();
             throw new PolicyLoadException("the Policy-Base in " + policyDir + " has errors: " + errors.get(0)
                     + (errors.size() > 1 ? " (and " + (errors.size() - 1) + " more)" : ""), errors);
-        }
-        synchronized (KBPlanner.class) {
-            loadedDir = policyDir;
         }
         return null;
     }

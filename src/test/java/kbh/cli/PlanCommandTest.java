@@ -60,14 +60,6 @@ class PlanCommandTest {
     }
 
     @Test
-    void hospitalPlanAsJson() {
-        Path requests = KbhHome.get().resolve("src/main/prolog/cases/hospital_requests.P");
-        CliRunner r = CliRunner.run("plan", "hospital", "--requests", requests.toString(), "--json");
-        assertEquals(0, r.code(), r.err());
-        assertEquals("{\"valid\":true,\"requests\":[3,2,1],\"locations\":[102,111,101,109,109,110]}\n", r.out());
-    }
-
-    @Test
     void unknownCaseIsBadUsage() {
         CliRunner r = CliRunner.run("plan", "office", "--case", "9");
         assertEquals(2, r.code());

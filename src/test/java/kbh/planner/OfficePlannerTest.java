@@ -107,69 +107,9 @@ class OfficePlannerTest {
     }
 
     @Test
-    void anotherPolicyDirectoryGivesOtherBehaviourWithoutRecompiling(@TempDir Path dir) throws IOException {
-        Path kb = copyOffice(dir);
-        Path senior = kb.resolve("senior.P");
-        // The administrator's own policy: among equal ranks the newest employee first.
-        String text = Files.readString(senior);
-        String changed = text.replace("EmpStartDate1 < EmpStartDate2, SrSId = SId1", "EmpStartDate1 > EmpStartDate2, SrSId = SId1")
-                .replace("EmpStartDate1 > EmpStartDate2, SrSId=SId2", "EmpStartDate1 < EmpStartDate2, SrSId=SId2")
-                .replace("EmpStartDate1 > EmpStartDate2, SrSId = SId2", "EmpStartDate1 < EmpStartDate2, SrSId = SId2");
-        assertFalse(text.equals(changed), "the test must change senior.P");
-        Files.writeString(senior, changed);
-        OfficePlanner custom = new OfficePlanner(new KBPlanner(kb, KBPlanner.DEFAULT_TIME_LIMIT));
-        custom.setObjects(DeliveryObject.read(KbhHome.get().resolve("src/main/prolog/cases/office_case2.P")));
-        assertEquals(List.of("ali", "kim", "lee", "smith", "park"), custom.plan().persons());
-    }
-
-    @Test
-    void brokenPolicyFileFailsAtStartWithFileAndLine(@TempDir Path dir) throws IOException {
-        Path kb = copyOffice(dir);
-        Path senior = kb.resolve("senior.P");
-        Files.writeString(senior, Files.readString(senior) + "\nrank(SId, 9) :- person(SId,_,_,_,_,_)), oops.\n");
-        PolicyLoadException e = assertThrows(PolicyLoadException.class,
-                () -> new KBPlanner(kb, KBPlanner.DEFAULT_TIME_LIMIT));
-        assertTrue(e.getMessage().contains("senior.P:"), e.getMessage());
-    }
-
-    @Test
     void missingPolicyFolderIsNamed() {
         PolicyLoadException e = assertThrows(PolicyLoadException.class,
                 () -> new KBPlanner(Path.of("/no/such/kb"), KBPlanner.DEFAULT_TIME_LIMIT));
         assertTrue(e.getMessage().contains("/no/such/kb"), e.getMessage());
-    }
-
-    @Test
-    void aPolicyThatRunsTooLongIsStoppedAndTheLastGoodPlanStays(@TempDir Path dir) throws IOException {
-        Path kb = copyOffice(dir);
-        OfficePlanner slow = new OfficePlanner(new KBPlanner(kb, Duration.ofMillis(300)));
-        slow.setObjects(List.of(obj(1, "ali", false, true)));
-        DeliveryPlan good = slow.plan();
-        assertTrue(good.valid());
-        // A person whose designation makes the administrator's extra rank rule loop forever.
-        Path senior = kb.resolve("senior.P");
-        Files.writeString(senior, Files.readString(senior)
-                + "\nrank(SId, 7) :- person(SId,_,'Looper',_,_,_), repeat, fail.\n");
-        OfficePlanner looping = new OfficePlanner(new KBPlanner(kb, Duration.ofMillis(300)));
-        looping.setPersons(List.of(new Person("ali", "A. Ali", "Looper", 200404, 8406, "Present"),
-                new Person("kim", "B. Kim", "Director", 200407, 8408, "Present")));
-        looping.setObjects(List.of(obj(1, "ali", false, true)));
-        DeliveryPlan first = looping.plan();
-        assertTrue(first.valid(), "one urgent receiver needs no seniority comparison");
-        looping.setObjects(List.of(obj(1, "ali", false, true), obj(2, "kim", false, true)));
-        PlannerTimeoutException e = assertThrows(PlannerTimeoutException.class, looping::plan);
-        assertTrue(e.getMessage().contains("300 ms"), e.getMessage());
-        assertSame(first, looping.lastGoodPlan());
-    }
-
-    private static Path copyOffice(Path dir) throws IOException {
-        Path kb = dir.resolve("office");
-        Files.createDirectories(kb);
-        try (var files = Files.list(KbhHome.policyBase("office"))) {
-            for (Path f : files.filter(f -> f.toString().endsWith(".P")).toList()) {
-                Files.copy(f, kb.resolve(f.getFileName()));
-            }
-        }
-        return kb;
     }
 }

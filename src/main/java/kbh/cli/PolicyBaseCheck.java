@@ -1,0 +1,50 @@
+package kbh.cli;
+
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.concurrent.TimeUnit;
+
+/**
+ * Loads a Policy-Base in a separate {@code swipl} process, so that {@code kbh doctor}
+ * can check several of them (their modules share names; one process holds one set).
+ */
+final class PolicyBaseCheck {
+    private PolicyBaseCheck() {
+    }
+
+    /**
+     * @return a line saying the folder loads cleanly
+     * @throws IllegalStateException with the first load error (file and line)
+     */
+    static String run(Path dir) throws IOException, InterruptedException {
+        Path abs = dir.toAbsolutePath().normalize();
+        if (!Files.isDirectory(abs)) {
+            throw new IllegalStateException("policy folder not found: " + abs);
+        }
+        Path loader = KbhHome.get().resolve("src/main/prolog/kbh_loader.pl");
+        String goal = "use_module('" + quote(loader.toString()) + "'), kbh_load_policy_dir('" + quote(abs.toString())
+                + "', E), length(E, N), format('~w~n', [N]), forall(member(X, E), format('~w~n', [X])), halt";
+        Process p = new ProcessBuilder("swipl", "-q", "-g", goal, "-t", "halt(1)").redirectErrorStream(true).start();
+        String out = new String(p.getInputStream().readAllBytes(), StandardCharsets.UTF_8).strip();
+        if (!p.waitFor(60, TimeUnit.SECONDS)) {
+            p.destroyForcibly();
+            throw new IllegalStateException("loading " + abs + " took over 60 s");
+        }
+        String[] lines = out.split("\n");
+        if (p.exitValue() != 0 || !lines[0].strip().equals("0")) {
+            String first = lines.length > 1 ? lines[1] : out;
+            throw new IllegalStateException(first + (lines.length > 2 ? " (and " + (lines.length - 2) + " more)" : ""));
+        }
+        long files;
+        try (var s = Files.list(abs)) {
+            files = s.filter(f -> f.toString().endsWith(".P")).count();
+        }
+        return files + " modules load without errors from " + abs;
+    }
+
+    private static String quote(String s) {
+        return s.replace("\\", "\\\\").replace("'", "\\'");
+    }
+}
