@@ -1,0 +1,319 @@
+package kbh.sim;
+
+import java.util.ArrayList;
+import java.util.Collections;
+import java.util.List;
+import kbh.world.Box;
+import kbh.world.PersonSpec;
+import kbh.world.RobotStart;
+import kbh.world.WorldModel;
+import org.jbox2d.collision.AABB;
+import org.jbox2d.collision.Distance;
+import org.jbox2d.collision.DistanceInput;
+import org.jbox2d.collision.DistanceOutput;
+import org.jbox2d.collision.shapes.CircleShape;
+import org.jbox2d.collision.shapes.PolygonShape;
+import org.jbox2d.common.Vec2;
+import org.jbox2d.dynamics.Body;
+import org.jbox2d.dynamics.BodyDef;
+import org.jbox2d.dynamics.BodyType;
+import org.jbox2d.dynamics.Fixture;
+import org.jbox2d.dynamics.FixtureDef;
+import org.jbox2d.dynamics.World;
+import org.jbox2d.dynamics.contacts.ContactEdge;
+
+/**
+ * The simulator that replaces the thesis's Player/Stage: a top-down JBox2D world with static
+ * walls, a differential-drive robot, a 180-beam laser and walking people, on its own fixed-step
+ * clock. Not thread-safe: exactly one thread calls {@link #step()}; other threads may call
+ * {@link #command}, {@link #setEmergencyStop} and read the immutable snapshots.
+ */
+public final class SimWorld {
+    /** Fixed physics step, seconds. */
+    public static final double DT = 0.05;
+    public static final double ROBOT_RADIUS = 0.25;
+    /** Stage pioneer_base velocity_bounds / acceleration_bounds. */
+    public static final double MAX_SPEED = 0.5;
+    public static final double MAX_TURN_RATE = Math.toRadians(90);
+    public static final double MAX_ACCEL = 0.5;
+    public static final double MAX_TURN_ACCEL = Math.toRadians(90);
+    public static final int LASER_BEAMS = 180;
+    public static final double LASER_FOV = Math.PI;
+    public static final double LASER_RANGE = 8.0;
+    /** Steps between laser scans: 10 Hz. */
+    public static final int LASER_EVERY = 2;
+    /** Radius around the robot searched for the closest wall or person. */
+    private static final double CLEARANCE_SEARCH = 1.5;
+
+    private record Command(double v, double w) {
+    }
+
+    private final WorldModel model;
+    private final World world = new World(new Vec2(0, 0));
+    private final Body robot;
+    private final Fixture robotFixture;
+    private final List<Walker> walkers = new ArrayList<>();
+    private volatile Command command = new Command(0, 0);
+    private volatile boolean emergencyStop;
+    private boolean laserEnabled;
+    private long steps;
+    private double v;
+    private double w;
+    private volatile RobotState state;
+    private volatile LaserScan scan;
+    private volatile List<PersonState> peopleStates = List.of();
+    private volatile boolean contact;
+    private double closestWall = Double.POSITIVE_INFINITY;
+    private double closestPerson = Double.POSITIVE_INFINITY;
+    private final NearestHit nearestHit = new NearestHit();
+
+    /** Builds the world with the laser on. */
+    public SimWorld(WorldModel model) {
+        this(model, true);
+    }
+
+    public SimWorld(WorldModel model, boolean laserEnabled) {
+        this.model = model;
+        this.laserEnabled = laserEnabled;
+        // Fixed creation order (file order) keeps runs bit-for-bit repeatable.
+        Body walls = world.createBody(new BodyDef());
+        for (Box b : model.walls()) {
+            PolygonShape s = new PolygonShape();
+            s.setAsBox((float) (b.width() / 2), (float) (b.height() / 2),
+                    new Vec2((float) b.cx(), (float) b.cy()), (float) b.yaw());
+            FixtureDef fd = new FixtureDef();
+            fd.shape = s;
+            fd.friction = 0f;
+            walls.createFixture(fd);
+        }
+        RobotStart start = model.robot();
+        BodyDef bd = new BodyDef();
+        bd.type = BodyType.DYNAMIC;
+        bd.position.set((float) start.x(), (float) start.y());
+        bd.angle = (float) start.yaw();
+        bd.allowSleep = false;
+        robot = world.createBody(bd);
+        CircleShape c = new CircleShape();
+        c.m_radius = (float) ROBOT_RADIUS;
+        FixtureDef fd = new FixtureDef();
+        fd.shape = c;
+        fd.density = 117f; // about Stage's 23 kg pioneer
+        fd.friction = 0f;
+        robotFixture = robot.createFixture(fd);
+        for (PersonSpec p : model.people()) {
+            walkers.add(new Walker(world, p));
+        }
+        publish();
+        if (laserEnabled) {
+            scan();
+        }
+    }
+
+    public WorldModel model() {
+        return model;
+    }
+
+    /**
+     * Sets the velocity the robot should drive at (thread-safe); clipped to the drive's limits
+     * and reached under its acceleration limits, from the next step.
+     */
+    public void command(double speed, double turnRate) {
+        command = new Command(speed, turnRate);
+    }
+
+    /** Engages or releases the emergency brake (thread-safe): while engaged the robot stands still from the next step. */
+    public void setEmergencyStop(boolean on) {
+        emergencyStop = on;
+    }
+
+    public boolean isEmergencyStopped() {
+        return emergencyStop;
+    }
+
+    public void setLaserEnabled(boolean on) {
+        laserEnabled = on;
+    }
+
+    /** Advances the world by {@link #DT}. Only one thread may call this. */
+    public void step() {
+        Command cmd = command;
+        double yaw = robot.getAngle();
+        if (emergencyStop) {
+            // The brake bypasses the acceleration limit: it must hold from this very step.
+            v = 0;
+            w = 0;
+        } else {
+            v = approach(v, clamp(cmd.v, MAX_SPEED), MAX_ACCEL * DT);
+            w = approach(w, clamp(cmd.w, MAX_TURN_RATE), MAX_TURN_ACCEL * DT);
+        }
+        // Exact unicycle arc over one step, expressed as the constant velocity that covers it.
+        double dx;
+        double dy;
+        if (Math.abs(w) < 1e-9) {
+            dx = v * DT * Math.cos(yaw);
+            dy = v * DT * Math.sin(yaw);
+        } else {
+            dx = v / w * (Math.sin(yaw + w * DT) - Math.sin(yaw));
+            dy = v / w * (Math.cos(yaw) - Math.cos(yaw + w * DT));
+        }
+        robot.setLinearVelocity(new Vec2((float) (dx / DT), (float) (dy / DT)));
+        robot.setAngularVelocity((float) w);
+        double t = (steps + 1) * DT;
+        for (Walker p : walkers) {
+            p.prepare(t - DT, DT);
+        }
+        world.step((float) DT, 8, 3);
+        steps++;
+        contact = touching();
+        publish();
+        if (steps % LASER_EVERY == 0) {
+            if (laserEnabled) {
+                scan();
+            }
+            measureClearance();
+        }
+    }
+
+    /** @return simulated seconds since the start, exact multiples of {@link #DT} */
+    public double time() {
+        return steps * DT;
+    }
+
+    public long steps() {
+        return steps;
+    }
+
+    public RobotState robotState() {
+        return state;
+    }
+
+    /** @return the latest scan (10 Hz), or null when the laser is off */
+    public LaserScan laserScan() {
+        return scan;
+    }
+
+    public List<PersonState> people() {
+        return peopleStates;
+    }
+
+    /** @return whether the robot touches a wall or a person after the last step (for stall detection) */
+    public boolean inContact() {
+        return contact;
+    }
+
+    /** @return the smallest gap seen so far between the robot's body and a wall or person, metres */
+    public double closestApproach() {
+        return Math.min(closestWall, closestPerson);
+    }
+
+    public double closestWall() {
+        return closestWall;
+    }
+
+    public double closestPerson() {
+        return closestPerson;
+    }
+
+    /** Starts a new closest-approach measurement (e.g. per navigation leg). */
+    public void resetClosestApproach() {
+        closestWall = Double.POSITIVE_INFINITY;
+        closestPerson = Double.POSITIVE_INFINITY;
+        measureClearance();
+    }
+
+    private void publish() {
+        Vec2 p = robot.getPosition();
+        Vec2 lv = robot.getLinearVelocity();
+        double yaw = robot.getAngle();
+        double forward = lv.x * Math.cos(yaw) + lv.y * Math.sin(yaw);
+        state = new RobotState(p.x, p.y, yaw, forward, robot.getAngularVelocity(), time());
+        if (!walkers.isEmpty()) {
+            List<PersonState> ps = new ArrayList<>(walkers.size());
+            walkers.forEach(wk -> ps.add(wk.snapshot()));
+            peopleStates = Collections.unmodifiableList(ps);
+        }
+    }
+
+    private boolean touching() {
+        for (ContactEdge e = robot.getContactList(); e != null; e = e.next) {
+            if (e.contact.isTouching()) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    private void scan() {
+        Vec2 p = robot.getPosition();
+        double yaw = robot.getAngle();
+        double step = LASER_FOV / (LASER_BEAMS - 1);
+        double[] ranges = new double[LASER_BEAMS];
+        Vec2 from = new Vec2(p);
+        Vec2 to = new Vec2();
+        for (int i = 0; i < LASER_BEAMS; i++) {
+            double a = yaw - LASER_FOV / 2 + i * step;
+            to.set((float) (p.x + LASER_RANGE * Math.cos(a)), (float) (p.y + LASER_RANGE * Math.sin(a)));
+            nearestHit.fraction = 1f;
+            world.raycast(nearestHit, from, to);
+            ranges[i] = nearestHit.fraction * LASER_RANGE;
+        }
+        scan = new LaserScan(time(), p.x, p.y, yaw, -LASER_FOV / 2, step, LASER_RANGE, ranges);
+    }
+
+    /** Keeps the nearest hit: returning the fraction clips the ray there. */
+    private final class NearestHit implements org.jbox2d.callbacks.RayCastCallback {
+        float fraction;
+
+        @Override
+        public float reportFixture(Fixture fixture, Vec2 point, Vec2 normal, float f) {
+            if (fixture == robotFixture) {
+                return -1f;
+            }
+            fraction = Math.min(fraction, f);
+            return f;
+        }
+    }
+
+    private final DistanceInput distIn = new DistanceInput();
+    private final DistanceOutput distOut = new DistanceOutput();
+    private final Distance distance = new Distance();
+
+    private void measureClearance() {
+        Vec2 p = robot.getPosition();
+        float r = (float) CLEARANCE_SEARCH;
+        AABB box = new AABB(new Vec2(p.x - r, p.y - r), new Vec2(p.x + r, p.y + r));
+        List<Fixture> near = new ArrayList<>();
+        world.queryAABB(f -> {
+            if (f != robotFixture) {
+                near.add(f);
+            }
+            return true;
+        }, box);
+        for (Fixture f : near) {
+            distIn.proxyA.set(robotFixture.getShape(), 0);
+            distIn.proxyB.set(f.getShape(), 0);
+            distIn.transformA.set(robot.getTransform());
+            distIn.transformB.set(f.getBody().getTransform());
+            distIn.useRadii = true;
+            Distance.SimplexCache cache = new Distance.SimplexCache();
+            distance.distance(distOut, cache, distIn);
+            double d = distOut.distance;
+            if (f.getBody().getType() == BodyType.KINEMATIC) {
+                closestPerson = Math.min(closestPerson, d);
+            } else {
+                closestWall = Math.min(closestWall, d);
+            }
+        }
+    }
+
+    private static double clamp(double x, double limit) {
+        return Math.max(-limit, Math.min(limit, x));
+    }
+
+    private static double approach(double current, double target, double maxChange) {
+        if (target > current) {
+            return Math.min(target, current + maxChange);
+        }
+        return Math.max(target, current - maxChange);
+    }
+}

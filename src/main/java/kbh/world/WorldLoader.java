@@ -1,0 +1,170 @@
+package kbh.world;
+
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Set;
+import java.util.TreeSet;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+
+/** Turns a parsed Stage world file into a {@link WorldModel} (floor plans, walls, places, robot, people). */
+final class WorldLoader {
+    private static final Logger LOG = LoggerFactory.getLogger(WorldLoader.class);
+    /** Stage's pioneer2dx footprint in metres. */
+    private static final double PIONEER_LENGTH = 0.44;
+    private static final double PIONEER_WIDTH = 0.38;
+    private static final double BOUNDARY_THICKNESS = 0.05;
+
+    private static final Set<String> FLOORPLAN_KEYS = Set.of("name", "size", "pose", "bitmap", "boundary", "obstacle_return");
+    private static final Set<String> WALL_KEYS = Set.of("name", "size", "pose", "obstacle_return");
+    private static final Set<String> ROBOT_KEYS = Set.of("name", "pose", "size");
+    private static final Set<String> PLACE_KEYS = Set.of("name", "id", "label", "pose");
+    private static final Set<String> PERSON_KEYS = Set.of("name", "speed", "route", "loop", "start_time", "pose", "radius");
+
+    private final List<Box> walls = new ArrayList<>();
+    private final List<Place> places = new ArrayList<>();
+    private final List<PersonSpec> people = new ArrayList<>();
+    private final Set<String> ignored = new TreeSet<>();
+    private RobotStart robot;
+    private Path file;
+
+    private WorldLoader() {
+    }
+
+    static WorldModel load(Path path) {
+        WorldFileParser.Parsed parsed = WorldFileParser.parse(path);
+        WorldLoader l = new WorldLoader();
+        l.file = parsed.file();
+        l.ignored.addAll(parsed.globals().keySet());
+        for (WorldEntity e : parsed.entities()) {
+            l.entity(e, 0, 0, 0);
+        }
+        if (l.robot == null) {
+            throw new WorldFileException(parsed.file().getFileName() + ":1",
+                    "no robot: add a pioneer2dx or position entity with a pose");
+        }
+        if (!l.ignored.isEmpty()) {
+            // One line per load: Stage files are full of GUI and plugin settings we do not simulate.
+            LOG.warn("{}: ignored {} Stage settings that KBH does not simulate: {}",
+                    parsed.file().getFileName(), l.ignored.size(), String.join(", ", l.ignored));
+        }
+        return new WorldModel(parsed.file(), l.walls, l.places, l.robot, l.people, l.ignored);
+    }
+
+    /** @param px, py, pyaw the parent's pose: Stage child poses are relative to their parent */
+    private void entity(WorldEntity e, double px, double py, double pyaw) {
+        if (e.isA("place")) {
+            place(e, px, py, pyaw);
+        } else if (e.isA("person")) {
+            person(e);
+        } else if (e.isA("position")) {
+            robot(e, px, py, pyaw);
+        } else if (e.isA("floorplan") || e.has("bitmap")) {
+            floorplan(e, px, py, pyaw);
+        } else if (e.isA("model")) {
+            wall(e, px, py, pyaw);
+        } else {
+            ignored.add(e.type());
+        }
+    }
+
+    private double[] pose(WorldEntity e, double px, double py, double pyaw) {
+        double[] p = e.get("pose").map(v -> v.asTuple(2)).orElse(new double[] {0, 0, 0, 0});
+        double x = p[0];
+        double y = p[1];
+        double yaw = p.length >= 4 ? Math.toRadians(p[3]) : 0;
+        double c = Math.cos(pyaw);
+        double s = Math.sin(pyaw);
+        return new double[] {px + c * x - s * y, py + s * x + c * y, pyaw + yaw};
+    }
+
+    private void ignoreOthers(WorldEntity e, Set<String> used) {
+        e.properties().keySet().stream().filter(k -> !used.contains(k)).forEach(ignored::add);
+    }
+
+    private void place(WorldEntity e, double px, double py, double pyaw) {
+        ignoreOthers(e, PLACE_KEYS);
+        if (!e.has("name")) {
+            throw new WorldFileException(e.where(), "place without a name");
+        }
+        double[] p = pose(e, px, py, pyaw);
+        int id = e.get("id").map(WorldValue::asInt).orElse(-1);
+        String label = e.get("label").map(WorldValue::asString).orElse(e.name());
+        places.add(new Place(e.name(), id, label, p[0], p[1], p[2]));
+    }
+
+    private void person(WorldEntity e) {
+        ignoreOthers(e, PERSON_KEYS);
+        List<double[]> route = new ArrayList<>();
+        if (e.has("route")) {
+            WorldValue v = e.get("route").orElseThrow();
+            double[] r = v.asTuple(2);
+            if (r.length % 2 != 0) {
+                throw new WorldFileException(v.where(), "route needs x y pairs, found " + r.length + " numbers");
+            }
+            for (int i = 0; i < r.length; i += 2) {
+                route.add(new double[] {r[i], r[i + 1]});
+            }
+        } else {
+            double[] p = pose(e, 0, 0, 0);
+            route.add(new double[] {p[0], p[1]});
+        }
+        double speed = e.get("speed").map(WorldValue::asDouble).orElse(0.6);
+        boolean loop = e.get("loop").map(WorldValue::asInt).orElse(1) != 0;
+        double start = e.get("start_time").map(WorldValue::asDouble).orElse(0.0);
+        double radius = e.get("radius").map(WorldValue::asDouble).orElse(0.25);
+        people.add(new PersonSpec(e.name(), speed, route, loop, start, radius));
+    }
+
+    private void robot(WorldEntity e, double px, double py, double pyaw) {
+        if (robot != null) {
+            ignored.add("second robot " + e.name());
+            return;
+        }
+        ignoreOthers(e, ROBOT_KEYS);
+        e.children().forEach(c -> ignored.add(c.type()));
+        double[] p = pose(e, px, py, pyaw);
+        double[] size = e.get("size").map(v -> v.asTuple(2)).orElse(new double[] {PIONEER_LENGTH, PIONEER_WIDTH});
+        robot = new RobotStart(e.name(), p[0], p[1], p[2], size[0], size[1]);
+    }
+
+    private void wall(WorldEntity e, double px, double py, double pyaw) {
+        ignoreOthers(e, WALL_KEYS);
+        double[] p = pose(e, px, py, pyaw);
+        boolean solid = e.get("obstacle_return").map(WorldValue::asInt).orElse(1) != 0;
+        if (solid && e.has("size")) {
+            double[] size = e.get("size").orElseThrow().asTuple(2);
+            walls.add(new Box(p[0], p[1], size[0], size[1], p[2]));
+        }
+        for (WorldEntity c : e.children()) {
+            entity(c, p[0], p[1], p[2]);
+        }
+    }
+
+    private void floorplan(WorldEntity e, double px, double py, double pyaw) {
+        ignoreOthers(e, FLOORPLAN_KEYS);
+        double[] p = pose(e, px, py, pyaw);
+        WorldValue sizeValue = e.get("size").orElseThrow(() ->
+                new WorldFileException(e.where(), "floorplan '" + e.name() + "' needs a size [w h]"));
+        double[] size = sizeValue.asTuple(2);
+        if (e.has("bitmap")) {
+            WorldValue b = e.get("bitmap").orElseThrow();
+            // Stage resolves the bitmap relative to the file that names the world, like includes.
+            Path image = file.resolveSibling(b.asString()).normalize();
+            walls.addAll(FloorplanBitmap.load(image, b.where()).toBoxes(p[0], p[1], size[0], size[1]));
+        }
+        if (e.get("boundary").map(WorldValue::asInt).orElse(0) != 0) {
+            double t = BOUNDARY_THICKNESS;
+            double w = size[0];
+            double h = size[1];
+            walls.add(new Box(p[0], p[1] + h / 2 - t / 2, w, t, 0));
+            walls.add(new Box(p[0], p[1] - h / 2 + t / 2, w, t, 0));
+            walls.add(new Box(p[0] - w / 2 + t / 2, p[1], t, h, 0));
+            walls.add(new Box(p[0] + w / 2 - t / 2, p[1], t, h, 0));
+        }
+        for (WorldEntity c : e.children()) {
+            entity(c, p[0], p[1], p[2]);
+        }
+    }
+}
