@@ -30,12 +30,15 @@ public final class Controller {
     /** Laser obstacle stop: halt when an unmapped obstacle is this close ahead, slow down from SLOW_GAP. */
     private static final double STOP_GAP = 0.5;
     private static final double SLOW_GAP = 1.5;
+    private static final double CREEP = 0.05;
     private static final double CORRIDOR_HALF_WIDTH = SimWorld.ROBOT_RADIUS + 0.2;
     /** A laser hit this close to a mapped wall is the wall, not an obstacle to stop for. */
     private static final double MAPPED = 0.2;
     private static final double STALL_NO_PROGRESS = 10;
     private static final double STALL_CONTACT = 1.5;
     private static final double OBSTACLE_PATIENCE = 30;
+    /** After waiting this long for an obstacle ahead, plan a detour around it. */
+    private static final double DETOUR_AFTER = 3;
     private static final double PROGRESS_STEP = 0.3;
     private static final int MAX_RECOVERIES = 3;
     private static final double BACKUP_TIME = 1.0;
@@ -180,6 +183,8 @@ public final class Controller {
         private long stepCount;
         private LaserScan checkedScan;
         private double obstacleGap = Double.POSITIVE_INFINITY;
+        private final List<Point2> unmapped = new ArrayList<>();
+        private double nextDetour = DETOUR_AFTER;
 
         Leg(double gx, double gy, String goalName) {
             this.gx = gx;
@@ -291,14 +296,23 @@ public final class Controller {
                 v = Math.min(v, Math.sqrt(vCorner * vCorner + 2 * SimWorld.MAX_ACCEL * 0.8 * Math.max(0, brakeDist)));
             }
             double gap = obstacleAhead(s);
-            if (gap < STOP_GAP) {
+            double vObstacle = gap < SLOW_GAP ? SimWorld.MAX_SPEED * (gap - STOP_GAP) / (SLOW_GAP - STOP_GAP) : v;
+            // Creeping towards someone is waiting for them, not progress.
+            if (gap < STOP_GAP || vObstacle < CREEP) {
                 v = 0;
                 obstacleWait += SimWorld.DT;
+                if (obstacleWait >= nextDetour) {
+                    // Someone stands in the way: go round them if the map leaves room, else keep waiting.
+                    nextDetour += DETOUR_AFTER;
+                    planner.plan(s.x(), s.y(), gx, gy, List.copyOf(unmapped)).ifPresent(p -> {
+                        waypoints = p;
+                        next = 0;
+                    });
+                }
             } else {
                 obstacleWait = 0;
-                if (gap < SLOW_GAP) {
-                    v = Math.min(v, SimWorld.MAX_SPEED * (gap - STOP_GAP) / (SLOW_GAP - STOP_GAP));
-                }
+                nextDetour = DETOUR_AFTER;
+                v = Math.min(v, vObstacle);
             }
             sim.command(v, w);
         }
@@ -326,6 +340,7 @@ public final class Controller {
                 return obstacleGap;
             }
             checkedScan = scan;
+            unmapped.clear();
             double best = Double.POSITIVE_INFINITY;
             double cos = Math.cos(s.yaw());
             double sin = Math.sin(s.yaw());
@@ -340,6 +355,7 @@ public final class Controller {
                 if (planner.grid().clearanceAt(px, py) < MAPPED) {
                     continue;
                 }
+                unmapped.add(new Point2(px, py));
                 double dx = px - s.x();
                 double dy = py - s.y();
                 double fx = cos * dx + sin * dy;

@@ -22,7 +22,11 @@ public final class PathPlanner {
     /** How far to look for a free cell when the start or goal lies in the inflated zone. */
     private static final double SNAP_RADIUS = 0.45;
 
+    /** Around an obstacle seen by the laser but not on the map (a person), cells are closed this far. */
+    public static final double OBSTACLE_INFLATION = 0.4;
     private final OccupancyGrid grid;
+    /** Cells closed for the plan being computed (people standing in the way), or null. */
+    private boolean[] overlay;
 
     public PathPlanner(OccupancyGrid grid) {
         this.grid = grid;
@@ -34,7 +38,38 @@ public final class PathPlanner {
 
     /** @return whether the robot's centre may be in this cell */
     public boolean free(int c, int r) {
-        return grid.inside(c, r) && !grid.occupied(c, r) && grid.clearance(c, r) >= INFLATION;
+        return grid.inside(c, r) && !grid.occupied(c, r) && grid.clearance(c, r) >= INFLATION
+                && (overlay == null || !overlay[r * grid.cols() + c]);
+    }
+
+    /**
+     * Plans around extra obstacles too (laser points of people standing in the way); cells
+     * near the start stay open so the robot can always leave.
+     */
+    public Optional<List<Point2>> plan(double sx, double sy, double gx, double gy, List<Point2> obstacles) {
+        if (obstacles.isEmpty()) {
+            return plan(sx, sy, gx, gy);
+        }
+        boolean[] closed = new boolean[grid.cols() * grid.rows()];
+        int reach = (int) Math.ceil(OBSTACLE_INFLATION / grid.resolution());
+        for (Point2 o : obstacles) {
+            int oc = grid.col(o.x());
+            int or = grid.row(o.y());
+            for (int r = or - reach; r <= or + reach; r++) {
+                for (int c = oc - reach; c <= oc + reach; c++) {
+                    if (grid.inside(c, r) && Math.hypot(grid.x(c) - o.x(), grid.y(r) - o.y()) <= OBSTACLE_INFLATION
+                            && Math.hypot(grid.x(c) - sx, grid.y(r) - sy) > 0.3) {
+                        closed[r * grid.cols() + c] = true;
+                    }
+                }
+            }
+        }
+        overlay = closed;
+        try {
+            return plan(sx, sy, gx, gy);
+        } finally {
+            overlay = null;
+        }
     }
 
     /**

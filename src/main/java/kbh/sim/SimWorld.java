@@ -159,8 +159,9 @@ public final class SimWorld {
         robot.setLinearVelocity(new Vec2((float) (dx / DT), (float) (dy / DT)));
         robot.setAngularVelocity((float) w);
         double t = (steps + 1) * DT;
+        Vec2 rp = robot.getPosition();
         for (Walker p : walkers) {
-            p.prepare(t - DT, DT);
+            p.prepare(t - DT, DT, rp.x, rp.y);
         }
         world.step((float) DT, 8, 3);
         steps++;
