@@ -36,6 +36,12 @@ public final class WorldModel {
         return WorldLoader.load(file);
     }
 
+    /** @return the same world with the robot starting elsewhere (e.g. {@code kbh goto --from}) */
+    public WorldModel withRobotStart(double x, double y, double yaw) {
+        RobotStart r = new RobotStart(robot.name(), x, y, yaw, robot.length(), robot.width());
+        return new WorldModel(source, walls, places, r, people, ignoredSettings);
+    }
+
     public Path source() {
         return source;
     }
