@@ -46,6 +46,10 @@ public final class WorldRenderer {
     private final List<Trajectory> trajectories = new ArrayList<>();
     private final List<Marker> markers = new ArrayList<>();
     private final double[] bounds;
+    /** Label boxes drawn so far in the current render. */
+    private final List<java.awt.Rectangle> labels = new ArrayList<>();
+    private int imageWidth;
+    private int imageHeight;
 
     /** @param pixelsPerMetre drawing scale, e.g. 25 */
     public WorldRenderer(WorldModel model, double pixelsPerMetre) {
@@ -83,13 +87,16 @@ public final class WorldRenderer {
         g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
         g.setColor(Color.WHITE);
         g.fillRect(0, 0, w, h);
+        labels.clear();
+        imageWidth = w;
+        imageHeight = h;
         drawWalls(g);
         drawRoutes(g);
         for (Trajectory t : trajectories) {
             drawPolyline(g, t.points(), t.color(), new BasicStroke(2f));
         }
-        drawRobotStart(g);
         drawPlaces(g);
+        drawRobotStart(g);
         drawMarkers(g);
         g.dispose();
         return img;
@@ -139,7 +146,7 @@ public final class WorldRenderer {
             double r = person.radius() * scale;
             g.setColor(ROUTE);
             g.fill(new Ellipse2D.Double(px(start.x()) - r, py(start.y()) - r, 2 * r, 2 * r));
-            label(g, person.name(), px(start.x()) + r + 2, py(start.y()) + r + 10, ROUTE);
+            label(g, person.name(), px(start.x()) + r, py(start.y()) + r, ROUTE);
         }
     }
 
@@ -168,17 +175,25 @@ public final class WorldRenderer {
         g.draw(new Ellipse2D.Double(x - rad, y - rad, 2 * rad, 2 * rad));
         g.draw(new Line2D.Double(x, y, x + 1.6 * rad * Math.cos(r.yaw()), y - 1.6 * rad * Math.sin(r.yaw())));
         g.setStroke(new BasicStroke(1f));
-        label(g, "start", x + rad + 2, y - rad, ROBOT);
+        label(g, "start", x, y + rad, ROBOT);
     }
 
     private void drawPlaces(Graphics2D g) {
+        // Aliases at one spot (westCorridorLeft = hospitalEntrance) share one label.
+        java.util.Map<String, String> texts = new java.util.LinkedHashMap<>();
+        java.util.Map<String, Place> at = new java.util.LinkedHashMap<>();
         for (Place p : model.places()) {
-            double x = px(p.x());
-            double y = py(p.y());
+            String key = Math.round(p.x() * 100) + "," + Math.round(p.y() * 100);
+            String text = p.id() >= 0 && !p.name().equals(Integer.toString(p.id())) ? p.name() + " " + p.id() : p.name();
+            texts.merge(key, text, (a, b) -> a + " = " + b.replaceAll(" \\d+$", ""));
+            at.putIfAbsent(key, p);
+        }
+        for (var e : at.entrySet()) {
+            double x = px(e.getValue().x());
+            double y = py(e.getValue().y());
             g.setColor(PLACE);
             g.fill(new Ellipse2D.Double(x - 3, y - 3, 6, 6));
-            String text = p.id() >= 0 && !p.name().equals(Integer.toString(p.id())) ? p.name() + " " + p.id() : p.name();
-            label(g, text, x + 5, y - 4, PLACE);
+            label(g, texts.get(e.getKey()), x, y, PLACE);
         }
     }
 
@@ -191,18 +206,42 @@ public final class WorldRenderer {
             g.draw(new Line2D.Double(x - 5, y - 5, x + 5, y + 5));
             g.draw(new Line2D.Double(x - 5, y + 5, x + 5, y - 5));
             g.setStroke(new BasicStroke(1f));
-            label(g, m.text(), x + 7, y + 12, MARKER);
+            label(g, m.text(), x, y, MARKER);
         }
     }
 
-    /** Text on a translucent white box, so labels stay legible over walls. */
-    private static void label(Graphics2D g, String text, double x, double y, Color color) {
+    /**
+     * Text on a translucent white box beside the anchor point, on the first side where it does
+     * not cover an earlier label, so that neighbouring corridor points stay legible.
+     */
+    private void label(Graphics2D g, String text, double ax, double ay, Color color) {
         g.setFont(new Font(Font.SANS_SERIF, Font.PLAIN, 11));
         FontMetrics fm = g.getFontMetrics();
-        int w = fm.stringWidth(text);
+        int w = fm.stringWidth(text) + 2;
+        int h = fm.getHeight();
+        double[][] offsets = {{5, -4}, {5, 14}, {-w - 5, -4}, {-w - 5, 14}, {5, -16}, {5, 26}, {-w / 2.0, -10}, {-w / 2.0, 20}};
+        java.awt.Rectangle chosen = null;
+        double bx = 0;
+        double by = 0;
+        for (double[] o : offsets) {
+            java.awt.Rectangle r = new java.awt.Rectangle((int) (ax + o[0]) - 1, (int) (ay + o[1]) - fm.getAscent(), w, h);
+            boolean onImage = r.x >= 0 && r.y >= 0 && r.x + r.width <= imageWidth && r.y + r.height <= imageHeight;
+            if (onImage && labels.stream().noneMatch(r::intersects)) {
+                chosen = r;
+                bx = ax + o[0];
+                by = ay + o[1];
+                break;
+            }
+        }
+        if (chosen == null) {
+            bx = ax + offsets[0][0];
+            by = ay + offsets[0][1];
+            chosen = new java.awt.Rectangle((int) bx - 1, (int) by - fm.getAscent(), w, h);
+        }
+        labels.add(chosen);
         g.setColor(new Color(255, 255, 255, 210));
-        g.fillRect((int) x - 1, (int) y - fm.getAscent(), w + 2, fm.getHeight());
+        g.fill(chosen);
         g.setColor(color);
-        g.drawString(text, (float) x, (float) y);
+        g.drawString(text, (float) bx, (float) by);
     }
 }
