@@ -123,7 +123,8 @@ final class WorldLoader {
             return;
         }
         ignoreOthers(e, ROBOT_KEYS);
-        e.children().forEach(c -> ignored.add(c.type()));
+        // The sick laser is what SimWorld simulates; sonars, blocks and the rest are not.
+        e.children().stream().filter(c -> !c.isA("sicklaser") && !c.isA("laser")).forEach(c -> ignored.add(c.type()));
         double[] p = pose(e, px, py, pyaw);
         double[] size = e.get("size").map(v -> v.asTuple(2)).orElse(new double[] {PIONEER_LENGTH, PIONEER_WIDTH});
         robot = new RobotStart(e.name(), p[0], p[1], p[2], size[0], size[1]);
