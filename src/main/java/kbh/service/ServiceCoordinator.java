@@ -58,6 +58,11 @@ public final class ServiceCoordinator {
         switchTo(s);
         ChangeLocation task = s.currentTask();
         TaskOutcome outcome = executor.changeLocation(task);
+        if (outcome.aborted()) {
+            // Called off, not failed: a cancel already took the request out, a shut-down leaves it outstanding.
+            clearCurrent();
+            return true;
+        }
         if (!outcome.arrived()) {
             services.remove(s.requestId());
             timeline.add(simMillis.getAsLong(), "service_failed", "Service #" + number(s) + " failed: " + outcome.detail());

@@ -1,0 +1,23 @@
+package kbh.scenario;
+
+import java.util.List;
+import kbh.sim.RobotState;
+import kbh.supervisor.Timeline;
+import kbh.world.Point2;
+import kbh.world.WorldModel;
+
+/**
+ * What a scenario run produced: its timeline, the final report lines, the
+ * robot's path, and where it ended.
+ *
+ * @param title one line naming the scenario, world and Policy-Base
+ * @param events the timeline
+ * @param report one line per request or object: what became of it
+ * @param trajectory the robot's positions, every half second of simulated time
+ * @param world the world it ran in
+ * @param finalPose the robot's last pose
+ * @param completed true when everything ended before the time limit
+ */
+public record ScenarioResult(String title, List<Timeline.Event> events, List<String> report, List<Point2> trajectory,
+        WorldModel world, RobotState finalPose, boolean completed) {
+}

@@ -1,0 +1,179 @@
+package kbh.scenario;
+
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.List;
+import java.util.Map;
+import kbh.world.PersonSpec;
+
+/**
+ * A scenario file (format in worlds/README.md, "Scenario files"): which
+ * world and Policy-Base, the actions people take at simulated times, who is
+ * absent, and who walks where. Line based, {@code #} comments.
+ */
+public final class ScenarioScript {
+    private static final Map<String, Integer> ARITY = Map.of("request", 5, "object", 5, "schedule", 0,
+            "reschedule", 0, "start", 0, "brake", -1, "release", -1, "cancel", 1);
+
+    private final Path file;
+    private String kind;
+    private Path world;
+    private Path kb;
+    private Path objects;
+    private long timeLimitMillis = 2 * 3600_000L;
+    private final List<ScenarioAction> actions = new ArrayList<>();
+    private final List<String> absent = new ArrayList<>();
+    private final List<PersonSpec> walkers = new ArrayList<>();
+
+    private ScenarioScript(Path file) {
+        this.file = file;
+    }
+
+    /**
+     * @return the parsed scenario
+     * @throws ScenarioFileException naming file and line
+     */
+    public static ScenarioScript read(Path file) {
+        List<String> lines;
+        try {
+            lines = Files.readAllLines(file, StandardCharsets.UTF_8);
+        } catch (IOException e) {
+            throw new ScenarioFileException(file + ": cannot read the scenario file (" + e.getMessage() + ")");
+        }
+        ScenarioScript s = new ScenarioScript(file);
+        for (int i = 0; i < lines.size(); i++) {
+            String line = lines.get(i);
+            int hash = line.indexOf('#');
+            if (hash >= 0) {
+                line = line.substring(0, hash);
+            }
+            List<String> words = Words.split(line);
+            if (!words.isEmpty()) {
+                s.parse(words, file + ":" + (i + 1));
+            }
+        }
+        if (s.kind == null) {
+            throw new ScenarioFileException(file + ": no 'scenario office' or 'scenario hospital' line");
+        }
+        for (ScenarioAction a : s.actions) {
+            boolean officeVerb = a.verb().equals("object") || a.verb().equals("start");
+            boolean hospitalVerb = !a.verb().equals("object");
+            if (s.kind.equals("office") ? !officeVerb : !hospitalVerb) {
+                throw new ScenarioFileException(a.where() + ": '" + a.verb() + "' is not an action of the " + s.kind
+                        + " scenario (office: object, start; hospital: request, schedule, reschedule, start, brake,"
+                        + " release, cancel)");
+            }
+        }
+        s.actions.sort(Comparator.comparingLong(ScenarioAction::millis)); // stable: file order within a time
+        return s;
+    }
+
+    private void parse(List<String> w, String where) {
+        String key = w.get(0);
+        switch (key) {
+            case "scenario" -> {
+                need(w, 2, where);
+                if (!w.get(1).equals("office") && !w.get(1).equals("hospital")) {
+                    throw new ScenarioFileException(where + ": scenario must be office or hospital, not '" + w.get(1) + "'");
+                }
+                kind = w.get(1);
+            }
+            case "world" -> world = resolve(need(w, 2, where).get(1));
+            case "kb" -> kb = resolve(need(w, 2, where).get(1));
+            case "objects" -> objects = resolve(need(w, 2, where).get(1));
+            case "time-limit" -> timeLimitMillis = Clock.parse(need(w, 2, where).get(1), where);
+            case "absent" -> absent.addAll(need(w, 2, where).subList(1, w.size()));
+            case "person" -> walkers.add(Walkers.parse(w, where));
+            case "at" -> {
+                if (w.size() < 3) {
+                    throw new ScenarioFileException(where + ": write 'at hh:mm:ss VERB ...'");
+                }
+                long t = Clock.parse(w.get(1), where);
+                String verb = w.get(2);
+                Integer arity = ARITY.get(verb);
+                if (arity == null) {
+                    throw new ScenarioFileException(where + ": unknown action '" + verb + "'; actions are "
+                            + String.join(", ", ARITY.keySet().stream().sorted().toList()));
+                }
+                List<String> args = w.subList(3, w.size());
+                if (arity >= 0 && args.size() != arity) {
+                    throw new ScenarioFileException(where + ": '" + verb + "' takes " + arity + " words ("
+                            + usage(verb) + "), found " + args.size());
+                }
+                actions.add(new ScenarioAction(t, verb, List.copyOf(args), where));
+            }
+            default -> throw new ScenarioFileException(where + ": unknown line '" + key
+                    + "'; lines are scenario, world, kb, objects, time-limit, absent, person, at");
+        }
+    }
+
+    private static String usage(String verb) {
+        return switch (verb) {
+            case "request" -> "requested_by service requested_for from to";
+            case "object" -> "id category receiver confidential urgent";
+            case "cancel" -> "request_id";
+            default -> "no words";
+        };
+    }
+
+    private static List<String> need(List<String> w, int n, String where) {
+        if (w.size() < n) {
+            throw new ScenarioFileException(where + ": '" + w.get(0) + "' needs a value");
+        }
+        return w;
+    }
+
+    private Path resolve(String name) {
+        Path p = Path.of(name);
+        return p.isAbsolute() ? p : file.toAbsolutePath().getParent().resolve(p).normalize();
+    }
+
+    /** @return "office" or "hospital" */
+    public String kind() {
+        return kind;
+    }
+
+    /** @return the world file, or null for the bundled one */
+    public Path world() {
+        return world;
+    }
+
+    /** @return the Policy-Base folder, or null for the bundled one */
+    public Path kb() {
+        return kb;
+    }
+
+    /** @return an office objects file, or null */
+    public Path objects() {
+        return objects;
+    }
+
+    /** @return the simulated time at which the run stops whatever happens */
+    public long timeLimitMillis() {
+        return timeLimitMillis;
+    }
+
+    /** @return the actions in time order */
+    public List<ScenarioAction> actions() {
+        return List.copyOf(actions);
+    }
+
+    /** @return ids of people absent from their rooms */
+    public List<String> absent() {
+        return List.copyOf(absent);
+    }
+
+    /** @return people who walk in the world besides those of the world file */
+    public List<PersonSpec> walkers() {
+        return List.copyOf(walkers);
+    }
+
+    /** @return the file */
+    public Path file() {
+        return file;
+    }
+}

@@ -1,0 +1,70 @@
+package kbh.scenario;
+
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.Set;
+import kbh.supervisor.Timeline;
+import kbh.util.Json;
+import kbh.world.Point2;
+import kbh.world.WorldRenderer;
+
+/** Writes a scenario's result for people (the form of Table 5.3.4-1), as JSON lines, or as a map. */
+public final class ScenarioText {
+    /** Events marked on the map: where services start and end. */
+    private static final Set<String> MARKED = Set.of("service_started", "service_completed", "service_failed",
+            "back_at_start", "braked", "delivered", "not_delivered");
+
+    private ScenarioText() {
+    }
+
+    /** @return the timeline as a two-column table, then the final report */
+    public static String table(ScenarioResult r) {
+        StringBuilder b = new StringBuilder();
+        b.append("KBH ").append(r.title()).append('\n').append('\n');
+        b.append(String.format("%-10s  %s%n", "Clock", "Event (simulated time hh:mm:ss)"));
+        b.append(String.format("%-10s  %s%n", "--------", "-----"));
+        for (Timeline.Event e : r.events()) {
+            b.append(String.format("%-10s  %s%n", e.clock(), e.text()));
+        }
+        b.append('\n').append("Final report:").append('\n');
+        for (String line : r.report()) {
+            b.append("  ").append(line).append('\n');
+        }
+        b.append(String.format("  robot at (%.2f, %.2f), simulated time %s%s%n", r.finalPose().x(), r.finalPose().y(),
+                Timeline.clock(Math.round(r.finalPose().time() * 1000)),
+                r.completed() ? "" : " -- the scenario did NOT finish before its time limit"));
+        return b.toString();
+    }
+
+    /** @return every event as one JSON line, then one line with the report */
+    public static String jsonLines(ScenarioResult r) {
+        StringBuilder b = new StringBuilder();
+        for (Timeline.Event e : r.events()) {
+            b.append(e.toJson()).append('\n');
+        }
+        b.append("{\"report\":").append(Json.strings(r.report())).append(",\"completed\":").append(r.completed())
+                .append(",\"final_pose\":[").append(r.finalPose().x()).append(',').append(r.finalPose().y())
+                .append(',').append(r.finalPose().yaw()).append("]}\n");
+        return b.toString();
+    }
+
+    /** Draws the world, the robot's path and where services started and ended. */
+    public static void drawPng(ScenarioResult r, Path png) throws IOException {
+        WorldRenderer w = new WorldRenderer(r.world()).withTrajectory(r.trajectory());
+        int n = 0;
+        for (Timeline.Event e : r.events()) {
+            if (MARKED.contains(e.kind())) {
+                Point2 at = positionAt(r, e.simMillis());
+                if (at != null) {
+                    w = w.withMarker(at, (++n) + " " + e.clock());
+                }
+            }
+        }
+        w.write(png);
+    }
+
+    private static Point2 positionAt(ScenarioResult r, long millis) {
+        int i = (int) Math.min(r.trajectory().size() - 1, millis / 500);
+        return i < 0 ? null : r.trajectory().get(i);
+    }
+}

@@ -1,0 +1,89 @@
+package kbh.supervisor;
+
+import java.util.concurrent.BlockingQueue;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.LinkedBlockingQueue;
+import java.util.function.LongSupplier;
+import kbh.controller.Controller;
+
+/**
+ * The emergency brake thread of Fig. 5.3.3-2, the Behavior Coordinator's
+ * emergency stop: on a brake command it halts the robot at once (the
+ * Controller zeroes the drive from the next physics step) and moves the
+ * supervisor to BRAKED; on release it resumes IN_SERVICE. Collision
+ * avoidance with walking people is the Controller's own local control;
+ * this thread serves explicit stops, faults and shut-down.
+ */
+final class EmergencyBrakeThread extends Thread {
+    private record Command(boolean brake, String reason, CompletableFuture<Boolean> done) {
+    }
+
+    private final BlockingQueue<Command> commands = new LinkedBlockingQueue<>();
+    private final Controller controller;
+    private final StateMachine states;
+    private final Timeline timeline;
+    private final LongSupplier simMillis;
+    private volatile boolean stopping;
+
+    EmergencyBrakeThread(Controller controller, StateMachine states, Timeline timeline, LongSupplier simMillis) {
+        super("emergency-brake");
+        setDaemon(true);
+        this.controller = controller;
+        this.states = states;
+        this.timeline = timeline;
+        this.simMillis = simMillis;
+    }
+
+    /** @return completes true when braked, false when the supervisor was not in service */
+    CompletableFuture<Boolean> brake(String reason) {
+        CompletableFuture<Boolean> done = new CompletableFuture<>();
+        commands.add(new Command(true, reason, done));
+        return done;
+    }
+
+    /** @return completes true when released, false when it was not braked */
+    CompletableFuture<Boolean> release(String reason) {
+        CompletableFuture<Boolean> done = new CompletableFuture<>();
+        commands.add(new Command(false, reason, done));
+        return done;
+    }
+
+    /** Halts the robot from the calling thread too, for faults: the brake must not wait for a queue. */
+    void haltNow() {
+        controller.emergencyStop();
+    }
+
+    void shutdown() {
+        stopping = true;
+        interrupt();
+    }
+
+    @Override
+    public void run() {
+        while (!stopping) {
+            Command c;
+            try {
+                c = commands.take();
+            } catch (InterruptedException e) {
+                return;
+            }
+            if (c.brake()) {
+                controller.emergencyStop();
+                boolean moved = states.state() == SupervisorState.IN_SERVICE;
+                if (moved) {
+                    states.brake();
+                    timeline.add(simMillis.getAsLong(), "braked", "Emergency brake: " + c.reason());
+                }
+                c.done().complete(moved);
+            } else {
+                boolean moved = states.state() == SupervisorState.BRAKED;
+                if (moved) {
+                    states.resume();
+                    controller.release();
+                    timeline.add(simMillis.getAsLong(), "released", "Brake released: " + c.reason());
+                }
+                c.done().complete(moved);
+            }
+        }
+    }
+}

@@ -1,0 +1,319 @@
+package kbh.supervisor;
+
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.concurrent.CompletableFuture;
+import kbh.controller.Controller;
+import kbh.planner.hospital.HospitalPlanner;
+import kbh.planner.hospital.HospitalUser;
+import kbh.planner.hospital.ServicePlan;
+import kbh.planner.hospital.ServiceRequest;
+import kbh.service.Service;
+import kbh.service.ServiceCoordinator;
+import kbh.service.ServicePlanSource;
+import kbh.service.Services;
+import kbh.sim.RobotState;
+import kbh.world.Place;
+import kbh.world.WorldModel;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+
+/**
+ * The Executive Supervisor, the kernel of the robot (section 4.1, Fig.
+ * 5.3.3-2): it accepts people's requests, consults the KB Planner, hands the
+ * plan to the Service Coordinator and commands the Controller, with the
+ * thesis's four threads (HRI panel, planner, robot controller, emergency
+ * brake) and its three states (IDLE, IN_SERVICE, BRAKED).
+ *
+ * <p>Any thread may call the public methods; each one posts its work to the
+ * thread that owns it and returns a future.
+ */
+public final class ExecutiveSupervisor {
+    private static final Logger LOG = LoggerFactory.getLogger(ExecutiveSupervisor.class);
+
+    private final StateMachine states = new StateMachine();
+    private final Timeline timeline;
+    private final RequestManager requests = new RequestManager();
+    private final Controller controller;
+    private final WorldModel world;
+    private final Map<String, HospitalUser> users = new HashMap<>();
+    private final PlannerThread plannerThread;
+    private final HriPanelThread hriThread;
+    private final EmergencyBrakeThread brakeThread;
+    private final RobotControllerThread controllerThread;
+    private final ServiceCoordinator coordinator;
+
+    /**
+     * @param planner the KB Planner of the hospital Policy-Base
+     * @param controller the robot's Controller on its simulated world
+     * @param startPlace where the robot starts and returns (the Policy-Base's robot_start_location)
+     * @param timeline where events are recorded
+     */
+    public ExecutiveSupervisor(HospitalPlanner planner, Controller controller, Place startPlace, Timeline timeline) {
+        this.controller = controller;
+        this.world = controller.sim().model();
+        this.timeline = timeline;
+        for (HospitalUser u : planner.users()) {
+            users.put(u.id(), u);
+        }
+        plannerThread = new PlannerThread(planner, requests, timeline, this::simMillis);
+        hriThread = new HriPanelThread(this::intake);
+        brakeThread = new EmergencyBrakeThread(controller, states, timeline, this::simMillis);
+        coordinator = new ServiceCoordinator(new PlanSource(), this::changeLocation, timeline, this::simMillis);
+        controllerThread = new RobotControllerThread(this, controller, world, startPlace, coordinator, timeline,
+                this::simMillis);
+    }
+
+    /** IDLE to IN_SERVICE: starts the four threads. */
+    public void activate() {
+        states.activate();
+        plannerThread.start();
+        hriThread.start();
+        brakeThread.start();
+        controllerThread.start();
+        timeline.add(simMillis(), "activated", "Executive Supervisor in service; simulator initialized");
+    }
+
+    /** @return the current state */
+    public SupervisorState state() {
+        return states.state();
+    }
+
+    /** @return the event timeline */
+    public Timeline timeline() {
+        return timeline;
+    }
+
+    /** @return the service request manager */
+    public RequestManager requests() {
+        return requests;
+    }
+
+    /** Request Service: a person's request goes to the HRI panel thread, then to the planner at once. */
+    public CompletableFuture<Ack> submit(RequestForm form) {
+        return hriThread.submit(form);
+    }
+
+    /** Schedule Service: records the plan in force as the schedule and returns it. */
+    public CompletableFuture<ServicePlan> schedule() {
+        return plannerThread.replan("schedule").thenApply(plan -> {
+            timeline.add(simMillis(), "plan", "Service plan generated: " + describe(plan));
+            return plan;
+        });
+    }
+
+    /** Reschedule Service: plans the outstanding requests again, merged with what is left of the last plan. */
+    public CompletableFuture<ServicePlan> reschedule() {
+        return plannerThread.replan("reschedule").thenApply(plan -> {
+            timeline.add(simMillis(), "plan", "Service rescheduled: " + describe(plan));
+            return plan;
+        });
+    }
+
+    /** Start Service: the robot begins the service loop. */
+    public void startService() {
+        if (!controllerThread.serviceStarted()) {
+            controllerThread.startService();
+            timeline.add(simMillis(), "start", "Start Service: the robot begins the service loop");
+        }
+    }
+
+    /** @return true once Start Service was given */
+    public boolean serviceStarted() {
+        return controllerThread.serviceStarted();
+    }
+
+    /** Stop Service / brake: halts the robot at once; completes true when it moved to BRAKED. */
+    public CompletableFuture<Boolean> brake(String reason) {
+        return brakeThread.brake(reason);
+    }
+
+    /** Releases the brake; completes true when it moved back to IN_SERVICE. */
+    public CompletableFuture<Boolean> release(String reason) {
+        return brakeThread.release(reason);
+    }
+
+    /**
+     * Cancels a request wherever it stands: queued, or being served (the robot stops that leg).
+     *
+     * @return false when it was not outstanding
+     */
+    public boolean cancel(long requestId, String by) {
+        Service current = coordinator.current();
+        if (!requests.cancel(requestId, by)) {
+            return false;
+        }
+        coordinator.forget(requestId);
+        if (current != null && current.requestId() == requestId) {
+            controller.abort();
+        }
+        timeline.add(simMillis(), "cancelled", "Request " + requestId + " cancelled by " + by);
+        plannerThread.replan("cancel").join();
+        return true;
+    }
+
+    /** Calls the given listener on the controller thread each time the robot waits at its start with nothing to do. */
+    public void onIdleAtStart(Runnable listener) {
+        controllerThread.setIdleListener(listener::run);
+    }
+
+    /**
+     * Stops the simulation at the current step. Meant for the robot controller thread (a step
+     * observer, the idle listener), so that a headless run ends at an exact simulated time;
+     * call {@link #shutdown()} afterwards.
+     */
+    public void haltSimulation() {
+        controllerThread.haltSimulation();
+    }
+
+    /** @return the plan in force, without the requests that ended meanwhile */
+    public ServicePlan currentPlan() {
+        return plannerThread.currentPlan();
+    }
+
+    /** @return a snapshot of the robot's pose */
+    public RobotState robot() {
+        return controller.sim().robotState();
+    }
+
+    /** @return what the robot is doing now, said to people */
+    public String activity() {
+        return controllerThread.activity();
+    }
+
+    /** @return the service being carried out, or null */
+    public Service currentService() {
+        return coordinator.current();
+    }
+
+    /** @return the user database of the Policy-Base, by id */
+    public Map<String, HospitalUser> users() {
+        return Map.copyOf(users);
+    }
+
+    /** Shuts down through BRAKED to IDLE and stops the threads; outstanding requests stay on record. */
+    public void shutdown() {
+        if (states.state() == SupervisorState.IDLE) {
+            return;
+        }
+        brakeThread.haltNow();
+        states.shutdown();
+        controllerThread.shutdown();
+        if (Thread.currentThread() != controllerThread) {
+            try {
+                controllerThread.join(10_000);
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+            }
+        }
+        hriThread.shutdown();
+        plannerThread.shutdown();
+        brakeThread.shutdown();
+        timeline.add(simMillis(), "shutdown", "Executive Supervisor shut down (through BRAKED to IDLE)");
+    }
+
+    /** An exception in a thread: brake, and report; the robot stays halted until released. */
+    void fault(String why) {
+        brakeThread.haltNow();
+        if (states.state() == SupervisorState.IN_SERVICE) {
+            states.brake();
+        }
+        timeline.add(simMillis(), "fault", "Robot braked: " + why);
+    }
+
+    long simMillis() {
+        return Math.round(controller.sim().time() * 1000);
+    }
+
+    /** @return "nurse A. Mim" for a user id, or the id when the user is unknown */
+    public String describeUser(String id) {
+        HospitalUser u = users.get(id);
+        return u == null ? id : u.category() + " " + u.name();
+    }
+
+    private kbh.service.TaskOutcome changeLocation(kbh.service.ChangeLocation task) {
+        return controllerThread.changeLocation(task);
+    }
+
+    private CompletableFuture<Ack> intake(RequestForm form) {
+        String missing = form.missingField();
+        if (missing != null) {
+            return CompletableFuture.completedFuture(Ack.refused(0, "the request has no '" + missing + "'",
+                    currentPlan()));
+        }
+        if (!Services.NAMES.contains(form.service())) {
+            return CompletableFuture.completedFuture(Ack.refused(0, "unknown service '" + form.service()
+                    + "'; the robot provides " + String.join(", ", Services.NAMES), currentPlan()));
+        }
+        for (String place : List.of(form.from(), form.to())) {
+            if (world.findPlace(place).isEmpty()) {
+                return CompletableFuture.completedFuture(Ack.refused(0, "unknown place '" + place
+                        + "'; the world has " + String.join(", ", world.placeNames()), currentPlan()));
+            }
+        }
+        long id = requests.nextId();
+        ServiceRequest r = new ServiceRequest(id, form.service(), form.requestedBy(), form.requestedFor(),
+                world.findPlace(form.from()).get().name(), world.findPlace(form.to()).get().name());
+        String text = "Service request " + id + " of " + describeUser(r.requestedBy()) + " received: "
+                + r.service() + " for " + r.requestedFor() + " from " + r.from() + " to " + r.to();
+        boolean inService = controllerThread.serviceStarted();
+        return plannerThread.submit(r, text).thenApply(ack -> {
+            if (ack.accepted() && inService) {
+                timeline.add(simMillis(), "plan", "Service rescheduled: " + describe(ack.plan()));
+            }
+            return ack;
+        });
+    }
+
+    /** @return a plan as "request 3 (doctor A. Matin: guidePatient doctorsRoom -> vipCabin), ..." */
+    public String describe(ServicePlan plan) {
+        List<String> parts = new ArrayList<>();
+        for (long id : plan.requests()) {
+            ServiceRequest r = requests.get(id);
+            if (r != null && requests.isOutstanding(id)) {
+                parts.add("request " + id + " (" + describeUser(r.requestedBy()) + ": " + r.service() + " "
+                        + r.from() + " -> " + r.to() + ")");
+            }
+        }
+        return parts.isEmpty() ? "nothing to do" : String.join(", ", parts);
+    }
+
+    /** The supervisor's side of the service loop, for the Service Coordinator. */
+    private final class PlanSource implements ServicePlanSource {
+        @Override
+        public List<Long> plannedOrder() {
+            List<Long> out = new ArrayList<>();
+            for (long id : plannerThread.currentPlan().requests()) {
+                if (requests.isOutstanding(id)) {
+                    out.add(id);
+                }
+            }
+            return out;
+        }
+
+        @Override
+        public ServiceRequest request(long id) {
+            return requests.get(id);
+        }
+
+        @Override
+        public void completed(long id) {
+            requests.complete(id);
+            plannerThread.replan("request " + id + " completed").join();
+        }
+
+        @Override
+        public void failed(long id, String reason) {
+            requests.fail(id, reason);
+            LOG.warn("request {} failed: {}", id, reason);
+            plannerThread.replan("request " + id + " failed").join();
+        }
+
+        @Override
+        public String describeUser(String userId) {
+            return ExecutiveSupervisor.this.describeUser(userId);
+        }
+    }
+}
