@@ -74,7 +74,7 @@ public final class ScenarioCommand implements Callable<Integer> {
         System.out.flush();
         spec.commandLine().getErr().printf("kbh: %.1f s simulated in %.2f s wall time (%.0fx real time)%n",
                 simSeconds, wallSeconds, simSeconds / Math.max(wallSeconds, 1e-9));
-        return result.completed() ? ExitCodes.OK : ExitCodes.REJECTED;
+        return result.completed() && !result.refused() ? ExitCodes.OK : ExitCodes.REJECTED;
     }
 
     private Path bundled() {

@@ -72,7 +72,7 @@ public final class HospitalScenario {
         List<String> report = report(es);
         String title = "hospital scenario " + script.file().getFileName() + " on " + worldFile.getFileName()
                 + " with the Policy-Base " + kb.policyDir().getFileName();
-        return new ScenarioResult(title, timeline.events(), report, path.points(), world, es.robot(), !timedOut[0]);
+        return new ScenarioResult(title, timeline.events(), report, path.points(), world, es.robot(), !timedOut[0], false);
     }
 
     private static Place startPlace(KBPlanner kb, WorldModel world) {

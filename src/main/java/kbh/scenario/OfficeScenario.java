@@ -62,6 +62,7 @@ public final class OfficeScenario {
         final long startMillis = startAt;
         List<String> report = new ArrayList<>();
         boolean[] done = {false};
+        boolean[] refused = {false};
         Thread robot = new Thread(() -> {
             controller.idle(startMillis / 1000.0);
             timeline.add(millis(sim), "request", "The secretary requests the delivery of " + objects.size() + " object(s)");
@@ -70,6 +71,7 @@ public final class OfficeScenario {
             if (!plan.valid()) {
                 timeline.add(millis(sim), "refused", "Request refused before the robot moves: " + plan.reason());
                 report.add("refused: " + plan.reason());
+                refused[0] = true;
                 done[0] = true;
                 return;
             }
@@ -82,7 +84,7 @@ public final class OfficeScenario {
         robot.join();
         String title = "office scenario " + script.file().getFileName() + " on " + worldFile.getFileName()
                 + " with the Policy-Base " + kb.policyDir().getFileName();
-        return new ScenarioResult(title, timeline.events(), report, path.points(), world, sim.robotState(), done[0]);
+        return new ScenarioResult(title, timeline.events(), report, path.points(), world, sim.robotState(), done[0], refused[0]);
     }
 
     static long millis(SimWorld sim) {

@@ -17,7 +17,8 @@ import kbh.world.WorldModel;
  * @param world the world it ran in
  * @param finalPose the robot's last pose
  * @param completed true when everything ended before the time limit
+ * @param refused true when the policies refused the request before the robot moved
  */
 public record ScenarioResult(String title, List<Timeline.Event> events, List<String> report, List<Point2> trajectory,
-        WorldModel world, RobotState finalPose, boolean completed) {
+        WorldModel world, RobotState finalPose, boolean completed, boolean refused) {
 }
