@@ -1,0 +1,74 @@
+package kbh.scenario;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.ArrayList;
+import java.util.List;
+import kbh.cli.KbhHome;
+import kbh.planner.KBPlanner;
+import kbh.supervisor.Timeline;
+import org.junit.jupiter.api.Test;
+
+/** The hospital scenario of section 5.3.4 end to end: the thesis's order of events, computed, and repeatable. */
+class HospitalScenarioTest {
+    private static ScenarioResult runBundled() throws InterruptedException {
+        KBPlanner kb = new KBPlanner(KbhHome.policyBase("hospital"), KBPlanner.DEFAULT_TIME_LIMIT);
+        ScenarioScript script = ScenarioScript.read(KbhHome.worlds().resolve("scenarios/hospital.scenario"));
+        return HospitalScenario.run(script, kb, KbhHome.worlds().resolve("hospital.world"));
+    }
+
+    private static int indexOf(List<Timeline.Event> events, String kind, String textPart) {
+        for (int i = 0; i < events.size(); i++) {
+            if (events.get(i).kind().equals(kind) && events.get(i).text().contains(textPart)) {
+                return i;
+            }
+        }
+        throw new AssertionError("no " + kind + " event containing '" + textPart + "' in " + events);
+    }
+
+    @Test
+    void timelineHasTheThesisOrderAndTheSameRunGivesTheSameTimeline() throws InterruptedException {
+        ScenarioResult first = runBundled();
+        List<Timeline.Event> ev = first.events();
+        assertTrue(first.completed(), ScenarioText.table(first));
+
+        int initialPlan = indexOf(ev, "plan", "Service plan generated: request 2 (nurse");
+        assertTrue(ev.get(initialPlan).text().indexOf("request 2") < ev.get(initialPlan).text().indexOf("request 1"),
+                "initial plan: nurse's request before the patient's");
+        int s1Started = indexOf(ev, "service_started", "request 2 (service #1");
+        int doctorArrives = indexOf(ev, "request", "doctor A. Matin");
+        int revised = indexOf(ev, "plan", "Service rescheduled: request 3");
+        int s1Done = indexOf(ev, "service_completed", "Service #1 completed");
+        int s2Started = indexOf(ev, "service_started", "request 3 (service #2");
+        int s2Done = indexOf(ev, "service_completed", "Service #2 completed");
+        int s3Started = indexOf(ev, "service_started", "request 1 (service #3");
+        int s3Done = indexOf(ev, "service_completed", "Service #3 completed");
+        int home = indexOf(ev, "back_at_start", "nursesRoom");
+        int[] order = {initialPlan, s1Started, doctorArrives, revised, s1Done, s2Started, s2Done, s3Started, s3Done, home};
+        for (int i = 1; i < order.length; i++) {
+            assertTrue(order[i - 1] < order[i], "event order broken at step " + i + ":\n" + ScenarioText.table(first));
+        }
+        // The doctor's request arrives while service 1 (the nurse's medicine) is on its way.
+        assertTrue(ev.get(doctorArrives).simMillis() > ev.get(s1Started).simMillis());
+        assertTrue(ev.get(doctorArrives).simMillis() < ev.get(s1Done).simMillis());
+        // After the doctor, the robot goes to the Doctors Room, not on to the Male Ward.
+        int nextLeg = indexOf(ev, "leg", "Target location #3");
+        assertTrue(ev.get(nextLeg).text().contains("Doctors Room"), ev.get(nextLeg).text());
+        for (String line : first.report()) {
+            assertTrue(line.endsWith("completed"), line);
+        }
+
+        ScenarioResult second = runBundled();
+        assertEquals(texts(first.events()), texts(second.events()), "same scenario, same timeline");
+        assertEquals(Double.doubleToLongBits(first.finalPose().x()), Double.doubleToLongBits(second.finalPose().x()));
+    }
+
+    private static List<String> texts(List<Timeline.Event> events) {
+        List<String> out = new ArrayList<>();
+        for (Timeline.Event e : events) {
+            out.add(e.simMillis() + " " + e.kind() + " " + e.text());
+        }
+        return out;
+    }
+}

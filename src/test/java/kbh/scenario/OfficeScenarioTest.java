@@ -1,0 +1,90 @@
+package kbh.scenario;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.ArrayList;
+import java.util.List;
+import kbh.cli.KbhHome;
+import kbh.planner.KBPlanner;
+import kbh.supervisor.Timeline;
+import org.junit.jupiter.api.Test;
+
+/** The office scenarios of section 5.2.4 carried out in the office world, with the execution-time policies. */
+class OfficeScenarioTest {
+    private static ScenarioResult run(String name) throws InterruptedException {
+        KBPlanner kb = new KBPlanner(KbhHome.policyBase("office"), KBPlanner.DEFAULT_TIME_LIMIT);
+        ScenarioScript script = ScenarioScript.read(KbhHome.worlds().resolve("scenarios/" + name + ".scenario"));
+        return OfficeScenario.run(script, kb, KbhHome.worlds().resolve("office.world"));
+    }
+
+    private static List<String> deliveredTo(ScenarioResult r) {
+        List<String> out = new ArrayList<>();
+        for (Timeline.Event e : r.events()) {
+            if (e.kind().equals("delivered")) {
+                out.add(e.text().substring(e.text().lastIndexOf(' ') + 1));
+            }
+        }
+        return out;
+    }
+
+    private static List<String> roomsVisited(ScenarioResult r) {
+        List<String> out = new ArrayList<>();
+        for (Timeline.Event e : r.events()) {
+            if (e.kind().equals("task")) {
+                out.add(e.text().replaceAll("Arrived at Room (\\d+).*", "$1"));
+            }
+        }
+        return out;
+    }
+
+    @Test
+    void case1aIsRefusedBeforeTheRobotMoves() throws InterruptedException {
+        ScenarioResult r = run("office-case1a");
+        assertTrue(r.refused());
+        assertTrue(roomsVisited(r).isEmpty());
+        assertTrue(r.trajectory().stream().allMatch(p -> Math.hypot(p.x() + 3.3, p.y()) < 0.01), "the robot stayed at the desk");
+    }
+
+    @Test
+    void case1bDeliversBothObjectsInOneVisit() throws InterruptedException {
+        ScenarioResult r = run("office-case1b");
+        assertEquals(List.of("8408"), roomsVisited(r));
+        assertEquals(List.of("kim", "kim"), deliveredTo(r));
+    }
+
+    @Test
+    void case2DeliversBySeniority() throws InterruptedException {
+        ScenarioResult r = run("office-case2");
+        assertEquals(List.of("8406", "8408", "8410"), roomsVisited(r));
+        assertEquals(List.of("ali", "lee", "kim", "park", "smith"), deliveredTo(r));
+        assertTrue(r.events().get(r.events().size() - 1).kind().equals("back_at_start"));
+    }
+
+    @Test
+    void case3DeliversInThePlannedOrderServingEachRoomOnce() throws InterruptedException {
+        ScenarioResult r = run("office-case3");
+        assertEquals(List.of("8408", "8406", "8410"), roomsVisited(r));
+        // Room 8408 holds lee (confidential, first in the plan) and kim (urgent): one visit serves both.
+        assertEquals(List.of("lee", "lee", "kim", "ali", "park", "smith"), deliveredTo(r));
+    }
+
+    @Test
+    void absentConfidentialReceiverSendsTheRobotBackWithoutAttemptingTheRest() throws InterruptedException {
+        ScenarioResult r = run("office-absent-confidential");
+        assertEquals(List.of("8408"), roomsVisited(r));
+        assertTrue(deliveredTo(r).isEmpty());
+        assertEquals("back_at_start", r.events().get(r.events().size() - 1).kind());
+        assertEquals(5, r.report().stream().filter(l -> l.contains("re-scheduled")).count(), String.join("\n", r.report()));
+        assertFalse(r.refused());
+    }
+
+    @Test
+    void absentUrgentReceiverIsRetriedOnceAfterTheRest() throws InterruptedException {
+        ScenarioResult r = run("office-absent-urgent");
+        assertEquals(List.of("8406", "8408", "8410", "8408"), roomsVisited(r));
+        assertEquals(List.of("ali", "lee", "park", "smith"), deliveredTo(r));
+        assertTrue(r.report().stream().anyMatch(l -> l.contains("kim") && l.contains("give_up, attempt 2")));
+    }
+}
