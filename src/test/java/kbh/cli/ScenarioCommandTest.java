@@ -1,0 +1,75 @@
+package kbh.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import javax.imageio.ImageIO;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** {@code kbh scenario} on the hospital (its own JVM): JSON lines, the map, a user's scenario file, bad files. */
+class ScenarioCommandTest {
+    @Test
+    void jsonLinesAndPng(@TempDir Path dir) throws IOException {
+        Path png = dir.resolve("run.png");
+        CliRunner r = CliRunner.run("scenario", "hospital", "--json", "--png", png.toString());
+        assertEquals(0, r.code(), r.err());
+        String[] lines = r.out().split("\n");
+        assertTrue(lines.length > 10);
+        for (String line : lines) {
+            assertTrue(line.startsWith("{") && line.endsWith("}"), line);
+        }
+        assertTrue(lines[lines.length - 1].contains("\"completed\":true"), lines[lines.length - 1]);
+        assertTrue(ImageIO.read(png.toFile()).getWidth() > 100);
+    }
+
+    @Test
+    void usersOwnScenarioWithAWalkerAndABrake(@TempDir Path dir) throws IOException {
+        Path file = dir.resolve("mine.scenario");
+        Files.writeString(file, "scenario hospital\n"
+                + "world " + KbhHome.worlds().resolve("hospital.world") + "\n"
+                + "person visitor speed 0.5 route -6,0 -2,0 loop 1\n"
+                + "at 00:00:01 request n01 deliverMedicine p02 nursesRoom \"Female Ward\"\n"
+                + "at 00:00:02 start\n"
+                + "at 00:00:20 brake \"a visitor stops in front of the robot\"\n"
+                + "at 00:00:25 release\n");
+        CliRunner r = CliRunner.run("scenario", "--scenario", file.toString());
+        assertEquals(0, r.code(), r.out() + r.err());
+        assertTrue(r.out().contains("00:00:20    Emergency brake: a visitor stops in front of the robot"), r.out());
+        assertTrue(r.out().contains("00:00:25    Brake released: released"), r.out());
+        assertTrue(r.out().contains("request 1 (nurse A. Mim: deliverMedicine for p02, nursesRoom -> femaleWard): completed"),
+                r.out());
+    }
+
+    @Test
+    void badScenarioFileNamesFileAndLine(@TempDir Path dir) throws IOException {
+        Path file = dir.resolve("bad.scenario");
+        Files.writeString(file, "scenario hospital\nat 00:00:xx start\n");
+        CliRunner r = CliRunner.run("scenario", "--scenario", file.toString());
+        assertEquals(2, r.code());
+        assertTrue(r.err().contains("bad.scenario:2: bad time '00:00:xx'"), r.err());
+        Files.writeString(file, "scenario hospital\nat 00:00:01 request n01 deliverMedicine p02 nursesRoom\n");
+        r = CliRunner.run("scenario", "--scenario", file.toString());
+        assertEquals(2, r.code());
+        assertTrue(r.err().contains("bad.scenario:2: 'request' takes 5 words"), r.err());
+    }
+
+    @Test
+    void aRequestForAnUnknownPlaceIsRefusedInTheTimelineAndTheRestIsServed(@TempDir Path dir) throws IOException {
+        Path file = dir.resolve("mixed.scenario");
+        Files.writeString(file, "scenario hospital\n"
+                + "at 00:00:01 request n01 deliverMedicine p02 nursesRoom femaleWard\n"
+                + "at 00:00:01 request n01 deliverMedicine p02 kitchen femaleWard\n"
+                + "at 00:00:01 request zz9 guidePatient p02 nursesRoom femaleWard\n"
+                + "at 00:00:02 start\n");
+        CliRunner r = CliRunner.run("scenario", "--scenario", file.toString());
+        assertEquals(0, r.code(), r.err());
+        assertTrue(r.out().contains("unknown place 'kitchen'"), r.out());
+        assertTrue(r.out().contains("refused: unknown_user(zz9)"), r.out());
+        assertTrue(r.out().contains("request 1 (nurse A. Mim: deliverMedicine for p02, nursesRoom -> femaleWard): completed"),
+                r.out());
+    }
+}
