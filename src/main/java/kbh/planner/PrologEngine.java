@@ -97,7 +97,9 @@ public final class PrologEngine {
         }
         // Native packages such as library(time) need libswipl's symbols global;
         // without this, loading them drops into the debugger and the JVM exits.
-        new Query("open_shared_object('libswipl.so.9', _, [global])").hasSolution();
+        // Debian 12 ships libswipl.so.9; other installations may name it differently.
+        new Query("(catch(open_shared_object('libswipl.so.9', _, [global]), _, fail) -> true"
+                + " ; catch(open_shared_object('libswipl.so', _, [global]), _, true))").hasSolution();
         new Query("set_prolog_flag(debug_on_error, false)").hasSolution();
         new Query("set_prolog_flag(report_error, false)").hasSolution();
         new Query("use_module(library(time))").hasSolution();
