@@ -4,7 +4,6 @@ import java.util.concurrent.BlockingQueue;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.LinkedBlockingQueue;
 import java.util.function.LongSupplier;
-import kbh.controller.Controller;
 
 /**
  * The emergency brake thread of Fig. 5.3.3-2, the Behavior Coordinator's
@@ -19,16 +18,16 @@ final class EmergencyBrakeThread extends Thread {
     }
 
     private final BlockingQueue<Command> commands = new LinkedBlockingQueue<>();
-    private final Controller controller;
+    private final BehaviorCoordinator behaviors;
     private final StateMachine states;
     private final Timeline timeline;
     private final LongSupplier simMillis;
     private volatile boolean stopping;
 
-    EmergencyBrakeThread(Controller controller, StateMachine states, Timeline timeline, LongSupplier simMillis) {
+    EmergencyBrakeThread(BehaviorCoordinator behaviors, StateMachine states, Timeline timeline, LongSupplier simMillis) {
         super("emergency-brake");
         setDaemon(true);
-        this.controller = controller;
+        this.behaviors = behaviors;
         this.states = states;
         this.timeline = timeline;
         this.simMillis = simMillis;
@@ -50,7 +49,7 @@ final class EmergencyBrakeThread extends Thread {
 
     /** Halts the robot from the calling thread too, for faults: the brake must not wait for a queue. */
     void haltNow() {
-        controller.emergencyStop();
+        behaviors.emergencyStop();
     }
 
     void shutdown() {
@@ -68,7 +67,7 @@ final class EmergencyBrakeThread extends Thread {
                 return;
             }
             if (c.brake()) {
-                controller.emergencyStop();
+                behaviors.emergencyStop();
                 boolean moved = states.state() == SupervisorState.IN_SERVICE;
                 if (moved) {
                     states.brake();
@@ -79,7 +78,7 @@ final class EmergencyBrakeThread extends Thread {
                 boolean moved = states.state() == SupervisorState.BRAKED;
                 if (moved) {
                     states.resume();
-                    controller.release();
+                    behaviors.release();
                     timeline.add(simMillis.getAsLong(), "released", "Brake released: " + c.reason());
                 }
                 c.done().complete(moved);

@@ -44,6 +44,7 @@ public final class ExecutiveSupervisor {
     private final EmergencyBrakeThread brakeThread;
     private final RobotControllerThread controllerThread;
     private final ServiceCoordinator coordinator;
+    private final BehaviorCoordinator behaviors;
 
     /**
      * @param planner the KB Planner of the hospital Policy-Base
@@ -60,10 +61,11 @@ public final class ExecutiveSupervisor {
         }
         plannerThread = new PlannerThread(planner, requests, timeline, this::simMillis);
         hriThread = new HriPanelThread(this::intake);
-        brakeThread = new EmergencyBrakeThread(controller, states, timeline, this::simMillis);
+        behaviors = new BehaviorCoordinator(controller);
+        brakeThread = new EmergencyBrakeThread(behaviors, states, timeline, this::simMillis);
         coordinator = new ServiceCoordinator(new PlanSource(), this::changeLocation, timeline, this::simMillis);
-        controllerThread = new RobotControllerThread(this, controller, world, startPlace, coordinator, timeline,
-                this::simMillis);
+        controllerThread = new RobotControllerThread(this, behaviors, controller, world, startPlace, coordinator,
+                timeline, this::simMillis);
     }
 
     /** IDLE to IN_SERVICE: starts the four threads. */
@@ -181,6 +183,11 @@ public final class ExecutiveSupervisor {
     /** @return what the robot is doing now, said to people */
     public String activity() {
         return controllerThread.activity();
+    }
+
+    /** @return the behaviour that holds the drive base now, or null when the robot stands */
+    public String baseHolder() {
+        return behaviors.holder();
     }
 
     /** @return the service being carried out, or null */

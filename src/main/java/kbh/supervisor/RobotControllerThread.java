@@ -36,6 +36,7 @@ final class RobotControllerThread extends Thread implements TaskExecutor {
     private final Timeline timeline;
     private final LongSupplier simMillis;
     private final ExecutiveSupervisor supervisor;
+    private final BehaviorCoordinator behaviors;
     private volatile boolean started;
     private volatile boolean stopping;
     private volatile String activity = "waiting for the Start Service command";
@@ -43,11 +44,12 @@ final class RobotControllerThread extends Thread implements TaskExecutor {
     private boolean atStart = true;
     private int leg;
 
-    RobotControllerThread(ExecutiveSupervisor supervisor, Controller controller, WorldModel world, Place start,
-            ServiceCoordinator coordinator, Timeline timeline, LongSupplier simMillis) {
+    RobotControllerThread(ExecutiveSupervisor supervisor, BehaviorCoordinator behaviors, Controller controller,
+            WorldModel world, Place start, ServiceCoordinator coordinator, Timeline timeline, LongSupplier simMillis) {
         super("robot-controller");
         setDaemon(true);
         this.supervisor = supervisor;
+        this.behaviors = behaviors;
         this.controller = controller;
         this.world = world;
         this.start = start;
@@ -117,7 +119,7 @@ final class RobotControllerThread extends Thread implements TaskExecutor {
 
     private void returnToStart() {
         activity = "returning to the start point " + start.name();
-        NavResult r = controller.goTo(start);
+        NavResult r = behaviors.drive("return to the start point", () -> controller.goTo(start));
         if (r.arrived()) {
             atStart = true;
             timeline.add(simMillis.getAsLong(), "back_at_start", "Robot back at its start point " + start.name()
@@ -138,7 +140,7 @@ final class RobotControllerThread extends Thread implements TaskExecutor {
         activity = "going to " + place.get().label() + " to " + task.purpose();
         timeline.add(simMillis.getAsLong(), "leg", "Target location #" + leg + " is " + place.get().label()
                 + " (" + place.get().id() + "): " + task.purpose());
-        NavResult r = controller.goTo(place.get());
+        NavResult r = behaviors.drive("change location to " + place.get().label(), () -> controller.goTo(place.get()));
         if (r.outcome() == kbh.controller.NavOutcome.ABORTED) {
             return new TaskOutcome(false, true, "called off on the way to " + task.place());
         }
