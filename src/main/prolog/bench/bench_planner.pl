@@ -1,0 +1,101 @@
+/*  bench_planner.pl -- the planner benchmark run by the swipl command alone.
+
+    Not a policy module: the `swipl' backend of `kbh bench planner'
+    (section 5.4, Figs. 5.4-1 and 5.4-2).  It loads the office Policy-Base
+    with kbh_loader, then for every point of the sweep swaps in the EDB that
+    Java generated (a facts file of person/6, object/5 and room/1 terms) and
+    times the point's goal, with the same adaptive repetition rule as the
+    Java side.  One process runs the whole sweep.
+
+    Usage:
+        swipl src/main/prolog/bench/bench_planner.pl -- PolicyDir PointsFile
+              WarmReps WarmSecs MinReps MinSecs MaxSecs FloorReps MaxReps
+
+    PointsFile holds terms point(Set, Persons, Objects, FactsFile, Goal).
+    Output, one CSV line per point on stdout:
+        set,persons,objects,swipl,reps,median_ms,p95_ms
+*/
+:- module(bench_planner, []).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+
+:- prolog_load_context(directory, D),
+   atom_concat(D, '/../kbh_loader', L), use_module(L),
+   atom_concat(D, '/../kbh_java', J), use_module(J).
+
+:- initialization(main, main).
+
+main :-
+    current_prolog_flag(argv, Argv),
+    (   Argv = [Dir, PointsFile | Nums], length(Nums, 7)
+    ->  maplist([A,N]>>atom_number(A, N), Nums,
+                [WarmReps, WarmSecs, MinReps, MinSecs, MaxSecs, FloorReps, MaxReps])
+    ;   format(user_error, "usage: swipl bench_planner.pl -- PolicyDir PointsFile WarmReps WarmSecs MinReps MinSecs MaxSecs FloorReps MaxReps~n", []),
+        halt(2)
+    ),
+    kbh_load_policy_dir(Dir, Errors),
+    (   Errors == [] -> true
+    ;   forall(member(E, Errors), format(user_error, "~w~n", [E])), halt(2)
+    ),
+    Budget = budget(WarmReps, WarmSecs, MinReps, MinSecs, MaxSecs, FloorReps, MaxReps),
+    read_file_to_terms(PointsFile, Points, []),
+    forall(member(P, Points), run_point(P, Budget)).
+
+run_point(point(Set, Persons, Objects, FactsFile, Goal), Budget) :-
+    read_file_to_terms(FactsFile, Facts, []),
+    partition([F]>>(F = person(_,_,_,_,_,_)), Facts, Ps, Rest),
+    partition([F]>>(F = object(_,_,_,_,_)), Rest, Os, Rs),
+    kbh_replace_facts(person_facts, person/6, Ps),
+    kbh_replace_facts(object_facts, object/5, Os),
+    kbh_replace_facts(room_facts, room/1, Rs),
+    garbage_collect,
+    measure(Goal, Budget, Reps, Median, P95),
+    format("~w,~w,~w,swipl,~w,~6f,~6f~n", [Set, Persons, Objects, Reps, Median, P95]),
+    flush_output.
+
+%! measure(+Goal, +Budget, -Reps, -MedianMs, -P95Ms) is det.
+%  Warm-up: WarmReps runs or WarmSecs, whichever comes first (at least one).
+%  Then run until (Reps >= MinReps and MinSecs elapsed), or (MaxSecs
+%  elapsed and Reps >= FloorReps), or Reps = MaxReps.  Each run is timed
+%  alone with get_time/1 (wall clock, as Java's System.nanoTime).
+measure(Goal, budget(WR, WS, MinR, MinS, MaxS, FloorR, MaxR), Reps, Median, P95) :-
+    get_time(W0),
+    warm(Goal, WR, WS, W0, 0),
+    get_time(T0),
+    sample(Goal, T0, 0, MinR, MinS, MaxS, FloorR, MaxR, [], Times),
+    length(Times, Reps),
+    msort(Times, Sorted),
+    median(Sorted, Reps, Median),
+    Rank is max(1, ceiling(0.95 * Reps)),
+    nth1(Rank, Sorted, P95).
+
+warm(Goal, WR, WS, W0, N) :-
+    run(Goal, _),
+    N1 is N + 1,
+    get_time(Now),
+    (   ( N1 >= WR ; Now - W0 >= WS ) -> true
+    ;   warm(Goal, WR, WS, W0, N1)
+    ).
+
+sample(Goal, T0, N, MinR, MinS, MaxS, FloorR, MaxR, Acc, Times) :-
+    run(Goal, Ms),
+    N1 is N + 1,
+    get_time(Now),
+    E is Now - T0,
+    (   ( N1 >= MinR, E >= MinS ; E >= MaxS, N1 >= FloorR ; N1 >= MaxR )
+    ->  Times = [Ms|Acc]
+    ;   sample(Goal, T0, N1, MinR, MinS, MaxS, FloorR, MaxR, [Ms|Acc], Times)
+    ).
+
+run(Goal, Ms) :-
+    copy_term(Goal, G),
+    get_time(T0),
+    (   call(G) -> true ; throw(error(goal_failed(Goal), _)) ),
+    get_time(T1),
+    Ms is (T1 - T0) * 1000.
+
+median(Sorted, N, M) :-
+    (   N mod 2 =:= 1
+    ->  I is N // 2 + 1, nth1(I, Sorted, M)
+    ;   I is N // 2, nth1(I, Sorted, A), J is I + 1, nth1(J, Sorted, B), M is (A + B) / 2
+    ).
