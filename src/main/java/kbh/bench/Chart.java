@@ -29,7 +29,7 @@ final class Chart {
         new Color(0x9467bd), new Color(0xff7f0e), new Color(0x8c564b), new Color(0xe377c2), new Color(0x17becf)};
 
     /** One line: points (x, y) joined in x order; reference lines are dashed and without markers. */
-    record Series(String name, List<double[]> points, Color color, boolean reference) {
+    record Series(String name, List<double[]> points, Color color, boolean reference, float[] dash) {
     }
 
     private final String title;
@@ -49,12 +49,12 @@ final class Chart {
 
     Chart add(String name, List<double[]> points) {
         series.add(new Series(name, points, PALETTE[(int) series.stream().filter(s -> !s.reference()).count()
-                % PALETTE.length], false));
+                % PALETTE.length], false, null));
         return this;
     }
 
-    Chart reference(String name, List<double[]> points) {
-        series.add(new Series(name, points, Color.GRAY, true));
+    Chart reference(String name, List<double[]> points, Color color, float[] dash) {
+        series.add(new Series(name, points, color, true, dash));
         return this;
     }
 
@@ -127,14 +127,12 @@ final class Chart {
         g.setTransform(saved);
         // lines
         Stroke solid = new BasicStroke(2f);
-        Stroke dashed = new BasicStroke(1.5f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10f,
-                new float[] {7f, 5f}, 0f);
         g.setClip(left, top, right - left + 1, bottom - top + 1);
         for (Series s : series) {
             List<double[]> pts = s.points().stream().filter(p -> ok(p[0], logX) && ok(p[1], logY))
                     .sorted((a, b) -> Double.compare(a[0], b[0])).toList();
             g.setColor(s.color());
-            g.setStroke(s.reference() ? dashed : solid);
+            g.setStroke(s.reference() ? dash(s) : solid);
             Path2D path = new Path2D.Double();
             for (int i = 0; i < pts.size(); i++) {
                 double px = map(pts.get(i)[0], xr, logX, left, right);
@@ -172,12 +170,16 @@ final class Chart {
             Series s = series.get(i);
             int yy = ly + 16 + i * 17;
             g.setColor(s.color());
-            g.setStroke(s.reference() ? dashed : solid);
+            g.setStroke(s.reference() ? dash(s) : solid);
             g.drawLine(lx + 6, yy - 4, lx + 32, yy - 4);
             g.setStroke(new BasicStroke(1f));
             g.setColor(Color.BLACK);
             g.drawString(s.name(), lx + 38, yy);
         }
+    }
+
+    private static Stroke dash(Series s) {
+        return new BasicStroke(1.6f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10f, s.dash(), 0f);
     }
 
     private static boolean ok(double v, boolean log) {

@@ -51,9 +51,10 @@ public final class Figures {
                 .filter(r -> r.backend().equals("jpl") && r.set().equals(PolicySet.ALL.label())).toList();
         Chart left = byPersons("Growth in persons (JPL, all policies)", jpl);
         addReferences(left, seriesBy(jpl, true));
-        Chart right = new Chart("Growth in objects (JPL, all policies)", "delivery objects (object facts)",
-                "planning time, median (ms)", true, true);
+        Chart right = new Chart("Growth in objects (JPL, all policies)", "delivery objects (object facts, log scale)",
+                "planning time, median (ms, log scale)", true, true);
         Map<Integer, List<double[]>> byP = seriesBy(jpl, false);
+        byP.values().removeIf(pts -> pts.size() < 2);
         byP.forEach((p, pts) -> right.add(p + " persons", pts));
         addReferences(right, byP);
         Chart.save(dir.resolve("growth.png"), 680, 540, List.of(left, right));
@@ -74,6 +75,8 @@ public final class Figures {
             m.computeIfAbsent(xPersons ? r.objects() : r.persons(), k -> new ArrayList<>())
                     .add(new double[] {xPersons ? r.persons() : r.objects(), r.medianMs()});
         }
+        // Fig. 5.4-2's extra EDBs that are not on the grid would be lone dots: leave them out.
+        m.values().removeIf(pts -> pts.size() < 2);
         return m;
     }
 
@@ -90,8 +93,10 @@ public final class Figures {
         double x0 = last.get(0)[0];
         double y0 = last.get(0)[1];
         double x1 = last.get(last.size() - 1)[0];
-        c.reference("n log n (through first point of top line)", ref(x0, y0, x1, n -> n * Math.log(n)));
-        c.reference("n^2 (through the same point)", ref(x0, y0, x1, n -> n * n));
+        c.reference("reference n log n (through first point of top line)", ref(x0, y0, x1, n -> n * Math.log(n)),
+                java.awt.Color.GRAY, new float[] {8f, 5f});
+        c.reference("reference n^2 (through the same point)", ref(x0, y0, x1, n -> n * n), java.awt.Color.BLACK,
+                new float[] {2f, 4f});
     }
 
     private static List<double[]> ref(double x0, double y0, double x1, DoubleUnaryOperator f) {

@@ -309,7 +309,7 @@ public final class PlannerBenchmark {
         StringBuilder sb = new StringBuilder();
         sb.append(String.format(Locale.ROOT, "%-13s %7s %7s %5s", "set", "persons", "objects", "rules"));
         for (String b : BACKENDS) {
-            sb.append(String.format(Locale.ROOT, " | %-5s %10s %10s %6s", b, "median ms", "p95 ms", "reps"));
+            sb.append(String.format(Locale.ROOT, " | %-5s %11s %11s %6s", b, "median us", "p95 us", "reps"));
         }
         sb.append('\n');
         for (Map<String, BenchResult> row : rows.values()) {
@@ -319,9 +319,9 @@ public final class PlannerBenchmark {
             for (String b : BACKENDS) {
                 BenchResult r = row.get(b);
                 if (r == null) {
-                    sb.append(String.format(Locale.ROOT, " | %-5s %10s %10s %6s", b, "-", "-", "-"));
+                    sb.append(String.format(Locale.ROOT, " | %-5s %11s %11s %6s", b, "-", "-", "-"));
                 } else {
-                    sb.append(String.format(Locale.ROOT, " | %-5s %10.4f %10.4f %6d", b, r.medianMs(), r.p95Ms(),
+                    sb.append(String.format(Locale.ROOT, " | %-5s %11.2f %11.2f %6d", b, r.medianMs() * 1000, r.p95Ms() * 1000,
                             r.reps()));
                 }
             }
