@@ -51,9 +51,14 @@ public final class BenchCommand {
         @Option(names = "--no-swipl", description = "Leave out the swipl-alone backend.")
         boolean noSwipl;
 
-        /** For tests: a grid and budget other than the full or quick ones. */
-        PlannerBenchmark.Grid grid;
-        Sampler sampler;
+        private PlannerBenchmark.Grid grid;
+        private Sampler sampler;
+
+        /** For tests: measures this grid with this budget instead of the full or quick ones. */
+        public void grid(PlannerBenchmark.Grid g, Sampler s) {
+            this.grid = g;
+            this.sampler = s;
+        }
 
         @Override
         public Integer call() throws Exception {
