@@ -29,8 +29,10 @@ import org.jbox2d.dynamics.contacts.ContactEdge;
  * {@link #command}, {@link #setEmergencyStop} and read the immutable snapshots.
  */
 public final class SimWorld {
+    /** Steps per simulated second; the clock counts steps so that times are exact. */
+    public static final int STEPS_PER_SECOND = 20;
     /** Fixed physics step, seconds. */
-    public static final double DT = 0.05;
+    public static final double DT = 1.0 / STEPS_PER_SECOND;
     public static final double ROBOT_RADIUS = 0.25;
     /** Stage pioneer_base velocity_bounds / acceleration_bounds. */
     public static final double MAX_SPEED = 0.5;
@@ -177,7 +179,8 @@ public final class SimWorld {
 
     /** @return simulated seconds since the start, exact multiples of {@link #DT} */
     public double time() {
-        return steps * DT;
+        // Dividing the step count (not summing DT) keeps 3674 steps at exactly 183.7 s.
+        return steps / (double) STEPS_PER_SECOND;
     }
 
     public long steps() {

@@ -20,8 +20,6 @@ class WorldSweepTest {
         Controller c = new Controller(new SimWorld(world));
         for (Place p : world.places()) {
             NavResult r = c.goTo(p);
-            System.out.printf("%s -> %-20s %s %.1f s %.1f m clear %.2f wall %.2f person %.2f err %.3f %s%n", file, p.name(), r.outcome(),
-                    r.duration(), r.pathLength(), r.closestApproach(), c.sim().closestWall(), c.sim().closestPerson(), r.localizationError(), r.reason());
             assertEquals(NavOutcome.ARRIVED, r.outcome(), p.name() + ": " + r.reason());
             assertTrue(r.localizationError() < 0.15, p.name() + " error " + r.localizationError());
             assertTrue(r.closestApproach() > 0.02, p.name() + " scraped a wall: " + r.closestApproach());
