@@ -1,0 +1,91 @@
+package kbh.cli;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import kbh.planner.KBPlanner;
+import kbh.scenario.HospitalScenario;
+import kbh.scenario.ScenarioResult;
+import kbh.scenario.ScenarioScript;
+import kbh.sim.SimBenchmark;
+import kbh.world.WorldModel;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
+import picocli.CommandLine.Model.CommandSpec;
+
+/** {@code kbh bench sim}: how much faster than real time the simulated world and a whole scenario run. */
+@Command(name = "sim", mixinStandardHelpOptions = true,
+        description = {"Real-time factor of the simulation on both bundled worlds, with and without the laser, "
+                + "while the Controller drives a tour of every place; and the wall time of a whole hospital scenario.",
+            "Writes sim.csv into --out."})
+public final class SimBenchCommand implements Callable<Integer> {
+    @Spec
+    CommandSpec spec;
+
+    @Option(names = "--seconds", defaultValue = "600", description = "Simulated seconds per run (default ${DEFAULT-VALUE}).")
+    double seconds;
+
+    @Option(names = "--runs", defaultValue = "3", description = "Timed runs per point, after one warm-up (default ${DEFAULT-VALUE}).")
+    int runs;
+
+    @Option(names = "--out", paramLabel = "DIR", defaultValue = ".", description = "Folder for sim.csv (default: here).")
+    Path out;
+
+    @Override
+    public Integer call() throws IOException, InterruptedException {
+        PrintWriter pw = spec.commandLine().getOut();
+        List<String> csv = new ArrayList<>(List.of("what,laser,sim_seconds,runs,median_wall_seconds,median_real_time_factor"));
+        pw.printf("%-32s %-6s %12s %12s %14s%n", "world / run", "laser", "simulated s", "median wall s", "x real time");
+        for (String name : List.of("hospital.world", "office.world")) {
+            WorldModel world = WorldModel.load(KbhHome.worlds().resolve(name));
+            for (boolean laser : new boolean[] {true, false}) {
+                SimBenchmark.run(world, Math.min(60, seconds), laser); // warm-up: let the JIT compile the hot paths
+                double[] wall = new double[runs];
+                double sim = 0;
+                for (int i = 0; i < runs; i++) {
+                    SimBenchmark.Result r = SimBenchmark.run(world, seconds, laser);
+                    wall[i] = r.wallSeconds();
+                    sim = r.simSeconds();
+                }
+                double med = median(wall);
+                pw.printf(Locale.ROOT, "%-32s %-6s %12.0f %12.3f %14.0f%n", name + " tour", laser ? "on" : "off", sim,
+                        med, sim / med);
+                csv.add(String.format(Locale.ROOT, "%s tour,%s,%.0f,%d,%.4f,%.1f", name, laser, sim, runs, med, sim / med));
+            }
+        }
+        KBPlanner kb = new KBPlanner(KbhHome.policyBase("hospital"), KBPlanner.DEFAULT_TIME_LIMIT);
+        ScenarioScript script = ScenarioScript.read(KbhHome.worlds().resolve("scenarios/hospital.scenario"));
+        Path world = KbhHome.worlds().resolve("hospital.world");
+        HospitalScenario.run(script, kb, world); // warm-up
+        double[] wall = new double[runs];
+        double sim = 0;
+        for (int i = 0; i < runs; i++) {
+            long t0 = System.nanoTime();
+            ScenarioResult r = HospitalScenario.run(script, kb, world);
+            wall[i] = (System.nanoTime() - t0) / 1e9;
+            sim = r.finalPose().time();
+        }
+        double med = median(wall);
+        pw.printf(Locale.ROOT, "%-32s %-6s %12.0f %12.3f %14.0f%n", "hospital scenario (whole run)", "on", sim, med,
+                sim / med);
+        csv.add(String.format(Locale.ROOT, "hospital scenario,true,%.0f,%d,%.4f,%.1f", sim, runs, med, sim / med));
+        Files.createDirectories(out);
+        Files.write(out.resolve("sim.csv"), csv);
+        pw.println("wrote " + out.resolve("sim.csv"));
+        pw.flush();
+        return ExitCodes.OK;
+    }
+
+    private static double median(double[] xs) {
+        double[] s = xs.clone();
+        Arrays.sort(s);
+        return s.length % 2 == 1 ? s[s.length / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2;
+    }
+}
