@@ -14,6 +14,7 @@ import kbh.sim.SimWorld;
 import kbh.world.Point2;
 import kbh.world.WorldModel;
 import kbh.world.WorldRenderer;
+import kbh.util.Json;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
@@ -119,31 +120,12 @@ public final class GotoCommand implements Callable<Integer> {
                         + "\"duration\":%.2f,\"clock\":\"%s\",\"pathLength\":%.3f,\"closestApproach\":%s,\"closestWall\":%s,"
                         + "\"closestPerson\":%s,\"finalPose\":{\"x\":%.4f,\"y\":%.4f,\"yaw\":%.4f},"
                         + "\"localizationError\":%.4f,\"reason\":%s}",
-                r.outcome(), quote(from), quote(to), r.startTime(), r.endTime(), r.duration(), clock(r.duration()),
+                r.outcome(), Json.string(from), Json.string(to), r.startTime(), r.endTime(), r.duration(), clock(r.duration()),
                 r.pathLength(), num(r.closestApproach()), num(sim.closestWall()), num(sim.closestPerson()),
-                f.x(), f.y(), f.yaw(), r.localizationError(), quote(r.reason()));
+                f.x(), f.y(), f.yaw(), r.localizationError(), Json.string(r.reason()));
     }
 
     private static String num(double d) {
         return Double.isFinite(d) ? String.format(Locale.ROOT, "%.3f", d) : "null";
-    }
-
-    static String quote(String s) {
-        StringBuilder b = new StringBuilder("\"");
-        for (char c : s.toCharArray()) {
-            switch (c) {
-                case '"' -> b.append("\\\"");
-                case '\\' -> b.append("\\\\");
-                case '\n' -> b.append("\\n");
-                default -> {
-                    if (c < 0x20) {
-                        b.append(String.format("\\u%04x", (int) c));
-                    } else {
-                        b.append(c);
-                    }
-                }
-            }
-        }
-        return b.append('"').toString();
     }
 }
