@@ -16,6 +16,7 @@
     <picocli.version>4.7.6</picocli.version>
     <slf4j.version>2.0.16</slf4j.version>
     <junit.version>5.10.2</junit.version>
+    <jline.version>3.26.3</jline.version>
   </properties>
 
   <dependencies>
@@ -35,6 +36,12 @@
       <groupId>info.picocli</groupId>
       <artifactId>picocli</artifactId>
       <version>${picocli.version}</version>
+    </dependency>
+    <dependency>
+      <!-- The HRI console's line editing, history, completion and printAbove (kbh console). -->
+      <groupId>org.jline</groupId>
+      <artifactId>jline</artifactId>
+      <version>${jline.version}</version>
     </dependency>
     <dependency>
       <groupId>org.slf4j</groupId>

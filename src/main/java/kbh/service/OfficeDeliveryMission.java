@@ -31,6 +31,8 @@ public final class OfficeDeliveryMission {
     private final WorldModel world;
     private final Timeline timeline;
     private final List<String> report = new ArrayList<>();
+    /** Where the robot is driving now, or null; read by the HRI console's progress line. */
+    private volatile Place target;
 
     /** Prepares a mission in the given world; policies are asked of kb. */
     public OfficeDeliveryMission(KBPlanner kb, Controller controller, WorldModel world, Timeline timeline) {
@@ -38,6 +40,11 @@ public final class OfficeDeliveryMission {
         this.controller = controller;
         this.world = world;
         this.timeline = timeline;
+    }
+
+    /** @return the place the robot is driving to now, or null (any thread) */
+    public Place target() {
+        return target;
     }
 
     /**
@@ -98,7 +105,9 @@ public final class OfficeDeliveryMission {
             left.clear();
         }
         timeline.add(now(), "leg", "Returning to the service start point " + startName);
+        target = start;
         NavResult back = controller.goTo(start);
+        target = null;
         timeline.add(now(), back.arrived() ? "back_at_start" : "nav_failed", back.arrived()
                 ? "Robot back at " + startName + "; reporting: " + delivered() + " delivered"
                 : "Could not return to " + startName + ": " + back.reason());
@@ -128,7 +137,9 @@ public final class OfficeDeliveryMission {
     private boolean visit(String placeName) {
         Place p = place(placeName);
         timeline.add(now(), "leg", "Going to " + p.label());
+        target = p;
         NavResult r = controller.goTo(p);
+        target = null;
         if (r.arrived()) {
             timeline.add(now(), "task", String.format(Locale.ROOT, "Arrived at %s, localized %.2f m from it",
                     p.label(), r.localizationError()));

@@ -183,6 +183,21 @@ public final class ExecutiveSupervisor {
         return controllerThread.activity();
     }
 
+    /** @return the place the robot is driving to now, or null when it is not driving */
+    public Place currentTarget() {
+        return controllerThread.target();
+    }
+
+    /** @return the Policy-Base's explanation of the plan in force, one line per step (runs on the planner thread) */
+    public CompletableFuture<List<String>> explain() {
+        return plannerThread.explain();
+    }
+
+    /** @return the Controller, for read-only use such as planning a path to show progress */
+    public Controller controller() {
+        return controller;
+    }
+
     /** @return the service being carried out, or null */
     public Service currentService() {
         return coordinator.current();

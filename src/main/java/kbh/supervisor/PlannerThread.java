@@ -66,6 +66,24 @@ final class PlannerThread extends Thread {
         return done;
     }
 
+    /**
+     * Asks the Policy-Base why the plan is as it is, on this thread, with the outstanding
+     * requests as the EDB (explain_plan:explain_plan/1).
+     */
+    CompletableFuture<List<String>> explain() {
+        CompletableFuture<List<String>> done = new CompletableFuture<>();
+        jobs.add(() -> {
+            try {
+                planner.setRequests(requests.outstanding());
+                var r = planner.kb().once("explain_plan:explain_plan(L)");
+                done.complete(r == null ? List.of() : kbh.planner.Terms.strings(r.get("L")));
+            } catch (RuntimeException e) {
+                done.completeExceptionally(e);
+            }
+        });
+        return done;
+    }
+
     void shutdown() {
         stopping = true;
         jobs.add(() -> { });

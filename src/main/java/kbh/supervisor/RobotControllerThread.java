@@ -40,6 +40,8 @@ final class RobotControllerThread extends Thread implements TaskExecutor {
     private volatile boolean stopping;
     private volatile String activity = "waiting for the Start Service command";
     private volatile IdleListener idleListener = () -> { };
+    /** Where the robot is driving now, or null; read by the HRI console's progress line. */
+    private volatile Place target;
     private boolean atStart = true;
     private int leg;
 
@@ -70,6 +72,10 @@ final class RobotControllerThread extends Thread implements TaskExecutor {
 
     String activity() {
         return activity;
+    }
+
+    Place target() {
+        return target;
     }
 
     void shutdown() {
@@ -117,7 +123,9 @@ final class RobotControllerThread extends Thread implements TaskExecutor {
 
     private void returnToStart() {
         activity = "returning to the start point " + start.name();
+        target = start;
         NavResult r = controller.goTo(start);
+        target = null;
         if (r.arrived()) {
             atStart = true;
             timeline.add(simMillis.getAsLong(), "back_at_start", "Robot back at its start point " + start.name()
@@ -138,7 +146,9 @@ final class RobotControllerThread extends Thread implements TaskExecutor {
         activity = "going to " + place.get().label() + " to " + task.purpose();
         timeline.add(simMillis.getAsLong(), "leg", "Target location #" + leg + " is " + place.get().label()
                 + " (" + place.get().id() + "): " + task.purpose());
+        target = place.get();
         NavResult r = controller.goTo(place.get());
+        target = null;
         if (r.outcome() == kbh.controller.NavOutcome.ABORTED) {
             return new TaskOutcome(false, true, "called off on the way to " + task.place());
         }

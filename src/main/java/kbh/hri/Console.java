@@ -1,0 +1,345 @@
+package kbh.hri;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import kbh.sim.RobotState;
+import kbh.supervisor.Timeline;
+import kbh.world.Place;
+import kbh.world.WorldModel;
+
+/**
+ * The text-mode HRI Panel (Fig. 5.3.4-6) with the Executive Supervisor
+ * front-end's buttons (Fig. 5.3.4-2) as commands: reads one command a line,
+ * answers every bad line with one sentence and carries on. The office and
+ * hospital consoles fill in what differs.
+ */
+public abstract class Console {
+    /** How often the progress line is refreshed on a terminal, and how often waits look again. */
+    private static final long TICK_MS = 250;
+    private static final long POLL_MS = 5;
+
+    protected final ConsoleIo io;
+    protected final WorldModel world;
+    /** The HRI Panel's "requested by": who is at the keyboard. */
+    protected volatile String user;
+
+    protected Console(ConsoleIo io, WorldModel world) {
+        this.io = io;
+        this.world = world;
+    }
+
+    // ---- what each scenario says
+
+    /** @return the greeting, naming the scenario */
+    protected abstract String banner();
+
+    /** @return the people who may log in: id to "nurse A. Mim" */
+    protected abstract Map<String, String> people();
+
+    /** @return e.g. "request SERVICE PATIENT FROM TO" */
+    protected abstract String requestUsage();
+
+    protected abstract void request(List<String> args);
+
+    protected abstract void schedule();
+
+    protected abstract void reschedule();
+
+    protected abstract void start();
+
+    /** Brakes the robot; thesis's Stop Service is the same with another reason. */
+    protected abstract void brake(String reason);
+
+    protected abstract void release();
+
+    protected abstract void cancel(long id);
+
+    protected abstract void why();
+
+    /** @return the lines of the status command */
+    protected abstract List<String> statusLines();
+
+    /** @return one short line for the terminal's status bar */
+    protected abstract String progress();
+
+    /** @return true when the robot is at its start with nothing left to do */
+    protected abstract boolean finished();
+
+    /** @return why waiting for the robot to finish would never end (not started, braked), or null */
+    protected abstract String waitBlocker();
+
+    /** @return simulated seconds since the simulation began */
+    protected abstract double simSeconds();
+
+    /** @return completions for an argument of a scenario command */
+    protected abstract List<String> candidates(String command, int argIndex);
+
+    /** Starts the robot's threads. */
+    protected abstract void activate();
+
+    /** Stops the robot's threads. */
+    protected abstract void shutdown();
+
+    // ---- the loop
+
+    /** Reads and carries out commands until quit or the end of input. */
+    public void run() {
+        io.setCompletion(this::complete);
+        activate();
+        Thread ticker = null;
+        if (io.interactive()) {
+            ticker = new Thread(this::tick, "hri-progress");
+            ticker.setDaemon(true);
+            ticker.start();
+        }
+        io.println(banner());
+        io.println("Type help for the commands; login USER first (people lists who may).");
+        try {
+            String text;
+            while ((text = io.readLine()) != null) {
+                ConsoleCommands.Parsed p = ConsoleCommands.parse(text);
+                if (p.error() != null) {
+                    io.println(p.error());
+                } else if (p.line() != null && !carryOut(p.line())) {
+                    break;
+                }
+            }
+        } finally {
+            if (ticker != null) {
+                ticker.interrupt();
+            }
+            shutdown();
+            io.println("[" + clock() + "] KBH console closed.");
+        }
+    }
+
+    /** @return false to leave the console */
+    private boolean carryOut(ConsoleCommands.Line l) {
+        List<String> a = l.args();
+        try {
+            switch (l.command()) {
+                case "quit" -> {
+                    return false;
+                }
+                case "help" -> help();
+                case "login" -> {
+                    if (a.size() != 1) {
+                        io.println("login needs one user id: login USER, e.g. login " + firstPerson()
+                                + " (people lists them)");
+                    } else {
+                        login(a.get(0));
+                    }
+                }
+                case "request" -> {
+                    if (mayAct("make a request")) {
+                        request(a);
+                    }
+                }
+                case "cancel" -> {
+                    Long id = a.size() == 1 ? number(a.get(0)) : null;
+                    if (id == null) {
+                        io.println("cancel needs the request's number: cancel ID, e.g. cancel 2 (status lists them)");
+                    } else if (mayAct("cancel a request")) {
+                        cancel(id);
+                    }
+                }
+                case "wait" -> waitFor(a);
+                default -> {
+                    if (!a.isEmpty()) {
+                        io.println(l.command() + " takes no arguments: say just " + l.command());
+                        return true;
+                    }
+                    noArgs(l.command());
+                }
+            }
+        } catch (RuntimeException e) {
+            // A fault below the console (planner, robot) must not end the session: say it and go on.
+            io.println("could not " + l.command() + ": " + e.getMessage());
+        }
+        return true;
+    }
+
+    private void noArgs(String command) {
+        switch (command) {
+            case "schedule" -> schedule();
+            case "reschedule" -> reschedule();
+            case "start" -> start();
+            case "stop" -> brake("Stop Service by " + who());
+            case "brake" -> brake("brake by " + who());
+            case "release" -> release();
+            case "status" -> statusLines().forEach(io::println);
+            case "people" -> people().forEach((id, d) -> io.println(String.format(Locale.ROOT, "  %-8s %s%s", id, d,
+                    id.equals(user) ? "  (logged in)" : "")));
+            case "places" -> places();
+            case "why" -> why();
+            default -> throw new IllegalStateException("no handler for " + command);
+        }
+    }
+
+    private void login(String id) {
+        for (String known : people().keySet()) {
+            if (known.equalsIgnoreCase(id)) {
+                user = known;
+                io.println("logged in as " + known + " (" + people().get(known) + ")");
+                return;
+            }
+        }
+        io.println("unknown user '" + id + "'; the person database has: " + String.join(", ", peopleList()));
+    }
+
+    /** @return true when someone is logged in; otherwise says how to log in */
+    private boolean mayAct(String what) {
+        if (user == null) {
+            io.println("nobody is logged in: say login USER before you " + what + ", e.g. login " + firstPerson()
+                    + " (people lists who may)");
+            return false;
+        }
+        return true;
+    }
+
+    private void waitFor(List<String> a) {
+        if (a.size() > 1 || (a.size() == 1 && number(a.get(0)) == null)) {
+            io.println("wait takes nothing or a number of simulated seconds: wait, or wait 30");
+            return;
+        }
+        if (a.size() == 1) {
+            double until = simSeconds() + number(a.get(0));
+            while (simSeconds() < until) {
+                pause();
+            }
+            io.println("[" + clock() + "] waited " + a.get(0) + " s");
+            return;
+        }
+        while (!finished()) {
+            String blocker = waitBlocker();
+            if (blocker != null) {
+                io.println(blocker);
+                return;
+            }
+            pause();
+        }
+        io.println("[" + clock() + "] the robot is idle at its start point, nothing outstanding");
+    }
+
+    private void help() {
+        io.println("Commands (short forms in brackets):");
+        line("login USER", "login", "who is making requests (the HRI Panel's \"requested by\")");
+        line(requestUsage(), "request", "ask the robot for a service");
+        line("schedule", "schedule", "let the KB Planner plan the requests (Schedule Service)");
+        line("reschedule", "reschedule", "plan again with new requests (Reschedule Service)");
+        line("start", "start", "the robot begins serving (Start Service)");
+        line("stop", "stop", "Stop Service: brake the robot where it is");
+        line("brake / release", "brake", "emergency brake on / off");
+        line("status", "status", "state, where the robot is, what it does, the plan");
+        line("people / places", "people", "who may log in / where the robot can go");
+        line("cancel ID", "cancel", "take a request out, wherever it stands");
+        line("why", "why", "the Policy-Base's explanation of the plan");
+        line("wait [N]", "wait", "until the robot is done, or N simulated seconds");
+        line("help / quit", "quit", "this list / leave (end of input also leaves)");
+        io.println("Places by name, number or label in quotes: femaleWard, 109, \"Female Ward\". Tab completes.");
+    }
+
+    private void line(String syntax, String command, String what) {
+        List<String> al = ConsoleCommands.aliases(command);
+        String shortForms = al.isEmpty() ? "" : " [" + String.join(", ", al.subList(0, Math.min(2, al.size()))) + "]";
+        io.println(String.format(Locale.ROOT, "  %-44s %s", syntax + shortForms, what));
+    }
+
+    private void places() {
+        for (Place p : world.places()) {
+            io.println(String.format(Locale.ROOT, "  %-22s %-5s %s", p.name(), p.id() >= 0 ? p.id() : "", p.label()));
+        }
+    }
+
+    private List<String> complete(String command, int argIndex) {
+        if (command.equals("login") && argIndex == 0) {
+            return new ArrayList<>(people().keySet());
+        }
+        return candidates(command, argIndex);
+    }
+
+    private void tick() {
+        while (!Thread.currentThread().isInterrupted()) {
+            try {
+                io.status("[" + clock() + "] " + progress() + (user == null ? "" : "   (" + user + ")"));
+                Thread.sleep(TICK_MS);
+            } catch (InterruptedException e) {
+                return;
+            } catch (RuntimeException e) {
+                // The progress line is a nicety; a failure to draw it must not disturb the session.
+            }
+        }
+    }
+
+    // ---- helpers for the scenarios
+
+    /** Prints a timeline event as it happens. */
+    protected void printEvent(Timeline.Event e) {
+        io.event("[" + e.clock() + "] " + e.text());
+    }
+
+    protected String who() {
+        return user == null ? "the console" : user;
+    }
+
+    protected String clock() {
+        return Timeline.clock(Math.round(simSeconds() * 1000));
+    }
+
+    /** @return "at Nurses Room" or "near Female Ward, (x, y)" */
+    protected String whereIs(RobotState r) {
+        Place best = null;
+        double bestD = Double.MAX_VALUE;
+        for (Place p : world.places()) {
+            double d = Math.hypot(p.x() - r.x(), p.y() - r.y());
+            if (d < bestD) {
+                bestD = d;
+                best = p;
+            }
+        }
+        String xy = String.format(Locale.ROOT, "(%.1f, %.1f)", r.x(), r.y());
+        if (best == null) {
+            return xy;
+        }
+        return (bestD < 0.5 ? "at " : "near ") + best.label() + " " + xy;
+    }
+
+    /** @return the person list for messages: "d01 (doctor A. Matin)" */
+    protected List<String> peopleList() {
+        List<String> out = new ArrayList<>();
+        people().forEach((id, d) -> out.add(id + " (" + d + ")"));
+        return out;
+    }
+
+    /** @return the place list for messages: "nursesRoom (101)" */
+    protected String placeList() {
+        List<String> out = new ArrayList<>();
+        for (Place p : world.places()) {
+            out.add(p.describe());
+        }
+        return String.join(", ", out);
+    }
+
+    private String firstPerson() {
+        return people().keySet().stream().findFirst().orElse("USER");
+    }
+
+    protected static Long number(String s) {
+        try {
+            return Long.parseLong(s.trim());
+        } catch (NumberFormatException e) {
+            return null;
+        }
+    }
+
+    private static void pause() {
+        try {
+            Thread.sleep(POLL_MS);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new IllegalStateException("interrupted while waiting");
+        }
+    }
+}

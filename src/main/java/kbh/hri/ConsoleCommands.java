@@ -1,0 +1,161 @@
+package kbh.hri;
+
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+
+/**
+ * The HRI Panel's command language: splits a typed line into a command and its
+ * arguments (quotes group words, as in "Female Ward") and maps the short
+ * aliases a nurse or secretary would guess onto the command names.
+ */
+public final class ConsoleCommands {
+    /** A parsed line: the canonical command and its arguments. */
+    public record Line(String command, List<String> args) {
+    }
+
+    /** The outcome of parsing: a line, or one sentence saying what is wrong. */
+    public record Parsed(Line line, String error) {
+        static Parsed ok(Line l) {
+            return new Parsed(l, null);
+        }
+
+        static Parsed bad(String why) {
+            return new Parsed(null, why);
+        }
+    }
+
+    private static final Map<String, List<String>> ALIASES = new LinkedHashMap<>();
+
+    static {
+        ALIASES.put("login", List.of("l", "user", "iam"));
+        ALIASES.put("request", List.of("r", "req", "add"));
+        ALIASES.put("schedule", List.of("sched", "plan"));
+        ALIASES.put("reschedule", List.of("resched", "replan"));
+        ALIASES.put("start", List.of("go", "run"));
+        ALIASES.put("stop", List.of("halt"));
+        ALIASES.put("brake", List.of("b"));
+        ALIASES.put("release", List.of("rel", "resume", "continue"));
+        ALIASES.put("status", List.of("st", "s", "where"));
+        ALIASES.put("people", List.of("users", "persons", "who"));
+        ALIASES.put("places", List.of("rooms", "locations", "pl"));
+        ALIASES.put("cancel", List.of("c", "del", "delete"));
+        ALIASES.put("why", List.of("explain", "y"));
+        ALIASES.put("wait", List.of("w"));
+        ALIASES.put("help", List.of("h", "?"));
+        ALIASES.put("quit", List.of("exit", "q", "bye"));
+    }
+
+    /** The command names, in the order help lists them. */
+    public static final List<String> NAMES = List.copyOf(ALIASES.keySet());
+
+    private ConsoleCommands() {
+    }
+
+    /** @return the canonical name of a command or alias, or null when it is none */
+    public static String canonical(String word) {
+        String w = word.toLowerCase(Locale.ROOT);
+        for (Map.Entry<String, List<String>> e : ALIASES.entrySet()) {
+            if (e.getKey().equals(w) || e.getValue().contains(w)) {
+                return e.getKey();
+            }
+        }
+        return null;
+    }
+
+    /** @return the aliases of a command */
+    public static List<String> aliases(String command) {
+        return ALIASES.getOrDefault(command, List.of());
+    }
+
+    /** @return the parsed line; a blank line parses to null line and null error */
+    public static Parsed parse(String text) {
+        List<String> words = new ArrayList<>();
+        String error = split(text, words);
+        if (error != null) {
+            return Parsed.bad(error);
+        }
+        if (words.isEmpty()) {
+            return new Parsed(null, null);
+        }
+        String name = canonical(words.get(0));
+        if (name == null) {
+            String guess = closest(words.get(0));
+            return Parsed.bad("unknown command '" + words.get(0) + "'"
+                    + (guess != null ? "; did you mean " + guess + "?" : "")
+                    + " Commands: " + String.join(", ", NAMES) + " (help explains them)");
+        }
+        return Parsed.ok(new Line(name, List.copyOf(words.subList(1, words.size()))));
+    }
+
+    /** Splits on blanks; "..." or '...' keep a phrase in one word. @return an error, or null */
+    private static String split(String text, List<String> out) {
+        StringBuilder cur = new StringBuilder();
+        char quote = 0;
+        boolean inWord = false;
+        for (char ch : text.toCharArray()) {
+            if (quote != 0) {
+                if (ch == quote) {
+                    quote = 0;
+                } else {
+                    cur.append(ch);
+                }
+            } else if (ch == '"' || ch == '\'') {
+                quote = ch;
+                inWord = true;
+            } else if (Character.isWhitespace(ch)) {
+                if (inWord) {
+                    out.add(cur.toString());
+                    cur.setLength(0);
+                    inWord = false;
+                }
+            } else {
+                cur.append(ch);
+                inWord = true;
+            }
+        }
+        if (quote != 0) {
+            return "a quote is not closed: write a name with spaces as \"Female Ward\"";
+        }
+        if (inWord) {
+            out.add(cur.toString());
+        }
+        return null;
+    }
+
+    /** @return the command name nearest to a mistyped word (edit distance 2 or less), or null */
+    static String closest(String word) {
+        String w = word.toLowerCase(Locale.ROOT);
+        String best = null;
+        int bestD = 3;
+        for (String n : NAMES) {
+            int d = distance(w, n);
+            if (d < bestD) {
+                bestD = d;
+                best = n;
+            }
+        }
+        return best;
+    }
+
+    private static int distance(String a, String b) {
+        int[] prev = new int[b.length() + 1];
+        int[] cur = new int[b.length() + 1];
+        for (int j = 0; j <= b.length(); j++) {
+            prev[j] = j;
+        }
+        for (int i = 1; i <= a.length(); i++) {
+            cur[0] = i;
+            for (int j = 1; j <= b.length(); j++) {
+                int sub = prev[j - 1] + (a.charAt(i - 1) == b.charAt(j - 1) ? 0 : 1);
+                cur[j] = Math.min(sub, Math.min(prev[j] + 1, cur[j - 1] + 1));
+            }
+            int[] t = prev;
+            prev = cur;
+            cur = t;
+        }
+        return prev[b.length()];
+    }
+}

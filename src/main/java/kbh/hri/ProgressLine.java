@@ -1,0 +1,74 @@
+package kbh.hri;
+
+import java.util.List;
+import java.util.Locale;
+import java.util.Optional;
+import kbh.controller.Controller;
+import kbh.controller.PathPlanner;
+import kbh.sim.RobotState;
+import kbh.world.Place;
+import kbh.world.Point2;
+
+/**
+ * The HRI Panel's progress line: "going to Female Ward, 62 %", the share of
+ * the path to the current target already driven, from the path still to go.
+ */
+public final class ProgressLine {
+    /**
+     * Its own planner on the Controller's map: the Controller's planner belongs to the robot
+     * controller thread (it keeps per-plan state), the grid itself is read-only.
+     */
+    private final PathPlanner planner;
+    private Place target;
+    private double total;
+
+    public ProgressLine(Controller controller) {
+        this.planner = new PathPlanner(controller.planner().grid());
+    }
+
+    /**
+     * @param target where the robot is driving, or null
+     * @param robot the robot's pose now
+     * @return the percentage of the way done (0..100), or -1 when the robot is not driving
+     */
+    public synchronized int percent(Place target, RobotState robot) {
+        if (target == null) {
+            this.target = null;
+            return -1;
+        }
+        double left = remaining(target, robot);
+        if (!target.equals(this.target)) {
+            // A new leg: the distance to go now is the whole leg.
+            this.target = target;
+            total = Math.max(left, 1e-6);
+        }
+        total = Math.max(total, left);
+        return (int) Math.round(Math.max(0, Math.min(100, 100 * (1 - left / total))));
+    }
+
+    /** @return "going to Female Ward, 62 %", or the activity when the robot is not driving */
+    public String describe(Place target, RobotState robot, String activity) {
+        int p = percent(target, robot);
+        if (p < 0) {
+            return activity;
+        }
+        String verb = activity != null && activity.startsWith("returning") ? "returning to " : "going to ";
+        return String.format(Locale.ROOT, "%s%s, %d %%", verb, target.label() != null ? target.label() : target.name(), p);
+    }
+
+    private double remaining(Place target, RobotState robot) {
+        Optional<List<Point2>> path = planner.plan(robot.x(), robot.y(), target.x(), target.y());
+        if (path.isEmpty()) {
+            return Math.hypot(target.x() - robot.x(), target.y() - robot.y());
+        }
+        double d = 0;
+        double x = robot.x();
+        double y = robot.y();
+        for (Point2 p : path.get()) {
+            d += Math.hypot(p.x() - x, p.y() - y);
+            x = p.x();
+            y = p.y();
+        }
+        return d;
+    }
+}
