@@ -53,6 +53,7 @@ public final class HospitalConsole extends Console {
             if (e.kind().equals("leg")) {
                 idleAtStart = false;
             }
+            progress.eventAt(e.kind(), es.robot());
             printEvent(e);
         });
         es.onIdleAtStart(() -> idleAtStart = true);

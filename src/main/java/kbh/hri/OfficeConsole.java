@@ -55,7 +55,10 @@ public final class OfficeConsole extends Console {
         var s = kb.once("delivery_execution_policy:service_start_point(S)");
         this.startPoint = s == null ? "the start point" : Terms.text(s.get("S"));
         planner.setObjects(List.of()); // the secretary's objects, not the sample facts, are the dynamic EDB
-        timeline.onEvent(this::printEvent);
+        timeline.onEvent(e -> {
+            progress.eventAt(e.kind(), controller.sim().robotState());
+            printEvent(e);
+        });
     }
 
     @Override

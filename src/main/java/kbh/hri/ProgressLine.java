@@ -21,9 +21,21 @@ public final class ProgressLine {
     private final PathPlanner planner;
     private Place target;
     private double total;
+    /** The robot's pose at the latest event that begins a leg. */
+    private RobotState legStart;
+    /** Events after which the robot sets off: a new target, or (hospital) the way back to the start. */
+    private static final java.util.Set<String> LEG_EVENTS = java.util.Set.of("leg", "service_completed",
+            "service_failed", "cancelled");
 
     public ProgressLine(Controller controller) {
         this.planner = new PathPlanner(controller.planner().grid());
+    }
+
+    /** Notes where the robot stands when an event that begins a leg happens (on the thread that adds it). */
+    public synchronized void eventAt(String kind, RobotState robot) {
+        if (LEG_EVENTS.contains(kind)) {
+            legStart = robot;
+        }
     }
 
     /**
@@ -38,9 +50,9 @@ public final class ProgressLine {
         }
         double left = remaining(target, robot);
         if (!target.equals(this.target)) {
-            // A new leg: the distance to go now is the whole leg.
+            // A new leg: its length is the path from where the robot stood when it began.
             this.target = target;
-            total = Math.max(left, 1e-6);
+            total = Math.max(legStart == null ? left : remaining(target, legStart), 1e-6);
         }
         total = Math.max(total, left);
         return (int) Math.round(Math.max(0, Math.min(100, 100 * (1 - left / total))));
