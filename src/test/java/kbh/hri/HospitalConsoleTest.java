@@ -1,0 +1,105 @@
+package kbh.hri;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.List;
+import org.junit.jupiter.api.Test;
+
+/** The hospital HRI console typed by hand: the scenario of section 5.3.4, and every kind of bad line. */
+class HospitalConsoleTest {
+    private static final String FAST = "200";
+
+    @Test
+    void thesisScenarioTypedByHandServesNurseThenDoctorThenPatient() {
+        ConsoleRun r = ConsoleRun.run(String.join("\n",
+                "login p02",
+                "request info p03 femaleWard maleWard",
+                "login n01",
+                "request medicine p02 nursesRoom femaleWard",
+                "schedule",
+                "start",
+                // As in the thesis, the doctor asks while the medicine is on its way to the Female Ward
+                // (the robot leaves the Nurses Room at about 13 s); asked earlier, at the Nurses Room,
+                // the doctor's request would interrupt service 1 at that task boundary.
+                "wait 30",
+                "login d01",
+                "request guide p03 doctorsRoom vipCabin",
+                "reschedule",
+                "wait",
+                "status",
+                "quit"), "--speed", FAST);
+        assertEquals(0, r.exitCode, r.output);
+        int plan = r.indexOf("Service plan generated: request 2 (nurse A. Mim", 0);
+        int s1 = r.indexOf("request 2 (service #1", plan);
+        int doctor = r.indexOf("Service request 3 of doctor A. Matin received", s1);
+        int s1Done = r.indexOf("Service #1 completed", doctor);
+        int s2 = r.indexOf("request 3 (service #2", s1Done);
+        int s2Done = r.indexOf("Service #2 completed", s2);
+        int s3 = r.indexOf("request 1 (service #3", s2Done);
+        int s3Done = r.indexOf("Service #3 completed", s3);
+        r.indexOf("Robot back at its start point nursesRoom", s3Done);
+        // After the Female Ward the robot goes to the Doctors Room, not on to the Male Ward.
+        assertTrue(r.lines.get(r.indexOf("Target location #3", s1)).contains("Doctors Room"), r.output);
+        List<String> status = r.answerTo("status");
+        for (int id = 1; id <= 3; id++) {
+            String prefix = "  request " + id + " ";
+            assertTrue(status.stream().anyMatch(l -> l.startsWith(prefix) && l.endsWith(": completed")),
+                    "request " + id + " completed:\n" + String.join("\n", status));
+        }
+    }
+
+    @Test
+    void everyBadLineGetsOneLineAndTheConsoleCarriesOn() {
+        List<String> bad = List.of(
+                "request guide p03 doctorsRoom vipCabin",      // nobody logged in
+                "cancel 1",                                      // nobody logged in
+                "login",                                         // no user
+                "login zz9",                                     // unknown user
+                "dance",                                         // unknown command
+                "shedule",                                       // typo
+                "schedule now",                                  // extra argument
+                "wait soon",                                     // not a number
+                "cancel one",                                    // not a number
+                "request \"Female Ward",                         // unclosed quote
+                "MARK_LOGIN",
+                "request guide p03 doctorsRoom",                 // missing TO
+                "request guide p03 doctorsRoom vipCabin now",    // extra field
+                "request dance p03 doctorsRoom vipCabin",        // unknown service
+                "request guide p99 doctorsRoom vipCabin",        // unknown patient
+                "request guide d01 doctorsRoom vipCabin",        // not a patient
+                "request guide p03 kitchen vipCabin",            // unknown place
+                "request guide p03 doctorsRoom \"VIP Room\"",    // unknown place label
+                "cancel 42",                                     // no such request
+                "release",                                       // not braked
+                "wait");                                         // outstanding, but not started
+        StringBuilder script = new StringBuilder();
+        for (String b : bad) {
+            if (b.equals("MARK_LOGIN")) {
+                script.append("login d01\nrequest guide p03 doctorsRoom \"VIP Cabin\"\n");
+            } else {
+                script.append(b).append('\n');
+            }
+        }
+        script.append("request medicine p02 101 \"Female Ward\"\nschedule\nstatus\n");
+        ConsoleRun r = ConsoleRun.run(script.toString(), "--speed", FAST);
+        assertEquals(0, r.exitCode, r.output);
+        for (String b : bad) {
+            if (b.equals("MARK_LOGIN")) {
+                continue;
+            }
+            List<String> answer = r.answerTo(b);
+            assertEquals(1, answer.size(), "one line for '" + b + "', got " + answer);
+        }
+        assertTrue(r.answerTo("request guide p03 doctorsRoom").get(0).contains("has no TO"), r.output);
+        assertTrue(r.answerTo("shedule").get(0).contains("did you mean schedule?"), r.output);
+        assertTrue(r.answerTo("login zz9").get(0).contains("n01 (nurse A. Mim"), r.output);
+        assertTrue(r.answerTo("request guide p03 kitchen vipCabin").get(0).contains("femaleWard (109)"), r.output);
+        assertTrue(r.answerTo("request guide p03 doctorsRoom vipCabin").get(0).startsWith("nobody is logged in"));
+        // The request accepted before the bad lines, and the one after them, are both planned.
+        String plan = r.answerTo("schedule").get(0);
+        assertTrue(plan.contains("request 1 (doctor A. Matin: guidePatient doctorsRoom -> vipCabin)"), plan);
+        assertTrue(plan.contains("request 2 (doctor A. Matin: deliverMedicine nursesRoom -> femaleWard)"), plan);
+        assertTrue(r.answerTo("status").stream().filter(l -> l.endsWith(": outstanding")).count() == 2, r.output);
+    }
+}
