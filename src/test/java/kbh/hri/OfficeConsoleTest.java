@@ -1,0 +1,72 @@
+package kbh.hri;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+
+/** The office HRI console typed by hand: case 3 of section 5.2.4, and the office's bad lines. */
+class OfficeConsoleTest {
+    private static final String FAST = "200";
+
+    @Test
+    void case3TypedByHandDeliversInThePlannedOrder() {
+        ConsoleRun r = ConsoleRun.run(String.join("\n",
+                "login secretary",
+                "request Notes smith regular",
+                "request Notes ali urgent",
+                "request Mail kim urgent",
+                "request Fax lee confidential",
+                "request Fax park regular",
+                "request Mail lee confidential",
+                "schedule",
+                "why",
+                "start",
+                "wait",
+                "status"), "--world", "office", "--speed", FAST);
+        assertEquals(0, r.exitCode, r.output);
+        List<String> plan = r.answerTo("schedule");
+        assertTrue(plan.contains("  Persons: [lee,ali,kim,park,smith]"), r.output);
+        assertTrue(plan.contains("  Locations: [8408,8406,8410]"), r.output);
+        assertTrue(r.answerTo("why").get(0).contains("confidential receiver"), r.output);
+        // Room 8408 holds lee (confidential, first) and kim (urgent): one visit serves both.
+        List<String> delivered = new ArrayList<>();
+        for (String l : r.lines) {
+            int at = l.indexOf(") to ");
+            if (l.contains("] Delivered object") && at > 0) {
+                delivered.add(l.substring(at + 5));
+            }
+        }
+        assertEquals(List.of("lee", "lee", "kim", "ali", "park", "smith"), delivered, r.output);
+        r.indexOf("Robot back at secretaryDesk; reporting: 6 delivered", 0);
+        assertTrue(r.answerTo("status").get(0).contains("AT THE DESK"), r.output);
+    }
+
+    @Test
+    void badLinesGetOneLineAndAWaitingObjectIsStillPlanned() {
+        List<String> bad = List.of(
+                "login mrx",                           // unknown person
+                "request Notes",                       // no receiver
+                "request Notes nobody",                // unknown receiver
+                "request Notes kim secret",            // unknown flag
+                "cancel 9",                            // no such object
+                "wait",                                // objects wait, robot not out
+                "release",                             // not braked
+                "frobnicate");                         // unknown command
+        String script = "request Notes smith\nlogin secretary\nrequest Mail kim urgent\n" + String.join("\n", bad)
+                + "\nschedule\nstatus\n";
+        ConsoleRun r = ConsoleRun.run(script, "--world", "office", "--speed", FAST);
+        assertEquals(0, r.exitCode, r.output);
+        assertEquals(1, r.answerTo("request Notes smith").size(), r.output);
+        assertTrue(r.answerTo("request Notes smith").get(0).startsWith("nobody is logged in"), r.output);
+        for (String b : bad) {
+            assertEquals(1, r.answerTo(b).size(), "one line for '" + b + "': " + r.answerTo(b));
+        }
+        assertTrue(r.answerTo("request Notes nobody").get(0).contains("kim (B. Kim)"), r.output);
+        // The bad login left the secretary logged in, and her object is planned.
+        assertTrue(r.answerTo("schedule").contains("  Persons: [kim]"), r.output);
+        assertTrue(r.answerTo("status").get(0).contains("logged in: secretary"), r.output);
+    }
+}
