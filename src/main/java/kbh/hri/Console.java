@@ -76,6 +76,9 @@ public abstract class Console {
     /** @return completions for an argument of a scenario command */
     protected abstract List<String> candidates(String command, int argIndex);
 
+    /** @return one line naming what is left undone when the console closes, or null */
+    protected abstract String leftUndone();
+
     /** Starts the robot's threads. */
     protected abstract void activate();
 
@@ -87,6 +90,8 @@ public abstract class Console {
     /** Reads and carries out commands until quit or the end of input. */
     public void run() {
         io.setCompletion(this::complete);
+        io.println(banner());
+        // Activate after the greeting, so that the first event appears under it.
         activate();
         Thread ticker = null;
         if (io.interactive()) {
@@ -94,7 +99,6 @@ public abstract class Console {
             ticker.setDaemon(true);
             ticker.start();
         }
-        io.println(banner());
         io.println("Type help for the commands; login USER first (people lists who may).");
         try {
             String text;
@@ -109,6 +113,10 @@ public abstract class Console {
         } finally {
             if (ticker != null) {
                 ticker.interrupt();
+            }
+            String left = leftUndone();
+            if (left != null) {
+                io.println(left);
             }
             shutdown();
             io.println("[" + clock() + "] KBH console closed.");

@@ -84,7 +84,7 @@ public final class ConsoleCommands {
         if (name == null) {
             String guess = closest(words.get(0));
             return Parsed.bad("unknown command '" + words.get(0) + "'"
-                    + (guess != null ? "; did you mean " + guess + "?" : "")
+                    + (guess != null ? "; did you mean " + guess + "?" : ".")
                     + " Commands: " + String.join(", ", NAMES) + " (help explains them)");
         }
         return Parsed.ok(new Line(name, List.copyOf(words.subList(1, words.size()))));

@@ -158,7 +158,7 @@ public final class HospitalConsole extends Console {
 
     @Override
     protected void release() {
-        if (!es.release("released by " + who()).join()) {
+        if (!es.release("asked by " + who()).join()) {
             io.println("the robot is not braked");
         }
     }
@@ -200,7 +200,15 @@ public final class HospitalConsole extends Console {
 
     @Override
     protected String progress() {
-        return progress.describe(es.currentTarget(), es.robot(), es.activity());
+        String p = progress.describe(es.currentTarget(), es.robot(), es.activity());
+        return es.state() == SupervisorState.BRAKED ? "BRAKED (say release): " + p : p;
+    }
+
+    @Override
+    protected String leftUndone() {
+        List<ServiceRequest> left = es.requests().outstanding();
+        return left.isEmpty() ? null : "leaving with " + left.size() + " request(s) not served: "
+                + String.join(", ", left.stream().map(q -> "request " + q.id() + " (" + q.service() + ")").toList());
     }
 
     @Override

@@ -199,7 +199,7 @@ public final class OfficeConsole extends Console {
             return;
         }
         controller.release();
-        timeline.add(now(), "released", "Brake released by " + who());
+        timeline.add(now(), "released", "Brake released: asked by " + who());
     }
 
     @Override
@@ -252,11 +252,23 @@ public final class OfficeConsole extends Console {
     @Override
     protected String progress() {
         OfficeDeliveryMission m = mission;
+        String braked = controller.isEmergencyStopped() ? "BRAKED (say release): " : "";
         if (m == null) {
-            return "at " + startPoint + ", waiting for requests";
+            return braked + "at " + startPoint + ", waiting for requests";
         }
         String activity = m.target() != null && m.target().name().equals(startPoint) ? "returning" : "delivering";
-        return progress.describe(m.target(), controller.sim().robotState(), activity);
+        return braked + progress.describe(m.target(), controller.sim().robotState(), activity);
+    }
+
+    @Override
+    protected String leftUndone() {
+        int out = round.size();
+        if (out == 0 && waiting.isEmpty()) {
+            return null;
+        }
+        return "leaving with " + (out > 0 ? out + " object(s) on a round under way" : "")
+                + (out > 0 && !waiting.isEmpty() ? " and " : "")
+                + (waiting.isEmpty() ? "" : waiting.size() + " object(s) never sent");
     }
 
     @Override
