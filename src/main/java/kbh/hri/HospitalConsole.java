@@ -108,6 +108,15 @@ public final class HospitalConsole extends Console {
                 return;
             }
         }
+        for (ServiceRequest q : es.requests().outstanding()) {
+            // Pressing Done twice on the thesis's panel would queue the same service twice; say so instead.
+            if (q.service().equals(service) && q.requestedBy().equals(user) && q.requestedFor().equals(patient.id())
+                    && q.from().equals(from.get().name()) && q.to().equals(to.get().name())) {
+                io.println("you asked for this already: it is request " + q.id() + ", still outstanding"
+                        + " (cancel " + q.id() + " withdraws it)");
+                return;
+            }
+        }
         Ack ack = es.submit(new RequestForm(user, service, patient.id(), from.get().name(), to.get().name())).join();
         if (ack.accepted()) {
             io.println("request " + ack.requestId() + " accepted: " + service + " for " + patient.id() + " from "

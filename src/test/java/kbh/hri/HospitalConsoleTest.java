@@ -70,6 +70,7 @@ class HospitalConsoleTest {
                 "request guide d01 doctorsRoom vipCabin",        // not a patient
                 "request guide p03 kitchen vipCabin",            // unknown place
                 "request guide p03 doctorsRoom \"VIP Room\"",    // unknown place label
+                "request guide p03 102 vipCabin",                // the same as request 1
                 "cancel 42",                                     // no such request
                 "release",                                       // not braked
                 "wait");                                         // outstanding, but not started
@@ -92,6 +93,7 @@ class HospitalConsoleTest {
             assertEquals(1, answer.size(), "one line for '" + b + "', got " + answer);
         }
         assertTrue(r.answerTo("request guide p03 doctorsRoom").get(0).contains("has no TO"), r.output);
+        assertTrue(r.answerTo("request guide p03 102 vipCabin").get(0).contains("it is request 1"), r.output);
         assertTrue(r.answerTo("shedule").get(0).contains("did you mean schedule?"), r.output);
         assertTrue(r.answerTo("login zz9").get(0).contains("n01 (nurse A. Mim"), r.output);
         assertTrue(r.answerTo("request guide p03 kitchen vipCabin").get(0).contains("femaleWard (109)"), r.output);
