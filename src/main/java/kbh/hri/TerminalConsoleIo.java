@@ -43,6 +43,10 @@ public final class TerminalConsoleIo implements ConsoleIo {
             s = null;
         }
         this.statusBar = s;
+        if (s != null) {
+            // Reserve the bottom line before anything is printed; drawn later, it overwrote the first prompt.
+            s.update(List.of(new AttributedString("")));
+        }
     }
 
     /** @return a terminal console, or null when the system terminal is a dumb one (use plain lines then) */
