@@ -208,6 +208,7 @@ public abstract class Console {
     }
 
     private void waitFor(List<String> a) {
+        Thread.interrupted(); // a Ctrl-C pressed before this wait must not end it
         if (a.size() > 1 || (a.size() == 1 && number(a.get(0)) == null)) {
             io.println("wait takes nothing or a number of simulated seconds: wait, or wait 30");
             return;
@@ -215,7 +216,9 @@ public abstract class Console {
         if (a.size() == 1) {
             double until = simSeconds() + number(a.get(0));
             while (simSeconds() < until) {
-                pause();
+                if (!pause()) {
+                    return;
+                }
             }
             io.println("[" + clock() + "] waited " + a.get(0) + " s");
             return;
@@ -226,7 +229,9 @@ public abstract class Console {
                 io.println(blocker);
                 return;
             }
-            pause();
+            if (!pause()) {
+                return;
+            }
         }
         io.println("[" + clock() + "] the robot is idle at its start point, nothing outstanding");
     }
@@ -342,12 +347,14 @@ public abstract class Console {
         }
     }
 
-    private static void pause() {
+    /** @return false when the person stopped the wait (Ctrl-C on a terminal interrupts the console thread) */
+    private boolean pause() {
         try {
             Thread.sleep(POLL_MS);
+            return true;
         } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-            throw new IllegalStateException("interrupted while waiting");
+            io.println("[" + clock() + "] wait stopped; the robot carries on");
+            return false;
         }
     }
 }

@@ -31,6 +31,9 @@ public final class TerminalConsoleIo implements ConsoleIo {
 
     private TerminalConsoleIo(Terminal terminal) {
         this.terminal = terminal;
+        // Ctrl-C outside line editing (during wait) stops the wait instead of killing the robot mid-task.
+        Thread console = Thread.currentThread();
+        terminal.handle(Terminal.Signal.INT, sig -> console.interrupt());
         this.reader = LineReaderBuilder.builder().terminal(terminal).appName("kbh")
                 .completer(new WordCompleter())
                 .variable(LineReader.HISTORY_FILE, Path.of(System.getProperty("user.home"), ".kbh_history"))
