@@ -24,7 +24,16 @@ public final class Kbh {
     /** @param args the command line */
     public static void main(String[] args) {
         System.setProperty("java.awt.headless", "true");
-        System.exit(commandLine().execute(args));
+        int code;
+        try {
+            code = commandLine().execute(args);
+        } catch (LinkageError e) {
+            // picocli passes Errors through; a missing jpl.jar shows up here as NoClassDefFoundError.
+            System.err.println("kbh: SWI-Prolog's Java interface (JPL) is missing (" + e.getMessage()
+                    + "). Install it: apt-get install swi-prolog-nox swi-prolog-java (or run ./kbh, which does)");
+            code = ExitCodes.ENVIRONMENT;
+        }
+        System.exit(code);
     }
 
     /** @return the configured command line, with KBH's error handling (used by tests too) */

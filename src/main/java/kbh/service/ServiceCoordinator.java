@@ -54,17 +54,20 @@ public final class ServiceCoordinator {
             }
             return false;
         }
-        Service s = services.computeIfAbsent(order.get(0), id -> Services.of(plans.request(id)));
+        Service s;
+        synchronized (this) {
+            s = services.computeIfAbsent(order.get(0), id -> Services.of(plans.request(id)));
+        }
         switchTo(s);
         ChangeLocation task = s.currentTask();
         TaskOutcome outcome = executor.changeLocation(task);
-        if (outcome.aborted()) {
+        if (outcome.aborted() || isForgotten(s)) {
             // Called off, not failed: a cancel already took the request out, a shut-down leaves it outstanding.
             clearCurrent();
             return true;
         }
         if (!outcome.arrived()) {
-            services.remove(s.requestId());
+            forget(s.requestId());
             timeline.add(simMillis.getAsLong(), "service_failed", "Service #" + number(s) + " failed: " + outcome.detail());
             plans.failed(s.requestId(), outcome.detail());
             clearCurrent();
@@ -73,7 +76,7 @@ public final class ServiceCoordinator {
         s.taskDone();
         timeline.add(simMillis.getAsLong(), "task", "At " + task.place() + ": " + task.purpose());
         if (s.isFinished()) {
-            services.remove(s.requestId());
+            forget(s.requestId());
             timeline.add(simMillis.getAsLong(), "service_completed", "Service #" + number(s) + " completed");
             plans.completed(s.requestId());
             clearCurrent();
@@ -87,6 +90,10 @@ public final class ServiceCoordinator {
         if (current != null && current.requestId() == requestId) {
             current = null;
         }
+    }
+
+    private synchronized boolean isForgotten(Service s) {
+        return services.get(s.requestId()) != s;
     }
 
     private synchronized void clearCurrent() {

@@ -1,8 +1,6 @@
 package kbh.supervisor;
 
-import java.util.concurrent.BlockingQueue;
 import java.util.concurrent.CompletableFuture;
-import java.util.concurrent.LinkedBlockingQueue;
 import java.util.function.LongSupplier;
 
 /**
@@ -13,20 +11,17 @@ import java.util.function.LongSupplier;
  * avoidance with walking people is the Controller's own local control;
  * this thread serves explicit stops, faults and shut-down.
  */
-final class EmergencyBrakeThread extends Thread {
-    private record Command(boolean brake, String reason, CompletableFuture<Boolean> done) {
+final class EmergencyBrakeThread extends InboxThread<EmergencyBrakeThread.Command> {
+    record Command(boolean brake, String reason, CompletableFuture<Boolean> done) {
     }
 
-    private final BlockingQueue<Command> commands = new LinkedBlockingQueue<>();
     private final BehaviorCoordinator behaviors;
     private final StateMachine states;
     private final Timeline timeline;
     private final LongSupplier simMillis;
-    private volatile boolean stopping;
 
     EmergencyBrakeThread(BehaviorCoordinator behaviors, StateMachine states, Timeline timeline, LongSupplier simMillis) {
         super("emergency-brake");
-        setDaemon(true);
         this.behaviors = behaviors;
         this.states = states;
         this.timeline = timeline;
@@ -36,14 +31,14 @@ final class EmergencyBrakeThread extends Thread {
     /** @return completes true when braked, false when the supervisor was not in service */
     CompletableFuture<Boolean> brake(String reason) {
         CompletableFuture<Boolean> done = new CompletableFuture<>();
-        commands.add(new Command(true, reason, done));
+        post(new Command(true, reason, done));
         return done;
     }
 
     /** @return completes true when released, false when it was not braked */
     CompletableFuture<Boolean> release(String reason) {
         CompletableFuture<Boolean> done = new CompletableFuture<>();
-        commands.add(new Command(false, reason, done));
+        post(new Command(false, reason, done));
         return done;
     }
 
@@ -52,37 +47,24 @@ final class EmergencyBrakeThread extends Thread {
         behaviors.emergencyStop();
     }
 
-    void shutdown() {
-        stopping = true;
-        interrupt();
-    }
-
     @Override
-    public void run() {
-        while (!stopping) {
-            Command c;
-            try {
-                c = commands.take();
-            } catch (InterruptedException e) {
-                return;
+    protected void handle(Command c) {
+        if (c.brake()) {
+            behaviors.emergencyStop();
+            boolean moved = states.state() == SupervisorState.IN_SERVICE;
+            if (moved) {
+                states.brake();
+                timeline.add(simMillis.getAsLong(), "braked", "Emergency brake: " + c.reason());
             }
-            if (c.brake()) {
-                behaviors.emergencyStop();
-                boolean moved = states.state() == SupervisorState.IN_SERVICE;
-                if (moved) {
-                    states.brake();
-                    timeline.add(simMillis.getAsLong(), "braked", "Emergency brake: " + c.reason());
-                }
-                c.done().complete(moved);
-            } else {
-                boolean moved = states.state() == SupervisorState.BRAKED;
-                if (moved) {
-                    states.resume();
-                    behaviors.release();
-                    timeline.add(simMillis.getAsLong(), "released", "Brake released: " + c.reason());
-                }
-                c.done().complete(moved);
+            c.done().complete(moved);
+        } else {
+            boolean moved = states.state() == SupervisorState.BRAKED;
+            if (moved) {
+                states.resume();
+                behaviors.release();
+                timeline.add(simMillis.getAsLong(), "released", "Brake released: " + c.reason());
             }
+            c.done().complete(moved);
         }
     }
 }

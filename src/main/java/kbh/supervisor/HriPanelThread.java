@@ -1,8 +1,6 @@
 package kbh.supervisor;
 
-import java.util.concurrent.BlockingQueue;
 import java.util.concurrent.CompletableFuture;
-import java.util.concurrent.LinkedBlockingQueue;
 import java.util.function.Function;
 
 /**
@@ -11,47 +9,31 @@ import java.util.function.Function;
  * checks that the form is complete, and hands it to the service request
  * manager. Requests are taken one at a time, in arrival order.
  */
-final class HriPanelThread extends Thread {
-    private record Submission(RequestForm form, CompletableFuture<Ack> done) {
+final class HriPanelThread extends InboxThread<HriPanelThread.Submission> {
+    record Submission(RequestForm form, CompletableFuture<Ack> done) {
     }
 
-    private final BlockingQueue<Submission> inbox = new LinkedBlockingQueue<>();
     private final Function<RequestForm, CompletableFuture<Ack>> intake;
-    private volatile boolean stopping;
 
     /** @param intake the supervisor's request intake, which validates, numbers and plans a form */
     HriPanelThread(Function<RequestForm, CompletableFuture<Ack>> intake) {
         super("hri-panel");
-        setDaemon(true);
         this.intake = intake;
     }
 
     CompletableFuture<Ack> submit(RequestForm form) {
         CompletableFuture<Ack> done = new CompletableFuture<>();
-        inbox.add(new Submission(form, done));
+        post(new Submission(form, done));
         return done;
     }
 
-    void shutdown() {
-        stopping = true;
-        interrupt();
-    }
-
     @Override
-    public void run() {
-        while (!stopping) {
-            Submission s;
-            try {
-                s = inbox.take();
-            } catch (InterruptedException e) {
-                return;
-            }
-            try {
-                // Wait for the planner so that requests are planned in the order people made them.
-                s.done().complete(intake.apply(s.form()).join());
-            } catch (RuntimeException e) {
-                s.done().completeExceptionally(e);
-            }
+    protected void handle(Submission s) {
+        try {
+            // Wait for the planner so that requests are planned in the order people made them.
+            s.done().complete(intake.apply(s.form()).join());
+        } catch (RuntimeException e) {
+            s.done().completeExceptionally(e);
         }
     }
 }

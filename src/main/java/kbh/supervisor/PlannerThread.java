@@ -2,9 +2,7 @@ package kbh.supervisor;
 
 import java.util.ArrayList;
 import java.util.List;
-import java.util.concurrent.BlockingQueue;
 import java.util.concurrent.CompletableFuture;
-import java.util.concurrent.LinkedBlockingQueue;
 import java.util.concurrent.atomic.AtomicReference;
 import java.util.function.LongSupplier;
 import kbh.planner.PlannerTimeoutException;
@@ -12,8 +10,6 @@ import kbh.planner.PolicyException;
 import kbh.planner.hospital.HospitalPlanner;
 import kbh.planner.hospital.ServicePlan;
 import kbh.planner.hospital.ServiceRequest;
-import org.slf4j.Logger;
-import org.slf4j.LoggerFactory;
 
 /**
  * The planner thread of Fig. 5.3.3-2: on every change of the outstanding
@@ -22,25 +18,16 @@ import org.slf4j.LoggerFactory;
  * valid (a known user, known places). Jobs run one at a time, in arrival
  * order, so plans never interleave.
  */
-final class PlannerThread extends Thread {
-    private static final Logger LOG = LoggerFactory.getLogger(PlannerThread.class);
-
-    private interface Job {
-        void run();
-    }
-
-    private final BlockingQueue<Job> jobs = new LinkedBlockingQueue<>();
+final class PlannerThread extends InboxThread<Runnable> {
     private final HospitalPlanner planner;
     private final RequestManager requests;
     private final Timeline timeline;
     private final LongSupplier simMillis;
     private final AtomicReference<ServicePlan> current = new AtomicReference<>(
             new ServicePlan(List.of(), List.of(), List.of()));
-    private volatile boolean stopping;
 
     PlannerThread(HospitalPlanner planner, RequestManager requests, Timeline timeline, LongSupplier simMillis) {
         super("planner");
-        setDaemon(true);
         this.planner = planner;
         this.requests = requests;
         this.timeline = timeline;
@@ -54,16 +41,12 @@ final class PlannerThread extends Thread {
 
     /** Plans a new request; the future says whether it was accepted. */
     CompletableFuture<Ack> submit(ServiceRequest r, String announcement) {
-        CompletableFuture<Ack> done = new CompletableFuture<>();
-        jobs.add(() -> done.complete(accept(r, announcement)));
-        return done;
+        return ask(() -> accept(r, announcement));
     }
 
     /** Re-plans the outstanding requests (after a completion, a failure, a cancel, or on demand). */
     CompletableFuture<ServicePlan> replan(String why) {
-        CompletableFuture<ServicePlan> done = new CompletableFuture<>();
-        jobs.add(() -> done.complete(replanNow(why)));
-        return done;
+        return ask(() -> replanNow(why));
     }
 
     /**
@@ -71,12 +54,19 @@ final class PlannerThread extends Thread {
      * requests as the EDB (explain_plan:explain_plan/1).
      */
     CompletableFuture<List<String>> explain() {
-        CompletableFuture<List<String>> done = new CompletableFuture<>();
-        jobs.add(() -> {
+        return ask(() -> {
+            planner.setRequests(requests.outstanding());
+            var r = planner.kb().once("explain_plan:explain_plan(L)");
+            return r == null ? List.<String>of() : kbh.planner.Terms.strings(r.get("L"));
+        });
+    }
+
+    /** Runs work on this thread; the future fails with the work's exception, so no caller waits for ever. */
+    private <V> CompletableFuture<V> ask(java.util.function.Supplier<V> work) {
+        CompletableFuture<V> done = new CompletableFuture<>();
+        post(() -> {
             try {
-                planner.setRequests(requests.outstanding());
-                var r = planner.kb().once("explain_plan:explain_plan(L)");
-                done.complete(r == null ? List.of() : kbh.planner.Terms.strings(r.get("L")));
+                done.complete(work.get());
             } catch (RuntimeException e) {
                 done.completeExceptionally(e);
             }
@@ -84,22 +74,9 @@ final class PlannerThread extends Thread {
         return done;
     }
 
-    void shutdown() {
-        stopping = true;
-        jobs.add(() -> { });
-    }
-
     @Override
-    public void run() {
-        while (!stopping) {
-            try {
-                jobs.take().run();
-            } catch (InterruptedException e) {
-                return;
-            } catch (RuntimeException e) {
-                LOG.error("planner job failed", e);
-            }
-        }
+    protected void handle(Runnable job) {
+        job.run();
     }
 
     private Ack accept(ServiceRequest r, String announcement) {

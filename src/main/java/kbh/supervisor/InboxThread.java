@@ -1,0 +1,56 @@
+package kbh.supervisor;
+
+import java.util.concurrent.BlockingQueue;
+import java.util.concurrent.LinkedBlockingQueue;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+
+/**
+ * A thread of the Executive Supervisor that owns its work: other threads
+ * post items to its inbox and it handles them one at a time, in order.
+ * A failing item is logged and the thread goes on with the next one.
+ *
+ * @param <T> what is posted
+ */
+abstract class InboxThread<T> extends Thread {
+    private static final Logger LOG = LoggerFactory.getLogger(InboxThread.class);
+
+    private final BlockingQueue<T> inbox = new LinkedBlockingQueue<>();
+    private volatile boolean stopping;
+
+    InboxThread(String name) {
+        super(name);
+        setDaemon(true);
+    }
+
+    /** Queues an item for this thread; any thread may call it. */
+    final void post(T item) {
+        inbox.add(item);
+    }
+
+    /** Stops after the item being handled; what is still queued is not handled. */
+    void shutdown() {
+        stopping = true;
+        interrupt();
+    }
+
+    /** Handles one item, on this thread. */
+    protected abstract void handle(T item);
+
+    @Override
+    public final void run() {
+        while (!stopping) {
+            T item;
+            try {
+                item = inbox.take();
+            } catch (InterruptedException e) {
+                return;
+            }
+            try {
+                handle(item);
+            } catch (RuntimeException e) {
+                LOG.error("{} failed on {}", getName(), item, e);
+            }
+        }
+    }
+}
