@@ -101,13 +101,7 @@ public final class ConsoleCommand implements Callable<Integer> {
             Timeline timeline) {
         HospitalPlanner planner = new HospitalPlanner(kb);
         planner.setRequests(List.of()); // people's requests, not the sample facts, are the dynamic EDB
-        var r = kb.once("service_execution_policy:robot_start_location(S)");
-        String name = r == null ? null : Terms.text(r.get("S"));
-        Place start = name == null ? null : model.findPlace(name).orElse(null);
-        if (start == null) {
-            throw new IllegalArgumentException("the Policy-Base's robot_start_location (" + name
-                    + ") is not a place of the world " + model.source());
-        }
+        Place start = kbh.supervisor.StartPoint.resolve(kb, model);
         return new HospitalConsole(io, new ExecutiveSupervisor(planner, controller, start, timeline), model);
     }
 

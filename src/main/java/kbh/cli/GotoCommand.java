@@ -14,6 +14,7 @@ import kbh.sim.SimWorld;
 import kbh.world.Point2;
 import kbh.world.WorldModel;
 import kbh.world.WorldRenderer;
+import kbh.util.Angles;
 import kbh.util.Json;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
@@ -106,7 +107,7 @@ public final class GotoCommand implements Callable<Integer> {
         out.printf(Locale.ROOT, "closest approach: %s (wall %s, person %s)%n", metres(r.closestApproach()),
                 metres(sim.closestWall()), metres(sim.closestPerson()));
         out.printf(Locale.ROOT, "final pose:       x=%.3f y=%.3f yaw=%.1f deg (%.3f m from the goal)%n",
-                f.x(), f.y(), Math.toDegrees(f.yaw()), r.localizationError());
+                f.x(), f.y(), Angles.degrees(f.yaw()), r.localizationError());
         out.printf(Locale.ROOT, "reason:           %s%n", r.reason());
     }
 
@@ -118,11 +119,11 @@ public final class GotoCommand implements Callable<Integer> {
         RobotState f = r.finalPose();
         return String.format(Locale.ROOT, "{\"outcome\":\"%s\",\"from\":%s,\"to\":%s,\"startTime\":%.2f,\"endTime\":%.2f,"
                         + "\"duration\":%.2f,\"clock\":\"%s\",\"pathLength\":%.3f,\"closestApproach\":%s,\"closestWall\":%s,"
-                        + "\"closestPerson\":%s,\"finalPose\":{\"x\":%.4f,\"y\":%.4f,\"yaw\":%.4f},"
+                        + "\"closestPerson\":%s,\"finalPose\":{\"x\":%.4f,\"y\":%.4f,\"yaw_deg\":%.1f},"
                         + "\"localizationError\":%.4f,\"reason\":%s}",
                 r.outcome(), Json.string(from), Json.string(to), r.startTime(), r.endTime(), r.duration(), clock(r.duration()),
                 r.pathLength(), num(r.closestApproach()), num(sim.closestWall()), num(sim.closestPerson()),
-                f.x(), f.y(), f.yaw(), r.localizationError(), Json.string(r.reason()));
+                f.x(), f.y(), Angles.degrees(f.yaw()), r.localizationError(), Json.string(r.reason()));
     }
 
     private static String num(double d) {

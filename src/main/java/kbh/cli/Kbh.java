@@ -67,7 +67,9 @@ public final class Kbh {
         }
         if (root != null && root.debug) {
             e.printStackTrace(err);
-        } else if (!(e instanceof RuntimeException) || e.getClass().getPackageName().startsWith("java.")) {
+        } else if (!(e instanceof IllegalArgumentException)
+                && (!(e instanceof RuntimeException) || e.getClass().getPackageName().startsWith("java."))) {
+            // An unexpected failure, not a person's bad input: the trace helps whoever reports it.
             err.println("kbh: run with --debug for the stack trace");
         }
         err.flush();

@@ -25,7 +25,8 @@ final class PolicyBaseCheck {
         }
         Path loader = KbhHome.get().resolve("src/main/prolog/kbh_loader.pl");
         String goal = "use_module('" + quote(loader.toString()) + "'), kbh_load_policy_dir('" + quote(abs.toString())
-                + "', E), length(E, N), format('~w~n', [N]), forall(member(X, E), format('~w~n', [X])), halt";
+                + "', E), exclude([M]>>(sub_string(M, _, _, _, \": warning: \"), \\+ sub_string(M, _, _, _, \": error: \")), E, Es),"
+                + " length(Es, N), format('~w~n', [N]), forall(member(X, Es), format('~w~n', [X])), halt";
         Process p = new ProcessBuilder("swipl", "-q", "-g", goal, "-t", "halt(1)").redirectErrorStream(true).start();
         String out = new String(p.getInputStream().readAllBytes(), StandardCharsets.UTF_8).strip();
         if (!p.waitFor(60, TimeUnit.SECONDS)) {

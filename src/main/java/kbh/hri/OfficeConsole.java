@@ -12,6 +12,7 @@ import kbh.planner.office.DeliveryObject;
 import kbh.planner.office.DeliveryPlan;
 import kbh.planner.office.OfficePlanner;
 import kbh.planner.office.Person;
+import kbh.service.MissionResult;
 import kbh.service.OfficeDeliveryMission;
 import kbh.supervisor.Timeline;
 import kbh.world.WorldModel;
@@ -36,7 +37,8 @@ public final class OfficeConsole extends Console {
     private final ProgressLine progress;
     private final String startPoint;
     /** Objects entered and not yet sent on a round; only the console thread touches it. */
-    private final List<DeliveryObject> waiting = new ArrayList<>();
+    /** Objects not yet sent out; the robot thread puts re-scheduled ones back, hence thread-safe. */
+    private final List<DeliveryObject> waiting = new java.util.concurrent.CopyOnWriteArrayList<>();
     private List<DeliveryObject> planned = List.of();
     private DeliveryPlan plan;
     private long nextId = 1;
@@ -172,14 +174,30 @@ public final class OfficeConsole extends Console {
         robot.submit(() -> {
             try {
                 timeline.add(now(), "start", "Start Service: the robot sets off with " + objects.size() + " object(s)");
-                for (String line : m.run(go, objects, persons)) {
+                MissionResult result = m.run(objects);
+                for (String line : result.report()) {
                     io.event("  " + line);
                 }
+                if (!result.rescheduled().isEmpty()) {
+                    // Re-scheduled objects wait for the next round: nothing accepted is dropped.
+                    waitingAgain(result.rescheduled());
+                    io.event("  " + result.rescheduled().size() + " object(s) wait for the next round: say start when"
+                            + " the receivers are back");
+                }
+            } catch (RuntimeException e) {
+                controller.emergencyStop();
+                timeline.add(now(), "fault", "Robot stopped: " + e.getMessage() + " (say release, then start again)");
+                waitingAgain(objects);
             } finally {
                 mission = null;
                 round = List.of();
             }
         });
+    }
+
+    /** Puts objects of an aborted round back at the head of the waiting list. */
+    private void waitingAgain(List<DeliveryObject> objects) {
+        waiting.addAll(0, objects);
     }
 
     @Override

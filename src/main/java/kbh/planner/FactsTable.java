@@ -50,6 +50,25 @@ public final class FactsTable {
         return name.endsWith(".csv") ? readCsv(file, columns) : readFacts(file, functor, columns);
     }
 
+    /**
+     * Refuses rows whose key column repeats: two objects or two people with one id would be
+     * served or counted as one.
+     *
+     * @return the rows unchanged
+     * @throws FactsFileException naming both places
+     */
+    public static List<Row> requireUniqueKey(List<Row> rows, int column, String what) {
+        java.util.Map<String, Row> seen = new java.util.HashMap<>();
+        for (Row r : rows) {
+            Row before = seen.putIfAbsent(r.text(column), r);
+            if (before != null) {
+                throw new FactsFileException(r.where() + ": " + what + " " + r.text(column)
+                        + " is given twice (first at " + before.where() + "); every " + what + " must be unique");
+            }
+        }
+        return rows;
+    }
+
     private static List<Row> readFacts(Path file, String functor, List<Column> columns) {
         List<Row> rows = new ArrayList<>();
         for (Term t : KBPlanner.readFactsFile(file)) {

@@ -13,6 +13,8 @@ import org.jpl7.Compound;
 import org.jpl7.PrologException;
 import org.jpl7.Query;
 import org.jpl7.Term;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
 
 /**
  * The thesis's KB Planner: the only code in KBH that talks to the Policy-Base.
@@ -27,6 +29,7 @@ import org.jpl7.Term;
 public final class KBPlanner {
     /** The default limit for one planning query (issue 3: 2 s). */
     public static final Duration DEFAULT_TIME_LIMIT = Duration.ofSeconds(2);
+    private static final Logger LOG = LoggerFactory.getLogger(KBPlanner.class);
 
     /** The Policy-Base this process has loaded; SWI-Prolog holds one set of modules per process. */
     private static Path loadedDir;
@@ -45,6 +48,10 @@ public final class KBPlanner {
     public KBPlanner(Path policyDir, Duration timeLimit) {
         this.policyDir = policyDir.toAbsolutePath().normalize();
         this.timeLimit = timeLimit;
+        if (timeLimit.isNegative() || timeLimit.isZero()) {
+            throw new IllegalArgumentException("the planner's time limit must be positive, not " + timeLimit.toMillis()
+                    + " ms");
+        }
         if (!Files.isDirectory(this.policyDir)) {
             throw new PolicyLoadException("policy folder not found: " + this.policyDir
                     + " (give --kb DIR with the .P modules of a Policy-Base)", List.of());
@@ -93,7 +100,15 @@ public final class KBPlanner {
         if (r == null) {
             throw new PolicyLoadException("the Policy-Base in " + policyDir + " did not load", List.of());
         }
-        List<String> errors = Terms.strings(r.get("Errors"));
+        List<String> errors = new ArrayList<>();
+        for (String m : Terms.strings(r.get("Errors"))) {
+            if (isWarning(m)) {
+                // A style warning (a singleton variable, say) must not stop the robot; the administrator sees it.
+                LOG.warn("{}", m);
+            } else {
+                errors.add(m);
+            }
+        }
         if (!errors.isEmpty()) {
             throw new PolicyLoadException("the Policy-Base in " + policyDir + " has errors: " + errors.get(0)
                     + (errors.size() > 1 ? " (and " + (errors.size() - 1) + " more)" : ""), errors);
@@ -171,12 +186,31 @@ public final class KBPlanner {
         });
     }
 
+    private static String indicator(Term t) {
+        return t.isCompound() && t.name().equals("/") && t.arity() == 2 ? Terms.text(t.arg(1)) + "/" + Terms.text(t.arg(2))
+                : t.toString();
+    }
+
+    /** @return true for a loader message that is a warning ("file:line: warning: ..."), not an error */
+    public static boolean isWarning(String message) {
+        return message.contains(": warning: ") && !message.contains(": error: ");
+    }
+
     private RuntimeException translate(String goal, PrologException e) {
         Term t = e.term();
         if (t.isAtom() && t.name().equals("time_limit_exceeded")) {
             return new PlannerTimeoutException("the planner ran past its time limit of "
                     + timeLimit.toMillis() + " ms on " + goal.replace("?", "_")
                     + " (a policy that loops, or a knowledge base too large; raise --time-limit)");
+        }
+        if (t.isCompound() && t.name().equals("error") && t.arg(1).isCompound()
+                && t.arg(1).name().equals("existence_error") && Terms.text(t.arg(1).arg(1)).equals("procedure")) {
+            Term pi = t.arg(1).arg(2);
+            String what = pi.isCompound() && pi.name().equals(":") ? Terms.text(pi.arg(1)) + ":" + indicator(pi.arg(2))
+                    : indicator(pi);
+            return new PolicyException("the Policy-Base in " + policyDir + " has no " + what
+                    + ", which KBH needs for " + goal.replace("?", "_")
+                    + " (is --kb the right folder for this scenario?)");
         }
         return new PolicyException("the Policy-Base raised an error on " + goal.replace("?", "_") + ": " + t);
     }

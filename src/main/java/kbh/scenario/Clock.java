@@ -12,10 +12,10 @@ final class Clock {
                 throw new NumberFormatException();
             }
             double seconds = 0;
-            for (String p : parts) {
-                double v = Double.parseDouble(p);
-                if (v < 0) {
-                    throw new NumberFormatException();
+            for (int i = 0; i < parts.length; i++) {
+                double v = Double.parseDouble(parts[i]);
+                if (v < 0 || (i > 0 && v >= 60)) {
+                    throw new NumberFormatException(); // minutes and seconds after a colon are 0..59
                 }
                 seconds = seconds * 60 + v;
             }

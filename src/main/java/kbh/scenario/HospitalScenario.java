@@ -7,7 +7,6 @@ import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import kbh.controller.Controller;
 import kbh.planner.KBPlanner;
-import kbh.planner.Terms;
 import kbh.planner.hospital.HospitalPlanner;
 import kbh.sim.SimWorld;
 import kbh.supervisor.ExecutiveSupervisor;
@@ -38,7 +37,7 @@ public final class HospitalScenario {
         WorldModel world = Worlds.withWalkers(WorldModel.load(worldFile), script.walkers());
         SimWorld sim = new SimWorld(world);
         Controller controller = new Controller(sim);
-        Place start = startPlace(kb, world);
+        Place start = kbh.supervisor.StartPoint.resolve(kb, world);
         Timeline timeline = new Timeline();
         ExecutiveSupervisor es = new ExecutiveSupervisor(planner, controller, start, timeline);
 
@@ -73,16 +72,6 @@ public final class HospitalScenario {
         String title = "hospital scenario " + script.file().getFileName() + " on " + worldFile.getFileName()
                 + " with the Policy-Base " + kb.policyDir().getFileName();
         return new ScenarioResult(title, timeline.events(), report, path.points(), world, es.robot(), !timedOut[0], false);
-    }
-
-    private static Place startPlace(KBPlanner kb, WorldModel world) {
-        var r = kb.once("service_execution_policy:robot_start_location(S)");
-        String name = r == null ? null : Terms.text(r.get("S"));
-        if (name == null || world.findPlace(name).isEmpty()) {
-            throw new ScenarioFileException("the Policy-Base's robot_start_location (" + name
-                    + ") is not a place of the world " + world.source());
-        }
-        return world.findPlace(name).get();
     }
 
     private static List<String> report(ExecutiveSupervisor es) {

@@ -56,6 +56,13 @@ public final class OfficeScenario {
                 startAt = a.millis();
             }
         }
+        java.util.Set<Long> ids = new java.util.HashSet<>();
+        for (DeliveryObject o : objects) {
+            if (!ids.add(o.id())) {
+                throw new ScenarioFileException(script.file() + ": object id " + o.id()
+                        + " is given twice; every object needs its own id");
+            }
+        }
         if (startAt < 0) {
             throw new ScenarioFileException(script.file() + ": the office scenario needs an 'at hh:mm:ss start' line");
         }
@@ -63,28 +70,38 @@ public final class OfficeScenario {
         List<String> report = new ArrayList<>();
         boolean[] done = {false};
         boolean[] refused = {false};
+        boolean[] failed = {false};
         Thread robot = new Thread(() -> {
-            controller.idle(startMillis / 1000.0);
-            timeline.add(millis(sim), "request", "The secretary requests the delivery of " + objects.size() + " object(s)");
-            planner.setObjects(objects);
-            DeliveryPlan plan = planner.plan();
-            if (!plan.valid()) {
-                timeline.add(millis(sim), "refused", "Request refused before the robot moves: " + plan.reason());
-                report.add("refused: " + plan.reason());
-                refused[0] = true;
+            try {
+                controller.idle(startMillis / 1000.0);
+                timeline.add(millis(sim), "request", "The secretary requests the delivery of " + objects.size()
+                        + " object(s)");
+                planner.setObjects(objects);
+                DeliveryPlan plan = planner.plan();
+                if (!plan.valid()) {
+                    timeline.add(millis(sim), "refused", "Request refused before the robot moves: " + plan.reason());
+                    report.add("refused: " + plan.reason());
+                    refused[0] = true;
+                } else {
+                    timeline.add(millis(sim), "plan", "Plan: persons " + plan.persons() + ", locations "
+                            + plan.locations());
+                    OfficeDeliveryMission mission = new OfficeDeliveryMission(kb, controller, world, timeline);
+                    report.addAll(mission.run(objects).report());
+                }
                 done[0] = true;
-                return;
+            } catch (RuntimeException e) {
+                // A policy that fails or runs too long, a plan the world cannot carry out: say so, stop safely.
+                controller.emergencyStop();
+                timeline.add(millis(sim), "fault", "Robot stopped: " + e.getMessage());
+                report.add("failed: " + e.getMessage());
+                failed[0] = true;
             }
-            timeline.add(millis(sim), "plan", "Plan: persons " + plan.persons() + ", locations " + plan.locations());
-            OfficeDeliveryMission mission = new OfficeDeliveryMission(kb, controller, world, timeline);
-            report.addAll(mission.run(plan, objects, persons));
-            done[0] = true;
         }, "robot-controller");
         robot.start();
         robot.join();
         String title = "office scenario " + script.file().getFileName() + " on " + worldFile.getFileName()
                 + " with the Policy-Base " + kb.policyDir().getFileName();
-        return new ScenarioResult(title, timeline.events(), report, path.points(), world, sim.robotState(), done[0], refused[0]);
+        return new ScenarioResult(title, timeline.events(), report, path.points(), world, sim.robotState(), done[0], refused[0] || failed[0]);
     }
 
     static long millis(SimWorld sim) {

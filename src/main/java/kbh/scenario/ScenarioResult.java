@@ -17,7 +17,7 @@ import kbh.world.WorldModel;
  * @param world the world it ran in
  * @param finalPose the robot's last pose
  * @param completed true when everything ended before the time limit
- * @param refused true when the policies refused the request before the robot moved
+ * @param refused true when the request was refused before the robot moved, or the run stopped on a fault
  */
 public record ScenarioResult(String title, List<Timeline.Event> events, List<String> report, List<Point2> trajectory,
         WorldModel world, RobotState finalPose, boolean completed, boolean refused) {

@@ -69,6 +69,7 @@ public final class ScenarioScript {
             }
         }
         s.actions.sort(Comparator.comparingLong(ScenarioAction::millis)); // stable: file order within a time
+        s.checkStarts();
         return s;
     }
 
@@ -108,6 +109,27 @@ public final class ScenarioScript {
             }
             default -> throw new ScenarioFileException(where + ": unknown line '" + key
                     + "'; lines are scenario, world, kb, objects, time-limit, absent, person, at");
+        }
+    }
+
+    /** A run that never starts, or an office round started twice, is a mistake in the file: say so before running. */
+    private void checkStarts() {
+        List<ScenarioAction> starts = actions.stream().filter(a -> a.verb().equals("start")).toList();
+        if (starts.isEmpty()) {
+            throw new ScenarioFileException(file + ": the scenario never says 'at hh:mm:ss start', so the robot"
+                    + " would never serve; add a start line");
+        }
+        if (kind.equals("office")) {
+            if (starts.size() > 1) {
+                throw new ScenarioFileException(starts.get(1).where() + ": an office scenario is one delivery round:"
+                        + " give one start line");
+            }
+            for (ScenarioAction a : actions) {
+                if (a.verb().equals("object") && a.millis() > starts.get(0).millis()) {
+                    throw new ScenarioFileException(a.where() + ": the object is entered after the start at "
+                            + starts.get(0).where() + "; the secretary enters every object before she starts the round");
+                }
+            }
         }
     }
 

@@ -32,7 +32,8 @@ public final class ScenarioText {
         }
         b.append(String.format("  robot at (%.2f, %.2f), simulated time %s%s%n", r.finalPose().x(), r.finalPose().y(),
                 Timeline.clock(Math.round(r.finalPose().time() * 1000)),
-                r.completed() ? "" : " -- the scenario did NOT finish before its time limit"));
+                r.completed() ? "" : r.refused() ? " -- the run stopped on a fault (see above)"
+                        : " -- the scenario did NOT finish before its time limit"));
         return b.toString();
     }
 
@@ -43,8 +44,8 @@ public final class ScenarioText {
             b.append(e.toJson()).append('\n');
         }
         b.append("{\"report\":").append(Json.strings(r.report())).append(",\"completed\":").append(r.completed())
-                .append(",\"final_pose\":[").append(r.finalPose().x()).append(',').append(r.finalPose().y())
-                .append(',').append(r.finalPose().yaw()).append("]}\n");
+                .append(String.format(java.util.Locale.ROOT, ",\"final_pose\":{\"x\":%.4f,\"y\":%.4f,\"yaw_deg\":%.1f}}%n",
+                        r.finalPose().x(), r.finalPose().y(), kbh.util.Angles.degrees(r.finalPose().yaw())));
         return b.toString();
     }
 

@@ -53,8 +53,17 @@ final class ScriptedHri implements StepObserver {
             case "schedule" -> supervisor.schedule().join();
             case "reschedule" -> supervisor.reschedule().join();
             case "start" -> supervisor.startService();
-            case "brake" -> supervisor.brake(w.isEmpty() ? "stop requested" : String.join(" ", w)).join();
-            case "release" -> supervisor.release(w.isEmpty() ? "released" : String.join(" ", w)).join();
+            case "brake" -> {
+                if (!supervisor.brake(w.isEmpty() ? "stop requested" : String.join(" ", w)).join()) {
+                    timeline.add(now, "refused", "Brake refused (" + a.where() + "): the supervisor is "
+                            + supervisor.state() + ", not IN_SERVICE");
+                }
+            }
+            case "release" -> {
+                if (!supervisor.release(w.isEmpty() ? "released" : String.join(" ", w)).join()) {
+                    timeline.add(now, "refused", "Release refused (" + a.where() + "): the robot is not braked");
+                }
+            }
             case "cancel" -> {
                 long id = parseId(w.get(0), a);
                 if (!supervisor.cancel(id, "the scenario")) {

@@ -11,19 +11,19 @@ import kbh.controller.NavResult;
 import kbh.planner.KBPlanner;
 import kbh.planner.Terms;
 import kbh.planner.office.DeliveryObject;
-import kbh.planner.office.DeliveryPlan;
-import kbh.planner.office.Person;
 import kbh.supervisor.Timeline;
 import kbh.world.Place;
 import kbh.world.WorldModel;
+import org.jpl7.Term;
 
 /**
  * The office object-delivery service loop (section 5.2.1, service executing
- * phase): visit the planned rooms in order, deliver to everyone there in one
- * visit, and on a failed delivery do what the Policy-Base's
- * delivery_execution_policy says (abort and return for a confidential one,
- * retry an urgent one once after the rest, give up on a regular one). At the
- * end the robot returns to its start point and reports.
+ * phase). The Policy-Base's delivery_execution_policy says everything that is
+ * decided: the visits (rooms, and whom to serve at each, in the plan's
+ * order), whether a person can receive, and what to do when a delivery fails
+ * (abort and return for a confidential one, retry an urgent one once after
+ * the rest, give up on a regular one). This class only drives and reports;
+ * at the end the robot returns to its start point.
  */
 public final class OfficeDeliveryMission {
     private final KBPlanner kb;
@@ -31,7 +31,6 @@ public final class OfficeDeliveryMission {
     private final WorldModel world;
     private final Timeline timeline;
     private final List<String> report = new ArrayList<>();
-    /** Where the robot is driving now, or null; read by the HRI console's progress line. */
     private volatile Place target;
 
     /** Prepares a mission in the given world; policies are asked of kb. */
@@ -42,39 +41,43 @@ public final class OfficeDeliveryMission {
         this.timeline = timeline;
     }
 
-    /** @return the place the robot is driving to now, or null (any thread) */
+    /** @return the place the robot is driving to now, or null */
     public Place target() {
         return target;
     }
 
+    /** One visit of the Policy-Base's delivery_visits/1. */
+    private record Visit(long room, List<String> persons) {
+    }
+
     /**
-     * Carries out a valid plan.
+     * Carries out the plan for the objects now in the EDB (the KB Planner's plan must be valid).
      *
-     * @param plan the KB Planner's plan
-     * @param objects the objects of the request
-     * @param persons the person database
-     * @return one line per object: delivered, not delivered (why) or re-scheduled
+     * @param objects the objects of the request, as in the EDB
+     * @return what was delivered, what not and why, and what waits for the next round
+     * @throws IllegalArgumentException before the robot moves, when a room of the plan is not in the world
      */
-    public List<String> run(DeliveryPlan plan, List<DeliveryObject> objects, List<Person> persons) {
-        Map<String, Person> byId = new LinkedHashMap<>();
-        persons.forEach(p -> byId.put(p.id(), p));
-        String startName = Terms.text(kb.once("delivery_execution_policy:service_start_point(S)").get("S"));
-        Place start = place(startName);
+    public MissionResult run(List<DeliveryObject> objects) {
+        Map<Long, DeliveryObject> byId = new LinkedHashMap<>();
+        objects.forEach(o -> byId.put(o.id(), o));
+        Place start = place(Terms.text(kb.once("delivery_execution_policy:service_start_point(S)").get("S")));
+        List<Visit> visits = visits();
+        for (Visit v : visits) {
+            place(String.valueOf(v.room()));
+        }
         List<DeliveryObject> left = new ArrayList<>(objects);
         List<DeliveryObject> retry = new ArrayList<>();
         boolean aborted = false;
-        for (long room : plan.locations()) {
-            if (!visit(String.valueOf(room))) {
+        for (Visit v : visits) {
+            if (!drive(place(String.valueOf(v.room())), "Going to")) {
                 aborted = true;
                 break;
             }
-            for (String person : plan.persons()) {
-                if (byId.get(person).room() != room) {
-                    continue;
-                }
-                for (DeliveryObject o : objectsOf(left, person)) {
-                    String action = deliver(o, 1);
+            for (String person : v.persons()) {
+                for (long id : objectsFor(person)) {
+                    DeliveryObject o = byId.get(id);
                     left.remove(o);
+                    String action = deliver(o, 1);
                     if (action.equals("abort_and_return")) {
                         aborted = true;
                         break;
@@ -91,27 +94,52 @@ public final class OfficeDeliveryMission {
                 break;
             }
         }
-        if (!aborted) {
+        List<DeliveryObject> rescheduled = new ArrayList<>();
+        if (aborted) {
+            rescheduled.addAll(retry);
+            rescheduled.addAll(left);
+        } else {
             for (DeliveryObject o : retry) {
-                if (visit(String.valueOf(byId.get(o.receiver()).room()))) {
+                if (drive(place(String.valueOf(roomOf(o.receiver()))), "Going back to")) {
                     deliver(o, 2);
+                } else {
+                    rescheduled.add(o);
                 }
             }
-        } else {
-            for (DeliveryObject o : left) {
-                report.add("object " + o.id() + " (" + o.category() + " for " + o.receiver()
-                        + "): re-scheduled, not attempted after the failed confidential delivery");
-            }
-            left.clear();
         }
-        timeline.add(now(), "leg", "Returning to the service start point " + startName);
+        for (DeliveryObject o : rescheduled) {
+            report.add("object " + o.id() + " (" + o.category() + " for " + o.receiver()
+                    + "): re-scheduled for the next round, not attempted after the round was aborted");
+        }
+        timeline.add(now(), "leg", "Returning to the service start point " + start.name());
         target = start;
         NavResult back = controller.goTo(start);
         target = null;
         timeline.add(now(), back.arrived() ? "back_at_start" : "nav_failed", back.arrived()
-                ? "Robot back at " + startName + "; reporting: " + delivered() + " delivered"
-                : "Could not return to " + startName + ": " + back.reason());
-        return report;
+                ? "Robot back at " + start.name() + "; reporting: " + delivered() + " delivered"
+                        + (rescheduled.isEmpty() ? "" : ", " + rescheduled.size() + " re-scheduled")
+                : "Could not return to " + start.name() + ": " + back.reason());
+        return new MissionResult(List.copyOf(report), List.copyOf(rescheduled));
+    }
+
+    private List<Visit> visits() {
+        List<Visit> out = new ArrayList<>();
+        for (Term v : Terms.list(kb.once("delivery_execution_policy:delivery_visits(V)").get("V"))) {
+            out.add(new Visit(v.arg(1).longValue(), Terms.strings(v.arg(2))));
+        }
+        return out;
+    }
+
+    private List<Long> objectsFor(String person) {
+        List<Long> ids = new ArrayList<>();
+        for (Term t : Terms.list(kb.once("delivery_execution_policy:objects_for(?, Ids)", Terms.atom(person)).get("Ids"))) {
+            ids.add(t.longValue());
+        }
+        return ids;
+    }
+
+    private long roomOf(String person) {
+        return kb.once("person_facts:person(?, _, _, _, Room, _)", Terms.atom(person)).get("Room").longValue();
     }
 
     private String deliver(DeliveryObject o, int attempt) {
@@ -134,9 +162,8 @@ public final class OfficeDeliveryMission {
         return action;
     }
 
-    private boolean visit(String placeName) {
-        Place p = place(placeName);
-        timeline.add(now(), "leg", "Going to " + p.label());
+    private boolean drive(Place p, String verb) {
+        timeline.add(now(), "leg", verb + " " + p.label());
         target = p;
         NavResult r = controller.goTo(p);
         target = null;
@@ -153,14 +180,10 @@ public final class OfficeDeliveryMission {
     private Place place(String name) {
         Optional<Place> p = world.findPlace(name);
         if (p.isEmpty()) {
-            throw new IllegalArgumentException("the world " + world.source() + " has no place '" + name
-                    + "' that the plan needs");
+            throw new IllegalArgumentException("the plan needs room '" + name + "', which the world "
+                    + world.source().getFileName() + " does not have; the robot did not move");
         }
         return p.get();
-    }
-
-    private static List<DeliveryObject> objectsOf(List<DeliveryObject> objects, String person) {
-        return objects.stream().filter(o -> o.receiver().equals(person)).toList();
     }
 
     private long delivered() {

@@ -48,6 +48,11 @@ final class EmergencyBrakeThread extends InboxThread<EmergencyBrakeThread.Comman
     }
 
     @Override
+    protected void abandon(Command c) {
+        c.done().complete(false);
+    }
+
+    @Override
     protected void handle(Command c) {
         if (c.brake()) {
             behaviors.emergencyStop();

@@ -28,6 +28,11 @@ final class HriPanelThread extends InboxThread<HriPanelThread.Submission> {
     }
 
     @Override
+    protected void abandon(Submission s) {
+        s.done().complete(Ack.refused(0, "the Executive Supervisor shut down before the request was taken", null));
+    }
+
+    @Override
     protected void handle(Submission s) {
         try {
             // Wait for the planner so that requests are planned in the order people made them.

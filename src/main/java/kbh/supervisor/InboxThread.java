@@ -28,11 +28,17 @@ abstract class InboxThread<T> extends Thread {
         inbox.add(item);
     }
 
-    /** Stops after the item being handled; what is still queued is not handled. */
+    /** Stops after the item being handled; what is still queued is abandoned, so that no caller waits for ever. */
     void shutdown() {
         stopping = true;
         interrupt();
+        for (T item = inbox.poll(); item != null; item = inbox.poll()) {
+            abandon(item);
+        }
     }
+
+    /** Tells whoever waits on an item that it will not be handled (the supervisor shut down). */
+    protected abstract void abandon(T item);
 
     /** Handles one item, on this thread. */
     protected abstract void handle(T item);

@@ -18,7 +18,7 @@ import kbh.planner.hospital.ServiceRequest;
  * valid (a known user, known places). Jobs run one at a time, in arrival
  * order, so plans never interleave.
  */
-final class PlannerThread extends InboxThread<Runnable> {
+final class PlannerThread extends InboxThread<PlannerThread.Job> {
     private final HospitalPlanner planner;
     private final RequestManager requests;
     private final Timeline timeline;
@@ -61,22 +61,30 @@ final class PlannerThread extends InboxThread<Runnable> {
         });
     }
 
+    /** Work for the planner thread and the future its caller waits on. */
+    record Job(java.util.function.Supplier<?> work, CompletableFuture<Object> done) {
+    }
+
     /** Runs work on this thread; the future fails with the work's exception, so no caller waits for ever. */
+    @SuppressWarnings("unchecked")
     private <V> CompletableFuture<V> ask(java.util.function.Supplier<V> work) {
-        CompletableFuture<V> done = new CompletableFuture<>();
-        post(() -> {
-            try {
-                done.complete(work.get());
-            } catch (RuntimeException e) {
-                done.completeExceptionally(e);
-            }
-        });
-        return done;
+        CompletableFuture<Object> done = new CompletableFuture<>();
+        post(new Job(work, done));
+        return (CompletableFuture<V>) (CompletableFuture<?>) done;
     }
 
     @Override
-    protected void handle(Runnable job) {
-        job.run();
+    protected void handle(Job job) {
+        try {
+            job.done().complete(job.work().get());
+        } catch (RuntimeException e) {
+            job.done().completeExceptionally(e);
+        }
+    }
+
+    @Override
+    protected void abandon(Job job) {
+        job.done().completeExceptionally(new IllegalStateException("the planner shut down before it planned"));
     }
 
     private Ack accept(ServiceRequest r, String announcement) {

@@ -111,7 +111,7 @@ final class RobotControllerThread extends Thread implements TaskExecutor {
                     returnToStart();
                     continue;
                 }
-                activity = "at the start point " + start.name() + ", waiting for requests";
+                activity = "at the start point, " + start.label() + ", waiting for requests";
                 idleListener.idleAtStart();
                 if (!stopping) {
                     controller.idle(SimWorld.DT);
@@ -124,13 +124,13 @@ final class RobotControllerThread extends Thread implements TaskExecutor {
     }
 
     private void returnToStart() {
-        activity = "returning to the start point " + start.name();
+        activity = "returning to the start point, " + start.label();
         target = start;
         NavResult r = behaviors.drive("return to the start point", () -> controller.goTo(start));
         target = null;
         if (r.arrived()) {
             atStart = true;
-            timeline.add(simMillis.getAsLong(), "back_at_start", "Robot back at its start point " + start.name()
+            timeline.add(simMillis.getAsLong(), "back_at_start", "Robot back at its start point, " + start.label()
                     + String.format(Locale.ROOT, " (localized %.2f m from it)", r.localizationError()));
         } else if (!stopping) {
             timeline.add(simMillis.getAsLong(), "nav_failed", "Could not return to " + start.name() + ": " + r.reason());

@@ -38,7 +38,7 @@ class HospitalConsoleTest {
         int s2Done = r.indexOf("Service #2 completed", s2);
         int s3 = r.indexOf("request 1 (service #3", s2Done);
         int s3Done = r.indexOf("Service #3 completed", s3);
-        r.indexOf("Robot back at its start point nursesRoom", s3Done);
+        r.indexOf("Robot back at its start point, in front of Nurses Room", s3Done);
         // After the Female Ward the robot goes to the Doctors Room, not on to the Male Ward.
         assertTrue(r.lines.get(r.indexOf("Target location #3", s1)).contains("Doctors Room"), r.output);
         List<String> status = r.answerTo("status");

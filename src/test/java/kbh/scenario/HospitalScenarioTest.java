@@ -44,7 +44,7 @@ class HospitalScenarioTest {
         int s2Done = indexOf(ev, "service_completed", "Service #2 completed");
         int s3Started = indexOf(ev, "service_started", "request 1 (service #3");
         int s3Done = indexOf(ev, "service_completed", "Service #3 completed");
-        int home = indexOf(ev, "back_at_start", "nursesRoom");
+        int home = indexOf(ev, "back_at_start", "in front of Nurses Room");
         int[] order = {initialPlan, s1Started, doctorArrives, revised, s1Done, s2Started, s2Done, s3Started, s3Done, home};
         for (int i = 1; i < order.length; i++) {
             assertTrue(order[i - 1] < order[i], "event order broken at step " + i + ":\n" + ScenarioText.table(first));
@@ -55,6 +55,10 @@ class HospitalScenarioTest {
         // After the doctor, the robot goes to the Doctors Room, not on to the Male Ward.
         int nextLeg = indexOf(ev, "leg", "Target location #3");
         assertTrue(ev.get(nextLeg).text().contains("Doctors Room"), ev.get(nextLeg).text());
+        // Back where it started, in the corridor in front of the Nurses Room (the world's robot start).
+        var start = first.world().robot();
+        assertTrue(Math.hypot(first.finalPose().x() - start.x(), first.finalPose().y() - start.y()) < 0.3,
+                "final pose " + first.finalPose());
         for (String line : first.report()) {
             assertTrue(line.endsWith("completed"), line);
         }

@@ -24,7 +24,7 @@ public record HospitalUser(String id, String name, String category, String desig
 
     /** @return the users of a facts or CSV file */
     public static List<HospitalUser> read(Path file) {
-        return FactsTable.read(file, "user", COLUMNS).stream()
+        return FactsTable.requireUniqueKey(FactsTable.read(file, "user", COLUMNS), 0, "user id").stream()
                 .map(r -> new HospitalUser(r.text(0), r.text(1), r.text(2), r.text(3), r.text(4))).toList();
     }
 

@@ -29,7 +29,7 @@ public record ServiceRequest(long id, String service, String requestedBy, String
 
     /** @return the requests of a facts or CSV file */
     public static List<ServiceRequest> read(Path file) {
-        return FactsTable.read(file, "service_request", COLUMNS).stream()
+        return FactsTable.requireUniqueKey(FactsTable.read(file, "service_request", COLUMNS), 0, "request id").stream()
                 .map(r -> new ServiceRequest(r.number(0), r.text(1), r.text(2), r.text(3), r.text(4), r.text(5)))
                 .toList();
     }

@@ -26,7 +26,7 @@ public record DeliveryObject(long id, String category, String receiver, boolean 
 
     /** @return the objects of a facts or CSV file */
     public static List<DeliveryObject> read(java.nio.file.Path file) {
-        return FactsTable.read(file, "object", COLUMNS).stream()
+        return FactsTable.requireUniqueKey(FactsTable.read(file, "object", COLUMNS), 0, "object id").stream()
                 .map(r -> new DeliveryObject(r.number(0), r.text(1), r.text(2), r.number(3) == 1, r.number(4) == 1))
                 .toList();
     }

@@ -33,7 +33,7 @@ public record Person(String id, String name, String designation, long employment
 
     /** @return the persons of a facts or CSV file */
     public static List<Person> read(Path file) {
-        return FactsTable.read(file, "person", COLUMNS).stream()
+        return FactsTable.requireUniqueKey(FactsTable.read(file, "person", COLUMNS), 0, "staff id").stream()
                 .map(r -> new Person(r.text(0), r.text(1), r.text(2), r.number(3), r.number(4), r.text(5)))
                 .toList();
     }

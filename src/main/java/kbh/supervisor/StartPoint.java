@@ -1,0 +1,41 @@
+package kbh.supervisor;
+
+import kbh.planner.KBPlanner;
+import kbh.planner.Terms;
+import kbh.world.Place;
+import kbh.world.RobotStart;
+import kbh.world.WorldModel;
+
+/**
+ * Where the hospital robot starts and returns: the Policy-Base names the
+ * start location (robot_start_location/1, e.g. nursesRoom) and the world puts
+ * the robot in front of it (thesis 5.3.4: "it returns to the start location
+ * i.e., in front of Nurses Room"), so the start point is the robot's start
+ * pose, labelled after that location.
+ */
+public final class StartPoint {
+    /** How far the robot's start pose may lie from the named location to count as "in front of" it, metres. */
+    static final double IN_FRONT_OF = 8.0;
+
+    private StartPoint() {
+    }
+
+    /**
+     * @return the start point
+     * @throws IllegalArgumentException when the Policy-Base names no start location, or one the world lacks
+     */
+    public static Place resolve(KBPlanner kb, WorldModel world) {
+        var r = kb.once("service_execution_policy:robot_start_location(S)");
+        String name = r == null ? null : Terms.text(r.get("S"));
+        Place named = name == null ? null : world.findPlace(name).orElse(null);
+        if (named == null) {
+            throw new IllegalArgumentException("the Policy-Base's robot_start_location (" + name
+                    + ") is not a place of the world " + world.source().getFileName());
+        }
+        RobotStart robot = world.robot();
+        if (Math.hypot(robot.x() - named.x(), robot.y() - named.y()) > IN_FRONT_OF) {
+            return named;
+        }
+        return new Place(named.name(), named.id(), "in front of " + named.label(), robot.x(), robot.y(), robot.yaw());
+    }
+}
