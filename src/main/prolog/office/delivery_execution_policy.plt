@@ -35,4 +35,43 @@ test(bad_kind, [throws(error(_, _))]) :-
 test(start_point, P == secretaryDesk) :-
     delivery_execution_policy:service_start_point(P).
 
+
+% delivery_visits/1 on the cases of 5.2.4 (person facts of the thesis)
+case3([object(1,'Notes',smith,0,0), object(2,'Notes',ali,0,1), object(3,'Mail',kim,0,1),
+       object(4,'Fax',lee,1,0), object(5,'Fax',park,0,0), object(6,'Mail',lee,1,0)]).
+case2([object(1,'Mail',kim,0,1), object(2,'Notes',ali,0,1), object(3,'Mail',lee,0,1),
+       object(4,'Notes',smith,0,1), object(5,'CD',park,0,1)]).
+case1b([object(1,'Mail',kim,1,0), object(2,'Notes',kim,1,0)]).
+
+test(visits_case3, Vs == [visit(8408,[lee]), visit(8406,[ali]), visit(8408,[kim]), visit(8410,[park,smith])]) :-
+    case3(Os), objs(Os), delivery_execution_policy:delivery_visits(Vs).
+test(visits_case2, Vs == [visit(8406,[ali]), visit(8408,[lee,kim]), visit(8410,[park,smith])]) :-
+    case2(Os), objs(Os), delivery_execution_policy:delivery_visits(Vs).
+test(visits_case1b, Vs == [visit(8408,[kim])]) :-
+    case1b(Os), objs(Os), delivery_execution_policy:delivery_visits(Vs).
+test(visits_deterministic, N == 1) :-
+    case3(Os), objs(Os), aggregate_all(count, delivery_execution_policy:delivery_visits(_), N).
+test(visits_none, Vs == []) :-
+    objs([]), delivery_execution_policy:delivery_visits(Vs).
+% kim (confidential) and lee (regular) share room 8408: two visits
+test(confidential_visit_not_joined, Vs == [visit(8408,[kim]), visit(8408,[lee])]) :-
+    objs([object(1,'Mail',kim,1,0), object(2,'Fax',lee,0,0)]),
+    delivery_execution_policy:delivery_visits(Vs).
+% lee, smith urgent (seniority: lee first), kim regular: the plan order
+% lee (8408), smith (8410), kim (8408) is kept, kim does not join lee.
+test(seniority_order_not_broken, Vs == [visit(8408,[lee]), visit(8410,[smith]), visit(8408,[kim])]) :-
+    objs([object(1,'Mail',lee,0,1), object(2,'Fax',smith,0,1), object(3,'CD',kim,0,0)]),
+    delivery_execution_policy:delivery_visits(Vs).
+test(visits_unknown_receiver_left_out, Vs == [visit(8408,[kim]), visit(8410,[park])]) :-
+    objs([object(1,'Mail',kim,0,1), object(2,'Fax',x9,0,0), object(3,'CD',park,0,0)]),
+    delivery_execution_policy:delivery_visits(Vs).
+
+test(objects_for_lee, Ids == [4,6]) :-
+    case3(Os), objs(Os), delivery_execution_policy:objects_for(lee, Ids).
+test(objects_for_ascending, Ids == [2,5,9]) :-
+    objs([object(9,'Mail',kim,0,0), object(2,'Fax',kim,0,1), object(3,'CD',lee,0,0), object(5,'CD',kim,1,0)]),
+    delivery_execution_policy:objects_for(kim, Ids).
+test(objects_for_nobody, Ids == []) :-
+    case3(Os), objs(Os), delivery_execution_policy:objects_for(x9, Ids).
+
 :- end_tests(delivery_execution_policy).

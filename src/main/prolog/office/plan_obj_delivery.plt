@@ -50,4 +50,15 @@ test(unknown_receiver_left_out, [P, L] == [[kim,park], [8408,8410]]) :-
 test(valid_plan_message, Out == "Your delivery request is valid.\nI am going to process your request with this plan-\nPersons: [kim]\nLocations: [8408]\n") :-
     use(c1b), with_output_to(string(Out), plan_obj_delivery:plan_obj_delivery).
 
+test(unranked_receiver, [Us == [joe-'Janitor'], cleanup(fixture)]) :-
+    assertz(person_facts:person(joe,'J. Doe','Janitor',201001,8410,'Present')),
+    objs([object(1,'Mail',kim,0,1), object(2,'Fax',joe,0,1), object(3,'CD',joe,0,1), object(4,'Notes',x9,0,1)]),
+    findall(R-D, plan_obj_delivery:unranked_receiver(R, D), Us).
+test(unranked_receiver_regular_only, [fail, cleanup(fixture)]) :-
+    assertz(person_facts:person(joe,'J. Doe','Janitor',201001,8410,'Present')),
+    objs([object(1,'Mail',kim,0,1), object(2,'Fax',joe,0,0)]),
+    plan_obj_delivery:unranked_receiver(_, _).
+test(no_unranked_receiver_case2, [fail]) :-
+    use(c2), plan_obj_delivery:unranked_receiver(_, _).
+
 :- end_tests(plan_obj_delivery).
