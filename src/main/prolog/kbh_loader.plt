@@ -43,7 +43,9 @@ test(every_error_names_a_file, Bad == []) :-
 test(clean_dir_no_errors, Errors == []) :-
     here(Here), directory_file_path(Here, hospital, Dir),
     kbh_load_policy_dir(Dir, Errors).
-test(clean_dir_is_usable, L == [101,110,1001,110,101,109,110,101]) :-
+% the default facts are the 5.3.2 sample; its request 2 (patient p02's
+% deliverMedicine) is refused by may_request/2, see PORTING.md
+test(clean_dir_is_usable, L == [101,110,1001,110,110,101]) :-
     service_plan:service_plan(L).
 test(empty_dir, [true(sub_string(E, _, _, _, "no .P policy files"))]) :-
     tmp_file(kbh_empty, Tmp), make_directory(Tmp),

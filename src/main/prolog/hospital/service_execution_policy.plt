@@ -48,4 +48,26 @@ test(same_rank_does_not_preempt, [fail]) :-
           service_request(2,provideInfo,p04,p04,maleWard,nursesRoom)]),
     service_execution_policy:preempts(2, 1).
 
+test(services, Ss == [guidePatient, deliverMedicine, provideInfo, deliverObject]) :-
+    findall(S, service_execution_policy:service(S), Ss).
+test(may_request_matrix, M == [d01-[guidePatient,deliverMedicine,provideInfo,deliverObject],
+                               n01-[guidePatient,deliverMedicine,provideInfo,deliverObject],
+                               p01-[guidePatient,provideInfo],
+                               p02-[guidePatient,provideInfo],
+                               p03-[guidePatient,provideInfo]]) :-
+    findall(U-Ss, ( member(U, [d01,n01,p01,p02,p03]),
+                    findall(S, ( service_execution_policy:service(S),
+                                 service_execution_policy:may_request(U, S) ), Ss) ), M).
+test(patient_no_medicine, [fail]) :-
+    service_execution_policy:may_request(p02, deliverMedicine).
+test(unknown_user_may_not, [fail]) :-
+    service_execution_policy:may_request(x9, provideInfo).
+test(unknown_service_may_not, [fail]) :-
+    service_execution_policy:may_request(d01, fetchCoffee).
+test(unknown_category_may_not, [fail, cleanup(users)]) :-
+    assertz(user_facts:user(v01,'V. Isitor',visitor,'Visitor',receptionRoom)),
+    service_execution_policy:may_request(v01, provideInfo).
+test(may_request_det) :-
+    service_execution_policy:may_request(d01, deliverMedicine).
+
 :- end_tests(service_execution_policy).

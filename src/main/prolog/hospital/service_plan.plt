@@ -44,7 +44,9 @@ test(phase1_names, L == [nursesRoom,femaleWard,femaleWard,maleWard]) :-
     phase1(Rs), reqs(Rs), service_plan:service_plan_string(L).
 test(phase2_doctor_first, L == [102,111,101,109,109,110]) :-
     phase2(Rs), reqs(Rs), service_plan:service_plan(L).
-test(thesis_sample, L == [101,110,1001,110,101,109,110,101]) :-
+% request 2 (patient p02's deliverMedicine) is refused by may_request/2;
+% before that policy: [101,110,1001,110,101,109,110,101] (PORTING.md)
+test(thesis_sample, L == [101,110,1001,110,110,101]) :-
     thesis_requests(Rs), reqs(Rs), service_plan:service_plan(L).
 test(invalid_request_does_not_break_plan, [true([L, W] == [[101,109], unknown_location(kitchen)]), nondet]) :-
     reqs([service_request(1,deliverMedicine,n01,p02,nursesRoom,femaleWard),

@@ -38,9 +38,12 @@ phase1([service_request(1,provideInfo,p02,p04,femaleWard,maleWard),
 % phase 2: the doctor's guidePatient arrives
 phase2(Rs) :- phase1(R1), append(R1, [service_request(3,guidePatient,d01,p03,doctorsRoom,vipCabin)], Rs).
 
-test(thesis_sample, L == [4,1,2,3]) :-
+% request 2 of the sample is a patient's (p02) deliverMedicine: refused by
+% may_request/2 (before that policy the answer was [4,1,2,3]; PORTING.md)
+test(thesis_sample, [L, Bad] == [[4,1,3], [2-not_allowed(p02,deliverMedicine)]]) :-
     thesis_requests(Rs), reqs(Rs),
-    sorted_service_request:sorted_service_request(L).
+    sorted_service_request:sorted_service_request(L),
+    findall(I-W, sorted_service_request:invalid_request(I, W), Bad).
 test(phase1_nurse_first, L == [2,1]) :-
     phase1(Rs), reqs(Rs), sorted_service_request:sorted_service_request(L).
 test(phase2_doctor_first, L == [3,2,1]) :-
@@ -82,5 +85,59 @@ test(unranked_user, Ws == [unranked_user(v01)], cleanup(users)) :-
     assertz(user_facts:user(v01,'V. Isitor',visitor,'Visitor',receptionRoom)),
     reqs([service_request(1,provideInfo,v01,p02,receptionRoom,femaleWard)]),
     findall(W, sorted_service_request:invalid_request(1, W), Ws).
+
+test(unknown_service, [L, Ws] == [[1], [unknown_service(fetchCoffee)]]) :-
+    reqs([service_request(1,provideInfo,p02,p02,femaleWard,maleWard),
+          service_request(2,fetchCoffee,d01,p03,doctorsRoom,vipCabin)]),
+    sorted_service_request:sorted_service_request(L),
+    findall(W, sorted_service_request:invalid_request(2, W), Ws).
+test(patient_may_not_order_medicine, [L, Ws] == [[2], [not_allowed(p02,deliverMedicine)]]) :-
+    reqs([service_request(1,deliverMedicine,p02,p01,nursesRoom,femaleWard),
+          service_request(2,guidePatient,p04,p04,maleWard,nursesRoom)]),
+    sorted_service_request:sorted_service_request(L),
+    findall(W, sorted_service_request:invalid_request(1, W), Ws).
+test(patient_may_not_order_object, Ws == [not_allowed(p01,deliverObject)]) :-
+    reqs([service_request(1,deliverObject,p01,p01,nursesRoom,intensiveCareUnit)]),
+    findall(W, sorted_service_request:invalid_request(1, W), Ws).
+test(staff_may_request_everything, Bad == []) :-
+    findall(service_request(I,S,U,p02,nursesRoom,femaleWard),
+            ( nth1(K, [guidePatient,deliverMedicine,provideInfo,deliverObject], S),
+              member(U-B, [d01-0, n01-4]), I is K+B ), Rs),
+    reqs(Rs), findall(I-W, sorted_service_request:invalid_request(I, W), Bad).
+test(scenario_5_3_4_all_allowed, [L, Bad] == [[3,2,1], []]) :-
+    phase2(Rs), reqs(Rs), sorted_service_request:sorted_service_request(L),
+    findall(I-W, sorted_service_request:invalid_request(I, W), Bad).
+% an unknown service is not also reported as not_allowed
+test(unknown_service_by_patient, Ws == [unknown_service(fetchCoffee)]) :-
+    reqs([service_request(1,fetchCoffee,p02,p02,femaleWard,maleWard)]),
+    findall(W, sorted_service_request:invalid_request(1, W), Ws).
+
+text(R, T) :- sorted_service_request:reason_text(R, T).
+
+test(text_unknown_user, T == "unknown user 'x9': the user database has no such person") :-
+    text(unknown_user(x9), T).
+test(text_unranked_user, [T == "unranked user 'v01' (a visitor, Visitor): the user priority policy gives this user no rank", cleanup(users)]) :-
+    assertz(user_facts:user(v01,'V. Isitor',visitor,'Visitor',receptionRoom)),
+    text(unranked_user(v01), T).
+test(text_unknown_location, T == "unknown location 'kitchen': the location database has no such place") :-
+    text(unknown_location(kitchen), T).
+test(text_unknown_service, T == "unknown service 'fetchCoffee': the robot provides guidePatient, deliverMedicine, provideInfo, deliverObject") :-
+    text(unknown_service(fetchCoffee), T).
+test(text_not_allowed, T == "p02 (a patient) may not request deliverMedicine: only a doctor or a nurse may") :-
+    text(not_allowed(p02, deliverMedicine), T).
+% derived from the rules: every category with the right is named
+test(text_not_allowed_derived, [T == "v01 (a visitor) may not request provideInfo: only a doctor, a nurse or a patient may", cleanup(users)]) :-
+    assertz(user_facts:user(v01,'V. Isitor',visitor,'Visitor',receptionRoom)),
+    text(not_allowed(v01, provideInfo), T).
+test(text_not_allowed_nurse_name, [T == "z01 (a nurse) may not request fetchCoffee: no user category may", cleanup(users)]) :-
+    assertz(user_facts:user(z01,'Z. Zed',nurse,'Trainee Nurse',nursesRoom)),
+    text(not_allowed(z01, fetchCoffee), T).
+test(text_is_string_for_every_reason) :-
+    reqs([service_request(1,fetchCoffee,x9,p99,kitchen,attic),
+          service_request(2,deliverMedicine,p02,p01,nursesRoom,femaleWard)]),
+    forall(sorted_service_request:invalid_request(_, W),
+           ( text(W, T), string(T) )).
+test(text_det, N == 1) :-
+    aggregate_all(count, text(not_allowed(p02, deliverMedicine), _), N).
 
 :- end_tests(sorted_service_request).
