@@ -48,7 +48,7 @@ test(same_user_and_same_rank, Ls == [
     "request 1 (provideInfo by p02, femaleWard->maleWard) first: B. Park (patient, rank 321) has the highest priority of the requesters (user priority policy)",
     "request 2 (provideInfo by p04, maleWard->nursesRoom): B. Park (patient, rank 321) and D. Roy (patient, rank 321) have the same rank, request 1 before 2, first come first served",
     "request 3 (provideInfo by p04, maleWard->vipCabin): same user as request 2, 2 before 3, first come first served",
-    "request 4 (provideInfo by x9, maleWard->vipCabin) not planned: unknown_user(x9)"]) :-
+    "request 4 (provideInfo by x9, maleWard->vipCabin) not planned: unknown user 'x9': the user database has no such person"]) :-
     reqs([service_request(1,provideInfo,p02,p02,femaleWard,maleWard),
           service_request(2,provideInfo,p04,p04,maleWard,nursesRoom),
           service_request(3,provideInfo,p04,p04,maleWard,vipCabin),

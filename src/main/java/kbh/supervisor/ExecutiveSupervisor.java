@@ -71,11 +71,12 @@ public final class ExecutiveSupervisor {
     /** IDLE to IN_SERVICE: starts the four threads. */
     public void activate() {
         states.activate();
+        // Recorded before the controller thread starts stepping, so it always reads 00:00:00.
+        timeline.add(simMillis(), "activated", "Executive Supervisor in service; simulator initialized");
         plannerThread.start();
         hriThread.start();
         brakeThread.start();
         controllerThread.start();
-        timeline.add(simMillis(), "activated", "Executive Supervisor in service; simulator initialized");
     }
 
     /** @return the current state */

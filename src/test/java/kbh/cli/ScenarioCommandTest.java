@@ -68,7 +68,7 @@ class ScenarioCommandTest {
         CliRunner r = CliRunner.run("scenario", "--scenario", file.toString());
         assertEquals(0, r.code(), r.err());
         assertTrue(r.out().contains("unknown place 'kitchen'"), r.out());
-        assertTrue(r.out().contains("refused: unknown_user(zz9)"), r.out());
+        assertTrue(r.out().contains("refused: unknown user 'zz9'"), r.out());
         assertTrue(r.out().contains("request 1 (nurse A. Mim: deliverMedicine for p02, nursesRoom -> femaleWard): completed"),
                 r.out());
     }

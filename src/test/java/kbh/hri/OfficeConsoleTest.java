@@ -31,7 +31,7 @@ class OfficeConsoleTest {
         assertTrue(plan.contains("  Persons: [lee,ali,kim,park,smith]"), r.output);
         assertTrue(plan.contains("  Locations: [8408,8406,8410]"), r.output);
         assertTrue(r.answerTo("why").get(0).contains("confidential receiver"), r.output);
-        // Room 8408 holds lee (confidential, first) and kim (urgent): one visit serves both.
+        // lee (confidential) is visited alone; ali (Director) comes before kim (urgent) though kim shares lee's room.
         List<String> delivered = new ArrayList<>();
         for (String l : r.lines) {
             int at = l.indexOf(") to ");
@@ -39,7 +39,7 @@ class OfficeConsoleTest {
                 delivered.add(l.substring(at + 5));
             }
         }
-        assertEquals(List.of("lee", "lee", "kim", "ali", "park", "smith"), delivered, r.output);
+        assertEquals(List.of("lee", "lee", "ali", "kim", "park", "smith"), delivered, r.output);
         r.indexOf("Robot back at secretaryDesk; reporting: 6 delivered", 0);
         assertTrue(r.answerTo("status").get(0).contains("AT THE DESK"), r.output);
     }

@@ -32,12 +32,12 @@ class PlannerTimeLimitTest {
         slow.setObjects(List.of(obj(1, "ali", false, true)));
         DeliveryPlan good = slow.plan();
         assertTrue(good.valid());
-        // A person whose designation makes the administrator's extra rank rule loop forever.
+        // An administrator's extra rank rule that loops for ever once two Directors must be compared.
         Path senior = kb.resolve("senior.P");
         Files.writeString(senior, Files.readString(senior)
-                + "\nrank(SId, 7) :- person(SId,_,'Looper',_,_,_), repeat, fail.\n");
+                + "\nrank(SId, 7) :- person(SId,_,'Director',_,_,_), repeat, fail.\n");
         OfficePlanner looping = new OfficePlanner(new KBPlanner(kb, Duration.ofMillis(300)));
-        looping.setPersons(List.of(new Person("ali", "A. Ali", "Looper", 200404, 8406, "Present"),
+        looping.setPersons(List.of(new Person("ali", "A. Ali", "Director", 200404, 8406, "Present"),
                 new Person("kim", "B. Kim", "Director", 200407, 8408, "Present")));
         looping.setObjects(List.of(obj(1, "ali", false, true)));
         DeliveryPlan first = looping.plan();

@@ -63,11 +63,12 @@ class OfficeScenarioTest {
     }
 
     @Test
-    void case3DeliversInThePlannedOrderServingEachRoomOnce() throws InterruptedException {
+    void case3DeliversInThePlannedOrder() throws InterruptedException {
         ScenarioResult r = run("office-case3");
-        assertEquals(List.of("8408", "8406", "8410"), roomsVisited(r));
-        // Room 8408 holds lee (confidential, first in the plan) and kim (urgent): one visit serves both.
-        assertEquals(List.of("lee", "lee", "kim", "ali", "park", "smith"), deliveredTo(r));
+        // The confidential receiver is visited alone; then urgent by seniority (ali, a Director, before kim,
+        // though kim shares lee's room); then the regular receivers of room 8410 in one visit.
+        assertEquals(List.of("8408", "8406", "8408", "8410"), roomsVisited(r));
+        assertEquals(List.of("lee", "lee", "ali", "kim", "park", "smith"), deliveredTo(r));
     }
 
     @Test

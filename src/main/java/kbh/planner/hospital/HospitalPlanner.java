@@ -80,8 +80,9 @@ public final class HospitalPlanner {
 
     /** @return why the Policy-Base refuses a request now in the EDB, or null when it is valid */
     public String invalidReason(long requestId) {
-        Map<String, Term> r = kb.once("sorted_service_request:invalid_request(?, Why)", Terms.integer(requestId));
-        return r == null ? null : Terms.text(r.get("Why"));
+        Map<String, Term> r = kb.once("sorted_service_request:invalid_request(?, Why),"
+                + " sorted_service_request:reason_text(Why, Text)", Terms.integer(requestId));
+        return r == null ? null : Terms.text(r.get("Text"));
     }
 
     /**

@@ -95,6 +95,17 @@ public final class OfficePlanner {
             return new DeliveryPlan(false, List.of(), List.of(), "Unknown receiver(s): " + String.join(", ", unknown)
                     + ". The person database knows: " + String.join(", ", personIds()), confidential);
         }
+        Map<String, Term> unranked = kb.once("findall(R-D, plan_obj_delivery:unranked_receiver(R, D), L)");
+        List<Term> noRank = unranked == null ? List.of() : Terms.list(unranked.get("L"));
+        if (!noRank.isEmpty()) {
+            List<String> who = new ArrayList<>();
+            for (Term t : noRank) {
+                who.add(Terms.text(t.arg(1)) + " ('" + Terms.text(t.arg(2)) + "')");
+            }
+            return new DeliveryPlan(false, List.of(), List.of(), "The seniority policy has no rank for the designation of "
+                    + String.join(", ", who) + ", so urgent objects cannot be ordered; add a rank rule to senior.P"
+                    + " or correct the person database.", confidential);
+        }
         if (objects.isEmpty()) {
             return new DeliveryPlan(false, List.of(), List.of(), "Nothing to deliver: the request holds no objects.",
                     confidential);
