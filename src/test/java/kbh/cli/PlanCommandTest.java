@@ -65,4 +65,22 @@ class PlanCommandTest {
         assertEquals(2, r.code());
         assertTrue(r.err().contains("unknown case '9'"), r.err());
     }
+
+    @Test
+    void duplicateObjectIdsAreRefusedNamingBothLines(@TempDir Path dir) throws IOException {
+        Path csv = dir.resolve("objects.csv");
+        Files.writeString(csv, "id,category,receiver,confidential,urgent\n1,Mail,kim,0,1\n1,Fax,ali,0,0\n");
+        CliRunner r = CliRunner.run("plan", "office", "--objects", csv.toString());
+        assertEquals(2, r.code());
+        assertTrue(r.err().contains("objects.csv:3: object id 1 is given twice (first at "), r.err());
+    }
+
+    @Test
+    void anEmptyRequestExitsOne(@TempDir Path dir) throws IOException {
+        Path csv = dir.resolve("objects.csv");
+        Files.writeString(csv, "id,category,receiver,confidential,urgent\n");
+        CliRunner r = CliRunner.run("plan", "office", "--objects", csv.toString());
+        assertEquals(1, r.code());
+        assertTrue(r.out().contains("Nothing to deliver"), r.out());
+    }
 }

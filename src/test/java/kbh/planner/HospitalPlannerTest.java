@@ -77,4 +77,16 @@ class HospitalPlannerTest {
         assertEquals(1003, planner.locationId("hospitalExit"));
         assertEquals(-1, planner.locationId("kitchen"));
     }
+
+    @Test
+    void aPatientMayNotOrderMedicineAndAnUnknownServiceIsNamed() {
+        planner.setRequests(List.of(NURSE, new ServiceRequest(5, "deliverMedicine", "p02", "p03", "drugStore", "vipCabin"),
+                new ServiceRequest(6, "flyAway", "d01", "p03", "nursesRoom", "vipCabin")));
+        String patient = planner.invalidReason(5);
+        String service = planner.invalidReason(6);
+        assertNotNull(patient);
+        assertTrue(patient.contains("may not request deliverMedicine"), patient);
+        assertTrue(service.contains("unknown service 'flyAway'"), service);
+        assertEquals(List.of(2L), planner.plan().requests());
+    }
 }

@@ -112,4 +112,23 @@ class OfficePlannerTest {
                 () -> new KBPlanner(Path.of("/no/such/kb"), KBPlanner.DEFAULT_TIME_LIMIT));
         assertTrue(e.getMessage().contains("/no/such/kb"), e.getMessage());
     }
+
+    @Test
+    void anEmptyRequestIsRefused() {
+        planner.setObjects(List.of());
+        DeliveryPlan p = planner.plan();
+        assertFalse(p.valid());
+        assertTrue(p.reason().contains("Nothing to deliver"), p.reason());
+    }
+
+    @Test
+    void aReceiverWhoseDesignationHasNoRankIsRefusedByName() {
+        List<Person> people = new java.util.ArrayList<>(planner.persons());
+        people.add(new Person("joe", "J. Doe", "Janitor", 201001, 8410, "Present"));
+        planner.setPersons(people);
+        planner.setObjects(List.of(obj(1, "ali", false, true), obj(2, "joe", false, true)));
+        DeliveryPlan p = planner.plan();
+        assertFalse(p.valid());
+        assertTrue(p.reason().contains("joe ('Janitor')"), p.reason());
+    }
 }

@@ -1,0 +1,33 @@
+package kbh.scenario;
+
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import kbh.cli.KbhHome;
+import kbh.planner.KBPlanner;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** A plan the world cannot carry out (a room the map lacks) stops before the robot moves, with a message. */
+class OfficeFaultTest {
+    @Test
+    void aRoomMissingFromTheWorldIsNamedAndTheRobotStaysAtTheDesk(@TempDir Path dir) throws Exception {
+        Path kb = dir.resolve("office");
+        Files.createDirectories(kb);
+        try (var files = Files.list(KbhHome.policyBase("office"))) {
+            for (Path f : files.filter(f -> f.toString().endsWith(".P")).toList()) {
+                Files.copy(f, kb.resolve(f.getFileName()));
+            }
+        }
+        Path persons = kb.resolve("person_facts.P");
+        Files.writeString(persons, Files.readString(persons).replace("200404,8406,", "200404,8412,"));
+        ScenarioScript script = ScenarioScript.read(KbhHome.worlds().resolve("scenarios/office-case2.scenario"));
+        ScenarioResult r = OfficeScenario.run(script, new KBPlanner(kb, KBPlanner.DEFAULT_TIME_LIMIT),
+                KbhHome.worlds().resolve("office.world"));
+        assertTrue(r.refused(), "the run reports a fault");
+        assertTrue(String.join("\n", r.report()).contains("the plan needs room '8412'"), String.join("\n", r.report()));
+        assertTrue(r.trajectory().stream().allMatch(p -> Math.hypot(p.x() + 3.3, p.y()) < 0.01), "the robot did not move");
+    }
+}
