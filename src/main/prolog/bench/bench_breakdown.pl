@@ -2,8 +2,9 @@
 
     Not a policy module.  For each facts file given (person/6, object/5,
     room/1 terms, as `kbh bench planner' generates them), times each step of
-    the full plan alone and counts its inferences, so that PERFORMANCE.md can
-    say which rule grows faster than n log n.
+    the full plan alone and counts its inferences, so that the README's
+    Performance section can say which rule grows faster than n log n.
+    The facts files: `kbh bench planner --keep-kbs DIR' leaves them in DIR.
 
     Usage:
         swipl src/main/prolog/bench/bench_breakdown.pl -- PolicyDir Facts.P...

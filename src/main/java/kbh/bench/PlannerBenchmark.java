@@ -68,6 +68,7 @@ public final class PlannerBenchmark {
     private final PrintWriter log;
     private final Map<PolicySet, Integer> rules = new LinkedHashMap<>();
     private double jplOverheadMs = Double.NaN;
+    private Path keepKbs;
 
     /**
      * @param grid the points
@@ -185,10 +186,18 @@ public final class PlannerBenchmark {
         return out;
     }
 
+    /**
+     * Keeps the generated knowledge bases (kb-PERSONS-OBJECTS.P, the facts the swipl driver reads) in a
+     * folder, so that src/main/prolog/bench/bench_breakdown.pl can be run on the same ones afterwards.
+     */
+    public void keepKnowledgeBases(Path dir) {
+        this.keepKbs = dir;
+    }
+
     private List<BenchResult> runSwipl(List<Point> pts) {
         Path tmp = null;
         try {
-            tmp = Files.createTempDirectory("kbh-bench-");
+            tmp = keepKbs != null ? Files.createDirectories(keepKbs) : Files.createTempDirectory("kbh-bench-");
             StringBuilder points = new StringBuilder();
             Map<String, Path> factsFiles = new HashMap<>();
             for (Point p : pts) {
@@ -242,7 +251,9 @@ public final class PlannerBenchmark {
             Thread.currentThread().interrupt();
             throw new IllegalStateException("interrupted", e);
         } finally {
-            deleteTree(tmp);
+            if (keepKbs == null) {
+                deleteTree(tmp);
+            }
         }
     }
 

@@ -50,6 +50,9 @@ public final class BenchCommand {
         String swipl = "swipl";
         @Option(names = "--no-swipl", description = "Leave out the swipl-alone backend.")
         boolean noSwipl;
+        @Option(names = "--keep-kbs", paramLabel = "DIR",
+                description = "Keep the generated knowledge bases (kb-PERSONS-OBJECTS.P) in DIR, e.g. for bench_breakdown.pl.")
+        Path keepKbs;
 
         private PlannerBenchmark.Grid grid;
         private Sampler sampler;
@@ -74,6 +77,9 @@ public final class BenchCommand {
             g = new PlannerBenchmark.Grid(g.persons(), g.objects(), g.idbEdbs(), grid != null ? g.rooms() : rooms);
             Sampler s = sampler != null ? sampler : quick ? Sampler.quick() : Sampler.full();
             PlannerBenchmark bench = new PlannerBenchmark(g, seed, s, noSwipl ? null : swipl, stderr);
+            if (keepKbs != null) {
+                bench.keepKnowledgeBases(keepKbs);
+            }
             long t0 = System.nanoTime();
             List<BenchResult> results = bench.run();
             PlannerBenchmark.writeCsv(out.resolve("planner.csv"), results);
