@@ -4,7 +4,9 @@ import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.concurrent.TimeUnit;
+import kbh.planner.PolicyContract;
 
 /**
  * Loads a Policy-Base in a separate {@code swipl} process, so that {@code kbh doctor}
@@ -38,11 +40,31 @@ final class PolicyBaseCheck {
             String first = lines.length > 1 ? lines[1] : out;
             throw new IllegalStateException(first + (lines.length > 2 ? " (and " + (lines.length - 2) + " more)" : ""));
         }
+        List<String> required = PolicyContract.forFolder(abs);
+        if (required.isEmpty()) {
+            throw new IllegalStateException(abs + " holds neither an office Policy-Base (plan_obj_delivery.P) nor a"
+                    + " hospital one (sorted_service_request.P)");
+        }
+        List<String> missing = missing(loader, abs, required);
+        if (!missing.isEmpty()) {
+            throw new IllegalStateException("loads, but lacks " + PolicyContract.describe(missing) + ", which KBH calls");
+        }
         long files;
         try (var s = Files.list(abs)) {
             files = s.filter(f -> f.toString().endsWith(".P")).count();
         }
         return files + " modules load without errors from " + abs;
+    }
+
+    private static List<String> missing(Path loader, Path dir, List<String> required)
+            throws IOException, InterruptedException {
+        String goal = "use_module('" + quote(loader.toString()) + "'), kbh_load_policy_dir('" + quote(dir.toString())
+                + "', _), forall(member(PI, [" + String.join(",", required) + "]), (current_predicate(PI) -> true"
+                + " ; format('~w~n', [PI]))), halt";
+        Process p = new ProcessBuilder("swipl", "-q", "-g", goal, "-t", "halt(1)").redirectErrorStream(true).start();
+        String out = new String(p.getInputStream().readAllBytes(), StandardCharsets.UTF_8).strip();
+        p.waitFor(60, TimeUnit.SECONDS);
+        return out.isEmpty() ? List.of() : List.of(out.split("\n"));
     }
 
     private static String quote(String s) {

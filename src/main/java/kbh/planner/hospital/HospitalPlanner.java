@@ -18,9 +18,13 @@ public final class HospitalPlanner {
     private List<ServiceRequest> requests = List.of();
     private ServicePlan lastGoodPlan;
 
-    /** @param kb a KB Planner loaded with a hospital Policy-Base */
+    /**
+     * @param kb a KB Planner loaded with a hospital Policy-Base
+     * @throws PolicyLoadException when the Policy-Base lacks a predicate KBH calls
+     */
     public HospitalPlanner(KBPlanner kb) {
         this.kb = kb;
+        kbh.planner.PolicyContract.check(kb, kbh.planner.PolicyContract.HOSPITAL);
     }
 
     /** @return the underlying KB Planner */

@@ -22,9 +22,13 @@ public final class OfficePlanner {
     private List<DeliveryObject> objects = List.of();
     private DeliveryPlan lastGoodPlan;
 
-    /** @param kb a KB Planner loaded with an office Policy-Base */
+    /**
+     * @param kb a KB Planner loaded with an office Policy-Base
+     * @throws PolicyLoadException when the Policy-Base lacks a predicate KBH calls
+     */
     public OfficePlanner(KBPlanner kb) {
         this.kb = kb;
+        kbh.planner.PolicyContract.check(kb, kbh.planner.PolicyContract.OFFICE);
     }
 
     /** @return the underlying KB Planner */
