@@ -38,6 +38,9 @@ final class Walkers {
                 throw new ScenarioFileException(where + ": bad value for person setting '" + k + "'");
             }
         }
+        if (speed <= 0) {
+            throw new ScenarioFileException(where + ": person " + name + " needs a positive speed (m/s), not " + speed);
+        }
         if (route.size() < 2) {
             throw new ScenarioFileException(where + ": person " + name + " needs a route of two or more x,y points");
         }

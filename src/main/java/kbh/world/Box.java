@@ -16,4 +16,13 @@ public record Box(double cx, double cy, double width, double height, double yaw)
         }
         return out;
     }
+
+    /** @return true when the point lies inside the box (or on its edge) */
+    public boolean contains(double x, double y) {
+        double c = Math.cos(-yaw);
+        double s = Math.sin(-yaw);
+        double lx = c * (x - cx) - s * (y - cy);
+        double ly = s * (x - cx) + c * (y - cy);
+        return Math.abs(lx) <= width / 2 && Math.abs(ly) <= height / 2;
+    }
 }

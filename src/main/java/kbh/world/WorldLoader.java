@@ -24,6 +24,8 @@ final class WorldLoader {
 
     private final List<Box> walls = new ArrayList<>();
     private final List<Place> places = new ArrayList<>();
+    /** Where each place was defined, for messages. */
+    private final java.util.Map<String, String> placeWhere = new java.util.HashMap<>();
     private final List<PersonSpec> people = new ArrayList<>();
     private final Set<String> ignored = new TreeSet<>();
     private RobotStart robot;
@@ -44,6 +46,7 @@ final class WorldLoader {
             throw new WorldFileException(parsed.file().getFileName() + ":1",
                     "no robot: add a pioneer2dx or position entity with a pose");
         }
+        l.checkPlacesAreFree();
         if (!l.ignored.isEmpty()) {
             // One line per load: Stage files are full of GUI and plugin settings we do not simulate.
             LOG.warn("{}: ignored {} Stage settings that KBH does not simulate: {}",
@@ -69,7 +72,27 @@ final class WorldLoader {
         }
     }
 
+    /** A place the robot could never reach is a mistake in the file: say where, rather than drive at it. */
+    private void checkPlacesAreFree() {
+        for (Place p : places) {
+            for (Box w : walls) {
+                if (w.contains(p.x(), p.y())) {
+                    throw new WorldFileException(placeWhere.get(p.name().toLowerCase(java.util.Locale.ROOT)),
+                            String.format(java.util.Locale.ROOT, "place %s at (%.2f, %.2f) lies inside a wall or obstacle"
+                                    + " (the box centred at (%.2f, %.2f)); move it into free space", p.name(), p.x(), p.y(),
+                                    w.cx(), w.cy()));
+                }
+            }
+        }
+    }
+
     private double[] pose(WorldEntity e, double px, double py, double pyaw) {
+        e.get("pose").ifPresent(v -> {
+            if (v.asTuple(2).length == 3) {
+                // Stage 2+ poses are [x y z yaw]; three numbers are ambiguous (older [x y yaw]?).
+                throw new WorldFileException(v.where(), "pose has 3 numbers; write [x y z yaw] (z is ignored)");
+            }
+        });
         double[] p = e.get("pose").map(v -> v.asTuple(2)).orElse(new double[] {0, 0, 0, 0});
         double x = p[0];
         double y = p[1];
@@ -88,6 +111,12 @@ final class WorldLoader {
         if (!e.has("name")) {
             throw new WorldFileException(e.where(), "place without a name");
         }
+        String key = e.name().toLowerCase(java.util.Locale.ROOT);
+        if (placeWhere.containsKey(key)) {
+            throw new WorldFileException(e.where(), "a second place named " + e.name() + " (the first is at "
+                    + placeWhere.get(key) + "); place names must be unique");
+        }
+        placeWhere.put(key, e.where());
         double[] p = pose(e, px, py, pyaw);
         int id = e.get("id").map(WorldValue::asInt).orElse(-1);
         String label = e.get("label").map(WorldValue::asString).orElse(e.name());
@@ -111,6 +140,9 @@ final class WorldLoader {
             route.add(new double[] {p[0], p[1]});
         }
         double speed = e.get("speed").map(WorldValue::asDouble).orElse(0.6);
+        if (speed <= 0) {
+            throw new WorldFileException(e.get("speed").orElseThrow().where(), "speed must be positive (m/s), not " + speed);
+        }
         boolean loop = e.get("loop").map(WorldValue::asInt).orElse(1) != 0;
         double start = e.get("start_time").map(WorldValue::asDouble).orElse(0.0);
         double radius = e.get("radius").map(WorldValue::asDouble).orElse(0.25);

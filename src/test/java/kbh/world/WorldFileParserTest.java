@@ -111,4 +111,26 @@ class WorldFileParserTest {
         assertEquals("8406", m.findPlace("room 8406").orElseThrow().name());
         assertTrue(m.findPlace("kitchen").isEmpty());
     }
+
+    @Test
+    void placesThatCouldNeverBeReachedOrNamedTwiceAreRefusedWithFileAndLine() throws IOException {
+        String robot = "position ( pose [ 0 0 0 0 ] )\n";
+        Path inWall = write("wall.world", robot + "model ( pose [ 5 0 0 0 ] size [ 2 2 1 ] )\n"
+                + "place ( name \"desk\" pose [ 5.5 0.5 0 0 ] )\n");
+        WorldFileException e = assertThrows(WorldFileException.class, () -> WorldModel.load(inWall));
+        assertTrue(e.getMessage().startsWith("wall.world:3:"), e.getMessage());
+        assertTrue(e.getMessage().contains("place desk at (5.50, 0.50) lies inside a wall"), e.getMessage());
+
+        Path twice = write("twice.world", robot + "place ( name \"a\" pose [ 1 0 0 0 ] )\nplace ( name \"A\" pose [ 2 0 0 0 ] )\n");
+        e = assertThrows(WorldFileException.class, () -> WorldModel.load(twice));
+        assertTrue(e.getMessage().contains("a second place named A (the first is at twice.world:2"), e.getMessage());
+
+        Path threeNumbers = write("pose.world", robot + "place ( name \"a\" pose [ 1 0 90 ] )\n");
+        e = assertThrows(WorldFileException.class, () -> WorldModel.load(threeNumbers));
+        assertTrue(e.getMessage().contains("pose has 3 numbers"), e.getMessage());
+
+        Path backwards = write("walker.world", robot + "person ( name \"p\" speed -1 route [ 1 1 2 2 ] )\n");
+        e = assertThrows(WorldFileException.class, () -> WorldModel.load(backwards));
+        assertTrue(e.getMessage().contains("speed must be positive"), e.getMessage());
+    }
 }
