@@ -121,7 +121,8 @@ public final class PlanCommand {
                 out.print(HospitalPlanText.of(planner, plan));
             }
             out.flush();
-            return plan.refused().isEmpty() ? ExitCodes.OK : ExitCodes.REJECTED;
+            // Like an empty office request, nothing to schedule is no plan.
+            return plan.refused().isEmpty() && !plan.requests().isEmpty() ? ExitCodes.OK : ExitCodes.REJECTED;
         }
     }
 }

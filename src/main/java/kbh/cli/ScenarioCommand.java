@@ -54,6 +54,10 @@ public final class ScenarioCommand implements Callable<Integer> {
             throw new ScenarioFileException(file + ": scenario file not found");
         }
         ScenarioScript script = ScenarioScript.read(file);
+        if (which != null && scenarioFile != null && !which.equals(script.kind())) {
+            throw new IllegalArgumentException("you said '" + which + "' but " + file.getFileName() + " is a "
+                    + script.kind() + " scenario; leave out the word or give a " + which + " scenario file");
+        }
         Path world = worldFile != null ? worldFile
                 : script.world() != null ? script.world() : KbhHome.worlds().resolve(script.kind() + ".world");
         if (kbOptions.kb == null && script.kb() != null) {

@@ -207,10 +207,15 @@ public abstract class Console {
         return true;
     }
 
+    /** @return examples of how places are written in this world, for help */
+    protected String placesExample() {
+        return "femaleWard, 109, \"Female Ward\"";
+    }
+
     private void waitFor(List<String> a) {
         Thread.interrupted(); // a Ctrl-C pressed before this wait must not end it
-        if (a.size() > 1 || (a.size() == 1 && number(a.get(0)) == null)) {
-            io.println("wait takes nothing or a number of simulated seconds: wait, or wait 30");
+        if (a.size() > 1 || (a.size() == 1 && (number(a.get(0)) == null || number(a.get(0)) <= 0))) {
+            io.println("wait takes nothing or a positive number of simulated seconds: wait, or wait 30");
             return;
         }
         if (a.size() == 1) {
@@ -251,7 +256,7 @@ public abstract class Console {
         line("why", "why", "the Policy-Base's explanation of the plan");
         line("wait [N]", "wait", "until the robot is done, or N simulated seconds");
         line("help / quit", "quit", "this list / leave (end of input also leaves)");
-        io.println("Places by name, number or label in quotes: femaleWard, 109, \"Female Ward\". Tab completes.");
+        io.println("Places by name, number or label in quotes: " + placesExample() + ". Tab completes.");
     }
 
     private void line(String syntax, String command, String what) {

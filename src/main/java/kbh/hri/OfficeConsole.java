@@ -98,14 +98,22 @@ public final class OfficeConsole extends Console {
         }
         boolean confidential = false;
         boolean urgent = false;
-        for (String w : a.subList(2, a.size())) {
-            switch (w.toLowerCase(Locale.ROOT)) {
-                case "confidential", "conf", "c" -> confidential = true;
-                case "urgent", "u" -> urgent = true;
+        List<String> words = a.subList(2, a.size());
+        for (int i = 0; i < words.size(); i++) {
+            String w = words.get(i).toLowerCase(Locale.ROOT);
+            // The thesis's HRI Panel asks "confidential? yes/no": a yes or no may follow the word.
+            Boolean answer = i + 1 < words.size() ? yesNo(words.get(i + 1)) : null;
+            boolean value = answer == null || answer;
+            if (answer != null) {
+                i++;
+            }
+            switch (w) {
+                case "confidential", "conf", "c" -> confidential = value;
+                case "urgent", "u" -> urgent = value;
                 case "regular", "r" -> { }
                 default -> {
-                    io.println("unknown word '" + w + "' after the receiver: say confidential, urgent or regular, e.g. "
-                            + EXAMPLE);
+                    io.println("unknown word '" + words.get(i) + "' after the receiver: say confidential, urgent or"
+                            + " regular (each may be followed by yes or no), e.g. " + EXAMPLE);
                     return;
                 }
             }
@@ -193,6 +201,19 @@ public final class OfficeConsole extends Console {
                 round = List.of();
             }
         });
+    }
+
+    private static Boolean yesNo(String w) {
+        return switch (w.toLowerCase(Locale.ROOT)) {
+            case "yes", "y", "1", "true" -> Boolean.TRUE;
+            case "no", "n", "0", "false" -> Boolean.FALSE;
+            default -> null;
+        };
+    }
+
+    @Override
+    protected String placesExample() {
+        return "8406, \"Room 8406\"";
     }
 
     /** Puts objects of an aborted round back at the head of the waiting list. */
