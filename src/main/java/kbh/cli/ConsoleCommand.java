@@ -17,8 +17,10 @@ import kbh.hri.TerminalConsoleIo;
 import kbh.planner.KBPlanner;
 import kbh.planner.Terms;
 import kbh.planner.hospital.HospitalPlanner;
+import kbh.planner.office.OfficePlanner;
 import kbh.sim.SimWorld;
 import kbh.supervisor.ExecutiveSupervisor;
+import kbh.supervisor.OfficeSupervisor;
 import kbh.supervisor.Timeline;
 import kbh.world.Place;
 import kbh.world.WorldModel;
@@ -90,7 +92,8 @@ public final class ConsoleCommand implements Callable<Integer> {
         controller.setRealTimeFactor(speed);
         Timeline timeline = new Timeline();
         try (ConsoleIo io = openIo()) {
-            Console console = scenario.equals("office") ? new OfficeConsole(io, kb, controller, timeline)
+            Console console = scenario.equals("office") ? new OfficeConsole(io,
+                    new OfficeSupervisor(new OfficePlanner(kb), controller, timeline))
                     : hospital(io, kb, controller, model, timeline);
             console.run();
         }

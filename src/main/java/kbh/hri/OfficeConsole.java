@@ -5,60 +5,40 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
-import kbh.controller.Controller;
-import kbh.planner.KBPlanner;
-import kbh.planner.Terms;
 import kbh.planner.office.DeliveryObject;
 import kbh.planner.office.DeliveryPlan;
-import kbh.planner.office.OfficePlanner;
 import kbh.planner.office.Person;
 import kbh.service.MissionResult;
-import kbh.service.OfficeDeliveryMission;
+import kbh.supervisor.OfficeSupervisor;
+import kbh.supervisor.SupervisorState;
 import kbh.supervisor.Timeline;
-import kbh.world.WorldModel;
 
 /**
  * The office HRI Panel of section 5.2.4: the secretary enters the objects to
  * deliver (category, receiver, confidential, urgent), the KB Planner plans a
  * round, and the robot delivers it while she types; objects entered while
  * the robot is out wait for its next round (the thesis's office plans at the desk).
+ * Everything goes through the office's Executive Supervisor and its threads.
  */
 public final class OfficeConsole extends Console {
     private static final String SECRETARY = "secretary";
     private static final List<String> FIELDS = List.of("CATEGORY", "RECEIVER");
     private static final String EXAMPLE = "request Mail kim urgent";
 
-    private final KBPlanner kb;
-    private final OfficePlanner planner;
+    private final OfficeSupervisor es;
     private final List<Person> persons;
-    private final Controller controller;
-    private final Timeline timeline;
-    private final OfficeRobotThread robot;
     private final ProgressLine progress;
     private final String startPoint;
-    /** Objects entered and not yet sent on a round; only the console thread touches it. */
-    /** Objects not yet sent out; the robot thread puts re-scheduled ones back, hence thread-safe. */
-    private final List<DeliveryObject> waiting = new java.util.concurrent.CopyOnWriteArrayList<>();
-    private List<DeliveryObject> planned = List.of();
-    private DeliveryPlan plan;
     private long nextId = 1;
-    private volatile OfficeDeliveryMission mission;
-    private volatile List<DeliveryObject> round = List.of();
 
-    public OfficeConsole(ConsoleIo io, KBPlanner kb, Controller controller, Timeline timeline) {
-        super(io, controller.sim().model());
-        this.kb = kb;
-        this.planner = new OfficePlanner(kb);
-        this.persons = planner.persons();
-        this.controller = controller;
-        this.timeline = timeline;
-        this.robot = new OfficeRobotThread(controller);
-        this.progress = new ProgressLine(controller);
-        var s = kb.once("delivery_execution_policy:service_start_point(S)");
-        this.startPoint = s == null ? "the start point" : Terms.text(s.get("S"));
-        planner.setObjects(List.of()); // the secretary's objects, not the sample facts, are the dynamic EDB
-        timeline.onEvent(e -> {
-            progress.eventAt(e.kind(), controller.sim().robotState());
+    public OfficeConsole(ConsoleIo io, OfficeSupervisor es) {
+        super(io, es.controller().sim().model());
+        this.es = es;
+        this.persons = es.persons();
+        this.progress = new ProgressLine(es.controller());
+        this.startPoint = es.startPoint();
+        es.timeline().onEvent(e -> {
+            progress.eventAt(e.kind(), es.robot());
             printEvent(e);
         });
     }
@@ -119,28 +99,23 @@ public final class OfficeConsole extends Console {
             }
         }
         DeliveryObject o = new DeliveryObject(nextId++, a.get(0), receiver.id(), confidential, urgent);
-        waiting.add(o);
-        io.println("object " + o.id() + " (" + describe(o) + ") added; " + waiting.size() + " waiting"
-                + (robot.busy() ? " for the robot's next round (it is out now)" : ": say schedule to plan them"));
+        int waiting = es.request(o).join();
+        io.println("object " + o.id() + " (" + describe(o) + ") added; " + waiting + " waiting"
+                + (es.roundUnderWay() ? " for the robot's next round (it is out now)" : ": say schedule to plan them"));
     }
 
     @Override
     protected void schedule() {
-        if (robot.busy()) {
+        if (es.roundUnderWay()) {
             io.println("the robot is out on a round; the office robot plans at the desk: schedule again when it is"
                     + " back (wait)");
             return;
         }
-        if (waiting.isEmpty()) {
+        if (es.waiting().isEmpty()) {
             io.println("nothing to schedule: no objects waiting (say " + requestUsage() + ")");
             return;
         }
-        planner.setObjects(waiting);
-        planned = List.copyOf(waiting);
-        plan = planner.plan();
-        timeline.add(now(), plan.valid() ? "plan" : "refused", plan.valid()
-                ? "Plan: persons " + plan.persons() + ", locations " + plan.locations()
-                : "Request refused: " + plan.reason());
+        DeliveryPlan plan = es.schedule().join();
         for (String l : plan.thesisText().split("\n")) {
             io.println("  " + l);
         }
@@ -156,51 +131,40 @@ public final class OfficeConsole extends Console {
 
     @Override
     protected void start() {
-        if (robot.busy()) {
+        if (es.roundUnderWay()) {
             io.println("the robot is already out on a round");
             return;
         }
-        if (waiting.isEmpty()) {
+        if (es.waiting().isEmpty()) {
             io.println("nothing to deliver: say " + requestUsage() + " first");
             return;
         }
-        if (plan == null || !planned.equals(waiting)) {
+        if (!es.planned()) {
             io.println("planning the waiting objects first:");
             schedule();
         }
-        if (!plan.valid()) {
+        if (!es.currentPlan().valid()) {
             io.println("not started: the plan is refused");
             return;
         }
-        DeliveryPlan go = plan;
-        List<DeliveryObject> objects = List.copyOf(waiting);
-        waiting.clear();
-        plan = null;
-        round = objects;
-        OfficeDeliveryMission m = new OfficeDeliveryMission(kb, controller, world, timeline);
-        mission = m;
-        robot.submit(() -> {
-            try {
-                timeline.add(now(), "start", "Start Service: the robot sets off with " + objects.size() + " object(s)");
-                MissionResult result = m.run(objects);
-                for (String line : result.report()) {
-                    io.event("  " + line);
-                }
-                if (!result.rescheduled().isEmpty()) {
-                    // Re-scheduled objects wait for the next round: nothing accepted is dropped.
-                    waitingAgain(result.rescheduled());
-                    io.event("  " + result.rescheduled().size() + " object(s) wait for the next round: say start when"
-                            + " the receivers are back");
-                }
-            } catch (RuntimeException e) {
-                controller.emergencyStop();
-                timeline.add(now(), "fault", "Robot stopped: " + e.getMessage() + " (say release, then start again)");
-                waitingAgain(objects);
-            } finally {
-                mission = null;
-                round = List.of();
-            }
-        });
+        List<DeliveryObject> objects = es.waiting();
+        timeline().add(now(), "start", "Start Service: the robot sets off with " + objects.size() + " object(s)");
+        if (es.startRound(this::roundDone).isEmpty()) {
+            io.println("not started: the objects changed meanwhile; say start again");
+        }
+    }
+
+    /** On the robot controller thread: the report of a round, and what waits for the next one. */
+    private void roundDone(MissionResult result) {
+        for (String line : result.report()) {
+            io.event("  " + line);
+        }
+        if (!result.rescheduled().isEmpty()) {
+            // Re-scheduled objects wait for the next round: nothing accepted is dropped.
+            io.event("  " + result.rescheduled().size() + " object(s) wait for the next round: say "
+                    + (es.state() == SupervisorState.BRAKED ? "release, then start again" : "start when the"
+                    + " receivers are back"));
+        }
     }
 
     private static Boolean yesNo(String w) {
@@ -216,58 +180,39 @@ public final class OfficeConsole extends Console {
         return "8406, \"Room 8406\"";
     }
 
-    /** Puts objects of an aborted round back at the head of the waiting list. */
-    private void waitingAgain(List<DeliveryObject> objects) {
-        waiting.addAll(0, objects);
-    }
-
     @Override
     protected void brake(String reason) {
-        if (controller.isEmergencyStopped()) {
+        if (!es.brake(reason).join()) {
             io.println("the robot is already braked: say release to let it go on");
-            return;
         }
-        controller.emergencyStop();
-        timeline.add(now(), "braked", "Emergency brake: " + reason);
     }
 
     @Override
     protected void release() {
-        if (!controller.isEmergencyStopped()) {
+        if (!es.release("asked by " + who()).join()) {
             io.println("the robot is not braked");
-            return;
         }
-        controller.release();
-        timeline.add(now(), "released", "Brake released: asked by " + who());
     }
 
     @Override
     protected void cancel(long id) {
-        for (DeliveryObject o : waiting) {
-            if (o.id() == id) {
-                waiting.remove(o);
-                plan = null;
-                io.println("object " + id + " (" + describe(o) + ") cancelled; " + waiting.size() + " waiting");
-                return;
-            }
+        DeliveryObject o = es.cancel(id).join();
+        if (o != null) {
+            io.println("object " + id + " (" + describe(o) + ") cancelled; " + es.waiting().size() + " waiting");
+            return;
         }
-        boolean out = round.stream().anyMatch(o -> o.id() == id);
+        boolean out = es.roundObjects().stream().anyMatch(r -> r.id() == id);
         io.println(out ? "object " + id + " is on the robot's round already: a round under way is not changed"
                 + " (brake stops the robot)" : "there is no object " + id + " waiting; status lists them");
     }
 
     @Override
     protected void why() {
-        if (!robot.busy()) {
-            if (waiting.isEmpty()) {
-                io.println("nothing is planned: no objects waiting");
-                return;
-            }
-            planner.setObjects(waiting);
+        if (!es.roundUnderWay() && es.waiting().isEmpty()) {
+            io.println("nothing is planned: no objects waiting");
+            return;
         }
-        // While the robot is out, the EDB holds its round: the explanation is of the round under way.
-        var r = kb.once("explain_plan:explain_plan(L)");
-        for (String l : r == null ? List.<String>of() : Terms.strings(r.get("L"))) {
+        for (String l : es.explain().join()) {
             io.println("  " + l);
         }
     }
@@ -275,60 +220,56 @@ public final class OfficeConsole extends Console {
     @Override
     protected List<String> statusLines() {
         List<String> out = new ArrayList<>();
-        String state = controller.isEmergencyStopped() ? "BRAKED" : robot.busy() ? "DELIVERING" : "AT THE DESK";
-        out.add("[" + clock() + "] state " + state + "; robot " + whereIs(controller.sim().robotState())
+        out.add("[" + clock() + "] state " + es.state() + "; robot " + whereIs(es.robot())
                 + (user == null ? "" : "; logged in: " + user));
         out.add("  doing: " + progress());
+        DeliveryPlan plan = es.currentPlan();
         if (plan != null) {
             out.add("  plan: persons " + plan.persons() + ", locations " + plan.locations()
                     + (plan.valid() ? "" : " (refused: " + plan.reason() + ")"));
         }
-        round.forEach(o -> out.add("  on the round: object " + o.id() + " (" + describe(o) + ")"));
-        waiting.forEach(o -> out.add("  waiting: object " + o.id() + " (" + describe(o) + ")"));
+        es.roundObjects().forEach(o -> out.add("  on the round: object " + o.id() + " (" + describe(o) + ")"));
+        es.waiting().forEach(o -> out.add("  waiting: object " + o.id() + " (" + describe(o) + ")"));
         return out;
     }
 
     @Override
     protected String progress() {
-        OfficeDeliveryMission m = mission;
-        String braked = controller.isEmergencyStopped() ? "BRAKED (say release): " : "";
-        if (m == null) {
-            return braked + "at " + startPoint + ", waiting for requests";
-        }
-        String activity = m.target() != null && m.target().name().equals(startPoint) ? "returning" : "delivering";
-        return braked + progress.describe(m.target(), controller.sim().robotState(), activity);
+        String p = progress.describe(es.currentTarget(), es.robot(), es.activity());
+        return es.state() == SupervisorState.BRAKED ? "BRAKED (say release): " + p : p;
     }
 
     @Override
     protected String leftUndone() {
-        int out = round.size();
-        if (out == 0 && waiting.isEmpty()) {
+        int out = es.roundObjects().size();
+        int waiting = es.waiting().size();
+        if (out == 0 && waiting == 0) {
             return null;
         }
         return "leaving with " + (out > 0 ? out + " object(s) on a round under way" : "")
-                + (out > 0 && !waiting.isEmpty() ? " and " : "")
-                + (waiting.isEmpty() ? "" : waiting.size() + " object(s) never sent");
+                + (out > 0 && waiting > 0 ? " and " : "")
+                + (waiting == 0 ? "" : waiting + " object(s) never sent");
     }
 
     @Override
     protected boolean finished() {
-        return !robot.busy() && waiting.isEmpty();
+        return !es.roundUnderWay() && es.waiting().isEmpty();
     }
 
     @Override
     protected String waitBlocker() {
-        if (controller.isEmergencyStopped()) {
+        if (es.state() == SupervisorState.BRAKED) {
             return "the robot is braked, so it would wait for ever: say release first";
         }
-        if (!robot.busy() && !waiting.isEmpty()) {
-            return waiting.size() + " object(s) wait but the robot is not out: say start first";
+        if (!es.roundUnderWay() && !es.waiting().isEmpty()) {
+            return es.waiting().size() + " object(s) wait but the robot is not out: say start first";
         }
         return null;
     }
 
     @Override
     protected double simSeconds() {
-        return controller.sim().time();
+        return es.robot().time();
     }
 
     @Override
@@ -345,13 +286,12 @@ public final class OfficeConsole extends Console {
 
     @Override
     protected void activate() {
-        robot.start();
-        timeline.add(now(), "activated", "Office robot ready at " + startPoint + "; simulator initialized");
+        es.activate();
     }
 
     @Override
     protected void shutdown() {
-        robot.shutdown();
+        es.shutdown();
     }
 
     private Person person(String key) {
@@ -371,7 +311,11 @@ public final class OfficeConsole extends Console {
         return o.category() + " for " + o.receiver() + ", " + kind;
     }
 
+    private Timeline timeline() {
+        return es.timeline();
+    }
+
     private long now() {
-        return Math.round(controller.sim().time() * 1000);
+        return Math.round(es.robot().time() * 1000);
     }
 }

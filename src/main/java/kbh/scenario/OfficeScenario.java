@@ -6,18 +6,21 @@ import java.util.List;
 import kbh.controller.Controller;
 import kbh.planner.KBPlanner;
 import kbh.planner.office.DeliveryObject;
-import kbh.planner.office.DeliveryPlan;
 import kbh.planner.office.OfficePlanner;
 import kbh.planner.office.Person;
-import kbh.service.OfficeDeliveryMission;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.TimeUnit;
 import kbh.sim.SimWorld;
+import kbh.supervisor.OfficeSupervisor;
+import kbh.supervisor.SupervisorState;
 import kbh.supervisor.Timeline;
 import kbh.world.WorldModel;
 
 /**
- * Runs the office object-delivery scenario of section 5.2.4 headless: the
- * secretary enters the objects, the KB Planner plans, the robot delivers
- * following the execution-time policies and returns to the secretary's desk.
+ * Runs the office object-delivery scenario of section 5.2.4 headless, through
+ * the office's Executive Supervisor and its four threads: the secretary
+ * enters the objects, the KB Planner plans, the robot delivers following the
+ * execution-time policies and returns to the secretary's desk.
  */
 public final class OfficeScenario {
     private OfficeScenario() {
@@ -66,42 +69,35 @@ public final class OfficeScenario {
         if (startAt < 0) {
             throw new ScenarioFileException(script.file() + ": the office scenario needs an 'at hh:mm:ss start' line");
         }
-        final long startMillis = startAt;
+        OfficeSupervisor es = new OfficeSupervisor(planner, controller, timeline);
         List<String> report = new ArrayList<>();
-        boolean[] done = {false};
         boolean[] refused = {false};
         boolean[] failed = {false};
-        Thread robot = new Thread(() -> {
-            try {
-                controller.idle(startMillis / 1000.0);
-                timeline.add(millis(sim), "request", "The secretary requests the delivery of " + objects.size()
-                        + " object(s)");
-                planner.setObjects(objects);
-                DeliveryPlan plan = planner.plan();
-                if (!plan.valid()) {
-                    timeline.add(millis(sim), "refused", "Request refused before the robot moves: " + plan.reason());
-                    report.add("refused: " + plan.reason());
-                    refused[0] = true;
-                } else {
-                    timeline.add(millis(sim), "plan", "Plan: persons " + plan.persons() + ", locations "
-                            + plan.locations());
-                    OfficeDeliveryMission mission = new OfficeDeliveryMission(kb, controller, world, timeline);
-                    report.addAll(mission.run(objects).report());
-                }
-                done[0] = true;
-            } catch (RuntimeException e) {
-                // A policy that fails or runs too long, a plan the world cannot carry out: say so, stop safely.
-                controller.emergencyStop();
-                timeline.add(millis(sim), "fault", "Robot stopped: " + e.getMessage());
-                report.add("failed: " + e.getMessage());
-                failed[0] = true;
-            }
-        }, "robot-controller");
-        robot.start();
-        robot.join();
+        CountDownLatch finished = new CountDownLatch(1);
+        Runnable finish = () -> {
+            es.haltSimulation();
+            finished.countDown();
+        };
+        controller.addStepObserver(new SecretaryAtTheDesk(startAt, es, objects, result -> {
+            report.addAll(result.report());
+            failed[0] = es.state() == SupervisorState.BRAKED;
+            finish.run();
+        }, reason -> {
+            report.add("refused: " + reason);
+            refused[0] = true;
+            finish.run();
+        }));
+        es.activate();
+        // Every round ends; this wall-clock guard only catches a hung thread.
+        boolean done = finished.await(30, TimeUnit.MINUTES);
+        if (!done) {
+            timeline.add(millis(sim), "time_limit", "Wall-clock guard of 30 min reached");
+        }
+        es.shutdown();
         String title = "office scenario " + script.file().getFileName() + " on " + worldFile.getFileName()
                 + " with the Policy-Base " + kb.policyDir().getFileName();
-        return new ScenarioResult(title, timeline.events(), report, path.points(), world, sim.robotState(), done[0], refused[0] || failed[0]);
+        return new ScenarioResult(title, timeline.events(), report, path.points(), world, sim.robotState(), done && !failed[0],
+                refused[0] || failed[0]);
     }
 
     static long millis(SimWorld sim) {

@@ -6,7 +6,8 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;
-import kbh.controller.Controller;
+import java.util.function.Function;
+import java.util.function.LongSupplier;
 import kbh.controller.NavResult;
 import kbh.planner.KBPlanner;
 import kbh.planner.Terms;
@@ -23,27 +24,44 @@ import org.jpl7.Term;
  * order), whether a person can receive, and what to do when a delivery fails
  * (abort and return for a confidential one, retry an urgent one once after
  * the rest, give up on a regular one). This class only drives and reports;
- * at the end the robot returns to its start point.
+ * at the end the robot returns to its start point. It runs on the Executive
+ * Supervisor's robot controller thread and drives through its Behavior
+ * Coordinator.
  */
 public final class OfficeDeliveryMission {
     private final KBPlanner kb;
-    private final Controller controller;
+    private final Function<Place, NavResult> drive;
     private final WorldModel world;
     private final Timeline timeline;
+    private final LongSupplier simMillis;
     private final List<String> report = new ArrayList<>();
     private volatile Place target;
+    private volatile String activity = "setting off";
 
-    /** Prepares a mission in the given world; policies are asked of kb. */
-    public OfficeDeliveryMission(KBPlanner kb, Controller controller, WorldModel world, Timeline timeline) {
+    /**
+     * Prepares a mission in the given world; policies are asked of kb.
+     *
+     * @param drive drives the robot to a place and says how it went (the Controller's goTo, through the
+     *     Behavior Coordinator)
+     * @param simMillis the simulated clock, in milliseconds
+     */
+    public OfficeDeliveryMission(KBPlanner kb, Function<Place, NavResult> drive, WorldModel world, Timeline timeline,
+            LongSupplier simMillis) {
         this.kb = kb;
-        this.controller = controller;
+        this.drive = drive;
         this.world = world;
         this.timeline = timeline;
+        this.simMillis = simMillis;
     }
 
     /** @return the place the robot is driving to now, or null */
     public Place target() {
         return target;
+    }
+
+    /** @return what the round is doing now, e.g. "going to Room 8408" or "returning to secretaryDesk" */
+    public String activity() {
+        return activity;
     }
 
     /** One visit of the Policy-Base's delivery_visits/1. */
@@ -112,8 +130,9 @@ public final class OfficeDeliveryMission {
                     + "): re-scheduled for the next round, not attempted after the round was aborted");
         }
         timeline.add(now(), "leg", "Returning to the service start point " + start.name());
+        activity = "returning to " + start.name();
         target = start;
-        NavResult back = controller.goTo(start);
+        NavResult back = drive.apply(start);
         target = null;
         timeline.add(now(), back.arrived() ? "back_at_start" : "nav_failed", back.arrived()
                 ? "Robot back at " + start.name() + "; reporting: " + delivered() + " delivered"
@@ -145,6 +164,7 @@ public final class OfficeDeliveryMission {
     private String deliver(DeliveryObject o, int attempt) {
         String kind = Terms.text(kb.once("delivery_execution_policy:object_kind(?, K)", Terms.integer(o.id())).get("K"));
         if (kb.holds("delivery_execution_policy:can_receive(?)", Terms.atom(o.receiver()))) {
+            activity = "handing object " + o.id() + " to " + o.receiver();
             timeline.add(now(), "delivered", "Delivered object " + o.id() + " (" + o.category() + ", " + kind + ") to "
                     + o.receiver());
             report.add("object " + o.id() + " (" + o.category() + " for " + o.receiver() + ", " + kind
@@ -164,8 +184,9 @@ public final class OfficeDeliveryMission {
 
     private boolean drive(Place p, String verb) {
         timeline.add(now(), "leg", verb + " " + p.label());
+        activity = verb.toLowerCase(Locale.ROOT) + " " + p.label();
         target = p;
-        NavResult r = controller.goTo(p);
+        NavResult r = drive.apply(p);
         target = null;
         if (r.arrived()) {
             timeline.add(now(), "task", String.format(Locale.ROOT, "Arrived at %s, localized %.2f m from it",
@@ -191,6 +212,6 @@ public final class OfficeDeliveryMission {
     }
 
     private long now() {
-        return Math.round(controller.sim().time() * 1000);
+        return simMillis.getAsLong();
     }
 }

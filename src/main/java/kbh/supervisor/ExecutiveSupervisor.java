@@ -21,11 +21,13 @@ import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
 /**
- * The Executive Supervisor, the kernel of the robot (section 4.1, Fig.
- * 5.3.3-2): it accepts people's requests, consults the KB Planner, hands the
- * plan to the Service Coordinator and commands the Controller, with the
+ * The hospital's Executive Supervisor, the kernel of the robot (section 4.1,
+ * Fig. 5.3.3-2): it accepts people's requests, consults the KB Planner, hands
+ * the plan to the Service Coordinator and commands the Controller, with the
  * thesis's four threads (HRI panel, planner, robot controller, emergency
- * brake) and its three states (IDLE, IN_SERVICE, BRAKED).
+ * brake) and its three states (IDLE, IN_SERVICE, BRAKED). The threads and
+ * states are the {@link SupervisorCore}'s, shared with the office's
+ * {@link OfficeSupervisor}.
  *
  * <p>Any thread may call the public methods; each one posts its work to the
  * thread that owns it and returns a future.
@@ -33,18 +35,14 @@ import org.slf4j.LoggerFactory;
 public final class ExecutiveSupervisor {
     private static final Logger LOG = LoggerFactory.getLogger(ExecutiveSupervisor.class);
 
-    private final StateMachine states = new StateMachine();
-    private final Timeline timeline;
+    private final SupervisorCore core;
     private final RequestManager requests = new RequestManager();
     private final Controller controller;
     private final WorldModel world;
     private final Map<String, HospitalUser> users = new HashMap<>();
-    private final PlannerThread plannerThread;
-    private final HriPanelThread hriThread;
-    private final EmergencyBrakeThread brakeThread;
-    private final RobotControllerThread controllerThread;
+    private final HospitalPlanning planning;
+    private final HospitalServiceLoop loop;
     private final ServiceCoordinator coordinator;
-    private final BehaviorCoordinator behaviors;
 
     /**
      * @param planner the KB Planner of the hospital Policy-Base
@@ -55,38 +53,28 @@ public final class ExecutiveSupervisor {
     public ExecutiveSupervisor(HospitalPlanner planner, Controller controller, Place startPlace, Timeline timeline) {
         this.controller = controller;
         this.world = controller.sim().model();
-        this.timeline = timeline;
         for (HospitalUser u : planner.users()) {
             users.put(u.id(), u);
         }
-        plannerThread = new PlannerThread(planner, requests, timeline, this::simMillis);
-        hriThread = new HriPanelThread(this::intake);
-        behaviors = new BehaviorCoordinator(controller);
-        brakeThread = new EmergencyBrakeThread(behaviors, states, timeline, this::simMillis);
-        coordinator = new ServiceCoordinator(new PlanSource(), this::changeLocation, timeline, this::simMillis);
-        controllerThread = new RobotControllerThread(this, behaviors, controller, world, startPlace, coordinator,
-                timeline, this::simMillis);
+        core = new SupervisorCore(controller, timeline);
+        planning = new HospitalPlanning(core, planner, requests);
+        loop = new HospitalServiceLoop(core, startPlace, new PlanSource());
+        coordinator = loop.coordinator();
     }
 
     /** IDLE to IN_SERVICE: starts the four threads. */
     public void activate() {
-        states.activate();
-        // Recorded before the controller thread starts stepping, so it always reads 00:00:00.
-        timeline.add(simMillis(), "activated", "Executive Supervisor in service; simulator initialized");
-        plannerThread.start();
-        hriThread.start();
-        brakeThread.start();
-        controllerThread.start();
+        core.activate(loop, "Executive Supervisor in service; simulator initialized");
     }
 
     /** @return the current state */
     public SupervisorState state() {
-        return states.state();
+        return core.state();
     }
 
     /** @return the event timeline */
     public Timeline timeline() {
-        return timeline;
+        return core.timeline();
     }
 
     /** @return the service request manager */
@@ -96,46 +84,47 @@ public final class ExecutiveSupervisor {
 
     /** Request Service: a person's request goes to the HRI panel thread, then to the planner at once. */
     public CompletableFuture<Ack> submit(RequestForm form) {
-        return hriThread.submit(form);
+        return core.onHriThread(() -> intake(form),
+                Ack.refused(0, "the Executive Supervisor shut down before the request was taken", null));
     }
 
     /** Schedule Service: records the plan in force as the schedule and returns it. */
     public CompletableFuture<ServicePlan> schedule() {
-        return plannerThread.replan("schedule").thenApply(plan -> {
-            timeline.add(simMillis(), "plan", "Service plan generated: " + describe(plan));
+        return planning.replan("schedule").thenApply(plan -> {
+            timeline().add(simMillis(), "plan", "Service plan generated: " + describe(plan));
             return plan;
         });
     }
 
     /** Reschedule Service: plans the outstanding requests again, merged with what is left of the last plan. */
     public CompletableFuture<ServicePlan> reschedule() {
-        return plannerThread.replan("reschedule").thenApply(plan -> {
-            timeline.add(simMillis(), "plan", "Service rescheduled: " + describe(plan));
+        return planning.replan("reschedule").thenApply(plan -> {
+            timeline().add(simMillis(), "plan", "Service rescheduled: " + describe(plan));
             return plan;
         });
     }
 
     /** Start Service: the robot begins the service loop. */
     public void startService() {
-        if (!controllerThread.serviceStarted()) {
-            controllerThread.startService();
-            timeline.add(simMillis(), "start", "Start Service: the robot begins the service loop");
+        if (!core.serviceStarted()) {
+            core.startService();
+            timeline().add(simMillis(), "start", "Start Service: the robot begins the service loop");
         }
     }
 
     /** @return true once Start Service was given */
     public boolean serviceStarted() {
-        return controllerThread.serviceStarted();
+        return core.serviceStarted();
     }
 
     /** Stop Service / brake: halts the robot at once; completes true when it moved to BRAKED. */
     public CompletableFuture<Boolean> brake(String reason) {
-        return brakeThread.brake(reason);
+        return core.brake(reason);
     }
 
     /** Releases the brake; completes true when it moved back to IN_SERVICE. */
     public CompletableFuture<Boolean> release(String reason) {
-        return brakeThread.release(reason);
+        return core.release(reason);
     }
 
     /**
@@ -152,14 +141,14 @@ public final class ExecutiveSupervisor {
         if (current != null && current.requestId() == requestId) {
             controller.abort();
         }
-        timeline.add(simMillis(), "cancelled", "Request " + requestId + " cancelled by " + by);
-        plannerThread.replan("cancel").join();
+        timeline().add(simMillis(), "cancelled", "Request " + requestId + " cancelled by " + by);
+        planning.replan("cancel").join();
         return true;
     }
 
     /** Calls the given listener on the controller thread each time the robot waits at its start with nothing to do. */
     public void onIdleAtStart(Runnable listener) {
-        controllerThread.setIdleListener(listener::run);
+        core.onIdleAtStart(listener);
     }
 
     /**
@@ -168,12 +157,12 @@ public final class ExecutiveSupervisor {
      * call {@link #shutdown()} afterwards.
      */
     public void haltSimulation() {
-        controllerThread.haltSimulation();
+        core.haltSimulation();
     }
 
     /** @return the plan in force, without the requests that ended meanwhile */
     public ServicePlan currentPlan() {
-        return plannerThread.currentPlan();
+        return planning.currentPlan();
     }
 
     /** @return a snapshot of the robot's pose */
@@ -183,22 +172,22 @@ public final class ExecutiveSupervisor {
 
     /** @return what the robot is doing now, said to people */
     public String activity() {
-        return controllerThread.activity();
+        return loop.activity();
     }
 
     /** @return the behaviour that holds the drive base now, or null when the robot stands */
     public String baseHolder() {
-        return behaviors.holder();
+        return core.baseHolder();
     }
 
     /** @return the place the robot is driving to now, or null when it is not driving */
     public Place currentTarget() {
-        return controllerThread.target();
+        return loop.target();
     }
 
     /** @return the Policy-Base's explanation of the plan in force, one line per step (runs on the planner thread) */
     public CompletableFuture<List<String>> explain() {
-        return plannerThread.explain();
+        return planning.explain();
     }
 
     /** @return the Controller, for read-only use such as planning a path to show progress */
@@ -218,46 +207,17 @@ public final class ExecutiveSupervisor {
 
     /** Shuts down through BRAKED to IDLE and stops the threads; outstanding requests stay on record. */
     public void shutdown() {
-        if (states.state() == SupervisorState.IDLE) {
-            return;
-        }
-        brakeThread.haltNow();
-        states.shutdown();
-        controllerThread.shutdown();
-        if (Thread.currentThread() != controllerThread) {
-            try {
-                controllerThread.join(10_000);
-            } catch (InterruptedException e) {
-                Thread.currentThread().interrupt();
-            }
-        }
-        hriThread.shutdown();
-        plannerThread.shutdown();
-        brakeThread.shutdown();
-        timeline.add(simMillis(), "shutdown", "Executive Supervisor shut down (through BRAKED to IDLE)");
-    }
-
-    /** An exception in a thread: brake, and report; the robot stays halted until released. */
-    void fault(String why) {
-        brakeThread.haltNow();
-        if (states.state() == SupervisorState.IN_SERVICE) {
-            states.brake();
-        }
-        timeline.add(simMillis(), "fault", "Robot braked: " + why);
+        core.shutdown();
     }
 
     long simMillis() {
-        return Math.round(controller.sim().time() * 1000);
+        return core.simMillis();
     }
 
     /** @return "nurse A. Mim" for a user id, or the id when the user is unknown */
     public String describeUser(String id) {
         HospitalUser u = users.get(id);
         return u == null ? id : u.category() + " " + u.name();
-    }
-
-    private kbh.service.TaskOutcome changeLocation(kbh.service.ChangeLocation task) {
-        return controllerThread.changeLocation(task);
     }
 
     private CompletableFuture<Ack> intake(RequestForm form) {
@@ -281,10 +241,10 @@ public final class ExecutiveSupervisor {
                 world.findPlace(form.from()).get().name(), world.findPlace(form.to()).get().name());
         String text = "Service request " + id + " of " + describeUser(r.requestedBy()) + " received: "
                 + r.service() + " for " + r.requestedFor() + " from " + r.from() + " to " + r.to();
-        boolean inService = controllerThread.serviceStarted();
-        return plannerThread.submit(r, text).thenApply(ack -> {
+        boolean inService = core.serviceStarted();
+        return planning.submit(r, text).thenApply(ack -> {
             if (ack.accepted() && inService) {
-                timeline.add(simMillis(), "plan", "Service rescheduled: " + describe(ack.plan()));
+                timeline().add(simMillis(), "plan", "Service rescheduled: " + describe(ack.plan()));
             }
             return ack;
         });
@@ -308,7 +268,7 @@ public final class ExecutiveSupervisor {
         @Override
         public List<Long> plannedOrder() {
             List<Long> out = new ArrayList<>();
-            for (long id : plannerThread.currentPlan().requests()) {
+            for (long id : planning.currentPlan().requests()) {
                 if (requests.isOutstanding(id)) {
                     out.add(id);
                 }
@@ -324,14 +284,14 @@ public final class ExecutiveSupervisor {
         @Override
         public void completed(long id) {
             requests.complete(id);
-            plannerThread.replan("request " + id + " completed").join();
+            planning.replan("request " + id + " completed").join();
         }
 
         @Override
         public void failed(long id, String reason) {
             requests.fail(id, reason);
             LOG.warn("request {} failed: {}", id, reason);
-            plannerThread.replan("request " + id + " failed").join();
+            planning.replan("request " + id + " failed").join();
         }
 
         @Override

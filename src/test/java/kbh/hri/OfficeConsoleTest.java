@@ -41,7 +41,9 @@ class OfficeConsoleTest {
         }
         assertEquals(List.of("lee", "lee", "ali", "kim", "park", "smith"), delivered, r.output);
         r.indexOf("Robot back at secretaryDesk; reporting: 6 delivered", 0);
-        assertTrue(r.answerTo("status").get(0).contains("AT THE DESK"), r.output);
+        // The Executive Supervisor is in service, and the round is over: the robot waits at the desk.
+        assertTrue(r.answerTo("status").get(0).contains("state IN_SERVICE"), r.output);
+        assertTrue(r.answerTo("status").get(1).contains("at secretaryDesk, waiting for requests"), r.output);
     }
 
     @Test

@@ -39,6 +39,23 @@ class OfficeScenarioTest {
         return out;
     }
 
+    /** @return the last event of the round: the Executive Supervisor's shut-down follows it */
+    private static Timeline.Event lastBeforeShutdown(ScenarioResult r) {
+        List<Timeline.Event> events = r.events();
+        assertEquals("shutdown", events.get(events.size() - 1).kind());
+        return events.get(events.size() - 2);
+    }
+
+    @Test
+    void theTimelineIsTheSameOnTwoRunsAndRunsThroughTheSupervisor() throws InterruptedException {
+        List<Timeline.Event> first = run("office-case3").events();
+        List<Timeline.Event> second = run("office-case3").events();
+        assertEquals(first, second);
+        assertEquals("activated", first.get(0).kind());
+        assertEquals(0, first.get(0).simMillis());
+        assertEquals("shutdown", first.get(first.size() - 1).kind());
+    }
+
     @Test
     void case1aIsRefusedBeforeTheRobotMoves() throws InterruptedException {
         ScenarioResult r = run("office-case1a");
@@ -59,7 +76,7 @@ class OfficeScenarioTest {
         ScenarioResult r = run("office-case2");
         assertEquals(List.of("8406", "8408", "8410"), roomsVisited(r));
         assertEquals(List.of("ali", "lee", "kim", "park", "smith"), deliveredTo(r));
-        assertTrue(r.events().get(r.events().size() - 1).kind().equals("back_at_start"));
+        assertEquals("back_at_start", lastBeforeShutdown(r).kind());
     }
 
     @Test
@@ -76,7 +93,7 @@ class OfficeScenarioTest {
         ScenarioResult r = run("office-absent-confidential");
         assertEquals(List.of("8408"), roomsVisited(r));
         assertTrue(deliveredTo(r).isEmpty());
-        assertEquals("back_at_start", r.events().get(r.events().size() - 1).kind());
+        assertEquals("back_at_start", lastBeforeShutdown(r).kind());
         assertEquals(5, r.report().stream().filter(l -> l.contains("re-scheduled")).count(), String.join("\n", r.report()));
         assertFalse(r.refused());
     }

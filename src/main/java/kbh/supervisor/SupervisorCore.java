@@ -1,0 +1,157 @@
+package kbh.supervisor;
+
+import java.util.concurrent.CompletableFuture;
+import java.util.function.Supplier;
+import kbh.controller.Controller;
+import kbh.controller.NavResult;
+
+/**
+ * The machinery of the Executive Supervisor that the hospital and the office
+ * share (Fig. 5.3.3-2, 5.3.3-3): the state machine, the four threads, the
+ * Behavior Coordinator, the brake, faults and shut-down. What the planner
+ * thread plans and what the robot controller thread runs is the scenario's:
+ * {@link ExecutiveSupervisor} (hospital) and {@link OfficeSupervisor}.
+ */
+final class SupervisorCore {
+    private final StateMachine states = new StateMachine();
+    private final Timeline timeline;
+    private final Controller controller;
+    private final BehaviorCoordinator behaviors;
+    private final PlannerThread plannerThread = new PlannerThread();
+    private final HriPanelThread hriThread = new HriPanelThread();
+    private final EmergencyBrakeThread brakeThread;
+    private volatile RobotControllerThread controllerThread;
+    private volatile boolean started;
+    private volatile Runnable idleListener = () -> { };
+
+    SupervisorCore(Controller controller, Timeline timeline) {
+        this.controller = controller;
+        this.timeline = timeline;
+        this.behaviors = new BehaviorCoordinator(controller);
+        this.brakeThread = new EmergencyBrakeThread(behaviors, states, timeline, this::simMillis);
+    }
+
+    /**
+     * IDLE to IN_SERVICE: starts the four threads.
+     *
+     * @param loop what the robot controller thread runs
+     * @param announcement the "activated" event of the timeline
+     */
+    void activate(ServiceLoop loop, String announcement) {
+        states.activate();
+        // Recorded before the controller thread starts stepping, so it always reads 00:00:00.
+        timeline.add(simMillis(), "activated", announcement);
+        controllerThread = new RobotControllerThread(this, loop, controller);
+        plannerThread.start();
+        hriThread.start();
+        brakeThread.start();
+        controllerThread.start();
+    }
+
+    SupervisorState state() {
+        return states.state();
+    }
+
+    Timeline timeline() {
+        return timeline;
+    }
+
+    Controller controller() {
+        return controller;
+    }
+
+    /** Runs work on the planner thread, the only supervisor thread that asks the KB Planner. */
+    <V> CompletableFuture<V> onPlannerThread(Supplier<V> work) {
+        return plannerThread.ask(work);
+    }
+
+    /** Hands a person's request to the HRI panel thread, which passes it to intake in arrival order. */
+    <T> CompletableFuture<T> onHriThread(Supplier<CompletableFuture<T>> intake, T ifShutDown) {
+        return hriThread.submit(intake, ifShutDown);
+    }
+
+    /** Runs a driving behaviour while it holds the drive base (Behavior Coordinator). */
+    NavResult drive(String behaviour, Supplier<NavResult> drive) {
+        return behaviors.drive(behaviour, drive);
+    }
+
+    /** @return the behaviour that holds the drive base now, or null */
+    String baseHolder() {
+        return behaviors.holder();
+    }
+
+    /** Start Service: from now on the robot controller thread runs the service loop. */
+    void startService() {
+        started = true;
+    }
+
+    boolean serviceStarted() {
+        return started;
+    }
+
+    void onIdleAtStart(Runnable listener) {
+        idleListener = listener;
+    }
+
+    /** Called by the robot controller thread each time the loop has nothing to do. */
+    void idleAtStart() {
+        idleListener.run();
+    }
+
+    /** @return true once the robot controller thread was told to stop stepping */
+    boolean halting() {
+        RobotControllerThread t = controllerThread;
+        return t != null && t.stopping();
+    }
+
+    /** Stops the simulation at the current step (meant for the robot controller thread). */
+    void haltSimulation() {
+        RobotControllerThread t = controllerThread;
+        if (t != null) {
+            t.shutdown();
+        }
+    }
+
+    CompletableFuture<Boolean> brake(String reason) {
+        return brakeThread.brake(reason);
+    }
+
+    CompletableFuture<Boolean> release(String reason) {
+        return brakeThread.release(reason);
+    }
+
+    /** Halts the robot and brakes, from any thread; the robot stays halted until released. */
+    void fault(String why) {
+        brakeThread.haltNow();
+        if (states.state() == SupervisorState.IN_SERVICE) {
+            states.brake();
+        }
+        timeline.add(simMillis(), "fault", "Robot braked: " + why);
+    }
+
+    /** Shuts down through BRAKED to IDLE and stops the threads. */
+    void shutdown() {
+        if (states.state() == SupervisorState.IDLE) {
+            return;
+        }
+        brakeThread.haltNow();
+        states.shutdown();
+        RobotControllerThread t = controllerThread;
+        t.shutdown();
+        if (Thread.currentThread() != t) {
+            try {
+                t.join(10_000);
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+            }
+        }
+        hriThread.shutdown();
+        plannerThread.shutdown();
+        brakeThread.shutdown();
+        timeline.add(simMillis(), "shutdown", "Executive Supervisor shut down (through BRAKED to IDLE)");
+    }
+
+    long simMillis() {
+        return Math.round(controller.sim().time() * 1000);
+    }
+}
