@@ -23,15 +23,22 @@ abstract class InboxThread<T> extends Thread {
         setDaemon(true);
     }
 
-    /** Queues an item for this thread; any thread may call it. */
+    /** Queues an item for this thread; any thread may call it. After shut-down the item is abandoned at once. */
     final void post(T item) {
         inbox.add(item);
+        if (stopping) {
+            abandonQueued();
+        }
     }
 
     /** Stops after the item being handled; what is still queued is abandoned, so that no caller waits for ever. */
     void shutdown() {
         stopping = true;
         interrupt();
+        abandonQueued();
+    }
+
+    private void abandonQueued() {
         for (T item = inbox.poll(); item != null; item = inbox.poll()) {
             abandon(item);
         }

@@ -78,6 +78,8 @@ class OfficeSupervisorTest {
         List<Timeline.Event> events = timeline.events();
         assertEquals("shutdown", events.get(events.size() - 1).kind());
         assertTrue(events.get(events.size() - 1).text().contains("through BRAKED to IDLE"));
+        assertEquals(-1, es.request(new DeliveryObject(9, "Mail", "kim", false, false)).join(),
+                "a request after shut-down is answered, not taken");
     }
 
     private static void waitUntil(java.util.function.BooleanSupplier c, String what) throws InterruptedException {
