@@ -5,6 +5,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import kbh.sim.RobotState;
+import kbh.supervisor.EmergencyBrake;
 import kbh.supervisor.Timeline;
 import kbh.world.Place;
 import kbh.world.WorldModel;
@@ -49,10 +50,22 @@ public abstract class Console {
 
     protected abstract void start();
 
-    /** Brakes the robot; thesis's Stop Service is the same with another reason. */
-    protected abstract void brake(String reason);
+    /** @return the supervisor's emergency brake */
+    protected abstract EmergencyBrake emergencyBrake();
 
-    protected abstract void release();
+    /** Brakes the robot through the Executive Supervisor; the thesis's Stop Service is the same with another reason. */
+    protected void brake(String reason) {
+        if (!emergencyBrake().brake(reason).join()) {
+            io.println("the robot is already braked: say release to let it go on");
+        }
+    }
+
+    /** Releases the brake. */
+    protected void release() {
+        if (!emergencyBrake().release("asked by " + who()).join()) {
+            io.println("the robot is not braked");
+        }
+    }
 
     protected abstract void cancel(long id);
 

@@ -9,6 +9,7 @@ import java.util.Optional;
 import kbh.planner.hospital.HospitalUser;
 import kbh.planner.hospital.ServiceRequest;
 import kbh.sim.RobotState;
+import kbh.supervisor.EmergencyBrake;
 import kbh.supervisor.Ack;
 import kbh.supervisor.ExecutiveSupervisor;
 import kbh.supervisor.RequestForm;
@@ -159,17 +160,8 @@ public final class HospitalConsole extends Console {
     }
 
     @Override
-    protected void brake(String reason) {
-        if (!es.brake(reason).join()) {
-            io.println("the robot is already braked: say release to let it go on");
-        }
-    }
-
-    @Override
-    protected void release() {
-        if (!es.release("asked by " + who()).join()) {
-            io.println("the robot is not braked");
-        }
+    protected EmergencyBrake emergencyBrake() {
+        return es;
     }
 
     @Override

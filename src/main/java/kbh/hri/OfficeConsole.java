@@ -9,6 +9,7 @@ import kbh.planner.office.DeliveryObject;
 import kbh.planner.office.DeliveryPlan;
 import kbh.planner.office.Person;
 import kbh.service.MissionResult;
+import kbh.supervisor.EmergencyBrake;
 import kbh.supervisor.OfficeSupervisor;
 import kbh.supervisor.SupervisorState;
 import kbh.supervisor.Timeline;
@@ -181,17 +182,8 @@ public final class OfficeConsole extends Console {
     }
 
     @Override
-    protected void brake(String reason) {
-        if (!es.brake(reason).join()) {
-            io.println("the robot is already braked: say release to let it go on");
-        }
-    }
-
-    @Override
-    protected void release() {
-        if (!es.release("asked by " + who()).join()) {
-            io.println("the robot is not braked");
-        }
+    protected EmergencyBrake emergencyBrake() {
+        return es;
     }
 
     @Override

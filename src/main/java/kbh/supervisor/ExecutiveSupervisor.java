@@ -32,7 +32,7 @@ import org.slf4j.LoggerFactory;
  * <p>Any thread may call the public methods; each one posts its work to the
  * thread that owns it and returns a future.
  */
-public final class ExecutiveSupervisor {
+public final class ExecutiveSupervisor implements EmergencyBrake {
     private static final Logger LOG = LoggerFactory.getLogger(ExecutiveSupervisor.class);
 
     private final SupervisorCore core;
@@ -118,11 +118,13 @@ public final class ExecutiveSupervisor {
     }
 
     /** Stop Service / brake: halts the robot at once; completes true when it moved to BRAKED. */
+    @Override
     public CompletableFuture<Boolean> brake(String reason) {
         return core.brake(reason);
     }
 
     /** Releases the brake; completes true when it moved back to IN_SERVICE. */
+    @Override
     public CompletableFuture<Boolean> release(String reason) {
         return core.release(reason);
     }

@@ -25,7 +25,7 @@ import kbh.world.Place;
  *
  * <p>Any thread may call the public methods.
  */
-public final class OfficeSupervisor {
+public final class OfficeSupervisor implements EmergencyBrake {
     private final SupervisorCore core;
     private final OfficePlanner planner;
     private final String startPoint;
@@ -208,11 +208,13 @@ public final class OfficeSupervisor {
     }
 
     /** Stop Service / brake: halts the robot at once; completes true when it moved to BRAKED. */
+    @Override
     public CompletableFuture<Boolean> brake(String reason) {
         return core.brake(reason);
     }
 
     /** Releases the brake; completes true when it moved back to IN_SERVICE. */
+    @Override
     public CompletableFuture<Boolean> release(String reason) {
         return core.release(reason);
     }
