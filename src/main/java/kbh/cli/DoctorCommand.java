@@ -45,7 +45,7 @@ public final class DoctorCommand implements Callable<Integer> {
                     ? List.of(KbhHome.policyBase("office"), KbhHome.policyBase("hospital")) : kbs;
             for (Path dir : dirs) {
                 check("Policy-Base " + dir.getFileName(), () -> PolicyBaseCheck.run(dir),
-                        "fix the file and line named above, or point --kb at a Policy-Base folder");
+                        "fix the file and line named above, point --kb at a Policy-Base folder, or set KBH_HOME to the KBH project");
             }
         }
         check("JBox2D", DoctorCommand::jbox2dVersion, "rebuild with mvn package (JBox2D comes from Maven)");
