@@ -219,17 +219,31 @@ public final class WorldRenderer {
         FontMetrics fm = g.getFontMetrics();
         int w = fm.stringWidth(text) + 2;
         int h = fm.getHeight();
-        double[][] offsets = {{5, -4}, {5, 14}, {-w - 5, -4}, {-w - 5, 14}, {5, -16}, {5, 26}, {-w / 2.0, -10}, {-w / 2.0, 20}};
+        double[][] offsets = {{5, -4}, {5, 14}, {-w - 5, -4}, {-w - 5, 14}, {5, -16}, {5, 26}, {-w / 2.0, -10},
+            {-w / 2.0, 20}, {-w / 2.0, -22}, {-w / 2.0, 32}, {5, -28}, {5, 38}, {-w - 5, -28}, {-w - 5, 38}};
         java.awt.Rectangle chosen = null;
         double bx = 0;
         double by = 0;
+        long leastOverlap = Long.MAX_VALUE;
         for (double[] o : offsets) {
             java.awt.Rectangle r = new java.awt.Rectangle((int) (ax + o[0]) - 1, (int) (ay + o[1]) - fm.getAscent(), w, h);
             boolean onImage = r.x >= 0 && r.y >= 0 && r.x + r.width <= imageWidth && r.y + r.height <= imageHeight;
-            if (onImage && labels.stream().noneMatch(r::intersects)) {
+            if (!onImage) {
+                continue;
+            }
+            // The first free side wins; when none is free, the side that hides the least of earlier labels.
+            long overlap = 0;
+            for (java.awt.Rectangle l : labels) {
+                java.awt.Rectangle i = r.intersection(l);
+                overlap += i.isEmpty() ? 0 : (long) i.width * i.height;
+            }
+            if (overlap < leastOverlap) {
+                leastOverlap = overlap;
                 chosen = r;
                 bx = ax + o[0];
                 by = ay + o[1];
+            }
+            if (overlap == 0) {
                 break;
             }
         }
