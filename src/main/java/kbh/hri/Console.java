@@ -177,7 +177,12 @@ public abstract class Console {
             }
         } catch (RuntimeException e) {
             // A fault below the console (planner, robot) must not end the session: say it and go on.
-            io.println("could not " + l.command() + ": " + e.getMessage());
+            Throwable cause = e;
+            while (cause instanceof java.util.concurrent.CompletionException && cause.getCause() != null) {
+                cause = cause.getCause(); // the planner thread's own message, not the future's wrapping
+            }
+            String verb = l.command().equals("why") ? "explain the plan" : l.command();
+            io.println("could not " + verb + ": " + cause.getMessage());
         }
         return true;
     }

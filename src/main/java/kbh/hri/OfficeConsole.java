@@ -163,8 +163,8 @@ public final class OfficeConsole extends Console {
         if (!result.rescheduled().isEmpty()) {
             // Re-scheduled objects wait for the next round: nothing accepted is dropped.
             io.event("  " + result.rescheduled().size() + " object(s) wait for the next round: say "
-                    + (es.state() == SupervisorState.BRAKED ? "release, then start again" : "start when the"
-                    + " receivers are back"));
+                    + (es.state() == SupervisorState.BRAKED ? "release, then start again" : "start to send them out"
+                    + " again (status lists them)"));
         }
     }
 

@@ -8,6 +8,7 @@ import java.util.Map;
 import java.util.Optional;
 import java.util.function.Function;
 import java.util.function.LongSupplier;
+import kbh.controller.NavOutcome;
 import kbh.controller.NavResult;
 import kbh.planner.KBPlanner;
 import kbh.planner.Terms;
@@ -85,49 +86,61 @@ public final class OfficeDeliveryMission {
         }
         List<DeliveryObject> left = new ArrayList<>(objects);
         List<DeliveryObject> retry = new ArrayList<>();
-        boolean aborted = false;
+        List<DeliveryObject> rescheduled = new ArrayList<>();
+        String abortedWhy = null;
         for (Visit v : visits) {
-            if (!drive(place(String.valueOf(v.room())), "Going to")) {
-                aborted = true;
+            NavResult r = drive(place(String.valueOf(v.room())), "Going to");
+            if (r.outcome() == NavOutcome.ABORTED) {
+                abortedWhy = "the round was called off";
                 break;
             }
+            String unreachable = r.arrived() ? null : "the robot could not reach Room " + v.room() + ": " + r.reason();
             for (String person : v.persons()) {
                 for (long id : objectsFor(person)) {
                     DeliveryObject o = byId.get(id);
                     left.remove(o);
-                    String action = deliver(o, 1);
+                    String action = unreachable == null ? deliver(o, 1) : failed(o, 1, unreachable);
                     if (action.equals("abort_and_return")) {
-                        aborted = true;
+                        // Thesis 5.2.1: return to the start point, report the failure and re-schedule the service.
+                        rescheduled.add(o);
+                        abortedWhy = "the confidential delivery of object " + o.id() + " failed";
                         break;
                     }
                     if (action.equals("retry_after_remaining")) {
                         retry.add(o);
                     }
                 }
-                if (aborted) {
+                if (abortedWhy != null) {
                     break;
                 }
             }
-            if (aborted) {
+            if (abortedWhy != null) {
                 break;
             }
         }
-        List<DeliveryObject> rescheduled = new ArrayList<>();
-        if (aborted) {
+        if (abortedWhy != null) {
             rescheduled.addAll(retry);
             rescheduled.addAll(left);
         } else {
             for (DeliveryObject o : retry) {
-                if (drive(place(String.valueOf(roomOf(o.receiver()))), "Going back to")) {
+                NavResult r = drive(place(String.valueOf(roomOf(o.receiver()))), "Going back to");
+                if (r.outcome() == NavOutcome.ABORTED) {
+                    abortedWhy = "the round was called off";
+                    rescheduled.add(o);
+                } else if (r.arrived()) {
                     deliver(o, 2);
                 } else {
-                    rescheduled.add(o);
+                    failed(o, 2, "the robot could not reach Room " + roomOf(o.receiver()) + ": " + r.reason());
                 }
             }
         }
         for (DeliveryObject o : rescheduled) {
-            report.add("object " + o.id() + " (" + o.category() + " for " + o.receiver()
-                    + "): re-scheduled for the next round, not attempted after the round was aborted");
+            report.add("object " + o.id() + " (" + o.category() + " for " + o.receiver() + ", " + kindOf(o)
+                    + "): re-scheduled for the next round (" + abortedWhy + ")");
+        }
+        if (abortedWhy != null && abortedWhy.equals("the round was called off")) {
+            // A shut-down or cancel called the robot off: it does not drive home on its own.
+            return new MissionResult(List.copyOf(report), List.copyOf(rescheduled));
         }
         timeline.add(now(), "leg", "Returning to the service start point " + start.name());
         activity = "returning to " + start.name();
@@ -162,8 +175,8 @@ public final class OfficeDeliveryMission {
     }
 
     private String deliver(DeliveryObject o, int attempt) {
-        String kind = Terms.text(kb.once("delivery_execution_policy:object_kind(?, K)", Terms.integer(o.id())).get("K"));
         if (kb.holds("delivery_execution_policy:can_receive(?)", Terms.atom(o.receiver()))) {
+            String kind = kindOf(o);
             activity = "handing object " + o.id() + " to " + o.receiver();
             timeline.add(now(), "delivered", "Delivered object " + o.id() + " (" + o.category() + ", " + kind + ") to "
                     + o.receiver());
@@ -171,18 +184,32 @@ public final class OfficeDeliveryMission {
                     + "): delivered" + (attempt > 1 ? " on attempt " + attempt : ""));
             return "delivered";
         }
+        return failed(o, attempt, o.receiver() + " is not present");
+    }
+
+    /**
+     * A delivery that could not be made: the Policy-Base's failure_action/3 says what follows.
+     *
+     * @return the action (abort_and_return, retry_after_remaining, give_up)
+     */
+    private String failed(DeliveryObject o, int attempt, String why) {
+        String kind = kindOf(o);
         String action = Terms.text(kb.once("delivery_execution_policy:failure_action(?, ?, A)", Terms.atom(kind),
                 Terms.integer(attempt)).get("A"));
         timeline.add(now(), "not_delivered", "Could not deliver object " + o.id() + " (" + kind + ") to " + o.receiver()
-                + ": not present; policy says " + action);
-        if (!action.equals("retry_after_remaining")) {
+                + ": " + why + "; policy says " + action);
+        if (action.equals("give_up")) {
             report.add("object " + o.id() + " (" + o.category() + " for " + o.receiver() + ", " + kind
-                    + "): NOT delivered, receiver absent (" + action + ", attempt " + attempt + ")");
+                    + "): NOT delivered, " + why + " (give_up, attempt " + attempt + ")");
         }
         return action;
     }
 
-    private boolean drive(Place p, String verb) {
+    private String kindOf(DeliveryObject o) {
+        return Terms.text(kb.once("delivery_execution_policy:object_kind(?, K)", Terms.integer(o.id())).get("K"));
+    }
+
+    private NavResult drive(Place p, String verb) {
         timeline.add(now(), "leg", verb + " " + p.label());
         activity = verb.toLowerCase(Locale.ROOT) + " " + p.label();
         target = p;
@@ -191,11 +218,10 @@ public final class OfficeDeliveryMission {
         if (r.arrived()) {
             timeline.add(now(), "task", String.format(Locale.ROOT, "Arrived at %s, localized %.2f m from it",
                     p.label(), r.localizationError()));
-            return true;
+        } else if (r.outcome() != NavOutcome.ABORTED) {
+            timeline.add(now(), "nav_failed", "Could not reach " + p.label() + ": " + r.reason());
         }
-        timeline.add(now(), "nav_failed", "Could not reach " + p.label() + ": " + r.reason());
-        report.add("the robot could not reach " + p.label() + ": " + r.reason());
-        return false;
+        return r;
     }
 
     private Place place(String name) {

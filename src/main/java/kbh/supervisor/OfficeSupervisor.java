@@ -45,6 +45,11 @@ public final class OfficeSupervisor implements EmergencyBrake {
         KBPlanner kb = planner.kb();
         var s = kb.once("delivery_execution_policy:service_start_point(S)");
         this.startPoint = s == null ? "the start point" : Terms.text(s.get("S"));
+        if (controller.sim().model().findPlace(startPoint).isEmpty()) {
+            // Refused now, not when the first round would set off: the robot must be able to come back.
+            throw new IllegalArgumentException("the Policy-Base's service_start_point (" + startPoint
+                    + ") is not a place of the world " + controller.sim().model().source().getFileName());
+        }
         this.core = new SupervisorCore(controller, timeline);
         this.round = new OfficeRound(core, kb, startPoint, objects -> waiting.addAll(0, objects));
         planner.setObjects(List.of()); // the secretary's objects, not the sample facts, are the dynamic EDB

@@ -94,7 +94,7 @@ class OfficeScenarioTest {
         assertEquals(List.of("8408"), roomsVisited(r));
         assertTrue(deliveredTo(r).isEmpty());
         assertEquals("back_at_start", lastBeforeShutdown(r).kind());
-        assertEquals(5, r.report().stream().filter(l -> l.contains("re-scheduled")).count(), String.join("\n", r.report()));
+        assertEquals(6, r.report().stream().filter(l -> l.contains("re-scheduled")).count(), String.join("\n", r.report()));
         assertFalse(r.refused());
     }
 
