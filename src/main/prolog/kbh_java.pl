@@ -14,6 +14,7 @@
 %!  kbh_read_terms(+File, -Terms, -Errors) is det.
 %
 %   Reads every clause of File, skipping directives such as `:- export`.
+%   Terms is a list of Term-Line, Line the line where the clause starts.
 %   Errors is a list of strings "File:Line: message", one for each clause
 %   that does not parse; reading goes on after a bad clause.
 kbh_read_terms(File, Terms, Errors) :-
@@ -23,7 +24,7 @@ kbh_read_terms(File, Terms, Errors) :-
 
 read_all(S, File, Terms, Errors) :-
     stream_property(S, position(Before)),
-    catch(read_term(S, T, [syntax_errors(error)]), E, true),
+    catch(read_term(S, T, [syntax_errors(error), term_position(P)]), E, true),
     (   nonvar(E)
     ->  error_text(File, E, Msg),
         Errors = [Msg|Es],
@@ -36,7 +37,8 @@ read_all(S, File, Terms, Errors) :-
     ->  Terms = [], Errors = []
     ;   T = (:- _)
     ->  read_all(S, File, Terms, Errors)
-    ;   Terms = [T|Ts],
+    ;   stream_position_data(line_count, P, Line),
+        Terms = [T-Line|Ts],
         read_all(S, File, Ts, Errors)
     ).
 

@@ -16,7 +16,7 @@ import org.jpl7.Term;
  */
 public final class FactsTable {
     /** The type of one column of an EDB predicate. */
-    public enum Type { INT, ATOM, FLAG }
+    public enum Type { INT, NATURAL, ATOM, FLAG }
 
     /** One column: its name (CSV header) and type. */
     public record Column(String name, Type type) {
@@ -71,14 +71,19 @@ public final class FactsTable {
 
     private static List<Row> readFacts(Path file, String functor, List<Column> columns) {
         List<Row> rows = new ArrayList<>();
-        for (Term t : KBPlanner.readFactsFile(file)) {
-            String where = file + ": " + t;
+        for (Term pair : KBPlanner.readFactsWithLines(file)) {
+            Term t = pair.arg(1);
+            String where = file + ":" + pair.arg(2).intValue();
             if (!t.isCompound() || !t.name().equals(functor) || t.arity() != columns.size()) {
                 throw new FactsFileException(where + ": expected " + functor + "/" + columns.size()
                         + " facts (" + header(columns) + ")");
             }
             List<Object> values = new ArrayList<>();
             for (int i = 0; i < columns.size(); i++) {
+                if (t.arg(i + 1).isVariable()) {
+                    throw new FactsFileException(where + ": column " + columns.get(i).name() + " is a variable ("
+                            + t.arg(i + 1) + "); write names in lower case or quote them, e.g. 'Mail'");
+                }
                 values.add(convert(Terms.text(t.arg(i + 1)), t.arg(i + 1).isInteger(), columns.get(i), where));
             }
             rows.add(new Row(values, where));
@@ -94,25 +99,28 @@ public final class FactsTable {
             throw new FactsFileException(file + ": cannot read (" + e.getMessage() + ")");
         }
         List<Row> rows = new ArrayList<>();
+        int[] order = null; // column i of the file holds predicate argument order[i]
         for (int n = 0; n < lines.size(); n++) {
-            String line = lines.get(n).strip();
+            String line = lines.get(n).replace("\uFEFF", "").strip(); // spreadsheets start files with a BOM
             if (line.isEmpty() || line.startsWith("#") || line.startsWith("%")) {
                 continue;
             }
             List<String> cells = splitCsv(line);
             String where = file + ":" + (n + 1);
-            if (rows.isEmpty() && isHeader(cells, columns)) {
+            if (rows.isEmpty() && order == null && headerOrder(cells, columns) != null) {
+                order = headerOrder(cells, columns);
                 continue;
             }
             if (cells.size() != columns.size()) {
                 throw new FactsFileException(where + ": expected " + columns.size() + " columns ("
                         + header(columns) + "), found " + cells.size());
             }
-            List<Object> values = new ArrayList<>();
+            Object[] values = new Object[columns.size()];
             for (int i = 0; i < columns.size(); i++) {
-                values.add(convert(cells.get(i), false, columns.get(i), where));
+                int arg = order == null ? i : order[i];
+                values[arg] = convert(cells.get(i), false, columns.get(arg), where);
             }
-            rows.add(new Row(values, where));
+            rows.add(new Row(java.util.Arrays.asList(values), where));
         }
         return rows;
     }
@@ -121,11 +129,17 @@ public final class FactsTable {
         String v = raw.strip();
         switch (c.type()) {
             case INT:
+            case NATURAL:
+                long n;
                 try {
-                    return Long.parseLong(v);
+                    n = Long.parseLong(v);
                 } catch (NumberFormatException e) {
                     throw new FactsFileException(where + ": column " + c.name() + " must be a whole number, got '" + v + "'");
                 }
+                if (c.type() == Type.NATURAL && n < 0) {
+                    throw new FactsFileException(where + ": column " + c.name() + " must not be negative, got " + n);
+                }
+                return n;
             case FLAG:
                 if (v.equals("1") || v.equalsIgnoreCase("yes") || v.equalsIgnoreCase("true")) {
                     return 1L;
@@ -142,16 +156,27 @@ public final class FactsTable {
         }
     }
 
-    private static boolean isHeader(List<String> cells, List<Column> columns) {
+    /** @return where each header cell's column goes, when the cells are the column names in any order; else null */
+    private static int[] headerOrder(List<String> cells, List<Column> columns) {
         if (cells.size() != columns.size()) {
-            return false;
+            return null;
         }
+        int[] order = new int[cells.size()];
+        boolean[] used = new boolean[columns.size()];
         for (int i = 0; i < cells.size(); i++) {
-            if (!cells.get(i).strip().equalsIgnoreCase(columns.get(i).name())) {
-                return false;
+            order[i] = -1;
+            for (int j = 0; j < columns.size(); j++) {
+                if (!used[j] && cells.get(i).strip().equalsIgnoreCase(columns.get(j).name())) {
+                    order[i] = j;
+                    used[j] = true;
+                    break;
+                }
+            }
+            if (order[i] < 0) {
+                return null;
             }
         }
-        return true;
+        return order;
     }
 
     private static String header(List<Column> columns) {

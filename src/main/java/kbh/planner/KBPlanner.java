@@ -169,6 +169,20 @@ public final class KBPlanner {
      * @throws FactsFileException naming file and line of the first clause that does not parse
      */
     public static List<Term> readFactsFile(Path file) {
+        List<Term> out = new ArrayList<>();
+        for (Term pair : readFactsWithLines(file)) {
+            out.add(pair.arg(1));
+        }
+        return out;
+    }
+
+    /**
+     * Reads the clauses of a facts file with the line each starts on.
+     *
+     * @return terms {@code Fact-Line}
+     * @throws FactsFileException naming file and line of the first clause that does not parse
+     */
+    public static List<Term> readFactsWithLines(Path file) {
         if (!Files.isRegularFile(file)) {
             throw new FactsFileException(file + ": file not found");
         }

@@ -10,6 +10,9 @@ final class OfficeObjects {
 
     static DeliveryObject parse(ScenarioAction a) {
         List<String> w = a.args();
+        if (w.get(0).startsWith("-")) {
+            throw new ScenarioFileException(a.where() + ": object id must not be negative, got " + w.get(0));
+        }
         try {
             return new DeliveryObject(Long.parseLong(w.get(0)), w.get(1), w.get(2), flag(w.get(3), a), flag(w.get(4), a));
         } catch (NumberFormatException e) {

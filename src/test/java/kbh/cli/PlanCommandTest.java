@@ -83,4 +83,25 @@ class PlanCommandTest {
         assertEquals(1, r.code());
         assertTrue(r.out().contains("Nothing to deliver"), r.out());
     }
+
+    @Test
+    void factsFileErrorsNameTheLineAndCsvHeadersMayComeInAnyOrder(@TempDir Path dir) throws IOException {
+        Path facts = dir.resolve("objects.P");
+        Files.writeString(facts, "object(1,'Mail',kim,0,1).\n\nobject(2,'Mail',kim,0,2).\n");
+        CliRunner r = CliRunner.run("plan", "office", "--objects", facts.toString());
+        assertEquals(2, r.code());
+        assertTrue(r.err().contains("objects.P:3: column urgent must be 1 or 0"), r.err());
+        Files.writeString(facts, "object(1,Mail,kim,0,1).\n");
+        r = CliRunner.run("plan", "office", "--objects", facts.toString());
+        assertTrue(r.err().contains("objects.P:1: column category is a variable"), r.err());
+        Files.writeString(facts, "object(-1,'Mail',kim,0,1).\n");
+        r = CliRunner.run("plan", "office", "--objects", facts.toString());
+        assertTrue(r.err().contains("objects.P:1: column id must not be negative"), r.err());
+
+        Path csv = dir.resolve("objects.csv");
+        Files.writeString(csv, "\uFEFFreceiver,id,category,urgent,confidential\nkim,1,Mail,1,0\nali,2,Fax,0,1\n");
+        r = CliRunner.run("plan", "office", "--objects", csv.toString(), "--json");
+        assertEquals(0, r.code(), r.err());
+        assertEquals("{\"valid\":true,\"persons\":[\"ali\",\"kim\"],\"locations\":[8406,8408]}\n", r.out());
+    }
 }

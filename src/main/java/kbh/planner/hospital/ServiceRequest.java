@@ -17,7 +17,7 @@ import org.jpl7.Term;
 public record ServiceRequest(long id, String service, String requestedBy, String requestedFor, String from,
         String to) {
     /** The columns of service_request/6, as in a CSV file's header. */
-    public static final List<Column> COLUMNS = List.of(new Column("id", Type.INT), new Column("service", Type.ATOM),
+    public static final List<Column> COLUMNS = List.of(new Column("id", Type.NATURAL), new Column("service", Type.ATOM),
             new Column("requested_by", Type.ATOM), new Column("requested_for", Type.ATOM),
             new Column("from", Type.ATOM), new Column("to", Type.ATOM));
 

@@ -15,7 +15,7 @@ import org.jpl7.Term;
  */
 public record DeliveryObject(long id, String category, String receiver, boolean confidential, boolean urgent) {
     /** The columns of object/5, as in a CSV file's header. */
-    public static final List<Column> COLUMNS = List.of(new Column("id", Type.INT), new Column("category", Type.ATOM),
+    public static final List<Column> COLUMNS = List.of(new Column("id", Type.NATURAL), new Column("category", Type.ATOM),
             new Column("receiver", Type.ATOM), new Column("confidential", Type.FLAG), new Column("urgent", Type.FLAG));
 
     /** @return the object/5 fact */

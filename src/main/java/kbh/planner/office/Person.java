@@ -17,7 +17,7 @@ import org.jpl7.Term;
 public record Person(String id, String name, String designation, long employmentStart, long room, String attendance) {
     /** The columns of person/6, as in a CSV file's header. */
     public static final List<Column> COLUMNS = List.of(new Column("id", Type.ATOM), new Column("name", Type.ATOM),
-            new Column("designation", Type.ATOM), new Column("start_date", Type.INT), new Column("room", Type.INT),
+            new Column("designation", Type.ATOM), new Column("start_date", Type.NATURAL), new Column("room", Type.NATURAL),
             new Column("attendance", Type.ATOM));
 
     /** @return true when the attendance column says the person is in */
