@@ -68,7 +68,8 @@ public final class HospitalScenario {
             timeline.add(Math.round(sim.time() * 1000), "time_limit", "Wall-clock guard of 30 min reached");
         }
         es.shutdown();
-        List<String> report = report(es);
+        List<String> report = new ArrayList<>(report(es));
+        report.addAll(hri.refusedAtTheHriPanel());
         String title = "hospital scenario " + script.file().getFileName() + " on " + worldFile.getFileName()
                 + " with the Policy-Base " + kb.policyDir().getFileName();
         return new ScenarioResult(title, timeline.events(), report, path.points(), world, es.robot(), !timedOut[0], false);

@@ -8,6 +8,7 @@ import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.List;
 import java.util.Map;
+import kbh.supervisor.Timeline;
 import kbh.world.PersonSpec;
 
 /**
@@ -51,6 +52,9 @@ public final class ScenarioScript {
             if (hash >= 0) {
                 line = line.substring(0, hash);
             }
+            if (line.chars().filter(c -> c == '"').count() % 2 != 0) {
+                throw new ScenarioFileException(file + ":" + (i + 1) + ": a quote is not closed");
+            }
             List<String> words = Words.split(line);
             if (!words.isEmpty()) {
                 s.parse(words, file + ":" + (i + 1));
@@ -70,11 +74,21 @@ public final class ScenarioScript {
         }
         s.actions.sort(Comparator.comparingLong(ScenarioAction::millis)); // stable: file order within a time
         s.checkStarts();
+        s.checkKindAndTimes();
         return s;
     }
 
+    private final java.util.Map<String, String> settingWhere = new java.util.HashMap<>();
+
     private void parse(List<String> w, String where) {
         String key = w.get(0);
+        if (java.util.Set.of("scenario", "world", "kb", "objects", "time-limit").contains(key)) {
+            String before = settingWhere.putIfAbsent(key, where);
+            if (before != null) {
+                throw new ScenarioFileException(where + ": a second '" + key + "' line (the first is at " + before
+                        + "); give it once");
+            }
+        }
         switch (key) {
             case "scenario" -> {
                 need(w, 2, where);
@@ -129,6 +143,22 @@ public final class ScenarioScript {
                     throw new ScenarioFileException(a.where() + ": the object is entered after the start at "
                             + starts.get(0).where() + "; the secretary enters every object before she starts the round");
                 }
+            }
+        }
+    }
+
+    private void checkKindAndTimes() {
+        if (kind.equals("hospital") && (!absent.isEmpty() || objects != null)) {
+            throw new ScenarioFileException(file + ": 'absent' and 'objects' are for the office scenario;"
+                    + " a hospital scenario says who asks for what with 'at ... request'");
+        }
+        for (ScenarioAction a : actions) {
+            if (a.verb().equals("object")) {
+                OfficeObjects.parse(a); // a malformed object is named now, not when the round would start
+            }
+            if (a.millis() > timeLimitMillis) {
+                throw new ScenarioFileException(a.where() + ": the action comes after the scenario's time limit of "
+                        + Timeline.clock(timeLimitMillis) + "; raise it with a 'time-limit hh:mm:ss' line");
             }
         }
     }

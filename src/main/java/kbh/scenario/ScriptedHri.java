@@ -21,11 +21,17 @@ final class ScriptedHri implements StepObserver {
     private final Deque<ScenarioAction> pending;
     private final ExecutiveSupervisor supervisor;
     private final Timeline timeline;
+    private final java.util.List<String> refusedAtTheHriPanel = new java.util.ArrayList<>();
 
     ScriptedHri(List<ScenarioAction> actions, ExecutiveSupervisor supervisor, Timeline timeline) {
         this.pending = new ArrayDeque<>(actions);
         this.supervisor = supervisor;
         this.timeline = timeline;
+    }
+
+    /** @return requests the HRI Panel refused before they got an id, for the final report */
+    java.util.List<String> refusedAtTheHriPanel() {
+        return java.util.List.copyOf(refusedAtTheHriPanel);
     }
 
     /** @return true when every action was played */
@@ -48,6 +54,8 @@ final class ScriptedHri implements StepObserver {
                 Ack ack = supervisor.submit(new RequestForm(w.get(0), w.get(1), w.get(2), w.get(3), w.get(4))).join();
                 if (!ack.accepted() && ack.requestId() == 0) {
                     timeline.add(now, "refused", "Request refused (" + a.where() + "): " + ack.message());
+                    refusedAtTheHriPanel.add("request of " + a.where() + " (" + String.join(" ", w) + "): refused ("
+                            + ack.message() + ")");
                 }
             }
             case "schedule" -> supervisor.schedule().join();

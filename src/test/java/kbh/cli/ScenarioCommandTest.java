@@ -68,8 +68,31 @@ class ScenarioCommandTest {
         CliRunner r = CliRunner.run("scenario", "--scenario", file.toString());
         assertEquals(0, r.code(), r.err());
         assertTrue(r.out().contains("unknown place 'kitchen'"), r.out());
+        String report = r.out().substring(r.out().indexOf("Final report:"));
+        assertTrue(report.contains("mixed.scenario:3 (n01 deliverMedicine p02 kitchen femaleWard): refused (unknown place"),
+                report);
         assertTrue(r.out().contains("refused: unknown user 'zz9'"), r.out());
         assertTrue(r.out().contains("request 1 (nurse A. Mim: deliverMedicine for p02, nursesRoom -> femaleWard): completed"),
                 r.out());
+    }
+
+    @Test
+    void scenarioMistakesAreNamedBeforeTheRun(@TempDir Path dir) throws IOException {
+        String[][] cases = {
+            {"scenario hospital\nscenario office\nat 1 start\n", "x.scenario:2: a second 'scenario' line"},
+            {"scenario hospital\nabsent kim\nat 1 start\n", "'absent' and 'objects' are for the office scenario"},
+            {"scenario hospital\nat 1 request n01 \"deliverMedicine p02 nursesRoom femaleWard\nat 2 start\n",
+                "x.scenario:2: a quote is not closed"},
+            {"scenario hospital\ntime-limit 00:10:00\nat 00:20:00 start\n", "comes after the scenario's time limit"},
+            {"scenario hospital\nat 1 request n01 deliverMedicine p02 nursesRoom femaleWard\n", "never says 'at hh:mm:ss start'"},
+            {"scenario office\nat 1 object -3 Mail kim 0 1\nat 2 start\n", "object id must not be negative"},
+        };
+        for (String[] c : cases) {
+            Path file = dir.resolve("x.scenario");
+            Files.writeString(file, c[0]);
+            CliRunner r = CliRunner.run("scenario", "--scenario", file.toString());
+            assertEquals(2, r.code(), c[0] + r.out() + r.err());
+            assertTrue(r.err().contains(c[1]), c[1] + " in: " + r.err());
+        }
     }
 }
