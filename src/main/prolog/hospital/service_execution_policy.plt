@@ -70,4 +70,11 @@ test(unknown_category_may_not, [fail, cleanup(users)]) :-
 test(may_request_det) :-
     service_execution_policy:may_request(d01, deliverMedicine).
 
+test(requester_may_cancel, [setup(reqs([service_request(1, guidePatient, d01, p03, doctorsRoom, vipCabin)]))]) :-
+    service_execution_policy:may_cancel(d01, 1).
+test(nurse_may_cancel_a_doctors, [setup(reqs([service_request(1, guidePatient, d01, p03, doctorsRoom, vipCabin)]))]) :-
+    service_execution_policy:may_cancel(n01, 1).
+test(patient_may_not_cancel_anothers, [fail, setup(reqs([service_request(1, guidePatient, d01, p03, doctorsRoom, vipCabin)]))]) :-
+    service_execution_policy:may_cancel(p02, 1).
+
 :- end_tests(service_execution_policy).

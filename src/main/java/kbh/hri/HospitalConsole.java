@@ -31,6 +31,7 @@ public final class HospitalConsole extends Console {
         SERVICES.put("guide", "guidePatient");
         SERVICES.put("medicine", "deliverMedicine");
         SERVICES.put("info", "provideInfo");
+        SERVICES.put("object", "deliverObject");
     }
 
     private static final List<String> FIELDS = List.of("SERVICE", "PATIENT", "FROM", "TO");
@@ -91,8 +92,8 @@ public final class HospitalConsole extends Console {
         }
         String service = service(a.get(0));
         if (service == null) {
-            io.println("unknown service '" + a.get(0) + "': say guide (guidePatient), medicine (deliverMedicine)"
-                    + " or info (provideInfo)");
+            io.println("unknown service '" + a.get(0) + "': say guide (guidePatient), medicine (deliverMedicine),"
+                    + " info (provideInfo) or object (deliverObject)");
             return;
         }
         HospitalUser patient = user(a.get(1));
@@ -168,6 +169,9 @@ public final class HospitalConsole extends Console {
     protected void cancel(long id) {
         if (es.requests().get(id) == null) {
             io.println("there is no request " + id + "; status lists them");
+        } else if (es.requests().isOutstanding(id) && !es.mayCancel(who(), id).join()) {
+            io.println(who() + " may not withdraw request " + id + " of " + es.describeUser(es.requests().get(id).requestedBy())
+                    + ": only the user who made it, a doctor or a nurse may (cancellation policy)");
         } else if (!es.cancel(id, who())) {
             io.println("request " + id + " is not outstanding (" + statusOf(id) + "); nothing to cancel");
         }

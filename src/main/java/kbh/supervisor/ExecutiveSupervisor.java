@@ -187,6 +187,11 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
         return loop.target();
     }
 
+    /** @return whether the Policy-Base lets this user withdraw this outstanding request */
+    public CompletableFuture<Boolean> mayCancel(String userId, long requestId) {
+        return planning.mayCancel(userId, requestId);
+    }
+
     /** @return the Policy-Base's explanation of the plan in force, one line per step (runs on the planner thread) */
     public CompletableFuture<List<String>> explain() {
         return planning.explain();

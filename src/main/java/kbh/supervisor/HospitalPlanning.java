@@ -57,6 +57,15 @@ final class HospitalPlanning {
         });
     }
 
+    /** Asks the Policy-Base whether a user may withdraw a request (service_execution_policy:may_cancel/2). */
+    CompletableFuture<Boolean> mayCancel(String userId, long requestId) {
+        return core.onPlannerThread(() -> {
+            planner.setRequests(requests.outstanding());
+            return planner.kb().holds("service_execution_policy:may_cancel(?, ?)", kbh.planner.Terms.atom(userId),
+                    kbh.planner.Terms.integer(requestId));
+        });
+    }
+
     private Ack accept(ServiceRequest r, String announcement) {
         List<ServiceRequest> trial = new ArrayList<>(requests.outstanding());
         trial.add(r);

@@ -104,4 +104,18 @@ class HospitalConsoleTest {
         assertTrue(plan.contains("request 2 (doctor A. Matin: deliverMedicine nursesRoom -> femaleWard)"), plan);
         assertTrue(r.answerTo("status").stream().filter(l -> l.endsWith(": outstanding")).count() == 2, r.output);
     }
+
+    @Test
+    void whatAUserMayNotDoIsRefusedByThePolicyBaseInOneLine() {
+        ConsoleRun r = ConsoleRun.run("login d01\nrequest guide p03 doctorsRoom vipCabin\n"
+                + "login p02\nrequest medicine p03 nursesRoom vipCabin\ncancel 1\n"
+                + "login n01\ncancel 1\n", "--speed", FAST);
+        assertEquals(0, r.exitCode, r.output);
+        List<String> medicine = r.answerTo("request medicine p03 nursesRoom vipCabin");
+        assertTrue(medicine.get(medicine.size() - 1).contains("p02 (a patient) may not request deliverMedicine"), r.output);
+        List<String> patientCancels = r.answerTo("cancel 1");
+        assertEquals(1, patientCancels.size(), r.output);
+        assertTrue(patientCancels.get(0).contains("p02 may not withdraw request 1"), r.output);
+        assertTrue(r.output.contains("Request 1 cancelled by n01"), r.output);
+    }
 }
