@@ -82,8 +82,8 @@ public final class GotoCommand implements Callable<Integer> {
                 new WorldRenderer(model).withTrajectory(r.trajectory())
                         .withMarker(new Point2(f.x(), f.y()), r.outcome().name()).write(png);
             } catch (IOException e) {
-                err.println("kbh: cannot write " + png + ": " + e.getMessage());
-                return ExitCodes.ENVIRONMENT;
+                err.println("kbh: cannot write " + png + ": " + IoErrors.why(e));
+                return ExitCodes.BAD_INPUT; // a path the user gave that cannot be written
             }
         }
         return r.outcome() == NavOutcome.ARRIVED ? ExitCodes.OK : ExitCodes.REJECTED;

@@ -71,8 +71,13 @@ public final class ScenarioCommand implements Callable<Integer> {
         out.print(json ? ScenarioText.jsonLines(result) : ScenarioText.table(result));
         out.flush();
         if (png != null) {
-            ScenarioText.drawPng(result, png);
-            spec.commandLine().getErr().println("kbh: drew " + png);
+            try {
+                ScenarioText.drawPng(result, png);
+                spec.commandLine().getErr().println("kbh: drew " + png);
+            } catch (java.io.IOException e) {
+                spec.commandLine().getErr().println("kbh: cannot write " + png + ": " + IoErrors.why(e));
+                return ExitCodes.BAD_INPUT;
+            }
         }
         double simSeconds = result.finalPose().time();
         System.out.flush();

@@ -107,7 +107,10 @@ public final class WorldRenderer {
         if (parent != null) {
             java.nio.file.Files.createDirectories(parent);
         }
-        ImageIO.write(render(), "png", png.toFile());
+        // Open the file ourselves: ImageIO prints its own stack trace when it cannot, and we want one line.
+        try (var out = java.nio.file.Files.newOutputStream(png)) {
+            ImageIO.write(render(), "png", out);
+        }
     }
 
     private double px(double x) {
