@@ -193,7 +193,7 @@ public abstract class Console {
             case "reschedule" -> reschedule();
             case "start" -> start();
             case "stop" -> brake("Stop Service by " + who());
-            case "brake" -> brake("brake by " + who());
+            case "brake" -> brake("asked by " + who());
             case "release" -> release();
             case "status" -> statusLines().forEach(io::println);
             case "people" -> people().forEach((id, d) -> io.println(String.format(Locale.ROOT, "  %-8s %s%s", id, d,

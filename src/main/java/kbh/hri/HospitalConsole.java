@@ -194,11 +194,16 @@ public final class HospitalConsole extends Console {
                 + "; robot " + whereIs(r) + (user == null ? "" : "; logged in: " + user));
         out.add("  doing: " + progress());
         out.add("  plan: " + es.describe(es.currentPlan()));
+        kbh.service.Service serving = es.currentService();
         for (RequestManager.Entry e : es.requests().all()) {
             ServiceRequest q = e.request();
+            String status = e.status().name().toLowerCase(Locale.ROOT);
+            if (serving != null && serving.requestId() == q.id() && e.status() == RequestManager.Status.OUTSTANDING) {
+                status = "being served, " + serving.tasksDone() + " of " + serving.tasks().size() + " tasks done";
+            }
             out.add(String.format(Locale.ROOT, "  request %d (%s: %s for %s, %s -> %s): %s%s", q.id(),
                     es.describeUser(q.requestedBy()), q.service(), q.requestedFor(), q.from(), q.to(),
-                    e.status().name().toLowerCase(Locale.ROOT), e.reason() == null ? "" : " (" + e.reason() + ")"));
+                    status, e.reason() == null ? "" : " (" + e.reason() + ")"));
         }
         return out;
     }
