@@ -87,12 +87,21 @@ public final class OfficeScenario {
             refused[0] = true;
             finish.run();
         }));
+        boolean[] timedOut = {false};
+        controller.addStepObserver(s -> {
+            if (finished.getCount() > 0 && s.time() * 1000 >= script.timeLimitMillis()) {
+                timedOut[0] = true;
+                timeline.add(millis(s), "time_limit", "Scenario time limit reached; stopping");
+                finish.run();
+            }
+        });
         es.activate();
-        // Every round ends; this wall-clock guard only catches a hung thread.
-        boolean done = finished.await(30, TimeUnit.MINUTES);
-        if (!done) {
+        // The simulated time limit ends every run; this wall-clock guard only catches a hung thread.
+        boolean ended = finished.await(30, TimeUnit.MINUTES);
+        if (!ended) {
             timeline.add(millis(sim), "time_limit", "Wall-clock guard of 30 min reached");
         }
+        boolean done = ended && !timedOut[0];
         es.shutdown();
         String title = "office scenario " + script.file().getFileName() + " on " + worldFile.getFileName()
                 + " with the Policy-Base " + kb.policyDir().getFileName();

@@ -105,4 +105,18 @@ class OfficeScenarioTest {
         assertEquals(List.of("ali", "lee", "park", "smith"), deliveredTo(r));
         assertTrue(r.report().stream().anyMatch(l -> l.contains("kim") && l.contains("give_up, attempt 2")));
     }
+
+    @Test
+    void theSimulatedTimeLimitStopsARoundAndNothingIsLost(@org.junit.jupiter.api.io.TempDir java.nio.file.Path dir)
+            throws Exception {
+        java.nio.file.Path file = dir.resolve("short.scenario");
+        java.nio.file.Files.writeString(file, "scenario office\nworld " + KbhHome.worlds().resolve("office.world")
+                + "\nobjects " + KbhHome.get().resolve("src/main/prolog/cases/office_case3.P")
+                + "\ntime-limit 00:00:30\nat 00:00:05 start\n");
+        KBPlanner kb = new KBPlanner(KbhHome.policyBase("office"), KBPlanner.DEFAULT_TIME_LIMIT);
+        ScenarioResult r = OfficeScenario.run(ScenarioScript.read(file), kb, KbhHome.worlds().resolve("office.world"));
+        assertFalse(r.completed());
+        assertEquals(30_000, Math.round(r.finalPose().time() * 1000));
+        assertEquals(6, r.report().stream().filter(l -> l.contains("re-scheduled")).count(), String.join("\n", r.report()));
+    }
 }
