@@ -64,7 +64,8 @@ public final class ProgressLine {
         if (p < 0) {
             return activity;
         }
-        String verb = activity != null && activity.startsWith("returning") ? "returning to " : "going to ";
+        // The start point may be labelled "in front of Nurses Room": say where the robot returns to, not "to in front of".
+        String verb = activity != null && activity.startsWith("returning") ? "returning to the start point, " : "going to ";
         return String.format(Locale.ROOT, "%s%s, %d %%", verb, target.label() != null ? target.label() : target.name(), p);
     }
 
