@@ -26,16 +26,8 @@ class DoctorCommandTest {
 
     @Test
     void namesWhatAPolicyBaseLacks(@org.junit.jupiter.api.io.TempDir java.nio.file.Path dir) throws java.io.IOException {
-        java.nio.file.Path kb = dir.resolve("office");
-        java.nio.file.Files.createDirectories(kb);
-        try (var files = java.nio.file.Files.list(KbhHome.policyBase("office"))) {
-            for (java.nio.file.Path f : files.filter(f -> f.toString().endsWith(".P")).toList()) {
-                String name = f.getFileName().toString();
-                if (!name.equals("delivery_execution_policy.P") && !name.equals("explain_plan.P")) {
-                    java.nio.file.Files.copy(f, kb.resolve(name));
-                }
-            }
-        }
+        java.nio.file.Path kb = kbh.testing.PolicyBaseCopy.without("office", dir,
+                java.util.Set.of("delivery_execution_policy.P", "explain_plan.P"));
         CliRunner r = CliRunner.run("doctor", "--kb", kb.toString());
         assertEquals(3, r.code(), r.out());
         assertTrue(r.out().contains("lacks 7 predicates (delivery_execution_policy:delivery_visits/1"), r.out());

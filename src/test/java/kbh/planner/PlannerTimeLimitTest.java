@@ -16,6 +16,7 @@ import kbh.planner.office.DeliveryObject;
 import kbh.planner.office.DeliveryPlan;
 import kbh.planner.office.OfficePlanner;
 import kbh.planner.office.Person;
+import kbh.testing.PolicyBaseCopy;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 

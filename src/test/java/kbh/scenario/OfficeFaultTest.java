@@ -7,6 +7,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import kbh.cli.KbhHome;
 import kbh.planner.KBPlanner;
+import kbh.testing.PolicyBaseCopy;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -14,13 +15,7 @@ import org.junit.jupiter.api.io.TempDir;
 class OfficeFaultTest {
     @Test
     void aRoomMissingFromTheWorldIsNamedAndTheRobotStaysAtTheDesk(@TempDir Path dir) throws Exception {
-        Path kb = dir.resolve("office");
-        Files.createDirectories(kb);
-        try (var files = Files.list(KbhHome.policyBase("office"))) {
-            for (Path f : files.filter(f -> f.toString().endsWith(".P")).toList()) {
-                Files.copy(f, kb.resolve(f.getFileName()));
-            }
-        }
+        Path kb = PolicyBaseCopy.of("office", dir);
         Path persons = kb.resolve("person_facts.P");
         Files.writeString(persons, Files.readString(persons).replace("200404,8406,", "200404,8412,"));
         ScenarioScript script = ScenarioScript.read(KbhHome.worlds().resolve("scenarios/office-case2.scenario"));

@@ -14,6 +14,7 @@ import kbh.controller.Controller;
 import kbh.planner.KBPlanner;
 import kbh.planner.hospital.HospitalPlanner;
 import kbh.sim.SimWorld;
+import kbh.testing.PolicyBaseCopy;
 import kbh.world.WorldModel;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -26,13 +27,7 @@ import org.junit.jupiter.api.io.TempDir;
 class PlannerOverrunTest {
     @Test
     void anOverrunningPolicyRefusesTheNewRequestAndKeepsTheAcceptedOnes(@TempDir Path dir) throws Exception {
-        Path kb = dir.resolve("hospital");
-        Files.createDirectories(kb);
-        try (var files = Files.list(KbhHome.policyBase("hospital"))) {
-            for (Path f : files.filter(f -> f.toString().endsWith(".P")).toList()) {
-                Files.copy(f, kb.resolve(f.getFileName()));
-            }
-        }
+        Path kb = PolicyBaseCopy.of("hospital", dir);
         // An administrator's new rank rule that never ends for trainee nurses.
         Path policy = kb.resolve("user_priority_policy.P");
         Files.writeString(policy, Files.readString(policy)

@@ -1,0 +1,32 @@
+package kbh.testing;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Set;
+import kbh.cli.KbhHome;
+
+/** Copies a bundled Policy-Base into a test's folder, as a knowledge-base administrator would start. */
+public final class PolicyBaseCopy {
+    private PolicyBaseCopy() {
+    }
+
+    /** @return the copy of the bundled "office" or "hospital" Policy-Base, as {@code dir/scenario} */
+    public static Path of(String scenario, Path dir) throws IOException {
+        return without(scenario, dir, Set.of());
+    }
+
+    /** @return a copy that leaves out the named module files (e.g. "explain_plan.P") */
+    public static Path without(String scenario, Path dir, Set<String> leftOut) throws IOException {
+        Path kb = dir.resolve(scenario);
+        Files.createDirectories(kb);
+        try (var files = Files.list(KbhHome.policyBase(scenario))) {
+            for (Path f : files.filter(f -> f.toString().endsWith(".P")).toList()) {
+                if (!leftOut.contains(f.getFileName().toString())) {
+                    Files.copy(f, kb.resolve(f.getFileName()));
+                }
+            }
+        }
+        return kb;
+    }
+}
