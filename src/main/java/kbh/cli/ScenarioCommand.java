@@ -72,8 +72,9 @@ public final class ScenarioCommand implements Callable<Integer> {
         out.flush();
         if (png != null) {
             try {
-                ScenarioText.drawPng(result, png);
-                spec.commandLine().getErr().println("kbh: drew " + png);
+                java.util.List<String> legend = ScenarioText.drawPng(result, png);
+                spec.commandLine().getErr().println("kbh: drew " + png + "; its numbered markers:");
+                legend.forEach(line -> spec.commandLine().getErr().println("  " + line));
             } catch (java.io.IOException e) {
                 spec.commandLine().getErr().println("kbh: cannot write " + png + ": " + IoErrors.why(e));
                 return ExitCodes.BAD_INPUT;

@@ -101,7 +101,9 @@ public final class KBPlanner {
             throw new PolicyLoadException("the Policy-Base in " + policyDir + " did not load", List.of());
         }
         List<String> errors = new ArrayList<>();
-        for (String m : Terms.strings(r.get("Errors"))) {
+        for (String raw : Terms.strings(r.get("Errors"))) {
+            // SWI's syntax messages repeat the place the loader already put in front: say it once.
+            String m = raw.replaceFirst("^(\\S+):(\\d+): (error|warning): \\1:\\2:(\\d+):", "$1:$2: $3: column $4:");
             if (isWarning(m)) {
                 // A style warning (a singleton variable, say) must not stop the robot; the administrator sees it.
                 LOG.warn("{}", m);

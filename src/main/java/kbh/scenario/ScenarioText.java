@@ -49,8 +49,13 @@ public final class ScenarioText {
         return b.toString();
     }
 
-    /** Draws the world, the robot's path and where services started and ended. */
-    public static void drawPng(ScenarioResult r, Path png) throws IOException {
+    /**
+     * Draws the world, the robot's path and where services started and ended.
+     *
+     * @return the legend of the numbered markers, one line each ("1 00:00:40 Execution of ...")
+     */
+    public static java.util.List<String> drawPng(ScenarioResult r, Path png) throws IOException {
+        java.util.List<String> legend = new java.util.ArrayList<>();
         WorldRenderer w = new WorldRenderer(r.world()).withTrajectory(r.trajectory());
         int n = 0;
         for (Timeline.Event e : r.events()) {
@@ -58,10 +63,12 @@ public final class ScenarioText {
                 Point2 at = positionAt(r, e.simMillis());
                 if (at != null) {
                     w = w.withMarker(at, (++n) + " " + e.clock());
+                    legend.add(n + " " + e.clock() + " " + e.text());
                 }
             }
         }
         w.write(png);
+        return legend;
     }
 
     private static Point2 positionAt(ScenarioResult r, long millis) {
