@@ -48,15 +48,14 @@ test(same_rank_does_not_preempt, [fail]) :-
           service_request(2,provideInfo,p04,p04,maleWard,nursesRoom)]),
     service_execution_policy:preempts(2, 1).
 
-test(services, Ss == [guidePatient, deliverMedicine, provideInfo, deliverObject]) :-
-    findall(S, service_execution_policy:service(S), Ss).
+% service/1 is task_procedure_base's (task_procedure_base.plt)
 test(may_request_matrix, M == [d01-[guidePatient,deliverMedicine,provideInfo,deliverObject],
                                n01-[guidePatient,deliverMedicine,provideInfo,deliverObject],
                                p01-[guidePatient,provideInfo],
                                p02-[guidePatient,provideInfo],
                                p03-[guidePatient,provideInfo]]) :-
     findall(U-Ss, ( member(U, [d01,n01,p01,p02,p03]),
-                    findall(S, ( service_execution_policy:service(S),
+                    findall(S, ( task_procedure_base:service(S),
                                  service_execution_policy:may_request(U, S) ), Ss) ), M).
 test(patient_no_medicine, [fail]) :-
     service_execution_policy:may_request(p02, deliverMedicine).

@@ -112,7 +112,32 @@ test(unknown_service_by_patient, Ws == [unknown_service(fetchCoffee)]) :-
     reqs([service_request(1,fetchCoffee,p02,p02,femaleWard,maleWard)]),
     findall(W, sorted_service_request:invalid_request(1, W), Ws).
 
+% not_for: medicine is for a patient, not for a nurse (also for oneself)
+test(medicine_not_for_nurse, [L, Bad] == [[2], [1-not_for(deliverMedicine,n01), 3-not_for(guidePatient,d01)]]) :-
+    reqs([service_request(1,deliverMedicine,d01,n01,nursesRoom,femaleWard),
+          service_request(2,deliverObject,d01,n01,doctorsRoom,nursesRoom),
+          service_request(3,guidePatient,d01,d01,doctorsRoom,vipCabin)]),
+    sorted_service_request:sorted_service_request(L),
+    findall(I-W, sorted_service_request:invalid_request(I, W), Bad).
+% an unknown requested-for user is unknown_user only, an unknown service unknown_service only
+test(not_for_only_known, Bad == [1-unknown_user(x9), 2-unknown_service(fetchCoffee)]) :-
+    reqs([service_request(1,deliverMedicine,n01,x9,nursesRoom,femaleWard),
+          service_request(2,fetchCoffee,n01,n01,nursesRoom,femaleWard)]),
+    findall(I-W, sorted_service_request:invalid_request(I, W), Bad).
+
 text(R, T) :- sorted_service_request:reason_text(R, T).
+
+test(text_not_for, T == "deliverMedicine cannot be done for n01: n01 is a nurse, and deliverMedicine is for a patient") :-
+    text(not_for(deliverMedicine, n01), T).
+test(text_not_for_all_categories, [T == "deliverObject cannot be done for v01: v01 is a visitor, and deliverObject is for a doctor, a nurse or a patient", cleanup(users)]) :-
+    assertz(user_facts:user(v01,'V. Isitor',visitor,'Visitor',receptionRoom)),
+    reqs([service_request(1,deliverObject,d01,v01,doctorsRoom,receptionRoom)]),
+    sorted_service_request:invalid_request(1, W),
+    text(W, T).
+test(text_not_for_unknown_service, T == "fetchCoffee cannot be done for d01: d01 is a doctor, and fetchCoffee is for no user category") :-
+    text(not_for(fetchCoffee, d01), T).
+test(text_not_for_det, N == 1) :-
+    aggregate_all(count, text(not_for(guidePatient, d01), _), N).
 
 test(text_unknown_user, T == "unknown user 'x9': the user database has no such person") :-
     text(unknown_user(x9), T).

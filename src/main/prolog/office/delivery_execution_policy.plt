@@ -57,11 +57,52 @@ test(visits_none, Vs == []) :-
 test(confidential_visit_not_joined, Vs == [visit(8408,[kim]), visit(8408,[lee])]) :-
     objs([object(1,'Mail',kim,1,0), object(2,'Fax',lee,0,0)]),
     delivery_execution_policy:delivery_visits(Vs).
-% lee, smith urgent (seniority: lee first), kim regular: the plan order
-% lee (8408), smith (8410), kim (8408) is kept, kim does not join lee.
-test(seniority_order_not_broken, Vs == [visit(8408,[lee]), visit(8410,[smith]), visit(8408,[kim])]) :-
+% lee, smith urgent (seniority: lee first), kim regular: kim joins lee's
+% visit (policy 3: persons in the same location are served at a time).
+% Before policy 3 this was [visit(8408,[lee]), visit(8410,[smith]), visit(8408,[kim])].
+test(regular_joins_earlier_visit, Vs == [visit(8408,[lee,kim]), visit(8410,[smith])]) :-
     objs([object(1,'Mail',lee,0,1), object(2,'Fax',smith,0,1), object(3,'CD',kim,0,0)]),
     delivery_execution_policy:delivery_visits(Vs).
+% the brief's example: the visits are the route of delivery_location/1
+test(policy3_three_objects, [Vs, Rooms] == [[visit(8408,[lee,kim]), visit(8410,[park])], [8408,8410]]) :-
+    objs([object(1,'Mail',lee,0,1), object(2,'Fax',park,0,1), object(3,'Notes',kim,0,0)]),
+    delivery_execution_policy:delivery_visits(Vs),
+    plan_obj_delivery:delivery_location(Rooms).
+% urgent receivers keep seniority: smith (8410) is not moved into park's
+% visit over kim (8408); kim does not join lee's 8408 visit
+test(urgent_keeps_seniority, Vs == [visit(8406,[ali]), visit(8408,[lee,kim]), visit(8410,[park,smith])]) :-
+    case2(Os), objs(Os), delivery_execution_policy:delivery_visits(Vs).
+% a regular receiver does not join a confidential visit of the same room
+test(regular_not_into_confidential, Vs == [visit(8408,[lee]), visit(8406,[ali]), visit(8408,[kim])]) :-
+    objs([object(1,'Mail',lee,1,0), object(2,'Fax',ali,0,1), object(3,'CD',kim,0,0)]),
+    delivery_execution_policy:delivery_visits(Vs).
+% an urgent receiver does not join an earlier, non-adjacent visit of its room
+test(urgent_not_into_earlier_visit, Vs == [visit(8408,[lee]), visit(8406,[ali]), visit(8408,[kim])]) :-
+    objs([object(1,'Mail',lee,1,0), object(2,'Fax',ali,0,1), object(3,'CD',kim,0,1)]),
+    delivery_execution_policy:delivery_visits(Vs).
+% the regular park and smith (8410) and the regular ali (8406): by distance
+test(regulars_by_room, Vs == [visit(8406,[ali]), visit(8410,[park,smith])]) :-
+    objs([object(1,'Mail',smith,0,0), object(2,'Fax',ali,0,0), object(3,'CD',park,0,0)]),
+    delivery_execution_policy:delivery_visits(Vs).
+
+notes(Ls) :- delivery_execution_policy:visit_notes(Ls).
+
+test(notes_case3, Ls == ["Room 8408 is visited twice: the confidential hand-over to lee is made alone (one person at a time), and kim's urgent objects follow seniority (ali, Room 8406, first)"]) :-
+    case3(Os), objs(Os), notes(Ls).
+test(notes_none_case2, Ls == []) :-
+    case2(Os), objs(Os), notes(Ls).
+test(notes_none_policy3, Ls == []) :-
+    objs([object(1,'Mail',lee,0,1), object(2,'Fax',park,0,1), object(3,'Notes',kim,0,0)]), notes(Ls).
+test(notes_confidential_then_same_room, Ls == ["Room 8408 is visited twice: the confidential hand-over to kim is made alone (one person at a time)"]) :-
+    objs([object(1,'Mail',kim,1,0), object(2,'Fax',lee,0,0)]), notes(Ls).
+test(notes_regular_after_confidential, Ls == ["Room 8408 is visited twice: the confidential hand-over to lee is made alone (one person at a time), and kim is served in the plan's order (after ali, Room 8406)"]) :-
+    objs([object(1,'Mail',lee,1,0), object(2,'Fax',ali,0,1), object(3,'CD',kim,0,0)]), notes(Ls).
+test(notes_invalid, Ls == []) :-
+    objs([object(1,'Mail',kim,1,0), object(2,'Fax',ali,1,0)]), notes(Ls).
+test(notes_nothing, Ls == []) :-
+    objs([]), notes(Ls).
+test(notes_det, N == 1) :-
+    case3(Os), objs(Os), aggregate_all(count, notes(_), N).
 test(visits_unknown_receiver_left_out, Vs == [visit(8408,[kim]), visit(8410,[park])]) :-
     objs([object(1,'Mail',kim,0,1), object(2,'Fax',x9,0,0), object(3,'CD',park,0,0)]),
     delivery_execution_policy:delivery_visits(Vs).
@@ -73,5 +114,10 @@ test(objects_for_ascending, Ids == [2,5,9]) :-
     delivery_execution_policy:objects_for(kim, Ids).
 test(objects_for_nobody, Ids == []) :-
     case3(Os), objs(Os), delivery_execution_policy:objects_for(x9, Ids).
+
+test(secretary_may_request) :- delivery_execution_policy:may_request(secretary).
+test(staff_may_not_request, [fail]) :- delivery_execution_policy:may_request(kim).
+test(secretary_may_cancel) :- delivery_execution_policy:may_cancel(secretary, 3).
+test(receiver_may_not_cancel, [fail]) :- delivery_execution_policy:may_cancel(kim, 3).
 
 :- end_tests(delivery_execution_policy).

@@ -1,5 +1,6 @@
 package kbh.bench;
 
+import kbh.planner.PolicySet;
 import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.HashMap;

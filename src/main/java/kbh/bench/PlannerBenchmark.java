@@ -18,12 +18,11 @@ import java.util.Locale;
 import java.util.Map;
 import java.util.TreeMap;
 import java.util.stream.Stream;
-import kbh.cli.KbhHome;
+import kbh.util.KbhHome;
 import kbh.planner.KBPlanner;
-import kbh.planner.Terms;
+import kbh.planner.PlannerProbe;
+import kbh.planner.PolicySet;
 import kbh.planner.office.OfficePlanner;
-import org.jpl7.Atom;
-import org.jpl7.Term;
 
 /**
  * The planner benchmark of the thesis's section 5.4: time to produce an
@@ -149,15 +148,13 @@ public final class PlannerBenchmark {
         Path dir = KbhHome.policyBase("office");
         KBPlanner kb = new KBPlanner(dir, Duration.ofMinutes(30));
         OfficePlanner office = new OfficePlanner(kb);
-        kb.once("use_module(?)", new Atom(KbhHome.get().resolve("src/main/prolog/bench/bench_rules.pl").toString()));
+        PlannerProbe probe = new PlannerProbe(kb);
         for (PolicySet s : PolicySet.values()) {
-            Map<String, Term> r = kb.once("bench_rules:bench_rule_count(?, (" + s.goal() + "), Rules, _)",
-                    new Atom(dir.toString()));
-            rules.put(s, r.get("Rules").intValue());
+            rules.put(s, probe.ruleCount(dir, s));
         }
         jplOverheadMs = sampler.measure(() -> {
             long t0 = System.nanoTime();
-            kb.once("true");
+            probe.askTrue();
             return System.nanoTime() - t0;
         }).medianMs();
         List<BenchResult> out = new ArrayList<>();
@@ -166,16 +163,15 @@ public final class PlannerBenchmark {
             office.setPersons(data.persons());
             office.setRooms(data.rooms());
             office.setObjects(data.objects());
-            Map<String, Term> valid = kb.once("policy_confid_delivery:confid_delivery(A)");
-            if (!"Valid".equals(Terms.text(valid.get("A")))) {
+            if (!probe.requestValid()) {
                 throw new IllegalStateException("generated request is not valid at " + p);
             }
-            kb.once("garbage_collect");
+            probe.collectGarbage();
             Sampler.Timing t = sampler.measure(() -> {
                 long t0 = System.nanoTime();
-                Map<String, Term> r = kb.once(p.set().goal());
+                boolean solved = probe.run(p.set());
                 long dt = System.nanoTime() - t0;
-                if (r == null) {
+                if (!solved) {
                     throw new IllegalStateException("goal failed at " + p + ": " + p.set().goal());
                 }
                 return dt;

@@ -1,5 +1,6 @@
 package kbh.cli;
 
+import kbh.planner.PolicySet;
 import java.io.PrintWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -9,7 +10,7 @@ import java.util.concurrent.Callable;
 import kbh.bench.BenchResult;
 import kbh.bench.Figures;
 import kbh.bench.PlannerBenchmark;
-import kbh.bench.PolicySet;
+
 import kbh.bench.Sampler;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;

@@ -1,5 +1,6 @@
 package kbh.cli;
 
+import kbh.util.KbhHome;
 import java.io.InputStream;
 import java.io.PrintStream;
 import java.nio.file.Files;
@@ -15,14 +16,13 @@ import kbh.hri.OfficeConsole;
 import kbh.hri.PlainConsoleIo;
 import kbh.hri.TerminalConsoleIo;
 import kbh.planner.KBPlanner;
-import kbh.planner.Terms;
 import kbh.planner.hospital.HospitalPlanner;
 import kbh.planner.office.OfficePlanner;
 import kbh.sim.SimWorld;
 import kbh.supervisor.ExecutiveSupervisor;
-import kbh.supervisor.OfficeSupervisor;
-import kbh.supervisor.Timeline;
-import kbh.world.Place;
+import kbh.setting.hospital.HospitalSetting;
+import kbh.setting.office.OfficeSetting;
+import kbh.util.Timeline;
 import kbh.world.WorldModel;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -92,20 +92,18 @@ public final class ConsoleCommand implements Callable<Integer> {
         controller.setRealTimeFactor(speed);
         Timeline timeline = new Timeline();
         try (ConsoleIo io = openIo()) {
-            Console console = scenario.equals("office") ? new OfficeConsole(io,
-                    new OfficeSupervisor(new OfficePlanner(kb), controller, timeline))
-                    : hospital(io, kb, controller, model, timeline);
+            Console console;
+            if (scenario.equals("office")) {
+                OfficeSetting office = new OfficeSetting(new OfficePlanner(kb), model);
+                console = new OfficeConsole(io, new ExecutiveSupervisor(office, controller, timeline), office);
+            } else {
+                HospitalSetting hospital = new HospitalSetting(new HospitalPlanner(kb), model);
+                console = new HospitalConsole(io, new ExecutiveSupervisor(hospital, controller, timeline), hospital,
+                        model);
+            }
             console.run();
         }
         return ExitCodes.OK;
-    }
-
-    private static Console hospital(ConsoleIo io, KBPlanner kb, Controller controller, WorldModel model,
-            Timeline timeline) {
-        HospitalPlanner planner = new HospitalPlanner(kb);
-        planner.setRequests(List.of()); // people's requests, not the sample facts, are the dynamic EDB
-        Place start = kbh.supervisor.StartPoint.resolve(kb, model);
-        return new HospitalConsole(io, new ExecutiveSupervisor(planner, controller, start, timeline), model);
     }
 
     private ConsoleIo openIo() {

@@ -1,5 +1,6 @@
 package kbh.cli;
 
+import kbh.util.KbhHome;
 import java.io.IOException;
 import java.io.InputStream;
 import java.io.PrintWriter;
@@ -8,9 +9,8 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Properties;
 import java.util.concurrent.Callable;
+import kbh.planner.PrologDiagnostics;
 import kbh.planner.PrologEngine;
-import org.jpl7.JPL;
-import org.jpl7.Query;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
@@ -37,9 +37,9 @@ public final class DoctorCommand implements Callable<Integer> {
         String prolog = check("SWI-Prolog", () -> PrologEngine.get().version(),
                 "apt-get install swi-prolog-nox swi-prolog-java");
         if (prolog != null) {
-            check("JPL", DoctorCommand::jplVersions, "install jpl.jar and libjpl.so from the same SWI-Prolog "
+            check("JPL", PrologDiagnostics::jplVersions, "install jpl.jar and libjpl.so from the same SWI-Prolog "
                     + "(Debian: apt-get install --reinstall swi-prolog-java)");
-            check("library(time)", DoctorCommand::timeLibrary,
+            check("library(time)", PrologDiagnostics::timeLibrary,
                     "native SWI-Prolog packages do not load: reinstall swi-prolog-nox");
             List<Path> dirs = kbs.isEmpty()
                     ? List.of(KbhHome.policyBase("office"), KbhHome.policyBase("hospital")) : kbs;
@@ -68,28 +68,6 @@ public final class DoctorCommand implements Callable<Integer> {
             out.printf("FAIL  %-22s %s%n      fix: %s%n", what, e.getMessage(), fix);
             return null;
         }
-    }
-
-    private static String jplVersions() {
-        String javaSide = JPL.version_string();
-        String cSide = PrologEngine.get().call(() -> new Query("jpl:jpl_c_lib_version(V)").oneSolution().get("V").name());
-        if (!javaSide.equals(cSide)) {
-            throw new IllegalStateException("jpl.jar is " + javaSide + " but libjpl.so is " + cSide);
-        }
-        String lib = PrologEngine.get().call(() -> new Query(
-                "absolute_file_name(foreign(libjpl), F, [file_type(executable), access(read)])")
-                .oneSolution().get("F").name());
-        return "jpl.jar " + javaSide + " matches " + lib;
-    }
-
-    private static String timeLibrary() {
-        boolean ok = PrologEngine.get().call(() -> new Query(
-                "use_module(library(time)), catch(call_with_time_limit(0.05, (repeat, fail)), time_limit_exceeded, true)")
-                .hasSolution());
-        if (!ok) {
-            throw new IllegalStateException("call_with_time_limit/2 did not work");
-        }
-        return "loads; call_with_time_limit/2 stops a looping goal";
     }
 
     static String jbox2dVersion() throws IOException {

@@ -1,5 +1,6 @@
 package kbh.cli;
 
+import kbh.util.KbhHome;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;

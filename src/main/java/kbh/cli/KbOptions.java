@@ -1,5 +1,6 @@
 package kbh.cli;
 
+import kbh.util.KbhHome;
 import java.nio.file.Path;
 import java.time.Duration;
 import kbh.planner.KBPlanner;

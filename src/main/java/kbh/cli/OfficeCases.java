@@ -1,5 +1,6 @@
 package kbh.cli;
 
+import kbh.util.KbhHome;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;

@@ -1,12 +1,12 @@
 package kbh.cli;
 
+import kbh.util.KbhHome;
 import java.io.PrintWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import kbh.planner.KBPlanner;
-import kbh.scenario.HospitalScenario;
-import kbh.scenario.OfficeScenario;
+import kbh.scenario.ScenarioRunner;
 import kbh.scenario.ScenarioFileException;
 import kbh.scenario.ScenarioResult;
 import kbh.scenario.ScenarioScript;
@@ -65,8 +65,7 @@ public final class ScenarioCommand implements Callable<Integer> {
         }
         KBPlanner kb = kbOptions.load(script.kind());
         long wallStart = System.nanoTime();
-        ScenarioResult result = script.kind().equals("hospital") ? HospitalScenario.run(script, kb, world)
-                : OfficeScenario.run(script, kb, world);
+        ScenarioResult result = ScenarioRunner.run(script, kb, world);
         double wallSeconds = (System.nanoTime() - wallStart) / 1e9;
         out.print(json ? ScenarioText.jsonLines(result) : ScenarioText.table(result));
         out.flush();

@@ -1,5 +1,6 @@
 package kbh.cli;
 
+import kbh.util.KbhHome;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Files;
@@ -10,7 +11,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import kbh.planner.KBPlanner;
-import kbh.scenario.HospitalScenario;
+import kbh.scenario.ScenarioRunner;
 import kbh.scenario.ScenarioResult;
 import kbh.scenario.ScenarioScript;
 import kbh.sim.SimBenchmark;
@@ -63,12 +64,12 @@ public final class SimBenchCommand implements Callable<Integer> {
         KBPlanner kb = new KBPlanner(KbhHome.policyBase("hospital"), KBPlanner.DEFAULT_TIME_LIMIT);
         ScenarioScript script = ScenarioScript.read(KbhHome.worlds().resolve("scenarios/hospital.scenario"));
         Path world = KbhHome.worlds().resolve("hospital.world");
-        HospitalScenario.run(script, kb, world); // warm-up
+        ScenarioRunner.run(script, kb, world); // warm-up
         double[] wall = new double[runs];
         double sim = 0;
         for (int i = 0; i < runs; i++) {
             long t0 = System.nanoTime();
-            ScenarioResult r = HospitalScenario.run(script, kb, world);
+            ScenarioResult r = ScenarioRunner.run(script, kb, world);
             wall[i] = (System.nanoTime() - t0) / 1e9;
             sim = r.finalPose().time();
         }

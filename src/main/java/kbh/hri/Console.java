@@ -6,7 +6,7 @@ import java.util.Locale;
 import java.util.Map;
 import kbh.sim.RobotState;
 import kbh.supervisor.EmergencyBrake;
-import kbh.supervisor.Timeline;
+import kbh.util.Timeline;
 import kbh.world.Place;
 import kbh.world.WorldModel;
 

@@ -7,7 +7,7 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Map;
-import kbh.cli.KbhHome;
+import kbh.util.KbhHome;
 import org.jpl7.Atom;
 import org.jpl7.Compound;
 import org.jpl7.PrologException;

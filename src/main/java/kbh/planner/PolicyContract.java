@@ -21,14 +21,21 @@ public final class PolicyContract {
             "plan_obj_delivery:unranked_receiver/2", "delivery_execution_policy:delivery_visits/1",
             "delivery_execution_policy:objects_for/2", "delivery_execution_policy:can_receive/1",
             "delivery_execution_policy:object_kind/2", "delivery_execution_policy:failure_action/3",
-            "delivery_execution_policy:service_start_point/1", "explain_plan:explain_plan/1");
+            "delivery_execution_policy:service_start_point/1", "delivery_execution_policy:requester/1",
+            "delivery_execution_policy:may_request/1", "delivery_execution_policy:may_cancel/2",
+            "explain_plan:explain_plan/1", "task_procedure_base:service/1", "task_procedure_base:service_chain/2",
+            "task_procedure_base:service_words/2", "task_procedure_base:console_word/2",
+            "task_procedure_base:replanning/1", "task_procedure_base:object_tasks/2");
 
     /** The hospital Policy-Base (section 5.3). */
     public static final List<String> HOSPITAL = List.of("service_request_facts:service_request/6",
             "user_facts:user/5", "location_facts:location/1", "sorted_service_request:sorted_service_request/1",
             "sorted_service_request:invalid_request/2", "sorted_service_request:reason_text/2",
             "service_plan:service_plan/1", "location_name2id:location_id/2",
-            "service_execution_policy:robot_start_location/1", "explain_plan:explain_plan/1");
+            "service_execution_policy:robot_start_location/1", "service_execution_policy:may_cancel/2",
+            "explain_plan:explain_plan/1", "task_procedure_base:service/1", "task_procedure_base:service_chain/2",
+            "task_procedure_base:service_words/2", "task_procedure_base:console_word/2",
+            "task_procedure_base:service_tasks/6", "task_procedure_base:replanning/1");
 
     private PolicyContract() {
     }

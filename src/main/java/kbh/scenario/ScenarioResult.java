@@ -2,7 +2,7 @@ package kbh.scenario;
 
 import java.util.List;
 import kbh.sim.RobotState;
-import kbh.supervisor.Timeline;
+import kbh.util.Timeline;
 import kbh.world.Point2;
 import kbh.world.WorldModel;
 

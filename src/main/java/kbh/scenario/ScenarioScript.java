@@ -8,7 +8,7 @@ import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.List;
 import java.util.Map;
-import kbh.supervisor.Timeline;
+import kbh.util.Timeline;
 import kbh.world.PersonSpec;
 
 /**

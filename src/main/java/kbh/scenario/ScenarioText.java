@@ -3,7 +3,7 @@ package kbh.scenario;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.Set;
-import kbh.supervisor.Timeline;
+import kbh.util.Timeline;
 import kbh.util.Json;
 import kbh.world.Point2;
 import kbh.world.WorldRenderer;

@@ -1,37 +1,52 @@
 package kbh.scenario;
 
 import java.util.ArrayDeque;
+import java.util.ArrayList;
 import java.util.Deque;
 import java.util.List;
 import kbh.controller.StepObserver;
+import kbh.service.ExecutivePlan;
 import kbh.sim.SimWorld;
 import kbh.supervisor.Ack;
+import kbh.supervisor.CancelResult;
 import kbh.supervisor.ExecutiveSupervisor;
 import kbh.supervisor.RequestForm;
-import kbh.supervisor.Timeline;
+import kbh.util.Timeline;
 
 /**
  * Plays a scenario's actions into the Executive Supervisor at their
  * simulated times, as a person at the HRI Panel would. It runs on the robot
  * controller thread after each physics step and waits for each action to be
  * taken (request planned, brake applied), so the same scenario always gives
- * the same timeline: planning takes no simulated time.
+ * the same timeline: planning takes no simulated time. In the office the
+ * secretary enters her objects, schedules and starts the round at the start
+ * time.
  */
 final class ScriptedHri implements StepObserver {
     private final Deque<ScenarioAction> pending;
     private final ExecutiveSupervisor supervisor;
     private final Timeline timeline;
-    private final java.util.List<String> refusedAtTheHriPanel = new java.util.ArrayList<>();
+    private final List<RequestForm> atTheDesk;
+    private final List<String> refusedAtTheHriPanel = new ArrayList<>();
+    private String refusal;
 
-    ScriptedHri(List<ScenarioAction> actions, ExecutiveSupervisor supervisor, Timeline timeline) {
-        this.pending = new ArrayDeque<>(actions);
+    /** @param atTheDesk the objects the office's secretary enters when she starts the round (none in the hospital) */
+    ScriptedHri(List<ScenarioAction> actions, ExecutiveSupervisor supervisor, Timeline timeline,
+            List<RequestForm> atTheDesk) {
+        this.pending = new ArrayDeque<>(actions.stream().filter(a -> !a.verb().equals("object")).toList());
         this.supervisor = supervisor;
         this.timeline = timeline;
+        this.atTheDesk = List.copyOf(atTheDesk);
     }
 
     /** @return requests the HRI Panel refused before they got an id, for the final report */
-    java.util.List<String> refusedAtTheHriPanel() {
-        return java.util.List.copyOf(refusedAtTheHriPanel);
+    List<String> refusedAtTheHriPanel() {
+        return List.copyOf(refusedAtTheHriPanel);
+    }
+
+    /** @return why the Policy-Base refused a round before the robot moved, or null */
+    String refusal() {
+        return refusal;
     }
 
     /** @return true when every action was played */
@@ -50,17 +65,10 @@ final class ScriptedHri implements StepObserver {
     private void play(ScenarioAction a, long now) {
         List<String> w = a.args();
         switch (a.verb()) {
-            case "request" -> {
-                Ack ack = supervisor.submit(new RequestForm(w.get(0), w.get(1), w.get(2), w.get(3), w.get(4))).join();
-                if (!ack.accepted() && ack.requestId() == 0) {
-                    timeline.add(now, "refused", "Request refused (" + a.where() + "): " + ack.message());
-                    refusedAtTheHriPanel.add("request of " + a.where() + " (" + String.join(" ", w) + "): refused ("
-                            + ack.message() + ")");
-                }
-            }
+            case "request" -> submit(new RequestForm(w.get(0), w.get(1), w.get(2), w.get(3), w.get(4)), a, now);
             case "schedule" -> supervisor.schedule().join();
             case "reschedule" -> supervisor.reschedule().join();
-            case "start" -> supervisor.startService();
+            case "start" -> start(a, now);
             case "brake" -> {
                 if (!supervisor.brake(w.isEmpty() ? "stop requested" : String.join(" ", w)).join()) {
                     timeline.add(now, "refused", "Brake refused (" + a.where() + "): the supervisor is "
@@ -74,11 +82,41 @@ final class ScriptedHri implements StepObserver {
             }
             case "cancel" -> {
                 long id = parseId(w.get(0), a);
-                if (!supervisor.cancel(id, "the scenario")) {
-                    timeline.add(now, "refused", "Cancel refused (" + a.where() + "): request " + id + " is not outstanding");
+                CancelResult r = supervisor.cancelAsOperator(id, "the scenario").join();
+                if (r != CancelResult.CANCELLED) {
+                    timeline.add(now, "refused", "Cancel refused (" + a.where() + "): request " + id + " is not"
+                            + " outstanding", id);
                 }
             }
-            default -> throw new ScenarioFileException(a.where() + ": action '" + a.verb() + "' is not for the hospital");
+            default -> throw new ScenarioFileException(a.where() + ": action '" + a.verb() + "' is not for this setting");
+        }
+    }
+
+    private void start(ScenarioAction a, long now) {
+        if (!atTheDesk.isEmpty()) {
+            for (RequestForm f : atTheDesk) {
+                submit(f, a, now);
+            }
+            timeline.add(now, "request", "The secretary requests the delivery of " + atTheDesk.size() + " object(s)");
+            ExecutivePlan plan = supervisor.schedule().join();
+            if (!plan.valid()) {
+                refusal = plan.refusal();
+                return;
+            }
+        }
+        String why = supervisor.startService().join();
+        if (why != null) {
+            refusal = why;
+            timeline.add(now, "refused", "Start refused (" + a.where() + "): " + why);
+        }
+    }
+
+    private void submit(RequestForm form, ScenarioAction a, long now) {
+        Ack ack = supervisor.submit(form).join();
+        if (!ack.accepted() && ack.requestId() == 0) {
+            timeline.add(now, "refused", "Request refused (" + a.where() + "): " + ack.message());
+            refusedAtTheHriPanel.add("request of " + a.where() + " (" + String.join(" ", a.args()) + "): refused ("
+                    + ack.message() + ")");
         }
     }
 

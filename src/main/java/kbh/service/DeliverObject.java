@@ -2,23 +2,25 @@ package kbh.service;
 
 import java.util.List;
 
-/** Deliver object: take an object at one place and hand it over at another (Fig. 4.2-1). */
+/**
+ * Deliver object (Fig. 4.2-1): take an object at one place and hand it over
+ * at another. Its last task is a hand-over, so the Policy-Base's hand-over
+ * policy decides there whether the receiver can take it (in the office:
+ * can_receive/1 and failure_action/3).
+ */
 public class DeliverObject extends Service {
-    /**
-     * @param requestId the request
-     * @param requestedBy who gives the object
-     * @param receiver who receives it
-     * @param from where it is taken
-     * @param to where it is handed over
-     * @param object what is carried
-     */
-    public DeliverObject(long requestId, String requestedBy, String receiver, String from, String to, String object) {
-        super(requestId, requestedBy, List.of(new ChangeLocation(from, "take the " + object + " from " + requestedBy),
-                new ChangeLocation(to, "hand the " + object + " to " + receiver)));
+    /** @param tasks from the Task-Procedure Base; the last one hands the object over */
+    public DeliverObject(Spec spec, List<ChangeLocation> tasks) {
+        super(spec, tasks);
+    }
+
+    /** @return whom the object is for */
+    public String receiver() {
+        return requestedFor();
     }
 
     @Override
-    public String displayName() {
-        return "deliver object";
+    public boolean isHandOver(int task) {
+        return task == tasks().size() - 1;
     }
 }

@@ -2,16 +2,10 @@ package kbh.service;
 
 import java.util.List;
 
-/** Provide info: take notes or a letter at one place and give the information at another. */
+/** Provide info: take notes at one place and give the information at another (Fig. 5.3.3-1). */
 public class ProvideInfo extends Service {
-    /** Creates the service's two change-location tasks. */
-    public ProvideInfo(long requestId, String requestedBy, String receiver, String from, String to) {
-        super(requestId, requestedBy, List.of(new ChangeLocation(from, "take the notes of " + requestedBy),
-                new ChangeLocation(to, "provide the information to " + receiver)));
-    }
-
-    @Override
-    public String displayName() {
-        return "provide info";
+    /** @param tasks from the Task-Procedure Base: take the notes, then provide the information */
+    public ProvideInfo(Spec spec, List<ChangeLocation> tasks) {
+        super(spec, tasks);
     }
 }

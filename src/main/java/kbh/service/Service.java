@@ -4,48 +4,75 @@ import java.util.List;
 
 /**
  * One executive service of the Service Provider (Fig. 5.3.3-1): a request
- * carried out as a sequence of change-location tasks. Services are ticked
- * task by task by the {@link ServiceCoordinator}; they never sleep.
+ * carried out as a sequence of change-location tasks, whose procedure the
+ * Task-Procedure Base gives. The Service Coordinator ticks it task by task
+ * on the robot controller thread (the only writer of its progress); other
+ * threads read the progress. A service never sleeps.
  */
-public abstract class Service {
-    private final long requestId;
-    private final String requestedBy;
+public class Service {
+    private final Spec spec;
     private final List<ChangeLocation> tasks;
-    private int next;
-    private String interruptedBy;
+    private volatile int next;
+    private volatile String interruptedBy;
 
     /**
+     * What a service is for, as the Executive Supervisor accepted it.
+     *
      * @param requestId the request this service carries out
+     * @param name the service's name in the Task-Procedure Base, e.g. deliverMedicine
+     * @param words the service as people say it, e.g. "deliver medicine"
      * @param requestedBy the user who asked for it
-     * @param tasks its change-location tasks, in order
+     * @param requestedFor whom it is for
      */
-    protected Service(long requestId, String requestedBy, List<ChangeLocation> tasks) {
-        this.requestId = requestId;
-        this.requestedBy = requestedBy;
+    public record Spec(long requestId, String name, String words, String requestedBy, String requestedFor) {
+    }
+
+    /** @param tasks its change-location tasks, in order (at least one) */
+    public Service(Spec spec, List<ChangeLocation> tasks) {
+        if (tasks.isEmpty()) {
+            throw new IllegalArgumentException("service " + spec.name() + " of request " + spec.requestId()
+                    + " has no task: the Task-Procedure Base gave none");
+        }
+        this.spec = spec;
         this.tasks = List.copyOf(tasks);
     }
 
     /** @return the service's name as people say it, e.g. "deliver medicine" */
-    public abstract String displayName();
+    public String displayName() {
+        return spec.words();
+    }
+
+    /** @return the service's name in the Task-Procedure Base */
+    public String name() {
+        return spec.name();
+    }
 
     /** @return the request id */
     public long requestId() {
-        return requestId;
+        return spec.requestId();
     }
 
     /** @return the requesting user's id */
     public String requestedBy() {
-        return requestedBy;
+        return spec.requestedBy();
+    }
+
+    /** @return whom the service is for */
+    public String requestedFor() {
+        return spec.requestedFor();
+    }
+
+    /**
+     * @return true when arriving for this task means handing something over, which the receiver may not be
+     *     able to take (the Policy-Base's hand-over policy is asked); plain services have no hand-over
+     */
+    public boolean isHandOver(int task) {
+        return false;
     }
 
     /** @return all tasks */
     public List<ChangeLocation> tasks() {
         return tasks;
-    }
-
-    /** @return the task to do now; only when not finished */
-    public ChangeLocation currentTask() {
-        return tasks.get(next);
     }
 
     /** @return how many tasks are done */
@@ -58,10 +85,10 @@ public abstract class Service {
         return next == 0;
     }
 
-    /** Marks the current task done: the robot reached it and localized. */
+    /** Marks the current task done: the robot reached it and did what the task asks. */
     public void taskDone() {
         if (isFinished()) {
-            throw new IllegalStateException("service " + requestId + " has no task left");
+            throw new IllegalStateException("service " + requestId() + " has no task left");
         }
         next++;
         interruptedBy = null;

@@ -1,35 +1,61 @@
 package kbh.service;
 
+import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
-import kbh.supervisor.Timeline;
+import java.util.function.LongSupplier;
+import kbh.util.Timeline;
 
 /**
- * The Service Coordinator (Fig. 4.1-1): runs the service loop task by task,
- * always serving the head of the plan in force. Plans may change while a task
- * runs; the coordinator only looks again at a task boundary, so the robot
- * finishes its current leg ("complete next localization", section 5.3.4)
- * before it follows a new plan. A service that loses the head of the plan
- * is interrupted, keeps its remaining tasks and resumes when it is first again.
+ * The Service Coordinator (Fig. 4.1-1): runs the service loop of every
+ * setting visit by visit, always the head of the executive plan being carried
+ * out. Plans may change while the robot drives; the coordinator only looks
+ * again at a task boundary, so the robot finishes its current leg ("complete
+ * next localization", section 5.3.4) before it follows a new plan. A service
+ * that loses the head of the plan is interrupted, keeps its remaining tasks
+ * and resumes when it is first again. What happens on arrival (a hand-over
+ * the receiver cannot take, a place not reached) the Policy-Base decides,
+ * through {@link Plans#arrived}. Runs on the robot controller thread.
  */
 public final class ServiceCoordinator {
-    private final ServicePlanSource plans;
+    /** The Executive Supervisor's side of the loop; its answers are computed on the planner thread. */
+    public interface Plans {
+        /** @return the head of the executive plan being carried out, or null when there is nothing to do */
+        Visit nextVisit();
+
+        /** @return the service of an accepted request */
+        Service service(long requestId);
+
+        /**
+         * Applies the execution-time policies to the visit's tasks, updates the requests and the plan.
+         *
+         * @param how how the change of location ended (arrived, or why not)
+         * @return what became of each task, in the visit's order
+         */
+        List<TaskResult> arrived(Visit visit, TaskOutcome how);
+
+        /** @return a person's role and name for messages, e.g. "nurse A. Mim" */
+        String describeUser(String userId);
+
+        /** @return true when the timeline reports each service's start, interruption and end (the hospital) */
+        boolean reportsEachService();
+    }
+
+    private final Plans plans;
     private final TaskExecutor executor;
     private final Timeline timeline;
-    private final java.util.function.LongSupplier simMillis;
-    private final Map<Long, Service> services = new HashMap<>();
+    private final LongSupplier simMillis;
     private final Map<Long, Integer> serviceNumbers = new HashMap<>();
-    private Service current;
+    private volatile Service current;
 
     /**
-     * @param plans the plan in force and the request records
-     * @param executor carries out change-location tasks
+     * @param plans the plan in force and the services
+     * @param executor carries out the changes of location
      * @param timeline where service events are recorded
      * @param simMillis the simulated clock
      */
-    public ServiceCoordinator(ServicePlanSource plans, TaskExecutor executor, Timeline timeline,
-            java.util.function.LongSupplier simMillis) {
+    public ServiceCoordinator(Plans plans, TaskExecutor executor, Timeline timeline, LongSupplier simMillis) {
         this.plans = plans;
         this.executor = executor;
         this.timeline = timeline;
@@ -37,90 +63,97 @@ public final class ServiceCoordinator {
     }
 
     /** @return the service being carried out, or null */
-    public synchronized Service current() {
+    public Service current() {
         return current;
     }
 
     /**
-     * Runs one task of the service at the head of the plan.
+     * Carries out the next visit of the plan.
      *
      * @return false when the plan holds nothing to do
      */
     public boolean runNextTask() {
-        List<Long> order = plans.plannedOrder();
-        if (order.isEmpty()) {
-            synchronized (this) {
-                current = null;
-            }
+        Visit visit = plans.nextVisit();
+        if (visit == null) {
+            current = null;
             return false;
         }
-        Service s;
-        synchronized (this) {
-            s = services.computeIfAbsent(order.get(0), id -> Services.of(plans.request(id)));
-        }
+        Service s = plans.service(visit.tasks().get(0).requestId());
         switchTo(s);
-        ChangeLocation task = s.currentTask();
-        TaskOutcome outcome = executor.changeLocation(task);
-        if (outcome.aborted() || isForgotten(s)) {
+        TaskOutcome how = executor.changeLocation(visit, purposes(visit));
+        if (how.aborted()) {
             // Called off, not failed: a cancel already took the request out, a shut-down leaves it outstanding.
-            clearCurrent();
+            current = null;
             return true;
         }
-        if (!outcome.arrived()) {
-            forget(s.requestId());
-            timeline.add(simMillis.getAsLong(), "service_failed", "Service #" + number(s) + " failed: " + outcome.detail());
-            plans.failed(s.requestId(), outcome.detail());
-            clearCurrent();
-            return true;
+        boolean goesOn = true;
+        for (TaskResult r : plans.arrived(visit, how)) {
+            record(r);
+            if (r.ref().requestId() == s.requestId() && (r.serviceFinished() || r.outcome() != TaskResult.Outcome.DONE)) {
+                goesOn = false;
+            }
         }
-        s.taskDone();
-        timeline.add(simMillis.getAsLong(), "task", "At " + task.place() + ": " + task.purpose());
-        if (s.isFinished()) {
-            forget(s.requestId());
-            timeline.add(simMillis.getAsLong(), "service_completed", "Service #" + number(s) + " completed");
-            plans.completed(s.requestId());
-            clearCurrent();
-        }
+        // A service that goes on stays current, so that a plan change before its next task interrupts it.
+        current = goesOn ? s : null;
         return true;
     }
 
-    /** Drops a cancelled request's service wherever it stands. */
-    public synchronized void forget(long requestId) {
-        services.remove(requestId);
-        if (current != null && current.requestId() == requestId) {
+    /** Forgets the service under way when its request was cancelled. */
+    public void forget(long requestId) {
+        Service s = current;
+        if (s != null && s.requestId() == requestId) {
             current = null;
         }
     }
 
-    private synchronized boolean isForgotten(Service s) {
-        return services.get(s.requestId()) != s;
+    private void record(TaskResult r) {
+        long id = r.ref().requestId();
+        long now = simMillis.getAsLong();
+        if (r.event() != null) {
+            timeline.add(now, r.event().kind(), r.event().text(), id);
+        }
+        if (!plans.reportsEachService()) {
+            return;
+        }
+        if (r.outcome() == TaskResult.Outcome.FAILED) {
+            timeline.add(now, "service_failed", "Service #" + number(id) + " failed: " + r.reason(), id);
+        } else if (r.serviceFinished()) {
+            timeline.add(now, "service_completed", "Service #" + number(id) + " completed", id);
+        }
     }
 
-    private synchronized void clearCurrent() {
-        current = null;
+    private String purposes(Visit v) {
+        List<String> out = new ArrayList<>();
+        for (TaskRef t : v.tasks()) {
+            out.add(plans.service(t.requestId()).tasks().get(t.task()).purpose());
+        }
+        return String.join("; ", out);
     }
 
     private void switchTo(Service s) {
-        Service before;
-        synchronized (this) {
-            before = current;
-            current = s;
+        Service before = current;
+        current = s;
+        if (!plans.reportsEachService()) {
+            return;
         }
+        long now = simMillis.getAsLong();
         if (before != null && before != s && !before.isFinished()) {
             before.interrupt(s);
-            timeline.add(simMillis.getAsLong(), "service_interrupted", "Service #" + number(before)
-                    + " interrupted by the higher-priority request " + s.requestId() + "; it resumes later");
+            timeline.add(now, "service_interrupted", "Service #" + number(before.requestId())
+                    + " interrupted by the higher-priority request " + s.requestId() + "; it resumes later",
+                    before.requestId());
         }
-        if (s.notStarted() && !serviceNumbers.containsKey(s.requestId())) {
+        if (!serviceNumbers.containsKey(s.requestId())) {
             serviceNumbers.put(s.requestId(), serviceNumbers.size() + 1);
-            timeline.add(simMillis.getAsLong(), "service_started", "Execution of " + plans.describeUser(s.requestedBy())
-                    + "'s request " + s.requestId() + " (service #" + number(s) + ", " + s.displayName() + ") started");
+            timeline.add(now, "service_started", "Execution of " + plans.describeUser(s.requestedBy()) + "'s request "
+                    + s.requestId() + " (service #" + number(s.requestId()) + ", " + s.displayName() + ") started",
+                    s.requestId());
         } else if (before != s && !s.notStarted()) {
-            timeline.add(simMillis.getAsLong(), "service_resumed", "Service #" + number(s) + " resumed");
+            timeline.add(now, "service_resumed", "Service #" + number(s.requestId()) + " resumed", s.requestId());
         }
     }
 
-    private int number(Service s) {
-        return serviceNumbers.getOrDefault(s.requestId(), 0);
+    private int number(long requestId) {
+        return serviceNumbers.getOrDefault(requestId, 0);
     }
 }

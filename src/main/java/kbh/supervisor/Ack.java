@@ -1,13 +1,13 @@
 package kbh.supervisor;
 
-import kbh.planner.hospital.ServicePlan;
+import kbh.service.ExecutivePlan;
 
 /**
  * The Executive Supervisor's answer to a request: accepted with its id and
- * the plan that now holds it, or refused with a reason naming what is wrong.
+ * the plan that now holds it, or refused with the Policy-Base's reason.
  */
-public record Ack(boolean accepted, long requestId, String message, ServicePlan plan) {
-    static Ack refused(long id, String why, ServicePlan plan) {
+public record Ack(boolean accepted, long requestId, String message, ExecutivePlan plan) {
+    static Ack refused(long id, String why, ExecutivePlan plan) {
         return new Ack(false, id, why, plan);
     }
 }

@@ -1,5 +1,6 @@
 package kbh.supervisor;
 
+import kbh.util.Timeline;
 import java.util.concurrent.CompletableFuture;
 import java.util.function.LongSupplier;
 

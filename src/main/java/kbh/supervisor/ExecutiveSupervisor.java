@@ -1,70 +1,63 @@
 package kbh.supervisor;
 
-import java.util.ArrayList;
-import java.util.HashMap;
 import java.util.List;
-import java.util.Map;
 import java.util.concurrent.CompletableFuture;
 import kbh.controller.Controller;
-import kbh.planner.hospital.HospitalPlanner;
-import kbh.planner.hospital.HospitalUser;
-import kbh.planner.hospital.ServicePlan;
-import kbh.planner.hospital.ServiceRequest;
+import kbh.service.ExecutivePlan;
 import kbh.service.Service;
-import kbh.service.ServiceCoordinator;
-import kbh.service.ServicePlanSource;
-import kbh.service.Services;
+import kbh.service.Visit;
 import kbh.sim.RobotState;
+import kbh.util.Timeline;
 import kbh.world.Place;
-import kbh.world.WorldModel;
-import org.slf4j.Logger;
-import org.slf4j.LoggerFactory;
 
 /**
- * The hospital's Executive Supervisor, the kernel of the robot (section 4.1,
- * Fig. 5.3.3-2): it accepts people's requests, consults the KB Planner, hands
- * the plan to the Service Coordinator and commands the Controller, with the
- * thesis's four threads (HRI panel, planner, robot controller, emergency
- * brake) and its three states (IDLE, IN_SERVICE, BRAKED). The threads and
- * states are the {@link SupervisorCore}'s, shared with the office's
- * {@link OfficeSupervisor}.
+ * The Executive Supervisor, the kernel of the robot (section 4.1, Fig.
+ * 5.3.3-2), one for every setting: it accepts people's requests, consults the
+ * KB Planner through its {@link Setting}, hands the plan to the Service
+ * Coordinator and commands the Controller, with the thesis's four threads
+ * (HRI panel, planner, robot controller, emergency brake) and its three
+ * states (IDLE, IN_SERVICE, BRAKED).
  *
  * <p>Any thread may call the public methods; each one posts its work to the
- * thread that owns it and returns a future.
+ * thread that owns it and returns a future, or reads an immutable snapshot.
  */
 public final class ExecutiveSupervisor implements EmergencyBrake {
-    private static final Logger LOG = LoggerFactory.getLogger(ExecutiveSupervisor.class);
-
+    private final Setting setting;
     private final SupervisorCore core;
     private final RequestManager requests = new RequestManager();
-    private final Controller controller;
-    private final WorldModel world;
-    private final Map<String, HospitalUser> users = new HashMap<>();
-    private final HospitalPlanning planning;
-    private final HospitalServiceLoop loop;
-    private final ServiceCoordinator coordinator;
+    private final Planning planning;
+    private final ServiceLoop loop;
 
     /**
-     * @param planner the KB Planner of the hospital Policy-Base
+     * @param setting the plug-in that answers from its Policy-Base (hospital, office, ...)
      * @param controller the robot's Controller on its simulated world
-     * @param startPlace where the robot starts and returns (the Policy-Base's robot_start_location)
      * @param timeline where events are recorded
      */
-    public ExecutiveSupervisor(HospitalPlanner planner, Controller controller, Place startPlace, Timeline timeline) {
-        this.controller = controller;
-        this.world = controller.sim().model();
-        for (HospitalUser u : planner.users()) {
-            users.put(u.id(), u);
-        }
-        core = new SupervisorCore(controller, timeline);
-        planning = new HospitalPlanning(core, planner, requests);
-        loop = new HospitalServiceLoop(core, startPlace, new PlanSource());
-        coordinator = loop.coordinator();
+    public ExecutiveSupervisor(Setting setting, Controller controller, Timeline timeline) {
+        this.setting = setting;
+        this.core = new SupervisorCore(controller, timeline);
+        this.planning = new Planning(core, setting, requests);
+        this.loop = new ServiceLoop(core, setting, planning);
+        planning.onAbortLeg(id -> {
+            Service s = loop.coordinator().current();
+            if (s != null && s.requestId() == id) {
+                controller.abort();
+            }
+        });
     }
 
     /** IDLE to IN_SERVICE: starts the four threads. */
     public void activate() {
-        core.activate(loop, "Executive Supervisor in service; simulator initialized");
+        if (setting.plansRounds()) {
+            core.startService(); // the robot waits at its start for a round
+        }
+        core.activate(loop, "Executive Supervisor in service"
+                + (setting.plansRounds() ? " at " + setting.startPoint().name() : "") + "; simulator initialized");
+    }
+
+    /** @return the setting this supervisor serves */
+    public Setting setting() {
+        return setting;
     }
 
     /** @return the current state */
@@ -77,44 +70,68 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
         return core.timeline();
     }
 
-    /** @return the service request manager */
+    /** @return the service request manager (thread-safe; read it, the supervisor writes it) */
     public RequestManager requests() {
         return requests;
     }
 
     /** Request Service: a person's request goes to the HRI panel thread, then to the planner at once. */
     public CompletableFuture<Ack> submit(RequestForm form) {
-        return core.onHriThread(() -> intake(form),
+        return core.onHriThread(() -> planning.submit(form),
                 Ack.refused(0, "the Executive Supervisor shut down before the request was taken", null));
     }
 
-    /** Schedule Service: records the plan in force as the schedule and returns it. */
-    public CompletableFuture<ServicePlan> schedule() {
-        return planning.replan("schedule").thenApply(plan -> {
-            timeline().add(simMillis(), "plan", "Service plan generated: " + describe(plan));
-            return plan;
+    /** Schedule Service: plans the requests that wait and records the plan on the timeline. */
+    public CompletableFuture<ExecutivePlan> schedule() {
+        return record(planning.replan("schedule"), "Service plan generated: ");
+    }
+
+    /** Reschedule Service: plans the outstanding requests again and records the plan. */
+    public CompletableFuture<ExecutivePlan> reschedule() {
+        return record(planning.replan("reschedule"), "Service rescheduled: ");
+    }
+
+    private CompletableFuture<ExecutivePlan> record(CompletableFuture<ExecutivePlan> plan, String prefix) {
+        return plan.thenApply(p -> {
+            if (p.valid()) {
+                timeline().add(simMillis(), "plan", prefix + p.summary());
+            } else {
+                timeline().add(simMillis(), "refused", "Request refused before the robot moves: " + p.refusal());
+            }
+            return p;
         });
     }
 
-    /** Reschedule Service: plans the outstanding requests again, merged with what is left of the last plan. */
-    public CompletableFuture<ServicePlan> reschedule() {
-        return planning.replan("reschedule").thenApply(plan -> {
-            timeline().add(simMillis(), "plan", "Service rescheduled: " + describe(plan));
-            return plan;
-        });
-    }
-
-    /** Start Service: the robot begins the service loop. */
-    public void startService() {
+    /**
+     * Start Service: the robot begins the service loop; where the setting plans rounds, the requests that
+     * wait go out on one.
+     *
+     * @return completes with null when started, or with why nothing started
+     */
+    public CompletableFuture<String> startService() {
+        if (setting.plansRounds()) {
+            return planning.startRound();
+        }
         if (!core.serviceStarted()) {
             core.startService();
             timeline().add(simMillis(), "start", "Start Service: the robot begins the service loop");
         }
+        return CompletableFuture.completedFuture(null);
     }
 
-    /** @return true once Start Service was given */
+    /** @return true once the robot runs its service loop (in a setting of rounds: from activation) */
     public boolean serviceStarted() {
         return core.serviceStarted();
+    }
+
+    /** @return true when the setting plans rounds (the office) */
+    public boolean plansRounds() {
+        return setting.plansRounds();
+    }
+
+    /** @return the requests out on the round under way (none where the setting does not plan rounds) */
+    public List<Long> roundRequests() {
+        return planning.roundRequests().join();
     }
 
     /** Stop Service / brake: halts the robot at once; completes true when it moved to BRAKED. */
@@ -130,22 +147,31 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
     }
 
     /**
-     * Cancels a request wherever it stands: queued, or being served (the robot stops that leg).
-     *
-     * @return false when it was not outstanding
+     * A user withdraws a request, if the Policy-Base's cancellation policy lets them: it leaves the plan
+     * wherever it stands (waiting, out on a round, or being served: the robot stops that leg).
      */
-    public boolean cancel(long requestId, String by) {
-        Service current = coordinator.current();
-        if (!requests.cancel(requestId, by)) {
-            return false;
-        }
-        coordinator.forget(requestId);
-        if (current != null && current.requestId() == requestId) {
-            controller.abort();
-        }
-        timeline().add(simMillis(), "cancelled", "Request " + requestId + " cancelled by " + by);
-        planning.replan("cancel").join();
-        return true;
+    public CompletableFuture<CancelResult> cancel(long requestId, String userId) {
+        return planning.cancel(requestId, userId, true);
+    }
+
+    /** The operator at the Executive Supervisor's front-end withdraws a request; no user policy applies. */
+    public CompletableFuture<CancelResult> cancelAsOperator(long requestId, String why) {
+        return planning.cancel(requestId, why, false);
+    }
+
+    /** @return the Policy-Base's explanation of the plan in force, one line per step (runs on the planner thread) */
+    public CompletableFuture<List<String>> explain() {
+        return planning.explain();
+    }
+
+    /** @return the plan of the requests that wait (the hospital: of every outstanding request) */
+    public ExecutivePlan currentPlan() {
+        return planning.inForce();
+    }
+
+    /** @return the visits the robot still makes, in order: what it is driving through now */
+    public List<Visit> visitsAhead() {
+        return planning.executing();
     }
 
     /** Calls the given listener on the controller thread each time the robot waits at its start with nothing to do. */
@@ -154,22 +180,16 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
     }
 
     /**
-     * Stops the simulation at the current step. Meant for the robot controller thread (a step
-     * observer, the idle listener), so that a headless run ends at an exact simulated time;
-     * call {@link #shutdown()} afterwards.
+     * Stops the simulation at the current step. Meant for the robot controller thread (a step observer, the
+     * idle listener), so that a headless run ends at an exact simulated time; call {@link #shutdown()} afterwards.
      */
     public void haltSimulation() {
         core.haltSimulation();
     }
 
-    /** @return the plan in force, without the requests that ended meanwhile */
-    public ServicePlan currentPlan() {
-        return planning.currentPlan();
-    }
-
     /** @return a snapshot of the robot's pose */
     public RobotState robot() {
-        return controller.sim().robotState();
+        return core.controller().sim().robotState();
     }
 
     /** @return what the robot is doing now, said to people */
@@ -187,123 +207,35 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
         return loop.target();
     }
 
-    /** @return whether the Policy-Base lets this user withdraw this outstanding request */
-    public CompletableFuture<Boolean> mayCancel(String userId, long requestId) {
-        return planning.mayCancel(userId, requestId);
-    }
-
-    /** @return the Policy-Base's explanation of the plan in force, one line per step (runs on the planner thread) */
-    public CompletableFuture<List<String>> explain() {
-        return planning.explain();
-    }
-
     /** @return the Controller, for read-only use such as planning a path to show progress */
     public Controller controller() {
-        return controller;
+        return core.controller();
     }
 
     /** @return the service being carried out, or null */
     public Service currentService() {
-        return coordinator.current();
+        return loop.coordinator().current();
     }
 
-    /** @return the user database of the Policy-Base, by id */
-    public Map<String, HospitalUser> users() {
-        return Map.copyOf(users);
+    /** @return the service of an accepted request, with its progress, or null */
+    public Service service(long requestId) {
+        return planning.service(requestId);
+    }
+
+    /** @return "nurse A. Mim" for a user id, or the id */
+    public String describeUser(String id) {
+        return setting.describeUser(id);
     }
 
     /** Shuts down through BRAKED to IDLE and stops the threads; outstanding requests stay on record. */
     public void shutdown() {
+        if (core.state() != SupervisorState.IDLE) {
+            planning.callOffRound().exceptionally(e -> null).join();
+        }
         core.shutdown();
     }
 
     long simMillis() {
         return core.simMillis();
-    }
-
-    /** @return "nurse A. Mim" for a user id, or the id when the user is unknown */
-    public String describeUser(String id) {
-        HospitalUser u = users.get(id);
-        return u == null ? id : u.category() + " " + u.name();
-    }
-
-    private CompletableFuture<Ack> intake(RequestForm form) {
-        String missing = form.missingField();
-        if (missing != null) {
-            return CompletableFuture.completedFuture(Ack.refused(0, "the request has no '" + missing + "'",
-                    currentPlan()));
-        }
-        if (!Services.NAMES.contains(form.service())) {
-            return CompletableFuture.completedFuture(Ack.refused(0, "unknown service '" + form.service()
-                    + "'; the robot provides " + String.join(", ", Services.NAMES), currentPlan()));
-        }
-        for (String place : List.of(form.from(), form.to())) {
-            if (world.findPlace(place).isEmpty()) {
-                return CompletableFuture.completedFuture(Ack.refused(0, "unknown place '" + place
-                        + "'; the world has " + String.join(", ", world.placeNames()), currentPlan()));
-            }
-        }
-        long id = requests.nextId();
-        ServiceRequest r = new ServiceRequest(id, form.service(), form.requestedBy(), form.requestedFor(),
-                world.findPlace(form.from()).get().name(), world.findPlace(form.to()).get().name());
-        String text = "Service request " + id + " of " + describeUser(r.requestedBy()) + " received: "
-                + r.service() + " for " + r.requestedFor() + " from " + r.from() + " to " + r.to();
-        boolean inService = core.serviceStarted();
-        return planning.submit(r, text).thenApply(ack -> {
-            if (ack.accepted() && inService) {
-                timeline().add(simMillis(), "plan", "Service rescheduled: " + describe(ack.plan()));
-            }
-            return ack;
-        });
-    }
-
-    /** @return a plan as "request 3 (doctor A. Matin: guidePatient doctorsRoom -> vipCabin), ..." */
-    public String describe(ServicePlan plan) {
-        List<String> parts = new ArrayList<>();
-        for (long id : plan.requests()) {
-            ServiceRequest r = requests.get(id);
-            if (r != null && requests.isOutstanding(id)) {
-                parts.add("request " + id + " (" + describeUser(r.requestedBy()) + ": " + r.service() + " "
-                        + r.from() + " -> " + r.to() + ")");
-            }
-        }
-        return parts.isEmpty() ? "nothing to do" : String.join(", ", parts);
-    }
-
-    /** The supervisor's side of the service loop, for the Service Coordinator. */
-    private final class PlanSource implements ServicePlanSource {
-        @Override
-        public List<Long> plannedOrder() {
-            List<Long> out = new ArrayList<>();
-            for (long id : planning.currentPlan().requests()) {
-                if (requests.isOutstanding(id)) {
-                    out.add(id);
-                }
-            }
-            return out;
-        }
-
-        @Override
-        public ServiceRequest request(long id) {
-            return requests.get(id);
-        }
-
-        @Override
-        public void completed(long id) {
-            requests.complete(id);
-            planning.replan("request " + id + " completed").join();
-        }
-
-        @Override
-        public void failed(long id, String reason) {
-            requests.fail(id, reason);
-            LOG.warn("request {} failed: {}", id, reason);
-            planning.replan("request " + id + " failed").join();
-        }
-
-        @Override
-        public String describeUser(String userId) {
-            return ExecutiveSupervisor.this.describeUser(userId);
-        }
     }
 }

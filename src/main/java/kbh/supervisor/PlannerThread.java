@@ -7,7 +7,7 @@ import java.util.function.Supplier;
  * The planner thread of Fig. 5.3.3-2: every call of the KB Planner (plan,
  * validate, explain) runs here, one at a time and in arrival order, so plans
  * never interleave and JPL is only ever entered from one supervisor thread.
- * What is planned is the scenario's (see HospitalPlanning, OfficeSupervisor).
+ * What is planned is the setting's (see Planning and Setting).
  */
 final class PlannerThread extends InboxThread<PlannerThread.Job> {
     /** Work for the planner thread and the future its caller waits on. */

@@ -4,7 +4,6 @@ import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
-import kbh.planner.hospital.ServiceRequest;
 
 /**
  * The Executive Supervisor's service request manager: every request it
@@ -17,7 +16,7 @@ public final class RequestManager {
     public enum Status { OUTSTANDING, COMPLETED, FAILED, CANCELLED, REFUSED }
 
     /** A request with its status and, when it ended without service, why. */
-    public record Entry(ServiceRequest request, Status status, String reason) {
+    public record Entry(Request request, Status status, String reason) {
     }
 
     private final Map<Long, Entry> entries = new LinkedHashMap<>();
@@ -29,7 +28,7 @@ public final class RequestManager {
     }
 
     /** Records an accepted request as outstanding. */
-    public synchronized void accept(ServiceRequest r) {
+    public synchronized void accept(Request r) {
         if (entries.containsKey(r.id())) {
             throw new IllegalArgumentException("request " + r.id() + " was already accepted");
         }
@@ -38,14 +37,22 @@ public final class RequestManager {
     }
 
     /** Records a request the policies refused, so it is reported and never planned. */
-    public synchronized void refuse(ServiceRequest r, String reason) {
+    public synchronized void refuse(Request r, String reason) {
         entries.put(r.id(), new Entry(r, Status.REFUSED, reason));
         nextId = Math.max(nextId, r.id() + 1);
     }
 
+    /** Notes on an outstanding request what happened to it (re-scheduled for the next round, and why). */
+    public synchronized void note(long id, String reason) {
+        Entry e = entries.get(id);
+        if (e != null && e.status() == Status.OUTSTANDING) {
+            entries.put(id, new Entry(e.request(), Status.OUTSTANDING, reason));
+        }
+    }
+
     /** Marks an outstanding request completed. */
-    public synchronized void complete(long id) {
-        end(id, Status.COMPLETED, null);
+    public synchronized void complete(long id, String note) {
+        end(id, Status.COMPLETED, note);
     }
 
     /** Marks an outstanding request failed, with the reason reported to people. */
@@ -82,8 +89,8 @@ public final class RequestManager {
     }
 
     /** @return the outstanding requests, in arrival order */
-    public synchronized List<ServiceRequest> outstanding() {
-        List<ServiceRequest> out = new ArrayList<>();
+    public synchronized List<Request> outstanding() {
+        List<Request> out = new ArrayList<>();
         for (Entry e : entries.values()) {
             if (e.status() == Status.OUTSTANDING) {
                 out.add(e.request());
@@ -93,7 +100,7 @@ public final class RequestManager {
     }
 
     /** @return the request with this id, or null */
-    public synchronized ServiceRequest get(long id) {
+    public synchronized Request get(long id) {
         Entry e = entries.get(id);
         return e == null ? null : e.request();
     }

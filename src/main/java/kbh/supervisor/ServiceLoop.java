@@ -1,23 +1,127 @@
 package kbh.supervisor;
 
+import java.util.Locale;
+import java.util.Optional;
+import kbh.controller.Controller;
+import kbh.controller.NavOutcome;
+import kbh.controller.NavResult;
+import kbh.service.ServiceCoordinator;
+import kbh.service.TaskExecutor;
+import kbh.service.TaskOutcome;
+import kbh.service.Visit;
 import kbh.world.Place;
+import kbh.world.WorldModel;
 
 /**
- * What the robot controller thread carries out, the scenario's part of the
- * service executing phase: the hospital's Service Coordinator task by task,
- * or the office's delivery round. Called only on the robot controller thread.
+ * What the robot controller thread runs in every setting: the Service
+ * Coordinator's loop visit by visit, each change of location through the
+ * Behavior Coordinator and the Controller, and the return to the start point
+ * when the plan is done. Called only on the robot controller thread.
  */
-interface ServiceLoop {
+final class ServiceLoop implements TaskExecutor {
+    private final SupervisorCore core;
+    private final Setting setting;
+    private final Planning planning;
+    private final Controller controller;
+    private final WorldModel world;
+    private final ServiceCoordinator coordinator;
+    private volatile String activity = "waiting for the Start Service command";
+    /** Where the robot is driving now, or null; read by the HRI console's progress line. */
+    private volatile Place target;
+    private boolean atStart = true;
+    private int leg;
+
+    ServiceLoop(SupervisorCore core, Setting setting, Planning planning) {
+        this.core = core;
+        this.setting = setting;
+        this.planning = planning;
+        this.controller = core.controller();
+        this.world = controller.sim().model();
+        this.coordinator = new ServiceCoordinator(planning, this, core.timeline(), core::simMillis);
+    }
+
+    ServiceCoordinator coordinator() {
+        return coordinator;
+    }
+
     /**
      * Carries out the next piece of work, stepping the world through the Controller.
      *
      * @return false when there is nothing to do and the robot waits at its start
      */
-    boolean runNext();
+    boolean runNext() {
+        if (coordinator.runNextTask()) {
+            atStart = false;
+            return true;
+        }
+        if (!atStart) {
+            returnToStart();
+            return true;
+        }
+        activity = "at the start point, " + setting.startPoint().label() + ", waiting for requests";
+        return false;
+    }
 
     /** @return what the robot is doing now, said to people */
-    String activity();
+    String activity() {
+        return activity;
+    }
 
     /** @return the place the robot is driving to now, or null when it is not driving */
-    Place target();
+    Place target() {
+        return target;
+    }
+
+    private void returnToStart() {
+        Place start = setting.startPoint();
+        activity = "returning to the start point, " + start.label();
+        String setOff = setting.returningText(start);
+        if (setOff != null) {
+            core.timeline().add(core.simMillis(), "leg", setOff);
+        }
+        target = start;
+        NavResult r = core.drive("return to the start point", () -> controller.goTo(start));
+        target = null;
+        if (r.arrived()) {
+            atStart = true;
+            int[] counts = planning.roundEnded().join();
+            core.timeline().add(core.simMillis(), "back_at_start", setting.backAtStartText(start,
+                    r.localizationError(), counts[0], counts[1]));
+        } else if (!core.halting()) {
+            core.timeline().add(core.simMillis(), "nav_failed", "Could not return to " + start.name() + ": "
+                    + r.reason());
+            core.fault("the robot cannot reach its start point: " + r.reason());
+        }
+    }
+
+    @Override
+    public TaskOutcome changeLocation(Visit visit, String purposes) {
+        long requestId = visit.tasks().get(0).requestId();
+        Optional<Place> found = world.findPlace(visit.place());
+        if (found.isEmpty()) {
+            return TaskOutcome.failed("the world has no place named " + visit.place());
+        }
+        Place place = found.get();
+        leg++;
+        activity = "going to " + place.label() + " to " + purposes;
+        core.timeline().add(core.simMillis(), "leg", setting.legText(leg, place, visit.again(), purposes), requestId);
+        target = place;
+        NavResult r = core.drive("change location to " + place.label(), () -> controller.goTo(place));
+        target = null;
+        if (r.outcome() == NavOutcome.ABORTED) {
+            return new TaskOutcome(false, true, "called off on the way to " + visit.place());
+        }
+        if (r.arrived()) {
+            String text = setting.arrivedText(place, r.localizationError());
+            if (text != null) {
+                core.timeline().add(core.simMillis(), "arrived", text, requestId);
+            }
+            return new TaskOutcome(true, false, String.format(Locale.ROOT, "arrived and localized %.2f m from %s",
+                    r.localizationError(), visit.place()));
+        }
+        core.timeline().add(core.simMillis(), "nav_failed", "Could not reach " + place.label() + ": " + r.reason(),
+                requestId);
+        return TaskOutcome.failed(r.outcome().name().toLowerCase(Locale.ROOT) + " on the way to " + visit.place()
+                + ": " + r.reason());
+    }
 }

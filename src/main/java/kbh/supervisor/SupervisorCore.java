@@ -1,16 +1,17 @@
 package kbh.supervisor;
 
+import kbh.util.Timeline;
 import java.util.concurrent.CompletableFuture;
 import java.util.function.Supplier;
 import kbh.controller.Controller;
 import kbh.controller.NavResult;
 
 /**
- * The machinery of the Executive Supervisor that the hospital and the office
- * share (Fig. 5.3.3-2, 5.3.3-3): the state machine, the four threads, the
- * Behavior Coordinator, the brake, faults and shut-down. What the planner
- * thread plans and what the robot controller thread runs is the scenario's:
- * {@link ExecutiveSupervisor} (hospital) and {@link OfficeSupervisor}.
+ * The machinery of the Executive Supervisor (Fig. 5.3.3-2, 5.3.3-3): the
+ * state machine, the four threads, the Behavior Coordinator, the brake,
+ * faults and shut-down. What the planner thread plans is the {@link Setting}'s,
+ * through {@link Planning}; what the robot controller thread runs is the
+ * {@link ServiceLoop}.
  */
 final class SupervisorCore {
     private final StateMachine states = new StateMachine();

@@ -6,7 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.time.Duration;
 import java.util.List;
 import java.util.Map;
-import kbh.cli.KbhHome;
+import kbh.util.KbhHome;
 import kbh.planner.KBPlanner;
 import kbh.planner.Terms;
 import kbh.planner.office.DeliveryPlan;

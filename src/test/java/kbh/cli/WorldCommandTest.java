@@ -1,5 +1,6 @@
 package kbh.cli;
 
+import kbh.util.KbhHome;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 

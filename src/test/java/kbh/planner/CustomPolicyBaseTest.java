@@ -11,7 +11,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
 import java.util.List;
-import kbh.cli.KbhHome;
+import kbh.util.KbhHome;
 import kbh.planner.office.DeliveryObject;
 import kbh.planner.office.DeliveryPlan;
 import kbh.planner.office.OfficePlanner;

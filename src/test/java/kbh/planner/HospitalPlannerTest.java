@@ -7,7 +7,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.ArrayList;
 import java.util.List;
-import kbh.cli.KbhHome;
+import kbh.util.KbhHome;
 import kbh.planner.hospital.HospitalPlanner;
 import kbh.planner.hospital.ServicePlan;
 import kbh.planner.hospital.ServiceRequest;

@@ -5,7 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.util.concurrent.TimeUnit;
-import kbh.cli.KbhHome;
+import kbh.util.KbhHome;
 import org.junit.jupiter.api.Test;
 
 /** Runs the plunit tests that sit beside every policy module, in the real swipl. */

@@ -5,9 +5,9 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.ArrayList;
 import java.util.List;
-import kbh.cli.KbhHome;
+import kbh.util.KbhHome;
 import kbh.planner.KBPlanner;
-import kbh.supervisor.Timeline;
+import kbh.util.Timeline;
 import org.junit.jupiter.api.Test;
 
 /** The hospital scenario of section 5.3.4 end to end: the thesis's order of events, computed, and repeatable. */
@@ -15,7 +15,7 @@ class HospitalScenarioTest {
     private static ScenarioResult runBundled() throws InterruptedException {
         KBPlanner kb = new KBPlanner(KbhHome.policyBase("hospital"), KBPlanner.DEFAULT_TIME_LIMIT);
         ScenarioScript script = ScenarioScript.read(KbhHome.worlds().resolve("scenarios/hospital.scenario"));
-        return HospitalScenario.run(script, kb, KbhHome.worlds().resolve("hospital.world"));
+        return ScenarioRunner.run(script, kb, KbhHome.worlds().resolve("hospital.world"));
     }
 
     private static int indexOf(List<Timeline.Event> events, String kind, String textPart) {
@@ -27,6 +27,15 @@ class HospitalScenarioTest {
         throw new AssertionError("no " + kind + " event containing '" + textPart + "' in " + events);
     }
 
+    private static int indexOf(List<Timeline.Event> events, String kind, long requestId) {
+        for (int i = 0; i < events.size(); i++) {
+            if (events.get(i).kind().equals(kind) && events.get(i).requestId() == requestId) {
+                return i;
+            }
+        }
+        throw new AssertionError("no " + kind + " event of request " + requestId + " in " + events);
+    }
+
     @Test
     void timelineHasTheThesisOrderAndTheSameRunGivesTheSameTimeline() throws InterruptedException {
         ScenarioResult first = runBundled();
@@ -36,14 +45,15 @@ class HospitalScenarioTest {
         int initialPlan = indexOf(ev, "plan", "Service plan generated: request 2 (nurse");
         assertTrue(ev.get(initialPlan).text().indexOf("request 2") < ev.get(initialPlan).text().indexOf("request 1"),
                 "initial plan: nurse's request before the patient's");
-        int s1Started = indexOf(ev, "service_started", "request 2 (service #1");
-        int doctorArrives = indexOf(ev, "request", "doctor A. Matin");
+        int s1Started = indexOf(ev, "service_started", 2);
+        int doctorArrives = indexOf(ev, "request", 3);
+        assertTrue(ev.get(doctorArrives).text().contains("doctor A. Matin"), ev.get(doctorArrives).text());
         int revised = indexOf(ev, "plan", "Service rescheduled: request 3");
-        int s1Done = indexOf(ev, "service_completed", "Service #1 completed");
-        int s2Started = indexOf(ev, "service_started", "request 3 (service #2");
-        int s2Done = indexOf(ev, "service_completed", "Service #2 completed");
-        int s3Started = indexOf(ev, "service_started", "request 1 (service #3");
-        int s3Done = indexOf(ev, "service_completed", "Service #3 completed");
+        int s1Done = indexOf(ev, "service_completed", 2);
+        int s2Started = indexOf(ev, "service_started", 3);
+        int s2Done = indexOf(ev, "service_completed", 3);
+        int s3Started = indexOf(ev, "service_started", 1);
+        int s3Done = indexOf(ev, "service_completed", 1);
         int home = indexOf(ev, "back_at_start", "in front of Nurses Room");
         int[] order = {initialPlan, s1Started, doctorArrives, revised, s1Done, s2Started, s2Done, s3Started, s3Done, home};
         for (int i = 1; i < order.length; i++) {

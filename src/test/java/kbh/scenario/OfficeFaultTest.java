@@ -5,7 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import kbh.cli.KbhHome;
+import kbh.util.KbhHome;
 import kbh.planner.KBPlanner;
 import kbh.testing.PolicyBaseCopy;
 import org.junit.jupiter.api.Test;
@@ -19,7 +19,7 @@ class OfficeFaultTest {
         Path persons = kb.resolve("person_facts.P");
         Files.writeString(persons, Files.readString(persons).replace("200404,8406,", "200404,8412,"));
         ScenarioScript script = ScenarioScript.read(KbhHome.worlds().resolve("scenarios/office-case2.scenario"));
-        ScenarioResult r = OfficeScenario.run(script, new KBPlanner(kb, KBPlanner.DEFAULT_TIME_LIMIT),
+        ScenarioResult r = ScenarioRunner.run(script, new KBPlanner(kb, KBPlanner.DEFAULT_TIME_LIMIT),
                 KbhHome.worlds().resolve("office.world"));
         assertTrue(r.refused(), "the run reports a fault");
         assertTrue(String.join("\n", r.report()).contains("the plan needs room '8412'"), String.join("\n", r.report()));

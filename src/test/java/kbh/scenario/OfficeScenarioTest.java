@@ -6,9 +6,9 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.ArrayList;
 import java.util.List;
-import kbh.cli.KbhHome;
+import kbh.util.KbhHome;
 import kbh.planner.KBPlanner;
-import kbh.supervisor.Timeline;
+import kbh.util.Timeline;
 import org.junit.jupiter.api.Test;
 
 /** The office scenarios of section 5.2.4 carried out in the office world, with the execution-time policies. */
@@ -16,7 +16,7 @@ class OfficeScenarioTest {
     private static ScenarioResult run(String name) throws InterruptedException {
         KBPlanner kb = new KBPlanner(KbhHome.policyBase("office"), KBPlanner.DEFAULT_TIME_LIMIT);
         ScenarioScript script = ScenarioScript.read(KbhHome.worlds().resolve("scenarios/" + name + ".scenario"));
-        return OfficeScenario.run(script, kb, KbhHome.worlds().resolve("office.world"));
+        return ScenarioRunner.run(script, kb, KbhHome.worlds().resolve("office.world"));
     }
 
     private static List<String> deliveredTo(ScenarioResult r) {
@@ -32,7 +32,7 @@ class OfficeScenarioTest {
     private static List<String> roomsVisited(ScenarioResult r) {
         List<String> out = new ArrayList<>();
         for (Timeline.Event e : r.events()) {
-            if (e.kind().equals("task")) {
+            if (e.kind().equals("arrived")) {
                 out.add(e.text().replaceAll("Arrived at Room (\\d+).*", "$1"));
             }
         }
@@ -114,7 +114,7 @@ class OfficeScenarioTest {
                 + "\nobjects " + KbhHome.get().resolve("src/main/prolog/cases/office_case3.P")
                 + "\ntime-limit 00:00:30\nat 00:00:05 start\n");
         KBPlanner kb = new KBPlanner(KbhHome.policyBase("office"), KBPlanner.DEFAULT_TIME_LIMIT);
-        ScenarioResult r = OfficeScenario.run(ScenarioScript.read(file), kb, KbhHome.worlds().resolve("office.world"));
+        ScenarioResult r = ScenarioRunner.run(ScenarioScript.read(file), kb, KbhHome.worlds().resolve("office.world"));
         assertFalse(r.completed());
         assertEquals(30_000, Math.round(r.finalPose().time() * 1000));
         assertEquals(6, r.report().stream().filter(l -> l.contains("re-scheduled")).count(), String.join("\n", r.report()));

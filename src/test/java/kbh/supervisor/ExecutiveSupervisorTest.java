@@ -11,19 +11,22 @@ import java.util.List;
 import java.util.Map;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.ConcurrentLinkedQueue;
-import java.util.concurrent.CountDownLatch;
-import java.util.concurrent.TimeUnit;
-import kbh.cli.KbhHome;
 import kbh.controller.Controller;
 import kbh.planner.KBPlanner;
 import kbh.planner.hospital.HospitalPlanner;
+import kbh.setting.hospital.HospitalSetting;
 import kbh.sim.SimWorld;
+import kbh.testing.SimSteps;
+import kbh.util.KbhHome;
+import kbh.util.Timeline;
 import kbh.world.WorldModel;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.Timeout;
 
-/** The Executive Supervisor with its real threads, Policy-Base and simulated world. */
+/** The Executive Supervisor with the hospital setting, its real threads, Policy-Base and simulated world. */
+@Timeout(120)
 class ExecutiveSupervisorTest {
     private ExecutiveSupervisor es;
     private Controller controller;
@@ -32,10 +35,9 @@ class ExecutiveSupervisorTest {
     void start() {
         HospitalPlanner planner = new HospitalPlanner(new KBPlanner(KbhHome.policyBase("hospital"),
                 KBPlanner.DEFAULT_TIME_LIMIT));
-        planner.setRequests(List.of());
         WorldModel world = WorldModel.load(KbhHome.worlds().resolve("hospital.world"));
         controller = new Controller(new SimWorld(world, false));
-        es = new ExecutiveSupervisor(planner, controller, world.findPlace("nursesRoom").orElseThrow(), new Timeline());
+        es = new ExecutiveSupervisor(new HospitalSetting(planner, world), controller, new Timeline());
         es.activate();
     }
 
@@ -46,7 +48,7 @@ class ExecutiveSupervisorTest {
     }
 
     @Test
-    void badRequestsGetAReasonAndNothingQueuedIsLost() {
+    void badRequestsGetThePolicyBasesReasonAndNothingQueuedIsLost() {
         Ack ok = es.submit(new RequestForm("n01", "deliverMedicine", "p02", "nursesRoom", "femaleWard")).join();
         assertTrue(ok.accepted(), ok.message());
         Ack[] bad = {
@@ -54,31 +56,64 @@ class ExecutiveSupervisorTest {
             es.submit(new RequestForm("n01", "fetchCoffee", "p02", "nursesRoom", "femaleWard")).join(),
             es.submit(new RequestForm("n01", "guidePatient", "p02", "kitchen", "femaleWard")).join(),
             es.submit(new RequestForm("x99", "guidePatient", "p02", "nursesRoom", "femaleWard")).join(),
+            es.submit(new RequestForm("p02", "deliverMedicine", "p02", "nursesRoom", "femaleWard")).join(),
+            es.submit(new RequestForm("n01", "deliverMedicine", "n01", "nursesRoom", "femaleWard")).join(),
         };
         assertTrue(bad[0].message().contains("service type"), bad[0].message());
-        assertTrue(bad[1].message().contains("fetchCoffee"), bad[1].message());
-        assertTrue(bad[2].message().contains("kitchen"), bad[2].message());
-        assertTrue(bad[3].message().contains("x99"), bad[3].message());
+        assertEquals("unknown service 'fetchCoffee': the robot provides guidePatient, deliverMedicine, provideInfo,"
+                + " deliverObject", bad[1].message(), "the Policy-Base's sentence, its list from service/1");
+        assertTrue(bad[2].message().contains("unknown location 'kitchen'"), bad[2].message());
+        assertTrue(bad[3].message().contains("unknown user 'x99'"), bad[3].message());
+        assertTrue(bad[4].message().contains("may not request deliverMedicine"), bad[4].message());
+        assertTrue(bad[5].message().contains("is for a patient"), bad[5].message());
         for (Ack a : bad) {
             assertFalse(a.accepted());
         }
-        assertEquals(List.of(ok.requestId()), es.currentPlan().requests());
+        assertEquals(List.of(ok.requestId()), es.currentPlan().order());
         assertEquals(1, es.requests().outstanding().size());
     }
 
     @Test
-    void brakeHaltsTheRobotAndReleaseResumes() throws InterruptedException {
+    void thePlanShownIsTheVisitsDrivenToTheLocationIdsOfServicePlan() {
+        Ack a = es.submit(new RequestForm("n01", "deliverMedicine", "p02", "nursesRoom", "femaleWard")).join();
+        Ack b = es.submit(new RequestForm("d01", "guidePatient", "p03", "doctorsRoom", "vipCabin")).join();
+        assertEquals(List.of(b.requestId(), a.requestId()), es.currentPlan().order(), "the doctor first");
+        List<String> planned = es.visitsAhead().stream().map(v -> v.place()).toList();
+        assertEquals(List.of("doctorsRoom", "vipCabin", "nursesRoom", "femaleWard"), planned);
+        es.startService().join();
+        SimSteps.within(controller, 200_000, "both requests served",
+                () -> es.requests().outstanding().isEmpty());
+        List<String> driven = new ArrayList<>();
+        for (Timeline.Event e : es.timeline().events()) {
+            if (e.kind().equals("leg")) {
+                driven.add(e.text().replaceAll("Target location #\\d+ is (.*) \\((\\d+)\\):.*", "$2"));
+            }
+        }
+        assertEquals(List.of("102", "111", "101", "109"), driven, "service_plan/1's ids: " + driven);
+    }
+
+    @Test
+    void brakeHaltsTheRobotAndReleaseResumes() {
         es.submit(new RequestForm("d01", "guidePatient", "p03", "doctorsRoom", "vipCabin")).join();
-        es.startService();
-        waitUntil(() -> es.robot().v() > 0.3, "the robot drives");
+        es.startService().join();
+        SimSteps.within(controller, 20_000, "the robot drives", () -> es.robot().v() > 0.3);
         assertTrue(es.brake("test").join());
         assertEquals(SupervisorState.BRAKED, es.state());
-        double t = es.robot().time();
-        waitUntil(() -> es.robot().time() > t + 2 * SimWorld.DT, "simulated time passes while braked");
-        assertEquals(0.0, es.robot().v(), 1e-9, "halted from the step after the brake");
+        SimSteps.within(controller, 100, "two steps pass while braked", () -> true);
+        SimSteps.within(controller, 2, "halted from the step after the brake", () -> es.robot().v() == 0.0);
         assertTrue(es.release("test").join());
         assertEquals(SupervisorState.IN_SERVICE, es.state());
-        waitUntil(() -> es.robot().v() > 0.1, "the robot drives on after release");
+        SimSteps.within(controller, 20_000, "the robot drives on after release", () -> es.robot().v() > 0.1);
+    }
+
+    @Test
+    void aUserMayWithdrawOnlyWhatTheCancellationPolicyLets() {
+        Ack nurse = es.submit(new RequestForm("n01", "deliverMedicine", "p02", "nursesRoom", "femaleWard")).join();
+        assertEquals(CancelResult.NOT_ALLOWED, es.cancel(nurse.requestId(), "p03").join(), "another patient may not");
+        assertEquals(CancelResult.CANCELLED, es.cancel(nurse.requestId(), "d01").join(), "a doctor may");
+        assertEquals(CancelResult.NOT_OUTSTANDING, es.cancel(nurse.requestId(), "d01").join());
+        assertEquals(CancelResult.UNKNOWN, es.cancel(99, "d01").join());
+        assertTrue(es.visitsAhead().isEmpty(), "a cancelled request leaves the plan");
     }
 
     @Test
@@ -88,7 +123,7 @@ class ExecutiveSupervisorTest {
             {"nursesRoom", "nursesRoom"}, {"nursesRoom", "nowhere"}};
         ConcurrentLinkedQueue<Ack> acks = new ConcurrentLinkedQueue<>();
         List<Thread> threads = new ArrayList<>();
-        es.startService();
+        es.startService().join();
         for (int t = 0; t < 4; t++) {
             int seed = t;
             threads.add(new Thread(() -> {
@@ -106,25 +141,19 @@ class ExecutiveSupervisorTest {
             th.join();
         }
         assertEquals(240, acks.size());
-        CountDownLatch idle = new CountDownLatch(1);
-        es.onIdleAtStart(() -> {
-            if (es.requests().outstanding().isEmpty()) {
-                idle.countDown();
-            }
-        });
-        assertTrue(idle.await(120, TimeUnit.SECONDS), "every accepted request is served");
-        Map<Long, Integer> completions = new HashMap<>();
+        SimSteps.within(controller, 5_000_000, "every accepted request is served",
+                () -> es.requests().outstanding().isEmpty());
+        Map<Long, Integer> starts = new HashMap<>();
         for (Timeline.Event e : es.timeline().events()) {
             if (e.kind().equals("service_started")) {
-                long id = Long.parseLong(e.text().replaceAll(".*'s request (\\d+) .*", "$1"));
-                completions.merge(id, 1, Integer::sum);
+                starts.merge(e.requestId(), 1, Integer::sum);
             }
         }
         int accepted = 0;
         for (Ack a : acks) {
             if (a.accepted()) {
                 accepted++;
-                assertEquals(1, completions.getOrDefault(a.requestId(), 0), "request " + a.requestId() + " served once");
+                assertEquals(1, starts.getOrDefault(a.requestId(), 0), "request " + a.requestId() + " served once");
                 assertEquals(RequestManager.Status.COMPLETED, statusOf(a.requestId()));
             } else {
                 assertNotNull(a.message());
@@ -132,20 +161,10 @@ class ExecutiveSupervisorTest {
             }
         }
         assertTrue(accepted > 100, "most requests are valid: " + accepted);
-        assertEquals(accepted, completions.size(), "no service ran that was not accepted");
+        assertEquals(accepted, starts.size(), "no service ran that was not accepted");
     }
 
     private RequestManager.Status statusOf(long id) {
         return es.requests().all().stream().filter(e -> e.request().id() == id).findFirst().orElseThrow().status();
-    }
-
-    private static void waitUntil(java.util.function.BooleanSupplier c, String what) throws InterruptedException {
-        long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(30);
-        while (!c.getAsBoolean()) {
-            if (System.nanoTime() > end) {
-                throw new AssertionError("timed out waiting: " + what);
-            }
-            Thread.sleep(1);
-        }
     }
 }

@@ -9,10 +9,12 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
 import java.util.List;
-import kbh.cli.KbhHome;
+import kbh.util.KbhHome;
 import kbh.controller.Controller;
 import kbh.planner.KBPlanner;
 import kbh.planner.hospital.HospitalPlanner;
+import kbh.setting.hospital.HospitalSetting;
+import kbh.util.Timeline;
 import kbh.sim.SimWorld;
 import kbh.testing.PolicyBaseCopy;
 import kbh.world.WorldModel;
@@ -36,10 +38,9 @@ class PlannerOverrunTest {
         Files.writeString(users, Files.readString(users) + "\nuser(n02, 'T. Trainee', nurse, 'Trainee Nurse', nursesRoom).\n");
 
         HospitalPlanner planner = new HospitalPlanner(new KBPlanner(kb, Duration.ofMillis(300)));
-        planner.setRequests(List.of());
         WorldModel world = WorldModel.load(KbhHome.worlds().resolve("hospital.world"));
         Controller controller = new Controller(new SimWorld(world, false));
-        ExecutiveSupervisor es = new ExecutiveSupervisor(planner, controller, world.findPlace("nursesRoom").orElseThrow(),
+        ExecutiveSupervisor es = new ExecutiveSupervisor(new HospitalSetting(planner, world), controller,
                 new Timeline());
         es.activate();
         try {
@@ -50,7 +51,7 @@ class PlannerOverrunTest {
             Ack looping = es.submit(new RequestForm("n02", "guidePatient", "p03", "nursesRoom", "vipCabin")).join();
             assertFalse(looping.accepted());
             assertTrue(looping.message().contains("time limit of 300 ms"), looping.message());
-            assertEquals(List.of(first.requestId(), second.requestId()), es.currentPlan().requests());
+            assertEquals(List.of(first.requestId(), second.requestId()), es.currentPlan().order());
             assertEquals(SupervisorState.IN_SERVICE, es.state(), "the robot stays in service");
         } finally {
             es.shutdown();

@@ -4,7 +4,7 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Set;
-import kbh.cli.KbhHome;
+import kbh.util.KbhHome;
 
 /** Copies a bundled Policy-Base into a test's folder, as a knowledge-base administrator would start. */
 public final class PolicyBaseCopy {

@@ -3,7 +3,9 @@ package kbh.planner.hospital;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
+import kbh.planner.Facts;
 import kbh.planner.KBPlanner;
+import kbh.planner.TaskProcedureBase;
 import kbh.planner.Terms;
 import org.jpl7.Term;
 
@@ -15,6 +17,7 @@ import org.jpl7.Term;
  */
 public final class HospitalPlanner {
     private final KBPlanner kb;
+    private final TaskProcedureBase tasks;
     private List<ServiceRequest> requests = List.of();
     private ServicePlan lastGoodPlan;
 
@@ -25,6 +28,29 @@ public final class HospitalPlanner {
     public HospitalPlanner(KBPlanner kb) {
         this.kb = kb;
         kbh.planner.PolicyContract.check(kb, kbh.planner.PolicyContract.HOSPITAL);
+        this.tasks = new TaskProcedureBase(kb);
+    }
+
+    /** @return the Task-Procedure Base beside this Policy-Base: the catalogue of services */
+    public TaskProcedureBase taskProcedures() {
+        return tasks;
+    }
+
+    /** @return the Policy-Base's robot_start_location, e.g. nursesRoom, or null when it names none */
+    public String startLocation() {
+        Map<String, Term> r = kb.once("service_execution_policy:robot_start_location(S)");
+        return r == null ? null : Terms.text(r.get("S"));
+    }
+
+    /** @return whether a user may withdraw a request of the EDB (service_execution_policy:may_cancel/2) */
+    public boolean mayCancel(String userId, long requestId) {
+        return kb.holds("service_execution_policy:may_cancel(?, ?)", Terms.atom(userId), Terms.integer(requestId));
+    }
+
+    /** @return the Policy-Base's explanation of the plan of the EDB's requests, one line per step */
+    public List<String> explain() {
+        Map<String, Term> r = kb.once("explain_plan:explain_plan(L)");
+        return r == null ? List.of() : Terms.strings(r.get("L"));
     }
 
     /** @return the underlying KB Planner */
@@ -36,7 +62,7 @@ public final class HospitalPlanner {
     public void setRequests(List<ServiceRequest> requests) {
         this.requests = List.copyOf(requests);
         kb.replaceFacts("service_request_facts", "service_request", 6,
-                this.requests.stream().map(ServiceRequest::toFact).toList());
+                this.requests.stream().map(Facts::of).toList());
     }
 
     /** Takes as outstanding the requests the Policy-Base's own service_request_facts.P holds. */
@@ -45,8 +71,7 @@ public final class HospitalPlanner {
                 "findall(r(A,B,C,D,E,F), service_request_facts:service_request(A,B,C,D,E,F), L)");
         List<ServiceRequest> found = new ArrayList<>();
         for (Term t : Terms.list(r.get("L"))) {
-            found.add(new ServiceRequest(t.arg(1).longValue(), Terms.text(t.arg(2)), Terms.text(t.arg(3)),
-                    Terms.text(t.arg(4)), Terms.text(t.arg(5)), Terms.text(t.arg(6))));
+            found.add(Facts.request(t));
         }
         requests = List.copyOf(found);
     }
@@ -58,7 +83,7 @@ public final class HospitalPlanner {
 
     /** Replaces the user database (static EDB). */
     public void setUsers(List<HospitalUser> users) {
-        kb.replaceFacts("user_facts", "user", 5, users.stream().map(HospitalUser::toFact).toList());
+        kb.replaceFacts("user_facts", "user", 5, users.stream().map(Facts::of).toList());
     }
 
     /** @return the users the Policy-Base knows */
@@ -66,7 +91,7 @@ public final class HospitalPlanner {
         Map<String, Term> r = kb.once("findall(user(A,B,C,D,E), user_facts:user(A,B,C,D,E), L)");
         List<HospitalUser> out = new ArrayList<>();
         for (Term t : Terms.list(r.get("L"))) {
-            out.add(HospitalUser.fromFact(t));
+            out.add(Facts.user(t));
         }
         return out;
     }

@@ -5,10 +5,6 @@ import java.util.List;
 import kbh.planner.FactsTable;
 import kbh.planner.FactsTable.Column;
 import kbh.planner.FactsTable.Type;
-import kbh.planner.Terms;
-import org.jpl7.Atom;
-import org.jpl7.Compound;
-import org.jpl7.Term;
 
 /** A user of the hospital robot: the static EDB fact {@code user(Id, Name, Category, Designation, Office)}. */
 public record HospitalUser(String id, String name, String category, String designation, String office) {
@@ -16,20 +12,9 @@ public record HospitalUser(String id, String name, String category, String desig
     public static final List<Column> COLUMNS = List.of(new Column("id", Type.ATOM), new Column("name", Type.ATOM),
             new Column("category", Type.ATOM), new Column("designation", Type.ATOM), new Column("office", Type.ATOM));
 
-    /** @return the user/5 fact */
-    public Term toFact() {
-        return new Compound("user", new Term[] {new Atom(id), new Atom(name), new Atom(category),
-            new Atom(designation), new Atom(office)});
-    }
-
     /** @return the users of a facts or CSV file */
     public static List<HospitalUser> read(Path file) {
         return FactsTable.requireUniqueKey(FactsTable.read(file, "user", COLUMNS), 0, "user id").stream()
                 .map(r -> new HospitalUser(r.text(0), r.text(1), r.text(2), r.text(3), r.text(4))).toList();
-    }
-
-    static HospitalUser fromFact(Term t) {
-        return new HospitalUser(Terms.text(t.arg(1)), Terms.text(t.arg(2)), Terms.text(t.arg(3)),
-                Terms.text(t.arg(4)), Terms.text(t.arg(5)));
     }
 }

@@ -5,10 +5,6 @@ import java.util.List;
 import kbh.planner.FactsTable;
 import kbh.planner.FactsTable.Column;
 import kbh.planner.FactsTable.Type;
-import org.jpl7.Atom;
-import org.jpl7.Compound;
-import org.jpl7.Integer;
-import org.jpl7.Term;
 
 /**
  * A user's request for a hospital service: the dynamic EDB fact
@@ -21,11 +17,6 @@ public record ServiceRequest(long id, String service, String requestedBy, String
             new Column("requested_by", Type.ATOM), new Column("requested_for", Type.ATOM),
             new Column("from", Type.ATOM), new Column("to", Type.ATOM));
 
-    /** @return the service_request/6 fact */
-    public Term toFact() {
-        return new Compound("service_request", new Term[] {new Integer(id), new Atom(service), new Atom(requestedBy),
-            new Atom(requestedFor), new Atom(from), new Atom(to)});
-    }
 
     /** @return the requests of a facts or CSV file */
     public static List<ServiceRequest> read(Path file) {

@@ -4,10 +4,6 @@ import java.util.List;
 import kbh.planner.FactsTable;
 import kbh.planner.FactsTable.Column;
 import kbh.planner.FactsTable.Type;
-import org.jpl7.Atom;
-import org.jpl7.Compound;
-import org.jpl7.Integer;
-import org.jpl7.Term;
 
 /**
  * One object of a delivery request: the dynamic EDB fact
@@ -18,11 +14,6 @@ public record DeliveryObject(long id, String category, String receiver, boolean 
     public static final List<Column> COLUMNS = List.of(new Column("id", Type.NATURAL), new Column("category", Type.ATOM),
             new Column("receiver", Type.ATOM), new Column("confidential", Type.FLAG), new Column("urgent", Type.FLAG));
 
-    /** @return the object/5 fact */
-    public Term toFact() {
-        return new Compound("object", new Term[] {new Integer(id), new Atom(category), new Atom(receiver),
-            new Integer(confidential ? 1 : 0), new Integer(urgent ? 1 : 0)});
-    }
 
     /** @return the objects of a facts or CSV file */
     public static List<DeliveryObject> read(java.nio.file.Path file) {

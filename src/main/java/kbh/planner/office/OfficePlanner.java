@@ -5,7 +5,9 @@ import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
+import kbh.planner.Facts;
 import kbh.planner.KBPlanner;
+import kbh.planner.TaskProcedureBase;
 import kbh.planner.PlannerTimeoutException;
 import kbh.planner.Terms;
 import org.jpl7.Term;
@@ -19,6 +21,7 @@ import org.jpl7.Term;
  */
 public final class OfficePlanner {
     private final KBPlanner kb;
+    private final TaskProcedureBase tasks;
     private List<DeliveryObject> objects = List.of();
     private DeliveryPlan lastGoodPlan;
 
@@ -29,6 +32,100 @@ public final class OfficePlanner {
     public OfficePlanner(KBPlanner kb) {
         this.kb = kb;
         kbh.planner.PolicyContract.check(kb, kbh.planner.PolicyContract.OFFICE);
+        this.tasks = new TaskProcedureBase(kb);
+    }
+
+    /** @return the Task-Procedure Base beside this Policy-Base: the catalogue of services */
+    public TaskProcedureBase taskProcedures() {
+        return tasks;
+    }
+
+    /** @return the Policy-Base's service_start_point, e.g. secretaryDesk, or null when it names none */
+    public String startPoint() {
+        Map<String, Term> r = kb.once("delivery_execution_policy:service_start_point(S)");
+        return r == null ? null : Terms.text(r.get("S"));
+    }
+
+    /**
+     * @return the visits of the plan of the EDB's objects, in order (delivery_visits/1): the executive plan
+     *     the robot drives
+     */
+    public List<Visit> visits() {
+        List<Visit> out = new ArrayList<>();
+        Map<String, Term> r = kb.once("delivery_execution_policy:delivery_visits(V)");
+        if (r == null) {
+            return out;
+        }
+        for (Term v : Terms.list(r.get("V"))) {
+            List<Long> ids = new ArrayList<>();
+            for (String person : Terms.strings(v.arg(2))) {
+                ids.addAll(objectsFor(person));
+            }
+            out.add(new Visit(v.arg(1).longValue(), Terms.strings(v.arg(2)), ids));
+        }
+        return out;
+    }
+
+    /** @return the ids of the EDB's objects for a person, ascending */
+    public List<Long> objectsFor(String person) {
+        List<Long> ids = new ArrayList<>();
+        for (Term t : Terms.list(kb.once("delivery_execution_policy:objects_for(?, Ids)", Terms.atom(person))
+                .get("Ids"))) {
+            ids.add(t.longValue());
+        }
+        return ids;
+    }
+
+    /** @return the two tasks of delivering one object of the EDB: take it at the start point, hand it over */
+    public List<TaskProcedureBase.Step> objectTasks(long objectId) {
+        Map<String, Term> r = kb.once("task_procedure_base:object_tasks(?, T)", Terms.integer(objectId));
+        if (r == null) {
+            throw new kbh.planner.PolicyException("the Task-Procedure Base has no tasks for object " + objectId
+                    + " (object_tasks/2 failed: is its receiver in the person database?)");
+        }
+        List<TaskProcedureBase.Step> out = new ArrayList<>();
+        for (Term t : Terms.list(r.get("T"))) {
+            out.add(new TaskProcedureBase.Step(Terms.text(t.arg(1)), Terms.text(t.arg(2))));
+        }
+        return out;
+    }
+
+    /** @return who may enter delivery requests, e.g. the secretary (delivery_execution_policy:requester/1) */
+    public List<String> requesters() {
+        return Terms.strings(kb.once("findall(U, delivery_execution_policy:requester(U), L)").get("L"));
+    }
+
+    /** @return whether a user may request deliveries (delivery_execution_policy:may_request/1) */
+    public boolean mayRequest(String user) {
+        return kb.holds("delivery_execution_policy:may_request(?)", Terms.atom(user));
+    }
+
+    /** @return whether a user may withdraw an object of the EDB (delivery_execution_policy:may_cancel/2) */
+    public boolean mayCancel(String user, long objectId) {
+        return kb.holds("delivery_execution_policy:may_cancel(?, ?)", Terms.atom(user), Terms.integer(objectId));
+    }
+
+    /** @return whether the person can take an object now (delivery_execution_policy:can_receive/1) */
+    public boolean canReceive(String person) {
+        return kb.holds("delivery_execution_policy:can_receive(?)", Terms.atom(person));
+    }
+
+    /** @return confidential, urgent or regular, as the policy sees an object of the EDB */
+    public String objectKind(long objectId) {
+        Map<String, Term> r = kb.once("delivery_execution_policy:object_kind(?, K)", Terms.integer(objectId));
+        return r == null ? "regular" : Terms.text(r.get("K"));
+    }
+
+    /** @return what to do when a delivery of this kind failed at this attempt (failure_action/3) */
+    public String failureAction(String kind, int attempt) {
+        return Terms.text(kb.once("delivery_execution_policy:failure_action(?, ?, A)", Terms.atom(kind),
+                Terms.integer(attempt)).get("A"));
+    }
+
+    /** @return the Policy-Base's explanation of the plan of the EDB's objects, one line per step */
+    public List<String> explain() {
+        Map<String, Term> r = kb.once("explain_plan:explain_plan(L)");
+        return r == null ? List.of() : Terms.strings(r.get("L"));
     }
 
     /** @return the underlying KB Planner */
@@ -39,7 +136,7 @@ public final class OfficePlanner {
     /** Replaces the dynamic EDB of objects to deliver. */
     public void setObjects(List<DeliveryObject> objects) {
         this.objects = List.copyOf(objects);
-        kb.replaceFacts("object_facts", "object", 5, this.objects.stream().map(DeliveryObject::toFact).toList());
+        kb.replaceFacts("object_facts", "object", 5, this.objects.stream().map(Facts::of).toList());
     }
 
     /** Takes as the request the objects the Policy-Base's own object_facts.P holds. */
@@ -47,8 +144,7 @@ public final class OfficePlanner {
         Map<String, Term> r = kb.once("findall(object(A,B,C,D,E), object_facts:object(A,B,C,D,E), L)");
         List<DeliveryObject> found = new ArrayList<>();
         for (Term t : Terms.list(r.get("L"))) {
-            found.add(new DeliveryObject(t.arg(1).longValue(), Terms.text(t.arg(2)), Terms.text(t.arg(3)),
-                    t.arg(4).intValue() == 1, t.arg(5).intValue() == 1));
+            found.add(Facts.object(t));
         }
         objects = List.copyOf(found);
     }
@@ -60,7 +156,7 @@ public final class OfficePlanner {
 
     /** Replaces the person database (static EDB) with the given persons. */
     public void setPersons(List<Person> persons) {
-        kb.replaceFacts("person_facts", "person", 6, persons.stream().map(Person::toFact).toList());
+        kb.replaceFacts("person_facts", "person", 6, persons.stream().map(Facts::of).toList());
     }
 
     /** Replaces the rooms of the delivery service. */
@@ -74,7 +170,7 @@ public final class OfficePlanner {
         Map<String, Term> r = kb.once("findall(person(A,B,C,D,E,F), person_facts:person(A,B,C,D,E,F), L)");
         List<Person> out = new ArrayList<>();
         for (Term t : Terms.list(r.get("L"))) {
-            out.add(Person.fromFact(t));
+            out.add(Facts.person(t));
         }
         return out;
     }
@@ -89,14 +185,14 @@ public final class OfficePlanner {
         List<String> confidential = confidentialReceivers();
         Map<String, Term> valid = kb.once("policy_confid_delivery:confid_delivery(Ans)");
         if (valid == null || !Terms.text(valid.get("Ans")).equals("Valid")) {
-            return new DeliveryPlan(false, List.of(), List.of(),
+            return DeliveryPlan.refused(
                     "Too many confidential receivers: " + confidential.toString().replace(" ", "")
                             + ". Please select only one receiver for your request.",
                     confidential);
         }
         List<String> unknown = unknownReceivers();
         if (!unknown.isEmpty()) {
-            return new DeliveryPlan(false, List.of(), List.of(), "Unknown receiver(s): " + String.join(", ", unknown)
+            return DeliveryPlan.refused("Unknown receiver(s): " + String.join(", ", unknown)
                     + ". The person database knows: " + String.join(", ", personIds()), confidential);
         }
         Map<String, Term> unranked = kb.once("findall(R-D, plan_obj_delivery:unranked_receiver(R, D), L)");
@@ -106,25 +202,25 @@ public final class OfficePlanner {
             for (Term t : noRank) {
                 who.add(Terms.text(t.arg(1)) + " ('" + Terms.text(t.arg(2)) + "')");
             }
-            return new DeliveryPlan(false, List.of(), List.of(), "The seniority policy has no rank for the designation of "
+            return DeliveryPlan.refused("The seniority policy has no rank for the designation of "
                     + String.join(", ", who) + ", so urgent objects cannot be ordered; add a rank rule to senior.P"
                     + " or correct the person database.", confidential);
         }
         if (objects.isEmpty()) {
-            return new DeliveryPlan(false, List.of(), List.of(), "Nothing to deliver: the request holds no objects.",
+            return DeliveryPlan.refused("Nothing to deliver: the request holds no objects.",
                     confidential);
         }
         Map<String, Term> persons = kb.once("plan_obj_delivery:delivery_list(P)");
         Map<String, Term> rooms = kb.once("plan_obj_delivery:delivery_location(L)");
         if (persons == null || rooms == null) {
-            return new DeliveryPlan(false, List.of(), List.of(),
+            return DeliveryPlan.refused(
                     "The Policy-Base found no delivery plan for this request.", confidential);
         }
         List<Long> locations = new ArrayList<>();
         for (Term t : Terms.list(rooms.get("L"))) {
             locations.add(t.longValue());
         }
-        lastGoodPlan = new DeliveryPlan(true, Terms.strings(persons.get("P")), locations, null, confidential);
+        lastGoodPlan = new DeliveryPlan(true, Terms.strings(persons.get("P")), locations, visits(), null, confidential);
         return lastGoodPlan;
     }
 

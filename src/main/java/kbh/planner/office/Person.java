@@ -5,10 +5,6 @@ import java.util.List;
 import kbh.planner.FactsTable;
 import kbh.planner.FactsTable.Column;
 import kbh.planner.FactsTable.Type;
-import org.jpl7.Atom;
-import org.jpl7.Compound;
-import org.jpl7.Integer;
-import org.jpl7.Term;
 
 /**
  * A member of the office staff: the static EDB fact
@@ -25,11 +21,6 @@ public record Person(String id, String name, String designation, long employment
         return attendance.equalsIgnoreCase("present");
     }
 
-    /** @return the person/6 fact */
-    public Term toFact() {
-        return new Compound("person", new Term[] {new Atom(id), new Atom(name), new Atom(designation),
-            new Integer(employmentStart), new Integer(room), new Atom(attendance)});
-    }
 
     /** @return the persons of a facts or CSV file */
     public static List<Person> read(Path file) {
@@ -38,10 +29,4 @@ public record Person(String id, String name, String designation, long employment
                 .toList();
     }
 
-    /** @return the person/6 fact read back from Prolog */
-    static Person fromFact(Term t) {
-        return new Person(kbh.planner.Terms.text(t.arg(1)), kbh.planner.Terms.text(t.arg(2)),
-                kbh.planner.Terms.text(t.arg(3)), t.arg(4).longValue(), t.arg(5).longValue(),
-                kbh.planner.Terms.text(t.arg(6)));
-    }
 }

@@ -1,4 +1,4 @@
-package kbh.cli;
+package kbh.util;
 
 import java.net.URISyntaxException;
 import java.nio.file.Files;

@@ -1,7 +1,5 @@
-package kbh.supervisor;
+package kbh.setting.hospital;
 
-import kbh.planner.KBPlanner;
-import kbh.planner.Terms;
 import kbh.world.Place;
 import kbh.world.RobotStart;
 import kbh.world.WorldModel;
@@ -13,7 +11,7 @@ import kbh.world.WorldModel;
  * i.e., in front of Nurses Room"), so the start point is the robot's start
  * pose, labelled after that location.
  */
-public final class StartPoint {
+final class StartPoint {
     /** How far the robot's start pose may lie from the named location to count as "in front of" it, metres. */
     static final double IN_FRONT_OF = 8.0;
 
@@ -21,12 +19,10 @@ public final class StartPoint {
     }
 
     /**
-     * @return the start point
+     * @param name the Policy-Base's start location, or null
      * @throws IllegalArgumentException when the Policy-Base names no start location, or one the world lacks
      */
-    public static Place resolve(KBPlanner kb, WorldModel world) {
-        var r = kb.once("service_execution_policy:robot_start_location(S)");
-        String name = r == null ? null : Terms.text(r.get("S"));
+    static Place resolve(String name, WorldModel world) {
         Place named = name == null ? null : world.findPlace(name).orElse(null);
         if (named == null) {
             throw new IllegalArgumentException("the Policy-Base's robot_start_location (" + name

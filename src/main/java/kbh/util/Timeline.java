@@ -1,9 +1,9 @@
-package kbh.supervisor;
+package kbh.util;
 
 import java.util.ArrayList;
 import java.util.List;
 import java.util.function.Consumer;
-import kbh.util.Json;
+
 
 /**
  * The event timeline of a run, stamped with simulated time (Table 5.3.4-1).
@@ -16,8 +16,9 @@ public final class Timeline {
      * @param simMillis simulated time in milliseconds
      * @param kind a short machine-readable kind, e.g. "plan", "service_started"
      * @param text the sentence shown to people
+     * @param requestId the request the event is about, or 0 when it is about none
      */
-    public record Event(long simMillis, String kind, String text) {
+    public record Event(long simMillis, String kind, String text, long requestId) {
         /** @return the simulated clock as hh:mm:ss */
         public String clock() {
             return Timeline.clock(simMillis);
@@ -26,7 +27,8 @@ public final class Timeline {
         /** @return the event as one JSON line */
         public String toJson() {
             return "{\"t\":" + (simMillis / 1000.0) + ",\"clock\":" + Json.string(clock()) + ",\"kind\":"
-                    + Json.string(kind) + ",\"text\":" + Json.string(text) + "}";
+                    + Json.string(kind) + (requestId == 0 ? "" : ",\"request\":" + requestId) + ",\"text\":"
+                    + Json.string(text) + "}";
         }
     }
 
@@ -38,9 +40,14 @@ public final class Timeline {
         listeners.add(listener);
     }
 
-    /** Records an event. */
-    public synchronized Event add(long simMillis, String kind, String text) {
-        Event e = new Event(simMillis, kind, text);
+    /** Records an event about no request in particular. */
+    public Event add(long simMillis, String kind, String text) {
+        return add(simMillis, kind, text, 0);
+    }
+
+    /** Records an event about one request. */
+    public synchronized Event add(long simMillis, String kind, String text, long requestId) {
+        Event e = new Event(simMillis, kind, text, requestId);
         events.add(e);
         for (Consumer<Event> l : listeners) {
             l.accept(e);

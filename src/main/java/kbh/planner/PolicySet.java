@@ -1,4 +1,4 @@
-package kbh.bench;
+package kbh.planner;
 
 /**
  * The three IDB sets of the thesis's Fig. 5.4-2, each as the goal the KB

@@ -1,0 +1,237 @@
+package kbh.hri;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import kbh.service.ExecutivePlan;
+import kbh.service.Service;
+import kbh.service.Visit;
+import kbh.supervisor.Ack;
+import kbh.supervisor.CancelResult;
+import kbh.supervisor.EmergencyBrake;
+import kbh.supervisor.ExecutiveSupervisor;
+import kbh.supervisor.Request;
+import kbh.supervisor.RequestForm;
+import kbh.supervisor.RequestManager;
+import kbh.supervisor.SupervisorState;
+import kbh.world.WorldModel;
+
+/**
+ * The HRI Panel's commands over the one Executive Supervisor API, the same
+ * in every setting: schedule, start, cancel, why, status, wait. The hospital
+ * and office consoles add only the words of their setting (how a request is
+ * typed).
+ */
+public abstract class SupervisorConsole extends Console {
+    protected final ExecutiveSupervisor es;
+    private final ProgressLine progress;
+    /** Set by the robot controller thread each step it waits at its start; cleared when it sets off. */
+    private volatile boolean idleAtStart = true;
+
+    /** @param es a supervisor not yet activated */
+    protected SupervisorConsole(ConsoleIo io, ExecutiveSupervisor es, WorldModel world) {
+        super(io, world);
+        this.es = es;
+        this.progress = new ProgressLine(es.controller());
+        es.timeline().onEvent(e -> {
+            if (e.kind().equals("leg") || e.kind().equals("start")) {
+                idleAtStart = false;
+            }
+            progress.eventAt(e.kind(), es.robot());
+            printEvent(e);
+        });
+        es.onIdleAtStart(() -> idleAtStart = true);
+    }
+
+    @Override
+    protected Map<String, String> people() {
+        return es.setting().people();
+    }
+
+    /** Hands a filled-in form to the supervisor and says what became of it. */
+    protected void submit(RequestForm form, String accepted) {
+        for (Request q : es.requests().outstanding()) {
+            // Pressing Done twice on the thesis's panel would queue the same service twice; say so instead.
+            if (same(q, form)) {
+                io.println("you asked for this already: it is request " + q.id() + ", still outstanding"
+                        + " (cancel " + q.id() + " withdraws it)");
+                return;
+            }
+        }
+        Ack ack = es.submit(form).join();
+        if (ack.accepted()) {
+            io.println("request " + ack.requestId() + " accepted: " + accepted + (es.plansRounds()
+                    ? "; say schedule to see the plan, start to send the robot out"
+                    : es.serviceStarted() ? "" : "; say schedule to see the plan, start to begin"));
+        } else if (ack.requestId() == 0) {
+            io.println("request refused: " + ack.message()); // the timeline says the others
+        }
+    }
+
+    private static boolean same(Request q, RequestForm f) {
+        return q.service().equals(f.service()) && q.requestedBy().equals(f.requestedBy())
+                && q.requestedFor().equals(f.requestedFor()) && (f.item() == null ? q.from().equals(f.from())
+                && q.to().equals(f.to()) : f.item().equals(q.item()));
+    }
+
+    @Override
+    protected void schedule() {
+        if (es.requests().outstanding().isEmpty()) {
+            io.println("nothing to schedule: no outstanding requests (say " + requestUsage() + ")");
+            return;
+        }
+        ExecutivePlan p = es.schedule().join();
+        if (!p.valid()) {
+            io.println("the requests stay waiting: cancel ID takes one out (status lists them)");
+        }
+    }
+
+    @Override
+    protected void reschedule() {
+        if (es.requests().outstanding().isEmpty()) {
+            io.println("nothing to reschedule: no outstanding requests");
+            return;
+        }
+        es.reschedule().join();
+    }
+
+    @Override
+    protected void start() {
+        if (!es.plansRounds() && es.serviceStarted()) {
+            io.println("the robot is already in service" + (es.state() == SupervisorState.BRAKED
+                    ? " but braked: say release" : ""));
+            return;
+        }
+        String why = es.startService().join();
+        if (why != null) {
+            io.println("not started: " + why);
+        } else if (es.requests().outstanding().isEmpty()) {
+            io.println("started; the robot waits at its start point for requests");
+        }
+    }
+
+    @Override
+    protected EmergencyBrake emergencyBrake() {
+        return es;
+    }
+
+    @Override
+    protected void cancel(long id) {
+        CancelResult r = es.cancel(id, who()).join();
+        switch (r) {
+            case CANCELLED -> { } // the timeline says it
+            case UNKNOWN -> io.println("there is no request " + id + "; status lists them");
+            case NOT_OUTSTANDING -> io.println("request " + id + " is not outstanding (" + statusOf(id)
+                    + "); nothing to cancel");
+            case NOT_ALLOWED -> io.println(who() + " may not withdraw request " + id + " of "
+                    + es.describeUser(es.requests().get(id).requestedBy()) + " (the Policy-Base's cancellation policy)");
+            default -> throw new IllegalStateException("unknown cancel result " + r);
+        }
+    }
+
+    @Override
+    protected void why() {
+        List<String> lines = es.explain().join();
+        if (lines.isEmpty()) {
+            io.println("nothing is planned: no outstanding requests");
+        }
+        lines.forEach(l -> io.println("  " + l));
+    }
+
+    @Override
+    protected List<String> statusLines() {
+        List<String> out = new ArrayList<>();
+        out.add("[" + clock() + "] state " + es.state() + (es.serviceStarted() ? "" : " (service not started)")
+                + "; robot " + whereIs(es.robot()) + (user == null ? "" : "; logged in: " + user));
+        out.add("  doing: " + progress());
+        List<Visit> ahead = es.visitsAhead();
+        if (!ahead.isEmpty()) {
+            out.add("  visits ahead: " + visits(ahead));
+        }
+        if (!es.requests().outstanding().isEmpty()) {
+            out.add("  plan" + (es.plansRounds() ? " of the requests waiting for a round" : "") + ": "
+                    + es.currentPlan().summary());
+        }
+        List<Long> round = es.plansRounds() ? es.roundRequests() : List.of();
+        Service serving = es.currentService();
+        for (RequestManager.Entry e : es.requests().all()) {
+            String line = "  " + es.setting().reportLine(e);
+            long id = e.request().id();
+            if (e.status() == RequestManager.Status.OUTSTANDING) {
+                Service s = es.service(id);
+                if (serving != null && serving.requestId() == id) {
+                    line += " (being served, " + s.tasksDone() + " of " + s.tasks().size() + " tasks done)";
+                } else if (round.contains(id)) {
+                    line += " (on the round under way)";
+                }
+            }
+            out.add(line);
+        }
+        return out;
+    }
+
+    private String visits(List<Visit> ahead) {
+        List<String> parts = new ArrayList<>();
+        for (Visit v : ahead) {
+            String place = world.findPlace(v.place()).map(p -> p.label()).orElse(v.place());
+            List<String> ids = v.tasks().stream().map(t -> String.valueOf(t.requestId())).distinct().toList();
+            parts.add(place + (v.again() ? " again" : "") + " (request " + String.join(", ", ids) + ")");
+        }
+        return String.join(", ", parts);
+    }
+
+    @Override
+    protected String progress() {
+        String p = progress.describe(es.currentTarget(), es.robot(), es.activity());
+        return es.state() == SupervisorState.BRAKED ? "BRAKED (say release): " + p : p;
+    }
+
+    @Override
+    protected String leftUndone() {
+        List<Request> left = es.requests().outstanding();
+        return left.isEmpty() ? null : "leaving with " + left.size() + " request(s) not served: "
+                + String.join(", ", left.stream().map(q -> "request " + q.id() + " (" + q.service() + ")").toList());
+    }
+
+    @Override
+    protected boolean finished() {
+        // Not started with nothing asked for is done too: there is nothing to wait for.
+        return es.requests().outstanding().isEmpty() && (idleAtStart || !es.serviceStarted());
+    }
+
+    @Override
+    protected String waitBlocker() {
+        if (es.state() == SupervisorState.BRAKED) {
+            return "the robot is braked, so it would wait for ever: say release first";
+        }
+        boolean waiting = !es.requests().outstanding().isEmpty();
+        if (es.plansRounds() && waiting && idleAtStart && es.roundRequests().isEmpty()) {
+            return es.requests().outstanding().size() + " request(s) wait but the robot is not out: say start first";
+        }
+        if (!es.serviceStarted() && waiting) {
+            return "the service is not started, so nothing would happen: say start first";
+        }
+        return null;
+    }
+
+    @Override
+    protected double simSeconds() {
+        return es.robot().time();
+    }
+
+    @Override
+    protected void activate() {
+        es.activate();
+    }
+
+    @Override
+    protected void shutdown() {
+        es.shutdown();
+    }
+
+    private String statusOf(long id) {
+        return es.requests().all().stream().filter(e -> e.request().id() == id).findFirst()
+                .map(e -> e.status().name().toLowerCase(Locale.ROOT)).orElse("unknown");
+    }
+}

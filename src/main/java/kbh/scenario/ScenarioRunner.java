@@ -1,0 +1,143 @@
+package kbh.scenario;
+
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.HashSet;
+import java.util.List;
+import java.util.Set;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.TimeUnit;
+import kbh.controller.Controller;
+import kbh.planner.KBPlanner;
+import kbh.planner.hospital.HospitalPlanner;
+import kbh.planner.office.DeliveryObject;
+import kbh.planner.office.OfficePlanner;
+import kbh.planner.office.Person;
+import kbh.setting.hospital.HospitalSetting;
+import kbh.setting.office.OfficeSetting;
+import kbh.sim.SimWorld;
+import kbh.supervisor.ExecutiveSupervisor;
+import kbh.supervisor.Request;
+import kbh.supervisor.RequestForm;
+import kbh.supervisor.RequestManager;
+import kbh.supervisor.Setting;
+import kbh.supervisor.SupervisorState;
+import kbh.util.Timeline;
+import kbh.world.WorldModel;
+
+/**
+ * Runs a scenario headless — the thesis's hospital (section 5.3.4) or office
+ * (5.2.4) one, or a user's own file — through the one Executive Supervisor
+ * and its four threads on the simulated world, as fast as the machine allows.
+ */
+public final class ScenarioRunner {
+    private ScenarioRunner() {
+    }
+
+    /**
+     * @param script the scenario
+     * @param kb the loaded Policy-Base of the scenario's setting
+     * @param worldFile the world to run in
+     * @return the timeline and report
+     */
+    public static ScenarioResult run(ScenarioScript script, KBPlanner kb, Path worldFile) throws InterruptedException {
+        WorldModel world = Worlds.withWalkers(WorldModel.load(worldFile), script.walkers());
+        boolean office = script.kind().equals("office");
+        Setting setting = office ? office(script, kb, world) : new HospitalSetting(new HospitalPlanner(kb), world);
+        List<RequestForm> atTheDesk = office ? objects(script, (OfficeSetting) setting) : List.of();
+        SimWorld sim = new SimWorld(world);
+        Controller controller = new Controller(sim);
+        Timeline timeline = new Timeline();
+        ExecutiveSupervisor es = new ExecutiveSupervisor(setting, controller, timeline);
+
+        ScriptedHri hri = new ScriptedHri(script.actions(), es, timeline, atTheDesk);
+        TrajectoryRecorder path = new TrajectoryRecorder();
+        CountDownLatch finished = new CountDownLatch(1);
+        boolean[] timedOut = {false};
+        controller.addStepObserver(hri);
+        controller.addStepObserver(path);
+        controller.addStepObserver(s -> {
+            if (finished.getCount() > 0 && s.time() * 1000 >= script.timeLimitMillis()) {
+                timedOut[0] = true;
+                timeline.add(Math.round(s.time() * 1000), "time_limit", "Scenario time limit reached; stopping");
+                es.haltSimulation();
+                finished.countDown();
+            }
+        });
+        es.onIdleAtStart(() -> {
+            boolean done = office ? es.visitsAhead().isEmpty()
+                    : es.requests().outstanding().isEmpty() && es.serviceStarted();
+            if (hri.done() && done) {
+                es.haltSimulation();
+                finished.countDown();
+            }
+        });
+        es.activate();
+        // The simulated time limit ends every run; this wall-clock guard only catches a hung thread.
+        if (!finished.await(30, TimeUnit.MINUTES)) {
+            timeline.add(Math.round(sim.time() * 1000), "time_limit", "Wall-clock guard of 30 min reached");
+        }
+        boolean braked = es.state() == SupervisorState.BRAKED;
+        es.shutdown();
+        List<String> report = new ArrayList<>();
+        if (hri.refusal() != null) {
+            report.add("refused: " + hri.refusal());
+        }
+        for (RequestManager.Entry e : es.requests().all()) {
+            report.add(setting.reportLine(e));
+        }
+        report.addAll(hri.refusedAtTheHriPanel());
+        String title = script.kind() + " scenario " + script.file().getFileName() + " on " + worldFile.getFileName()
+                + " with the Policy-Base " + kb.policyDir().getFileName();
+        boolean refused = office && (hri.refusal() != null || braked);
+        return new ScenarioResult(title, timeline.events(), report, path.points(), world, es.robot(),
+                !timedOut[0] && !(office && braked), refused);
+    }
+
+    /** The office as the scenario has it: persons it says are absent are absent today. */
+    private static OfficeSetting office(ScenarioScript script, KBPlanner kb, WorldModel world) {
+        OfficePlanner planner = new OfficePlanner(kb);
+        List<Person> persons = new ArrayList<>();
+        for (Person p : planner.persons()) {
+            boolean absent = script.absent().contains(p.id());
+            persons.add(absent ? new Person(p.id(), p.name(), p.designation(), p.employmentStart(), p.room(), "Absent") : p);
+        }
+        for (String id : script.absent()) {
+            if (persons.stream().noneMatch(p -> p.id().equals(id))) {
+                throw new ScenarioFileException(script.file() + ": 'absent " + id + "' names nobody in the person database");
+            }
+        }
+        planner.setPersons(persons);
+        return new OfficeSetting(planner, world);
+    }
+
+    /** @return the secretary's objects (the objects file, then the scenario's object lines) as request forms */
+    private static List<RequestForm> objects(ScenarioScript script, OfficeSetting office) {
+        List<DeliveryObject> objects = new ArrayList<>(script.objects() == null ? List.of()
+                : DeliveryObject.read(script.objects()));
+        boolean started = false;
+        for (ScenarioAction a : script.actions()) {
+            if (a.verb().equals("object")) {
+                objects.add(OfficeObjects.parse(a));
+            } else if (a.verb().equals("start")) {
+                started = true;
+            }
+        }
+        if (!started) {
+            throw new ScenarioFileException(script.file() + ": the office scenario needs an 'at hh:mm:ss start' line");
+        }
+        Set<Long> ids = new HashSet<>();
+        List<RequestForm> forms = new ArrayList<>();
+        String secretary = office.requesters().isEmpty() ? "secretary" : office.requesters().get(0);
+        String service = office.services().get(0);
+        for (DeliveryObject o : objects) {
+            if (!ids.add(o.id())) {
+                throw new ScenarioFileException(script.file() + ": object id " + o.id()
+                        + " is given twice; every object needs its own id");
+            }
+            forms.add(new RequestForm(o.id(), secretary, service, o.receiver(), null, null,
+                    new Request.Item(o.category(), o.confidential(), o.urgent())));
+        }
+        return forms;
+    }
+}

@@ -1,0 +1,258 @@
+package kbh.setting.hospital;
+
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.Optional;
+import java.util.function.LongFunction;
+import kbh.planner.PolicyException;
+import kbh.planner.TaskProcedureBase;
+import kbh.planner.hospital.HospitalPlanner;
+import kbh.planner.hospital.HospitalUser;
+import kbh.planner.hospital.ServicePlan;
+import kbh.planner.hospital.ServiceRequest;
+import kbh.service.ChangeLocation;
+import kbh.service.ExecutivePlan;
+import kbh.service.Service;
+import kbh.service.ServiceProvider;
+import kbh.service.TaskOutcome;
+import kbh.service.TaskRef;
+import kbh.service.TaskResult;
+import kbh.service.Visit;
+import kbh.supervisor.Request;
+import kbh.supervisor.RequestForm;
+import kbh.supervisor.RequestManager;
+import kbh.supervisor.Setting;
+import kbh.world.Place;
+import kbh.world.WorldModel;
+
+/**
+ * The hospital patient-care setting (section 5.3) as a plug-in of the
+ * Executive Supervisor: requests of doctors, nurses and patients, checked and
+ * ordered by the hospital Policy-Base (user priority, first come first
+ * served), each a service of the Task-Procedure Base whose two tasks go to
+ * the location ids of service_plan/1; the robot re-plans at every task
+ * boundary.
+ */
+public final class HospitalSetting implements Setting {
+    private final HospitalPlanner planner;
+    private final TaskProcedureBase catalogue;
+    private final WorldModel world;
+    private final Place start;
+    private final Map<String, HospitalUser> users = new LinkedHashMap<>();
+
+    /**
+     * @param planner the KB Planner of a hospital Policy-Base; its EDB of requests becomes the supervisor's
+     * @throws IllegalArgumentException when the Policy-Base's start location is not a place of the world
+     */
+    public HospitalSetting(HospitalPlanner planner, WorldModel world) {
+        this.planner = planner;
+        this.catalogue = planner.taskProcedures();
+        this.world = world;
+        this.start = StartPoint.resolve(planner.startLocation(), world);
+        planner.users().stream().sorted((a, b) -> a.id().compareTo(b.id())).forEach(u -> users.put(u.id(), u));
+        planner.setRequests(List.of()); // the supervisor's requests, not the sample facts, are the dynamic EDB
+    }
+
+    @Override
+    public String name() {
+        return "hospital";
+    }
+
+    @Override
+    public Place startPoint() {
+        return start;
+    }
+
+    @Override
+    public boolean plansRounds() {
+        return catalogue.replanning().equals("round");
+    }
+
+    @Override
+    public boolean reportsEachService() {
+        return true;
+    }
+
+    @Override
+    public String describeUser(String id) {
+        HospitalUser u = users.get(id);
+        return u == null ? id : u.category() + " " + u.name();
+    }
+
+    @Override
+    public Map<String, String> people() {
+        Map<String, String> out = new LinkedHashMap<>();
+        users.values().forEach(u -> out.put(u.id(), u.category() + " " + u.name() + ", " + u.designation()));
+        return out;
+    }
+
+    /** @return the users of the Policy-Base, by id */
+    public Map<String, HospitalUser> users() {
+        return Map.copyOf(users);
+    }
+
+    @Override
+    public List<String> services() {
+        return catalogue.services();
+    }
+
+    /** @return the console's words for services (medicine to deliverMedicine, ...), from the Task-Procedure Base */
+    public Map<String, String> consoleWords() {
+        return catalogue.consoleWords();
+    }
+
+    @Override
+    public Intake intake(RequestForm form, long id, List<Request> outstanding) {
+        for (String[] f : new String[][] {{"from", form.from()}, {"to", form.to()}}) {
+            if (f[1] == null || f[1].isBlank()) {
+                return new Intake(null, "the request has no '" + f[0] + "'");
+            }
+        }
+        Request r = new Request(id, form.service(), form.requestedBy(), form.requestedFor(), placeName(form.from()),
+                placeName(form.to()), null);
+        List<ServiceRequest> trial = new ArrayList<>(edb(outstanding));
+        trial.add(edb(r));
+        planner.setRequests(trial);
+        String why = planner.invalidReason(id);
+        planner.setRequests(edb(outstanding));
+        if (why == null) {
+            for (String place : List.of(r.from(), r.to())) {
+                if (world.findPlace(place).isEmpty()) {
+                    // Known to the Policy-Base, absent from the floor: the robot could not go there.
+                    why = "the world " + world.source().getFileName() + " has no place '" + place
+                            + "', so the robot cannot go there; the world has " + String.join(", ", world.placeNames());
+                }
+            }
+        }
+        return new Intake(r, why);
+    }
+
+    @Override
+    public Service service(Request r) {
+        List<ChangeLocation> tasks = new ArrayList<>();
+        for (TaskProcedureBase.Step s : catalogue.tasks(r.service(), r.requestedBy(), r.requestedFor(), r.from(),
+                r.to())) {
+            tasks.add(new ChangeLocation(s.place(), s.purpose()));
+        }
+        if (tasks.size() != 2) {
+            throw new PolicyException("the Task-Procedure Base gives " + tasks.size() + " task(s) for " + r.service()
+                    + ", but the hospital's service_plan/1 gives two locations (From, To) per request");
+        }
+        return ServiceProvider.make(new Service.Spec(r.id(), r.service(), catalogue.words(r.service()),
+                r.requestedBy(), r.requestedFor()), catalogue.chain(r.service()), tasks);
+    }
+
+    @Override
+    public ExecutivePlan plan(List<Request> requests, LongFunction<Service> services) {
+        if (requests.isEmpty()) {
+            return ExecutivePlan.EMPTY;
+        }
+        planner.setRequests(edb(requests));
+        ServicePlan p = planner.plan();
+        if (p.locations().size() != 2 * p.requests().size()) {
+            throw new PolicyException("service_plan/1 gave " + p.locations().size() + " location ids for "
+                    + p.requests().size() + " requests; it must give From and To of each");
+        }
+        List<Visit> visits = new ArrayList<>();
+        List<String> parts = new ArrayList<>();
+        Map<Long, Request> byId = new LinkedHashMap<>();
+        requests.forEach(r -> byId.put(r.id(), r));
+        for (int i = 0; i < p.requests().size(); i++) {
+            long id = p.requests().get(i);
+            Service s = services.apply(id);
+            for (int k = s.tasksDone(); k < s.tasks().size(); k++) {
+                long location = p.locations().get(2 * i + k);
+                visits.add(new Visit(placeOf(location, s.tasks().get(k).place()), List.of(new TaskRef(id, k, 1)), false));
+            }
+            Request r = byId.get(id);
+            parts.add("request " + id + " (" + describeUser(r.requestedBy()) + ": " + r.service() + " " + r.from()
+                    + " -> " + r.to() + ")");
+        }
+        return new ExecutivePlan(p.requests(), visits, null, parts.isEmpty() ? "nothing to do" : String.join(", ", parts));
+    }
+
+    @Override
+    public List<String> explain(List<Request> requests) {
+        planner.setRequests(edb(requests));
+        return planner.explain();
+    }
+
+    @Override
+    public boolean mayCancel(String userId, Request r, List<Request> outstanding) {
+        planner.setRequests(edb(outstanding));
+        return planner.mayCancel(userId, r.id());
+    }
+
+    @Override
+    public TaskResult arrived(TaskRef task, Service s, Request r, TaskOutcome how, List<Request> round) {
+        ChangeLocation t = s.tasks().get(task.task());
+        if (how.arrived()) {
+            return TaskResult.of(task, TaskResult.Outcome.DONE, new TaskResult.Event("task", "At " + t.place() + ": "
+                    + t.purpose()), null);
+        }
+        return TaskResult.of(task, TaskResult.Outcome.FAILED, null, how.detail());
+    }
+
+    @Override
+    public String receivedText(Request r) {
+        return "Service request " + r.id() + " of " + describeUser(r.requestedBy()) + " received: " + r.service()
+                + " for " + r.requestedFor() + " from " + r.from() + " to " + r.to();
+    }
+
+    @Override
+    public String legText(int leg, Place place, boolean again, String purposes) {
+        return "Target location #" + leg + " is " + place.label() + " (" + place.id() + "): " + purposes;
+    }
+
+    @Override
+    public String arrivedText(Place place, double localizationError) {
+        return null;
+    }
+
+    @Override
+    public String returningText(Place start) {
+        return null;
+    }
+
+    @Override
+    public String backAtStartText(Place start, double localizationError, int done, int rescheduled) {
+        return "Robot back at its start point, " + start.label()
+                + String.format(Locale.ROOT, " (localized %.2f m from it)", localizationError);
+    }
+
+    @Override
+    public String reportLine(RequestManager.Entry e) {
+        Request r = e.request();
+        return "request " + r.id() + " (" + describeUser(r.requestedBy()) + ": " + r.service() + " for "
+                + r.requestedFor() + ", " + r.from() + " -> " + r.to() + "): "
+                + e.status().name().toLowerCase(Locale.ROOT) + (e.reason() == null ? "" : " (" + e.reason() + ")");
+    }
+
+    /** @return the world's name of a place a person typed (its name, id or label), or the text as typed */
+    private String placeName(String typed) {
+        return world.findPlace(typed).map(Place::name).orElse(typed.trim());
+    }
+
+    /**
+     * @return the world's place with the location id service_plan/1 gave (the one named as in the task when two
+     *     places share an id, as an alias does), or the id itself, which the robot then cannot find
+     */
+    private String placeOf(long locationId, String taskPlace) {
+        Optional<Place> named = world.findPlace(taskPlace).filter(p -> p.id() == locationId);
+        if (named.isPresent()) {
+            return named.get().name();
+        }
+        return world.findPlace((int) locationId).map(Place::name).orElse(String.valueOf(locationId));
+    }
+
+    private static ServiceRequest edb(Request r) {
+        return new ServiceRequest(r.id(), r.service(), r.requestedBy(), r.requestedFor(), r.from(), r.to());
+    }
+
+    private static List<ServiceRequest> edb(List<Request> rs) {
+        return rs.stream().map(HospitalSetting::edb).toList();
+    }
+}

@@ -1,0 +1,279 @@
+package kbh.setting.office;
+
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.function.LongFunction;
+import kbh.planner.PolicyException;
+import kbh.planner.TaskProcedureBase;
+import kbh.planner.office.DeliveryObject;
+import kbh.planner.office.DeliveryPlan;
+import kbh.planner.office.OfficePlanner;
+import kbh.planner.office.Person;
+import kbh.service.ChangeLocation;
+import kbh.service.ExecutivePlan;
+import kbh.service.Service;
+import kbh.service.ServiceProvider;
+import kbh.service.TaskOutcome;
+import kbh.service.TaskRef;
+import kbh.service.TaskResult;
+import kbh.service.Visit;
+import kbh.supervisor.Request;
+import kbh.supervisor.RequestForm;
+import kbh.supervisor.RequestManager;
+import kbh.supervisor.Setting;
+import kbh.world.Place;
+import kbh.world.WorldModel;
+
+/**
+ * The office object-delivery setting (section 5.2) as a plug-in of the
+ * Executive Supervisor: each object the secretary enters is a deliverObject
+ * service (take it at the desk, hand it over in the receiver's room); the
+ * Policy-Base plans the waiting objects (confidential first, urgent by
+ * seniority, regular by distance) into the visits of delivery_visits/1, and
+ * its execution-time policies say what follows when a receiver is absent.
+ */
+public final class OfficeSetting implements Setting {
+    private final OfficePlanner planner;
+    private final TaskProcedureBase catalogue;
+    private final WorldModel world;
+    private final Place start;
+    private final Map<String, Person> persons = new LinkedHashMap<>();
+    private final List<String> requesters;
+    /** Each accepted object's kind as object_kind/2 said it at intake, for reports made off the planner thread. */
+    private final Map<Long, String> kinds = new java.util.concurrent.ConcurrentHashMap<>();
+
+    /**
+     * @param planner the KB Planner of an office Policy-Base (its person database as the run should see it)
+     * @throws IllegalArgumentException when the Policy-Base's start point is not a place of the world
+     */
+    public OfficeSetting(OfficePlanner planner, WorldModel world) {
+        this.planner = planner;
+        this.catalogue = planner.taskProcedures();
+        this.world = world;
+        String name = planner.startPoint();
+        // Refused now, not when the first round would set off: the robot must be able to come back.
+        this.start = (name == null ? java.util.Optional.<Place>empty() : world.findPlace(name))
+                .orElseThrow(() -> new IllegalArgumentException("the Policy-Base's service_start_point (" + name
+                        + ") is not a place of the world " + world.source().getFileName()));
+        planner.persons().forEach(p -> persons.put(p.id(), p));
+        this.requesters = planner.requesters();
+        planner.setObjects(List.of()); // the secretary's objects, not the sample facts, are the dynamic EDB
+    }
+
+    @Override
+    public String name() {
+        return "office";
+    }
+
+    @Override
+    public Place startPoint() {
+        return start;
+    }
+
+    @Override
+    public boolean plansRounds() {
+        return catalogue.replanning().equals("round");
+    }
+
+    @Override
+    public boolean reportsEachService() {
+        return false; // the round's deliveries are the office's timeline (section 5.2.4)
+    }
+
+    @Override
+    public String describeUser(String id) {
+        Person p = persons.get(id);
+        return p == null ? id : p.name();
+    }
+
+    @Override
+    public Map<String, String> people() {
+        Map<String, String> out = new LinkedHashMap<>();
+        for (String r : requesters) {
+            out.put(r, "the " + r + ", at " + start.name());
+        }
+        persons.values().forEach(p -> out.put(p.id(), p.name() + ", " + p.designation() + ", room " + p.room() + ", "
+                + p.attendance()));
+        return out;
+    }
+
+    /** @return the person database of the Policy-Base, in its order */
+    public List<Person> persons() {
+        return List.copyOf(persons.values());
+    }
+
+    /** @return who may enter delivery requests (the secretary), as the Policy-Base said at start-up */
+    public List<String> requesters() {
+        return requesters;
+    }
+
+    @Override
+    public List<String> services() {
+        return catalogue.services();
+    }
+
+    @Override
+    public Intake intake(RequestForm form, long id, List<Request> outstanding) {
+        if (form.item() == null) {
+            return new Intake(null, "an office request names the object: its category, and whether it is"
+                    + " confidential or urgent");
+        }
+        if (!catalogue.has(form.service())) {
+            return new Intake(null, "unknown service '" + form.service() + "': the robot provides "
+                    + String.join(", ", catalogue.services()));
+        }
+        if (!planner.mayRequest(form.requestedBy())) {
+            return new Intake(null, form.requestedBy() + " may not request deliveries: only "
+                    + String.join(", ", requesters) + " may (delivery_execution_policy:may_request/1)");
+        }
+        Person receiver = persons.get(form.requestedFor());
+        if (receiver == null) {
+            return new Intake(null, "unknown receiver '" + form.requestedFor() + "'; the person database has: "
+                    + String.join(", ", persons.values().stream().map(p -> p.id() + " (" + p.name() + ")").toList()));
+        }
+        Request r = new Request(id, form.service(), form.requestedBy(), receiver.id(), start.name(),
+                String.valueOf(receiver.room()), form.item());
+        return new Intake(r, null);
+    }
+
+    @Override
+    public Service service(Request r) {
+        planner.setObjects(List.of(edb(r)));
+        kinds.put(r.id(), planner.objectKind(r.id()));
+        List<ChangeLocation> tasks = new ArrayList<>();
+        for (TaskProcedureBase.Step s : planner.objectTasks(r.id())) {
+            tasks.add(new ChangeLocation(s.place(), s.purpose()));
+        }
+        return ServiceProvider.make(new Service.Spec(r.id(), r.service(), catalogue.words(r.service()),
+                r.requestedBy(), r.requestedFor()), catalogue.chain(r.service()), tasks);
+    }
+
+    @Override
+    public ExecutivePlan plan(List<Request> requests, LongFunction<Service> services) {
+        if (requests.isEmpty()) {
+            return ExecutivePlan.EMPTY;
+        }
+        List<Long> ids = requests.stream().map(Request::id).toList();
+        planner.setObjects(edb(requests));
+        DeliveryPlan p = planner.plan();
+        if (!p.valid()) {
+            return new ExecutivePlan(ids, List.of(), p.reason(), "refused: " + p.reason());
+        }
+        List<Visit> visits = new ArrayList<>();
+        List<Long> order = new ArrayList<>();
+        for (kbh.planner.office.Visit v : p.visits()) {
+            List<TaskRef> tasks = new ArrayList<>();
+            for (long id : v.objectIds()) {
+                Service s = services.apply(id);
+                tasks.add(new TaskRef(id, s.tasks().size() - 1, 1)); // the hand-over in the receiver's room
+                order.add(id);
+            }
+            if (world.findPlace(String.valueOf(v.room())).isEmpty()) {
+                return new ExecutivePlan(ids, List.of(), "the plan needs room '" + v.room() + "', which the world "
+                        + world.source().getFileName() + " does not have; the robot did not move", "refused");
+            }
+            visits.add(new Visit(String.valueOf(v.room()), tasks, false));
+        }
+        return new ExecutivePlan(order, visits, null, "visits " + p.visitsText() + "; persons " + p.persons()
+                + ", locations " + p.locations());
+    }
+
+    /** @return the plan of these requests in the thesis's terms (persons, locations, visits), for the console */
+    public DeliveryPlan deliveryPlan(List<Request> requests) {
+        planner.setObjects(edb(requests));
+        return planner.plan();
+    }
+
+    @Override
+    public List<String> explain(List<Request> requests) {
+        planner.setObjects(edb(requests));
+        return planner.explain();
+    }
+
+    @Override
+    public boolean mayCancel(String userId, Request r, List<Request> outstanding) {
+        planner.setObjects(edb(outstanding));
+        return planner.mayCancel(userId, r.id());
+    }
+
+    @Override
+    public TaskResult arrived(TaskRef task, Service s, Request r, TaskOutcome how, List<Request> round) {
+        planner.setObjects(edb(round.isEmpty() ? List.of(r) : round));
+        String kind = planner.objectKind(r.id());
+        String what = "object " + r.id() + " (" + r.item().category() + ", " + kind + ")";
+        if (how.arrived() && planner.canReceive(r.requestedFor())) {
+            return TaskResult.of(task, TaskResult.Outcome.DONE, new TaskResult.Event("delivered", "Delivered " + what
+                    + " to " + r.requestedFor() + (task.attempt() > 1 ? " on attempt " + task.attempt() : "")), null);
+        }
+        String why = how.arrived() ? r.requestedFor() + " is not present"
+                : "the robot could not reach Room " + r.to() + ": " + how.detail();
+        String action = planner.failureAction(kind, task.attempt());
+        TaskResult.Event event = new TaskResult.Event("not_delivered", "Could not deliver object " + r.id() + " ("
+                + kind + ") to " + r.requestedFor() + ": " + why + "; policy says " + action);
+        return switch (action) {
+            case "give_up" -> TaskResult.of(task, TaskResult.Outcome.FAILED, event, why + " (give_up, attempt "
+                    + task.attempt() + ")");
+            case "retry_after_remaining" -> TaskResult.of(task, TaskResult.Outcome.RETRY_LATER, event, why);
+            // Thesis 5.2.1: return to the start point, report the failure and re-schedule the service.
+            case "abort_and_return" -> TaskResult.of(task, TaskResult.Outcome.ABORT_ROUND, event, "the " + kind
+                    + " delivery of object " + r.id() + " failed");
+            default -> throw new PolicyException("failure_action/3 answered '" + action + "', which KBH does not know"
+                    + " (abort_and_return, retry_after_remaining or give_up)");
+        };
+    }
+
+    @Override
+    public String receivedText(Request r) {
+        return null; // the scenario and the console say what the secretary entered
+    }
+
+    @Override
+    public String legText(int leg, Place place, boolean again, String purposes) {
+        return (again ? "Going back to " : "Going to ") + place.label();
+    }
+
+    @Override
+    public String arrivedText(Place place, double localizationError) {
+        return String.format(Locale.ROOT, "Arrived at %s, localized %.2f m from it", place.label(), localizationError);
+    }
+
+    @Override
+    public String returningText(Place start) {
+        return "Returning to the service start point " + start.name();
+    }
+
+    @Override
+    public String backAtStartText(Place start, double localizationError, int done, int rescheduled) {
+        return "Robot back at " + start.name() + "; reporting: " + done + " delivered"
+                + (rescheduled == 0 ? "" : ", " + rescheduled + " re-scheduled");
+    }
+
+    @Override
+    public String reportLine(RequestManager.Entry e) {
+        Request r = e.request();
+        String head = "object " + r.id() + " (" + r.item().category() + " for " + r.requestedFor() + ", "
+                + kindOf(r) + "): ";
+        return head + switch (e.status()) {
+            case COMPLETED -> "delivered" + (e.reason() == null ? "" : " " + e.reason());
+            case FAILED -> "NOT delivered, " + e.reason();
+            case OUTSTANDING -> e.reason() == null ? "waiting for a round" : e.reason();
+            default -> e.status().name().toLowerCase(Locale.ROOT) + (e.reason() == null ? "" : " (" + e.reason() + ")");
+        };
+    }
+
+    private String kindOf(Request r) {
+        return kinds.getOrDefault(r.id(), "unplanned");
+    }
+
+    private static DeliveryObject edb(Request r) {
+        return new DeliveryObject(r.id(), r.item().category(), r.requestedFor(), r.item().confidential(),
+                r.item().urgent());
+    }
+
+    private static List<DeliveryObject> edb(List<Request> rs) {
+        return rs.stream().map(OfficeSetting::edb).toList();
+    }
+}

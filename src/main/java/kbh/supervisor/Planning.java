@@ -1,0 +1,364 @@
+package kbh.supervisor;
+
+import java.util.ArrayDeque;
+import java.util.ArrayList;
+import java.util.Deque;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.ConcurrentHashMap;
+import kbh.planner.PlannerTimeoutException;
+import kbh.planner.PolicyException;
+import kbh.service.ExecutivePlan;
+import kbh.service.Service;
+import kbh.service.ServiceCoordinator;
+import kbh.service.TaskOutcome;
+import kbh.service.TaskRef;
+import kbh.service.TaskResult;
+import kbh.service.Visit;
+
+/**
+ * What the planner thread owns: the plan in force, the round under way, the
+ * services' progress, and every question to the setting's Policy-Base. Other
+ * threads post work here and read the published snapshots ({@link #inForce()},
+ * the head of the plan being carried out), so the Service Coordinator
+ * never sees a half-made plan and the KB Planner is entered from one thread.
+ */
+final class Planning implements ServiceCoordinator.Plans {
+    private final SupervisorCore core;
+    private final Setting setting;
+    private final RequestManager requests;
+    private final Map<Long, Service> services = new ConcurrentHashMap<>();
+    /** The plan of the requests not out on a round (the hospital: every outstanding request). */
+    private volatile ExecutivePlan inForce = ExecutivePlan.EMPTY;
+    /** What the robot works through: the round's remaining visits, or the visits of the plan in force. */
+    private volatile List<Visit> executing = List.of();
+    // Planner thread only: the office round under way.
+    private final Deque<Visit> round = new ArrayDeque<>();
+    private final Set<Long> inRound = new LinkedHashSet<>();
+    private int roundDone;
+    private int roundRescheduled;
+    private volatile java.util.function.LongConsumer abortLeg = id -> { };
+
+    Planning(SupervisorCore core, Setting setting, RequestManager requests) {
+        this.core = core;
+        this.setting = setting;
+        this.requests = requests;
+    }
+
+    /** Sets what stops the leg under way when a cancel takes out the only request it serves. */
+    void onAbortLeg(java.util.function.LongConsumer abort) {
+        this.abortLeg = abort;
+    }
+
+    ExecutivePlan inForce() {
+        return inForce;
+    }
+
+    /** @return the visits the robot still has to make, in order */
+    List<Visit> executing() {
+        return executing;
+    }
+
+    /** @return the requests out on the round under way (none in the hospital) */
+    CompletableFuture<List<Long>> roundRequests() {
+        return core.onPlannerThread(() -> List.copyOf(inRound));
+    }
+
+    CompletableFuture<Ack> submit(RequestForm form) {
+        return core.onPlannerThread(() -> accept(form));
+    }
+
+    CompletableFuture<ExecutivePlan> replan(String why) {
+        return core.onPlannerThread(() -> {
+            replanNow(why);
+            return inForce;
+        });
+    }
+
+    CompletableFuture<List<String>> explain() {
+        return core.onPlannerThread(() -> setting.explain(inRound.isEmpty() ? requests.outstanding() : roundList()));
+    }
+
+    CompletableFuture<CancelResult> cancel(long id, String by, boolean checkPolicy) {
+        return core.onPlannerThread(() -> cancelNow(id, by, checkPolicy));
+    }
+
+    /**
+     * Start of a round (the office): the waiting requests, planned, go out together.
+     *
+     * @return null when the round started, else why not
+     */
+    CompletableFuture<String> startRound() {
+        return core.onPlannerThread(this::startRoundNow);
+    }
+
+    /** Called when the robot is back at its start: the round is over. @return {done, re-scheduled} */
+    CompletableFuture<int[]> roundEnded() {
+        return core.onPlannerThread(() -> {
+            int[] counts = {roundDone, roundRescheduled};
+            roundDone = 0;
+            roundRescheduled = 0;
+            inRound.clear();
+            round.clear();
+            publish();
+            return counts;
+        });
+    }
+
+    /** At shut-down: what was out on a round waits for the next one, and its record says so. */
+    CompletableFuture<Void> callOffRound() {
+        return core.onPlannerThread(() -> {
+            for (long id : inRound) {
+                if (requests.isOutstanding(id)) {
+                    requests.note(id, "re-scheduled for the next round (the round was called off)");
+                }
+            }
+            return null;
+        });
+    }
+
+    // ---- the Service Coordinator's questions (robot controller thread)
+
+    @Override
+    public Visit nextVisit() {
+        List<Visit> e = executing;
+        return e.isEmpty() ? null : e.get(0);
+    }
+
+    @Override
+    public Service service(long requestId) {
+        return services.get(requestId);
+    }
+
+    @Override
+    public List<TaskResult> arrived(Visit visit, TaskOutcome how) {
+        return core.onPlannerThread(() -> arrivedNow(visit, how)).join();
+    }
+
+    @Override
+    public String describeUser(String userId) {
+        return setting.describeUser(userId);
+    }
+
+    @Override
+    public boolean reportsEachService() {
+        return setting.reportsEachService();
+    }
+
+    // ---- planner thread
+
+    private Ack accept(RequestForm form) {
+        String missing = form.missingField();
+        if (missing != null) {
+            return Ack.refused(0, "the request has no '" + missing + "'", inForce);
+        }
+        long id = form.id() > 0 ? form.id() : requests.nextId();
+        if (requests.get(id) != null) {
+            return Ack.refused(0, "request id " + id + " is taken by another request", inForce);
+        }
+        try {
+            Setting.Intake in = setting.intake(form, id, requests.outstanding());
+            if (in.refusal() != null) {
+                return refuse(in.request(), id, in.refusal());
+            }
+            Request r = in.request();
+            services.put(id, setting.service(r));
+            requests.accept(r);
+            String text = setting.receivedText(r);
+            if (text != null) {
+                core.timeline().add(core.simMillis(), "request", text, id);
+            }
+            replanNow("request " + id);
+            if (core.serviceStarted() && !setting.plansRounds()) {
+                core.timeline().add(core.simMillis(), "plan", "Service rescheduled: " + inForce.summary(), id);
+            }
+            return new Ack(true, id, "request " + id + " accepted", inForce);
+        } catch (PlannerTimeoutException | PolicyException e) {
+            // The new request is not accepted; the plan in force stays.
+            services.remove(id);
+            return refuse(null, id, e.getMessage());
+        }
+    }
+
+    private Ack refuse(Request r, long id, String why) {
+        if (r != null) {
+            requests.refuse(r, why);
+        }
+        core.timeline().add(core.simMillis(), "refused", "Request " + id + " refused: " + why, id);
+        return Ack.refused(r == null ? 0 : id, why, inForce);
+    }
+
+    /** @return null, or why the KB Planner failed (the last good plan then stays) */
+    private String replanNow(String why) {
+        String failed = null;
+        try {
+            inForce = setting.plan(waiting(), services::get);
+        } catch (PlannerTimeoutException | PolicyException e) {
+            failed = e.getMessage();
+            core.timeline().add(core.simMillis(), "planner_error", "Re-planning (" + why
+                    + ") failed, the last good plan stays: " + failed);
+        }
+        publish();
+        return failed;
+    }
+
+    private void publish() {
+        executing = setting.plansRounds() ? List.copyOf(round) : inForce.visits();
+    }
+
+    private List<Request> waiting() {
+        List<Request> out = new ArrayList<>();
+        for (Request r : requests.outstanding()) {
+            if (!inRound.contains(r.id())) {
+                out.add(r);
+            }
+        }
+        return out;
+    }
+
+    private List<Request> roundList() {
+        List<Request> out = new ArrayList<>();
+        for (long id : inRound) {
+            out.add(requests.get(id));
+        }
+        return out;
+    }
+
+    private String startRoundNow() {
+        if (!inRound.isEmpty()) {
+            return "the robot is out on a round; the office robot plans at its start point";
+        }
+        String failed = replanNow("start");
+        if (failed != null) {
+            return "the KB Planner failed: " + failed;
+        }
+        if (inForce.order().isEmpty() && inForce.valid()) {
+            return "nothing waits to be served";
+        }
+        if (!inForce.valid()) {
+            core.timeline().add(core.simMillis(), "refused", "Request refused before the robot moves: "
+                    + inForce.refusal());
+            return inForce.refusal();
+        }
+        inRound.addAll(inForce.order());
+        round.addAll(inForce.visits());
+        core.timeline().add(core.simMillis(), "start", "Start Service: the robot sets off with " + inRound.size()
+                + " request(s)");
+        // The tasks at the start point (taking the objects) are done where the robot stands.
+        int taken = 0;
+        for (long id : inRound) {
+            Service s = services.get(id);
+            while (!s.isFinished() && s.tasks().get(s.tasksDone()).place().equals(setting.startPoint().name())) {
+                s.taskDone();
+                taken++;
+            }
+        }
+        if (taken > 0) {
+            core.timeline().add(core.simMillis(), "task", "The robot takes " + taken + " object(s) at "
+                    + setting.startPoint().name());
+        }
+        inForce = setting.plan(waiting(), services::get);
+        publish();
+        return null;
+    }
+
+    private List<TaskResult> arrivedNow(Visit visit, TaskOutcome how) {
+        List<TaskResult> out = new ArrayList<>();
+        try {
+            List<Request> roundNow = roundList();
+            if (setting.plansRounds() && visit.equals(round.peekFirst())) {
+                round.pollFirst();
+            }
+            for (int i = 0; i < visit.tasks().size(); i++) {
+                TaskRef t = visit.tasks().get(i);
+                if (!requests.isOutstanding(t.requestId())) {
+                    continue; // cancelled while the robot drove
+                }
+                Service s = services.get(t.requestId());
+                TaskResult r = setting.arrived(t, s, requests.get(t.requestId()), how, roundNow);
+                out.add(apply(r, s, visit));
+                if (r.outcome() == TaskResult.Outcome.ABORT_ROUND) {
+                    rescheduleRound(r.reason());
+                    break;
+                }
+            }
+        } catch (PlannerTimeoutException | PolicyException e) {
+            // The tasks stay undone and in the plan: after a release the robot tries them again.
+            core.fault("the KB Planner failed on arrival: " + e.getMessage() + " (release the brake to go on)");
+        }
+        if (!setting.plansRounds()) {
+            replanNow("visit to " + visit.place());
+        } else {
+            publish();
+        }
+        return out;
+    }
+
+    private TaskResult apply(TaskResult r, Service s, Visit visit) {
+        long id = r.ref().requestId();
+        switch (r.outcome()) {
+            case DONE -> {
+                s.taskDone();
+                if (s.isFinished()) {
+                    requests.complete(id, r.ref().attempt() > 1 ? "on attempt " + r.ref().attempt() : null);
+                    roundDone++;
+                }
+            }
+            case FAILED -> requests.fail(id, r.reason());
+            case RETRY_LATER -> round.addLast(new Visit(visit.place(), List.of(new TaskRef(id, r.ref().task(),
+                    r.ref().attempt() + 1)), true));
+            case ABORT_ROUND -> {
+                // Every request of the round goes back to wait, this one included (rescheduleRound).
+            }
+            default -> throw new IllegalStateException("unknown outcome " + r.outcome());
+        }
+        return r.finished(s.isFinished());
+    }
+
+    /** abort_and_return: what is left of the round waits for the next one; the robot goes home. */
+    private void rescheduleRound(String why) {
+        for (long id : inRound) {
+            if (requests.isOutstanding(id)) {
+                requests.note(id, "re-scheduled for the next round (" + why + ")");
+                roundRescheduled++;
+            }
+        }
+        inRound.clear();
+        round.clear();
+        inForce = setting.plan(waiting(), services::get);
+    }
+
+    private CancelResult cancelNow(long id, String by, boolean checkPolicy) {
+        Request r = requests.get(id);
+        if (r == null) {
+            return CancelResult.UNKNOWN;
+        }
+        if (!requests.isOutstanding(id)) {
+            return CancelResult.NOT_OUTSTANDING;
+        }
+        if (checkPolicy && !setting.mayCancel(by, r, requests.outstanding())) {
+            return CancelResult.NOT_ALLOWED;
+        }
+        Visit driving = nextVisit();
+        requests.cancel(id, by);
+        inRound.remove(id);
+        List<Visit> left = new ArrayList<>();
+        for (Visit v : round) {
+            List<TaskRef> keep = v.tasks().stream().filter(t -> t.requestId() != id).toList();
+            if (!keep.isEmpty()) {
+                left.add(new Visit(v.place(), keep, v.again()));
+            }
+        }
+        round.clear();
+        round.addAll(left);
+        core.timeline().add(core.simMillis(), "cancelled", "Request " + id + " cancelled by " + by, id);
+        replanNow("cancel");
+        if (driving != null && driving.tasks().stream().allMatch(t -> t.requestId() == id)) {
+            abortLeg.accept(id); // nobody else is served where the robot is going
+        }
+        return CancelResult.CANCELLED;
+    }
+}

@@ -1,0 +1,102 @@
+package kbh.supervisor;
+
+import java.util.List;
+import java.util.Map;
+import java.util.function.LongFunction;
+import kbh.service.ExecutivePlan;
+import kbh.service.Service;
+import kbh.service.TaskOutcome;
+import kbh.service.TaskRef;
+import kbh.service.TaskResult;
+import kbh.world.Place;
+
+/**
+ * A setting of the robot (the hospital, the office, one a knowledge-base
+ * administrator writes): what the one Executive Supervisor is given, as a
+ * planner server is given its planners. It answers from its Policy-Base and
+ * Task-Procedure Base; the supervisor holds the mechanism (threads, states,
+ * the request records, the loop). Every method marked "planner thread" is
+ * called only there, so the setting's KB Planner is entered from one thread.
+ */
+public interface Setting {
+    /** @return e.g. "hospital" */
+    String name();
+
+    /** @return where the robot starts and returns, resolved in the world */
+    Place startPoint();
+
+    /**
+     * @return true when the robot plans at its start and goes out on rounds (the office: requests made while it
+     *     is out wait for the next round); false when it re-plans at every task boundary (the hospital)
+     */
+    boolean plansRounds();
+
+    /** @return true when the timeline reports each service's start and end (the hospital's Table 5.3.4-1) */
+    boolean reportsEachService();
+
+    /** @return "nurse A. Mim" for a user id, or the id */
+    String describeUser(String userId);
+
+    /** @return the people who may use the HRI Panel: id to a description */
+    Map<String, String> people();
+
+    /** @return the services a request may name, in the Task-Procedure Base's order (planner thread) */
+    List<String> services();
+
+    // ---- planner thread
+
+    /**
+     * Completes a form into a request (the office fills in from and to) and checks it against the Policy-Base
+     * with the outstanding requests.
+     *
+     * @return the request, or a refusal naming what is wrong
+     */
+    Intake intake(RequestForm form, long id, List<Request> outstanding);
+
+    /** Intake's answer: the request, or the Policy-Base's reason for refusing it. */
+    record Intake(Request request, String refusal) {
+    }
+
+    /** @return the executive service of an accepted request, with its tasks from the Task-Procedure Base */
+    Service service(Request r);
+
+    /**
+     * Plans requests (all outstanding ones, or those waiting for the next round).
+     *
+     * @param services each request's service, whose done tasks are not visited again
+     */
+    ExecutivePlan plan(List<Request> requests, LongFunction<Service> services);
+
+    /** @return the Policy-Base's explanation of the plan of these requests, one line per step */
+    List<String> explain(List<Request> requests);
+
+    /** @return whether the Policy-Base lets this user withdraw this outstanding request */
+    boolean mayCancel(String userId, Request r, List<Request> outstanding);
+
+    /**
+     * Decides what became of one task of a visit: the execution-time policies (hand-over, failure actions).
+     *
+     * @param round the requests of the round under way, for the policies that look at the whole round
+     */
+    TaskResult arrived(TaskRef task, Service s, Request r, TaskOutcome how, List<Request> round);
+
+    // ---- words
+
+    /** @return the timeline's line when a request was accepted, or null for none */
+    String receivedText(Request r);
+
+    /** @return the timeline's line for a leg: e.g. "Target location #3 is Doctors Room (102): meet p03" */
+    String legText(int leg, Place place, boolean again, String purposes);
+
+    /** @return the timeline's line on arriving, or null for none */
+    String arrivedText(Place place, double localizationError);
+
+    /** @return the timeline's line when the robot sets off home, or null for none */
+    String returningText(Place start);
+
+    /** @return the timeline's line when the robot is back at its start */
+    String backAtStartText(Place start, double localizationError, int done, int rescheduled);
+
+    /** @return one line of the final report on a request */
+    String reportLine(RequestManager.Entry e);
+}

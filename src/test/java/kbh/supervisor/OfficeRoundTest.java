@@ -1,0 +1,133 @@
+package kbh.supervisor;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.ArrayList;
+import java.util.List;
+import kbh.controller.Controller;
+import kbh.planner.KBPlanner;
+import kbh.planner.office.OfficePlanner;
+import kbh.service.ExecutivePlan;
+import kbh.setting.office.OfficeSetting;
+import kbh.sim.SimWorld;
+import kbh.testing.SimSteps;
+import kbh.util.KbhHome;
+import kbh.util.Timeline;
+import kbh.world.WorldModel;
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.Timeout;
+
+/** The one Executive Supervisor with the office setting: rounds of deliverObject services. */
+@Timeout(120)
+class OfficeRoundTest {
+    private ExecutiveSupervisor es;
+    private Controller controller;
+    private final Timeline timeline = new Timeline();
+
+    @BeforeEach
+    void start() {
+        OfficePlanner planner = new OfficePlanner(new KBPlanner(KbhHome.policyBase("office"),
+                KBPlanner.DEFAULT_TIME_LIMIT));
+        WorldModel world = WorldModel.load(KbhHome.worlds().resolve("office.world"));
+        controller = new Controller(new SimWorld(world, false));
+        es = new ExecutiveSupervisor(new OfficeSetting(planner, world), controller, timeline);
+        es.activate();
+    }
+
+    @AfterEach
+    void stop() {
+        es.shutdown();
+        assertEquals(SupervisorState.IDLE, es.state());
+    }
+
+    private Ack object(String category, String receiver, boolean confidential, boolean urgent) {
+        return es.submit(new RequestForm("secretary", "deliverObject", receiver,
+                new Request.Item(category, confidential, urgent))).join();
+    }
+
+    @Test
+    void theVisitsPrintedAreTheVisitsDrivenAndARoomOnTheWayIsVisitedOnce() {
+        assertTrue(object("Mail", "lee", false, true).accepted());
+        assertTrue(object("Fax", "park", false, true).accepted());
+        assertTrue(object("Notes", "kim", false, false).accepted());
+        ExecutivePlan plan = es.schedule().join();
+        List<String> planned = plan.visits().stream().map(v -> v.place()).toList();
+        assertEquals(List.of("8408", "8410"), planned, "kim's regular notes go with lee's urgent mail: " + plan.summary());
+        assertTrue(plan.summary().contains("locations [8408, 8410]"), plan.summary());
+        assertNull(es.startService().join());
+        SimSteps.within(controller, 200_000, "the round ends at the desk",
+                () -> es.visitsAhead().isEmpty() && es.roundRequests().isEmpty());
+        List<String> driven = new ArrayList<>();
+        for (Timeline.Event e : timeline.events()) {
+            if (e.kind().equals("leg") && e.text().startsWith("Going to Room ")) {
+                driven.add(e.text().substring("Going to Room ".length()));
+            }
+        }
+        assertEquals(planned, driven, "the robot drove exactly the planned visits");
+        assertEquals(3, es.requests().all().stream().filter(e -> e.status() == RequestManager.Status.COMPLETED).count());
+    }
+
+    @Test
+    void brakeHaltsTheRoundAndReleaseResumesIt() {
+        Ack a = object("Mail", "kim", false, true);
+        assertEquals(1, a.requestId());
+        assertTrue(es.schedule().join().valid());
+        assertNull(es.startService().join());
+        assertEquals(List.of(1L), es.roundRequests());
+        SimSteps.within(controller, 20_000, "the robot drives", () -> es.robot().v() > 0.3);
+        assertTrue(es.brake("test").join());
+        assertEquals(SupervisorState.BRAKED, es.state());
+        assertFalse(es.brake("again").join(), "a second brake is refused: the supervisor is not in service");
+        SimSteps.within(controller, 2, "halted from the step after the brake", () -> es.robot().v() == 0.0);
+        assertTrue(es.release("test").join());
+        assertEquals(SupervisorState.IN_SERVICE, es.state());
+        SimSteps.within(controller, 20_000, "the robot drives on after release", () -> es.robot().v() > 0.1);
+        SimSteps.within(controller, 200_000, "the round ends", () -> es.roundRequests().isEmpty());
+        assertEquals("object 1 (Mail for kim, urgent): delivered", es.setting().reportLine(es.requests().all().get(0)));
+        List<String> kinds = timeline.events().stream().map(Timeline.Event::kind).toList();
+        assertTrue(SimSteps.indexOf(kinds, "braked") < SimSteps.indexOf(kinds, "released"), kinds.toString());
+        assertTrue(SimSteps.indexOf(kinds, "released") < SimSteps.indexOf(kinds, "delivered"), kinds.toString());
+    }
+
+    @Test
+    void anObjectEnteredWhileTheRobotIsOutWaitsForTheNextRound() {
+        object("Mail", "kim", false, true);
+        assertNull(es.startService().join(), "start plans the waiting objects itself");
+        Ack later = object("Fax", "ali", false, false);
+        assertTrue(later.accepted());
+        assertEquals(List.of(1L), es.roundRequests(), "the round under way is not changed");
+        assertEquals("the robot is out on a round; the office robot plans at its start point",
+                es.startService().join());
+        SimSteps.within(controller, 200_000, "the first round ends", () -> es.roundRequests().isEmpty());
+        assertEquals(List.of(later.requestId()), es.currentPlan().order(), "the fax waits, planned");
+    }
+
+    @Test
+    void onlyTheSecretaryMayRequestAndWithdraw() {
+        Ack kim = es.submit(new RequestForm("kim", "deliverObject", "ali", new Request.Item("Mail", false, false))).join();
+        assertFalse(kim.accepted());
+        assertTrue(kim.message().contains("only secretary may"), kim.message());
+        Ack a = object("Mail", "ali", false, false);
+        assertEquals(CancelResult.NOT_ALLOWED, es.cancel(a.requestId(), "ali").join());
+        assertEquals(CancelResult.CANCELLED, es.cancel(a.requestId(), "secretary").join());
+        assertTrue(es.requests().outstanding().isEmpty());
+    }
+
+    @Test
+    void shutdownInServiceGoesThroughBrakedToIdleAndHaltsTheRobot() {
+        assertEquals(SupervisorState.IN_SERVICE, es.state());
+        es.shutdown();
+        assertEquals(SupervisorState.IDLE, es.state());
+        assertTrue(controller.isEmergencyStopped(), "the robot was braked before the system went off");
+        List<Timeline.Event> events = timeline.events();
+        assertEquals("shutdown", events.get(events.size() - 1).kind());
+        assertTrue(events.get(events.size() - 1).text().contains("through BRAKED to IDLE"));
+        Ack after = object("Mail", "kim", false, false);
+        assertFalse(after.accepted(), "a request after shut-down is answered, not taken");
+    }
+}
