@@ -14,7 +14,7 @@ import kbh.planner.KBPlanner;
 import kbh.scenario.ScenarioRunner;
 import kbh.scenario.ScenarioResult;
 import kbh.scenario.ScenarioScript;
-import kbh.sim.SimBenchmark;
+import kbh.bench.SimBenchmark;
 import kbh.world.WorldModel;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;

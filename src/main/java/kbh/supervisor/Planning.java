@@ -179,16 +179,20 @@ final class Planning implements ServiceCoordinator.Plans {
         } catch (PlannerTimeoutException | PolicyException e) {
             // The new request is not accepted; the plan in force stays.
             services.remove(id);
-            return refuse(null, id, e.getMessage());
+            Request r = new Request(id, form.service(), form.requestedBy(), form.requestedFor(), form.from(), form.to(),
+                    form.item());
+            return refuse(r, id, e.getMessage());
         }
     }
 
+    /** A request with a record is refused on the timeline; one the setting could not even read gets no id. */
     private Ack refuse(Request r, long id, String why) {
-        if (r != null) {
-            requests.refuse(r, why);
+        if (r == null) {
+            return Ack.refused(0, why, inForce);
         }
+        requests.refuse(r, why);
         core.timeline().add(core.simMillis(), "refused", "Request " + id + " refused: " + why, id);
-        return Ack.refused(r == null ? 0 : id, why, inForce);
+        return Ack.refused(id, why, inForce);
     }
 
     /** @return null, or why the KB Planner failed (the last good plan then stays) */

@@ -22,9 +22,9 @@ public final class RequestManager {
     private final Map<Long, Entry> entries = new LinkedHashMap<>();
     private long nextId = 1;
 
-    /** @return a fresh request id, first come first served */
+    /** @return the id the next request recorded gets, first come first served (recording it takes the id) */
     public synchronized long nextId() {
-        return nextId++;
+        return nextId;
     }
 
     /** Records an accepted request as outstanding. */

@@ -27,9 +27,9 @@ class DoctorCommandTest {
     @Test
     void namesWhatAPolicyBaseLacks(@org.junit.jupiter.api.io.TempDir java.nio.file.Path dir) throws java.io.IOException {
         java.nio.file.Path kb = kbh.testing.PolicyBaseCopy.without("office", dir,
-                java.util.Set.of("delivery_execution_policy.P", "explain_plan.P"));
+                java.util.Set.of("delivery_execution_policy.P", "explain_plan.P", "task_procedure_base.P"));
         CliRunner r = CliRunner.run("doctor", "--kb", kb.toString());
         assertEquals(3, r.code(), r.out());
-        assertTrue(r.out().contains("lacks 7 predicates (delivery_execution_policy:delivery_visits/1"), r.out());
+        assertTrue(r.out().contains("lacks 17 predicates (delivery_execution_policy:delivery_visits/1"), r.out());
     }
 }

@@ -25,7 +25,17 @@ class PlanCommandTest {
         CliRunner r = CliRunner.run("plan", "office", "--case", "2");
         assertEquals(0, r.code(), r.err());
         assertEquals("I am going to process your request with this plan-\nPersons: [ali,lee,kim,park,smith]\n"
-                + "Locations: [8406,8408,8410]\n", r.out());
+                + "Locations: [8406,8408,8410]\nVisits: Room 8406 (ali), Room 8408 (lee, kim), Room 8410 (park, smith)\n",
+                r.out());
+    }
+
+    @Test
+    void case3PrintsTheVisitsItDrivesAndWhyARoomComesTwice() {
+        CliRunner r = CliRunner.run("plan", "office", "--case", "3");
+        assertEquals(0, r.code(), r.err());
+        assertTrue(r.out().contains("Locations: [8408,8406,8410]\n"
+                + "Visits: Room 8408 (lee), Room 8406 (ali), Room 8408 (kim), Room 8410 (park, smith)\n"
+                + "Why: Room 8408 is visited twice: the confidential hand-over to lee is made alone"), r.out());
     }
 
     @Test
@@ -42,7 +52,9 @@ class PlanCommandTest {
         Files.writeString(csv, "id,category,receiver,confidential,urgent\n1,Mail,kim,1,0\n2,Fax,park,0,0\n");
         CliRunner r = CliRunner.run("plan", "office", "--objects", csv.toString(), "--json");
         assertEquals(0, r.code(), r.err());
-        assertEquals("{\"valid\":true,\"persons\":[\"kim\",\"park\"],\"locations\":[8408,8410]}\n", r.out());
+        assertEquals("{\"valid\":true,\"persons\":[\"kim\",\"park\"],\"locations\":[8408,8410],\"visits\":["
+                + "{\"room\":8408,\"persons\":[\"kim\"],\"objects\":[1]},{\"room\":8410,\"persons\":[\"park\"],\"objects\":[2]}]}\n",
+                r.out());
     }
 
     @Test
@@ -102,6 +114,6 @@ class PlanCommandTest {
         Files.writeString(csv, "\uFEFFreceiver,id,category,urgent,confidential\nkim,1,Mail,1,0\nali,2,Fax,0,1\n");
         r = CliRunner.run("plan", "office", "--objects", csv.toString(), "--json");
         assertEquals(0, r.code(), r.err());
-        assertEquals("{\"valid\":true,\"persons\":[\"ali\",\"kim\"],\"locations\":[8406,8408]}\n", r.out());
+        assertTrue(r.out().startsWith("{\"valid\":true,\"persons\":[\"ali\",\"kim\"],\"locations\":[8406,8408],"), r.out());
     }
 }

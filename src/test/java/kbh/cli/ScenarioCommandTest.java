@@ -68,10 +68,11 @@ class ScenarioCommandTest {
                 + "at 00:00:02 start\n");
         CliRunner r = CliRunner.run("scenario", "--scenario", file.toString());
         assertEquals(0, r.code(), r.err());
-        assertTrue(r.out().contains("unknown place 'kitchen'"), r.out());
+        assertTrue(r.out().contains("Request 2 refused: unknown location 'kitchen': the location database has no such"
+                + " place"), r.out());
         String report = r.out().substring(r.out().indexOf("Final report:"));
-        assertTrue(report.contains("mixed.scenario:3 (n01 deliverMedicine p02 kitchen femaleWard): refused (unknown place"),
-                report);
+        assertTrue(report.contains("request 2 (nurse A. Mim: deliverMedicine for p02, kitchen -> femaleWard): refused"
+                + " (unknown location 'kitchen'"), report);
         assertTrue(r.out().contains("refused: unknown user 'zz9'"), r.out());
         assertTrue(r.out().contains("request 1 (nurse A. Mim: deliverMedicine for p02, nursesRoom -> femaleWard): completed"),
                 r.out());

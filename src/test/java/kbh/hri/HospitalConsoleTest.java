@@ -96,12 +96,15 @@ class HospitalConsoleTest {
         assertTrue(r.answerTo("request guide p03 102 vipCabin").get(0).contains("it is request 1"), r.output);
         assertTrue(r.answerTo("shedule").get(0).contains("did you mean schedule?"), r.output);
         assertTrue(r.answerTo("login zz9").get(0).contains("n01 (nurse A. Mim"), r.output);
-        assertTrue(r.answerTo("request guide p03 kitchen vipCabin").get(0).contains("femaleWard (109)"), r.output);
+        assertTrue(r.answerTo("request guide p03 kitchen vipCabin").get(0).contains("unknown location 'kitchen'"),
+                r.output);
+        assertTrue(r.answerTo("request guide d01 doctorsRoom vipCabin").get(0).contains("is for a patient"), r.output);
         assertTrue(r.answerTo("request guide p03 doctorsRoom vipCabin").get(0).startsWith("nobody is logged in"));
         // The request accepted before the bad lines, and the one after them, are both planned.
         String plan = r.answerTo("schedule").get(0);
         assertTrue(plan.contains("request 1 (doctor A. Matin: guidePatient doctorsRoom -> vipCabin)"), plan);
-        assertTrue(plan.contains("request 2 (doctor A. Matin: deliverMedicine nursesRoom -> femaleWard)"), plan);
+        // Refused requests keep their ids on record (status lists them), so the medicine is request 7.
+        assertTrue(plan.contains("request 7 (doctor A. Matin: deliverMedicine nursesRoom -> femaleWard)"), plan);
         assertTrue(r.answerTo("status").stream().filter(l -> l.endsWith(": outstanding")).count() == 2, r.output);
     }
 

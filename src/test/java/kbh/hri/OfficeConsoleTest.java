@@ -27,9 +27,12 @@ class OfficeConsoleTest {
                 "wait",
                 "status"), "--world", "office", "--speed", FAST);
         assertEquals(0, r.exitCode, r.output);
-        List<String> plan = r.answerTo("schedule");
-        assertTrue(plan.contains("  Persons: [lee,ali,kim,park,smith]"), r.output);
-        assertTrue(plan.contains("  Locations: [8408,8406,8410]"), r.output);
+        String plan = r.answerTo("schedule").get(0);
+        assertTrue(plan.contains("visits Room 8408 (lee), Room 8406 (ali), Room 8408 (kim), Room 8410 (park, smith)"),
+                r.output);
+        assertTrue(plan.contains("persons [lee, ali, kim, park, smith], locations [8408, 8406, 8410]"), r.output);
+        List<String> why = r.answerTo("why");
+        assertTrue(why.get(why.size() - 1).contains("Room 8408 is visited twice"), r.output);
         assertTrue(r.answerTo("why").get(0).contains("confidential receiver"), r.output);
         // lee (confidential) is visited alone; ali (Director) comes before kim (urgent) though kim shares lee's room.
         List<String> delivered = new ArrayList<>();
@@ -43,7 +46,7 @@ class OfficeConsoleTest {
         r.indexOf("Robot back at secretaryDesk; reporting: 6 delivered", 0);
         // The Executive Supervisor is in service, and the round is over: the robot waits at the desk.
         assertTrue(r.answerTo("status").get(0).contains("state IN_SERVICE"), r.output);
-        assertTrue(r.answerTo("status").get(1).contains("at secretaryDesk, waiting for requests"), r.output);
+        assertTrue(r.answerTo("status").get(1).contains("Secretary's Desk, waiting for requests"), r.output);
     }
 
     @Test
@@ -68,7 +71,7 @@ class OfficeConsoleTest {
         }
         assertTrue(r.answerTo("request Notes nobody").get(0).contains("kim (B. Kim)"), r.output);
         // The bad login left the secretary logged in, and her object is planned.
-        assertTrue(r.answerTo("schedule").contains("  Persons: [kim]"), r.output);
+        assertTrue(r.answerTo("schedule").get(0).contains("persons [kim]"), r.output);
         assertTrue(r.answerTo("status").get(0).contains("logged in: secretary"), r.output);
     }
 }

@@ -96,8 +96,8 @@ class ExecutiveSupervisorTest {
     void brakeHaltsTheRobotAndReleaseResumes() {
         es.submit(new RequestForm("d01", "guidePatient", "p03", "doctorsRoom", "vipCabin")).join();
         es.startService().join();
-        SimSteps.within(controller, 20_000, "the robot drives", () -> es.robot().v() > 0.3);
-        assertTrue(es.brake("test").join());
+        SimSteps.within(controller, 20_000, "the robot drives, and brakes",
+                () -> es.robot().v() > 0.3 && es.brake("test").join());
         assertEquals(SupervisorState.BRAKED, es.state());
         SimSteps.within(controller, 100, "two steps pass while braked", () -> true);
         SimSteps.within(controller, 2, "halted from the step after the brake", () -> es.robot().v() == 0.0);

@@ -79,8 +79,9 @@ class OfficeRoundTest {
         assertTrue(es.schedule().join().valid());
         assertNull(es.startService().join());
         assertEquals(List.of(1L), es.roundRequests());
-        SimSteps.within(controller, 20_000, "the robot drives", () -> es.robot().v() > 0.3);
-        assertTrue(es.brake("test").join());
+        // Braked on the robot controller thread, between two steps: the round cannot end first.
+        SimSteps.within(controller, 20_000, "the robot drives, and brakes",
+                () -> es.robot().v() > 0.3 && es.brake("test").join());
         assertEquals(SupervisorState.BRAKED, es.state());
         assertFalse(es.brake("again").join(), "a second brake is refused: the supervisor is not in service");
         SimSteps.within(controller, 2, "halted from the step after the brake", () -> es.robot().v() == 0.0);
@@ -97,14 +98,22 @@ class OfficeRoundTest {
     @Test
     void anObjectEnteredWhileTheRobotIsOutWaitsForTheNextRound() {
         object("Mail", "kim", false, true);
-        assertNull(es.startService().join(), "start plans the waiting objects itself");
-        Ack later = object("Fax", "ali", false, false);
-        assertTrue(later.accepted());
-        assertEquals(List.of(1L), es.roundRequests(), "the round under way is not changed");
-        assertEquals("the robot is out on a round; the office robot plans at its start point",
-                es.startService().join());
+        Ack[] later = new Ack[1];
+        String[] second = new String[1];
+        List<Long> round = new ArrayList<>();
+        // Between two physics steps, on the robot controller thread: the robot cannot move meanwhile.
+        SimSteps.within(controller, 1, "start, then a second object and a second start", () -> {
+            assertNull(es.startService().join(), "start plans the waiting objects itself");
+            later[0] = object("Fax", "ali", false, false);
+            round.addAll(es.roundRequests());
+            second[0] = es.startService().join();
+            return true;
+        });
+        assertTrue(later[0].accepted());
+        assertEquals(List.of(1L), round, "the round under way is not changed");
+        assertEquals("the robot is out on a round; the office robot plans at its start point", second[0]);
         SimSteps.within(controller, 200_000, "the first round ends", () -> es.roundRequests().isEmpty());
-        assertEquals(List.of(later.requestId()), es.currentPlan().order(), "the fax waits, planned");
+        assertEquals(List.of(later[0].requestId()), es.currentPlan().order(), "the fax waits, planned");
     }
 
     @Test

@@ -12,15 +12,16 @@ import kbh.util.Json;
  * @param locations the thesis's delivery_location/1: each room once, in order of first visit
  * @param visits the executive plan the robot drives (delivery_visits/1): a room comes twice where the policies
  *     say so (a confidential receiver alone, urgent deliveries by seniority)
+ * @param notes the Policy-Base's sentences on why a room is visited more than once (visit_notes/1)
  * @param reason why the request was refused (null when valid)
  * @param confidentialReceivers the distinct receivers of confidential objects
  */
 public record DeliveryPlan(boolean valid, List<String> persons, List<Long> locations, List<Visit> visits,
-        String reason, List<String> confidentialReceivers) {
+        List<String> notes, String reason, List<String> confidentialReceivers) {
 
     /** @return a refusal */
     public static DeliveryPlan refused(String reason, List<String> confidentialReceivers) {
-        return new DeliveryPlan(false, List.of(), List.of(), List.of(), reason, confidentialReceivers);
+        return new DeliveryPlan(false, List.of(), List.of(), List.of(), List.of(), reason, confidentialReceivers);
     }
 
     /** @return the visits as "Room 8408 (lee), Room 8406 (ali), Room 8410 (park, smith)" */
@@ -42,7 +43,8 @@ public record DeliveryPlan(boolean valid, List<String> persons, List<Long> locat
             return "Error in your delivery request!\n" + reason;
         }
         return "I am going to process your request with this plan-\nPersons: " + prologList(persons)
-                + "\nLocations: " + prologList(locations) + "\nVisits: " + visitsText();
+                + "\nLocations: " + prologList(locations) + "\nVisits: " + visitsText()
+                + notes.stream().map(n -> "\nWhy: " + n).collect(java.util.stream.Collectors.joining());
     }
 
     /** @return the plan as one JSON object */
@@ -57,7 +59,8 @@ public record DeliveryPlan(boolean valid, List<String> persons, List<Long> locat
                     + Json.numbers(v.objectIds()) + "}");
         }
         return "{\"valid\":true,\"persons\":" + Json.strings(persons) + ",\"locations\":" + Json.numbers(locations)
-                + ",\"visits\":[" + String.join(",", vs) + "]}";
+                + ",\"visits\":[" + String.join(",", vs) + "]" + (notes.isEmpty() ? "" : ",\"notes\":"
+                + Json.strings(notes)) + "}";
     }
 
     private static String prologList(List<?> items) {

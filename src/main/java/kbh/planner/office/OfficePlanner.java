@@ -66,6 +66,12 @@ public final class OfficePlanner {
         return out;
     }
 
+    /** @return why a room is visited more than once, one sentence per such room (visit_notes/1) */
+    public List<String> visitNotes() {
+        Map<String, Term> r = kb.once("delivery_execution_policy:visit_notes(L)");
+        return r == null ? List.of() : Terms.strings(r.get("L"));
+    }
+
     /** @return the ids of the EDB's objects for a person, ascending */
     public List<Long> objectsFor(String person) {
         List<Long> ids = new ArrayList<>();
@@ -220,7 +226,8 @@ public final class OfficePlanner {
         for (Term t : Terms.list(rooms.get("L"))) {
             locations.add(t.longValue());
         }
-        lastGoodPlan = new DeliveryPlan(true, Terms.strings(persons.get("P")), locations, visits(), null, confidential);
+        lastGoodPlan = new DeliveryPlan(true, Terms.strings(persons.get("P")), locations, visits(),
+                visitNotes(), null, confidential);
         return lastGoodPlan;
     }
 

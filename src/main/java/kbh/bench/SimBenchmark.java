@@ -1,9 +1,10 @@
-package kbh.sim;
+package kbh.bench;
 
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
 import kbh.controller.Controller;
+import kbh.sim.SimWorld;
 import kbh.controller.NavOutcome;
 import kbh.world.Place;
 import kbh.world.WorldModel;

@@ -1,0 +1,80 @@
+package kbh.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.ByteArrayInputStream;
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.io.PrintStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.stream.Stream;
+import kbh.util.KbhHome;
+import org.junit.jupiter.api.Test;
+import picocli.CommandLine;
+
+/**
+ * The recipe of src/main/prolog/README.md "Adding a service", as shipped in
+ * examples/hospital-linen: a knowledge-base administrator's copy of the
+ * hospital Policy-Base with one more service, fetchLinen (is-a deliverObject),
+ * works in plan, scenario and console with no rebuild. One Policy-Base per
+ * JVM: every test of this class uses the example folder.
+ */
+class AddedServiceExampleTest {
+    private static final Path EXAMPLE = KbhHome.get().resolve("src/main/prolog/examples/hospital-linen");
+
+    @Test
+    void theExampleDiffersFromTheHospitalFolderOnlyInItsTaskProcedureBase() throws IOException {
+        Path hospital = KbhHome.policyBase("hospital");
+        List<String> differ = new ArrayList<>();
+        try (Stream<Path> files = Files.list(hospital)) {
+            for (Path f : files.filter(p -> p.toString().endsWith(".P")).sorted().toList()) {
+                Path copy = EXAMPLE.resolve(f.getFileName());
+                if (!Files.exists(copy) || !Files.readString(copy).equals(Files.readString(f))) {
+                    differ.add(f.getFileName().toString());
+                }
+            }
+        }
+        assertEquals(List.of("task_procedure_base.P"), differ, "a stale copy of hospital/ would test nothing");
+    }
+
+    @Test
+    void planOrdersTheNewServiceAndGivesItsLocationIds() {
+        CliRunner r = CliRunner.run("plan", "hospital", "--kb", EXAMPLE.toString(), "--requests",
+                KbhHome.get().resolve("src/main/prolog/cases/hospital_linen_requests.P").toString());
+        assertEquals(0, r.code(), r.err());
+        assertTrue(r.out().contains("request 1 (fetchLinen by n01 for n01): move from < supportRoom > to < femaleWard >"),
+                r.out());
+        assertTrue(r.out().contains("Locations: [103,109,101,109]"), r.out());
+    }
+
+    @Test
+    void aScenarioRunsTheNewServiceAsADeliverObjectAndThePolicyBaseRefusesAPatient() {
+        CliRunner r = CliRunner.run("scenario", "--scenario",
+                KbhHome.worlds().resolve("scenarios/hospital-linen.scenario").toString());
+        assertEquals(0, r.code(), r.err());
+        assertTrue(r.out().contains("Execution of nurse A. Mim's request 1 (service #1, fetch linen) started"), r.out());
+        assertTrue(r.out().contains("Target location #1 is Support Room (103): take the linen from n01"), r.out());
+        assertTrue(r.out().contains("At femaleWard: hand the linen to n01"), r.out());
+        assertTrue(r.out().contains("Request 2 refused: p02 (a patient) may not request fetchLinen"), r.out());
+        assertTrue(r.out().contains("request 3 (nurse A. Mim: deliverMedicine for p02, nursesRoom -> femaleWard):"
+                + " completed"), r.out());
+    }
+
+    @Test
+    void theConsoleOffersTheNewServiceByItsWord() {
+        String script = "login n01\nrequest linen n01 supportRoom femaleWard\nschedule\nstart\nwait\nquit\n";
+        ByteArrayOutputStream bytes = new ByteArrayOutputStream();
+        PrintStream out = new PrintStream(bytes, true, StandardCharsets.UTF_8);
+        int code = new CommandLine(new ConsoleCommand(new ByteArrayInputStream(script.getBytes(StandardCharsets.UTF_8)),
+                out)).execute("--kb", EXAMPLE.toString(), "--speed", "1000");
+        String text = bytes.toString(StandardCharsets.UTF_8);
+        assertEquals(0, code, text);
+        assertTrue(text.contains("request 1 accepted: fetchLinen for n01 from supportRoom to femaleWard"), text);
+        assertTrue(text.contains("Service #1 completed"), text);
+    }
+}
