@@ -1,11 +1,9 @@
 package kbh.controller;
 
-import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.Optional;
 import java.util.concurrent.CopyOnWriteArrayList;
-import kbh.sim.LaserScan;
 import kbh.sim.RobotState;
 import kbh.sim.SimWorld;
 import kbh.world.Place;
@@ -23,28 +21,6 @@ public final class Controller {
     public static final double GRID_RESOLUTION = 0.1;
     /** Simulated seconds a leg may take (brake time not counted). */
     public static final double LEG_TIME_LIMIT = 600;
-    private static final double ARRIVE_TOLERANCE = 0.08;
-    private static final double WAYPOINT_TOLERANCE = 0.35;
-    private static final double TURN_IN_PLACE = Math.toRadians(35);
-    private static final double HEADING_GAIN = 2.0;
-    /** Laser obstacle stop: halt when an unmapped obstacle is this close ahead, slow down from SLOW_GAP. */
-    private static final double STOP_GAP = 0.5;
-    private static final double SLOW_GAP = 1.5;
-    private static final double CREEP = 0.05;
-    private static final double CORRIDOR_HALF_WIDTH = SimWorld.ROBOT_RADIUS + 0.2;
-    /** A laser hit this close to a mapped wall is the wall, not an obstacle to stop for. */
-    private static final double MAPPED = 0.2;
-    private static final double STALL_NO_PROGRESS = 10;
-    private static final double STALL_CONTACT = 1.5;
-    private static final double OBSTACLE_PATIENCE = 30;
-    /** After waiting this long for an obstacle ahead, plan a detour around it. */
-    private static final double DETOUR_AFTER = 3;
-    private static final double PROGRESS_STEP = 0.3;
-    private static final int MAX_RECOVERIES = 3;
-    private static final double BACKUP_TIME = 1.0;
-    private static final double BACKUP_SPEED = -0.25;
-    private static final int TRAJECTORY_EVERY = 5;
-
     private final SimWorld sim;
     private final PathPlanner planner;
     private final List<StepObserver> observers = new CopyOnWriteArrayList<>();
@@ -115,7 +91,16 @@ public final class Controller {
 
     /** Drives to (x, y), blocking until arrived, blocked, unreachable or aborted. */
     public NavResult goTo(double x, double y, String goalName) {
-        return new Leg(x, y, goalName).run();
+        return new Leg(this, x, y, goalName).run();
+    }
+
+    /** @return true once after {@link #abort()}: the leg under way takes the request */
+    boolean takeAbort() {
+        if (abortRequested) {
+            abortRequested = false;
+            return true;
+        }
+        return false;
     }
 
     /** Stands still for {@code seconds} of simulated time (e.g. handing over an object), stepping the world. */
@@ -128,7 +113,8 @@ public final class Controller {
         }
     }
 
-    private void stepOnce(Pacer pacer) {
+    /** Steps the world once and tells the observers; called by the leg under way too. */
+    void stepOnce(Pacer pacer) {
         sim.step();
         for (StepObserver o : observers) {
             o.afterStep(sim);
@@ -137,7 +123,7 @@ public final class Controller {
     }
 
     /** Sleeps so that simulated time runs at the chosen real-time factor. */
-    private final class Pacer {
+    final class Pacer {
         private final long wallStart = System.nanoTime();
         private final double simStart = sim.time();
 
@@ -159,278 +145,4 @@ public final class Controller {
         }
     }
 
-    /** One navigation leg: its state lives here so the Controller itself stays reusable. */
-    private final class Leg {
-        private final double gx;
-        private final double gy;
-        private final String goalName;
-        private final double startTime = sim.time();
-        private final List<Point2> trajectory = new ArrayList<>();
-        private final Pacer pacer = new Pacer();
-        private List<Point2> waypoints;
-        private int next;
-        private double driven;
-        private double activeTime;
-        private double anchorX;
-        private double anchorY;
-        private double noProgress;
-        private double contactTime;
-        private double obstacleWait;
-        private double backingUp;
-        private int recoveries;
-        private double lastX;
-        private double lastY;
-        private long stepCount;
-        private LaserScan checkedScan;
-        private double obstacleGap = Double.POSITIVE_INFINITY;
-        private final List<Point2> unmapped = new ArrayList<>();
-        private double nextDetour = DETOUR_AFTER;
-
-        Leg(double gx, double gy, String goalName) {
-            this.gx = gx;
-            this.gy = gy;
-            this.goalName = goalName;
-        }
-
-        NavResult run() {
-            sim.resetClosestApproach();
-            RobotState s = sim.robotState();
-            lastX = s.x();
-            lastY = s.y();
-            anchorX = s.x();
-            anchorY = s.y();
-            trajectory.add(new Point2(s.x(), s.y()));
-            Optional<List<Point2>> path = planner.plan(s.x(), s.y(), gx, gy);
-            if (path.isEmpty()) {
-                return result(NavOutcome.UNREACHABLE, "no path to " + goalName + " on the map");
-            }
-            waypoints = path.get();
-            while (true) {
-                if (abortRequested) {
-                    abortRequested = false;
-                    sim.command(0, 0);
-                    return result(NavOutcome.ABORTED, "aborted on the way to " + goalName);
-                }
-                if (sim.isEmergencyStopped()) {
-                    // Braked: time passes and people walk, but stall clocks stand still.
-                    sim.command(0, 0);
-                    step();
-                    continue;
-                }
-                if (activeTime > LEG_TIME_LIMIT) {
-                    sim.command(0, 0);
-                    return result(NavOutcome.BLOCKED, String.format(Locale.ROOT,
-                            "time limit of %.0f s reached on the way to %s", LEG_TIME_LIMIT, goalName));
-                }
-                s = sim.robotState();
-                if (backingUp > 0) {
-                    sim.command(BACKUP_SPEED, 0);
-                    backingUp -= SimWorld.DT;
-                    if (backingUp <= 0 && !replan(s)) {
-                        return result(NavOutcome.BLOCKED, "stalled and found no path from here to " + goalName);
-                    }
-                } else if (Math.hypot(gx - s.x(), gy - s.y()) < ARRIVE_TOLERANCE || passedGoal(s)) {
-                    return arrive();
-                } else {
-                    drive(s);
-                    String stall = stallReason(s);
-                    if (stall != null) {
-                        recoveries++;
-                        if (recoveries > MAX_RECOVERIES) {
-                            sim.command(0, 0);
-                            return result(NavOutcome.BLOCKED, stall + " " + MAX_RECOVERIES
-                                    + " recoveries failed on the way to " + goalName);
-                        }
-                        backingUp = BACKUP_TIME;
-                        sim.command(BACKUP_SPEED, 0);
-                    }
-                }
-                activeTime += SimWorld.DT;
-                step();
-            }
-        }
-
-        /** The goal lies behind the robot and close: it drove over it. */
-        private boolean passedGoal(RobotState s) {
-            double d = Math.hypot(gx - s.x(), gy - s.y());
-            return next >= waypoints.size() - 1 && d < 0.2
-                    && Math.abs(headingError(s, gx, gy)) > Math.PI / 2;
-        }
-
-        private NavResult arrive() {
-            // Come to rest where we are: the robot localizes itself, nothing is snapped.
-            for (int i = 0; i < 40 && (Math.abs(sim.robotState().v()) > 1e-3 || Math.abs(sim.robotState().w()) > 1e-3); i++) {
-                sim.command(0, 0);
-                step();
-            }
-            sim.command(0, 0);
-            RobotState f = sim.robotState();
-            double err = Math.hypot(gx - f.x(), gy - f.y());
-            return result(NavOutcome.ARRIVED, String.format(Locale.ROOT,
-                    "arrived at %s; localized at (%.2f, %.2f), %.2f m from the place", goalName, f.x(), f.y(), err));
-        }
-
-        private void drive(RobotState s) {
-            Point2 wp = waypoints.get(next);
-            boolean last = next == waypoints.size() - 1;
-            double d = Math.hypot(wp.x() - s.x(), wp.y() - s.y());
-            while (!last && d < WAYPOINT_TOLERANCE) {
-                next++;
-                wp = waypoints.get(next);
-                last = next == waypoints.size() - 1;
-                d = Math.hypot(wp.x() - s.x(), wp.y() - s.y());
-            }
-            double e = headingError(s, wp.x(), wp.y());
-            double w;
-            double v;
-            if (Math.abs(e) > TURN_IN_PLACE && !(last && d < 0.3)) {
-                // Turn in place, easing off so the turn stops on the heading (90 deg/s^2 limit).
-                double wMax = Math.sqrt(2 * SimWorld.MAX_TURN_ACCEL * Math.abs(e)) * 0.8;
-                w = Math.copySign(Math.min(SimWorld.MAX_TURN_RATE, Math.min(wMax, HEADING_GAIN * Math.abs(e))), e);
-                v = 0;
-            } else {
-                w = HEADING_GAIN * e;
-                v = SimWorld.MAX_SPEED * Math.max(0.2, 1 - Math.abs(e) / TURN_IN_PLACE);
-                double brakeDist = last ? d - 0.03 : d;
-                double vCorner = last ? 0 : SimWorld.MAX_SPEED * Math.max(0, 1 - turnAt(next) / Math.toRadians(60));
-                v = Math.min(v, Math.sqrt(vCorner * vCorner + 2 * SimWorld.MAX_ACCEL * 0.8 * Math.max(0, brakeDist)));
-            }
-            double gap = obstacleAhead(s);
-            double vObstacle = gap < SLOW_GAP ? SimWorld.MAX_SPEED * (gap - STOP_GAP) / (SLOW_GAP - STOP_GAP) : v;
-            // Creeping towards someone is waiting for them, not progress.
-            if (gap < STOP_GAP || vObstacle < CREEP) {
-                v = 0;
-                obstacleWait += SimWorld.DT;
-                if (obstacleWait >= nextDetour) {
-                    // Someone stands in the way: go round them if the map leaves room, else keep waiting.
-                    nextDetour += DETOUR_AFTER;
-                    planner.plan(s.x(), s.y(), gx, gy, List.copyOf(unmapped)).ifPresent(p -> {
-                        waypoints = p;
-                        next = 0;
-                    });
-                }
-            } else {
-                obstacleWait = 0;
-                nextDetour = DETOUR_AFTER;
-                v = Math.min(v, vObstacle);
-            }
-            sim.command(v, w);
-        }
-
-        /** @return the turn at waypoint i towards waypoint i+1, radians */
-        private double turnAt(int i) {
-            if (i + 1 >= waypoints.size()) {
-                return 0;
-            }
-            Point2 a = i == 0 ? new Point2(lastX, lastY) : waypoints.get(i - 1);
-            Point2 b = waypoints.get(i);
-            Point2 c = waypoints.get(i + 1);
-            double h1 = Math.atan2(b.y() - a.y(), b.x() - a.x());
-            double h2 = Math.atan2(c.y() - b.y(), c.x() - b.x());
-            return Math.abs(wrap(h2 - h1));
-        }
-
-        /** @return the gap to the nearest unmapped obstacle in the robot's lane ahead (the laser's view), metres */
-        private double obstacleAhead(RobotState s) {
-            LaserScan scan = sim.laserScan();
-            if (scan == null) {
-                return Double.POSITIVE_INFINITY;
-            }
-            if (scan == checkedScan) {
-                return obstacleGap;
-            }
-            checkedScan = scan;
-            unmapped.clear();
-            double best = Double.POSITIVE_INFINITY;
-            double cos = Math.cos(s.yaw());
-            double sin = Math.sin(s.yaw());
-            for (int i = 0; i < scan.count(); i++) {
-                double r = scan.range(i);
-                if (r >= scan.maxRange() - 1e-3) {
-                    continue;
-                }
-                double a = scan.yaw() + scan.relativeAngle(i);
-                double px = scan.x() + r * Math.cos(a);
-                double py = scan.y() + r * Math.sin(a);
-                if (planner.grid().clearanceAt(px, py) < MAPPED) {
-                    continue;
-                }
-                unmapped.add(new Point2(px, py));
-                double dx = px - s.x();
-                double dy = py - s.y();
-                double fx = cos * dx + sin * dy;
-                double ly = -sin * dx + cos * dy;
-                if (fx > 0 && Math.abs(ly) < CORRIDOR_HALF_WIDTH) {
-                    best = Math.min(best, fx - SimWorld.ROBOT_RADIUS);
-                }
-            }
-            obstacleGap = best;
-            return best;
-        }
-
-        private String stallReason(RobotState s) {
-            contactTime = sim.inContact() ? contactTime + SimWorld.DT : 0;
-            if (obstacleWait > 0) {
-                // Waiting for a person to pass is not a stall, unless it lasts too long.
-                noProgress = 0;
-                return obstacleWait > OBSTACLE_PATIENCE
-                        ? String.format(Locale.ROOT, "an obstacle stood in the way for %.0f s;", OBSTACLE_PATIENCE) : null;
-            }
-            if (Math.hypot(s.x() - anchorX, s.y() - anchorY) > PROGRESS_STEP) {
-                anchorX = s.x();
-                anchorY = s.y();
-                noProgress = 0;
-            } else {
-                noProgress += SimWorld.DT;
-            }
-            if (contactTime > STALL_CONTACT) {
-                return "stalled against an obstacle;";
-            }
-            if (noProgress > STALL_NO_PROGRESS) {
-                return String.format(Locale.ROOT, "no progress for %.0f s;", STALL_NO_PROGRESS);
-            }
-            return null;
-        }
-
-        private boolean replan(RobotState s) {
-            contactTime = 0;
-            noProgress = 0;
-            obstacleWait = 0;
-            anchorX = s.x();
-            anchorY = s.y();
-            Optional<List<Point2>> path = planner.plan(s.x(), s.y(), gx, gy);
-            if (path.isEmpty()) {
-                return false;
-            }
-            waypoints = path.get();
-            next = 0;
-            return true;
-        }
-
-        private void step() {
-            stepOnce(pacer);
-            RobotState s = sim.robotState();
-            driven += Math.hypot(s.x() - lastX, s.y() - lastY);
-            lastX = s.x();
-            lastY = s.y();
-            if (++stepCount % TRAJECTORY_EVERY == 0) {
-                trajectory.add(new Point2(s.x(), s.y()));
-            }
-        }
-
-        private NavResult result(NavOutcome outcome, String reason) {
-            RobotState f = sim.robotState();
-            trajectory.add(new Point2(f.x(), f.y()));
-            return new NavResult(outcome, startTime, sim.time(), driven, sim.closestApproach(), f,
-                    Math.hypot(gx - f.x(), gy - f.y()), reason, trajectory);
-        }
-    }
-
-    private static double headingError(RobotState s, double x, double y) {
-        return wrap(Math.atan2(y - s.y(), x - s.x()) - s.yaw());
-    }
-
-    private static double wrap(double a) {
-        return Math.atan2(Math.sin(a), Math.cos(a));
-    }
 }

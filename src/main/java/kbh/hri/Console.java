@@ -17,9 +17,8 @@ import kbh.world.WorldModel;
  * hospital consoles fill in what differs.
  */
 public abstract class Console {
-    /** How often the progress line is refreshed on a terminal, and how often waits look again. */
+    /** How often the progress line is refreshed on a terminal. */
     private static final long TICK_MS = 250;
-    private static final long POLL_MS = 5;
 
     protected final ConsoleIo io;
     protected final WorldModel world;
@@ -77,11 +76,8 @@ public abstract class Console {
     /** @return one short line for the terminal's status bar */
     protected abstract String progress();
 
-    /** @return true when the robot is at its start with nothing left to do */
-    protected abstract boolean finished();
-
-    /** @return why waiting for the robot to finish would never end (not started, braked), or null */
-    protected abstract String waitBlocker();
+    /** Waits until the robot is done, or for N simulated seconds ("wait", "wait 30"). */
+    protected abstract void waitFor(List<String> args);
 
     /** @return simulated seconds since the simulation began */
     protected abstract double simSeconds();
@@ -230,57 +226,9 @@ public abstract class Console {
         return "femaleWard, 109, \"Female Ward\"";
     }
 
-    private void waitFor(List<String> a) {
-        Thread.interrupted(); // a Ctrl-C pressed before this wait must not end it
-        if (a.size() > 1 || (a.size() == 1 && (number(a.get(0)) == null || number(a.get(0)) <= 0))) {
-            io.println("wait takes nothing or a positive number of simulated seconds: wait, or wait 30");
-            return;
-        }
-        if (a.size() == 1) {
-            double until = simSeconds() + number(a.get(0));
-            while (simSeconds() < until) {
-                if (!pause()) {
-                    return;
-                }
-            }
-            io.println("[" + clock() + "] waited " + a.get(0) + " s");
-            return;
-        }
-        while (!finished()) {
-            String blocker = waitBlocker();
-            if (blocker != null) {
-                io.println(blocker);
-                return;
-            }
-            if (!pause()) {
-                return;
-            }
-        }
-        io.println("[" + clock() + "] the robot is idle at its start point, nothing outstanding");
-    }
 
     private void help() {
-        io.println("Commands (short forms in brackets):");
-        line("login USER", "login", "who is making requests (the HRI Panel's \"requested by\")");
-        line(requestUsage(), "request", "ask the robot for a service");
-        line("schedule", "schedule", "let the KB Planner plan the requests (Schedule Service)");
-        line("reschedule", "reschedule", "plan again with new requests (Reschedule Service)");
-        line("start", "start", "the robot begins serving (Start Service)");
-        line("stop", "stop", "Stop Service: brake the robot where it is");
-        line("brake / release", "brake", "emergency brake on / off");
-        line("status", "status", "state, where the robot is, what it does, the plan");
-        line("people / places", "people", "who may log in / where the robot can go");
-        line("cancel ID", "cancel", "take a request out, wherever it stands");
-        line("why", "why", "the Policy-Base's explanation of the plan");
-        line("wait [N]", "wait", "until the robot is done, or N simulated seconds");
-        line("help / quit", "quit", "this list / leave (end of input also leaves)");
-        io.println("Places by name, number or label in quotes: " + placesExample() + ". Tab completes.");
-    }
-
-    private void line(String syntax, String command, String what) {
-        List<String> al = ConsoleCommands.aliases(command);
-        String shortForms = al.isEmpty() ? "" : " [" + String.join(", ", al.subList(0, Math.min(2, al.size()))) + "]";
-        io.println(String.format(Locale.ROOT, "  %-44s %s", syntax + shortForms, what));
+        ConsoleHelp.print(io, requestUsage(), placesExample());
     }
 
     private void places() {
@@ -324,23 +272,6 @@ public abstract class Console {
         return Timeline.clock(Math.round(simSeconds() * 1000));
     }
 
-    /** @return "at Nurses Room" or "near Female Ward, (x, y)" */
-    protected String whereIs(RobotState r) {
-        Place best = null;
-        double bestD = Double.MAX_VALUE;
-        for (Place p : world.places()) {
-            double d = Math.hypot(p.x() - r.x(), p.y() - r.y());
-            if (d < bestD) {
-                bestD = d;
-                best = p;
-            }
-        }
-        String xy = String.format(Locale.ROOT, "(%.1f, %.1f)", r.x(), r.y());
-        if (best == null) {
-            return xy;
-        }
-        return (bestD < 0.5 ? "at " : "near ") + best.label() + " " + xy;
-    }
 
     /** @return the person list for messages: "d01 (doctor A. Matin)" */
     protected List<String> peopleList() {
@@ -349,14 +280,6 @@ public abstract class Console {
         return out;
     }
 
-    /** @return the place list for messages: "nursesRoom (101)" */
-    protected String placeList() {
-        List<String> out = new ArrayList<>();
-        for (Place p : world.places()) {
-            out.add(p.describe());
-        }
-        return String.join(", ", out);
-    }
 
     private String firstPerson() {
         return people().keySet().stream().findFirst().orElse("USER");
@@ -370,14 +293,4 @@ public abstract class Console {
         }
     }
 
-    /** @return false when the person stopped the wait (Ctrl-C on a terminal interrupts the console thread) */
-    private boolean pause() {
-        try {
-            Thread.sleep(POLL_MS);
-            return true;
-        } catch (InterruptedException e) {
-            io.println("[" + clock() + "] wait stopped; the robot carries on");
-            return false;
-        }
-    }
 }

@@ -5,6 +5,8 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import kbh.service.ExecutivePlan;
+import kbh.sim.RobotState;
+import kbh.world.Place;
 import kbh.service.Service;
 import kbh.service.Visit;
 import kbh.supervisor.Ack;
@@ -25,6 +27,9 @@ import kbh.world.WorldModel;
  */
 public abstract class SupervisorConsole extends Console {
     protected final ExecutiveSupervisor es;
+    /** How often a wait looks again. */
+    private static final long POLL_MS = 5;
+
     private final ProgressLine progress;
     /** Set by the robot controller thread each step it waits at its start; cleared when it sets off. */
     private volatile boolean idleAtStart = true;
@@ -162,6 +167,9 @@ public abstract class SupervisorConsole extends Console {
                 Service s = es.service(id);
                 if (serving != null && serving.requestId() == id) {
                     line += " (being served, " + s.tasksDone() + " of " + s.tasks().size() + " tasks done)";
+                } else if (es.interruptedBy(id) != null) {
+                    line += " (" + s.tasksDone() + " of " + s.tasks().size() + " tasks done; interrupted by "
+                            + es.interruptedBy(id) + ", it resumes later)";
                 } else if (round.contains(id)) {
                     line += " (on the round under way)";
                 }
@@ -169,6 +177,24 @@ public abstract class SupervisorConsole extends Console {
             out.add(line);
         }
         return out;
+    }
+
+    /** @return "at Nurses Room" or "near Female Ward, (x, y)" */
+    private String whereIs(RobotState r) {
+        Place best = null;
+        double bestD = Double.MAX_VALUE;
+        for (Place p : world.places()) {
+            double d = Math.hypot(p.x() - r.x(), p.y() - r.y());
+            if (d < bestD) {
+                bestD = d;
+                best = p;
+            }
+        }
+        String xy = String.format(Locale.ROOT, "(%.1f, %.1f)", r.x(), r.y());
+        if (best == null) {
+            return xy;
+        }
+        return (bestD < 0.5 ? "at " : "near ") + best.label() + " " + xy;
     }
 
     private String visits(List<Visit> ahead) {
@@ -195,13 +221,54 @@ public abstract class SupervisorConsole extends Console {
     }
 
     @Override
-    protected boolean finished() {
+    protected void waitFor(List<String> a) {
+        Thread.interrupted(); // a Ctrl-C pressed before this wait must not end it
+        if (a.size() > 1 || (a.size() == 1 && (number(a.get(0)) == null || number(a.get(0)) <= 0))) {
+            io.println("wait takes nothing or a positive number of simulated seconds: wait, or wait 30");
+            return;
+        }
+        if (a.size() == 1) {
+            double until = simSeconds() + number(a.get(0));
+            while (simSeconds() < until) {
+                if (!pause()) {
+                    return;
+                }
+            }
+            io.println("[" + clock() + "] waited " + a.get(0) + " s");
+            return;
+        }
+        while (!finished()) {
+            String blocker = waitBlocker();
+            if (blocker != null) {
+                io.println(blocker);
+                return;
+            }
+            if (!pause()) {
+                return;
+            }
+        }
+        io.println("[" + clock() + "] the robot is idle at its start point, nothing outstanding");
+    }
+
+    /** @return false when the person stopped the wait (Ctrl-C on a terminal interrupts the console thread) */
+    private boolean pause() {
+        try {
+            Thread.sleep(POLL_MS);
+            return true;
+        } catch (InterruptedException e) {
+            io.println("[" + clock() + "] wait stopped; the robot carries on");
+            return false;
+        }
+    }
+
+    /** @return true when the robot is at its start with nothing left to do */
+    private boolean finished() {
         // Not started with nothing asked for is done too: there is nothing to wait for.
         return es.requests().outstanding().isEmpty() && (idleAtStart || !es.serviceStarted());
     }
 
-    @Override
-    protected String waitBlocker() {
+    /** @return why waiting for the robot to finish would never end (not started, braked), or null */
+    private String waitBlocker() {
         if (es.state() == SupervisorState.BRAKED) {
             return "the robot is braked, so it would wait for ever: say release first";
         }

@@ -5,15 +5,15 @@ import java.util.List;
 /**
  * One executive service of the Service Provider (Fig. 5.3.3-1): a request
  * carried out as a sequence of change-location tasks, whose procedure the
- * Task-Procedure Base gives. The Service Coordinator ticks it task by task
- * on the robot controller thread (the only writer of its progress); other
- * threads read the progress. A service never sleeps.
+ * Task-Procedure Base gives. The Service Coordinator carries it out task by
+ * task on the robot controller thread; its progress is written only on the
+ * planner thread, which applies the execution-time policies on arrival, and
+ * read by the others. A service never sleeps.
  */
 public class Service {
     private final Spec spec;
     private final List<ChangeLocation> tasks;
     private volatile int next;
-    private volatile String interruptedBy;
 
     /**
      * What a service is for, as the Executive Supervisor accepted it.
@@ -91,7 +91,6 @@ public class Service {
             throw new IllegalStateException("service " + requestId() + " has no task left");
         }
         next++;
-        interruptedBy = null;
     }
 
     /** @return true when every task is done */
@@ -99,13 +98,4 @@ public class Service {
         return next >= tasks.size();
     }
 
-    /** Records that a higher-priority service took the robot before this one finished. */
-    public void interrupt(Service by) {
-        interruptedBy = "request " + by.requestId() + " (" + by.displayName() + " by " + by.requestedBy() + ")";
-    }
-
-    /** @return who interrupted this service last, or null */
-    public String interruptedBy() {
-        return interruptedBy;
-    }
 }

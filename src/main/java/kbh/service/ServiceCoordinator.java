@@ -47,6 +47,8 @@ public final class ServiceCoordinator {
     private final Timeline timeline;
     private final LongSupplier simMillis;
     private final Map<Long, Integer> serviceNumbers = new HashMap<>();
+    /** Who took the robot from a service that is not finished, by request id; written on this thread only. */
+    private final Map<Long, String> interruptions = new java.util.concurrent.ConcurrentHashMap<>();
     private volatile Service current;
 
     /**
@@ -98,6 +100,14 @@ public final class ServiceCoordinator {
         return true;
     }
 
+    /**
+     * @return who took the robot from this request's service before it finished ("request 3 (guide patient by
+     *     d01)"), or null when it was not interrupted or has resumed
+     */
+    public String interruptedBy(long requestId) {
+        return interruptions.get(requestId);
+    }
+
     /** Forgets the service under way when its request was cancelled. */
     public void forget(long requestId) {
         Service s = current;
@@ -133,12 +143,20 @@ public final class ServiceCoordinator {
     private void switchTo(Service s) {
         Service before = current;
         current = s;
+        boolean interrupts = before != null && before != s && !before.isFinished();
+        if (interrupts) {
+            interruptions.put(before.requestId(), "request " + s.requestId() + " (" + s.displayName() + " by "
+                    + s.requestedBy() + ")");
+        }
+        boolean resumes = before != s && !s.notStarted();
+        if (resumes) {
+            interruptions.remove(s.requestId());
+        }
         if (!plans.reportsEachService()) {
             return;
         }
         long now = simMillis.getAsLong();
-        if (before != null && before != s && !before.isFinished()) {
-            before.interrupt(s);
+        if (interrupts) {
             timeline.add(now, "service_interrupted", "Service #" + number(before.requestId())
                     + " interrupted by the higher-priority request " + s.requestId() + "; it resumes later",
                     before.requestId());
@@ -148,7 +166,7 @@ public final class ServiceCoordinator {
             timeline.add(now, "service_started", "Execution of " + plans.describeUser(s.requestedBy()) + "'s request "
                     + s.requestId() + " (service #" + number(s.requestId()) + ", " + s.displayName() + ") started",
                     s.requestId());
-        } else if (before != s && !s.notStarted()) {
+        } else if (resumes) {
             timeline.add(now, "service_resumed", "Service #" + number(s.requestId()) + " resumed", s.requestId());
         }
     }

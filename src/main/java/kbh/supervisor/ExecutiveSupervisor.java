@@ -217,6 +217,11 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
         return loop.coordinator().current();
     }
 
+    /** @return who took the robot from this request's unfinished service, or null */
+    public String interruptedBy(long requestId) {
+        return loop.coordinator().interruptedBy(requestId);
+    }
+
     /** @return the service of an accepted request, with its progress, or null */
     public Service service(long requestId) {
         return planning.service(requestId);

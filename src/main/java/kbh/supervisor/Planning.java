@@ -1,12 +1,8 @@
 package kbh.supervisor;
 
-import java.util.ArrayDeque;
 import java.util.ArrayList;
-import java.util.Deque;
-import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Map;
-import java.util.Set;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.ConcurrentHashMap;
 import kbh.planner.PlannerTimeoutException;
@@ -35,11 +31,8 @@ final class Planning implements ServiceCoordinator.Plans {
     private volatile ExecutivePlan inForce = ExecutivePlan.EMPTY;
     /** What the robot works through: the round's remaining visits, or the visits of the plan in force. */
     private volatile List<Visit> executing = List.of();
-    // Planner thread only: the office round under way.
-    private final Deque<Visit> round = new ArrayDeque<>();
-    private final Set<Long> inRound = new LinkedHashSet<>();
-    private int roundDone;
-    private int roundRescheduled;
+    /** Planner thread only: the round under way, where the setting plans rounds. */
+    private final Round round = new Round();
     private volatile java.util.function.LongConsumer abortLeg = id -> { };
 
     Planning(SupervisorCore core, Setting setting, RequestManager requests) {
@@ -64,7 +57,7 @@ final class Planning implements ServiceCoordinator.Plans {
 
     /** @return the requests out on the round under way (none in the hospital) */
     CompletableFuture<List<Long>> roundRequests() {
-        return core.onPlannerThread(() -> List.copyOf(inRound));
+        return core.onPlannerThread(() -> List.copyOf(round.requests()));
     }
 
     CompletableFuture<Ack> submit(RequestForm form) {
@@ -79,7 +72,7 @@ final class Planning implements ServiceCoordinator.Plans {
     }
 
     CompletableFuture<List<String>> explain() {
-        return core.onPlannerThread(() -> setting.explain(inRound.isEmpty() ? requests.outstanding() : roundList()));
+        return core.onPlannerThread(() -> setting.explain(round.isOut() ? roundList() : requests.outstanding()));
     }
 
     CompletableFuture<CancelResult> cancel(long id, String by, boolean checkPolicy) {
@@ -98,11 +91,7 @@ final class Planning implements ServiceCoordinator.Plans {
     /** Called when the robot is back at its start: the round is over. @return {done, re-scheduled} */
     CompletableFuture<int[]> roundEnded() {
         return core.onPlannerThread(() -> {
-            int[] counts = {roundDone, roundRescheduled};
-            roundDone = 0;
-            roundRescheduled = 0;
-            inRound.clear();
-            round.clear();
+            int[] counts = round.end();
             publish();
             return counts;
         });
@@ -111,11 +100,7 @@ final class Planning implements ServiceCoordinator.Plans {
     /** At shut-down: what was out on a round waits for the next one, and its record says so. */
     CompletableFuture<Void> callOffRound() {
         return core.onPlannerThread(() -> {
-            for (long id : inRound) {
-                if (requests.isOutstanding(id)) {
-                    requests.note(id, "re-scheduled for the next round (the round was called off)");
-                }
-            }
+            round.callOff(requests, "the round was called off");
             return null;
         });
     }
@@ -210,13 +195,13 @@ final class Planning implements ServiceCoordinator.Plans {
     }
 
     private void publish() {
-        executing = setting.plansRounds() ? List.copyOf(round) : inForce.visits();
+        executing = setting.plansRounds() ? round.visits() : inForce.visits();
     }
 
     private List<Request> waiting() {
         List<Request> out = new ArrayList<>();
         for (Request r : requests.outstanding()) {
-            if (!inRound.contains(r.id())) {
+            if (!round.requests().contains(r.id())) {
                 out.add(r);
             }
         }
@@ -225,14 +210,14 @@ final class Planning implements ServiceCoordinator.Plans {
 
     private List<Request> roundList() {
         List<Request> out = new ArrayList<>();
-        for (long id : inRound) {
+        for (long id : round.requests()) {
             out.add(requests.get(id));
         }
         return out;
     }
 
     private String startRoundNow() {
-        if (!inRound.isEmpty()) {
+        if (round.isOut()) {
             return "the robot is out on a round; the office robot plans at its start point";
         }
         String failed = replanNow("start");
@@ -247,22 +232,21 @@ final class Planning implements ServiceCoordinator.Plans {
                     + inForce.refusal());
             return inForce.refusal();
         }
-        inRound.addAll(inForce.order());
-        round.addAll(inForce.visits());
-        core.timeline().add(core.simMillis(), "start", "Start Service: the robot sets off with " + inRound.size()
-                + " request(s)");
+        round.begin(inForce.order(), inForce.visits());
+        core.timeline().add(core.simMillis(), "start", "Start Service: the robot sets off with "
+                + round.requests().size() + " request(s)");
         // The tasks at the start point (taking the objects) are done where the robot stands.
-        int taken = 0;
-        for (long id : inRound) {
+        List<String> done = new ArrayList<>();
+        for (long id : round.requests()) {
             Service s = services.get(id);
             while (!s.isFinished() && s.tasks().get(s.tasksDone()).place().equals(setting.startPoint().name())) {
+                done.add(s.tasks().get(s.tasksDone()).purpose());
                 s.taskDone();
-                taken++;
             }
         }
-        if (taken > 0) {
-            core.timeline().add(core.simMillis(), "task", "The robot takes " + taken + " object(s) at "
-                    + setting.startPoint().name());
+        if (!done.isEmpty()) {
+            core.timeline().add(core.simMillis(), "task", "At " + setting.startPoint().name() + ": "
+                    + String.join("; ", done));
         }
         inForce = setting.plan(waiting(), services::get);
         publish();
@@ -273,9 +257,7 @@ final class Planning implements ServiceCoordinator.Plans {
         List<TaskResult> out = new ArrayList<>();
         try {
             List<Request> roundNow = roundList();
-            if (setting.plansRounds() && visit.equals(round.peekFirst())) {
-                round.pollFirst();
-            }
+            round.visited(visit);
             for (int i = 0; i < visit.tasks().size(); i++) {
                 TaskRef t = visit.tasks().get(i);
                 if (!requests.isOutstanding(t.requestId())) {
@@ -308,12 +290,11 @@ final class Planning implements ServiceCoordinator.Plans {
                 s.taskDone();
                 if (s.isFinished()) {
                     requests.complete(id, r.ref().attempt() > 1 ? "on attempt " + r.ref().attempt() : null);
-                    roundDone++;
+                    round.completed();
                 }
             }
             case FAILED -> requests.fail(id, r.reason());
-            case RETRY_LATER -> round.addLast(new Visit(visit.place(), List.of(new TaskRef(id, r.ref().task(),
-                    r.ref().attempt() + 1)), true));
+            case RETRY_LATER -> round.retryLater(visit, r.ref());
             case ABORT_ROUND -> {
                 // Every request of the round goes back to wait, this one included (rescheduleRound).
             }
@@ -324,14 +305,7 @@ final class Planning implements ServiceCoordinator.Plans {
 
     /** abort_and_return: what is left of the round waits for the next one; the robot goes home. */
     private void rescheduleRound(String why) {
-        for (long id : inRound) {
-            if (requests.isOutstanding(id)) {
-                requests.note(id, "re-scheduled for the next round (" + why + ")");
-                roundRescheduled++;
-            }
-        }
-        inRound.clear();
-        round.clear();
+        round.callOff(requests, why);
         inForce = setting.plan(waiting(), services::get);
     }
 
@@ -348,16 +322,7 @@ final class Planning implements ServiceCoordinator.Plans {
         }
         Visit driving = nextVisit();
         requests.cancel(id, by);
-        inRound.remove(id);
-        List<Visit> left = new ArrayList<>();
-        for (Visit v : round) {
-            List<TaskRef> keep = v.tasks().stream().filter(t -> t.requestId() != id).toList();
-            if (!keep.isEmpty()) {
-                left.add(new Visit(v.place(), keep, v.again()));
-            }
-        }
-        round.clear();
-        round.addAll(left);
+        round.withdraw(id);
         core.timeline().add(core.simMillis(), "cancelled", "Request " + id + " cancelled by " + by, id);
         replanNow("cancel");
         if (driving != null && driving.tasks().stream().allMatch(t -> t.requestId() == id)) {
