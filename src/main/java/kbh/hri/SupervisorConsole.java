@@ -161,22 +161,29 @@ public abstract class SupervisorConsole extends Console {
         List<Long> round = es.plansRounds() ? es.roundRequests() : List.of();
         Service serving = es.currentService();
         for (RequestManager.Entry e : es.requests().all()) {
-            String line = "  " + es.setting().reportLine(e);
-            long id = e.request().id();
-            if (e.status() == RequestManager.Status.OUTSTANDING) {
-                Service s = es.service(id);
-                if (serving != null && serving.requestId() == id) {
-                    line += " (being served, " + s.tasksDone() + " of " + s.tasks().size() + " tasks done)";
-                } else if (es.interruptedBy(id) != null) {
-                    line += " (" + s.tasksDone() + " of " + s.tasks().size() + " tasks done; interrupted by "
-                            + es.interruptedBy(id) + ", it resumes later)";
-                } else if (round.contains(id)) {
-                    line += " (on the round under way)";
-                }
-            }
-            out.add(line);
+            out.add("  " + es.setting().reportLine(withProgress(e, serving, round)));
         }
         return out;
+    }
+
+    /** @return the entry, its reason saying where an outstanding request stands now */
+    private RequestManager.Entry withProgress(RequestManager.Entry e, Service serving, List<Long> round) {
+        long id = e.request().id();
+        Service s = es.service(id);
+        if (e.status() != RequestManager.Status.OUTSTANDING || s == null) {
+            return e;
+        }
+        String note = null;
+        if (serving != null && serving.requestId() == id) {
+            note = "being served, " + s.tasksDone() + " of " + s.tasks().size() + " tasks done";
+        } else if (es.interruptedBy(id) != null) {
+            note = s.tasksDone() + " of " + s.tasks().size() + " tasks done; interrupted by " + es.interruptedBy(id)
+                    + ", it resumes later";
+        } else if (round.contains(id)) {
+            note = "on the round under way";
+        }
+        return note == null ? e : new RequestManager.Entry(e.request(), e.status(),
+                e.reason() == null ? note : e.reason() + "; " + note);
     }
 
     /** @return "at Nurses Room" or "near Female Ward, (x, y)" */

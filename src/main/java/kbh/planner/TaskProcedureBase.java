@@ -67,10 +67,13 @@ public final class TaskProcedureBase {
 
     /** @return the task procedure of one request of a service, in order */
     public List<Step> tasks(String service, String by, String forWhom, String from, String to) {
-        Map<String, Term> r = kb.once("task_procedure_base:service_tasks(?, ?, ?, ?, ?, Tasks)", Terms.atom(service),
-                Terms.atom(by), Terms.atom(forWhom), Terms.atom(from), Terms.atom(to));
+        // A service with no procedure along its is-a chain raises existence_error(task_procedure, S): say it plainly.
+        Map<String, Term> r = kb.once("catch(task_procedure_base:service_tasks(?, ?, ?, ?, ?, Tasks),"
+                + " error(existence_error(task_procedure, _), _), fail)", Terms.atom(service), Terms.atom(by),
+                Terms.atom(forWhom), Terms.atom(from), Terms.atom(to));
         if (r == null) {
-            throw new PolicyException("the Task-Procedure Base has no tasks for " + service + " (service_tasks/6 failed)");
+            throw new PolicyException("the Task-Procedure Base has no task procedure for " + service + " nor for a"
+                    + " service it is-a (add a task_procedure/7 clause, or an is_a/2 parent, in task_procedure_base.P)");
         }
         return steps(r.get("Tasks"));
     }

@@ -40,7 +40,7 @@ public interface Setting {
     /** @return the people who may use the HRI Panel: id to a description */
     Map<String, String> people();
 
-    /** @return the services a request may name, in the Task-Procedure Base's order (planner thread) */
+    /** @return the services a request may name, in the Task-Procedure Base's order, as read at start-up */
     List<String> services();
 
     // ---- planner thread

@@ -41,6 +41,9 @@ public final class HospitalSetting implements Setting {
     private final TaskProcedureBase catalogue;
     private final WorldModel world;
     private final Place start;
+    /** The Task-Procedure Base's replanning/1 and services, read once: every thread asks them. */
+    private final boolean plansRounds;
+    private final List<String> services;
     private final Map<String, HospitalUser> users = new LinkedHashMap<>();
 
     /**
@@ -51,6 +54,8 @@ public final class HospitalSetting implements Setting {
         this.planner = planner;
         this.catalogue = planner.taskProcedures();
         this.world = world;
+        this.plansRounds = catalogue.replanning().equals("round");
+        this.services = catalogue.services();
         this.start = StartPoint.resolve(planner.startLocation(), world);
         planner.users().stream().sorted((a, b) -> a.id().compareTo(b.id())).forEach(u -> users.put(u.id(), u));
         planner.setRequests(List.of()); // the supervisor's requests, not the sample facts, are the dynamic EDB
@@ -68,7 +73,7 @@ public final class HospitalSetting implements Setting {
 
     @Override
     public boolean plansRounds() {
-        return catalogue.replanning().equals("round");
+        return plansRounds;
     }
 
     @Override
@@ -96,7 +101,7 @@ public final class HospitalSetting implements Setting {
 
     @Override
     public List<String> services() {
-        return catalogue.services();
+        return services;
     }
 
     /** @return the console's words for services (medicine to deliverMedicine, ...), from the Task-Procedure Base */

@@ -40,6 +40,9 @@ public final class OfficeSetting implements Setting {
     private final TaskProcedureBase catalogue;
     private final WorldModel world;
     private final Place start;
+    /** The Task-Procedure Base's replanning/1 and services, read once: every thread asks them. */
+    private final boolean plansRounds;
+    private final List<String> services;
     private final Map<String, Person> persons = new LinkedHashMap<>();
     private final List<String> requesters;
     /** Each accepted object's kind as object_kind/2 said it at intake, for reports made off the planner thread. */
@@ -53,6 +56,8 @@ public final class OfficeSetting implements Setting {
         this.planner = planner;
         this.catalogue = planner.taskProcedures();
         this.world = world;
+        this.plansRounds = catalogue.replanning().equals("round");
+        this.services = catalogue.services();
         String name = planner.startPoint();
         // Refused now, not when the first round would set off: the robot must be able to come back.
         this.start = (name == null ? java.util.Optional.<Place>empty() : world.findPlace(name))
@@ -75,7 +80,7 @@ public final class OfficeSetting implements Setting {
 
     @Override
     public boolean plansRounds() {
-        return catalogue.replanning().equals("round");
+        return plansRounds;
     }
 
     @Override
@@ -112,7 +117,7 @@ public final class OfficeSetting implements Setting {
 
     @Override
     public List<String> services() {
-        return catalogue.services();
+        return services;
     }
 
     @Override
@@ -123,7 +128,7 @@ public final class OfficeSetting implements Setting {
         }
         if (!catalogue.has(form.service())) {
             return new Intake(null, "unknown service '" + form.service() + "': the robot provides "
-                    + String.join(", ", catalogue.services()));
+                    + String.join(", ", services));
         }
         if (!planner.mayRequest(form.requestedBy())) {
             return new Intake(null, form.requestedBy() + " may not request deliveries: only "
