@@ -94,6 +94,11 @@ public final class Controller {
         return new Leg(this, x, y, goalName).run();
     }
 
+    /** Forgets an {@link #abort()} that came after the leg it was meant for had ended. */
+    public void clearAbort() {
+        abortRequested = false;
+    }
+
     /** @return true once after {@link #abort()}: the leg under way takes the request */
     boolean takeAbort() {
         if (abortRequested) {

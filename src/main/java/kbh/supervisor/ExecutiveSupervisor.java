@@ -38,12 +38,7 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
         this.core = new SupervisorCore(controller, timeline);
         this.planning = new Planning(core, setting, requests);
         this.loop = new ServiceLoop(core, setting, planning);
-        planning.onAbortLeg(id -> {
-            Service s = loop.coordinator().current();
-            if (s != null && s.requestId() == id) {
-                controller.abort();
-            }
-        });
+        planning.onAbortLeg(loop::abortIfOnlyFor);
     }
 
     /** IDLE to IN_SERVICE: starts the four threads. */

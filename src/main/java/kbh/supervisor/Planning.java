@@ -33,7 +33,7 @@ final class Planning implements ServiceCoordinator.Plans {
     private volatile List<Visit> executing = List.of();
     /** Planner thread only: the round under way, where the setting plans rounds. */
     private final Round round = new Round();
-    private volatile java.util.function.LongConsumer abortLeg = id -> { };
+    private volatile java.util.function.LongPredicate abortLeg = id -> false;
 
     Planning(SupervisorCore core, Setting setting, RequestManager requests) {
         this.core = core;
@@ -42,7 +42,7 @@ final class Planning implements ServiceCoordinator.Plans {
     }
 
     /** Sets what stops the leg under way when a cancel takes out the only request it serves. */
-    void onAbortLeg(java.util.function.LongConsumer abort) {
+    void onAbortLeg(java.util.function.LongPredicate abort) {
         this.abortLeg = abort;
     }
 
@@ -105,6 +105,11 @@ final class Planning implements ServiceCoordinator.Plans {
         });
     }
 
+    /** @return true while the request is to be served (any thread: the request records are thread-safe) */
+    boolean isOutstanding(long requestId) {
+        return requests.isOutstanding(requestId);
+    }
+
     // ---- the Service Coordinator's questions (robot controller thread)
 
     @Override
@@ -120,7 +125,12 @@ final class Planning implements ServiceCoordinator.Plans {
 
     @Override
     public List<TaskResult> arrived(Visit visit, TaskOutcome how) {
-        return core.onPlannerThread(() -> arrivedNow(visit, how)).join();
+        try {
+            return core.onPlannerThread(() -> arrivedNow(visit, how)).join();
+        } catch (java.util.concurrent.CompletionException e) {
+            // The planner shut down first: the visit's tasks stay undone and on record.
+            return List.of();
+        }
     }
 
     @Override
@@ -320,14 +330,11 @@ final class Planning implements ServiceCoordinator.Plans {
         if (checkPolicy && !setting.mayCancel(by, r, requests.outstanding())) {
             return CancelResult.NOT_ALLOWED;
         }
-        Visit driving = nextVisit();
         requests.cancel(id, by);
         round.withdraw(id);
         core.timeline().add(core.simMillis(), "cancelled", "Request " + id + " cancelled by " + by, id);
         replanNow("cancel");
-        if (driving != null && driving.tasks().stream().allMatch(t -> t.requestId() == id)) {
-            abortLeg.accept(id); // nobody else is served where the robot is going
-        }
+        abortLeg.test(id); // the leg under way stops when nobody else is served where the robot is going
         return CancelResult.CANCELLED;
     }
 }

@@ -30,6 +30,8 @@ final class ServiceLoop implements TaskExecutor {
     private volatile Place target;
     private boolean atStart = true;
     private int leg;
+    /** The requests the leg under way serves, or none; guarded by this, so a cancel aborts only its own leg. */
+    private java.util.Set<Long> drivingFor = java.util.Set.of();
 
     ServiceLoop(SupervisorCore core, Setting setting, Planning planning) {
         this.core = core;
@@ -72,7 +74,41 @@ final class ServiceLoop implements TaskExecutor {
         return target;
     }
 
+    /**
+     * Stops the leg under way when it serves no request but this one (a cancel took it out).
+     *
+     * @return true when a leg was stopped
+     */
+    synchronized boolean abortIfOnlyFor(long requestId) {
+        if (drivingFor.equals(java.util.Set.of(requestId))) {
+            controller.abort();
+            return true;
+        }
+        return false;
+    }
+
+    /** @return the leg's result, or null when every request it was to serve was cancelled before it began */
+    private NavResult drive(String behaviour, Place place, java.util.Set<Long> serving) {
+        synchronized (this) {
+            if (!serving.isEmpty() && serving.stream().noneMatch(planning::isOutstanding)) {
+                return null;
+            }
+            drivingFor = serving;
+        }
+        NavResult r = core.drive(behaviour, () -> controller.goTo(place));
+        synchronized (this) {
+            drivingFor = java.util.Set.of();
+            if (!core.halting()) {
+                controller.clearAbort(); // a cancel that came as the leg ended is not for the next leg
+            }
+        }
+        return r;
+    }
+
     private void returnToStart() {
+        if (core.halting()) {
+            return;
+        }
         Place start = setting.startPoint();
         activity = "returning to the start point, " + start.label();
         String setOff = setting.returningText(start);
@@ -80,7 +116,7 @@ final class ServiceLoop implements TaskExecutor {
             core.timeline().add(core.simMillis(), "leg", setOff);
         }
         target = start;
-        NavResult r = core.drive("return to the start point", () -> controller.goTo(start));
+        NavResult r = drive("return to the start point", start, java.util.Set.of());
         target = null;
         if (r.arrived()) {
             atStart = true;
@@ -102,13 +138,18 @@ final class ServiceLoop implements TaskExecutor {
             return TaskOutcome.failed("the world has no place named " + visit.place());
         }
         Place place = found.get();
+        if (core.halting()) {
+            return new TaskOutcome(false, true, "called off before the leg to " + visit.place());
+        }
         leg++;
         activity = "going to " + place.label() + " to " + purposes;
         core.timeline().add(core.simMillis(), "leg", setting.legText(leg, place, visit.again(), purposes), requestId);
         target = place;
-        NavResult r = core.drive("change location to " + place.label(), () -> controller.goTo(place));
+        java.util.Set<Long> serving = new java.util.HashSet<>();
+        visit.tasks().forEach(t -> serving.add(t.requestId()));
+        NavResult r = drive("change location to " + place.label(), place, serving);
         target = null;
-        if (r.outcome() == NavOutcome.ABORTED) {
+        if (r == null || r.outcome() == NavOutcome.ABORTED) {
             return new TaskOutcome(false, true, "called off on the way to " + visit.place());
         }
         if (r.arrived()) {

@@ -117,6 +117,35 @@ class ExecutiveSupervisorTest {
     }
 
     @Test
+    void cancellingTheRequestBeingDrivenForStopsThatLegAndTheNextIsServed() {
+        Ack guide = es.submit(new RequestForm("d01", "guidePatient", "p03", "doctorsRoom", "vipCabin")).join();
+        Ack medicine = es.submit(new RequestForm("n01", "deliverMedicine", "p02", "nursesRoom", "femaleWard")).join();
+        es.startService().join();
+        CancelResult[] cancel = new CancelResult[1];
+        SimSteps.within(controller, 20_000, "driving for the doctor's request, then cancelled", () -> {
+            if (es.currentService() == null || es.currentService().requestId() != guide.requestId()
+                    || es.robot().v() < 0.3) {
+                return false;
+            }
+            cancel[0] = es.cancel(guide.requestId(), "d01").join();
+            return true;
+        });
+        assertEquals(CancelResult.CANCELLED, cancel[0]);
+        SimSteps.within(controller, 200_000, "the nurse's request is served",
+                () -> !es.requests().isOutstanding(medicine.requestId()));
+        assertEquals(RequestManager.Status.COMPLETED, statusOf(medicine.requestId()));
+        List<String> tasksDone = new ArrayList<>();
+        for (Timeline.Event e : es.timeline().events()) {
+            if (e.kind().equals("task")) {
+                tasksDone.add(e.requestId() + " " + e.text());
+            }
+        }
+        assertEquals(List.of(medicine.requestId() + " At nursesRoom: take the medicine from n01",
+                medicine.requestId() + " At femaleWard: hand the medicine to p02"), tasksDone,
+                "the cancelled leg was not finished, and the nurse's legs were all driven");
+    }
+
+    @Test
     void stressHundredsOfRequestsFromSeveralThreadsAreEachServedOnceOrRefused() throws Exception {
         String[] users = {"d01", "n01", "p01", "p02", "p03", "x99"};
         String[][] legs = {{"nursesRoom", "westCorridorRight"}, {"westCorridorRight", "nursesRoom"},
