@@ -136,6 +136,18 @@ test(text_not_for_all_categories, [T == "deliverObject cannot be done for v01: v
     text(W, T).
 test(text_not_for_unknown_service, T == "fetchCoffee cannot be done for d01: d01 is a doctor, and fetchCoffee is for no user category") :-
     text(not_for(fetchCoffee, d01), T).
+test(text_no_task_procedure, T == "the Task-Procedure Base has no task procedure for sing nor for a service it is-a (add a task_procedure/7 clause, or an is_a/2 parent, in task_procedure_base.P)") :-
+    text(no_task_procedure(sing), T).
+test(text_task_count, T == "the task procedure of tour has 3 task(s), but service_plan/1 plans two locations (From, To) per request") :-
+    text(task_count(tour, 3), T).
+% every bundled service has a two-task procedure: none of them is refused for it
+test(bundled_services_have_procedures, Bad == []) :-
+    reqs([service_request(1,guidePatient,d01,p03,doctorsRoom,vipCabin),
+          service_request(2,deliverMedicine,n01,p02,nursesRoom,femaleWard),
+          service_request(3,provideInfo,p02,p03,femaleWard,maleWard),
+          service_request(4,deliverObject,d01,n01,doctorsRoom,nursesRoom)]),
+    findall(I-W, ( sorted_service_request:invalid_request(I, W),
+                   ( W = no_task_procedure(_) ; W = task_count(_, _) ) ), Bad).
 test(text_not_for_det, N == 1) :-
     aggregate_all(count, text(not_for(guidePatient, d01), _), N).
 

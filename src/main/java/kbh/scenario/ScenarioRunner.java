@@ -54,10 +54,22 @@ public final class ScenarioRunner {
         TrajectoryRecorder path = new TrajectoryRecorder();
         CountDownLatch finished = new CountDownLatch(1);
         boolean[] timedOut = {false};
+        boolean[] faulted = {false};
+        timeline.onEvent(e -> {
+            if (e.kind().equals("fault")) {
+                faulted[0] = true;
+            }
+        });
         controller.addStepObserver(hri);
         controller.addStepObserver(path);
         controller.addStepObserver(s -> {
-            if (finished.getCount() > 0 && s.time() * 1000 >= script.timeLimitMillis()) {
+            if (finished.getCount() > 0 && faulted[0] && !hri.releaseAhead()) {
+                // Nobody at a scripted panel will release the brake: end the run now, not at its time limit.
+                timeline.add(Math.round(s.time() * 1000), "time_limit", "Scenario stopped: the robot is braked by a"
+                        + " fault and the scenario releases no brake");
+                es.haltSimulation();
+                finished.countDown();
+            } else if (finished.getCount() > 0 && s.time() * 1000 >= script.timeLimitMillis()) {
                 timedOut[0] = true;
                 timeline.add(Math.round(s.time() * 1000), "time_limit", "Scenario time limit reached; stopping");
                 es.haltSimulation();
@@ -91,7 +103,7 @@ public final class ScenarioRunner {
                 + " with the Policy-Base " + kb.policyDir().getFileName();
         boolean refused = office && (hri.refusal() != null || braked);
         return new ScenarioResult(title, timeline.events(), report, path.points(), world, es.robot(),
-                !timedOut[0] && !(office && braked), refused);
+                !timedOut[0] && !faulted[0] && !(office && braked), refused);
     }
 
     /** The office as the scenario has it: persons it says are absent are absent today. */

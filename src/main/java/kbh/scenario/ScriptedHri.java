@@ -49,6 +49,11 @@ final class ScriptedHri implements StepObserver {
         return refusal;
     }
 
+    /** @return true when a scripted release is still to come (a brake may then be lifted) */
+    boolean releaseAhead() {
+        return pending.stream().anyMatch(a -> a.verb().equals("release"));
+    }
+
     /** @return true when every action was played */
     boolean done() {
         return pending.isEmpty();
@@ -84,8 +89,8 @@ final class ScriptedHri implements StepObserver {
                 long id = parseId(w.get(0), a);
                 CancelResult r = supervisor.cancelAsOperator(id, "the scenario").join();
                 if (r != CancelResult.CANCELLED) {
-                    timeline.add(now, "refused", "Cancel refused (" + a.where() + "): request " + id + " is not"
-                            + " outstanding", id);
+                    timeline.add(now, "refused", "Cancel refused (" + a.where() + "): " + (r == CancelResult.UNKNOWN
+                            ? "there is no request " + id : "request " + id + " is not outstanding"), id);
                 }
             }
             default -> throw new ScenarioFileException(a.where() + ": action '" + a.verb() + "' is not for this setting");
@@ -94,10 +99,24 @@ final class ScriptedHri implements StepObserver {
 
     private void start(ScenarioAction a, long now) {
         if (!atTheDesk.isEmpty()) {
+            List<String> refused = new ArrayList<>();
             for (RequestForm f : atTheDesk) {
-                submit(f, a, now);
+                Ack ack = supervisor.submit(f).join();
+                if (!ack.accepted()) {
+                    String what = "object " + f.id() + " (" + f.item().category() + " for " + f.requestedFor() + ")";
+                    timeline.add(now, "refused", "Refused " + what + ": " + ack.message(), f.id());
+                    refusedAtTheHriPanel.add(what + ": refused (" + ack.message() + ")");
+                    refused.add(what);
+                }
             }
             timeline.add(now, "request", "The secretary requests the delivery of " + atTheDesk.size() + " object(s)");
+            if (!refused.isEmpty()) {
+                // As kbh plan office: a request with an object the Policy-Base refuses is refused as a whole.
+                refusal = "the request holds " + String.join(", ", refused) + ", which the Policy-Base refuses;"
+                        + " the robot did not move";
+                timeline.add(now, "refused", "Request refused before the robot moves: " + refusal);
+                return;
+            }
             ExecutivePlan plan = supervisor.schedule().join();
             if (!plan.valid()) {
                 refusal = plan.refusal();

@@ -38,7 +38,7 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
         this.core = new SupervisorCore(controller, timeline);
         this.planning = new Planning(core, setting, requests);
         this.loop = new ServiceLoop(core, setting, planning);
-        planning.onAbortLeg(loop::abortIfOnlyFor);
+        planning.onAbortLeg(loop::abortIfNobodyLeft);
     }
 
     /** IDLE to IN_SERVICE: starts the four threads. */

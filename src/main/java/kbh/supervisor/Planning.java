@@ -33,7 +33,7 @@ final class Planning implements ServiceCoordinator.Plans {
     private volatile List<Visit> executing = List.of();
     /** Planner thread only: the round under way, where the setting plans rounds. */
     private final Round round = new Round();
-    private volatile java.util.function.LongPredicate abortLeg = id -> false;
+    private volatile java.util.function.BooleanSupplier abortLeg = () -> false;
 
     Planning(SupervisorCore core, Setting setting, RequestManager requests) {
         this.core = core;
@@ -41,8 +41,8 @@ final class Planning implements ServiceCoordinator.Plans {
         this.requests = requests;
     }
 
-    /** Sets what stops the leg under way when a cancel takes out the only request it serves. */
-    void onAbortLeg(java.util.function.LongPredicate abort) {
+    /** Sets what stops the leg under way when a cancel takes out the last request it serves. */
+    void onAbortLeg(java.util.function.BooleanSupplier abort) {
         this.abortLeg = abort;
     }
 
@@ -72,7 +72,19 @@ final class Planning implements ServiceCoordinator.Plans {
     }
 
     CompletableFuture<List<String>> explain() {
-        return core.onPlannerThread(() -> setting.explain(round.isOut() ? roundList() : requests.outstanding()));
+        return core.onPlannerThread(() -> {
+            if (!round.isOut()) {
+                return setting.explain(requests.outstanding());
+            }
+            List<String> lines = new ArrayList<>();
+            int waiting = waiting().size();
+            if (waiting > 0) {
+                // Two plans stand: say which one this is.
+                lines.add("The round under way (" + waiting + " request(s) wait for the next round; schedule plans them):");
+            }
+            lines.addAll(setting.explain(roundList()));
+            return lines;
+        });
     }
 
     CompletableFuture<CancelResult> cancel(long id, String by, boolean checkPolicy) {
@@ -274,7 +286,7 @@ final class Planning implements ServiceCoordinator.Plans {
                     continue; // cancelled while the robot drove
                 }
                 Service s = services.get(t.requestId());
-                TaskResult r = setting.arrived(t, s, requests.get(t.requestId()), how, roundNow);
+                TaskResult r = setting.arrived(t, visit, s, requests.get(t.requestId()), how, roundNow);
                 out.add(apply(r, s, visit));
                 if (r.outcome() == TaskResult.Outcome.ABORT_ROUND) {
                     rescheduleRound(r.reason());
@@ -334,7 +346,7 @@ final class Planning implements ServiceCoordinator.Plans {
         round.withdraw(id);
         core.timeline().add(core.simMillis(), "cancelled", "Request " + id + " cancelled by " + by, id);
         replanNow("cancel");
-        abortLeg.test(id); // the leg under way stops when nobody else is served where the robot is going
+        abortLeg.getAsBoolean(); // the leg under way stops when nobody is served any more where the robot is going
         return CancelResult.CANCELLED;
     }
 }

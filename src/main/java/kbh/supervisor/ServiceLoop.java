@@ -75,12 +75,13 @@ final class ServiceLoop implements TaskExecutor {
     }
 
     /**
-     * Stops the leg under way when it serves no request but this one (a cancel took it out).
+     * Stops the leg under way when none of the requests it serves is outstanding any more (cancels took them
+     * out, one by one or at once).
      *
      * @return true when a leg was stopped
      */
-    synchronized boolean abortIfOnlyFor(long requestId) {
-        if (drivingFor.equals(java.util.Set.of(requestId))) {
+    synchronized boolean abortIfNobodyLeft() {
+        if (!drivingFor.isEmpty() && drivingFor.stream().noneMatch(planning::isOutstanding)) {
             controller.abort();
             return true;
         }
@@ -150,6 +151,7 @@ final class ServiceLoop implements TaskExecutor {
         NavResult r = drive("change location to " + place.label(), place, serving);
         target = null;
         if (r == null || r.outcome() == NavOutcome.ABORTED) {
+            activity = "stopped on the way to " + place.label() + ": the leg was called off";
             return new TaskOutcome(false, true, "called off on the way to " + visit.place());
         }
         if (r.arrived()) {

@@ -8,6 +8,7 @@ import kbh.service.Service;
 import kbh.service.TaskOutcome;
 import kbh.service.TaskRef;
 import kbh.service.TaskResult;
+import kbh.service.Visit;
 import kbh.world.Place;
 
 /**
@@ -76,9 +77,10 @@ public interface Setting {
     /**
      * Decides what became of one task of a visit: the execution-time policies (hand-over, failure actions).
      *
+     * @param visit the visit the robot made (its place is where the robot is)
      * @param round the requests of the round under way, for the policies that look at the whole round
      */
-    TaskResult arrived(TaskRef task, Service s, Request r, TaskOutcome how, List<Request> round);
+    TaskResult arrived(TaskRef task, Visit visit, Service s, Request r, TaskOutcome how, List<Request> round);
 
     // ---- words
 

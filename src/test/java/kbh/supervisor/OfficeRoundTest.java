@@ -73,6 +73,34 @@ class OfficeRoundTest {
     }
 
     @Test
+    void cancellingEveryObjectOfTheVisitUnderWayStopsThatLeg() {
+        Ack fax = object("Fax", "lee", true, false);
+        Ack mail = object("Mail", "lee", true, false);
+        Ack notes = object("Notes", "ali", false, true);
+        assertNull(es.startService().join());
+        SimSteps.within(controller, 20_000, "on the way to lee, both of lee's objects are withdrawn", () -> {
+            if (es.robot().v() < 0.3) {
+                return false;
+            }
+            assertEquals(CancelResult.CANCELLED, es.cancel(fax.requestId(), "secretary").join());
+            assertEquals(CancelResult.CANCELLED, es.cancel(mail.requestId(), "secretary").join());
+            return true;
+        });
+        assertEquals(List.of("8406"), es.visitsAhead().stream().map(v -> v.place()).toList());
+        SimSteps.within(controller, 200_000, "the round ends", () -> es.roundRequests().isEmpty());
+        List<String> arrived = new ArrayList<>();
+        for (Timeline.Event e : timeline.events()) {
+            if (e.kind().equals("arrived")) {
+                arrived.add(e.text());
+            }
+        }
+        assertEquals(1, arrived.size(), arrived.toString());
+        assertTrue(arrived.get(0).startsWith("Arrived at Room 8406"), "the robot did not finish the leg to lee: " + arrived);
+        assertEquals(RequestManager.Status.COMPLETED, es.requests().all().get(2).status());
+        assertEquals(notes.requestId(), es.requests().all().get(2).request().id());
+    }
+
+    @Test
     void brakeHaltsTheRoundAndReleaseResumesIt() {
         Ack a = object("Mail", "kim", false, true);
         assertEquals(1, a.requestId());

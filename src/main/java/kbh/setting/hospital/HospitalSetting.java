@@ -192,10 +192,11 @@ public final class HospitalSetting implements Setting {
     }
 
     @Override
-    public TaskResult arrived(TaskRef task, Service s, Request r, TaskOutcome how, List<Request> round) {
+    public TaskResult arrived(TaskRef task, Visit visit, Service s, Request r, TaskOutcome how, List<Request> round) {
         ChangeLocation t = s.tasks().get(task.task());
         if (how.arrived()) {
-            return TaskResult.of(task, TaskResult.Outcome.DONE, new TaskResult.Event("task", "At " + t.place() + ": "
+            // Where the robot is: the place of the location id service_plan/1 gave, which the visit went to.
+            return TaskResult.of(task, TaskResult.Outcome.DONE, new TaskResult.Event("task", "At " + visit.place() + ": "
                     + t.purpose()), null);
         }
         return TaskResult.of(task, TaskResult.Outcome.FAILED, null, how.detail());

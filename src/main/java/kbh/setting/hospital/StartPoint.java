@@ -14,6 +14,8 @@ import kbh.world.WorldModel;
 final class StartPoint {
     /** How far the robot's start pose may lie from the named location to count as "in front of" it, metres. */
     static final double IN_FRONT_OF = 8.0;
+    /** How far it may lie to the side of the place's facing line (a door's half width or so), metres. */
+    static final double BESIDE = 1.5;
 
     private StartPoint() {
     }
@@ -29,7 +31,11 @@ final class StartPoint {
                     + ") is not a place of the world " + world.source().getFileName());
         }
         RobotStart robot = world.robot();
-        if (Math.hypot(robot.x() - named.x(), robot.y() - named.y()) > IN_FRONT_OF) {
+        double dx = robot.x() - named.x();
+        double dy = robot.y() - named.y();
+        // In front of a room: near it and on the line it faces, not merely near (the next door is 6.7 m away).
+        double aside = Math.abs(Math.cos(named.yaw()) * dy - Math.sin(named.yaw()) * dx);
+        if (Math.hypot(dx, dy) > IN_FRONT_OF || aside > BESIDE) {
             return named;
         }
         return new Place(named.name(), named.id(), "in front of " + named.label(), robot.x(), robot.y(), robot.yaw());

@@ -177,8 +177,9 @@ public final class OfficeSetting implements Setting {
                 order.add(id);
             }
             if (world.findPlace(String.valueOf(v.room())).isEmpty()) {
-                return new ExecutivePlan(ids, List.of(), "the plan needs room '" + v.room() + "', which the world "
-                        + world.source().getFileName() + " does not have; the robot did not move", "refused");
+                String why = "the plan needs room '" + v.room() + "', which the world " + world.source().getFileName()
+                        + " does not have; the robot did not move";
+                return new ExecutivePlan(ids, List.of(), why, "refused: " + why);
             }
             visits.add(new Visit(String.valueOf(v.room()), tasks, false));
         }
@@ -205,7 +206,7 @@ public final class OfficeSetting implements Setting {
     }
 
     @Override
-    public TaskResult arrived(TaskRef task, Service s, Request r, TaskOutcome how, List<Request> round) {
+    public TaskResult arrived(TaskRef task, Visit visit, Service s, Request r, TaskOutcome how, List<Request> round) {
         planner.setObjects(edb(round.isEmpty() ? List.of(r) : round));
         String kind = planner.objectKind(r.id());
         String what = "object " + r.id() + " (" + r.item().category() + ", " + kind + ")";

@@ -13,6 +13,7 @@ import kbh.planner.hospital.HospitalPlanner;
 import kbh.service.DeliverObject;
 import kbh.service.Service;
 import kbh.supervisor.Request;
+import kbh.supervisor.RequestForm;
 import kbh.testing.PolicyBaseCopy;
 import kbh.util.KbhHome;
 import kbh.world.WorldModel;
@@ -42,6 +43,16 @@ class HospitalSettingTest {
         assertEquals("take the blood sample from n01", blood.tasks().get(0).purpose());
         assertEquals("diagnosticLab", blood.tasks().get(1).place());
 
+        // The Policy-Base refuses both at intake (invalid_request/2), so plan, scenario and console agree.
+        HospitalSetting.Intake sing = setting.intake(new RequestForm("n01", "sing", "p02", "femaleWard", "maleWard"), 5,
+                List.of());
+        assertEquals("the Task-Procedure Base has no task procedure for sing nor for a service it is-a (add a"
+                + " task_procedure/7 clause, or an is_a/2 parent, in task_procedure_base.P)", sing.refusal());
+        HospitalSetting.Intake tour = setting.intake(new RequestForm("n01", "tour", "p02", "femaleWard", "maleWard"), 6,
+                List.of());
+        assertEquals("the task procedure of tour has 3 task(s), but service_plan/1 plans two locations (From, To)"
+                + " per request", tour.refusal());
+        // Were a Policy-Base not to say so, the setting still would not run them.
         PolicyException none = assertThrows(PolicyException.class,
                 () -> setting.service(new Request(2, "sing", "n01", "p02", "femaleWard", "maleWard", null)));
         assertTrue(none.getMessage().contains("no task procedure for sing"), none.getMessage());
