@@ -9,6 +9,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Properties;
 import java.util.concurrent.Callable;
+import kbh.planner.PolicyBaseCheck;
 import kbh.planner.PrologDiagnostics;
 import kbh.planner.PrologEngine;
 import picocli.CommandLine.Command;

@@ -32,4 +32,15 @@ class DoctorCommandTest {
         assertEquals(3, r.code(), r.out());
         assertTrue(r.out().contains("lacks 17 predicates (delivery_execution_policy:delivery_visits/1"), r.out());
     }
+
+    @Test
+    void namesAServiceTheTaskProcedureBaseCannotRun(@org.junit.jupiter.api.io.TempDir java.nio.file.Path dir)
+            throws java.io.IOException {
+        java.nio.file.Path kb = kbh.testing.PolicyBaseCopy.of("hospital", dir);
+        java.nio.file.Path tpb = kb.resolve("task_procedure_base.P");
+        java.nio.file.Files.writeString(tpb, java.nio.file.Files.readString(tpb) + "\nservice(cleanRoom).\n");
+        CliRunner r = CliRunner.run("doctor", "--kb", kb.toString());
+        assertEquals(3, r.code(), r.out());
+        assertTrue(r.out().contains("the Task-Procedure Base has no task procedure for cleanRoom"), r.out());
+    }
 }

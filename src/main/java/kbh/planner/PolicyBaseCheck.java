@@ -1,4 +1,4 @@
-package kbh.cli;
+package kbh.planner;
 
 import kbh.util.KbhHome;
 import java.io.IOException;
@@ -7,13 +7,12 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.concurrent.TimeUnit;
-import kbh.planner.PolicyContract;
 
 /**
  * Loads a Policy-Base in a separate {@code swipl} process, so that {@code kbh doctor}
  * can check several of them (their modules share names; one process holds one set).
  */
-final class PolicyBaseCheck {
+public final class PolicyBaseCheck {
     private PolicyBaseCheck() {
     }
 
@@ -21,7 +20,7 @@ final class PolicyBaseCheck {
      * @return a line saying the folder loads cleanly
      * @throws IllegalStateException with the first load error (file and line)
      */
-    static String run(Path dir) throws IOException, InterruptedException {
+    public static String run(Path dir) throws IOException, InterruptedException {
         Path abs = dir.toAbsolutePath().normalize();
         if (!Files.isDirectory(abs)) {
             throw new IllegalStateException("policy folder not found: " + abs);
@@ -50,6 +49,12 @@ final class PolicyBaseCheck {
         if (!missing.isEmpty()) {
             throw new IllegalStateException("loads, but lacks " + PolicyContract.describe(missing) + ", which KBH calls");
         }
+        List<String> unrunnable = servicesWithoutProcedure(loader, abs);
+        if (!unrunnable.isEmpty()) {
+            throw new IllegalStateException("loads, but the Task-Procedure Base has no task procedure for "
+                    + String.join(", ", unrunnable) + " (service/1 names it; add a task_procedure/7 clause or an is_a/2"
+                    + " parent in task_procedure_base.P)");
+        }
         long files;
         try (var s = Files.list(abs)) {
             files = s.filter(f -> f.toString().endsWith(".P")).count();
@@ -62,6 +67,18 @@ final class PolicyBaseCheck {
         String goal = "use_module('" + quote(loader.toString()) + "'), kbh_load_policy_dir('" + quote(dir.toString())
                 + "', _), forall(member(PI, [" + String.join(",", required) + "]), (current_predicate(PI) -> true"
                 + " ; format('~w~n', [PI]))), halt";
+        Process p = new ProcessBuilder("swipl", "-q", "-g", goal, "-t", "halt(1)").redirectErrorStream(true).start();
+        String out = new String(p.getInputStream().readAllBytes(), StandardCharsets.UTF_8).strip();
+        p.waitFor(60, TimeUnit.SECONDS);
+        return out.isEmpty() ? List.of() : List.of(out.split("\n"));
+    }
+
+    /** @return the services of task_procedure_base:service/1 whose is-a chain has no task procedure */
+    private static List<String> servicesWithoutProcedure(Path loader, Path dir) throws IOException, InterruptedException {
+        String goal = "use_module('" + quote(loader.toString()) + "'), kbh_load_policy_dir('" + quote(dir.toString())
+                + "', _), ( current_predicate(task_procedure_base:service_tasks/6) -> forall(task_procedure_base:service(S),"
+                + " ( catch(task_procedure_base:service_tasks(S, by, for, from, to, _), error(existence_error("
+                + "task_procedure, _), _), (format('~w~n', [S]), fail)) -> true ; true )) ; true ), halt";
         Process p = new ProcessBuilder("swipl", "-q", "-g", goal, "-t", "halt(1)").redirectErrorStream(true).start();
         String out = new String(p.getInputStream().readAllBytes(), StandardCharsets.UTF_8).strip();
         p.waitFor(60, TimeUnit.SECONDS);
