@@ -210,6 +210,11 @@ public final class OfficeSetting implements Setting {
         planner.setObjects(edb(round.isEmpty() ? List.of(r) : round));
         String kind = planner.objectKind(r.id());
         String what = "object " + r.id() + " (" + r.item().category() + ", " + kind + ")";
+        if (how.arrived() && !s.isHandOver(task.task())) {
+            ChangeLocation t = s.tasks().get(task.task());
+            return TaskResult.of(task, TaskResult.Outcome.DONE, new TaskResult.Event("task", "At " + visit.place() + ": "
+                    + t.purpose()), null);
+        }
         if (how.arrived() && planner.canReceive(r.requestedFor())) {
             return TaskResult.of(task, TaskResult.Outcome.DONE, new TaskResult.Event("delivered", "Delivered " + what
                     + " to " + r.requestedFor() + (task.attempt() > 1 ? " on attempt " + task.attempt() : "")), null);
