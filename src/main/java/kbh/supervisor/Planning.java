@@ -270,8 +270,7 @@ final class Planning implements ServiceCoordinator.Plans {
             core.timeline().add(core.simMillis(), "task", "At " + setting.startPoint().name() + ": "
                     + String.join("; ", done));
         }
-        inForce = setting.plan(waiting(), services::get);
-        publish();
+        replanNow("start"); // what waits now is what was entered after the round was planned: nothing, so far
         return null;
     }
 
@@ -279,8 +278,8 @@ final class Planning implements ServiceCoordinator.Plans {
         List<TaskResult> out = new ArrayList<>();
         try {
             List<Request> roundNow = roundList();
-            round.visited(visit);
-            for (int i = 0; i < visit.tasks().size(); i++) {
+            boolean aborted = false;
+            for (int i = 0; i < visit.tasks().size() && !aborted; i++) {
                 TaskRef t = visit.tasks().get(i);
                 if (!requests.isOutstanding(t.requestId())) {
                     continue; // cancelled while the robot drove
@@ -288,10 +287,12 @@ final class Planning implements ServiceCoordinator.Plans {
                 Service s = services.get(t.requestId());
                 TaskResult r = setting.arrived(t, visit, s, requests.get(t.requestId()), how, roundNow);
                 out.add(apply(r, s, visit));
-                if (r.outcome() == TaskResult.Outcome.ABORT_ROUND) {
-                    rescheduleRound(r.reason());
-                    break;
-                }
+                aborted = r.outcome() == TaskResult.Outcome.ABORT_ROUND;
+            }
+            // Only now does the visit leave the round: had a policy failed above, it would be made again.
+            round.visited(visit);
+            if (aborted) {
+                rescheduleRound(out.get(out.size() - 1).reason());
             }
         } catch (PlannerTimeoutException | PolicyException e) {
             // The tasks stay undone and in the plan: after a release the robot tries them again.
