@@ -74,10 +74,13 @@ public abstract class SupervisorConsole extends Console {
         }
     }
 
+    /**
+     * A hospital form equal to an outstanding request (the same service for the same patient between the same
+     * places). Two objects alike are two objects: the office's forms are never the same.
+     */
     private static boolean same(Request q, RequestForm f) {
-        return q.service().equals(f.service()) && q.requestedBy().equals(f.requestedBy())
-                && q.requestedFor().equals(f.requestedFor()) && (f.item() == null ? q.from().equals(f.from())
-                && q.to().equals(f.to()) : f.item().equals(q.item()));
+        return f.item() == null && q.service().equals(f.service()) && q.requestedBy().equals(f.requestedBy())
+                && q.requestedFor().equals(f.requestedFor()) && q.from().equals(f.from()) && q.to().equals(f.to());
     }
 
     @Override

@@ -54,11 +54,6 @@ public final class TaskProcedureBase {
         return out;
     }
 
-    /** @return the user categories a request of this service may be for (may_be_for/2) */
-    public List<String> mayBeFor(String service) {
-        return Terms.strings(kb.once("findall(C, task_procedure_base:may_be_for(?, C), L0), sort(L0, L)",
-                Terms.atom(service)).get("L"));
-    }
 
     /** @return how the robot re-plans: "task_boundary" (hospital) or "round" (office) */
     public String replanning() {

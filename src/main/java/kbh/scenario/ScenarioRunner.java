@@ -85,9 +85,17 @@ public final class ScenarioRunner {
             }
         });
         es.activate();
-        // The simulated time limit ends every run; this wall-clock guard only catches a hung thread.
-        if (!finished.await(30, TimeUnit.MINUTES)) {
-            timeline.add(Math.round(sim.time() * 1000), "time_limit", "Wall-clock guard of 30 min reached");
+        // The simulated time limit ends every run; the wall clock only catches a robot thread that died or hung.
+        long guard = System.nanoTime() + TimeUnit.MINUTES.toNanos(30);
+        while (!finished.await(100, TimeUnit.MILLISECONDS)) {
+            if (!es.robotControllerRunning()) {
+                faulted[0] = true; // its fault is on the timeline already
+                break;
+            }
+            if (System.nanoTime() > guard) {
+                timeline.add(Math.round(sim.time() * 1000), "time_limit", "Wall-clock guard of 30 min reached");
+                break;
+            }
         }
         boolean braked = es.state() == SupervisorState.BRAKED;
         es.shutdown();

@@ -114,7 +114,7 @@ final class ScriptedHri implements StepObserver {
                 // As kbh plan office: a request with an object the Policy-Base refuses is refused as a whole.
                 refusal = "the request holds " + String.join(", ", refused) + ", which the Policy-Base refuses;"
                         + " the robot did not move";
-                timeline.add(now, "refused", "Request refused before the robot moves: " + refusal);
+                timeline.add(now, "refused", ExecutiveSupervisor.REFUSED_BEFORE_MOVING + refusal);
                 return;
             }
             ExecutivePlan plan = supervisor.schedule().join();

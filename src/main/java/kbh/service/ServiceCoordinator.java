@@ -108,13 +108,6 @@ public final class ServiceCoordinator {
         return interruptions.get(requestId);
     }
 
-    /** Forgets the service under way when its request was cancelled. */
-    public void forget(long requestId) {
-        Service s = current;
-        if (s != null && s.requestId() == requestId) {
-            current = null;
-        }
-    }
 
     private void record(TaskResult r) {
         long id = r.ref().requestId();

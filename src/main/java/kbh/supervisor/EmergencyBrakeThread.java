@@ -57,16 +57,14 @@ final class EmergencyBrakeThread extends InboxThread<EmergencyBrakeThread.Comman
     protected void handle(Command c) {
         if (c.brake()) {
             behaviors.emergencyStop();
-            boolean moved = states.state() == SupervisorState.IN_SERVICE;
+            boolean moved = states.brakeIfInService();
             if (moved) {
-                states.brake();
                 timeline.add(simMillis.getAsLong(), "braked", "Emergency brake: " + c.reason());
             }
             c.done().complete(moved);
         } else {
-            boolean moved = states.state() == SupervisorState.BRAKED;
+            boolean moved = states.resumeIfBraked();
             if (moved) {
-                states.resume();
                 behaviors.release();
                 timeline.add(simMillis.getAsLong(), "released", "Brake released: " + c.reason());
             }

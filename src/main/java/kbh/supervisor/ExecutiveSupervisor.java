@@ -22,6 +22,9 @@ import kbh.world.Place;
  * thread that owns it and returns a future, or reads an immutable snapshot.
  */
 public final class ExecutiveSupervisor implements EmergencyBrake {
+    /** How the timeline says that a plan the Policy-Base refuses keeps the robot where it is. */
+    public static final String REFUSED_BEFORE_MOVING = "Request refused before the robot moves: ";
+
     private final Setting setting;
     private final SupervisorCore core;
     private final RequestManager requests = new RequestManager();
@@ -78,23 +81,12 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
 
     /** Schedule Service: plans the requests that wait and records the plan on the timeline. */
     public CompletableFuture<ExecutivePlan> schedule() {
-        return record(planning.replan("schedule"), "Service plan generated: ");
+        return planning.schedule(false);
     }
 
     /** Reschedule Service: plans the outstanding requests again and records the plan. */
     public CompletableFuture<ExecutivePlan> reschedule() {
-        return record(planning.replan("reschedule"), "Service rescheduled: ");
-    }
-
-    private CompletableFuture<ExecutivePlan> record(CompletableFuture<ExecutivePlan> plan, String prefix) {
-        return plan.thenApply(p -> {
-            if (p.valid()) {
-                timeline().add(simMillis(), "plan", prefix + p.summary());
-            } else {
-                timeline().add(simMillis(), "refused", "Request refused before the robot moves: " + p.refusal());
-            }
-            return p;
-        });
+        return planning.schedule(true);
     }
 
     /**
@@ -107,11 +99,15 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
         if (setting.plansRounds()) {
             return planning.startRound();
         }
-        if (!core.serviceStarted()) {
-            core.startService();
+        if (core.startService()) {
             timeline().add(simMillis(), "start", "Start Service: the robot begins the service loop");
         }
         return CompletableFuture.completedFuture(null);
+    }
+
+    /** @return true while the robot controller thread steps the world; false once it ended (shut down, or died) */
+    public boolean robotControllerRunning() {
+        return core.controllerRunning();
     }
 
     /** @return true once the robot runs its service loop (in a setting of rounds: from activation) */
@@ -122,6 +118,11 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
     /** @return true when the setting plans rounds (the office) */
     public boolean plansRounds() {
         return setting.plansRounds();
+    }
+
+    /** @return true from the start of a round until the robot is back at its start point (the office) */
+    public boolean roundUnderWay() {
+        return planning.roundAway();
     }
 
     /** @return the requests out on the round under way (none where the setting does not plan rounds) */
@@ -143,7 +144,8 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
 
     /**
      * A user withdraws a request, if the Policy-Base's cancellation policy lets them: it leaves the plan
-     * wherever it stands (waiting, out on a round, or being served: the robot stops that leg).
+     * wherever it stands (waiting, out on a round, or being served); the leg under way stops when it serves
+     * nobody else.
      */
     public CompletableFuture<CancelResult> cancel(long requestId, String userId) {
         return planning.cancel(requestId, userId, true);

@@ -30,7 +30,8 @@ final class PlannerThread extends InboxThread<PlannerThread.Job> {
     protected void handle(Job job) {
         try {
             job.done().complete(job.work().get());
-        } catch (RuntimeException e) {
+        } catch (RuntimeException | Error e) {
+            // Even an Error (a stack overflow deep in a policy) answers the caller: nobody waits for ever.
             job.done().completeExceptionally(e);
         }
     }

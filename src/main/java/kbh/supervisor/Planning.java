@@ -23,6 +23,12 @@ import kbh.service.Visit;
  * never sees a half-made plan and the KB Planner is entered from one thread.
  */
 final class Planning implements ServiceCoordinator.Plans {
+    private static final String GENERATED = "Service plan generated: ";
+    private static final String RESCHEDULED = "Service rescheduled: ";
+    private static final String REFUSED_BEFORE_MOVING = ExecutiveSupervisor.REFUSED_BEFORE_MOVING;
+    /** The plan last shown on the timeline (planner thread): a round that sets off on another one shows it. */
+    private String lastShown;
+
     private final SupervisorCore core;
     private final Setting setting;
     private final RequestManager requests;
@@ -31,6 +37,8 @@ final class Planning implements ServiceCoordinator.Plans {
     private volatile ExecutivePlan inForce = ExecutivePlan.EMPTY;
     /** What the robot works through: the round's remaining visits, or the visits of the plan in force. */
     private volatile List<Visit> executing = List.of();
+    /** Whether a round is away from the start point (published with the visits). */
+    private volatile boolean roundAway;
     /** Planner thread only: the round under way, where the setting plans rounds. */
     private final Round round = new Round();
     private volatile java.util.function.BooleanSupplier abortLeg = () -> false;
@@ -64,16 +72,30 @@ final class Planning implements ServiceCoordinator.Plans {
         return core.onPlannerThread(() -> accept(form));
     }
 
-    CompletableFuture<ExecutivePlan> replan(String why) {
+    /**
+     * Schedule or Reschedule Service: plans what waits and shows the plan on the timeline, on the planner thread,
+     * so the line stands in order with the planner's other events.
+     */
+    CompletableFuture<ExecutivePlan> schedule(boolean again) {
         return core.onPlannerThread(() -> {
-            replanNow(why);
+            replanNow(again ? "reschedule" : "schedule");
+            show(inForce, again ? RESCHEDULED : GENERATED);
             return inForce;
         });
     }
 
+    private void show(ExecutivePlan p, String prefix) {
+        if (p.valid()) {
+            core.timeline().add(core.simMillis(), "plan", prefix + p.summary());
+        } else {
+            core.timeline().add(core.simMillis(), "refused", REFUSED_BEFORE_MOVING + p.refusal());
+        }
+        lastShown = p.summary();
+    }
+
     CompletableFuture<List<String>> explain() {
         return core.onPlannerThread(() -> {
-            if (!round.isOut()) {
+            if (round.requests().isEmpty()) {
                 return setting.explain(requests.outstanding());
             }
             List<String> lines = new ArrayList<>();
@@ -98,6 +120,30 @@ final class Planning implements ServiceCoordinator.Plans {
      */
     CompletableFuture<String> startRound() {
         return core.onPlannerThread(this::startRoundNow);
+    }
+
+    /** @return true while a round is away from the start point (a snapshot; any thread) */
+    boolean roundAway() {
+        return roundAway;
+    }
+
+    /**
+     * Ends a round that is away with nothing left to do while the robot stands at its start (every request was
+     * withdrawn before it set off). Decided on the planner thread, so a round just started is not ended.
+     */
+    void endRoundIfNothingLeft() {
+        core.onPlannerThread(() -> {
+            if (round.isAway() && executing.isEmpty()) {
+                round.end();
+                publish();
+            }
+            return null;
+        }).exceptionally(e -> null).join();
+    }
+
+    /** Waits until the planner thread has done what was posted before (a cancel's re-planning, say). */
+    void settle() {
+        core.onPlannerThread(() -> null).exceptionally(e -> null).join();
     }
 
     /** Called when the robot is back at its start: the round is over. @return {done, re-scheduled} */
@@ -173,14 +219,20 @@ final class Planning implements ServiceCoordinator.Plans {
             }
             Request r = in.request();
             services.put(id, setting.service(r));
+            // Planned before it is accepted: a request the planner cannot plan is refused, the plan in force stays.
+            List<Request> trial = waiting();
+            trial.add(r);
+            ExecutivePlan plan = setting.plan(trial, services::get);
             requests.accept(r);
             String text = setting.receivedText(r);
             if (text != null) {
                 core.timeline().add(core.simMillis(), "request", text, id);
             }
-            replanNow("request " + id);
+            inForce = plan;
+            publish();
             if (core.serviceStarted() && !setting.plansRounds()) {
-                core.timeline().add(core.simMillis(), "plan", "Service rescheduled: " + inForce.summary(), id);
+                core.timeline().add(core.simMillis(), "plan", RESCHEDULED + inForce.summary(), id);
+                lastShown = inForce.summary();
             }
             return new Ack(true, id, "request " + id + " accepted", inForce);
         } catch (PlannerTimeoutException | PolicyException e) {
@@ -216,8 +268,25 @@ final class Planning implements ServiceCoordinator.Plans {
         return failed;
     }
 
+    /**
+     * Publishes what the robot works through: the visits of the round or of the plan in force, less the tasks
+     * of requests that ended and the tasks already done (a plan kept after a failed re-planning is stale).
+     */
     private void publish() {
-        executing = setting.plansRounds() ? round.visits() : inForce.visits();
+        List<Visit> out = new ArrayList<>();
+        for (Visit v : setting.plansRounds() ? round.visits() : inForce.visits()) {
+            List<TaskRef> left = v.tasks().stream().filter(this::toDo).toList();
+            if (!left.isEmpty()) {
+                out.add(left.size() == v.tasks().size() ? v : new Visit(v.place(), left, v.again()));
+            }
+        }
+        executing = List.copyOf(out);
+        roundAway = round.isAway();
+    }
+
+    private boolean toDo(TaskRef t) {
+        Service s = services.get(t.requestId());
+        return requests.isOutstanding(t.requestId()) && s != null && t.task() >= s.tasksDone();
     }
 
     private List<Request> waiting() {
@@ -239,7 +308,7 @@ final class Planning implements ServiceCoordinator.Plans {
     }
 
     private String startRoundNow() {
-        if (round.isOut()) {
+        if (round.isAway()) {
             return "the robot is out on a round; the office robot plans at its start point";
         }
         String failed = replanNow("start");
@@ -250,9 +319,11 @@ final class Planning implements ServiceCoordinator.Plans {
             return "nothing waits to be served";
         }
         if (!inForce.valid()) {
-            core.timeline().add(core.simMillis(), "refused", "Request refused before the robot moves: "
-                    + inForce.refusal());
+            show(inForce, GENERATED);
             return inForce.refusal();
+        }
+        if (!inForce.summary().equals(lastShown)) {
+            show(inForce, GENERATED); // the requests changed since the last schedule: the route driven is shown
         }
         round.begin(inForce.order(), inForce.visits());
         core.timeline().add(core.simMillis(), "start", "Start Service: the robot sets off with "
@@ -281,8 +352,8 @@ final class Planning implements ServiceCoordinator.Plans {
             boolean aborted = false;
             for (int i = 0; i < visit.tasks().size() && !aborted; i++) {
                 TaskRef t = visit.tasks().get(i);
-                if (!requests.isOutstanding(t.requestId())) {
-                    continue; // cancelled while the robot drove
+                if (!toDo(t)) {
+                    continue; // cancelled while the robot drove, or done already (a stale plan)
                 }
                 Service s = services.get(t.requestId());
                 TaskResult r = setting.arrived(t, visit, s, requests.get(t.requestId()), how, roundNow);
@@ -317,7 +388,12 @@ final class Planning implements ServiceCoordinator.Plans {
                 }
             }
             case FAILED -> requests.fail(id, r.reason());
-            case RETRY_LATER -> round.retryLater(visit, r.ref());
+            case RETRY_LATER -> {
+                if (!round.retryLater(visit, r.ref())) {
+                    requests.fail(id, r.reason() + " (given up after " + Round.MAX_ATTEMPTS + " attempts, though"
+                            + " failure_action/3 asked for another)");
+                }
+            }
             case ABORT_ROUND -> {
                 // Every request of the round goes back to wait, this one included (rescheduleRound).
             }

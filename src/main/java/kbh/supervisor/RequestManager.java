@@ -9,7 +9,8 @@ import java.util.Map;
  * The Executive Supervisor's service request manager: every request it
  * accepted, and what became of it. A request is outstanding until it is
  * completed, failed with a reason, or cancelled; outstanding requests are
- * exactly the dynamic EDB the planner plans. Thread-safe.
+ * exactly the dynamic EDB the planner plans. Thread-safe: anyone reads it, only
+ * the supervisor's planner thread writes it (the writers are package-private).
  */
 public final class RequestManager {
     /** What became of a request. */
@@ -28,7 +29,7 @@ public final class RequestManager {
     }
 
     /** Records an accepted request as outstanding. */
-    public synchronized void accept(Request r) {
+    synchronized void accept(Request r) {
         if (entries.containsKey(r.id())) {
             throw new IllegalArgumentException("request " + r.id() + " was already accepted");
         }
@@ -37,13 +38,13 @@ public final class RequestManager {
     }
 
     /** Records a request the policies refused, so it is reported and never planned. */
-    public synchronized void refuse(Request r, String reason) {
+    synchronized void refuse(Request r, String reason) {
         entries.put(r.id(), new Entry(r, Status.REFUSED, reason));
         nextId = Math.max(nextId, r.id() + 1);
     }
 
     /** Notes on an outstanding request what happened to it (re-scheduled for the next round, and why). */
-    public synchronized void note(long id, String reason) {
+    synchronized void note(long id, String reason) {
         Entry e = entries.get(id);
         if (e != null && e.status() == Status.OUTSTANDING) {
             entries.put(id, new Entry(e.request(), Status.OUTSTANDING, reason));
@@ -51,12 +52,12 @@ public final class RequestManager {
     }
 
     /** Marks an outstanding request completed. */
-    public synchronized void complete(long id, String note) {
+    synchronized void complete(long id, String note) {
         end(id, Status.COMPLETED, note);
     }
 
     /** Marks an outstanding request failed, with the reason reported to people. */
-    public synchronized void fail(long id, String reason) {
+    synchronized void fail(long id, String reason) {
         end(id, Status.FAILED, reason);
     }
 
@@ -65,7 +66,7 @@ public final class RequestManager {
      *
      * @return false when it was not outstanding
      */
-    public synchronized boolean cancel(long id, String by) {
+    synchronized boolean cancel(long id, String by) {
         Entry e = entries.get(id);
         if (e == null || e.status() != Status.OUTSTANDING) {
             return false;

@@ -1,8 +1,6 @@
 package kbh.supervisor;
 
-import java.util.ArrayDeque;
 import java.util.ArrayList;
-import java.util.Deque;
 import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Set;
@@ -10,20 +8,22 @@ import kbh.service.TaskRef;
 import kbh.service.Visit;
 
 /**
- * A round under way, where the setting plans rounds (the office, section
- * 5.2): the requests that went out together, the visits left, and what the
- * round achieved, for the report at the start point. Owned by the planner
- * thread; nobody else touches it.
+ * A round, where the setting plans rounds (the office, section 5.2): the
+ * requests that went out together, the visits left, and what the round
+ * achieved, for the report at the start point. The round is away from its
+ * start until the robot is back there, even when nothing is left to serve.
+ * Owned by the planner thread; nobody else touches it.
  */
 final class Round {
-    private final Deque<Visit> visits = new ArrayDeque<>();
+    private final List<Visit> visits = new ArrayList<>();
     private final Set<Long> requests = new LinkedHashSet<>();
+    private boolean away;
     private int done;
     private int rescheduled;
 
-    /** @return true while requests are out on the round */
-    boolean isOut() {
-        return !requests.isEmpty();
+    /** @return true from the start of a round until the robot is back at its start point */
+    boolean isAway() {
+        return away;
     }
 
     /** @return the requests out on the round, in plan order */
@@ -31,27 +31,41 @@ final class Round {
         return requests;
     }
 
-    /** @return the visits left, in order */
+    /** @return the visits left, in order (some may serve only requests that ended meanwhile) */
     List<Visit> visits() {
         return List.copyOf(visits);
     }
 
     /** The round sets off with these requests and visits. */
     void begin(List<Long> order, List<Visit> planned) {
+        away = true;
         requests.addAll(order);
         visits.addAll(planned);
     }
 
-    /** The robot made this visit: it leaves the round. */
-    void visited(Visit v) {
-        if (v.equals(visits.peekFirst())) {
-            visits.pollFirst();
+    /** The robot made this visit (or a copy of it that left out ended requests): it leaves the round. */
+    void visited(Visit made) {
+        for (int i = 0; i < visits.size(); i++) {
+            if (visits.get(i).tasks().stream().anyMatch(made.tasks()::contains)) {
+                visits.remove(i);
+                return;
+            }
         }
     }
 
-    /** retry_after_remaining: the task is tried once more after the visits left. */
-    void retryLater(Visit v, TaskRef t) {
-        visits.addLast(new Visit(v.place(), List.of(new TaskRef(t.requestId(), t.task(), t.attempt() + 1)), true));
+    /** Attempts of one task after which KBH gives up whatever failure_action/3 says: a policy must not loop. */
+    static final int MAX_ATTEMPTS = 10;
+
+    /**
+     * retry_after_remaining: the task is tried once more after the visits left.
+     *
+     * @return false when it was tried {@link #MAX_ATTEMPTS} times already: it is given up
+     */
+    boolean retryLater(Visit v, TaskRef t) {
+        if (t.attempt() >= MAX_ATTEMPTS) {
+            return false;
+        }
+        return visits.add(new Visit(v.place(), List.of(new TaskRef(t.requestId(), t.task(), t.attempt() + 1)), true));
     }
 
     /** A request of the round was completed. */
@@ -60,36 +74,23 @@ final class Round {
     }
 
     /**
-     * abort_and_return, or a shut-down: what is left waits for the next round, and its record says why.
-     *
-     * @return the requests called back
+     * abort_and_return, or a shut-down: what is left waits for the next round, and its record says why. The
+     * robot still has to come back before another round can start.
      */
-    int callOff(RequestManager records, String why) {
-        int n = 0;
+    void callOff(RequestManager records, String why) {
         for (long id : requests) {
             if (records.isOutstanding(id)) {
                 records.note(id, "re-scheduled for the next round (" + why + ")");
-                n++;
+                rescheduled++;
             }
         }
-        rescheduled += n;
         requests.clear();
         visits.clear();
-        return n;
     }
 
-    /** A cancelled request leaves the round, and every visit of it. */
+    /** A cancelled request leaves the round; its tasks are skipped where they stand in a visit. */
     void withdraw(long id) {
         requests.remove(id);
-        List<Visit> left = new ArrayList<>();
-        for (Visit v : visits) {
-            List<TaskRef> keep = v.tasks().stream().filter(t -> t.requestId() != id).toList();
-            if (!keep.isEmpty()) {
-                left.add(new Visit(v.place(), keep, v.again()));
-            }
-        }
-        visits.clear();
-        visits.addAll(left);
     }
 
     /** The robot is back at its start: the round is over. @return {completed, re-scheduled} */
@@ -97,6 +98,7 @@ final class Round {
         int[] counts = {done, rescheduled};
         done = 0;
         rescheduled = 0;
+        away = false;
         requests.clear();
         visits.clear();
         return counts;

@@ -16,7 +16,8 @@ import kbh.world.WorldModel;
  * What the robot controller thread runs in every setting: the Service
  * Coordinator's loop visit by visit, each change of location through the
  * Behavior Coordinator and the Controller, and the return to the start point
- * when the plan is done. Called only on the robot controller thread.
+ * when the plan is done. Called only on the robot controller thread, but for
+ * {@link #abortIfNobodyLeft}, which a cancel calls from the planner thread.
  */
 final class ServiceLoop implements TaskExecutor {
     private final SupervisorCore core;
@@ -60,6 +61,9 @@ final class ServiceLoop implements TaskExecutor {
             returnToStart();
             return true;
         }
+        if (planning.roundAway()) {
+            planning.endRoundIfNothingLeft(); // every request of the round was withdrawn before the robot set off
+        }
         activity = "at the start point, " + setting.startPoint().label() + ", waiting for requests";
         return false;
     }
@@ -88,14 +92,20 @@ final class ServiceLoop implements TaskExecutor {
         return false;
     }
 
-    /** @return the leg's result, or null when every request it was to serve was cancelled before it began */
-    private NavResult drive(String behaviour, Place place, java.util.Set<Long> serving) {
-        synchronized (this) {
-            if (!serving.isEmpty() && serving.stream().noneMatch(planning::isOutstanding)) {
-                return null;
-            }
-            drivingFor = serving;
+    /**
+     * The leg about to begin serves these requests: a cancel from now on stops it (abortIfNobodyLeft).
+     *
+     * @return false when none of them is outstanding any more: the leg is not driven
+     */
+    private synchronized boolean setOff(java.util.Set<Long> serving) {
+        if (serving.stream().noneMatch(planning::isOutstanding)) {
+            return false;
         }
+        drivingFor = serving;
+        return true;
+    }
+
+    private NavResult drive(String behaviour, Place place) {
         NavResult r = core.drive(behaviour, () -> controller.goTo(place));
         synchronized (this) {
             drivingFor = java.util.Set.of();
@@ -117,7 +127,7 @@ final class ServiceLoop implements TaskExecutor {
             core.timeline().add(core.simMillis(), "leg", setOff);
         }
         target = start;
-        NavResult r = drive("return to the start point", start, java.util.Set.of());
+        NavResult r = drive("return to the start point", start);
         target = null;
         if (r.arrived()) {
             atStart = true;
@@ -139,18 +149,20 @@ final class ServiceLoop implements TaskExecutor {
             return TaskOutcome.failed("the world has no place named " + visit.place());
         }
         Place place = found.get();
-        if (core.halting()) {
+        java.util.Set<Long> serving = new java.util.HashSet<>();
+        visit.tasks().forEach(t -> serving.add(t.requestId()));
+        if (core.halting() || !setOff(serving)) {
+            // Everyone the leg was for was cancelled as it was about to begin: wait for the plan without them.
+            planning.settle();
             return new TaskOutcome(false, true, "called off before the leg to " + visit.place());
         }
         leg++;
         activity = "going to " + place.label() + " to " + purposes;
         core.timeline().add(core.simMillis(), "leg", setting.legText(leg, place, visit.again(), purposes), requestId);
         target = place;
-        java.util.Set<Long> serving = new java.util.HashSet<>();
-        visit.tasks().forEach(t -> serving.add(t.requestId()));
-        NavResult r = drive("change location to " + place.label(), place, serving);
+        NavResult r = drive("change location to " + place.label(), place);
         target = null;
-        if (r == null || r.outcome() == NavOutcome.ABORTED) {
+        if (r.outcome() == NavOutcome.ABORTED) {
             activity = "stopped on the way to " + place.label() + ": the leg was called off";
             return new TaskOutcome(false, true, "called off on the way to " + visit.place());
         }

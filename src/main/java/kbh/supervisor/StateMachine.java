@@ -29,6 +29,24 @@ public final class StateMachine {
         move(SupervisorState.IN_SERVICE, SupervisorState.BRAKED, "brake");
     }
 
+    /** @return true when it moved IN_SERVICE to BRAKED; false when it was not in service (one atomic step) */
+    public synchronized boolean brakeIfInService() {
+        if (state != SupervisorState.IN_SERVICE) {
+            return false;
+        }
+        brake();
+        return true;
+    }
+
+    /** @return true when it moved BRAKED to IN_SERVICE; false when it was not braked (one atomic step) */
+    public synchronized boolean resumeIfBraked() {
+        if (state != SupervisorState.BRAKED) {
+            return false;
+        }
+        resume();
+        return true;
+    }
+
     /** BRAKED to IN_SERVICE: the brake is released. */
     public synchronized void resume() {
         move(SupervisorState.BRAKED, SupervisorState.IN_SERVICE, "resume");

@@ -22,7 +22,7 @@ final class SupervisorCore {
     private final HriPanelThread hriThread = new HriPanelThread();
     private final EmergencyBrakeThread brakeThread;
     private volatile RobotControllerThread controllerThread;
-    private volatile boolean started;
+    private final java.util.concurrent.atomic.AtomicBoolean started = new java.util.concurrent.atomic.AtomicBoolean();
     private volatile Runnable idleListener = () -> { };
 
     SupervisorCore(Controller controller, Timeline timeline) {
@@ -81,13 +81,17 @@ final class SupervisorCore {
         return behaviors.holder();
     }
 
-    /** Start Service: from now on the robot controller thread runs the service loop. */
-    void startService() {
-        started = true;
+    /**
+     * Start Service: from now on the robot controller thread runs the service loop.
+     *
+     * @return true for the call that started it, false when it had started already
+     */
+    boolean startService() {
+        return started.compareAndSet(false, true);
     }
 
     boolean serviceStarted() {
-        return started;
+        return started.get();
     }
 
     void onIdleAtStart(Runnable listener) {
@@ -97,6 +101,12 @@ final class SupervisorCore {
     /** Called by the robot controller thread each time the loop has nothing to do. */
     void idleAtStart() {
         idleListener.run();
+    }
+
+    /** @return true while the robot controller thread steps the world (false before activation and once it died) */
+    boolean controllerRunning() {
+        RobotControllerThread t = controllerThread;
+        return t != null && t.isAlive();
     }
 
     /** @return true once the robot controller thread was told to stop stepping */
@@ -124,9 +134,7 @@ final class SupervisorCore {
     /** Halts the robot and brakes, from any thread; the robot stays halted until released. */
     void fault(String why) {
         brakeThread.haltNow();
-        if (states.state() == SupervisorState.IN_SERVICE) {
-            states.brake();
-        }
+        states.brakeIfInService();
         timeline.add(simMillis(), "fault", "Robot braked: " + why);
     }
 

@@ -101,6 +101,41 @@ class OfficeRoundTest {
     }
 
     @Test
+    void cancellingOneOfTwoObjectsOfAVisitLetsTheRobotServeTheOther() {
+        Ack mail = object("Mail", "lee", false, false);
+        Ack notes = object("Notes", "kim", false, false);
+        assertNull(es.startService().join());
+        assertEquals(1, es.visitsAhead().size(), "lee and kim share Room 8408: one visit");
+        SimSteps.within(controller, 20_000, "on the way, kim's notes are withdrawn", () -> es.robot().v() > 0.3
+                && es.cancel(notes.requestId(), "secretary").join() == CancelResult.CANCELLED);
+        SimSteps.within(controller, 200_000, "the round ends", () -> !es.requests().isOutstanding(mail.requestId())
+                && es.visitsAhead().isEmpty());
+        assertEquals(RequestManager.Status.COMPLETED, es.requests().all().get(0).status());
+        long legs = timeline.events().stream().filter(e -> e.kind().equals("leg")
+                && e.text().equals("Going to Room 8408")).count();
+        assertEquals(1, legs, "one leg to 8408, driven once: " + timeline.events());
+    }
+
+    @Test
+    void noRoundStartsWhileTheRobotIsStillOnItsWayBack() {
+        Ack first = object("Mail", "kim", false, true);
+        assertNull(es.startService().join());
+        String[] second = new String[1];
+        SimSteps.within(controller, 20_000, "on the way, the only object is withdrawn and another is sent", () -> {
+            if (es.robot().v() < 0.3) {
+                return false;
+            }
+            es.cancel(first.requestId(), "secretary").join();
+            object("Fax", "ali", false, false);
+            second[0] = es.startService().join();
+            return true;
+        });
+        assertEquals("the robot is out on a round; the office robot plans at its start point", second[0]);
+        SimSteps.within(controller, 200_000, "back at the desk", () -> !es.roundUnderWay());
+        assertNull(es.startService().join(), "back at the desk, the fax goes out");
+    }
+
+    @Test
     void brakeHaltsTheRoundAndReleaseResumesIt() {
         Ack a = object("Mail", "kim", false, true);
         assertEquals(1, a.requestId());

@@ -41,9 +41,10 @@ public final class HospitalSetting implements Setting {
     private final TaskProcedureBase catalogue;
     private final WorldModel world;
     private final Place start;
-    /** The Task-Procedure Base's replanning/1 and services, read once: every thread asks them. */
+    /** The Task-Procedure Base's replanning/1, services and console words, read once: every thread asks them. */
     private final boolean plansRounds;
     private final List<String> services;
+    private final Map<String, String> consoleWords;
     private final Map<String, HospitalUser> users = new LinkedHashMap<>();
 
     /**
@@ -56,6 +57,7 @@ public final class HospitalSetting implements Setting {
         this.world = world;
         this.plansRounds = catalogue.replanning().equals("round");
         this.services = catalogue.services();
+        this.consoleWords = catalogue.consoleWords();
         this.start = StartPoint.resolve(planner.startLocation(), world);
         planner.users().stream().sorted((a, b) -> a.id().compareTo(b.id())).forEach(u -> users.put(u.id(), u));
         planner.setRequests(List.of()); // the supervisor's requests, not the sample facts, are the dynamic EDB
@@ -106,7 +108,7 @@ public final class HospitalSetting implements Setting {
 
     /** @return the console's words for services (medicine to deliverMedicine, ...), from the Task-Procedure Base */
     public Map<String, String> consoleWords() {
-        return catalogue.consoleWords();
+        return consoleWords;
     }
 
     @Override

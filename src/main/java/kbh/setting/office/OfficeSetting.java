@@ -187,11 +187,6 @@ public final class OfficeSetting implements Setting {
                 + ", locations " + p.locations());
     }
 
-    /** @return the plan of these requests in the thesis's terms (persons, locations, visits), for the console */
-    public DeliveryPlan deliveryPlan(List<Request> requests) {
-        planner.setObjects(edb(requests));
-        return planner.plan();
-    }
 
     @Override
     public List<String> explain(List<Request> requests) {
