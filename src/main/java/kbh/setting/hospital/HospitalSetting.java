@@ -24,7 +24,7 @@ import kbh.service.Visit;
 import kbh.supervisor.Request;
 import kbh.supervisor.RequestForm;
 import kbh.supervisor.RequestManager;
-import kbh.supervisor.Setting;
+import kbh.setting.CatalogueSetting;
 import kbh.world.Place;
 import kbh.world.WorldModel;
 
@@ -36,14 +36,11 @@ import kbh.world.WorldModel;
  * the location ids of service_plan/1; the robot re-plans at every task
  * boundary.
  */
-public final class HospitalSetting implements Setting {
+public final class HospitalSetting extends CatalogueSetting {
     private final HospitalPlanner planner;
     private final TaskProcedureBase catalogue;
     private final WorldModel world;
-    private final Place start;
-    /** The Task-Procedure Base's replanning/1, services and console words, read once: every thread asks them. */
-    private final boolean plansRounds;
-    private final List<String> services;
+    /** The Task-Procedure Base's console words, read once: the console asks them. */
     private final Map<String, String> consoleWords;
     private final Map<String, HospitalUser> users = new LinkedHashMap<>();
 
@@ -52,30 +49,13 @@ public final class HospitalSetting implements Setting {
      * @throws IllegalArgumentException when the Policy-Base's start location is not a place of the world
      */
     public HospitalSetting(HospitalPlanner planner, WorldModel world) {
+        super("hospital", StartPoint.resolve(planner.startLocation(), world), planner.taskProcedures());
         this.planner = planner;
         this.catalogue = planner.taskProcedures();
         this.world = world;
-        this.plansRounds = catalogue.replanning().equals("round");
-        this.services = catalogue.services();
         this.consoleWords = catalogue.consoleWords();
-        this.start = StartPoint.resolve(planner.startLocation(), world);
         planner.users().stream().sorted((a, b) -> a.id().compareTo(b.id())).forEach(u -> users.put(u.id(), u));
         planner.setRequests(List.of()); // the supervisor's requests, not the sample facts, are the dynamic EDB
-    }
-
-    @Override
-    public String name() {
-        return "hospital";
-    }
-
-    @Override
-    public Place startPoint() {
-        return start;
-    }
-
-    @Override
-    public boolean plansRounds() {
-        return plansRounds;
     }
 
     @Override
@@ -99,11 +79,6 @@ public final class HospitalSetting implements Setting {
     /** @return the users of the Policy-Base, by id */
     public Map<String, HospitalUser> users() {
         return Map.copyOf(users);
-    }
-
-    @Override
-    public List<String> services() {
-        return services;
     }
 
     /** @return the console's words for services (medicine to deliverMedicine, ...), from the Task-Procedure Base */

@@ -23,7 +23,7 @@ import kbh.service.Visit;
 import kbh.supervisor.Request;
 import kbh.supervisor.RequestForm;
 import kbh.supervisor.RequestManager;
-import kbh.supervisor.Setting;
+import kbh.setting.CatalogueSetting;
 import kbh.world.Place;
 import kbh.world.WorldModel;
 
@@ -35,14 +35,10 @@ import kbh.world.WorldModel;
  * seniority, regular by distance) into the visits of delivery_visits/1, and
  * its execution-time policies say what follows when a receiver is absent.
  */
-public final class OfficeSetting implements Setting {
+public final class OfficeSetting extends CatalogueSetting {
     private final OfficePlanner planner;
     private final TaskProcedureBase catalogue;
     private final WorldModel world;
-    private final Place start;
-    /** The Task-Procedure Base's replanning/1 and services, read once: every thread asks them. */
-    private final boolean plansRounds;
-    private final List<String> services;
     private final Map<String, Person> persons = new LinkedHashMap<>();
     private final List<String> requesters;
     /** Each accepted object's kind as object_kind/2 said it at intake, for reports made off the planner thread. */
@@ -53,34 +49,21 @@ public final class OfficeSetting implements Setting {
      * @throws IllegalArgumentException when the Policy-Base's start point is not a place of the world
      */
     public OfficeSetting(OfficePlanner planner, WorldModel world) {
+        super("office", startOf(planner, world), planner.taskProcedures());
         this.planner = planner;
         this.catalogue = planner.taskProcedures();
         this.world = world;
-        this.plansRounds = catalogue.replanning().equals("round");
-        this.services = catalogue.services();
-        String name = planner.startPoint();
-        // Refused now, not when the first round would set off: the robot must be able to come back.
-        this.start = (name == null ? java.util.Optional.<Place>empty() : world.findPlace(name))
-                .orElseThrow(() -> new IllegalArgumentException("the Policy-Base's service_start_point (" + name
-                        + ") is not a place of the world " + world.source().getFileName()));
         planner.persons().forEach(p -> persons.put(p.id(), p));
         this.requesters = planner.requesters();
         planner.setObjects(List.of()); // the secretary's objects, not the sample facts, are the dynamic EDB
     }
 
-    @Override
-    public String name() {
-        return "office";
-    }
-
-    @Override
-    public Place startPoint() {
-        return start;
-    }
-
-    @Override
-    public boolean plansRounds() {
-        return plansRounds;
+    /** Refused now, not when the first round would set off: the robot must be able to come back. */
+    private static Place startOf(OfficePlanner planner, WorldModel world) {
+        String name = planner.startPoint();
+        return (name == null ? java.util.Optional.<Place>empty() : world.findPlace(name))
+                .orElseThrow(() -> new IllegalArgumentException("the Policy-Base's service_start_point (" + name
+                        + ") is not a place of the world " + world.source().getFileName()));
     }
 
     @Override
@@ -98,7 +81,7 @@ public final class OfficeSetting implements Setting {
     public Map<String, String> people() {
         Map<String, String> out = new LinkedHashMap<>();
         for (String r : requesters) {
-            out.put(r, "the " + r + ", at " + start.name());
+            out.put(r, "the " + r + ", at " + startPoint().name());
         }
         persons.values().forEach(p -> out.put(p.id(), p.name() + ", " + p.designation() + ", room " + p.room() + ", "
                 + p.attendance()));
@@ -116,11 +99,6 @@ public final class OfficeSetting implements Setting {
     }
 
     @Override
-    public List<String> services() {
-        return services;
-    }
-
-    @Override
     public Intake intake(RequestForm form, long id, List<Request> outstanding) {
         if (form.item() == null) {
             return new Intake(null, "an office request names the object: its category, and whether it is"
@@ -128,7 +106,7 @@ public final class OfficeSetting implements Setting {
         }
         if (!catalogue.has(form.service())) {
             return new Intake(null, "unknown service '" + form.service() + "': the robot provides "
-                    + String.join(", ", services));
+                    + String.join(", ", services()));
         }
         if (!planner.mayRequest(form.requestedBy())) {
             return new Intake(null, form.requestedBy() + " may not request deliveries: only "
@@ -139,7 +117,7 @@ public final class OfficeSetting implements Setting {
             return new Intake(null, "unknown receiver '" + form.requestedFor() + "'; the person database has: "
                     + String.join(", ", persons.values().stream().map(p -> p.id() + " (" + p.name() + ")").toList()));
         }
-        Request r = new Request(id, form.service(), form.requestedBy(), receiver.id(), start.name(),
+        Request r = new Request(id, form.service(), form.requestedBy(), receiver.id(), startPoint().name(),
                 String.valueOf(receiver.room()), form.item());
         return new Intake(r, null);
     }
@@ -253,7 +231,7 @@ public final class OfficeSetting implements Setting {
 
     @Override
     public String backAtStartText(Place start, double localizationError, int done, int rescheduled) {
-        return "Robot back at " + start.name() + "; reporting: " + done + " delivered"
+        return "Robot back at " + startPoint().name() + "; reporting: " + done + " delivered"
                 + (rescheduled == 0 ? "" : ", " + rescheduled + " re-scheduled");
     }
 

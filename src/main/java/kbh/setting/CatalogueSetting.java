@@ -1,0 +1,50 @@
+package kbh.setting;
+
+import java.util.List;
+import kbh.planner.TaskProcedureBase;
+import kbh.supervisor.Setting;
+import kbh.world.Place;
+
+/**
+ * What every setting reads from its Task-Procedure Base once, before the
+ * supervisor's threads start (every thread asks it; the answers do not
+ * change while a Policy-Base is loaded): its services and how it re-plans;
+ * and where the robot starts.
+ */
+public abstract class CatalogueSetting implements Setting {
+    private final String name;
+    private final Place start;
+    private final boolean plansRounds;
+    private final List<String> services;
+
+    /**
+     * @param name e.g. "hospital"
+     * @param start the start point, resolved in the world
+     */
+    protected CatalogueSetting(String name, Place start, TaskProcedureBase catalogue) {
+        this.name = name;
+        this.start = start;
+        this.plansRounds = catalogue.replanning().equals("round");
+        this.services = catalogue.services();
+    }
+
+    @Override
+    public final String name() {
+        return name;
+    }
+
+    @Override
+    public final Place startPoint() {
+        return start;
+    }
+
+    @Override
+    public final boolean plansRounds() {
+        return plansRounds;
+    }
+
+    @Override
+    public final List<String> services() {
+        return services;
+    }
+}
