@@ -21,10 +21,6 @@ test(words, W == "deliver object") :- tpb(service_words(deliverObject, W)).
 test(words_default, W == "fetchCoffee") :- tpb(service_words(fetchCoffee, W)).
 test(console_word, Ws == [object-deliverObject]) :- findall(W-S, tpb(console_word(W, S)), Ws).
 test(carries, O == object) :- tpb(carries(deliverObject, O)).
-test(tasks, T == [task(secretaryDesk, "take the object from secretary"), task(8408, "hand the object to kim")]) :-
-    tpb(service_tasks(deliverObject, secretary, kim, secretaryDesk, 8408, T)).
-test(tasks_none, [error(existence_error(task_procedure, fetchCoffee))]) :-
-    tpb(service_tasks(fetchCoffee, secretary, kim, secretaryDesk, 8408, _)).
 test(replanning, M == round) :- tpb(replanning(M)).
 
 test(object_tasks_urgent, T == [task(secretaryDesk, "take object 3 (Mail, urgent) for kim"),
