@@ -165,7 +165,6 @@ public final class OfficeSetting extends CatalogueSetting {
                 + ", locations " + p.locations());
     }
 
-
     @Override
     public List<String> explain(List<Request> requests) {
         planner.setObjects(edb(requests));
