@@ -120,4 +120,23 @@ test(staff_may_not_request, [fail]) :- delivery_execution_policy:may_request(kim
 test(secretary_may_cancel) :- delivery_execution_policy:may_cancel(secretary, 3).
 test(receiver_may_not_cancel, [fail]) :- delivery_execution_policy:may_cancel(kim, 3).
 
+test(refusal_none, [fail]) :-
+    objs([object(1,'Mail',ali,0,1), object(2,'Fax',kim,0,0)]),
+    delivery_execution_policy:plan_refusal(_).
+test(refusal_order, Rs == [too_many_confidential([ali,kim]), unknown_receivers([3-bob]), nothing_to_deliver]) :-
+    objs([object(1,'Mail',ali,1,0), object(2,'Fax',kim,1,0), object(3,'CD',bob,0,0)]),
+    delivery_execution_policy:plan_refusal(R1),
+    objs([object(3,'CD',bob,0,0)]),
+    delivery_execution_policy:plan_refusal(R2),
+    objs([]),
+    delivery_execution_policy:plan_refusal(R3),
+    Rs = [R1, R2, R3].
+test(refusal_text_confidential, T == "Too many confidential receivers: [ali,kim]. Please select only one receiver for your request.") :-
+    delivery_execution_policy:refusal_text(too_many_confidential([ali,kim]), T).
+test(refusal_text_unknown, [T == "Unknown receiver(s): bob (object 1). The person database knows: ali, kim", cleanup(fixture)]) :-
+    retractall(person_facts:person(_,_,_,_,_,_)),
+    assertz(person_facts:person(ali,'A. Ali','Director',200404,8406,'Present')),
+    assertz(person_facts:person(kim,'B. Kim','Sr. Res. Scientist',200509,8408,'Present')),
+    delivery_execution_policy:refusal_text(unknown_receivers([1-bob]), T).
+
 :- end_tests(delivery_execution_policy).

@@ -23,7 +23,8 @@ public final class PolicyContract {
             "delivery_execution_policy:object_kind/2", "delivery_execution_policy:failure_action/3",
             "delivery_execution_policy:service_start_point/1", "delivery_execution_policy:requester/1",
             "delivery_execution_policy:may_request/1", "delivery_execution_policy:may_cancel/2",
-            "delivery_execution_policy:visit_notes/1",
+            "delivery_execution_policy:visit_notes/1", "delivery_execution_policy:plan_refusal/1",
+            "delivery_execution_policy:refusal_text/2",
             "explain_plan:explain_plan/1", "task_procedure_base:service/1", "task_procedure_base:service_chain/2",
             "task_procedure_base:service_words/2", "task_procedure_base:console_word/2",
             "task_procedure_base:replanning/1", "task_procedure_base:object_tasks/2");

@@ -30,7 +30,7 @@ class DoctorCommandTest {
                 java.util.Set.of("delivery_execution_policy.P", "explain_plan.P", "task_procedure_base.P"));
         CliRunner r = CliRunner.run("doctor", "--kb", kb.toString());
         assertEquals(3, r.code(), r.out());
-        assertTrue(r.out().contains("lacks 17 predicates (delivery_execution_policy:delivery_visits/1"), r.out());
+        assertTrue(r.out().contains("lacks 19 predicates (delivery_execution_policy:delivery_visits/1"), r.out());
     }
 
     @Test

@@ -1,10 +1,8 @@
 package kbh.planner.office;
 
 import java.util.ArrayList;
-import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Map;
-import java.util.Set;
 import kbh.planner.Facts;
 import kbh.planner.KBPlanner;
 import kbh.planner.TaskProcedureBase;
@@ -189,32 +187,11 @@ public final class OfficePlanner {
      */
     public DeliveryPlan plan() {
         List<String> confidential = confidentialReceivers();
-        Map<String, Term> valid = kb.once("policy_confid_delivery:confid_delivery(Ans)");
-        if (valid == null || !Terms.text(valid.get("Ans")).equals("Valid")) {
-            return DeliveryPlan.refused(
-                    "Too many confidential receivers: " + confidential.toString().replace(" ", "")
-                            + ". Please select only one receiver for your request.",
-                    confidential);
-        }
-        List<String> unknown = unknownReceivers();
-        if (!unknown.isEmpty()) {
-            return DeliveryPlan.refused("Unknown receiver(s): " + String.join(", ", unknown)
-                    + ". The person database knows: " + String.join(", ", personIds()), confidential);
-        }
-        Map<String, Term> unranked = kb.once("findall(R-D, plan_obj_delivery:unranked_receiver(R, D), L)");
-        List<Term> noRank = unranked == null ? List.of() : Terms.list(unranked.get("L"));
-        if (!noRank.isEmpty()) {
-            List<String> who = new ArrayList<>();
-            for (Term t : noRank) {
-                who.add(Terms.text(t.arg(1)) + " ('" + Terms.text(t.arg(2)) + "')");
-            }
-            return DeliveryPlan.refused("The seniority policy has no rank for the designation of "
-                    + String.join(", ", who) + ", so urgent objects cannot be ordered; add a rank rule to senior.P"
-                    + " or correct the person database.", confidential);
-        }
-        if (objects.isEmpty()) {
-            return DeliveryPlan.refused("Nothing to deliver: the request holds no objects.",
-                    confidential);
+        // Whether and why the request is refused is the Policy-Base's, in its words (plan_refusal/1, refusal_text/2).
+        Map<String, Term> refusal = kb.once("delivery_execution_policy:plan_refusal(R),"
+                + " delivery_execution_policy:refusal_text(R, T)");
+        if (refusal != null) {
+            return DeliveryPlan.refused(Terms.text(refusal.get("T")), confidential);
         }
         Map<String, Term> persons = kb.once("plan_obj_delivery:delivery_list(P)");
         Map<String, Term> rooms = kb.once("plan_obj_delivery:delivery_location(L)");
@@ -242,18 +219,5 @@ public final class OfficePlanner {
         return r == null ? List.of() : Terms.strings(r.get("L"));
     }
 
-    private List<String> personIds() {
-        return persons().stream().map(Person::id).toList();
-    }
 
-    private List<String> unknownReceivers() {
-        List<String> known = personIds();
-        Set<String> unknown = new LinkedHashSet<>();
-        for (DeliveryObject o : objects) {
-            if (!known.contains(o.receiver())) {
-                unknown.add(o.receiver() + " (object " + o.id() + ")");
-            }
-        }
-        return new ArrayList<>(unknown);
-    }
 }
