@@ -69,7 +69,7 @@ class OfficeConsoleTest {
         for (String b : bad) {
             assertEquals(1, r.answerTo(b).size(), "one line for '" + b + "': " + r.answerTo(b));
         }
-        assertTrue(r.answerTo("request Notes nobody").get(0).contains("kim (B. Kim)"), r.output);
+        assertTrue(r.answerTo("request Notes nobody").get(0).contains("Unknown receiver(s): nobody"), r.output);
         // The bad login left the secretary logged in, and her object is planned.
         assertTrue(r.answerTo("schedule").get(0).contains("persons [kim]"), r.output);
         assertTrue(r.answerTo("status").get(0).contains("logged in: secretary"), r.output);

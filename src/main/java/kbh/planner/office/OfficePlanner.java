@@ -187,11 +187,9 @@ public final class OfficePlanner {
      */
     public DeliveryPlan plan() {
         List<String> confidential = confidentialReceivers();
-        // Whether and why the request is refused is the Policy-Base's, in its words (plan_refusal/1, refusal_text/2).
-        Map<String, Term> refusal = kb.once("delivery_execution_policy:plan_refusal(R),"
-                + " delivery_execution_policy:refusal_text(R, T)");
+        String refusal = refusal();
         if (refusal != null) {
-            return DeliveryPlan.refused(Terms.text(refusal.get("T")), confidential);
+            return DeliveryPlan.refused(refusal, confidential);
         }
         Map<String, Term> persons = kb.once("plan_obj_delivery:delivery_list(P)");
         Map<String, Term> rooms = kb.once("plan_obj_delivery:delivery_location(L)");
@@ -206,6 +204,15 @@ public final class OfficePlanner {
         lastGoodPlan = new DeliveryPlan(true, Terms.strings(persons.get("P")), locations, visits(),
                 visitNotes(), null, confidential);
         return lastGoodPlan;
+    }
+
+    /**
+     * @return why the Policy-Base cannot plan the EDB's objects, in its words (plan_refusal/1, refusal_text/2),
+     *     or null when it can
+     */
+    public String refusal() {
+        Map<String, Term> r = kb.once("delivery_execution_policy:plan_refusal(R), delivery_execution_policy:refusal_text(R, T)");
+        return r == null ? null : Terms.text(r.get("T"));
     }
 
     /** @return the last plan that was valid, or null */

@@ -112,11 +112,14 @@ public final class OfficeSetting extends CatalogueSetting {
             return new Intake(null, form.requestedBy() + " may not request deliveries: only "
                     + String.join(", ", requesters) + " may (delivery_execution_policy:may_request/1)");
         }
-        Person receiver = persons.get(form.requestedFor());
-        if (receiver == null) {
-            return new Intake(null, "unknown receiver '" + form.requestedFor() + "'; the person database has: "
-                    + String.join(", ", persons.values().stream().map(p -> p.id() + " (" + p.name() + ")").toList()));
+        Request.Item item = form.item();
+        planner.setObjects(List.of(new DeliveryObject(id, item.category(), form.requestedFor(), item.confidential(),
+                item.urgent())));
+        String why = planner.refusal(); // an unknown receiver, an urgent one the seniority policy cannot rank
+        if (why != null) {
+            return new Intake(null, why);
         }
+        Person receiver = persons.get(form.requestedFor());
         Request r = new Request(id, form.service(), form.requestedBy(), receiver.id(), startPoint().name(),
                 String.valueOf(receiver.room()), form.item());
         return new Intake(r, null);
