@@ -21,27 +21,32 @@ import kbh.service.Visit;
  * threads post work here and read the published snapshots ({@link #inForce()},
  * the head of the plan being carried out), so the Service Coordinator
  * never sees a half-made plan and the KB Planner is entered from one thread.
+ * Requests taken in and withdrawn are {@link RequestDesk}'s part, arrivals
+ * {@link Arrivals}'; both work on this state, on the planner thread.
  */
 final class Planning implements ServiceCoordinator.Plans {
-    private static final String GENERATED = "Service plan generated: ";
-    private static final String RESCHEDULED = "Service rescheduled: ";
-    private static final String REFUSED_BEFORE_MOVING = ExecutiveSupervisor.REFUSED_BEFORE_MOVING;
+    static final String GENERATED = "Service plan generated: ";
+    static final String RESCHEDULED = "Service rescheduled: ";
+    static final String REFUSED_BEFORE_MOVING = ExecutiveSupervisor.REFUSED_BEFORE_MOVING;
     /** The plan last shown on the timeline (planner thread): a round that sets off on another one shows it. */
-    private String lastShown;
+    String lastShown;
 
-    private final SupervisorCore core;
-    private final Setting setting;
-    private final RequestManager requests;
-    private final Map<Long, Service> services = new ConcurrentHashMap<>();
+    final SupervisorCore core;
+    final Setting setting;
+    final RequestManager requests;
+    final Map<Long, Service> services = new ConcurrentHashMap<>();
     /** The plan of the requests not out on a round (the hospital: every outstanding request). */
-    private volatile ExecutivePlan inForce = ExecutivePlan.EMPTY;
+    volatile ExecutivePlan inForce = ExecutivePlan.EMPTY;
     /** What the robot works through: the round's remaining visits, or the visits of the plan in force. */
     private volatile List<Visit> executing = List.of();
     /** Whether a round is away from the start point (published with the visits). */
     private volatile boolean roundAway;
     /** Planner thread only: the round under way, where the setting plans rounds. */
-    private final Round round = new Round();
-    private volatile java.util.function.BooleanSupplier abortLeg = () -> false;
+    final Round round = new Round();
+    volatile java.util.function.BooleanSupplier abortLeg = () -> false;
+
+    private final RequestDesk desk = new RequestDesk(this);
+    private final Arrivals arrivals = new Arrivals(this);
 
     Planning(SupervisorCore core, Setting setting, RequestManager requests) {
         this.core = core;
@@ -69,7 +74,7 @@ final class Planning implements ServiceCoordinator.Plans {
     }
 
     CompletableFuture<Ack> submit(RequestForm form) {
-        return core.onPlannerThread(() -> accept(form));
+        return core.onPlannerThread(() -> desk.accept(form));
     }
 
     /**
@@ -84,7 +89,7 @@ final class Planning implements ServiceCoordinator.Plans {
         });
     }
 
-    private void show(ExecutivePlan p, String prefix) {
+    void show(ExecutivePlan p, String prefix) {
         if (p.valid()) {
             core.timeline().add(core.simMillis(), "plan", prefix + p.summary());
         } else {
@@ -110,7 +115,7 @@ final class Planning implements ServiceCoordinator.Plans {
     }
 
     CompletableFuture<CancelResult> cancel(long id, String by, boolean checkPolicy) {
-        return core.onPlannerThread(() -> cancelNow(id, by, checkPolicy));
+        return core.onPlannerThread(() -> desk.cancel(id, by, checkPolicy));
     }
 
     /**
@@ -184,7 +189,7 @@ final class Planning implements ServiceCoordinator.Plans {
     @Override
     public List<TaskResult> arrived(Visit visit, TaskOutcome how) {
         try {
-            return core.onPlannerThread(() -> arrivedNow(visit, how)).join();
+            return core.onPlannerThread(() -> arrivals.arrive(visit, how)).join();
         } catch (java.util.concurrent.CompletionException e) {
             // The planner shut down first: the visit's tasks stay undone and on record.
             return List.of();
@@ -203,59 +208,8 @@ final class Planning implements ServiceCoordinator.Plans {
 
     // ---- planner thread
 
-    private Ack accept(RequestForm form) {
-        String missing = form.missingField();
-        if (missing != null) {
-            return Ack.refused(0, "the request has no '" + missing + "'", inForce);
-        }
-        long id = form.id() > 0 ? form.id() : requests.nextId();
-        if (requests.get(id) != null) {
-            return Ack.refused(0, "request id " + id + " is taken by another request", inForce);
-        }
-        try {
-            Setting.Intake in = setting.intake(form, id, requests.outstanding());
-            if (in.refusal() != null) {
-                return refuse(in.request(), id, in.refusal());
-            }
-            Request r = in.request();
-            services.put(id, setting.service(r));
-            // Planned before it is accepted: a request the planner cannot plan is refused, the plan in force stays.
-            List<Request> trial = waiting();
-            trial.add(r);
-            ExecutivePlan plan = setting.plan(trial, services::get);
-            requests.accept(r);
-            String text = setting.receivedText(r);
-            if (text != null) {
-                core.timeline().add(core.simMillis(), "request", text, id);
-            }
-            inForce = plan;
-            publish();
-            if (core.serviceStarted() && !setting.plansRounds()) {
-                core.timeline().add(core.simMillis(), "plan", RESCHEDULED + inForce.summary(), id);
-                lastShown = inForce.summary();
-            }
-            return new Ack(true, id, "request " + id + " accepted", inForce);
-        } catch (PlannerTimeoutException | PolicyException e) {
-            // The new request is not accepted; the plan in force stays.
-            services.remove(id);
-            Request r = new Request(id, form.service(), form.requestedBy(), form.requestedFor(), form.from(), form.to(),
-                    form.item());
-            return refuse(r, id, e.getMessage());
-        }
-    }
-
-    /** A request with a record is refused on the timeline; one the setting could not even read gets no id. */
-    private Ack refuse(Request r, long id, String why) {
-        if (r == null) {
-            return Ack.refused(0, why, inForce);
-        }
-        requests.refuse(r, why);
-        core.timeline().add(core.simMillis(), "refused", "Request " + id + " refused: " + why, id);
-        return Ack.refused(id, why, inForce);
-    }
-
     /** @return null, or why the KB Planner failed (the last good plan then stays) */
-    private String replanNow(String why) {
+    String replanNow(String why) {
         String failed = null;
         try {
             inForce = setting.plan(waiting(), services::get);
@@ -272,7 +226,7 @@ final class Planning implements ServiceCoordinator.Plans {
      * Publishes what the robot works through: the visits of the round or of the plan in force, less the tasks
      * of requests that ended and the tasks already done (a plan kept after a failed re-planning is stale).
      */
-    private void publish() {
+    void publish() {
         List<Visit> out = new ArrayList<>();
         for (Visit v : setting.plansRounds() ? round.visits() : inForce.visits()) {
             List<TaskRef> left = v.tasks().stream().filter(this::toDo).toList();
@@ -284,12 +238,12 @@ final class Planning implements ServiceCoordinator.Plans {
         roundAway = round.isAway();
     }
 
-    private boolean toDo(TaskRef t) {
+    boolean toDo(TaskRef t) {
         Service s = services.get(t.requestId());
         return requests.isOutstanding(t.requestId()) && s != null && t.task() >= s.tasksDone();
     }
 
-    private List<Request> waiting() {
+    List<Request> waiting() {
         List<Request> out = new ArrayList<>();
         for (Request r : requests.outstanding()) {
             if (!round.requests().contains(r.id())) {
@@ -299,7 +253,7 @@ final class Planning implements ServiceCoordinator.Plans {
         return out;
     }
 
-    private List<Request> roundList() {
+    List<Request> roundList() {
         List<Request> out = new ArrayList<>();
         for (long id : round.requests()) {
             out.add(requests.get(id));
@@ -345,85 +299,4 @@ final class Planning implements ServiceCoordinator.Plans {
         return null;
     }
 
-    private List<TaskResult> arrivedNow(Visit visit, TaskOutcome how) {
-        List<TaskResult> out = new ArrayList<>();
-        try {
-            List<Request> roundNow = roundList();
-            boolean aborted = false;
-            for (int i = 0; i < visit.tasks().size() && !aborted; i++) {
-                TaskRef t = visit.tasks().get(i);
-                if (!toDo(t)) {
-                    continue; // cancelled while the robot drove, or done already (a stale plan)
-                }
-                Service s = services.get(t.requestId());
-                TaskResult r = setting.arrived(t, visit, s, requests.get(t.requestId()), how, roundNow);
-                out.add(apply(r, s, visit));
-                aborted = r.outcome() == TaskResult.Outcome.ABORT_ROUND;
-            }
-            // Only now does the visit leave the round: had a policy failed above, it would be made again.
-            round.visited(visit);
-            if (aborted) {
-                rescheduleRound(out.get(out.size() - 1).reason());
-            }
-        } catch (PlannerTimeoutException | PolicyException e) {
-            // The tasks stay undone and in the plan: after a release the robot tries them again.
-            core.fault("the KB Planner failed on arrival: " + e.getMessage() + " (release the brake to go on)");
-        }
-        if (!setting.plansRounds()) {
-            replanNow("visit to " + visit.place());
-        } else {
-            publish();
-        }
-        return out;
-    }
-
-    private TaskResult apply(TaskResult r, Service s, Visit visit) {
-        long id = r.ref().requestId();
-        switch (r.outcome()) {
-            case DONE -> {
-                s.taskDone();
-                if (s.isFinished()) {
-                    requests.complete(id, r.ref().attempt() > 1 ? "on attempt " + r.ref().attempt() : null);
-                    round.completed();
-                }
-            }
-            case FAILED -> requests.fail(id, r.reason());
-            case RETRY_LATER -> {
-                if (!round.retryLater(visit, r.ref())) {
-                    requests.fail(id, r.reason() + " (given up after " + Round.MAX_ATTEMPTS + " attempts, though"
-                            + " failure_action/3 asked for another)");
-                }
-            }
-            case ABORT_ROUND -> {
-                // Every request of the round goes back to wait, this one included (rescheduleRound).
-            }
-            default -> throw new IllegalStateException("unknown outcome " + r.outcome());
-        }
-        return r.finished(s.isFinished());
-    }
-
-    /** abort_and_return: what is left of the round waits for the next one; the robot goes home. */
-    private void rescheduleRound(String why) {
-        round.callOff(requests, why);
-        inForce = setting.plan(waiting(), services::get);
-    }
-
-    private CancelResult cancelNow(long id, String by, boolean checkPolicy) {
-        Request r = requests.get(id);
-        if (r == null) {
-            return CancelResult.UNKNOWN;
-        }
-        if (!requests.isOutstanding(id)) {
-            return CancelResult.NOT_OUTSTANDING;
-        }
-        if (checkPolicy && !setting.mayCancel(by, r, requests.outstanding())) {
-            return CancelResult.NOT_ALLOWED;
-        }
-        requests.cancel(id, by);
-        round.withdraw(id);
-        core.timeline().add(core.simMillis(), "cancelled", "Request " + id + " cancelled by " + by, id);
-        replanNow("cancel");
-        abortLeg.getAsBoolean(); // the leg under way stops when nobody is served any more where the robot is going
-        return CancelResult.CANCELLED;
-    }
 }

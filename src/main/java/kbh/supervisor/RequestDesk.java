@@ -1,0 +1,94 @@
+package kbh.supervisor;
+
+import java.util.List;
+import kbh.planner.PlannerTimeoutException;
+import kbh.planner.PolicyException;
+import kbh.service.ExecutivePlan;
+
+/**
+ * Requests taken in and withdrawn, on the planner thread: a form is completed
+ * and checked by the setting's Policy-Base, its service made from the
+ * Task-Procedure Base, and planned before it is accepted, or it is refused
+ * with the Policy-Base's reason; a cancel takes a request out wherever it
+ * stands, if the cancellation policy lets the user. Part of {@link Planning},
+ * whose state it works on.
+ */
+final class RequestDesk {
+    private final Planning p;
+
+    RequestDesk(Planning planning) {
+        this.p = planning;
+    }
+
+    /** @return accepted with its id and the plan that holds it, or refused with why (planner thread) */
+    Ack accept(RequestForm form) {
+        String missing = form.missingField();
+        if (missing != null) {
+            return Ack.refused(0, "the request has no '" + missing + "'", p.inForce);
+        }
+        long id = form.id() > 0 ? form.id() : p.requests.nextId();
+        if (p.requests.get(id) != null) {
+            return Ack.refused(0, "request id " + id + " is taken by another request", p.inForce);
+        }
+        try {
+            Setting.Intake in = p.setting.intake(form, id, p.requests.outstanding());
+            if (in.refusal() != null) {
+                return refuse(in.request(), id, in.refusal());
+            }
+            Request r = in.request();
+            p.services.put(id, p.setting.service(r));
+            // Planned before it is accepted: a request the planner cannot plan is refused, the plan in force stays.
+            List<Request> trial = p.waiting();
+            trial.add(r);
+            ExecutivePlan plan = p.setting.plan(trial, p.services::get);
+            p.requests.accept(r);
+            String text = p.setting.receivedText(r);
+            if (text != null) {
+                p.core.timeline().add(p.core.simMillis(), "request", text, id);
+            }
+            p.inForce = plan;
+            p.publish();
+            if (p.core.serviceStarted() && !p.setting.plansRounds()) {
+                p.core.timeline().add(p.core.simMillis(), "plan", Planning.RESCHEDULED + p.inForce.summary(), id);
+                p.lastShown = p.inForce.summary();
+            }
+            return new Ack(true, id, "request " + id + " accepted", p.inForce);
+        } catch (PlannerTimeoutException | PolicyException e) {
+            // The new request is not accepted; the plan in force stays.
+            p.services.remove(id);
+            Request r = new Request(id, form.service(), form.requestedBy(), form.requestedFor(), form.from(), form.to(),
+                    form.item());
+            return refuse(r, id, e.getMessage());
+        }
+    }
+
+    /** A request with a record is refused on the timeline; one the p.setting could not even read gets no id. */
+    private Ack refuse(Request r, long id, String why) {
+        if (r == null) {
+            return Ack.refused(0, why, p.inForce);
+        }
+        p.requests.refuse(r, why);
+        p.core.timeline().add(p.core.simMillis(), "refused", "Request " + id + " refused: " + why, id);
+        return Ack.refused(id, why, p.inForce);
+    }
+
+    /** @return what the cancel did (planner thread) */
+    CancelResult cancel(long id, String by, boolean checkPolicy) {
+        Request r = p.requests.get(id);
+        if (r == null) {
+            return CancelResult.UNKNOWN;
+        }
+        if (!p.requests.isOutstanding(id)) {
+            return CancelResult.NOT_OUTSTANDING;
+        }
+        if (checkPolicy && !p.setting.mayCancel(by, r, p.requests.outstanding())) {
+            return CancelResult.NOT_ALLOWED;
+        }
+        p.requests.cancel(id, by);
+        p.round.withdraw(id);
+        p.core.timeline().add(p.core.simMillis(), "cancelled", "Request " + id + " cancelled by " + by, id);
+        p.replanNow("cancel");
+        p.abortLeg.getAsBoolean(); // the leg under way stops when nobody is served any more where the robot is going
+        return CancelResult.CANCELLED;
+    }
+}
