@@ -68,7 +68,7 @@ public final class ConsoleCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        if (speed <= 0) {
+        if (!(speed > 0) || Double.isInfinite(speed)) { // NaN and infinity too
             out.println("kbh: --speed must be more than 0 (1 is real time, 10 is ten times faster)");
             return ExitCodes.BAD_INPUT;
         }

@@ -121,4 +121,13 @@ class HospitalConsoleTest {
         assertTrue(patientCancels.get(0).contains("p02 may not withdraw request 1"), r.output);
         assertTrue(r.output.contains("Request 1 cancelled by n01"), r.output);
     }
+
+    @Test
+    void aSpeedThatIsNoNumberIsRefusedBeforeTheRobotStarts() {
+        for (String speed : new String[] {"NaN", "Infinity", "0", "-3"}) {
+            ConsoleRun r = ConsoleRun.run("quit\n", "--speed", speed);
+            assertEquals(2, r.exitCode, speed + ": " + r.output);
+            assertTrue(r.output.contains("--speed must be more than 0"), r.output);
+        }
+    }
 }
