@@ -159,6 +159,8 @@
                 </filter>
               </filters>
               <transformers>
+                <!-- Flyway's database types and Jetty's parts are found through META-INF/services: merge them. -->
+                <transformer implementation="org.apache.maven.plugins.shade.resource.ServicesResourceTransformer"/>
                 <transformer implementation="org.apache.maven.plugins.shade.resource.ManifestResourceTransformer">
                   <mainClass>kbh.cli.Kbh</mainClass>
                   <manifestEntries>

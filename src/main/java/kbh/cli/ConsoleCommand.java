@@ -1,29 +1,16 @@
 package kbh.cli;
 
-import kbh.util.KbhHome;
 import java.io.InputStream;
 import java.io.PrintStream;
-import java.nio.file.Files;
-import java.nio.file.Path;
-import java.util.List;
-import java.util.Locale;
 import java.util.concurrent.Callable;
-import kbh.controller.Controller;
 import kbh.hri.Console;
 import kbh.hri.ConsoleIo;
 import kbh.hri.HospitalConsole;
 import kbh.hri.OfficeConsole;
 import kbh.hri.PlainConsoleIo;
 import kbh.hri.TerminalConsoleIo;
-import kbh.planner.KBPlanner;
-import kbh.planner.hospital.HospitalPlanner;
-import kbh.planner.office.OfficePlanner;
-import kbh.sim.SimWorld;
-import kbh.supervisor.ExecutiveSupervisor;
 import kbh.setting.hospital.HospitalSetting;
 import kbh.setting.office.OfficeSetting;
-import kbh.util.Timeline;
-import kbh.world.WorldModel;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
@@ -68,39 +55,17 @@ public final class ConsoleCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        if (!(speed > 0) || Double.isInfinite(speed)) { // NaN and infinity too
-            out.println("kbh: --speed must be more than 0 (1 is real time, 10 is ten times faster)");
+        RobotSetup robot;
+        try {
+            robot = RobotSetup.build(world, kind, kbOptions, speed);
+        } catch (RobotSetup.BadOption e) {
+            out.println("kbh: " + e.getMessage());
             return ExitCodes.BAD_INPUT;
         }
-        Path file = switch (world.toLowerCase(Locale.ROOT)) {
-            case "hospital", "office" -> KbhHome.worlds().resolve(world.toLowerCase(Locale.ROOT) + ".world");
-            default -> Path.of(world);
-        };
-        if (!Files.isRegularFile(file)) {
-            out.println("kbh: no world file " + file + " (say --world hospital, --world office or --world FILE)");
-            return ExitCodes.BAD_INPUT;
-        }
-        WorldModel model = WorldModel.load(file);
-        String scenario = kind != null ? kind.toLowerCase(Locale.ROOT)
-                : model.findPlace("secretaryDesk").isPresent() ? "office" : "hospital";
-        if (!List.of("hospital", "office").contains(scenario)) {
-            out.println("kbh: unknown --kind '" + kind + "': say hospital or office");
-            return ExitCodes.BAD_INPUT;
-        }
-        KBPlanner kb = kbOptions.load(scenario);
-        Controller controller = new Controller(new SimWorld(model));
-        controller.setRealTimeFactor(speed);
-        Timeline timeline = new Timeline();
         try (ConsoleIo io = openIo()) {
-            Console console;
-            if (scenario.equals("office")) {
-                OfficeSetting office = new OfficeSetting(new OfficePlanner(kb), model);
-                console = new OfficeConsole(io, new ExecutiveSupervisor(office, controller, timeline), office);
-            } else {
-                HospitalSetting hospital = new HospitalSetting(new HospitalPlanner(kb), model);
-                console = new HospitalConsole(io, new ExecutiveSupervisor(hospital, controller, timeline), hospital,
-                        model);
-            }
+            Console console = robot.setting() instanceof OfficeSetting office
+                    ? new OfficeConsole(io, robot.supervisor(), office)
+                    : new HospitalConsole(io, robot.supervisor(), (HospitalSetting) robot.setting(), robot.world());
             console.run();
         }
         return ExitCodes.OK;

@@ -16,6 +16,7 @@ public abstract class CatalogueSetting implements Setting {
     private final Place start;
     private final boolean plansRounds;
     private final List<String> services;
+    private final java.util.Map<String, String> words = new java.util.LinkedHashMap<>();
 
     /**
      * @param name e.g. "hospital"
@@ -26,6 +27,12 @@ public abstract class CatalogueSetting implements Setting {
         this.start = start;
         this.plansRounds = catalogue.replanning().equals("round");
         this.services = catalogue.services();
+        services.forEach(s -> words.put(s, catalogue.words(s)));
+    }
+
+    @Override
+    public final String serviceWords(String service) {
+        return words.getOrDefault(service, service);
     }
 
     @Override

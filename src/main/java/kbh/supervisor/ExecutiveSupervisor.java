@@ -44,6 +44,14 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
         planning.onAbortLeg(loop::abortIfNobodyLeft);
     }
 
+    /**
+     * Numbers the requests accepted from now on from this id up (a server whose journal gave ids before it
+     * restarted); call it before {@link #activate()}.
+     */
+    public void numberRequestsFrom(long first) {
+        requests.numberFrom(first);
+    }
+
     /** IDLE to IN_SERVICE: starts the four threads. */
     public void activate() {
         if (setting.plansRounds()) {

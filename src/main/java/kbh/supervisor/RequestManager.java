@@ -4,6 +4,7 @@ import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.function.Consumer;
 
 /**
  * The Executive Supervisor's service request manager: every request it
@@ -21,7 +22,29 @@ public final class RequestManager {
     }
 
     private final Map<Long, Entry> entries = new LinkedHashMap<>();
+    private final List<Consumer<Entry>> listeners = new ArrayList<>();
     private long nextId = 1;
+
+    /**
+     * Calls the listener on the planner thread, under this manager's lock, each time a request is accepted,
+     * refused or ends (completed, failed, cancelled): a journal that writes it down before the request's
+     * acknowledgement is sent.
+     */
+    public synchronized void onChange(Consumer<Entry> listener) {
+        listeners.add(listener);
+    }
+
+    /** The first id given from now on is at least this (a server numbering after the ids of its journal). */
+    synchronized void numberFrom(long first) {
+        nextId = Math.max(nextId, first);
+    }
+
+    private void changed(long id) {
+        Entry e = entries.get(id);
+        for (Consumer<Entry> l : listeners) {
+            l.accept(e);
+        }
+    }
 
     /** @return the id the next request recorded gets, first come first served (recording it takes the id) */
     public synchronized long nextId() {
@@ -35,12 +58,14 @@ public final class RequestManager {
         }
         entries.put(r.id(), new Entry(r, Status.OUTSTANDING, null));
         nextId = Math.max(nextId, r.id() + 1);
+        changed(r.id());
     }
 
     /** Records a request the policies refused, so it is reported and never planned. */
     synchronized void refuse(Request r, String reason) {
         entries.put(r.id(), new Entry(r, Status.REFUSED, reason));
         nextId = Math.max(nextId, r.id() + 1);
+        changed(r.id());
     }
 
     /** Notes on an outstanding request what happened to it (re-scheduled for the next round, and why). */
@@ -72,6 +97,7 @@ public final class RequestManager {
             return false;
         }
         entries.put(id, new Entry(e.request(), Status.CANCELLED, "cancelled by " + by));
+        changed(id);
         return true;
     }
 
@@ -81,6 +107,7 @@ public final class RequestManager {
             throw new IllegalStateException("request " + id + " is not outstanding, cannot mark it " + status);
         }
         entries.put(id, new Entry(e.request(), status, reason));
+        changed(id);
     }
 
     /** @return true when the request is still to be served */

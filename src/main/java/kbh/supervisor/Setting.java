@@ -44,6 +44,9 @@ public interface Setting {
     /** @return the services a request may name, in the Task-Procedure Base's order, as read at start-up */
     List<String> services();
 
+    /** @return a service as people say it ("deliver medicine"), as read at start-up */
+    String serviceWords(String service);
+
     // ---- planner thread
 
     /**

@@ -1,0 +1,176 @@
+package kbh.cli;
+
+import java.io.PrintStream;
+import java.nio.file.Path;
+import java.time.Clock;
+import java.time.Duration;
+import java.util.concurrent.Callable;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.TimeUnit;
+import kbh.planner.AccessPolicy;
+import kbh.server.KbhServer;
+import kbh.server.RobotControlUnit;
+import kbh.server.UserAdmin;
+import kbh.server.auth.Accounts;
+import kbh.server.auth.Secrets;
+import kbh.server.store.FolderLock;
+import kbh.server.store.Store;
+import kbh.server.store.StoreException;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+
+/**
+ * {@code kbh serve}: the robot control system as a server (the thesis's
+ * reference deployment, section 4.3): the robot runs continuously and HRI
+ * panels reach it over HTTP; every request is journalled in the data folder.
+ */
+@Command(name = "serve", mixinStandardHelpOptions = true,
+        description = {"Run the robot continuously and serve the HRI panels' HTTP API (docs/openapi.yaml).",
+            "Requests, their states, events and the audit log are kept in the data folder (SQLite)."})
+public final class ServeCommand implements Callable<Integer> {
+    @Mixin
+    KbOptions kbOptions;
+
+    @Option(names = "--world", paramLabel = "hospital|office|FILE", defaultValue = "hospital",
+            description = "The bundled hospital or office world, or a world file (default: ${DEFAULT-VALUE}).")
+    String world;
+
+    @Option(names = "--kind", paramLabel = "hospital|office",
+            description = "Which service a world FILE is for (default: office when it has a secretaryDesk place).")
+    String kind;
+
+    @Option(names = "--data", paramLabel = "DIR", defaultValue = "kbh-data",
+            description = "The data folder: users, requests, events, audit (default: ${DEFAULT-VALUE}).")
+    Path data;
+
+    @Option(names = "--port", paramLabel = "N", defaultValue = "8080",
+            description = "TCP port; 0 picks a free one (default: ${DEFAULT-VALUE}).")
+    int port;
+
+    @Option(names = "--bind", paramLabel = "ADDRESS", defaultValue = "127.0.0.1",
+            description = "Address to listen on (default: ${DEFAULT-VALUE}, this machine only).")
+    String bind;
+
+    @Option(names = "--speed", paramLabel = "X", defaultValue = "1",
+            description = "Simulated seconds per real second (default: ${DEFAULT-VALUE}, real time).")
+    double speed;
+
+    @Option(names = "--session-minutes", paramLabel = "N", defaultValue = "480",
+            description = "How long a log-in lasts, in minutes (default: ${DEFAULT-VALUE}, a shift).")
+    long sessionMinutes;
+
+    private final PrintStream out;
+    private final CountDownLatch stopped = new CountDownLatch(1);
+    private final CountDownLatch closed = new CountDownLatch(1);
+
+    public ServeCommand() {
+        this(System.out);
+    }
+
+    ServeCommand(PrintStream out) {
+        this.out = out;
+    }
+
+    @Override
+    public Integer call() {
+        if (port < 0 || port > 65535) {
+            return bad("--port must be from 0 to 65535, not " + port);
+        }
+        if (sessionMinutes < 1 || sessionMinutes > 7 * 24 * 60) {
+            return bad("--session-minutes must be from 1 to 10080 (a week), not " + sessionMinutes);
+        }
+        try (FolderLock lock = FolderLock.take(data); Store store = Store.open(data)) {
+            RobotSetup robot = RobotSetup.build(world, kind, kbOptions, speed);
+            String held = store.setting("setting");
+            if (held != null && !held.equals(robot.kind())) {
+                return bad("the data folder " + data + " holds the " + held + "'s requests; serve the " + held
+                        + " world from it, or give --data another folder");
+            }
+            store.putSetting("setting", robot.kind());
+            AccessPolicy access = new AccessPolicy(robot.kb());
+            int run = store.startRun(robot.kind(), robot.world().source().toString());
+            firstManager(store);
+            Accounts accounts = new Accounts(store, access::role, Duration.ofMinutes(sessionMinutes),
+                    Clock.systemUTC());
+            try (RobotControlUnit unit = new RobotControlUnit(robot.supervisor(), robot.world(), access, store,
+                    accounts, run)) {
+                unit.start();
+                try (KbhServer server = listen(unit, store)) {
+                    out.println("kbh serve: the " + robot.kind() + " robot at http://" + bind + ":" + server.port()
+                            + "/ (data folder " + data.toAbsolutePath().normalize() + ", start " + run
+                            + "); Ctrl-C stops it");
+                    out.println("listening on port " + server.port());
+                    out.flush();
+                    Runtime.getRuntime().addShutdownHook(new Thread(this::stopAndWait, "kbh-serve-stop"));
+                    return waitForEnd(unit);
+                }
+            }
+        } catch (RobotSetup.BadOption | StoreException e) {
+            return bad(e.getMessage());
+        } finally {
+            closed.countDown();
+        }
+    }
+
+    /** SIGINT or SIGTERM: the main thread closes the server, the robot and the journal; the JVM waits for it. */
+    private void stopAndWait() {
+        stopped.countDown();
+        try {
+            closed.await(10, TimeUnit.SECONDS);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+    }
+
+    private KbhServer listen(RobotControlUnit unit, Store store) {
+        try {
+            return new KbhServer(unit, new UserAdmin(unit, store)).start(bind, port);
+        } catch (RuntimeException e) {
+            throw new RobotSetup.BadOption("cannot listen on " + bind + ":" + port + " (" + rootMessage(e)
+                    + "); is another server on that port? give --port N, or --port 0 for a free one");
+        }
+    }
+
+    /** Runs until SIGINT/SIGTERM, or until the robot's controller thread ends, which ends the server with why. */
+    private int waitForEnd(RobotControlUnit unit) {
+        try {
+            while (!stopped.await(200, TimeUnit.MILLISECONDS)) {
+                if (!unit.supervisor().robotControllerRunning()) {
+                    out.println("kbh serve: the robot controller thread stopped; the server stops too (the journal"
+                            + " keeps every outstanding request for the next start)");
+                    return ExitCodes.REJECTED;
+                }
+            }
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+        out.println("kbh serve: stopping; outstanding requests stay in the journal for the next start");
+        return ExitCodes.OK;
+    }
+
+    /** On an empty data folder, makes the manager account and shows its secret this once. */
+    private void firstManager(Store store) {
+        if (!store.users().isEmpty()) {
+            return;
+        }
+        String secret = Secrets.generate();
+        store.addUser("manager", Secrets.hash(secret));
+        store.audit(null, "add user", "allowed", null, "manager, at the first start");
+        out.println("kbh serve: made the account 'manager' with the one-time secret " + secret);
+        out.println("  It is shown only now. Log in with it, then set your own: kbh users passwd manager --data "
+                + data + " (or PUT /api/users/manager/secret); add the staff with kbh users add ID.");
+    }
+
+    private int bad(String message) {
+        out.println("kbh: " + message);
+        return ExitCodes.BAD_INPUT;
+    }
+
+    private static String rootMessage(Throwable e) {
+        while (e.getCause() != null) {
+            e = e.getCause();
+        }
+        return e.getMessage();
+    }
+}

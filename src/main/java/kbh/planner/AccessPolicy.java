@@ -1,0 +1,73 @@
+package kbh.planner;
+
+import java.util.Map;
+import org.jpl7.Compound;
+import org.jpl7.Term;
+
+/**
+ * The access levels of the Policy-Base (module {@code access_policy}): a
+ * user's role, and whether they may do an action, decided by the first of the
+ * module's named rules that applies. Java keeps no list of who may do what:
+ * a knowledge-base administrator edits {@code access_policy.P}.
+ */
+public final class AccessPolicy {
+    /**
+     * What the policy decided.
+     *
+     * @param allowed true when the user may
+     * @param rule the name of the rule that decided, e.g. "patients_ask_for_themselves"
+     * @param text for a refusal, the sentence the user reads; null when allowed
+     */
+    public record Decision(boolean allowed, String rule, String text) {
+        /** @return "rule access_policy:R: TEXT", the refusal as the user reads it */
+        public String sentence() {
+            return text + " (rule access_policy:" + rule + ")";
+        }
+    }
+
+    private final KBPlanner kb;
+
+    /**
+     * @param kb a loaded Policy-Base
+     * @throws PolicyException when it has no access_policy module
+     */
+    public AccessPolicy(KBPlanner kb) {
+        this.kb = kb;
+        if (!kb.holds("current_predicate(access_policy:access/4)")) {
+            throw new PolicyException("the Policy-Base in " + kb.policyDir() + " has no access_policy.P (module"
+                    + " access_policy with access/4): kbh serve needs it to decide who may do what");
+        }
+    }
+
+    /** @return the user's role (doctor, nurse, patient, secretary, staff, manager...), or null for nobody known */
+    public String role(String user) {
+        Map<String, Term> r = kb.once("access_policy:role(?, R)", Terms.atom(user));
+        return r == null ? null : Terms.text(r.get("R"));
+    }
+
+    /** @return whether the user may do an action without arguments (brake, start, see_plan, manage_users...) */
+    public Decision decide(String user, String action) {
+        return decide(user, Terms.atom(action));
+    }
+
+    /** @return whether the user may do an action with arguments, e.g. ("request", "deliverMedicine", "p02") */
+    public Decision decide(String user, String action, String... args) {
+        Term[] a = new Term[args.length];
+        for (int i = 0; i < args.length; i++) {
+            a[i] = Terms.atom(args[i]);
+        }
+        return decide(user, new Compound(action, a));
+    }
+
+    private Decision decide(String user, Term action) {
+        Map<String, Term> r = kb.once("access_policy:access(?, ?, D, R),"
+                + " ( D == allow -> T = \"\" ; access_policy:refusal_text(R, ?, T) -> true ; T = \"refused\" )",
+                Terms.atom(user), action, action);
+        if (r == null) {
+            throw new PolicyException("access_policy:access/4 failed for " + user + " and " + action
+                    + "; it must always decide (allow or deny)");
+        }
+        boolean allowed = Terms.text(r.get("D")).equals("allow");
+        return new Decision(allowed, Terms.text(r.get("R")), allowed ? null : Terms.text(r.get("T")));
+    }
+}

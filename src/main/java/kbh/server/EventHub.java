@@ -1,0 +1,116 @@
+package kbh.server;
+
+import com.fasterxml.jackson.core.JsonProcessingException;
+import io.javalin.http.sse.SseClient;
+import java.util.List;
+import java.util.Map;
+import java.util.concurrent.BlockingQueue;
+import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.concurrent.LinkedBlockingQueue;
+import java.util.function.BiPredicate;
+import kbh.server.auth.Accounts;
+import kbh.util.Timeline;
+
+/**
+ * The event stream: every timeline event, as JSON, to every connected panel
+ * whose user may see it (Server-Sent Events). One thread sends, so that the
+ * robot's threads, which record the events, never wait for a slow client.
+ */
+public final class EventHub implements AutoCloseable {
+    private record Client(SseClient sse, Accounts.Session session) {
+    }
+
+    /** An event and its place in this run's timeline (the SSE id a client may resume from). */
+    private record Numbered(long seq, Timeline.Event event) {
+    }
+
+    private static final Numbered STOP = new Numbered(-1, null);
+
+    private final Timeline timeline;
+    private final BiPredicate<Accounts.Session, Timeline.Event> mayShow;
+    private final List<Client> clients = new CopyOnWriteArrayList<>();
+    private final BlockingQueue<Numbered> queue = new LinkedBlockingQueue<>();
+    private final Thread sender;
+
+    EventHub(Timeline timeline, BiPredicate<Accounts.Session, Timeline.Event> mayShow) {
+        this.timeline = timeline;
+        this.mayShow = mayShow;
+        long[] seq = {0};
+        timeline.onEvent(e -> queue.add(new Numbered(++seq[0], e)));
+        this.sender = new Thread(this::send, "event-stream");
+        sender.setDaemon(true);
+        sender.start();
+    }
+
+    /**
+     * A panel connects: it gets the events it may see from after {@code since} (0: none of the past, -1: all of
+     * this run), then each new one.
+     */
+    void connect(SseClient sse, Accounts.Session session, long since) {
+        sse.keepAlive();
+        Client c = new Client(sse, session);
+        sse.onClose(() -> clients.remove(c));
+        if (since != 0) {
+            List<Timeline.Event> past = timeline.events();
+            for (int i = since < 0 ? 0 : (int) Math.min(since, past.size()); i < past.size(); i++) {
+                deliver(c, new Numbered(i + 1, past.get(i)));
+            }
+        }
+        clients.add(c);
+        sse.sendComment("connected as " + session.user());
+    }
+
+    /** @return how many panels are connected */
+    public int clients() {
+        return clients.size();
+    }
+
+    private void send() {
+        try {
+            while (true) {
+                Numbered n = queue.take();
+                if (n == STOP) {
+                    return;
+                }
+                for (Client c : clients) {
+                    deliver(c, n);
+                }
+            }
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+    }
+
+    private void deliver(Client c, Numbered n) {
+        if (c.sse().terminated()) {
+            clients.remove(c);
+            return;
+        }
+        try {
+            if (mayShow.test(c.session(), n.event())) {
+                c.sse().sendEvent("event", ApiJson.MAPPER.writeValueAsString(json(n.event())), String.valueOf(n.seq()));
+            }
+        } catch (JsonProcessingException | RuntimeException e) {
+            // A client gone away, or a decision that failed: that client loses this event, the others do not.
+            if (c.sse().terminated()) {
+                clients.remove(c);
+            }
+        }
+    }
+
+    /** @return the event as the stream and the journal send it */
+    static Map<String, Object> json(Timeline.Event e) {
+        return e.requestId() == 0
+                ? Map.of("t", e.simMillis() / 1000.0, "clock", e.clock(), "kind", e.kind(), "text", e.text())
+                : Map.of("t", e.simMillis() / 1000.0, "clock", e.clock(), "kind", e.kind(), "request", e.requestId(),
+                        "text", e.text());
+    }
+
+    @Override
+    public void close() {
+        queue.add(STOP);
+        for (Client c : clients) {
+            c.sse().close();
+        }
+    }
+}

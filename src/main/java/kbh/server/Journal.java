@@ -1,0 +1,152 @@
+package kbh.server;
+
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import java.util.concurrent.ConcurrentHashMap;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.TimeUnit;
+import kbh.server.store.Store;
+import kbh.supervisor.Ack;
+import kbh.supervisor.ExecutiveSupervisor;
+import kbh.supervisor.Request;
+import kbh.supervisor.RequestForm;
+import kbh.supervisor.RequestManager;
+import kbh.util.Timeline;
+
+/**
+ * The journal that loses no request: every request the Executive Supervisor
+ * accepts is written to the data folder on the planner thread, before the
+ * supervisor's acknowledgement (and so the API's 201) goes out; each change of
+ * its state follows. After a restart the requests not yet completed, failed
+ * or cancelled are handed to the new supervisor again, with their ids, once.
+ */
+final class Journal {
+    /** The states a client sees, in the order a request goes through them. */
+    static final String ACCEPTED = "accepted";
+    static final String SCHEDULED = "scheduled";
+    static final String IN_SERVICE = "in_service";
+
+    /** Events that say the robot works on the request they name. */
+    private static final Set<String> WORK_EVENTS = Set.of("service_started", "leg", "task", "arrived");
+
+    private final Store store;
+    private final int run;
+    private final ExecutiveSupervisor es;
+    /** The state of every request of this run and of the replayed ones: what GET /api/requests says. */
+    private final Map<Long, String> states = new ConcurrentHashMap<>();
+    /** Requests handed to the supervisor again after a restart: their rows exist already. */
+    private final Set<Long> replaying = ConcurrentHashMap.newKeySet();
+    /** Events go to disk off the robot's threads; a request's states never wait for them. */
+    private final ExecutorService eventWriter = Executors.newSingleThreadExecutor(r -> {
+        Thread t = new Thread(r, "journal-events");
+        t.setDaemon(true);
+        return t;
+    });
+
+    Journal(Store store, int run, ExecutiveSupervisor es) {
+        this.store = store;
+        this.run = run;
+        this.es = es;
+        for (Store.RequestRow r : store.requests()) {
+            states.put(r.id(), r.state());
+        }
+        es.numberRequestsFrom(store.maxRequestId() + 1);
+        es.requests().onChange(this::changed);
+        es.timeline().onEvent(this::event);
+    }
+
+    /** @return the state a client sees of a request, or null for one the journal does not have */
+    String state(long id) {
+        return states.get(id);
+    }
+
+    /** Called on the planner thread, under the request manager's lock. */
+    private void changed(RequestManager.Entry e) {
+        Request r = e.request();
+        long sim = Math.round(es.robot().time() * 1000);
+        switch (e.status()) {
+            case OUTSTANDING -> {
+                if (replaying.remove(r.id())) {
+                    store.updateState(r.id(), ACCEPTED, "planned again after the server restarted", run, sim);
+                } else {
+                    store.insertRequest(row(r, ACCEPTED, null), run, sim);
+                }
+                states.put(r.id(), ACCEPTED);
+            }
+            case COMPLETED, FAILED, CANCELLED -> {
+                String state = e.status().name().toLowerCase(java.util.Locale.ROOT);
+                store.updateState(r.id(), state, e.reason(), run, sim);
+                states.put(r.id(), state);
+            }
+            case REFUSED -> {
+                if (replaying.remove(r.id())) {
+                    String why = "after the restart the Policy-Base refused it: " + e.reason();
+                    store.updateState(r.id(), "failed", why, run, sim);
+                    states.put(r.id(), "failed");
+                } // a request refused at intake never got its 201: the audit log has it
+            }
+            default -> throw new IllegalStateException("unknown request status " + e.status());
+        }
+    }
+
+    /** Called under the timeline's lock on the thread that records the event. */
+    private void event(Timeline.Event e) {
+        eventWriter.execute(() -> store.appendEvent(run, e.simMillis(), e.kind(), e.requestId(), e.text()));
+        if (e.kind().equals("plan")) {
+            for (long id : es.currentPlan().order()) {
+                advance(id, ACCEPTED, SCHEDULED, e);
+            }
+        } else if (e.requestId() != 0 && WORK_EVENTS.contains(e.kind())) {
+            advance(e.requestId(), SCHEDULED, IN_SERVICE, e);
+            advance(e.requestId(), ACCEPTED, IN_SERVICE, e);
+        }
+    }
+
+    private void advance(long id, String from, String to, Timeline.Event e) {
+        if (states.replace(id, from, to)) {
+            store.updateState(id, to, null, run, e.simMillis());
+        }
+    }
+
+    /**
+     * Hands the requests that were outstanding when the server stopped to the new supervisor, in id order.
+     *
+     * @return their ids
+     */
+    List<Long> replay() {
+        List<Store.RequestRow> left = store.outstanding();
+        for (Store.RequestRow r : left) {
+            replaying.add(r.id());
+            Request.Item item = r.itemCategory() == null ? null
+                    : new Request.Item(r.itemCategory(), Boolean.TRUE.equals(r.itemConfidential()),
+                            Boolean.TRUE.equals(r.itemUrgent()));
+            Ack ack = es.submit(new RequestForm(r.id(), r.requestedBy(), r.service(), r.requestedFor(), r.from(),
+                    r.to(), item)).join();
+            if (replaying.remove(r.id())) { // refused before the intake could record it: say so, or it comes back
+                store.updateState(r.id(), "failed", "after the restart it could not be taken again: " + ack.message(),
+                        run, 0);
+                states.put(r.id(), "failed");
+            }
+        }
+        return left.stream().map(Store.RequestRow::id).toList();
+    }
+
+    /** Writes the events still queued. */
+    void close() {
+        eventWriter.shutdown();
+        try {
+            eventWriter.awaitTermination(5, TimeUnit.SECONDS);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+    }
+
+    static Store.RequestRow row(Request r, String state, String reason) {
+        Request.Item i = r.item();
+        return new Store.RequestRow(r.id(), r.service(), r.requestedBy(), r.requestedFor(), r.from(), r.to(),
+                i == null ? null : i.category(), i == null ? null : i.confidential(), i == null ? null : i.urgent(),
+                state, reason);
+    }
+}

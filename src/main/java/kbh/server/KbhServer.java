@@ -1,0 +1,219 @@
+package kbh.server;
+
+import com.fasterxml.jackson.core.JsonProcessingException;
+import com.fasterxml.jackson.databind.exc.InvalidFormatException;
+import com.fasterxml.jackson.databind.exc.MismatchedInputException;
+import com.fasterxml.jackson.databind.exc.UnrecognizedPropertyException;
+import io.javalin.Javalin;
+import io.javalin.http.Context;
+import io.javalin.http.HttpResponseException;
+import java.nio.charset.StandardCharsets;
+import java.util.List;
+import java.util.Map;
+import kbh.server.auth.Accounts;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+
+/**
+ * {@code kbh serve}'s HTTP API (docs/openapi.yaml): JSON in and out, a bearer
+ * token from POST /api/login on every other call, the timeline as
+ * Server-Sent Events. Each handler reads its input, asks the robot control
+ * unit and writes its answer; every failure is one JSON sentence with its
+ * status code and changes nothing.
+ */
+public final class KbhServer implements AutoCloseable {
+    /** The largest request body taken, in bytes: a request form is a few hundred. */
+    public static final int MAX_BODY = 16 * 1024;
+    private static final Logger LOG = LoggerFactory.getLogger(KbhServer.class);
+
+    private final RobotControlUnit unit;
+    private final UserAdmin users;
+    private final Javalin app;
+
+    /**
+     * @param unit the robot control unit, started
+     * @param users the accounts' administration (a manager's API)
+     */
+    public KbhServer(RobotControlUnit unit, UserAdmin users) {
+        this.unit = unit;
+        this.users = users;
+        this.app = Javalin.create(config -> {
+            config.startup.showJavalinBanner = false;
+            config.startup.showOldJavalinVersionWarning = false;
+            config.http.maxRequestSize = MAX_BODY;
+            config.jsonMapper(new io.javalin.json.JavalinJackson(ApiJson.MAPPER, false));
+            config.routes.exception(ApiException.class, (e, ctx) -> error(ctx, e.status(), e.getMessage(), e.rule()));
+            config.routes.exception(JsonProcessingException.class, (e, ctx) -> error(ctx, 400, jsonError(e), null));
+            config.routes.exception(HttpResponseException.class, (e, ctx) -> error(ctx, e.getStatus(),
+                    e.getStatus() == 413 ? "the body is larger than " + MAX_BODY + " bytes" : e.getMessage(), null));
+            config.routes.exception(Exception.class, (e, ctx) -> {
+                LOG.error("{} {} failed", ctx.method(), ctx.path(), e);
+                error(ctx, 500, "the server could not do this (" + e.getClass().getSimpleName() + "); the robot is"
+                        + " safe and nothing was changed; the server's log has the details", null);
+            });
+            config.routes.error(404, ctx -> {
+                if (ctx.result() == null || ctx.result().isEmpty()) {
+                    error(ctx, 404, "no such endpoint: " + ctx.method() + " " + ctx.path()
+                            + " (docs/openapi.yaml lists them)", null);
+                }
+            });
+            config.routes.error(405, ctx -> error(ctx, 405, ctx.method() + " is not allowed on " + ctx.path(), null));
+            routes(config.routes);
+        });
+    }
+
+    private void routes(io.javalin.config.RoutesConfig r) {
+        r.get("/api/health", ctx -> ctx.json(Map.of("status", "ok", "setting",
+                unit.supervisor().setting().name())));
+        r.post("/api/login", ctx -> ctx.json(unit.login(body(ctx, Views.LoginBody.class))));
+        r.post("/api/logout", ctx -> {
+            unit.logout(session(ctx));
+            ctx.status(204);
+        });
+        r.get("/api/me", ctx -> {
+            Accounts.Session s = session(ctx);
+            ctx.json(Map.of("user", s.user(), "role", s.role()));
+        });
+        r.post("/api/requests", ctx -> {
+            Accounts.Session s = session(ctx);
+            Views.NewRequest n = body(ctx, Views.NewRequest.class);
+            requireField(n.service(), "service");
+            requireField(n.requestedFor(), "for");
+            ctx.status(201).json(unit.submit(s, n));
+        });
+        r.get("/api/requests", ctx -> ctx.json(unit.requests(session(ctx))));
+        r.post("/api/requests/{id}/cancel", ctx -> ctx.json(unit.cancel(session(ctx), id(ctx))));
+        r.get("/api/plan", ctx -> ctx.json(unit.plan(session(ctx))));
+        r.get("/api/why", ctx -> ctx.json(Map.of("lines", unit.why(session(ctx)))));
+        r.get("/api/robot", ctx -> {
+            session(ctx);
+            ctx.json(unit.robot());
+        });
+        for (String command : List.of("schedule", "reschedule", "start", "stop", "brake", "release")) {
+            r.post("/api/robot/" + command, ctx -> ctx.json(unit.command(session(ctx), command)));
+        }
+        r.get("/api/people", ctx -> ctx.json(unit.people(session(ctx))));
+        r.get("/api/places", ctx -> {
+            session(ctx);
+            ctx.json(unit.places());
+        });
+        r.get("/api/services", ctx -> ctx.json(unit.services(session(ctx))));
+        r.get("/api/audit", ctx -> ctx.json(unit.audit(session(ctx), boundedInt(ctx, "last", 100, 1, 10_000))));
+        users.routes(r, this::session, this::body);
+        // An EventSource cannot send headers: the token may come as ?token=.
+        r.before("/api/events", ctx -> ctx.attribute("session", session(ctx)));
+        r.sse("/api/events", client -> {
+            Accounts.Session s = client.ctx().attribute("session");
+            unit.events().connect(client, s, since(client.ctx()));
+        });
+    }
+
+    /** Starts listening. */
+    public KbhServer start(String host, int port) {
+        app.start(host, port);
+        return this;
+    }
+
+    /** @return the port listened on (the free one chosen when 0 was asked) */
+    public int port() {
+        return app.port();
+    }
+
+    @Override
+    public void close() {
+        app.stop();
+    }
+
+    // ---- reading requests
+
+    private Accounts.Session session(Context ctx) {
+        String h = ctx.header("Authorization");
+        String token = null;
+        if (h != null && h.regionMatches(true, 0, "Bearer ", 0, 7)) {
+            token = h.substring(7).trim();
+        } else if (ctx.path().equals("/api/events")) {
+            token = ctx.queryParam("token");
+        }
+        return unit.session(token);
+    }
+
+    private <T> T body(Context ctx, Class<T> type) throws JsonProcessingException {
+        byte[] raw = ctx.bodyAsBytes();
+        if (raw.length > MAX_BODY) {
+            throw new ApiException(413, "the body is larger than " + MAX_BODY + " bytes");
+        }
+        if (raw.length == 0) {
+            throw new ApiException(400, "the body is empty: send a JSON object");
+        }
+        T value = ApiJson.MAPPER.readValue(new String(raw, StandardCharsets.UTF_8), type);
+        if (value == null) {
+            throw new ApiException(400, "the body is null: send a JSON object");
+        }
+        return value;
+    }
+
+    private static void requireField(String value, String name) {
+        if (value == null || value.isBlank()) {
+            throw new ApiException(400, "the request has no '" + name + "'");
+        }
+    }
+
+    private static long id(Context ctx) {
+        String raw = ctx.pathParam("id");
+        try {
+            long id = Long.parseLong(raw);
+            if (id > 0) {
+                return id;
+            }
+        } catch (NumberFormatException e) {
+            // said below
+        }
+        throw new ApiException(400, "a request id is a whole number from 1, not '" + raw + "'");
+    }
+
+    private static long since(Context ctx) {
+        String raw = ctx.queryParam("since");
+        String last = ctx.header("Last-Event-ID");
+        String v = last != null ? last : raw;
+        if (v == null) {
+            return 0;
+        }
+        try {
+            return Math.max(-1, Long.parseLong(v.trim()));
+        } catch (NumberFormatException e) {
+            return 0;
+        }
+    }
+
+    private static int boundedInt(Context ctx, String name, int dflt, int min, int max) {
+        String raw = ctx.queryParam(name);
+        if (raw == null) {
+            return dflt;
+        }
+        try {
+            int v = Integer.parseInt(raw.trim());
+            if (v >= min && v <= max) {
+                return v;
+            }
+        } catch (NumberFormatException e) {
+            // said below
+        }
+        throw new ApiException(400, name + " must be a whole number from " + min + " to " + max + ", not '" + raw + "'");
+    }
+
+    private static String jsonError(JsonProcessingException e) {
+        if (e instanceof UnrecognizedPropertyException u) {
+            return "unknown field '" + u.getPropertyName() + "'";
+        }
+        if (e instanceof InvalidFormatException || e instanceof MismatchedInputException) {
+            MismatchedInputException m = (MismatchedInputException) e;
+            String field = m.getPath().isEmpty() ? null : m.getPath().get(m.getPath().size() - 1).getFieldName();
+            return field == null ? "the body must be a JSON object" : "the field '" + field + "' has the wrong type";
+        }
+        return "malformed JSON: " + e.getOriginalMessage();
+    }
+
+    private static void error(Context ctx, int status, String message, String rule) {
+        ctx.status(status).json(new Views.ErrorView(message, rule));
+    }
+}

@@ -1,0 +1,351 @@
+package kbh.server;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import kbh.planner.AccessPolicy;
+import kbh.server.auth.Accounts;
+import kbh.server.store.Store;
+import kbh.service.ExecutivePlan;
+import kbh.service.Service;
+import kbh.service.Visit;
+import kbh.sim.RobotState;
+import kbh.supervisor.Ack;
+import kbh.supervisor.CancelResult;
+import kbh.supervisor.ExecutiveSupervisor;
+import kbh.supervisor.Request;
+import kbh.supervisor.RequestForm;
+import kbh.util.Timeline;
+import kbh.world.Place;
+import kbh.world.WorldModel;
+
+/**
+ * The robot control system unit of the thesis's reference deployment
+ * (section 4.3, Fig. 4.3-1): the one Executive Supervisor, running
+ * continuously, offered to HRI panels that reach it over the network. Every
+ * action is first put to the Policy-Base's access policy for the logged-in
+ * user, and written to the audit log with what was decided and by which rule.
+ */
+public final class RobotControlUnit implements AutoCloseable {
+    private final ExecutiveSupervisor es;
+    private final WorldModel world;
+    private final AccessPolicy access;
+    private final Store store;
+    private final Accounts accounts;
+    private final int run;
+    private final Journal journal;
+    private final EventHub events;
+
+    /**
+     * @param es a supervisor not yet activated
+     * @param run this start's number in the data folder (1 for the first)
+     */
+    public RobotControlUnit(ExecutiveSupervisor es, WorldModel world, AccessPolicy access, Store store,
+            Accounts accounts, int run) {
+        this.es = es;
+        this.world = world;
+        this.access = access;
+        this.store = store;
+        this.accounts = accounts;
+        this.run = run;
+        this.journal = new Journal(store, run, es);
+        this.events = new EventHub(es.timeline(), this::mayShow);
+    }
+
+    /**
+     * Starts the robot: the supervisor's threads, then the requests left outstanding by the last run, planned
+     * again; the service loop starts again if it ran before.
+     */
+    public void start() {
+        es.activate();
+        List<Long> again = journal.replay();
+        if (run > 1) {
+            es.timeline().add(simMillis(), "restarted", "Server restarted (start " + run + " on this data folder):"
+                    + " the robot starts again from its start point, " + es.setting().startPoint().label()
+                    + (again.isEmpty() ? "; no request was outstanding"
+                            : "; " + again.size() + " outstanding request(s) planned again: " + ids(again)));
+        }
+        if (!again.isEmpty()) {
+            es.schedule().join();
+        }
+        if (!es.plansRounds() && "true".equals(store.setting("service_started"))) {
+            es.startService().join();
+        }
+    }
+
+    /** @return the event stream's clients */
+    public EventHub events() {
+        return events;
+    }
+
+    /** @return the accounts and sessions */
+    public Accounts accounts() {
+        return accounts;
+    }
+
+    /** @return the supervisor, for the server's own use (tests, benchmarks) */
+    public ExecutiveSupervisor supervisor() {
+        return es;
+    }
+
+    // ---- sessions
+
+    /** @return the session of a bearer token, or 401 */
+    public Accounts.Session session(String token) {
+        Accounts.Session s = accounts.session(token);
+        if (s == null) {
+            throw new ApiException(401, token == null ? "log in first: POST /api/login, then send"
+                    + " Authorization: Bearer TOKEN" : "the token is unknown or has expired: log in again");
+        }
+        return s;
+    }
+
+    /** Logs a user in, or says why not (401, 403, 429). */
+    public Views.LoginReply login(Views.LoginBody body) {
+        if (body == null || blank(body.user()) || body.secret() == null) {
+            throw new ApiException(400, "a log-in needs {\"user\": ID, \"secret\": SECRET}");
+        }
+        Accounts.Login l = accounts.login(body.user(), body.secret());
+        if (l instanceof Accounts.Refused r) {
+            store.audit(body.user(), "login", "refused", null, r.message());
+            throw new ApiException(r.status(), r.message());
+        }
+        Accounts.Session s = ((Accounts.Accepted) l).session();
+        store.audit(s.user(), "login", "allowed", null, "role " + s.role());
+        return new Views.LoginReply(s.token(), s.user(), s.role(),
+                java.time.Instant.ofEpochMilli(s.expiresAtMillis()).toString());
+    }
+
+    /** Ends a session. */
+    public void logout(Accounts.Session s) {
+        accounts.logout(s.token());
+        store.audit(s.user(), "logout", "allowed", null, null);
+    }
+
+    // ---- requests
+
+    /** Takes a request: the access policy, then the Policy-Base's intake; 201's body, or 403 / 422. */
+    public Views.RequestView submit(Accounts.Session s, Views.NewRequest n) {
+        if (!es.setting().services().contains(n.service())) {
+            throw refused(s, "request", 422, "the Policy-Base offers no service '" + n.service() + "'; it offers "
+                    + String.join(", ", es.setting().services()), null);
+        }
+        check(s, "request " + n.service() + " for " + n.requestedFor(),
+                access.decide(s.user(), "request", n.service(), n.requestedFor()));
+        Request.Item item = n.item() == null ? null : new Request.Item(n.item().category(),
+                Boolean.TRUE.equals(n.item().confidential()), Boolean.TRUE.equals(n.item().urgent()));
+        Ack ack = es.submit(new RequestForm(0, s.user(), n.service(), n.requestedFor(), n.from(), n.to(), item))
+                .join();
+        if (!ack.accepted()) {
+            throw refused(s, "request", 422, ack.message(), null);
+        }
+        store.audit(s.user(), "request", "allowed", null, "request " + ack.requestId() + ": " + n.service() + " for "
+                + n.requestedFor());
+        return view(s, Journal.row(es.requests().get(ack.requestId()), journal.state(ack.requestId()), null));
+    }
+
+    /** @return every request the caller may see, with its state, by id */
+    public List<Views.RequestView> requests(Accounts.Session s) {
+        List<Views.RequestView> out = new ArrayList<>();
+        for (Store.RequestRow r : store.requests()) {
+            if (maySee(s.user(), r.requestedBy(), r.requestedFor())) {
+                String live = journal.state(r.id());
+                out.add(view(s, live == null ? r : withState(r, live)));
+            }
+        }
+        return out;
+    }
+
+    /** Withdraws a request, if the Policy-Base's cancellation policy lets the caller. */
+    public Views.RequestView cancel(Accounts.Session s, long id) {
+        Request r = es.requests().get(id);
+        if (r == null || !maySee(s.user(), r.requestedBy(), r.requestedFor())) {
+            throw new ApiException(404, "there is no request " + id + " that you may see");
+        }
+        CancelResult c = es.cancel(id, s.user()).join();
+        switch (c) {
+            case CANCELLED -> store.audit(s.user(), "cancel", "allowed", null, "request " + id);
+            case NOT_OUTSTANDING -> throw refused(s, "cancel", 409, "request " + id + " is "
+                    + journal.state(id) + "; only an outstanding request can be cancelled", null);
+            case NOT_ALLOWED -> throw refused(s, "cancel", 403, s.user() + " may not withdraw request " + id + " of "
+                    + r.requestedBy() + " (rule may_cancel/2 of the Policy-Base)", "may_cancel/2");
+            default -> throw new ApiException(404, "there is no request " + id);
+        }
+        return view(s, withState(Journal.row(r, journal.state(id), null), journal.state(id)));
+    }
+
+    // ---- the plan and the robot
+
+    /** @return the plan in force, for who may see it */
+    public Views.PlanView plan(Accounts.Session s) {
+        check(s, "see the plan", access.decide(s.user(), "see_plan"));
+        ExecutivePlan p = es.currentPlan();
+        List<Views.VisitView> ahead = new ArrayList<>();
+        for (Visit v : es.visitsAhead()) {
+            ahead.add(new Views.VisitView(v.place(), v.tasks().stream().map(t -> t.requestId()).distinct().toList()));
+        }
+        return new Views.PlanView(p.order(), p.summary(), ahead, p.refusal());
+    }
+
+    /** @return the Policy-Base's explanation of the plan, one line a step */
+    public List<String> why(Accounts.Session s) {
+        check(s, "ask why", access.decide(s.user(), "see_plan"));
+        return es.explain().join();
+    }
+
+    /** Carries out one of the Executive Supervisor's buttons: schedule, reschedule, start, stop, brake, release. */
+    public Views.CommandReply command(Accounts.Session s, String command) {
+        check(s, command, access.decide(s.user(), command));
+        String message = switch (command) {
+            case "schedule" -> planned(es.schedule().join());
+            case "reschedule" -> planned(es.reschedule().join());
+            case "start" -> {
+                String why = es.startService().join();
+                if (why == null) {
+                    store.putSetting("service_started", "true");
+                }
+                yield why == null ? "started" : "not started: " + why;
+            }
+            case "stop" -> es.brake("Stop Service by " + s.user()).join() ? "stopped" : "the robot is already braked";
+            case "brake" -> es.brake("asked by " + s.user()).join() ? "braked" : "the robot is already braked";
+            case "release" -> es.release("asked by " + s.user()).join() ? "released" : "the robot is not braked";
+            default -> throw new ApiException(404, "no command " + command);
+        };
+        boolean done = !message.startsWith("not ") && !message.startsWith("the ");
+        store.audit(s.user(), command, "allowed", null, message);
+        return new Views.CommandReply(command, done, message, es.state().name());
+    }
+
+    private static String planned(ExecutivePlan p) {
+        return p.valid() ? p.summary() : "not planned: " + p.refusal();
+    }
+
+    /** @return the robot's state and pose */
+    public Views.RobotView robot() {
+        RobotState r = es.robot();
+        Place target = es.currentTarget();
+        Service serving = es.currentService();
+        return new Views.RobotView(es.state().name(), es.serviceStarted(), round(r.x()), round(r.y()),
+                round(Math.toDegrees(r.yaw())), round(r.time()), Timeline.clock(Math.round(r.time() * 1000)),
+                es.activity(), target == null ? null : target.name(), serving == null ? null : serving.requestId());
+    }
+
+    /** @return the people the caller may see (a patient: only themselves) */
+    public List<Views.PersonView> people(Accounts.Session s) {
+        List<Views.PersonView> out = new ArrayList<>();
+        es.setting().people().forEach((id, d) -> {
+            if (id.equals(s.user()) || maySee(s.user(), id, id)) {
+                out.add(new Views.PersonView(id, d));
+            }
+        });
+        return out;
+    }
+
+    /** @return the places of the world */
+    public List<Views.PlaceView> places() {
+        return world.places().stream().map(p -> new Views.PlaceView(p.name(), p.id(), p.label(), p.x(), p.y()))
+                .toList();
+    }
+
+    /** @return the services the caller may request for themselves or others, from the Policy-Base */
+    public List<Views.ServiceView> services(Accounts.Session s) {
+        List<Views.ServiceView> out = new ArrayList<>();
+        for (String service : es.setting().services()) {
+            if (access.decide(s.user(), "request", service, s.user()).allowed()
+                    || access.decide(s.user(), "request", service, "").allowed()) {
+                out.add(new Views.ServiceView(service, es.setting().serviceWords(service)));
+            }
+        }
+        return out;
+    }
+
+    /** @return the last lines of the audit log, for who manages users */
+    public List<Views.AuditView> audit(Accounts.Session s, int last) {
+        check(s, "read the audit log", access.decide(s.user(), "manage_users"));
+        return store.audit(last).stream().map(a -> new Views.AuditView(a.at(), a.user(), a.action(), a.outcome(),
+                a.rule(), a.detail())).toList();
+    }
+
+    /** @throws ApiException 403 unless the caller manages users */
+    public void checkManager(Accounts.Session s, String what) {
+        check(s, what, access.decide(s.user(), "manage_users"));
+    }
+
+    /** Records an action on the audit log. */
+    public void audit(String user, String action, String outcome, String detail) {
+        store.audit(user, action, outcome, null, detail);
+    }
+
+    @Override
+    public void close() {
+        events.close();
+        es.shutdown();
+        journal.close();
+    }
+
+    // ---- access
+
+    private void check(Accounts.Session s, String what, AccessPolicy.Decision d) {
+        if (!d.allowed()) {
+            throw refused(s, what, 403, s.user() + " may not " + what + ": " + d.sentence(), d.rule());
+        }
+    }
+
+    private ApiException refused(Accounts.Session s, String what, int status, String message, String rule) {
+        store.audit(s.user(), what, "refused", rule, message);
+        return new ApiException(status, message, rule);
+    }
+
+    private boolean maySee(String user, String by, String forWhom) {
+        return access.decide(user, "see", by, forWhom).allowed();
+    }
+
+    /** An event goes to a panel whose user may see the request it names, or, naming none, its kind. */
+    private boolean mayShow(Accounts.Session s, Timeline.Event e) {
+        if (e.requestId() == 0) {
+            return access.decide(s.user(), "see_event", e.kind()).allowed();
+        }
+        Request r = es.requests().get(e.requestId());
+        if (r == null || !maySee(s.user(), r.requestedBy(), r.requestedFor())) {
+            return false;
+        }
+        return r.item() == null || !r.item().confidential()
+                || access.decide(s.user(), "see_category", r.requestedBy(), r.requestedFor()).allowed();
+    }
+
+    private Views.RequestView view(Accounts.Session s, Store.RequestRow r) {
+        Views.Item item = null;
+        if (r.itemCategory() != null) {
+            boolean hidden = Boolean.TRUE.equals(r.itemConfidential())
+                    && !access.decide(s.user(), "see_category", r.requestedBy(), r.requestedFor()).allowed();
+            item = new Views.Item(hidden ? "confidential" : r.itemCategory(), r.itemConfidential(), r.itemUrgent());
+        }
+        return new Views.RequestView(r.id(), r.service(), r.requestedBy(), r.requestedFor(), r.from(), r.to(), item,
+                r.state(), r.reason());
+    }
+
+    private static Store.RequestRow withState(Store.RequestRow r, String state) {
+        return new Store.RequestRow(r.id(), r.service(), r.requestedBy(), r.requestedFor(), r.from(), r.to(),
+                r.itemCategory(), r.itemConfidential(), r.itemUrgent(), state, r.reason());
+    }
+
+    private long simMillis() {
+        return Math.round(es.robot().time() * 1000);
+    }
+
+    private static String ids(List<Long> ids) {
+        return String.join(", ", ids.stream().map(String::valueOf).toList());
+    }
+
+    private static double round(double v) {
+        return Math.round(v * 1000) / 1000.0;
+    }
+
+    static boolean blank(String s) {
+        return s == null || s.isBlank();
+    }
+
+    static String lower(String s) {
+        return s.toLowerCase(Locale.ROOT);
+    }
+}

@@ -1,0 +1,117 @@
+package kbh.server;
+
+import com.fasterxml.jackson.core.JsonProcessingException;
+import io.javalin.config.RoutesConfig;
+import io.javalin.http.Context;
+import java.util.List;
+import java.util.Map;
+import kbh.server.auth.Accounts;
+import kbh.server.auth.Secrets;
+import kbh.server.store.Store;
+
+/**
+ * The manager's API for accounts: list, add, remove, set a secret. The same
+ * operations as {@code kbh users}, checked against the access policy's
+ * manage_users.
+ */
+public final class UserAdmin {
+    /** Reads the session of a call. */
+    interface Sessions {
+        Accounts.Session of(Context ctx);
+    }
+
+    /** Reads a call's JSON body. */
+    interface Bodies {
+        <T> T of(Context ctx, Class<T> type) throws JsonProcessingException;
+    }
+
+    /** POST /api/users and PUT /api/users/{id}/secret. */
+    public record UserBody(String user, String secret) {
+    }
+
+    private final RobotControlUnit unit;
+    private final Store store;
+
+    public UserAdmin(RobotControlUnit unit, Store store) {
+        this.unit = unit;
+        this.store = store;
+    }
+
+    void routes(RoutesConfig r, Sessions sessions, Bodies bodies) {
+        r.get("/api/users", ctx -> {
+            unit.checkManager(sessions.of(ctx), "list users");
+            ctx.json(store.users().stream().map(u -> Map.of("user", u.id(), "created", u.createdAt(), "locked",
+                    u.lockedUntil() > System.currentTimeMillis())).toList());
+        });
+        r.post("/api/users", ctx -> {
+            Accounts.Session s = sessions.of(ctx);
+            unit.checkManager(s, "add users");
+            UserBody b = bodies.of(ctx, UserBody.class);
+            String id = checkedId(b.user());
+            checkSecret(b.secret());
+            if (!store.addUser(id, Secrets.hash(b.secret()))) {
+                throw new ApiException(409, "there is a user " + id + " already");
+            }
+            unit.audit(s.user(), "add user", "allowed", id);
+            ctx.status(201).json(Map.of("user", id));
+        });
+        r.delete("/api/users/{id}", ctx -> {
+            Accounts.Session s = sessions.of(ctx);
+            unit.checkManager(s, "remove users");
+            String id = ctx.pathParam("id");
+            if (id.equals(s.user())) {
+                throw new ApiException(409, "you may not remove your own account while you use it");
+            }
+            if (!store.removeUser(id)) {
+                throw new ApiException(404, "there is no user " + id);
+            }
+            unit.accounts().endSessionsOf(id);
+            unit.audit(s.user(), "remove user", "allowed", id);
+            ctx.status(204);
+        });
+        r.put("/api/users/{id}/secret", ctx -> {
+            Accounts.Session s = sessions.of(ctx);
+            String id = ctx.pathParam("id");
+            if (!id.equals(s.user())) {
+                unit.checkManager(s, "set another user's secret");
+            }
+            UserBody b = bodies.of(ctx, UserBody.class);
+            checkSecret(b.secret());
+            if (!store.setSecret(id, Secrets.hash(b.secret()))) {
+                throw new ApiException(404, "there is no user " + id);
+            }
+            unit.accounts().endSessionsOf(id);
+            unit.audit(s.user(), "set secret", "allowed", id);
+            ctx.status(204);
+        });
+    }
+
+    /** @return the id, or 400 when it cannot be a user id */
+    static String checkedId(String id) {
+        String why = idProblem(id);
+        if (why != null) {
+            throw new ApiException(400, why);
+        }
+        return id;
+    }
+
+    /** @return why a text cannot be a user id (the Policy-Base's ids are Prolog atoms), or null */
+    public static String idProblem(String id) {
+        if (id == null || !id.matches("[a-z][A-Za-z0-9_]{0,31}")) {
+            return "a user id is a lower-case letter then up to 31 letters, digits or _ (as in the Policy-Base),"
+                    + " not '" + (id == null ? "" : id) + "'";
+        }
+        return null;
+    }
+
+    private static void checkSecret(String secret) {
+        String why = Secrets.weakness(secret);
+        if (why != null) {
+            throw new ApiException(400, why);
+        }
+    }
+
+    static List<String> ids(Store store) {
+        return store.users().stream().map(Store.UserRow::id).toList();
+    }
+}

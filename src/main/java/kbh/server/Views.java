@@ -1,0 +1,75 @@
+package kbh.server;
+
+import com.fasterxml.jackson.annotation.JsonInclude;
+import com.fasterxml.jackson.annotation.JsonProperty;
+import java.util.List;
+
+/** What the API sends and takes, as JSON (snake_case field names). */
+public final class Views {
+    private Views() {
+    }
+
+    /** POST /api/login. */
+    public record LoginBody(String user, String secret) {
+    }
+
+    /** 200 of POST /api/login. */
+    public record LoginReply(String token, String user, String role, String expires) {
+    }
+
+    /** An office object's three attributes. */
+    public record Item(String category, Boolean confidential, Boolean urgent) {
+    }
+
+    /** POST /api/requests: a hospital request names from and to; an office request names its item. */
+    public record NewRequest(String service, @JsonProperty("for") String requestedFor, String from, String to,
+            Item item) {
+    }
+
+    /** A request as the caller may see it. */
+    @JsonInclude(JsonInclude.Include.NON_NULL)
+    public record RequestView(long id, String service, String requestedBy, String requestedFor, String from,
+            String to, Item item, String state, String reason) {
+    }
+
+    /** The plan in force: the request ids in the order they are served, and the visits still ahead. */
+    @JsonInclude(JsonInclude.Include.NON_NULL)
+    public record PlanView(List<Long> order, String summary, List<VisitView> visitsAhead, String refusal) {
+    }
+
+    /** One visit of the plan: a place and the requests served there. */
+    public record VisitView(String place, List<Long> requests) {
+    }
+
+    /** The robot: the supervisor's state, its pose in simulated time, and what it does. */
+    @JsonInclude(JsonInclude.Include.NON_NULL)
+    public record RobotView(String state, boolean serviceStarted, double x, double y, double yawDeg, double t,
+            String clock, String activity, String target, Long serving) {
+    }
+
+    /** A person who may be served or log in. */
+    public record PersonView(String id, String description) {
+    }
+
+    /** A place of the world. */
+    public record PlaceView(String name, int id, String label, double x, double y) {
+    }
+
+    /** A service the caller may request. */
+    public record ServiceView(String service, String words) {
+    }
+
+    /** One line of the audit log. */
+    public record AuditView(String at, String user, String action, String outcome, String rule, String detail) {
+    }
+
+    /** Every error: one sentence, and the Policy-Base rule when one refused. */
+    @JsonInclude(JsonInclude.Include.NON_NULL)
+    public record ErrorView(String error, String rule) {
+    }
+
+    /** The answer to a robot command (schedule, start, brake...). */
+    @JsonInclude(JsonInclude.Include.NON_NULL)
+    public record CommandReply(String command, boolean done, String message, String state) {
+    }
+}

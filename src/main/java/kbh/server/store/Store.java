@@ -1,0 +1,313 @@
+package kbh.server.store;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.sql.Connection;
+import java.sql.DriverManager;
+import java.sql.PreparedStatement;
+import java.sql.ResultSet;
+import java.sql.SQLException;
+import java.sql.Statement;
+import java.time.Instant;
+import java.util.ArrayList;
+import java.util.List;
+import org.flywaydb.core.Flyway;
+import org.flywaydb.core.api.FlywayException;
+
+/**
+ * The server's data folder: one SQLite file, its schema brought up to date by
+ * Flyway's migrations ({@code db/migration}), so that an older folder opens
+ * in a newer KBH. One connection, every method synchronized: SQLite writes one
+ * transaction at a time anyway, and each write is committed when the method
+ * returns (a request is on disk before its 201 is sent).
+ */
+public final class Store implements AutoCloseable {
+    /** The database file inside the data folder. */
+    public static final String FILE = "kbh.sqlite";
+
+    private final Path file;
+    private final Connection db;
+
+    private Store(Path file, Connection db) {
+        this.file = file;
+        this.db = db;
+    }
+
+    /**
+     * Opens (creating it when new) the data folder's database and migrates its schema.
+     *
+     * @throws StoreException naming the folder when it cannot be made, read or migrated
+     */
+    public static Store open(Path dataDir) {
+        try {
+            Files.createDirectories(dataDir);
+        } catch (IOException e) {
+            throw new StoreException("cannot make the data folder " + dataDir + ": " + e.getMessage());
+        }
+        Path file = dataDir.resolve(FILE).toAbsolutePath();
+        String url = "jdbc:sqlite:" + file;
+        try {
+            Flyway.configure().dataSource(url, null, null).locations("classpath:db/migration").load().migrate();
+        } catch (FlywayException e) {
+            throw new StoreException("cannot bring the database " + file + " up to date: " + firstLine(e));
+        }
+        try {
+            Connection c = DriverManager.getConnection(url);
+            try (Statement s = c.createStatement()) {
+                s.execute("PRAGMA journal_mode=WAL");
+                // FULL: a committed request survives a power cut too, not only a killed process.
+                s.execute("PRAGMA synchronous=FULL");
+                s.execute("PRAGMA foreign_keys=ON");
+                s.execute("PRAGMA busy_timeout=5000"); // kbh users may write while the server runs
+            }
+            return new Store(file, c);
+        } catch (SQLException e) {
+            throw new StoreException("cannot open the database " + file + ": " + e.getMessage());
+        }
+    }
+
+    private static String firstLine(Exception e) {
+        String m = String.valueOf(e.getMessage());
+        int nl = m.indexOf('\n');
+        return nl < 0 ? m : m.substring(0, nl);
+    }
+
+    /** @return the database file */
+    public Path file() {
+        return file;
+    }
+
+    // ---- users
+
+    /** A user account: the id, the bcrypt hash of the secret, and the failed log-ins since the last good one. */
+    public record UserRow(String id, String secretHash, String createdAt, int failedLogins, long lockedUntil) {
+    }
+
+    /** @return false when the id is taken */
+    public synchronized boolean addUser(String id, String secretHash) {
+        if (user(id) != null) {
+            return false;
+        }
+        update("INSERT INTO users(id, secret_hash, created_at) VALUES (?, ?, ?)", id, secretHash, now());
+        return true;
+    }
+
+    /** @return false when there is no such user */
+    public synchronized boolean setSecret(String id, String secretHash) {
+        return update("UPDATE users SET secret_hash = ?, failed_logins = 0, locked_until = 0 WHERE id = ?",
+                secretHash, id) == 1;
+    }
+
+    /** @return false when there is no such user */
+    public synchronized boolean removeUser(String id) {
+        return update("DELETE FROM users WHERE id = ?", id) == 1;
+    }
+
+    /** Records the failed log-ins of a user and until when (epoch ms) the account is locked. */
+    public synchronized void setFailures(String id, int failed, long lockedUntil) {
+        update("UPDATE users SET failed_logins = ?, locked_until = ? WHERE id = ?", failed, lockedUntil, id);
+    }
+
+    /** @return the user, or null */
+    public synchronized UserRow user(String id) {
+        List<UserRow> r = users("SELECT id, secret_hash, created_at, failed_logins, locked_until FROM users WHERE id = ?",
+                id);
+        return r.isEmpty() ? null : r.get(0);
+    }
+
+    /** @return every user, by id */
+    public synchronized List<UserRow> users() {
+        return users("SELECT id, secret_hash, created_at, failed_logins, locked_until FROM users ORDER BY id");
+    }
+
+    private List<UserRow> users(String sql, Object... args) {
+        return query(sql, rs -> new UserRow(rs.getString(1), rs.getString(2), rs.getString(3), rs.getInt(4),
+                rs.getLong(5)), args);
+    }
+
+    // ---- requests
+
+    /** A request as the journal keeps it; the item fields are null outside the office. */
+    public record RequestRow(long id, String service, String requestedBy, String requestedFor, String from,
+            String to, String itemCategory, Boolean itemConfidential, Boolean itemUrgent, String state,
+            String reason) {
+    }
+
+    /** Records an accepted request and its first state, in one transaction. */
+    public synchronized void insertRequest(RequestRow r, int run, long simMs) {
+        inTransaction(() -> {
+            String at = now();
+            update("INSERT INTO requests(id, service, requested_by, requested_for, from_place, to_place, item_category,"
+                    + " item_confidential, item_urgent, state, reason, accepted_at, updated_at)"
+                    + " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)", r.id(), r.service(), r.requestedBy(),
+                    r.requestedFor(), r.from(), r.to(), r.itemCategory(), flag(r.itemConfidential()),
+                    flag(r.itemUrgent()), r.state(), r.reason(), at, at);
+            update("INSERT INTO request_states(request_id, state, reason, run, sim_ms, at) VALUES (?, ?, ?, ?, ?, ?)",
+                    r.id(), r.state(), r.reason(), run, simMs, at);
+        });
+    }
+
+    /** Records a request's new state and the change, in one transaction. */
+    public synchronized void updateState(long id, String state, String reason, int run, long simMs) {
+        inTransaction(() -> {
+            String at = now();
+            update("UPDATE requests SET state = ?, reason = ?, updated_at = ? WHERE id = ?", state, reason, at, id);
+            update("INSERT INTO request_states(request_id, state, reason, run, sim_ms, at) VALUES (?, ?, ?, ?, ?, ?)",
+                    id, state, reason, run, simMs, at);
+        });
+    }
+
+    /** @return every request, by id */
+    public synchronized List<RequestRow> requests() {
+        return requests("SELECT id, service, requested_by, requested_for, from_place, to_place, item_category,"
+                + " item_confidential, item_urgent, state, reason FROM requests ORDER BY id");
+    }
+
+    /** @return the requests not completed, failed nor cancelled, by id */
+    public synchronized List<RequestRow> outstanding() {
+        return requests("SELECT id, service, requested_by, requested_for, from_place, to_place, item_category,"
+                + " item_confidential, item_urgent, state, reason FROM requests"
+                + " WHERE state NOT IN ('completed', 'failed', 'cancelled') ORDER BY id");
+    }
+
+    /** @return the states a request went through, oldest first */
+    public synchronized List<String> stateHistory(long id) {
+        return query("SELECT state FROM request_states WHERE request_id = ? ORDER BY seq", rs -> rs.getString(1), id);
+    }
+
+    /** @return the largest request id ever given, or 0 */
+    public synchronized long maxRequestId() {
+        return query("SELECT COALESCE(MAX(id), 0) FROM requests", rs -> rs.getLong(1)).get(0);
+    }
+
+    private List<RequestRow> requests(String sql) {
+        return query(sql, rs -> new RequestRow(rs.getLong(1), rs.getString(2), rs.getString(3), rs.getString(4),
+                rs.getString(5), rs.getString(6), rs.getString(7), bool(rs, 8), bool(rs, 9), rs.getString(10),
+                rs.getString(11)));
+    }
+
+    private static Boolean bool(ResultSet rs, int col) throws SQLException {
+        int v = rs.getInt(col);
+        return rs.wasNull() ? null : v != 0;
+    }
+
+    private static Integer flag(Boolean b) {
+        return b == null ? null : b ? 1 : 0;
+    }
+
+    // ---- events, audit, runs, settings
+
+    /** Appends a timeline event. */
+    public synchronized void appendEvent(int run, long simMs, String kind, long requestId, String text) {
+        update("INSERT INTO events(run, sim_ms, kind, request_id, text) VALUES (?, ?, ?, ?, ?)", run, simMs, kind,
+                requestId == 0 ? null : requestId, text);
+    }
+
+    /** @return how many events of a kind the journal holds */
+    public synchronized long countEvents(String kind) {
+        return query("SELECT COUNT(*) FROM events WHERE kind = ?", rs -> rs.getLong(1), kind).get(0);
+    }
+
+    /** One line of the audit log. */
+    public record AuditRow(long seq, String at, String user, String action, String outcome, String rule,
+            String detail) {
+    }
+
+    /** Records who did what, and whether it was allowed. */
+    public synchronized void audit(String user, String action, String outcome, String rule, String detail) {
+        update("INSERT INTO audit(at, user_id, action, outcome, rule, detail) VALUES (?, ?, ?, ?, ?, ?)", now(), user,
+                action, outcome, rule, detail);
+    }
+
+    /** @return the last lines of the audit log, oldest first */
+    public synchronized List<AuditRow> audit(int last) {
+        List<AuditRow> rows = query("SELECT seq, at, user_id, action, outcome, rule, detail FROM audit"
+                + " ORDER BY seq DESC LIMIT ?", rs -> new AuditRow(rs.getLong(1), rs.getString(2), rs.getString(3),
+                rs.getString(4), rs.getString(5), rs.getString(6), rs.getString(7)), last);
+        java.util.Collections.reverse(rows);
+        return rows;
+    }
+
+    /** @return the number of this start of the server, 1 for the first */
+    public synchronized int startRun(String setting, String world) {
+        update("INSERT INTO runs(started_at, setting, world) VALUES (?, ?, ?)", now(), setting, world);
+        return query("SELECT MAX(run) FROM runs", rs -> rs.getInt(1)).get(0);
+    }
+
+    /** @return a setting of the data folder, or null */
+    public synchronized String setting(String key) {
+        List<String> r = query("SELECT value FROM settings WHERE key = ?", rs -> rs.getString(1), key);
+        return r.isEmpty() ? null : r.get(0);
+    }
+
+    /** Stores a setting of the data folder. */
+    public synchronized void putSetting(String key, String value) {
+        update("INSERT INTO settings(key, value) VALUES (?, ?) ON CONFLICT(key) DO UPDATE SET value = excluded.value",
+                key, value);
+    }
+
+    @Override
+    public synchronized void close() {
+        try {
+            db.close();
+        } catch (SQLException e) {
+            // closing at exit: nothing is left to save
+        }
+    }
+
+    // ---- JDBC plumbing
+
+    private interface Row<T> {
+        T read(ResultSet rs) throws SQLException;
+    }
+
+    private <T> List<T> query(String sql, Row<T> row, Object... args) {
+        try (PreparedStatement ps = prepare(sql, args); ResultSet rs = ps.executeQuery()) {
+            List<T> out = new ArrayList<>();
+            while (rs.next()) {
+                out.add(row.read(rs));
+            }
+            return out;
+        } catch (SQLException e) {
+            throw new StoreException("the database " + file + " could not be read: " + e.getMessage());
+        }
+    }
+
+    private int update(String sql, Object... args) {
+        try (PreparedStatement ps = prepare(sql, args)) {
+            return ps.executeUpdate();
+        } catch (SQLException e) {
+            throw new StoreException("the database " + file + " could not be written: " + e.getMessage());
+        }
+    }
+
+    private PreparedStatement prepare(String sql, Object... args) throws SQLException {
+        PreparedStatement ps = db.prepareStatement(sql);
+        for (int i = 0; i < args.length; i++) {
+            ps.setObject(i + 1, args[i]);
+        }
+        return ps;
+    }
+
+    private void inTransaction(Runnable work) {
+        try {
+            db.setAutoCommit(false);
+            try {
+                work.run();
+                db.commit();
+            } catch (RuntimeException e) {
+                db.rollback();
+                throw e;
+            } finally {
+                db.setAutoCommit(true);
+            }
+        } catch (SQLException e) {
+            throw new StoreException("the database " + file + " could not be written: " + e.getMessage());
+        }
+    }
+
+    private static String now() {
+        return Instant.now().toString();
+    }
+}
