@@ -82,6 +82,13 @@
       <version>0.10.2</version>
     </dependency>
     <dependency>
+      <!-- Tests read docs/openapi.yaml and check that the server answers as it says. -->
+      <groupId>com.fasterxml.jackson.dataformat</groupId>
+      <artifactId>jackson-dataformat-yaml</artifactId>
+      <version>2.23.0</version>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
       <groupId>org.junit.jupiter</groupId>
       <artifactId>junit-jupiter</artifactId>
       <version>${junit.version}</version>

@@ -68,8 +68,14 @@ public final class ServeCommand implements Callable<Integer> {
         this(System.out);
     }
 
-    ServeCommand(PrintStream out) {
+    /** Writes its messages to out (for tests, which run it in-process and call {@link #stop()}). */
+    public ServeCommand(PrintStream out) {
         this.out = out;
+    }
+
+    /** Stops a running server as SIGTERM does. */
+    public void stop() {
+        stopped.countDown();
     }
 
     @Override

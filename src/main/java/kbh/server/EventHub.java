@@ -2,6 +2,7 @@ package kbh.server;
 
 import com.fasterxml.jackson.core.JsonProcessingException;
 import io.javalin.http.sse.SseClient;
+import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.concurrent.BlockingQueue;
@@ -100,10 +101,15 @@ public final class EventHub implements AutoCloseable {
 
     /** @return the event as the stream and the journal send it */
     static Map<String, Object> json(Timeline.Event e) {
-        return e.requestId() == 0
-                ? Map.of("t", e.simMillis() / 1000.0, "clock", e.clock(), "kind", e.kind(), "text", e.text())
-                : Map.of("t", e.simMillis() / 1000.0, "clock", e.clock(), "kind", e.kind(), "request", e.requestId(),
-                        "text", e.text());
+        Map<String, Object> m = new LinkedHashMap<>(); // the timeline's own field order, every time
+        m.put("t", e.simMillis() / 1000.0);
+        m.put("clock", e.clock());
+        m.put("kind", e.kind());
+        if (e.requestId() != 0) {
+            m.put("request", e.requestId());
+        }
+        m.put("text", e.text());
+        return m;
     }
 
     @Override

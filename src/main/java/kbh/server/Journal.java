@@ -94,7 +94,7 @@ final class Journal {
     /** Called under the timeline's lock on the thread that records the event. */
     private void event(Timeline.Event e) {
         eventWriter.execute(() -> store.appendEvent(run, e.simMillis(), e.kind(), e.requestId(), e.text()));
-        if (e.kind().equals("plan")) {
+        if (e.kind().equals("plan") || e.kind().equals("start")) { // a plan shown, or the plan in force set off
             for (long id : es.currentPlan().order()) {
                 advance(id, ACCEPTED, SCHEDULED, e);
             }

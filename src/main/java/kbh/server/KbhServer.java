@@ -101,7 +101,14 @@ public final class KbhServer implements AutoCloseable {
         r.get("/api/audit", ctx -> ctx.json(unit.audit(session(ctx), boundedInt(ctx, "last", 100, 1, 10_000))));
         users.routes(r, this::session, this::body);
         // An EventSource cannot send headers: the token may come as ?token=.
-        r.before("/api/events", ctx -> ctx.attribute("session", session(ctx)));
+        r.before("/api/events", ctx -> {
+            ctx.attribute("session", session(ctx));
+            String accept = ctx.header("Accept");
+            if (accept == null || !accept.contains("text/event-stream")) {
+                throw new ApiException(406, "the event stream is text/event-stream: send Accept: text/event-stream"
+                        + " (a browser's EventSource does)");
+            }
+        });
         r.sse("/api/events", client -> {
             Accounts.Session s = client.ctx().attribute("session");
             unit.events().connect(client, s, since(client.ctx()));

@@ -141,7 +141,8 @@ public final class RobotControlUnit implements AutoCloseable {
         }
         store.audit(s.user(), "request", "allowed", null, "request " + ack.requestId() + ": " + n.service() + " for "
                 + n.requestedFor());
-        return view(s, Journal.row(es.requests().get(ack.requestId()), journal.state(ack.requestId()), null));
+        // The 201 says what was done: accepted (it may be scheduled already; GET /api/requests says so).
+        return view(s, Journal.row(es.requests().get(ack.requestId()), Journal.ACCEPTED, null));
     }
 
     /** @return every request the caller may see, with its state, by id */
