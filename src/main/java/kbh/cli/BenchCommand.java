@@ -7,6 +7,7 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
+import kbh.bench.ApiBenchmark;
 import kbh.bench.BenchResult;
 import kbh.bench.Figures;
 import kbh.bench.PlannerBenchmark;
@@ -21,7 +22,7 @@ import picocli.CommandLine.Model.CommandSpec;
 /** {@code kbh bench}: measurements of KBH against the thesis's evaluation (section 5.4). */
 @Command(name = "bench", mixinStandardHelpOptions = true,
         description = "Benchmarks (thesis section 5.4).",
-        subcommands = {BenchCommand.Planner.class, SimBenchCommand.class})
+        subcommands = {BenchCommand.Planner.class, SimBenchCommand.class, BenchCommand.Api.class})
 public final class BenchCommand {
 
     /** Runs the command alone, before it is registered in {@link Kbh}. */
@@ -103,6 +104,75 @@ public final class BenchCommand {
                     "planner.csv", out.toAbsolutePath().normalize(), (System.nanoTime() - t0) / 1e9);
             stdout.flush();
             return ExitCodes.OK;
+        }
+    }
+
+    /** {@code kbh bench api}: requests per second through kbh serve's HTTP API, and POST-to-plan-event latency. */
+    @Command(name = "api", mixinStandardHelpOptions = true,
+            description = {"Start kbh serve (hospital, --speed 1) as a child process on a fresh data folder and"
+                    + " measure the requests accepted per second with concurrent clients, and per-request latency"
+                    + " as the plan grows; then, in a second fresh server with the service started, the time from"
+                    + " POST /api/requests to the request's plan event on /api/events.",
+                "Runs from the jar only (java -jar target/kbh.jar bench api). Writes api.csv into --out."})
+    public static final class Api implements Callable<Integer> {
+        @Spec
+        CommandSpec spec;
+        @Option(names = "--out", paramLabel = "DIR", defaultValue = ".",
+                description = "Folder for api.csv (default: the current folder).")
+        Path out;
+        @Option(names = "--clients", paramLabel = "N", defaultValue = "8",
+                description = "Concurrent clients of the throughput run, 1 to 64 (default: ${DEFAULT-VALUE}).")
+        int clients;
+        @Option(names = "--requests", paramLabel = "N", defaultValue = "100",
+                description = "Requests each client posts after the warm-up, 1 to 10000 (default: ${DEFAULT-VALUE}).")
+        int requests;
+        @Option(names = "--warmup", paramLabel = "N", defaultValue = "50",
+                description = "Requests posted before the measured part, 0 to 10000 (default: ${DEFAULT-VALUE}).")
+        int warmup;
+        @Option(names = "--latency-samples", paramLabel = "K", defaultValue = "30",
+                description = "Single requests timed to their plan event, 1 to 1000 (default: ${DEFAULT-VALUE}).")
+        int latencySamples;
+        @Option(names = "--max-seconds", paramLabel = "S", defaultValue = "90",
+                description = "The throughput run stops posting after this long, 1 to 3600 (default: ${DEFAULT-VALUE}).")
+        int maxSeconds;
+
+        @Override
+        public Integer call() throws Exception {
+            PrintWriter stdout = spec.commandLine().getOut();
+            PrintWriter stderr = spec.commandLine().getErr();
+            String bad = range("--clients", clients, 1, 64);
+            bad = bad != null ? bad : range("--requests", requests, 1, 10_000);
+            bad = bad != null ? bad : range("--warmup", warmup, 0, 10_000);
+            bad = bad != null ? bad : range("--latency-samples", latencySamples, 1, 1000);
+            bad = bad != null ? bad : range("--max-seconds", maxSeconds, 1, 3600);
+            if (bad != null) {
+                stderr.println("kbh: " + bad);
+                stderr.flush();
+                return ExitCodes.BAD_INPUT;
+            }
+            ApiBenchmark.Settings settings = new ApiBenchmark.Settings(clients, requests, warmup, latencySamples,
+                    Math.min(5, latencySamples), maxSeconds);
+            ApiBenchmark.Result r;
+            try {
+                r = new ApiBenchmark(settings, stderr).run();
+            } catch (ApiBenchmark.Failure e) {
+                stderr.println("kbh: bench api: " + e.getMessage());
+                stderr.flush();
+                return e.environment() ? ExitCodes.ENVIRONMENT : ExitCodes.REJECTED;
+            }
+            stdout.print(ApiBenchmark.table(settings, r));
+            Path csv = ApiBenchmark.writeCsv(out, settings, r);
+            stdout.println("wrote " + csv.toAbsolutePath().normalize());
+            stdout.flush();
+            List<String> problems = r.problems();
+            problems.forEach(p -> stderr.println("kbh: bench api: " + p));
+            stderr.flush();
+            return problems.isEmpty() ? ExitCodes.OK : ExitCodes.REJECTED;
+        }
+
+        private static String range(String option, int value, int min, int max) {
+            return value >= min && value <= max ? null
+                    : option + " must be from " + min + " to " + max + ", not " + value;
         }
     }
 }

@@ -1,0 +1,881 @@
+openapi: 3.0.3
+info:
+  title: KBH robot control unit API (kbh serve)
+  version: 0.1.0
+  description: |
+    The HTTP API of `kbh serve`: the robot runs continuously and HRI panels
+    reach it over the network. JSON in and out, field names in snake_case.
+    Log in with POST /api/login and send the token on every other call as
+    `Authorization: Bearer TOKEN` (the event stream also takes `?token=`).
+    Every action is put to the Policy-Base's access policy (access_policy.P)
+    for the logged-in user; a refusal is 403 and names the rule that refused.
+
+    Request bodies are JSON objects read strictly: unknown fields, wrong types
+    (no coercion of text to numbers or booleans), trailing text, an empty body
+    or `null` are 400. A body larger than 16384 bytes is 413.
+
+    Every failure is one ErrorView `{"error": SENTENCE, "rule"?: NAME}` and
+    changes nothing. Unknown endpoints (and methods a path does not have) are
+    404 "no such endpoint". An unexpected failure inside the server is 500
+    with an ErrorView; it is not listed per operation, because no operation
+    is meant to give it.
+servers:
+  - url: http://127.0.0.1:8080
+    description: the default of `kbh serve` (--bind 127.0.0.1 --port 8080)
+security:
+  - bearerAuth: []
+tags:
+  - name: session
+  - name: requests
+  - name: robot
+  - name: world
+  - name: users
+  - name: events
+
+paths:
+  /api/health:
+    get:
+      tags: [session]
+      operationId: health
+      summary: Whether the server runs, and which setting it serves
+      security: []
+      responses:
+        '200':
+          description: The server runs.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Health'}
+
+  /api/login:
+    post:
+      tags: [session]
+      operationId: login
+      summary: Log in and get a bearer token
+      description: |
+        The role comes from the Policy-Base (access_policy:role/2) at each
+        log-in. A failed log-in is slowed down (200 ms per failure in a row);
+        after 5 failures in a row the account is locked for 5 minutes, and
+        while it is locked even the right secret gets 429. The manager lifts
+        a lock by setting a new secret.
+      security: []
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/LoginBody'}
+      responses:
+        '200':
+          description: Logged in.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/LoginReply'}
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '401':
+          description: Wrong user or secret (the same answer for an unknown user).
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/ErrorView'}
+        '403':
+          description: The account exists but the Policy-Base gives the user no role.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/ErrorView'}
+        '413':
+          $ref: '#/components/responses/TooLarge'
+        '429':
+          description: The account is locked after 5 failed log-ins in a row.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/ErrorView'}
+
+  /api/logout:
+    post:
+      tags: [session]
+      operationId: logout
+      summary: End this session (the token stops working)
+      description: A body, if any, is ignored.
+      responses:
+        '204':
+          description: Logged out.
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+
+  /api/me:
+    get:
+      tags: [session]
+      operationId: me
+      summary: Who the token belongs to
+      responses:
+        '200':
+          description: The session's user and role.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Me'}
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+
+  /api/requests:
+    post:
+      tags: [requests]
+      operationId: submitRequest
+      summary: Ask the robot for a service
+      description: |
+        Checked in this order: the token (401); the body (400: malformed JSON,
+        unknown or wrongly typed fields, no `service` or no `for`); the
+        service must be one the setting offers (else 422, before the access
+        policy); the access policy (403, `rule` names the rule, e.g.
+        category_may_request or patients_ask_for_themselves); then the
+        Policy-Base's intake (422, e.g. an unknown place or person, or a
+        hospital request without `from`/`to`). On 201 the request is in the
+        data folder's journal.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/NewRequest'}
+      responses:
+        '201':
+          description: Accepted; the request in its first state, `accepted`.
+          content:
+            application/json:
+              schema:
+                allOf:
+                  - $ref: '#/components/schemas/RequestView'
+                  - type: object
+                    properties:
+                      state:
+                        type: string
+                        enum: [accepted]
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '413':
+          $ref: '#/components/responses/TooLarge'
+        '422':
+          description: The Policy-Base refuses the request as invalid (no such service, place or person...).
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/ErrorView'}
+    get:
+      tags: [requests]
+      operationId: listRequests
+      summary: The requests the caller may see, by id
+      description: |
+        Every request of the data folder (this and earlier runs) that the
+        access policy's see/2 lets the caller see: staff see all, a patient
+        the ones made by or for them. A confidential item's category reads
+        "confidential" for who may not see it.
+      responses:
+        '200':
+          description: The requests, by id.
+          content:
+            application/json:
+              schema:
+                type: array
+                items: {$ref: '#/components/schemas/RequestView'}
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+
+  /api/requests/{id}/cancel:
+    post:
+      tags: [requests]
+      operationId: cancelRequest
+      summary: Withdraw an outstanding request
+      description: |
+        Decided by the Policy-Base's may_cancel/2 (403 names it). 404 for a
+        request the caller may not see, and for one that is not in this
+        run's supervisor (e.g. one finished before a restart). A body, if any,
+        is ignored.
+      parameters:
+        - $ref: '#/components/parameters/RequestId'
+      responses:
+        '200':
+          description: Cancelled; the request, state `cancelled`.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/RequestView'}
+        '400':
+          description: The id is not a whole number from 1.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/ErrorView'}
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '409':
+          description: The request is no longer outstanding (completed, failed or cancelled).
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/ErrorView'}
+
+  /api/plan:
+    get:
+      tags: [robot]
+      operationId: plan
+      summary: The plan in force and the visits still ahead
+      description: Access policy action see_plan (staff only in the hospital).
+      responses:
+        '200':
+          description: The plan.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/PlanView'}
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+
+  /api/why:
+    get:
+      tags: [robot]
+      operationId: why
+      summary: The Policy-Base's explanation of the plan, one line a step
+      description: Access policy action see_plan.
+      responses:
+        '200':
+          description: The explanation.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Why'}
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+
+  /api/robot:
+    get:
+      tags: [robot]
+      operationId: robot
+      summary: The supervisor's state, the robot's pose and what it does
+      description: Any logged-in user.
+      responses:
+        '200':
+          description: The robot.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/RobotView'}
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+
+  /api/robot/schedule:
+    post:
+      tags: [robot]
+      operationId: schedule
+      summary: Plan the outstanding requests (the Schedule button)
+      description: |
+        Access policy action schedule. 200 also when the Policy-Base refuses
+        the plan: then `done` is false and `message` starts "not planned:".
+        A body, if any, is ignored.
+      responses:
+        '200':
+          $ref: '#/components/responses/Command'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+
+  /api/robot/reschedule:
+    post:
+      tags: [robot]
+      operationId: reschedule
+      summary: Plan again (the Reschedule button)
+      description: Access policy action reschedule; as schedule otherwise.
+      responses:
+        '200':
+          $ref: '#/components/responses/Command'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+
+  /api/robot/start:
+    post:
+      tags: [robot]
+      operationId: start
+      summary: Start the service loop (the Start Service button)
+      description: |
+        Access policy action start. 200 also when the robot cannot start:
+        then `done` is false and `message` starts "not started:". Once
+        started, the loop starts again after a server restart.
+      responses:
+        '200':
+          $ref: '#/components/responses/Command'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+
+  /api/robot/stop:
+    post:
+      tags: [robot]
+      operationId: stop
+      summary: Stop the service (the Stop Service button; it brakes the robot)
+      description: |
+        Access policy action stop. It brakes the robot as brake does; when
+        the robot is braked already, `done` is false.
+      responses:
+        '200':
+          $ref: '#/components/responses/Command'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+
+  /api/robot/brake:
+    post:
+      tags: [robot]
+      operationId: brake
+      summary: Emergency brake
+      description: |
+        Any logged-in user (rule anyone_may_brake); when the robot is braked
+        already, `done` is false.
+      responses:
+        '200':
+          $ref: '#/components/responses/Command'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+
+  /api/robot/release:
+    post:
+      tags: [robot]
+      operationId: release
+      summary: Release the brake
+      description: Access policy action release; when the robot is not braked, `done` is false.
+      responses:
+        '200':
+          $ref: '#/components/responses/Command'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+
+  /api/people:
+    get:
+      tags: [world]
+      operationId: people
+      summary: The people the caller may see (a patient sees only themselves)
+      responses:
+        '200':
+          description: The people.
+          content:
+            application/json:
+              schema:
+                type: array
+                items: {$ref: '#/components/schemas/PersonView'}
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+
+  /api/places:
+    get:
+      tags: [world]
+      operationId: places
+      summary: The places of the world
+      description: Any logged-in user.
+      responses:
+        '200':
+          description: The places.
+          content:
+            application/json:
+              schema:
+                type: array
+                items: {$ref: '#/components/schemas/PlaceView'}
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+
+  /api/services:
+    get:
+      tags: [world]
+      operationId: services
+      summary: The services the caller may request (for themselves or others)
+      description: Possibly empty (the manager orders nothing).
+      responses:
+        '200':
+          description: The services.
+          content:
+            application/json:
+              schema:
+                type: array
+                items: {$ref: '#/components/schemas/ServiceView'}
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+
+  /api/audit:
+    get:
+      tags: [users]
+      operationId: audit
+      summary: The last lines of the audit log
+      description: Access policy action manage_users (the manager).
+      parameters:
+        - name: last
+          in: query
+          required: false
+          description: How many of the last lines, oldest first.
+          schema:
+            type: integer
+            minimum: 1
+            maximum: 10000
+            default: 100
+      responses:
+        '200':
+          description: The lines.
+          content:
+            application/json:
+              schema:
+                type: array
+                items: {$ref: '#/components/schemas/AuditView'}
+        '400':
+          description: "`last` is not a whole number from 1 to 10000."
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/ErrorView'}
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+
+  /api/users:
+    get:
+      tags: [users]
+      operationId: listUsers
+      summary: The accounts, by id
+      description: Access policy action manage_users.
+      responses:
+        '200':
+          description: The accounts.
+          content:
+            application/json:
+              schema:
+                type: array
+                items: {$ref: '#/components/schemas/UserView'}
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+    post:
+      tags: [users]
+      operationId: addUser
+      summary: Add an account
+      description: |
+        Access policy action manage_users, checked before the body is read.
+        The id is not checked against the Policy-Base: an account it gives no
+        role can be added, but its log-in gets 403.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/NewUser'}
+      responses:
+        '201':
+          description: Added.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/UserAdded'}
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '409':
+          description: There is a user with this id already.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/ErrorView'}
+        '413':
+          $ref: '#/components/responses/TooLarge'
+
+  /api/users/{id}:
+    delete:
+      tags: [users]
+      operationId: removeUser
+      summary: Remove an account and end its sessions
+      description: Access policy action manage_users.
+      parameters:
+        - $ref: '#/components/parameters/UserId'
+      responses:
+        '204':
+          description: Removed.
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '409':
+          description: The caller's own account.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/ErrorView'}
+
+  /api/users/{id}/secret:
+    put:
+      tags: [users]
+      operationId: setSecret
+      summary: Set a secret (one's own, or as the manager anyone's)
+      description: |
+        manage_users is needed for another user's secret (403 before the body
+        is read). Every session of that user ends, the caller's own too when
+        it is their own secret; the failed log-ins and any lock are cleared.
+        A `user` field in the body is accepted and ignored: the path names
+        the account.
+      parameters:
+        - $ref: '#/components/parameters/UserId'
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/SecretBody'}
+      responses:
+        '204':
+          description: Set.
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '413':
+          $ref: '#/components/responses/TooLarge'
+
+  /api/events:
+    get:
+      tags: [events]
+      operationId: events
+      summary: The timeline as Server-Sent Events
+      description: |
+        Every timeline event the caller may see, as `event: event`, `id: N`
+        (its number in this run's timeline; numbering starts again after a
+        restart) and `data: EVENT_JSON`. After the past events asked for, the
+        server sends the comment `: connected as USER`, then each new event.
+        An event naming a request goes to who may see that request; one naming
+        none, by its kind (access_policy see_event). The token may come in the
+        Authorization header or, since an EventSource cannot send headers, as
+        `?token=` (used only when there is no Bearer header).
+      security:
+        - bearerAuth: []
+        - tokenQuery: []
+      parameters:
+        - name: since
+          in: query
+          required: false
+          description: |
+            Send the past events after number N first: 0 (the default) none of
+            the past, -1 (or less) all of this run. Text that is not a whole
+            number counts as 0.
+          schema: {type: integer, format: int64, default: 0}
+        - name: Last-Event-ID
+          in: header
+          required: false
+          description: As `since`, and wins over it (an EventSource resuming).
+          schema: {type: integer, format: int64}
+      responses:
+        '200':
+          description: The stream; it stays open.
+          content:
+            text/event-stream:
+              schema:
+                type: string
+                description: 'Server-Sent Events; each data line is an Event (see components/schemas/Event).'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+
+components:
+  securitySchemes:
+    bearerAuth:
+      type: http
+      scheme: bearer
+      description: The token of POST /api/login; it expires (--session-minutes, default 480).
+    tokenQuery:
+      type: apiKey
+      in: query
+      name: token
+      description: The same token, for GET /api/events only.
+
+  parameters:
+    RequestId:
+      name: id
+      in: path
+      required: true
+      description: A request id (a whole number from 1).
+      schema: {type: integer, format: int64, minimum: 1}
+    UserId:
+      name: id
+      in: path
+      required: true
+      description: A user id.
+      schema: {type: string}
+
+  responses:
+    BadRequest:
+      description: The body is empty, null, not a JSON object, malformed, or has an unknown, missing or wrongly typed field.
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/ErrorView'}
+    Unauthorized:
+      description: No token, or an unknown or expired one.
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/ErrorView'}
+    Forbidden:
+      description: The access policy (or may_cancel/2) refuses; `rule` names the rule and the error sentence names it too.
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/ErrorView'}
+    NotFound:
+      description: There is no such thing that the caller may see.
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/ErrorView'}
+    TooLarge:
+      description: The body is larger than 16384 bytes.
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/ErrorView'}
+    Command:
+      description: The command was carried out, or `done` false and `message` says why not.
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/CommandReply'}
+
+  schemas:
+    ErrorView:
+      type: object
+      description: Every error.
+      required: [error]
+      properties:
+        error: {type: string, description: One sentence.}
+        rule: {type: string, description: 'The Policy-Base rule that refused (403 only), e.g. category_may_request.'}
+
+    Health:
+      type: object
+      required: [status, setting]
+      properties:
+        status: {type: string, enum: [ok]}
+        setting: {type: string, description: 'The setting served: hospital or office.'}
+
+    LoginBody:
+      type: object
+      required: [user, secret]
+      additionalProperties: false
+      properties:
+        user: {type: string}
+        secret: {type: string}
+
+    LoginReply:
+      type: object
+      required: [token, user, role, expires]
+      properties:
+        token: {type: string, description: The bearer token.}
+        user: {type: string}
+        role: {type: string, description: 'From the Policy-Base: e.g. doctor, nurse, patient, manager.'}
+        expires: {type: string, format: date-time}
+
+    Me:
+      type: object
+      required: [user, role]
+      properties:
+        user: {type: string}
+        role: {type: string}
+
+    NewItem:
+      type: object
+      description: An office object; a missing confidential or urgent counts as false.
+      additionalProperties: false
+      properties:
+        category: {type: string}
+        confidential: {type: boolean}
+        urgent: {type: boolean}
+
+    Item:
+      type: object
+      description: An office object's three attributes.
+      required: [category, confidential, urgent]
+      properties:
+        category: {type: string, description: '"confidential" when the caller may not see the category.'}
+        confidential: {type: boolean, nullable: true}
+        urgent: {type: boolean, nullable: true}
+
+    NewRequest:
+      type: object
+      description: A hospital request names from and to; an office request names its item.
+      required: [service, for]
+      additionalProperties: false
+      properties:
+        service: {type: string, description: 'A service of the setting, e.g. deliverMedicine, provideInfo, guidePatient.'}
+        for: {type: string, description: Who the service is for (a user id).}
+        from: {type: string, description: A place name.}
+        to: {type: string, description: A place name.}
+        item: {$ref: '#/components/schemas/NewItem'}
+
+    RequestView:
+      type: object
+      description: A request as the caller may see it; absent fields have no value.
+      required: [id, service, requested_by, requested_for, state]
+      properties:
+        id: {type: integer, format: int64}
+        service: {type: string}
+        requested_by: {type: string}
+        requested_for: {type: string}
+        from: {type: string}
+        to: {type: string}
+        item: {$ref: '#/components/schemas/Item'}
+        state:
+          type: string
+          enum: [accepted, scheduled, in_service, completed, failed, cancelled]
+        reason: {type: string, description: Why it failed or was cancelled, when known.}
+
+    PlanView:
+      type: object
+      required: [order, summary, visits_ahead]
+      properties:
+        order:
+          type: array
+          description: The request ids in the order they are served.
+          items: {type: integer, format: int64}
+        summary: {type: string}
+        visits_ahead:
+          type: array
+          items: {$ref: '#/components/schemas/VisitView'}
+        refusal: {type: string, description: 'Why the Policy-Base refuses the plan; absent when it is valid.'}
+
+    VisitView:
+      type: object
+      required: [place, requests]
+      properties:
+        place: {type: string}
+        requests:
+          type: array
+          items: {type: integer, format: int64}
+
+    Why:
+      type: object
+      required: [lines]
+      properties:
+        lines:
+          type: array
+          items: {type: string}
+
+    RobotView:
+      type: object
+      required: [state, service_started, x, y, yaw_deg, t, clock, activity]
+      properties:
+        state:
+          type: string
+          enum: [IDLE, IN_SERVICE, BRAKED]
+        service_started: {type: boolean}
+        x: {type: number}
+        y: {type: number}
+        yaw_deg: {type: number}
+        t: {type: number, description: Simulated time in seconds.}
+        clock: {type: string, description: The simulated time as a clock.}
+        activity: {type: string}
+        target: {type: string, description: The place driven to; absent when not driving.}
+        serving: {type: integer, format: int64, description: The request served now; absent when none.}
+
+    CommandReply:
+      type: object
+      required: [command, done, message, state]
+      properties:
+        command:
+          type: string
+          enum: [schedule, reschedule, start, stop, brake, release]
+        done: {type: boolean, description: 'False when message starts "not " or "the ".'}
+        message: {type: string}
+        state:
+          type: string
+          enum: [IDLE, IN_SERVICE, BRAKED]
+
+    PersonView:
+      type: object
+      required: [id, description]
+      properties:
+        id: {type: string}
+        description: {type: string}
+
+    PlaceView:
+      type: object
+      required: [name, id, label, x, y]
+      properties:
+        name: {type: string}
+        id: {type: integer}
+        label: {type: string}
+        x: {type: number}
+        y: {type: number}
+
+    ServiceView:
+      type: object
+      required: [service, words]
+      properties:
+        service: {type: string}
+        words: {type: string}
+
+    AuditView:
+      type: object
+      required: [at, user, action, outcome, rule, detail]
+      properties:
+        at: {type: string, format: date-time}
+        user: {type: string, nullable: true, description: 'null for the server itself (the first manager account).'}
+        action: {type: string}
+        outcome:
+          type: string
+          enum: [allowed, refused]
+        rule: {type: string, nullable: true}
+        detail: {type: string, nullable: true}
+
+    UserView:
+      type: object
+      required: [user, created, locked]
+      properties:
+        user: {type: string}
+        created: {type: string, format: date-time}
+        locked: {type: boolean}
+
+    NewUser:
+      type: object
+      required: [user, secret]
+      additionalProperties: false
+      properties:
+        user:
+          type: string
+          pattern: '^[a-z][A-Za-z0-9_]{0,31}$'
+        secret:
+          type: string
+          minLength: 8
+          description: At least 8 characters, at most 72 bytes in UTF-8, no control characters.
+
+    SecretBody:
+      type: object
+      required: [secret]
+      additionalProperties: false
+      properties:
+        user: {type: string, description: Ignored.}
+        secret:
+          type: string
+          minLength: 8
+          description: At least 8 characters, at most 72 bytes in UTF-8, no control characters.
+
+    UserAdded:
+      type: object
+      required: [user]
+      properties:
+        user: {type: string}
+
+    Event:
+      type: object
+      description: One timeline event, the data of an SSE message.
+      required: [t, clock, kind, text]
+      properties:
+        t: {type: number, description: Simulated time in seconds.}
+        clock: {type: string}
+        kind: {type: string, description: 'e.g. activated, plan, leg, task, arrived, service_completed, brake.'}
+        request: {type: integer, format: int64, description: The request it is about; absent for none.}
+        text: {type: string}
