@@ -2,12 +2,18 @@ package kbh.cli;
 
 import java.io.InputStream;
 import java.io.PrintStream;
+import java.net.URI;
+import java.net.URISyntaxException;
+import java.util.List;
 import java.util.concurrent.Callable;
 import kbh.hri.Console;
 import kbh.hri.ConsoleIo;
 import kbh.hri.HospitalConsole;
 import kbh.hri.OfficeConsole;
 import kbh.hri.PlainConsoleIo;
+import kbh.hri.RemoteConsole;
+import kbh.hri.remote.RemoteException;
+import kbh.hri.remote.RobotClient;
 import kbh.hri.TerminalConsoleIo;
 import kbh.setting.hospital.HospitalSetting;
 import kbh.setting.office.OfficeSetting;
@@ -36,6 +42,10 @@ public final class ConsoleCommand implements Callable<Integer> {
             description = "Simulated seconds per real second (default: ${DEFAULT-VALUE}, real time).")
     double speed;
 
+    @Option(names = "--connect", paramLabel = "URL",
+            description = "Be an HRI panel of a kbh serve at URL (e.g. http://127.0.0.1:8080) instead of running a robot.")
+    String connect;
+
     @Option(names = "--plain", description = "Read plain lines even on a terminal (no editing or status line).")
     boolean plain;
 
@@ -55,6 +65,9 @@ public final class ConsoleCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
+        if (connect != null) {
+            return remote();
+        }
         RobotSetup robot;
         try {
             robot = RobotSetup.build(world, kind, kbOptions, speed);
@@ -67,6 +80,31 @@ public final class ConsoleCommand implements Callable<Integer> {
                     ? new OfficeConsole(io, robot.supervisor(), office)
                     : new HospitalConsole(io, robot.supervisor(), (HospitalSetting) robot.setting(), robot.world());
             console.run();
+        }
+        return ExitCodes.OK;
+    }
+
+    private int remote() {
+        URI base;
+        try {
+            base = new URI(connect);
+        } catch (URISyntaxException e) {
+            base = null;
+        }
+        if (base == null || !List.of("http", "https").contains(String.valueOf(base.getScheme())) || base.getHost() == null) {
+            out.println("kbh: --connect needs the server's address, e.g. --connect http://127.0.0.1:8080, not '" + connect
+                    + "'");
+            return ExitCodes.BAD_INPUT;
+        }
+        RobotClient client = new RobotClient(base);
+        try {
+            client.get("/api/health");
+        } catch (RemoteException e) {
+            out.println("kbh: " + e.getMessage());
+            return ExitCodes.ENVIRONMENT;
+        }
+        try (ConsoleIo io = openIo()) {
+            new RemoteConsole(io, client).run();
         }
         return ExitCodes.OK;
     }

@@ -200,7 +200,8 @@ public abstract class Console {
         }
     }
 
-    private void login(String id) {
+    /** Logs a person in at this panel (the robot's own console: by id; a remote one asks the server). */
+    protected void login(String id) {
         for (String known : people().keySet()) {
             if (known.equalsIgnoreCase(id)) {
                 user = known;
@@ -231,8 +232,13 @@ public abstract class Console {
         ConsoleHelp.print(io, requestUsage(), placesExample());
     }
 
+    /** @return the places of the world, for the places command */
+    protected List<Place> placeList() {
+        return world.places();
+    }
+
     private void places() {
-        for (Place p : world.places()) {
+        for (Place p : placeList()) {
             io.println(String.format(Locale.ROOT, "  %-22s %-5s %s", p.name(), p.id() >= 0 ? p.id() : "", p.label()));
         }
     }

@@ -9,6 +9,9 @@ public interface ConsoleIo extends AutoCloseable {
     /** @return the next line typed, or null at the end of input */
     String readLine();
 
+    /** @return a secret typed after the prompt, never echoed, or null at the end of input */
+    String readSecret(String prompt);
+
     /** Prints the answer to a command (console thread). */
     void println(String line);
 

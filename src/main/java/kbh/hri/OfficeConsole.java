@@ -1,11 +1,9 @@
 package kbh.hri;
 
 import java.util.List;
-import java.util.Locale;
 import kbh.planner.office.Person;
 import kbh.setting.office.OfficeSetting;
 import kbh.supervisor.ExecutiveSupervisor;
-import kbh.supervisor.Request;
 import kbh.supervisor.RequestForm;
 
 /**
@@ -17,7 +15,7 @@ import kbh.supervisor.RequestForm;
  */
 public final class OfficeConsole extends SupervisorConsole {
     private static final List<String> FIELDS = List.of("CATEGORY", "RECEIVER");
-    private static final String EXAMPLE = "request Mail kim urgent";
+    private static final String EXAMPLE = OfficeWords.EXAMPLE;
 
     private final List<Person> persons;
     /** The office's one service, deliverObject, read from the Task-Procedure Base before the threads start. */
@@ -38,7 +36,7 @@ public final class OfficeConsole extends SupervisorConsole {
 
     @Override
     protected String requestUsage() {
-        return "request CATEGORY RECEIVER [confidential] [urgent]";
+        return OfficeWords.USAGE;
     }
 
     @Override
@@ -49,39 +47,12 @@ public final class OfficeConsole extends SupervisorConsole {
         }
         Person receiver = person(a.get(1));
         String receiverId = receiver == null ? a.get(1) : receiver.id(); // an unknown one is the Policy-Base's to name
-        boolean confidential = false;
-        boolean urgent = false;
-        List<String> words = a.subList(2, a.size());
-        for (int i = 0; i < words.size(); i++) {
-            String w = words.get(i).toLowerCase(Locale.ROOT);
-            // The thesis's HRI Panel asks "confidential? yes/no": a yes or no may follow the word.
-            Boolean answer = i + 1 < words.size() ? yesNo(words.get(i + 1)) : null;
-            boolean value = answer == null || answer;
-            if (answer != null) {
-                i++;
-            }
-            switch (w) {
-                case "confidential", "conf", "c" -> confidential = value;
-                case "urgent", "u" -> urgent = value;
-                case "regular", "r" -> { }
-                default -> {
-                    io.println("unknown word '" + words.get(i) + "' after the receiver: say confidential, urgent or"
-                            + " regular (each may be followed by yes or no), e.g. " + EXAMPLE);
-                    return;
-                }
-            }
+        OfficeWords.Parsed p = OfficeWords.item(a.get(0), a.subList(2, a.size()));
+        if (p.error() != null) {
+            io.println(p.error());
+            return;
         }
-        Request.Item item = new Request.Item(a.get(0), confidential, urgent);
-        submit(new RequestForm(user, service, receiverId, item), a.get(0) + " for " + receiverId + ", "
-                + (confidential ? "confidential" : "not confidential") + ", " + (urgent ? "urgent" : "not urgent"));
-    }
-
-    private static Boolean yesNo(String w) {
-        return switch (w.toLowerCase(Locale.ROOT)) {
-            case "yes", "y", "1", "true" -> Boolean.TRUE;
-            case "no", "n", "0", "false" -> Boolean.FALSE;
-            default -> null;
-        };
+        submit(new RequestForm(user, service, receiverId, p.item()), OfficeWords.describe(p.item(), receiverId));
     }
 
     @Override
@@ -95,9 +66,9 @@ public final class OfficeConsole extends SupervisorConsole {
             return List.of();
         }
         return switch (argIndex) {
-            case 0 -> List.of("Notes", "Mail", "Fax", "Parcel");
+            case 0 -> OfficeWords.CATEGORIES;
             case 1 -> persons.stream().map(Person::id).toList();
-            default -> List.of("confidential", "urgent", "regular");
+            default -> OfficeWords.ATTRIBUTES;
         };
     }
 

@@ -35,6 +35,17 @@ public final class PlainConsoleIo implements ConsoleIo {
     }
 
     @Override
+    public String readSecret(String prompt) {
+        try {
+            String line = in.readLine();
+            println(prompt + (line == null ? "" : "(not shown)"));
+            return line;
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+    }
+
+    @Override
     public void println(String line) {
         synchronized (out) {
             out.println(line);

@@ -79,6 +79,15 @@ public final class TerminalConsoleIo implements ConsoleIo {
     }
 
     @Override
+    public String readSecret(String prompt) {
+        try {
+            return reader.readLine(prompt, '*');
+        } catch (EndOfFileException | UserInterruptException e) {
+            return null;
+        }
+    }
+
+    @Override
     public void println(String line) {
         synchronized (this) {
             terminal.writer().println(line);

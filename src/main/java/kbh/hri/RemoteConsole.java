@@ -1,0 +1,324 @@
+package kbh.hri;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.Set;
+import kbh.hri.remote.RemoteException;
+import kbh.hri.remote.RobotClient;
+import kbh.supervisor.EmergencyBrake;
+import kbh.util.Timeline;
+import kbh.world.Place;
+
+/**
+ * The same console, as an HRI panel of {@code kbh serve}: it runs no robot
+ * of its own but asks the server for everything, as the logged-in user, and
+ * prints the events the server streams to it. Two of them at once (a nurses'
+ * station, a doctor's office) see the same events and the same plan.
+ */
+public final class RemoteConsole extends Console {
+    private static final Set<String> OPEN = Set.of("accepted", "scheduled", "in_service");
+    private static final long POLL_MS = 100;
+
+    private final RobotClient server;
+    private String setting = "hospital";
+    private List<Place> places = List.of();
+    /** Service names and words the logged-in user may request (from the Policy-Base, through the server). */
+    private final Map<String, String> services = new LinkedHashMap<>();
+    private Map<String, String> people = new LinkedHashMap<>();
+    private AutoCloseable stream;
+    private volatile JsonNode robot;
+
+    public RemoteConsole(ConsoleIo io, RobotClient server) {
+        super(io, null);
+        this.server = server;
+    }
+
+    @Override
+    protected String banner() {
+        JsonNode h = server.get("/api/health");
+        setting = h.path("setting").asText("hospital");
+        return "Connected to the KBH " + setting + " robot at " + server.base() + " (kbh serve). Log in with login"
+                + " USER; the secret is asked next.";
+    }
+
+    @Override
+    protected void login(String id) {
+        String secret = io.readSecret("secret for " + id + ": ");
+        if (secret == null) {
+            return;
+        }
+        closeStream();
+        server.logout();
+        user = null;
+        JsonNode r = server.login(id, secret);
+        user = r.get("user").asText();
+        io.println("logged in as " + user + " (" + r.get("role").asText() + ") at " + server.base());
+        places = new ArrayList<>();
+        for (JsonNode p : server.get("/api/places")) {
+            places.add(new Place(p.get("name").asText(), p.get("id").asInt(), p.get("label").asText(),
+                    p.get("x").asDouble(), p.get("y").asDouble(), 0));
+        }
+        services.clear();
+        server.get("/api/services").forEach(s -> services.put(s.get("service").asText(), s.get("words").asText()));
+        people = new LinkedHashMap<>();
+        for (JsonNode p : server.get("/api/people")) {
+            people.put(p.get("id").asText(), p.get("description").asText());
+        }
+        stream = server.events(e -> printEvent(new Timeline.Event(Math.round(e.path("t").asDouble() * 1000),
+                e.path("kind").asText(), e.path("text").asText(), e.path("request").asLong())),
+                why -> io.event("(" + why + "; log in again to follow the robot)"));
+    }
+
+    @Override
+    protected Map<String, String> people() {
+        return people;
+    }
+
+    @Override
+    protected List<Place> placeList() {
+        return places;
+    }
+
+    @Override
+    protected String requestUsage() {
+        return setting.equals("office") ? OfficeWords.USAGE : "request SERVICE FOR FROM TO";
+    }
+
+    @Override
+    protected void request(List<String> a) {
+        ObjectNode body = RobotClient.object();
+        if (setting.equals("office")) {
+            if (a.size() < 2) {
+                io.println("say " + OfficeWords.USAGE + ", e.g. " + OfficeWords.EXAMPLE);
+                return;
+            }
+            OfficeWords.Parsed p = OfficeWords.item(a.get(0), a.subList(2, a.size()));
+            if (p.error() != null) {
+                io.println(p.error());
+                return;
+            }
+            body.put("service", services.keySet().stream().findFirst().orElse("deliverObject")).put("for", a.get(1));
+            body.putObject("item").put("category", p.item().category()).put("confidential", p.item().confidential())
+                    .put("urgent", p.item().urgent());
+        } else {
+            if (a.size() != 4) {
+                io.println("say request SERVICE FOR FROM TO, e.g. request deliverMedicine p02 nursesRoom femaleWard"
+                        + " (services: " + String.join(", ", services.keySet()) + ")");
+                return;
+            }
+            body.put("service", service(a.get(0))).put("for", a.get(1)).put("from", a.get(2)).put("to", a.get(3));
+        }
+        JsonNode r = server.post("/api/requests", body);
+        io.println("request " + r.get("id").asText() + " accepted: " + r.get("service").asText() + " for "
+                + r.get("requested_for").asText());
+    }
+
+    /** @return the service a word names (its name or its first word, any case), or the word as typed */
+    private String service(String word) {
+        for (Map.Entry<String, String> e : services.entrySet()) {
+            if (e.getKey().equalsIgnoreCase(word) || e.getValue().equalsIgnoreCase(word)
+                    || e.getValue().toLowerCase(Locale.ROOT).endsWith(" " + word.toLowerCase(Locale.ROOT))) {
+                return e.getKey();
+            }
+        }
+        return word;
+    }
+
+    @Override
+    protected void schedule() {
+        command("schedule");
+    }
+
+    @Override
+    protected void reschedule() {
+        command("reschedule");
+    }
+
+    @Override
+    protected void start() {
+        command("start");
+    }
+
+    private void command(String name) {
+        JsonNode r = server.post("/api/robot/" + name, null);
+        if (!r.path("done").asBoolean()) {
+            io.println(r.path("message").asText());
+        }
+    }
+
+    @Override
+    protected EmergencyBrake emergencyBrake() {
+        return new EmergencyBrake() {
+            @Override
+            public java.util.concurrent.CompletableFuture<Boolean> brake(String reason) {
+                return java.util.concurrent.CompletableFuture.completedFuture(
+                        server.post(reason.startsWith("Stop Service") ? "/api/robot/stop" : "/api/robot/brake", null)
+                                .path("done").asBoolean());
+            }
+
+            @Override
+            public java.util.concurrent.CompletableFuture<Boolean> release(String reason) {
+                return java.util.concurrent.CompletableFuture.completedFuture(
+                        server.post("/api/robot/release", null).path("done").asBoolean());
+            }
+        };
+    }
+
+    @Override
+    protected void cancel(long id) {
+        server.post("/api/requests/" + id + "/cancel", null); // the event stream says it
+    }
+
+    @Override
+    protected void why() {
+        JsonNode lines = server.get("/api/why").path("lines");
+        if (lines.isEmpty()) {
+            io.println("nothing is planned: no outstanding requests");
+        }
+        lines.forEach(l -> io.println("  " + l.asText()));
+    }
+
+    @Override
+    protected List<String> statusLines() {
+        JsonNode r = robot();
+        List<String> out = new ArrayList<>();
+        out.add("[" + r.path("clock").asText() + "] state " + r.path("state").asText()
+                + (r.path("service_started").asBoolean() ? "" : " (service not started)") + "; robot at ("
+                + String.format(Locale.ROOT, "%.1f, %.1f", r.path("x").asDouble(), r.path("y").asDouble()) + ")"
+                + (user == null ? "" : "; logged in: " + user + " at " + server.base()));
+        out.add("  doing: " + progress());
+        if (user == null) {
+            return out;
+        }
+        try {
+            out.add("  plan: " + server.get("/api/plan").path("summary").asText());
+        } catch (RemoteException e) {
+            // the access policy shows this user no plan: the requests below are what they may see
+        }
+        for (JsonNode q : server.get("/api/requests")) {
+            out.add("  request " + q.get("id").asText() + " (" + q.get("requested_by").asText() + ": "
+                    + q.get("service").asText() + " for " + q.get("requested_for").asText()
+                    + (q.hasNonNull("from") ? ", " + q.get("from").asText() + " -> " + q.get("to").asText() : "")
+                    + "): " + q.get("state").asText().replace('_', ' ')
+                    + (q.hasNonNull("reason") ? " (" + q.get("reason").asText() + ")" : ""));
+        }
+        return out;
+    }
+
+    private JsonNode robot() {
+        if (user == null) {
+            return robot == null ? RobotClient.object() : robot;
+        }
+        robot = server.get("/api/robot");
+        return robot;
+    }
+
+    @Override
+    protected String progress() {
+        JsonNode r = robot();
+        String doing = r.path("activity").asText("");
+        return r.path("state").asText().equals("BRAKED") ? "BRAKED (say release): " + doing : doing;
+    }
+
+    @Override
+    protected void waitFor(List<String> a) {
+        if (user == null) {
+            io.println("log in first: wait follows the robot through the server");
+            return;
+        }
+        if (a.size() > 1 || (a.size() == 1 && (number(a.get(0)) == null || number(a.get(0)) <= 0))) {
+            io.println("wait takes nothing or a positive number of simulated seconds: wait, or wait 30");
+            return;
+        }
+        double until = a.size() == 1 ? simSeconds() + number(a.get(0)) : Double.NaN;
+        while (a.size() == 1 ? simSeconds() < until : open() > 0) {
+            if (a.isEmpty() && robot.path("state").asText().equals("BRAKED")) {
+                io.println("the robot is braked, so it would wait for ever: say release first");
+                return;
+            }
+            try {
+                Thread.sleep(POLL_MS);
+            } catch (InterruptedException e) {
+                io.println("[" + clock() + "] wait stopped; the robot carries on");
+                return;
+            }
+        }
+        io.println("[" + clock() + "] " + (a.size() == 1 ? "waited " + a.get(0) + " s"
+                : "none of the requests you may see is outstanding"));
+    }
+
+    /** @return how many of the requests this user may see are still to be served */
+    private long open() {
+        robot();
+        int n = 0;
+        for (JsonNode q : server.get("/api/requests")) {
+            n += OPEN.contains(q.get("state").asText()) ? 1 : 0;
+        }
+        return n;
+    }
+
+    @Override
+    protected double simSeconds() {
+        JsonNode r = robot;
+        return r == null ? 0 : r.path("t").asDouble();
+    }
+
+    @Override
+    protected List<String> candidates(String command, int argIndex) {
+        if (!command.equals("request")) {
+            return List.of();
+        }
+        if (setting.equals("office")) {
+            return switch (argIndex) {
+                case 0 -> OfficeWords.CATEGORIES;
+                case 1 -> new ArrayList<>(people.keySet());
+                default -> OfficeWords.ATTRIBUTES;
+            };
+        }
+        return switch (argIndex) {
+            case 0 -> new ArrayList<>(services.keySet());
+            case 1 -> new ArrayList<>(people.keySet());
+            case 2, 3 -> places.stream().map(Place::name).toList();
+            default -> List.of();
+        };
+    }
+
+    @Override
+    protected String leftUndone() {
+        long left;
+        try {
+            left = user == null ? 0 : open();
+        } catch (RemoteException e) {
+            return null; // the server has gone: it says nothing more
+        }
+        return left == 0 ? null : "the server keeps your " + left + " outstanding request(s); the robot serves them"
+                + " without this console";
+    }
+
+    @Override
+    protected void activate() {
+        // The robot runs in the server.
+    }
+
+    @Override
+    protected void shutdown() {
+        closeStream();
+        server.logout();
+    }
+
+    private void closeStream() {
+        if (stream != null) {
+            try {
+                stream.close();
+            } catch (Exception e) {
+                // closing a stream the server may have ended already
+            }
+            stream = null;
+        }
+    }
+}
