@@ -21,6 +21,7 @@ class ArchitectureTest {
     /** Top to bottom; a package may use only the ones after it (the HRI and scenario runner are one layer). */
     private static final String[][] LAYERS = {
         {"CLI", "kbh.cli.."},
+        {"Server", "kbh.server.."},
         {"HRI and scenarios", "kbh.hri..", "kbh.scenario.."},
         {"Benchmarks", "kbh.bench.."},
         {"Settings", "kbh.setting.."},
