@@ -8,6 +8,9 @@
 :- module(kbh_java,
           [ kbh_read_terms/3,       % +File, -Terms, -Errors
             kbh_replace_facts/3,    % +Module, +Name/Arity, +Facts
+            kbh_facts_text/3,       % +Module, +Name/Arity, -Texts
+            kbh_fact_text/5,        % +Text, +Name/Arity, -Canonical, -Key, -Error
+            kbh_replace_facts_text/3, % +Module, +Name/Arity, +Texts
             kbh_reload_dir/2        % +Dir, -Errors
           ]).
 
@@ -63,6 +66,43 @@ kbh_replace_facts(Module, Name/Arity, Facts) :-
     functor(Head, Name, Arity),
     retractall(Module:Head),
     forall(member(F, Facts), assertz(Module:F)).
+
+%!  kbh_facts_text(+Module, +NameArity, -Texts:list(string)) is det.
+%
+%   The facts of Module:Name/Arity, each written as Prolog reads it back
+%   (quoted), in order: what a server keeps of them in its database.
+kbh_facts_text(Module, Name/Arity, Texts) :-
+    functor(Head, Name, Arity),
+    findall(T, ( clause(Module:Head, true), format(string(T), "~q", [Head]) ), Texts).
+
+%!  kbh_fact_text(+Text, +NameArity, -Canonical, -Key, -Error) is det.
+%
+%   Reads one fact of Name/Arity from Text.  On success Error is "" and
+%   Canonical is the fact written back, Key its first argument as text;
+%   otherwise Error says what is wrong (a syntax error, another predicate,
+%   a variable, a rule).
+kbh_fact_text(Text, Name/Arity, Canonical, Key, Error) :-
+    catch(term_string(T, Text), E, true),
+    (   nonvar(E) -> fact_error_text(E, Error), Canonical = "", Key = ""
+    ;   T = (_ :- _) -> Error = "a rule, not a fact", Canonical = "", Key = ""
+    ;   \+ ground(T) -> Error = "a fact with a variable in it", Canonical = "", Key = ""
+    ;   \+ functor(T, Name, Arity) ->
+        format(string(Error), "not a ~w/~w fact", [Name, Arity]), Canonical = "", Key = ""
+    ;   Error = "", format(string(Canonical), "~q", [T]),
+        arg(1, T, K), format(string(Key), "~w", [K])
+    ).
+
+fact_error_text(E, Text) :-
+    (   E = error(syntax_error(What), _) -> format(string(Text), "syntax error: ~w", [What])
+    ;   format(string(Text), "~q", [E])
+    ).
+
+%!  kbh_replace_facts_text(+Module, +NameArity, +Texts) is det.
+%
+%   kbh_replace_facts/3 with each fact given as text (checked before).
+kbh_replace_facts_text(Module, NameArity, Texts) :-
+    findall(T, ( member(X, Texts), term_string(T, X) ), Facts),
+    kbh_replace_facts(Module, NameArity, Facts).
 
 %!  kbh_reload_dir(+Dir, -Errors) is det.
 %

@@ -43,6 +43,15 @@ record RobotSetup(WorldModel world, String kind, KBPlanner kb, CatalogueSetting 
      * @throws BadOption naming what is wrong
      */
     static RobotSetup build(String world, String kind, KbOptions kbOptions, double speed) {
+        return build(world, kind, kbOptions, speed, kb -> { });
+    }
+
+    /**
+     * @param beforeSetting what is done with the loaded Policy-Base before the setting reads it (a server
+     *     puts its stored facts in place)
+     */
+    static RobotSetup build(String world, String kind, KbOptions kbOptions, double speed,
+            java.util.function.Consumer<KBPlanner> beforeSetting) {
         if (!(speed > 0) || Double.isInfinite(speed)) { // NaN and infinity too
             throw new BadOption("--speed must be more than 0 (1 is real time, 10 is ten times faster)");
         }
@@ -60,6 +69,7 @@ record RobotSetup(WorldModel world, String kind, KBPlanner kb, CatalogueSetting 
             throw new BadOption("unknown --kind '" + kind + "': say hospital or office");
         }
         KBPlanner kb = kbOptions.load(scenario);
+        beforeSetting.accept(kb);
         Controller controller = new Controller(new SimWorld(model));
         controller.setRealTimeFactor(speed);
         CatalogueSetting setting = scenario.equals("office") ? new OfficeSetting(new OfficePlanner(kb), model)

@@ -7,7 +7,11 @@ import java.time.Duration;
 import java.util.concurrent.Callable;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
+import java.util.ArrayList;
+import java.util.List;
 import kbh.planner.AccessPolicy;
+import kbh.planner.StoredFacts;
+import kbh.server.FactsAdmin;
 import kbh.server.KbhServer;
 import kbh.server.RobotControlUnit;
 import kbh.server.UserAdmin;
@@ -87,7 +91,12 @@ public final class ServeCommand implements Callable<Integer> {
             return bad("--session-minutes must be from 1 to 10080 (a week), not " + sessionMinutes);
         }
         try (FolderLock lock = FolderLock.take(data); Store store = Store.open(data)) {
-            RobotSetup robot = RobotSetup.build(world, kind, kbOptions, speed);
+            List<String> factsSaid = new ArrayList<>();
+            FactsAdmin[] facts = new FactsAdmin[1];
+            RobotSetup robot = RobotSetup.build(world, kind, kbOptions, speed, kb -> {
+                facts[0] = new FactsAdmin(new StoredFacts(kb), store);
+                factsSaid.addAll(facts[0].applyAtStart());
+            });
             String held = store.setting("setting");
             if (held != null && !held.equals(robot.kind())) {
                 return bad("the data folder " + data + " holds the " + held + "'s requests; serve the " + held
@@ -102,7 +111,8 @@ public final class ServeCommand implements Callable<Integer> {
             try (RobotControlUnit unit = new RobotControlUnit(robot.supervisor(), robot.world(), access, store,
                     accounts, run)) {
                 unit.start();
-                try (KbhServer server = listen(unit, store)) {
+                try (KbhServer server = listen(unit, store, facts[0])) {
+                    factsSaid.forEach(line -> out.println("kbh serve: " + line));
                     out.println("kbh serve: the " + robot.kind() + " robot at http://" + bind + ":" + server.port()
                             + "/ (data folder " + data.toAbsolutePath().normalize() + ", start " + run
                             + "); Ctrl-C stops it");
@@ -129,9 +139,9 @@ public final class ServeCommand implements Callable<Integer> {
         }
     }
 
-    private KbhServer listen(RobotControlUnit unit, Store store) {
+    private KbhServer listen(RobotControlUnit unit, Store store, FactsAdmin facts) {
         try {
-            return new KbhServer(unit, new UserAdmin(unit, store)).start(bind, port);
+            return new KbhServer(unit, new UserAdmin(unit, store), facts).start(bind, port);
         } catch (RuntimeException e) {
             throw new RobotSetup.BadOption("cannot listen on " + bind + ":" + port + " (" + rootMessage(e)
                     + "); is another server on that port? give --port N, or --port 0 for a free one");

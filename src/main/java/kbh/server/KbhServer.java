@@ -28,15 +28,18 @@ public final class KbhServer implements AutoCloseable {
 
     private final RobotControlUnit unit;
     private final UserAdmin users;
+    private final FactsAdmin facts;
     private final Javalin app;
 
     /**
      * @param unit the robot control unit, started
      * @param users the accounts' administration (a manager's API)
+     * @param facts the stored person/user/room facts (a manager's API)
      */
-    public KbhServer(RobotControlUnit unit, UserAdmin users) {
+    public KbhServer(RobotControlUnit unit, UserAdmin users, FactsAdmin facts) {
         this.unit = unit;
         this.users = users;
+        this.facts = facts;
         this.app = Javalin.create(config -> {
             config.startup.showJavalinBanner = false;
             config.startup.showOldJavalinVersionWarning = false;
@@ -100,6 +103,7 @@ public final class KbhServer implements AutoCloseable {
         r.get("/api/services", ctx -> ctx.json(unit.services(session(ctx))));
         r.get("/api/audit", ctx -> ctx.json(unit.audit(session(ctx), boundedInt(ctx, "last", 100, 1, 10_000))));
         users.routes(r, this::session, this::body);
+        facts.routes(r, this::session, this::body, unit);
         // An EventSource cannot send headers: the token may come as ?token=.
         r.before("/api/events", ctx -> {
             ctx.attribute("session", session(ctx));

@@ -196,6 +196,51 @@ public final class Store implements AutoCloseable {
         return b == null ? null : b ? 1 : 0;
     }
 
+    // ---- stored facts
+
+    /** A stored fact: its kind (module:name/arity), key (first argument) and text. */
+    public record FactRow(String kind, String key, String text) {
+    }
+
+    /** @return the stored facts of a kind, in order */
+    public synchronized List<FactRow> facts(String kind) {
+        return query("SELECT kind, key, text FROM facts WHERE kind = ? ORDER BY position",
+                rs -> new FactRow(rs.getString(1), rs.getString(2), rs.getString(3)), kind);
+    }
+
+    /** Stores every fact of a kind, in order, in one transaction (the import at the first start). */
+    public synchronized void importFacts(String kind, List<FactRow> facts) {
+        inTransaction(() -> {
+            int position = 0;
+            for (FactRow f : facts) {
+                update("INSERT OR REPLACE INTO facts(kind, key, text, position) VALUES (?, ?, ?, ?)", kind, f.key(),
+                        f.text(), position++);
+            }
+        });
+    }
+
+    /** @return true when the fact replaced one of the same key; false when it was added at the end */
+    public synchronized boolean putFact(String kind, String key, String text) {
+        if (update("UPDATE facts SET text = ? WHERE kind = ? AND key = ?", text, kind, key) == 1) {
+            return true;
+        }
+        long next = query("SELECT COALESCE(MAX(position), -1) + 1 FROM facts WHERE kind = ?", rs -> rs.getLong(1),
+                kind).get(0);
+        update("INSERT INTO facts(kind, key, text, position) VALUES (?, ?, ?, ?)", kind, key, text, next);
+        return false;
+    }
+
+    /** @return false when there was no such fact */
+    public synchronized boolean removeFact(String kind, String key) {
+        return update("DELETE FROM facts WHERE kind = ? AND key = ?", kind, key) == 1;
+    }
+
+    /** @return true once facts of the kind were imported */
+    public synchronized boolean hasFacts(String kind) {
+        return query("SELECT COUNT(*) FROM facts WHERE kind = ?", rs -> rs.getLong(1), kind).get(0) > 0
+                || setting("imported " + kind) != null;
+    }
+
     // ---- events, audit, runs, settings
 
     /** Appends a timeline event. */

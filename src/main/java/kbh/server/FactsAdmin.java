@@ -1,0 +1,130 @@
+package kbh.server;
+
+import com.fasterxml.jackson.core.JsonProcessingException;
+import io.javalin.config.RoutesConfig;
+import io.javalin.http.Context;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import kbh.planner.PolicyException;
+import kbh.planner.StoredFacts;
+import kbh.server.auth.Accounts;
+import kbh.server.store.Store;
+import kbh.server.store.StoreException;
+
+/**
+ * The person/user/room facts of the Policy-Base kept in the data folder
+ * (access_policy:stored_facts/3): at the first start they are imported from
+ * the Policy-Base folder; at every start the data folder's facts take the
+ * place of the folder's; who may manage users edits them through the API,
+ * and an edit applies at the server's next start (the settings read their
+ * people once, before the robot's threads start).
+ */
+public final class FactsAdmin {
+    /** PUT /api/facts/{module}/{name}/{key}. */
+    public record FactBody(String fact) {
+    }
+
+    /** What was stored. */
+    public record FactReply(String kind, String key, String fact, String applies) {
+    }
+
+    private final StoredFacts facts;
+    private final Store store;
+
+    public FactsAdmin(StoredFacts facts, Store store) {
+        this.facts = facts;
+        this.store = store;
+    }
+
+    /**
+     * Imports the stored kinds at the first start, then puts the data folder's facts in place of the
+     * Policy-Base folder's. Call it after the Policy-Base is loaded and before the setting reads its people.
+     *
+     * @return one line per kind saying where its facts came from
+     * @throws StoreException when a stored fact no longer reads (a hand-edited database)
+     */
+    public List<String> applyAtStart() {
+        List<String> said = new ArrayList<>();
+        for (StoredFacts.Kind k : facts.kinds()) {
+            if (!store.hasFacts(k.label())) {
+                List<Store.FactRow> rows = new ArrayList<>();
+                for (String text : facts.current(k)) {
+                    rows.add(new Store.FactRow(k.label(), facts.read(k, text).key(), text));
+                }
+                store.importFacts(k.label(), rows);
+                store.putSetting("imported " + k.label(), String.valueOf(rows.size()));
+                said.add(k.label() + ": " + rows.size() + " facts imported from the Policy-Base folder");
+                continue;
+            }
+            List<String> texts = new ArrayList<>();
+            for (Store.FactRow f : store.facts(k.label())) {
+                try {
+                    texts.add(facts.read(k, f.text()).text());
+                } catch (PolicyException e) {
+                    throw new StoreException("the data folder's " + e.getMessage() + " (key " + f.key() + ")");
+                }
+            }
+            facts.replace(k, texts);
+            said.add(k.label() + ": " + texts.size() + " facts from the data folder");
+        }
+        return said;
+    }
+
+    void routes(RoutesConfig r, UserAdmin.Sessions sessions, UserAdmin.Bodies bodies, RobotControlUnit unit) {
+        r.get("/api/facts", ctx -> {
+            unit.checkManager(sessions.of(ctx), "read the stored facts");
+            Map<String, List<String>> out = new LinkedHashMap<>();
+            for (StoredFacts.Kind k : facts.kinds()) {
+                out.put(k.label(), store.facts(k.label()).stream().map(Store.FactRow::text).toList());
+            }
+            ctx.json(out);
+        });
+        r.put("/api/facts/{module}/{name}/{key}", ctx -> {
+            Accounts.Session s = sessions.of(ctx);
+            unit.checkManager(s, "edit the stored facts");
+            StoredFacts.Kind k = kind(ctx);
+            FactBody b = bodies.of(ctx, FactBody.class);
+            if (b.fact() == null || b.fact().isBlank()) {
+                throw new ApiException(400, "the body needs {\"fact\": \"" + k.name() + "(...)\"}");
+            }
+            StoredFacts.Fact f;
+            try {
+                f = facts.read(k, b.fact());
+            } catch (PolicyException e) {
+                throw new ApiException(422, e.getMessage());
+            }
+            String key = ctx.pathParam("key");
+            if (!f.key().equals(key)) {
+                throw new ApiException(422, "the fact's first argument is " + f.key() + ", not " + key
+                        + " as the address says");
+            }
+            boolean replaced = store.putFact(k.label(), key, f.text());
+            unit.audit(s.user(), replaced ? "edit fact" : "add fact", "allowed", f.text());
+            ctx.status(replaced ? 200 : 201).json(new FactReply(k.label(), key, f.text(),
+                    "at the next start of the server"));
+        });
+        r.delete("/api/facts/{module}/{name}/{key}", ctx -> {
+            Accounts.Session s = sessions.of(ctx);
+            unit.checkManager(s, "edit the stored facts");
+            StoredFacts.Kind k = kind(ctx);
+            if (!store.removeFact(k.label(), ctx.pathParam("key"))) {
+                throw new ApiException(404, "there is no " + k.label() + " fact " + ctx.pathParam("key"));
+            }
+            unit.audit(s.user(), "remove fact", "allowed", k.label() + " " + ctx.pathParam("key"));
+            ctx.status(204);
+        });
+    }
+
+    private StoredFacts.Kind kind(Context ctx) {
+        for (StoredFacts.Kind k : facts.kinds()) {
+            if (k.module().equals(ctx.pathParam("module")) && k.name().equals(ctx.pathParam("name"))) {
+                return k;
+            }
+        }
+        throw new ApiException(404, "the server keeps no " + ctx.pathParam("module") + ":" + ctx.pathParam("name")
+                + " facts; it keeps " + String.join(", ", facts.kinds().stream().map(StoredFacts.Kind::label)
+                        .toList()));
+    }
+}

@@ -1,0 +1,63 @@
+package kbh.server;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.junit.jupiter.api.Test;
+
+/**
+ * The user facts live in the data folder: imported from the Policy-Base at
+ * the first start, edited through the API, and in force after the next start
+ * (a new patient may log in, be served, and is named to the staff).
+ */
+class StoredFactsTest {
+    private static final String FACT = "user(p06,'F. Kay',patient,'Regular Patient',femaleWard)";
+
+    @Test
+    void aPatientAddedThroughTheApiIsKnownAfterTheNextStart() throws Exception {
+        Path data = Files.createTempDirectory("kbh-facts");
+        String secret;
+        try (TestServer first = new TestServer(data, "--speed", "20")) {
+            secret = first.managerSecret;
+            String manager = first.manager();
+            assertTrue(first.output().contains("user_facts:user/5: 7 facts imported from the Policy-Base folder"),
+                    first.output());
+            TestServer.Reply all = first.get("/api/facts", manager);
+            assertEquals(7, all.body().get("user_facts:user/5").size(), all.raw());
+            String body = TestServer.JSON.createObjectNode().put("fact", FACT).toString();
+            TestServer.Reply put = first.put("/api/facts/user_facts/user/p06", manager, body);
+            assertEquals(201, put.status(), put.raw());
+            assertEquals("at the next start of the server", put.body().get("applies").asText());
+            assertEquals(422, first.put("/api/facts/user_facts/user/p06", manager,
+                    "{\"fact\":\"user(p06,'F. Kay'\"}").status());
+            assertEquals(422, first.put("/api/facts/user_facts/user/p06", manager, "{\"fact\":\"room(8406)\"}").status());
+            assertEquals(422, first.put("/api/facts/user_facts/user/p07", manager, body).status(), "key mismatch");
+            assertEquals(404, first.put("/api/facts/object_facts/object/1", manager, body).status());
+            String nurse = first.addAndLogin(manager, "n01", "nurse-secret-1");
+            assertEquals(403, first.put("/api/facts/user_facts/user/p06", nurse, body).status());
+            assertEquals(201, first.post("/api/users", manager, "{\"user\":\"p06\",\"secret\":\"patient-secret-6\"}")
+                    .status());
+            // Not yet: the Policy-Base of this run has no p06, so p06 has no role.
+            assertEquals(403, first.post("/api/login", null, "{\"user\":\"p06\",\"secret\":\"patient-secret-6\"}")
+                    .status());
+        }
+        try (TestServer second = new TestServer(data, "--speed", "20")) {
+            assertTrue(second.output().contains("user_facts:user/5: 8 facts from the data folder"), second.output());
+            String patient = second.login("p06", "patient-secret-6");
+            String nurse = second.login("n01", "nurse-secret-1");
+            boolean named = false;
+            for (JsonNode p : second.get("/api/people", nurse).body()) {
+                named |= p.get("id").asText().equals("p06") && p.get("description").asText().contains("F. Kay");
+            }
+            assertTrue(named, "the staff do not see the new patient");
+            TestServer.Reply r = second.post("/api/requests", nurse, "{\"service\":\"deliverMedicine\",\"for\":\"p06\","
+                    + "\"from\":\"nursesRoom\",\"to\":\"femaleWard\"}");
+            assertEquals(201, r.status(), r.raw());
+            assertEquals(200, second.get("/api/requests", patient).status());
+            assertEquals(null, secret == null ? null : second.managerSecret, "a second start made another manager");
+        }
+    }
+}
