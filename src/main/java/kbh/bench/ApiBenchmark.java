@@ -100,11 +100,14 @@ public final class ApiBenchmark {
      * @param statuses answers by HTTP status (-1: no answer within the call timeout or an I/O failure)
      * @param errors the first few answers other than 201, as the server gave them
      * @param deciles accepted per second in each tenth of the accepted requests, by completion
+     * @param distinctIds distinct request ids among the 201s, warm-up included (-1: not counted)
+     * @param planned requests in the plan in force at the end, from GET /api/plan (-1: not asked, or refused)
      */
     public record Throughput(int clients, int warmupPosted, int planBefore, int attempted, int accepted,
             Map<Integer, Integer> statuses, List<String> errors, double wallSeconds, double acceptedPerSecond,
             double firstTenthPerSecond, double lastTenthPerSecond, double[] deciles, double p50Ms, double p95Ms,
-            double maxMs, double firstTenthP50Ms, double lastTenthP50Ms, boolean stoppedAtTimeLimit) {
+            double maxMs, double firstTenthP50Ms, double lastTenthP50Ms, boolean stoppedAtTimeLimit,
+            int distinctIds, int planned) {
         /** @return accepted requests outstanding when it ended */
         public int planAfter() {
             return planBefore + accepted;
@@ -129,6 +132,14 @@ public final class ApiBenchmark {
             if (throughput.accepted() < throughput.attempted()) {
                 p.add((throughput.attempted() - throughput.accepted()) + " of " + throughput.attempted()
                         + " throughput requests were not accepted (statuses " + throughput.statuses() + ")");
+            }
+            if (throughput.distinctIds() >= 0 && throughput.distinctIds() != throughput.planAfter()) {
+                p.add(throughput.planAfter() + " requests were accepted but only " + throughput.distinctIds()
+                        + " distinct ids were given");
+            }
+            if (throughput.planned() >= 0 && throughput.planned() != throughput.planAfter()) {
+                p.add(throughput.planAfter() + " requests were accepted but the plan in force holds "
+                        + throughput.planned());
             }
             if (throughput.stoppedAtTimeLimit()) {
                 p.add("the throughput run stopped posting at its time limit");
@@ -208,7 +219,10 @@ public final class ApiBenchmark {
             try (Server s = start("latency")) {
                 l = latency(s);
             }
-            return new Result(t, l, (System.nanoTime() - t0) / 1e9);
+            Result r = new Result(t, l, (System.nanoTime() - t0) / 1e9);
+            stopAll();
+            servers.forEach(Server::delete);
+            return r;
         } finally {
             stopAll();
             try {
@@ -235,10 +249,10 @@ public final class ApiBenchmark {
             String u = STAFF[i % STAFF.length];
             tokens[i] = login(s, u, secrets.get(u));
         }
-        progress.printf(Locale.ROOT, "bench api: %d clients logged in (%s, each several times); warm-up of %d"
-                + " requests%n", tokens.length, String.join(", ", STAFF), settings.warmup());
-        progress.flush();
         int perClientWarm = (settings.warmup() + tokens.length - 1) / tokens.length;
+        progress.printf(Locale.ROOT, "bench api: %d clients logged in (%s, each several times); warm-up of %d x %d"
+                + " requests%n", tokens.length, String.join(", ", STAFF), tokens.length, perClientWarm);
+        progress.flush();
         List<Call> warm = perClientWarm == 0 ? List.of() : burst(s, tokens, perClientWarm, settings.phaseSeconds(), 0);
         int planBefore = (int) warm.stream().filter(c -> c.status() == 201).count();
         if (planBefore < warm.size()) {
@@ -251,8 +265,17 @@ public final class ApiBenchmark {
         long start = System.nanoTime();
         List<Call> calls = burst(s, tokens, settings.requestsPerClient(), settings.phaseSeconds(), 1_000_000);
         long end = calls.stream().mapToLong(Call::endNs).max().orElse(start);
-        return summarize(tokens.length, warm.size(), planBefore, calls, start, end,
+        Throughput t = summarize(tokens.length, warm.size(), planBefore, calls, start, end,
                 calls.size() < tokens.length * settings.requestsPerClient());
+        // Nothing lost: every 201 gave its own id, and the plan in force holds every outstanding request.
+        long ids = Stream.concat(warm.stream(), calls.stream()).filter(c -> c.status() == 201).mapToLong(Call::id)
+                .distinct().count();
+        HttpResponse<String> plan = get(s, "/api/plan", tokens[0]);
+        int planned = plan.statusCode() == 200 ? json.readTree(plan.body()).path("order").size() : -1;
+        return new Throughput(t.clients(), t.warmupPosted(), t.planBefore(), t.attempted(), t.accepted(),
+                t.statuses(), t.errors(), t.wallSeconds(), t.acceptedPerSecond(), t.firstTenthPerSecond(),
+                t.lastTenthPerSecond(), t.deciles(), t.p50Ms(), t.p95Ms(), t.maxMs(), t.firstTenthP50Ms(),
+                t.lastTenthP50Ms(), t.stoppedAtTimeLimit(), (int) ids, planned);
     }
 
     /** Each client posts {@code perClient} requests back to back; all start together. */
@@ -343,7 +366,7 @@ public final class ApiBenchmark {
         double max = ok.stream().mapToDouble(Call::ms).max().orElse(Double.NaN);
         return new Throughput(clients, warmupPosted, planBefore, calls.size(), n, statuses(calls),
                 firstErrors(calls), wall, n / wall, firstRate, lastRate, deciles, all.medianMs(), all.p95Ms(), max,
-                firstT.medianMs(), lastT.medianMs(), stopped);
+                firstT.medianMs(), lastT.medianMs(), stopped, -1, -1);
     }
 
     private static Sampler.Timing timing(List<Call> calls) {
@@ -482,6 +505,11 @@ public final class ApiBenchmark {
         HttpResponse<String> r = post(s, "/api/login", null, Map.of("user", user, "secret", secret));
         s.expect(r, 200, "POST /api/login " + user);
         return json.readTree(r.body()).path("token").asText();
+    }
+
+    private HttpResponse<String> get(Server s, String path, String token) throws IOException, InterruptedException {
+        return http.send(HttpRequest.newBuilder(s.uri(path)).timeout(CALL_TIMEOUT)
+                .header("Authorization", "Bearer " + token).GET().build(), HttpResponse.BodyHandlers.ofString());
     }
 
     private HttpResponse<String> post(Server s, String path, String token, Object body)
@@ -623,6 +651,18 @@ public final class ApiBenchmark {
             return new Failure(b.toString(), environment);
         }
 
+        /** Deletes the data folder and the stderr file (after a run that went well; a failed run keeps them). */
+        void delete() {
+            try (Stream<Path> files = Files.walk(data)) {
+                for (Path f : files.sorted(Comparator.reverseOrder()).toList()) {
+                    Files.deleteIfExists(f);
+                }
+                Files.deleteIfExists(stderr);
+            } catch (IOException | UncheckedIOException e) {
+                progress.println("bench api: could not delete " + data + ": " + e.getMessage());
+            }
+        }
+
         /** SIGTERM, then SIGKILL after {@link #STOP_SECONDS}; idempotent. */
         @Override
         public synchronized void close() {
@@ -669,6 +709,9 @@ public final class ApiBenchmark {
         row(b, "throughput: requests posted", t.attempted(), "requests");
         row(b, "throughput: accepted (201)", t.accepted(), "requests");
         row(b, "throughput: outstanding at the end (all planned each time)", t.planAfter(), "requests");
+        row(b, "throughput: distinct ids given / in GET /api/plan", t.distinctIds(), "requests");
+        b.setLength(b.length() - System.lineSeparator().length() - " requests".length());
+        b.append(String.format(Locale.ROOT, " / %d requests%n", t.planned()));
         row(b, "throughput: wall time", t.wallSeconds(), "s");
         row(b, "throughput: accepted per second, whole run", t.acceptedPerSecond(), "1/s");
         row(b, "throughput: accepted per second, first 10%", t.firstTenthPerSecond(), "1/s");
@@ -721,6 +764,8 @@ public final class ApiBenchmark {
         csv(lines, "requests_accepted", t.accepted(), "count");
         csv(lines, "requests_not_accepted", t.attempted() - t.accepted(), "count");
         csv(lines, "outstanding_at_end", t.planAfter(), "count");
+        csv(lines, "distinct_ids", t.distinctIds(), "count");
+        csv(lines, "planned_at_end", t.planned(), "count");
         csv(lines, "throughput_wall", t.wallSeconds(), "s");
         csv(lines, "accepted_per_second", t.acceptedPerSecond(), "1/s");
         csv(lines, "accepted_per_second_first_10pct", t.firstTenthPerSecond(), "1/s");
