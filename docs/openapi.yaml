@@ -15,10 +15,12 @@ info:
     or `null` are 400. A body larger than 16384 bytes is 413.
 
     Every failure is one ErrorView `{"error": SENTENCE, "rule"?: NAME}` and
-    changes nothing. Unknown endpoints (and methods a path does not have) are
-    404 "no such endpoint". An unexpected failure inside the server is 500
-    with an ErrorView; it is not listed per operation, because no operation
-    is meant to give it.
+    changes nothing. Unknown endpoints, and methods a path does not have, are
+    404 with an ErrorView ("Endpoint METHOD PATH not found"). An unexpected
+    failure inside the server is 500 with an ErrorView, and an Executive
+    Supervisor that does not answer within 30 s is 503 with an ErrorView;
+    neither is listed per operation, because no operation is meant to give
+    them.
 servers:
   - url: http://127.0.0.1:8080
     description: the default of `kbh serve` (--bind 127.0.0.1 --port 8080)
@@ -30,6 +32,7 @@ tags:
   - name: robot
   - name: world
   - name: users
+  - name: facts
   - name: events
 
 paths:
@@ -57,6 +60,9 @@ paths:
         after 5 failures in a row the account is locked for 5 minutes, and
         while it is locked even the right secret gets 429. The manager lifts
         a lock by setting a new secret.
+
+        Known fault: a secret longer than 72 bytes (UTF-8) is not answered
+        401 but 500, because bcrypt refuses to check it.
       security: []
       requestBody:
         required: true
@@ -77,7 +83,7 @@ paths:
             application/json:
               schema: {$ref: '#/components/schemas/ErrorView'}
         '403':
-          description: The account exists but the Policy-Base gives the user no role.
+          description: The secret is right but the Policy-Base gives the user no role.
           content:
             application/json:
               schema: {$ref: '#/components/schemas/ErrorView'}
@@ -122,13 +128,14 @@ paths:
       summary: Ask the robot for a service
       description: |
         Checked in this order: the token (401); the body (400: malformed JSON,
-        unknown or wrongly typed fields, no `service` or no `for`); the
-        service must be one the setting offers (else 422, before the access
-        policy); the access policy (403, `rule` names the rule, e.g.
-        category_may_request or patients_ask_for_themselves); then the
-        Policy-Base's intake (422, e.g. an unknown place or person, or a
-        hospital request without `from`/`to`). On 201 the request is in the
-        data folder's journal.
+        unknown or wrongly typed fields, no `service` or no `for`; in the
+        hospital no `from` or `to`, or an `item`; in the office no `item`
+        with a `category`, or a `from` or `to`); the service must be one the
+        setting offers (else 422, before the access policy); the access
+        policy (403, `rule` names the rule, e.g. category_may_request or
+        patients_ask_for_themselves); then the Policy-Base's intake (422, e.g.
+        an unknown place or person). On 201 the request is in the data
+        folder's journal.
       requestBody:
         required: true
         content:
@@ -301,9 +308,10 @@ paths:
       operationId: start
       summary: Start the service loop (the Start Service button)
       description: |
-        Access policy action start. 200 also when the robot cannot start:
-        then `done` is false and `message` starts "not started:". Once
-        started, the loop starts again after a server restart.
+        Access policy action start. In the hospital the service loop begins
+        (and begins again after a server restart); in the office, which plans
+        rounds, the waiting requests go out on a round. 200 also when nothing
+        starts: then `done` is false and `message` starts "not started:".
       responses:
         '200':
           $ref: '#/components/responses/Command'
@@ -523,8 +531,8 @@ paths:
         manage_users is needed for another user's secret (403 before the body
         is read). Every session of that user ends, the caller's own too when
         it is their own secret; the failed log-ins and any lock are cleared.
-        A `user` field in the body is accepted and ignored: the path names
-        the account.
+        A `user` field in the body must name the same account as the path
+        (else 400).
       parameters:
         - $ref: '#/components/parameters/UserId'
       requestBody:
@@ -546,6 +554,92 @@ paths:
         '413':
           $ref: '#/components/responses/TooLarge'
 
+  /api/facts:
+    get:
+      tags: [facts]
+      operationId: listFacts
+      summary: The Policy-Base facts the data folder keeps
+      description: |
+        The kinds of access_policy:stored_facts/3 (the hospital's
+        user_facts:user/5, the office's person_facts:person/6 and
+        room_facts:room/1), each a list of facts as Prolog text, in order.
+        Imported from the Policy-Base folder at the first start; at every
+        start they take the place of the folder's. Access policy action
+        manage_users.
+      responses:
+        '200':
+          description: Facts by kind.
+          content:
+            application/json:
+              schema:
+                type: object
+                additionalProperties:
+                  type: array
+                  items: {type: string}
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+
+  /api/facts/{module}/{name}/{key}:
+    parameters:
+      - {name: module, in: path, required: true, schema: {type: string}, example: user_facts}
+      - {name: name, in: path, required: true, schema: {type: string}, example: user}
+      - {name: key, in: path, required: true, schema: {type: string}, example: p06}
+    put:
+      tags: [facts]
+      operationId: putFact
+      summary: Add or replace one stored fact (in force from the next start)
+      description: |
+        The fact is read by Prolog and must be a ground fact of the kind whose
+        first argument is the key (else 422). It applies when the server
+        starts next: the settings read their people once, before the robot's
+        threads start. Access policy action manage_users.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/FactBody'}
+      responses:
+        '200':
+          description: Replaced a fact of the same key.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/FactReply'}
+        '201':
+          description: Added at the end.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/FactReply'}
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '413':
+          $ref: '#/components/responses/TooLarge'
+        '422':
+          description: Not a fact of this kind, or its first argument is not the key.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/ErrorView'}
+    delete:
+      tags: [facts]
+      operationId: removeFact
+      summary: Remove one stored fact (in force from the next start)
+      responses:
+        '204':
+          description: Removed.
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '404':
+          $ref: '#/components/responses/NotFound'
+
   /api/events:
     get:
       tags: [events]
@@ -556,10 +650,15 @@ paths:
         (its number in this run's timeline; numbering starts again after a
         restart) and `data: EVENT_JSON`. After the past events asked for, the
         server sends the comment `: connected as USER`, then each new event.
-        An event naming a request goes to who may see that request; one naming
-        none, by its kind (access_policy see_event). The token may come in the
+        An event naming a request goes to who may see that request (and, for
+        a confidential item, its category: see_category); one naming none, by
+        its kind (access_policy see_event). The token may come in the
         Authorization header or, since an EventSource cannot send headers, as
-        `?token=` (used only when there is no Bearer header).
+        `?token=` (used only when there is no Bearer header). The token is
+        checked first (401), then the Accept header must name
+        text/event-stream (406; a browser's EventSource sends it). These two
+        checks run for any method on /api/events; a method other than GET
+        that passes them is 404.
       security:
         - bearerAuth: []
         - tokenQuery: []
@@ -587,6 +686,11 @@ paths:
                 description: 'Server-Sent Events; each data line is an Event (see components/schemas/Event).'
         '401':
           $ref: '#/components/responses/Unauthorized'
+        '406':
+          description: The Accept header does not name text/event-stream.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/ErrorView'}
 
 components:
   securitySchemes:
@@ -706,7 +810,7 @@ components:
 
     NewRequest:
       type: object
-      description: A hospital request names from and to; an office request names its item.
+      description: A hospital request names from and to (an item is ignored); an office request names its item.
       required: [service, for]
       additionalProperties: false
       properties:
@@ -731,7 +835,7 @@ components:
         state:
           type: string
           enum: [accepted, scheduled, in_service, completed, failed, cancelled]
-        reason: {type: string, description: Why it failed or was cancelled, when known.}
+        reason: {type: string, description: 'Why it failed or was cancelled, when known.'}
 
     PlanView:
       type: object
@@ -788,7 +892,7 @@ components:
         command:
           type: string
           enum: [schedule, reschedule, start, stop, brake, release]
-        done: {type: boolean, description: 'False when message starts "not " or "the ".'}
+        done: {type: boolean, description: 'True when the command did what it names; false when nothing was to do (already braked, not braked, not started, not planned).'}
         message: {type: string}
         state:
           type: string
@@ -863,6 +967,21 @@ components:
           minLength: 8
           description: At least 8 characters, at most 72 bytes in UTF-8, no control characters.
 
+    FactBody:
+      type: object
+      additionalProperties: false
+      required: [fact]
+      properties:
+        fact: {type: string, example: "user(p06,'F. Kay',patient,'Regular Patient',femaleWard)"}
+    FactReply:
+      type: object
+      additionalProperties: false
+      required: [kind, key, fact, applies]
+      properties:
+        kind: {type: string, example: user_facts:user/5}
+        key: {type: string}
+        fact: {type: string}
+        applies: {type: string, example: at the next start of the server}
     UserAdded:
       type: object
       required: [user]

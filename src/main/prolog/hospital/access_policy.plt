@@ -30,7 +30,7 @@ test(patient_not_others, D == deny) :-
 test(patient_no_plan_event, D == deny) :-
     ap(access(p02, see_event(plan), D, _)).
 test(patient_brake_event, D-R == allow-robot_events_are_public) :-
-    ap(access(p02, see_event(brake), D, R)).
+    ap(access(p02, see_event(braked), D, R)).
 test(manager_users, D == allow) :-
     ap(access(manager, manage_users, D, _)).
 test(nurse_no_users, D == deny) :-

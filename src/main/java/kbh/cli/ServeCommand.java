@@ -67,6 +67,7 @@ public final class ServeCommand implements Callable<Integer> {
     private final PrintStream out;
     private final CountDownLatch stopped = new CountDownLatch(1);
     private final CountDownLatch closed = new CountDownLatch(1);
+    private volatile KbhServer running;
 
     public ServeCommand() {
         this(System.out);
@@ -75,6 +76,12 @@ public final class ServeCommand implements Callable<Integer> {
     /** Writes its messages to out (for tests, which run it in-process and call {@link #stop()}). */
     public ServeCommand(PrintStream out) {
         this.out = out;
+    }
+
+    /** @return the endpoints of the running server ("GET /api/plan", ...), none before it listens */
+    public java.util.List<String> routes() {
+        KbhServer s = running;
+        return s == null ? java.util.List.of() : s.routes();
     }
 
     /** Stops a running server as SIGTERM does. */
@@ -112,6 +119,7 @@ public final class ServeCommand implements Callable<Integer> {
                     accounts, run)) {
                 unit.start();
                 try (KbhServer server = listen(unit, store, facts[0])) {
+                    running = server;
                     factsSaid.forEach(line -> out.println("kbh serve: " + line));
                     out.println("kbh serve: the " + robot.kind() + " robot at http://" + bind + ":" + server.port()
                             + "/ (data folder " + data.toAbsolutePath().normalize() + ", start " + run

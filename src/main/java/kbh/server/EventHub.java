@@ -25,12 +25,19 @@ public final class EventHub implements AutoCloseable {
     private record Numbered(long seq, Timeline.Event event) {
     }
 
+    /** A panel to add, with the event it has seen last (0: none of the past, -1: none at all). */
+    private record Join(Client client, long since) {
+    }
+
     private static final Numbered STOP = new Numbered(-1, null);
 
     private final Timeline timeline;
     private final BiPredicate<Accounts.Session, Timeline.Event> mayShow;
     private final List<Client> clients = new CopyOnWriteArrayList<>();
-    private final BlockingQueue<Numbered> queue = new LinkedBlockingQueue<>();
+    /** Events and joins, in order: a panel joins between two events, so it misses none and gets none twice. */
+    private final BlockingQueue<Object> queue = new LinkedBlockingQueue<>();
+    /** The last event sent (sender thread only). */
+    private long sent;
     private final Thread sender;
 
     EventHub(Timeline timeline, BiPredicate<Accounts.Session, Timeline.Event> mayShow) {
@@ -51,14 +58,20 @@ public final class EventHub implements AutoCloseable {
         sse.keepAlive();
         Client c = new Client(sse, session);
         sse.onClose(() -> clients.remove(c));
-        if (since != 0) {
-            List<Timeline.Event> past = timeline.events();
-            for (int i = since < 0 ? 0 : (int) Math.min(since, past.size()); i < past.size(); i++) {
-                deliver(c, new Numbered(i + 1, past.get(i)));
+        queue.add(new Join(c, since));
+    }
+
+    /** Sender thread: the past events the panel asked for, up to the last one sent, then the panel joins. */
+    private void join(Join j) {
+        if (j.since() != 0) {
+            List<Timeline.Event> past = timeline.events(); // event n is past[n - 1]
+            long from = j.since() < 0 ? 0 : Math.min(j.since(), sent);
+            for (long n = from + 1; n <= Math.min(sent, past.size()); n++) {
+                deliver(j.client(), new Numbered(n, past.get((int) n - 1)));
             }
         }
-        clients.add(c);
-        sse.sendComment("connected as " + session.user());
+        clients.add(j.client());
+        j.client().sse().sendComment("connected as " + j.client().session().user());
     }
 
     /** @return how many panels are connected */
@@ -69,10 +82,16 @@ public final class EventHub implements AutoCloseable {
     private void send() {
         try {
             while (true) {
-                Numbered n = queue.take();
-                if (n == STOP) {
+                Object next = queue.take();
+                if (next == STOP) {
                     return;
                 }
+                if (next instanceof Join j) {
+                    join(j);
+                    continue;
+                }
+                Numbered n = (Numbered) next;
+                sent = n.seq();
                 for (Client c : clients) {
                     deliver(c, n);
                 }

@@ -125,6 +125,18 @@ public final class KbhServer implements AutoCloseable {
         return this;
     }
 
+    /** @return every endpoint the server answers, as "GET /api/plan" (what docs/openapi.yaml must list) */
+    public List<String> routes() {
+        List<String> out = new java.util.ArrayList<>();
+        for (io.javalin.router.ParsedEndpoint p : app.unsafe.internalRouter.allHttpHandlers()) {
+            String method = p.endpoint.method.name();
+            if (p.endpoint.method.isHttpMethod() && !method.equals("HEAD")) {
+                out.add(method + " " + p.endpoint.path);
+            }
+        }
+        return out;
+    }
+
     /** @return the port listened on (the free one chosen when 0 was asked) */
     public int port() {
         return app.port();

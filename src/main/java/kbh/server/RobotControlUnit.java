@@ -1,6 +1,11 @@
 package kbh.server;
 
+import java.time.Duration;
 import java.util.ArrayList;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.TimeoutException;
 import java.util.List;
 import java.util.Locale;
 import kbh.planner.AccessPolicy;
@@ -27,6 +32,9 @@ import kbh.world.WorldModel;
  * user, and written to the audit log with what was decided and by which rule.
  */
 public final class RobotControlUnit implements AutoCloseable {
+    /** How long a call waits for the supervisor's threads: far above a planning query's limit (2 s). */
+    static final Duration ANSWER_TIME = Duration.ofSeconds(30);
+
     private final ExecutiveSupervisor es;
     private final WorldModel world;
     private final AccessPolicy access;
@@ -126,6 +134,7 @@ public final class RobotControlUnit implements AutoCloseable {
 
     /** Takes a request: the access policy, then the Policy-Base's intake; 201's body, or 403 / 422. */
     public Views.RequestView submit(Accounts.Session s, Views.NewRequest n) {
+        checkForm(n);
         if (!es.setting().services().contains(n.service())) {
             throw refused(s, "request", 422, "the Policy-Base offers no service '" + n.service() + "'; it offers "
                     + String.join(", ", es.setting().services()), null);
@@ -134,8 +143,8 @@ public final class RobotControlUnit implements AutoCloseable {
                 access.decide(s.user(), "request", n.service(), n.requestedFor()));
         Request.Item item = n.item() == null ? null : new Request.Item(n.item().category(),
                 Boolean.TRUE.equals(n.item().confidential()), Boolean.TRUE.equals(n.item().urgent()));
-        Ack ack = es.submit(new RequestForm(0, s.user(), n.service(), n.requestedFor(), n.from(), n.to(), item))
-                .join();
+        Ack ack = await(es.submit(new RequestForm(0, s.user(), n.service(), n.requestedFor(), n.from(), n.to(),
+                item)), "take the request");
         if (!ack.accepted()) {
             throw refused(s, "request", 422, ack.message(), null);
         }
@@ -143,6 +152,33 @@ public final class RobotControlUnit implements AutoCloseable {
                 + n.requestedFor());
         // The 201 says what was done: accepted (it may be scheduled already; GET /api/requests says so).
         return view(s, Journal.row(es.requests().get(ack.requestId()), Journal.ACCEPTED, null));
+    }
+
+    /**
+     * The fields a setting's form has: the hospital's from and to, the office's object (taken at the desk).
+     *
+     * @throws ApiException 400 naming the missing or extra field
+     */
+    private void checkForm(Views.NewRequest n) {
+        if (es.plansRounds()) {
+            if (n.item() == null || blank(n.item().category())) {
+                throw new ApiException(400, "an office request names its object: \"item\": {\"category\": \"Mail\","
+                        + " \"confidential\": false, \"urgent\": true}");
+            }
+            if (n.from() != null || n.to() != null) {
+                throw new ApiException(400, "an office request has no 'from' or 'to': the robot takes the object at"
+                        + " its start point and brings it to the receiver");
+            }
+            return;
+        }
+        for (String[] f : new String[][] {{"from", n.from()}, {"to", n.to()}}) {
+            if (blank(f[1])) {
+                throw new ApiException(400, "the request has no '" + f[0] + "'");
+            }
+        }
+        if (n.item() != null) {
+            throw new ApiException(400, "a " + es.setting().name() + " request has no 'item'; it names from and to");
+        }
     }
 
     /** @return every request the caller may see, with its state, by id */
@@ -163,7 +199,7 @@ public final class RobotControlUnit implements AutoCloseable {
         if (r == null || !maySee(s.user(), r.requestedBy(), r.requestedFor())) {
             throw new ApiException(404, "there is no request " + id + " that you may see");
         }
-        CancelResult c = es.cancel(id, s.user()).join();
+        CancelResult c = await(es.cancel(id, s.user()), "cancel");
         switch (c) {
             case CANCELLED -> store.audit(s.user(), "cancel", "allowed", null, "request " + id);
             case NOT_OUTSTANDING -> throw refused(s, "cancel", 409, "request " + id + " is "
@@ -191,34 +227,44 @@ public final class RobotControlUnit implements AutoCloseable {
     /** @return the Policy-Base's explanation of the plan, one line a step */
     public List<String> why(Accounts.Session s) {
         check(s, "ask why", access.decide(s.user(), "see_plan"));
-        return es.explain().join();
+        return await(es.explain(), "explain the plan");
     }
 
     /** Carries out one of the Executive Supervisor's buttons: schedule, reschedule, start, stop, brake, release. */
     public Views.CommandReply command(Accounts.Session s, String command) {
         check(s, command, access.decide(s.user(), command));
-        String message = switch (command) {
-            case "schedule" -> planned(es.schedule().join());
-            case "reschedule" -> planned(es.reschedule().join());
+        Views.CommandReply reply = switch (command) {
+            case "schedule" -> planned(command, await(es.schedule(), command));
+            case "reschedule" -> planned(command, await(es.reschedule(), command));
             case "start" -> {
-                String why = es.startService().join();
+                String why = await(es.startService(), command);
                 if (why == null) {
                     store.putSetting("service_started", "true");
                 }
-                yield why == null ? "started" : "not started: " + why;
+                yield reply(command, why == null, why == null ? "started" : "not started: " + why);
             }
-            case "stop" -> es.brake("Stop Service by " + s.user()).join() ? "stopped" : "the robot is already braked";
-            case "brake" -> es.brake("asked by " + s.user()).join() ? "braked" : "the robot is already braked";
-            case "release" -> es.release("asked by " + s.user()).join() ? "released" : "the robot is not braked";
+            case "stop" -> braked(command, await(es.brake("Stop Service by " + s.user()), command), "stopped");
+            case "brake" -> braked(command, await(es.brake("asked by " + s.user()), command), "braked");
+            case "release" -> {
+                boolean done = await(es.release("asked by " + s.user()), command);
+                yield reply(command, done, done ? "released" : "the robot is not braked");
+            }
             default -> throw new ApiException(404, "no command " + command);
         };
-        boolean done = !message.startsWith("not ") && !message.startsWith("the ");
-        store.audit(s.user(), command, "allowed", null, message);
+        store.audit(s.user(), command, "allowed", null, reply.message());
+        return reply;
+    }
+
+    private Views.CommandReply reply(String command, boolean done, String message) {
         return new Views.CommandReply(command, done, message, es.state().name());
     }
 
-    private static String planned(ExecutivePlan p) {
-        return p.valid() ? p.summary() : "not planned: " + p.refusal();
+    private Views.CommandReply planned(String command, ExecutivePlan p) {
+        return reply(command, p.valid(), p.valid() ? p.summary() : "not planned: " + p.refusal());
+    }
+
+    private Views.CommandReply braked(String command, boolean done, String word) {
+        return reply(command, done, done ? word : "the robot is already braked");
     }
 
     /** @return the robot's state and pose */
@@ -282,6 +328,25 @@ public final class RobotControlUnit implements AutoCloseable {
         events.close();
         es.shutdown();
         journal.close();
+    }
+
+    /**
+     * Waits for the supervisor's thread that owns the work; a thread that does not answer in time (stuck or
+     * dead) gets a 503 instead of a client waiting for ever.
+     */
+    private static <T> T await(CompletableFuture<T> f, String what) {
+        try {
+            return f.get(ANSWER_TIME.toMillis(), TimeUnit.MILLISECONDS);
+        } catch (TimeoutException e) {
+            throw new ApiException(503, "the Executive Supervisor did not " + what + " within "
+                    + ANSWER_TIME.toSeconds() + " s; nothing was changed by this call, the robot is as it was");
+        } catch (ExecutionException e) {
+            Throwable c = e.getCause() == null ? e : e.getCause();
+            throw new ApiException(503, "the Executive Supervisor could not " + what + ": " + c.getMessage());
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new ApiException(503, "interrupted while the Executive Supervisor worked");
+        }
     }
 
     // ---- access

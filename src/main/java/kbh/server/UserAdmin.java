@@ -76,6 +76,9 @@ public final class UserAdmin {
                 unit.checkManager(s, "set another user's secret");
             }
             UserBody b = bodies.of(ctx, UserBody.class);
+            if (b.user() != null && !b.user().equals(id)) {
+                throw new ApiException(400, "the body names " + b.user() + " but the address names " + id);
+            }
             checkSecret(b.secret());
             if (!store.setSecret(id, Secrets.hash(b.secret()))) {
                 throw new ApiException(404, "there is no user " + id);

@@ -126,7 +126,12 @@ class ServerApiTest {
 
     @Test
     void anyoneMayBrakeOnlyTheStaffRelease() throws Exception {
-        TestServer.Reply b = server.post("/api/robot/brake", patient, null);
+        TestServer.Reply b;
+        try (EventStreamClient bedside = new EventStreamClient(server, patient).awaitConnected()) {
+            b = server.post("/api/robot/brake", patient, null);
+            // The brake names nobody: a patient's panel shows it (access_policy:public_event/1).
+            bedside.await(e -> e.get("kind").asText().equals("braked"), 10_000);
+        }
         assertEquals(200, b.status(), b.raw());
         assertEquals("BRAKED", b.body().get("state").asText());
         TestServer.Reply r = server.post("/api/robot/release", patient, null);
@@ -148,6 +153,11 @@ class ServerApiTest {
                 + "\"from\":\"femaleWard\",\"to\":\"maleWard\",\"colour\":\"red\"}"));
         check(wrong, 400, server.post("/api/requests", nurse, "{\"service\":\"provideInfo\"}"));
         check(wrong, 400, server.post("/api/requests", nurse, "{\"service\":1,\"for\":\"p02\"}"));
+        check(wrong, 400, server.post("/api/requests", nurse, "{\"service\":\"provideInfo\",\"for\":\"p02\"}"));
+        check(wrong, 400, server.post("/api/requests", nurse, "{\"service\":\"provideInfo\",\"for\":\"p02\","
+                + "\"from\":\"femaleWard\",\"to\":\"maleWard\",\"item\":{\"category\":\"Mail\"}}"));
+        check(wrong, 401, server.post("/api/login", null, "{\"user\":\"n01\",\"secret\":\"" + "x".repeat(100)
+                + "\"}"));
         check(wrong, 413, server.post("/api/requests", nurse, "{\"service\":\"" + "x".repeat(20_000) + "\"}"));
         check(wrong, 401, server.post("/api/requests", null, request("provideInfo", "p02", "femaleWard", "maleWard")));
         check(wrong, 401, server.post("/api/requests", "not-a-token", request("provideInfo", "p02", "femaleWard",

@@ -60,6 +60,11 @@ public final class TestServer implements AutoCloseable {
         managerSecret = s.find() ? s.group(1) : null;
     }
 
+    /** @return the endpoints the running server answers, as "GET /api/plan" */
+    public List<String> routes() {
+        return serve.routes();
+    }
+
     /** @return everything the server printed */
     public String output() {
         return output.toString(StandardCharsets.UTF_8);

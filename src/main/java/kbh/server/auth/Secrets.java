@@ -27,8 +27,11 @@ public final class Secrets {
 
     /** @return true when the secret matches the hash; a null hash (no such user) costs the same and fails */
     public static boolean verify(String secret, String hash) {
-        boolean ok = BCrypt.verifyer().verify(secret.toCharArray(), hash == null ? DUMMY : hash).verified;
-        return ok && hash != null;
+        // bcrypt reads no more than 72 bytes and this library refuses more: no such secret was ever set.
+        boolean tooLong = secret.getBytes(java.nio.charset.StandardCharsets.UTF_8).length > MAX_BYTES;
+        String checked = tooLong ? "too long to be anyone's secret" : secret;
+        boolean ok = BCrypt.verifyer().verify(checked.toCharArray(), hash == null || tooLong ? DUMMY : hash).verified;
+        return ok && hash != null && !tooLong;
     }
 
     /** @return why a new secret is not acceptable, or null */
