@@ -8,6 +8,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import kbh.bench.ApiBenchmark;
+import kbh.bench.ApiReport;
 import kbh.bench.BenchResult;
 import kbh.bench.Figures;
 import kbh.bench.PlannerBenchmark;
@@ -160,8 +161,8 @@ public final class BenchCommand {
                 stderr.flush();
                 return e.environment() ? ExitCodes.ENVIRONMENT : ExitCodes.REJECTED;
             }
-            stdout.print(ApiBenchmark.table(settings, r));
-            Path csv = ApiBenchmark.writeCsv(out, settings, r);
+            stdout.print(ApiReport.table(settings, r));
+            Path csv = ApiReport.writeCsv(out, settings, r);
             stdout.println("wrote " + csv.toAbsolutePath().normalize());
             stdout.flush();
             List<String> problems = r.problems();
