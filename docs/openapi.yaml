@@ -881,7 +881,7 @@ components:
         yaw_deg: {type: number}
         t: {type: number, description: Simulated time in seconds.}
         clock: {type: string, description: The simulated time as a clock.}
-        activity: {type: string}
+        activity: {type: string, description: "What the robot does, said to people; \"serving another person's request\" when the caller may not see the request served (and serving is then absent)."}
         target: {type: string, description: The place driven to; absent when not driving.}
         serving: {type: integer, format: int64, description: The request served now; absent when none.}
 

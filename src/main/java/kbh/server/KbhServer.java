@@ -88,10 +88,7 @@ public final class KbhServer implements AutoCloseable {
         r.post("/api/requests/{id}/cancel", ctx -> ctx.json(unit.cancel(session(ctx), id(ctx))));
         r.get("/api/plan", ctx -> ctx.json(unit.plan(session(ctx))));
         r.get("/api/why", ctx -> ctx.json(Map.of("lines", unit.why(session(ctx)))));
-        r.get("/api/robot", ctx -> {
-            session(ctx);
-            ctx.json(unit.robot());
-        });
+        r.get("/api/robot", ctx -> ctx.json(unit.robot(session(ctx))));
         for (String command : List.of("schedule", "reschedule", "start", "stop", "brake", "release")) {
             r.post("/api/robot/" + command, ctx -> ctx.json(unit.command(session(ctx), command)));
         }

@@ -267,14 +267,20 @@ public final class RobotControlUnit implements AutoCloseable {
         return reply(command, done, done ? word : "the robot is already braked");
     }
 
-    /** @return the robot's state and pose */
-    public Views.RobotView robot() {
+    /**
+     * @return the robot's state and pose; what it does and for which request only when the caller may see that
+     *     request (a patient's panel does not say that the robot brings another patient's medicine)
+     */
+    public Views.RobotView robot(Accounts.Session s) {
         RobotState r = es.robot();
         Place target = es.currentTarget();
         Service serving = es.currentService();
+        Request served = serving == null ? null : es.requests().get(serving.requestId());
+        boolean shown = served == null || maySee(s.user(), served.requestedBy(), served.requestedFor());
         return new Views.RobotView(es.state().name(), es.serviceStarted(), round(r.x()), round(r.y()),
                 round(Math.toDegrees(r.yaw())), round(r.time()), Timeline.clock(Math.round(r.time() * 1000)),
-                es.activity(), target == null ? null : target.name(), serving == null ? null : serving.requestId());
+                shown ? es.activity() : "serving another person's request",
+                target == null ? null : target.name(), serving == null || !shown ? null : serving.requestId());
     }
 
     /** @return the people the caller may see (a patient: only themselves) */

@@ -204,6 +204,14 @@ class ServerApiTest {
         long id = r.body().get("id").asLong();
         try (EventStreamClient panel = new EventStreamClient(server, nurse).awaitConnected()) {
             assertEquals(200, server.post("/api/robot/start", nurse, null).status());
+            panel.await(e -> e.path("request").asLong() == id && e.get("kind").asText().equals("service_started"),
+                    120_000);
+            // While it serves p01, p02's panel is not told for whom or what.
+            for (int i = 0; i < 5; i++) {
+                JsonNode seen = server.get("/api/robot", patient).body();
+                assertFalse(seen.get("activity").asText().contains("p01") || seen.path("serving").asLong() == id,
+                        seen.toString());
+            }
             panel.await(e -> e.path("request").asLong() == id && e.get("kind").asText().equals("service_completed"),
                     120_000);
         }
