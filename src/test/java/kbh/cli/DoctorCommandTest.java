@@ -27,7 +27,8 @@ class DoctorCommandTest {
     @Test
     void namesWhatAPolicyBaseLacks(@org.junit.jupiter.api.io.TempDir java.nio.file.Path dir) throws java.io.IOException {
         java.nio.file.Path kb = kbh.testing.PolicyBaseCopy.without("office", dir,
-                java.util.Set.of("delivery_execution_policy.P", "explain_plan.P", "task_procedure_base.P"));
+                java.util.Set.of("delivery_execution_policy.P", "explain_plan.P", "task_procedure_base.P",
+                        "access_policy.P")); // access_policy imports from delivery_execution_policy
         CliRunner r = CliRunner.run("doctor", "--kb", kb.toString());
         assertEquals(3, r.code(), r.out());
         assertTrue(r.out().contains("lacks 19 predicates (delivery_execution_policy:delivery_visits/1"), r.out());

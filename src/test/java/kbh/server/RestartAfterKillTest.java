@@ -42,7 +42,7 @@ class RestartAfterKillTest {
             List<String> cmd = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java")
                     .toString(), "-cp", System.getProperty("java.class.path"),
                     "-Dkbh.home=" + System.getProperty("kbh.home", "."), "kbh.cli.Kbh", "serve", "--data",
-                    data.toString(), "--port", "0", "--speed", "10"));
+                    data.toString(), "--port", "0", "--speed", "20"));
             process = new ProcessBuilder(cmd).redirectErrorStream(true).start();
             BufferedReader out = new BufferedReader(new InputStreamReader(process.getInputStream(),
                     StandardCharsets.UTF_8));
