@@ -28,19 +28,7 @@ import picocli.CommandLine.Option;
             "On a terminal: line editing, history, tab completion; from a pipe: one command a line."})
 public final class ConsoleCommand implements Callable<Integer> {
     @Mixin
-    KbOptions kbOptions;
-
-    @Option(names = "--world", paramLabel = "hospital|office|FILE", defaultValue = "hospital",
-            description = "The bundled hospital or office world, or a world file (default: ${DEFAULT-VALUE}).")
-    String world;
-
-    @Option(names = "--kind", paramLabel = "hospital|office",
-            description = "Which service a world FILE is for (default: office when it has a secretaryDesk place).")
-    String kind;
-
-    @Option(names = "--speed", paramLabel = "N", defaultValue = "1",
-            description = "Simulated seconds per real second (default: ${DEFAULT-VALUE}, real time).")
-    double speed;
+    RobotOptions robotOptions;
 
     @Option(names = "--connect", paramLabel = "URL",
             description = "Be an HRI panel of a kbh serve at URL (e.g. http://127.0.0.1:8080) instead of running a robot.")
@@ -70,7 +58,7 @@ public final class ConsoleCommand implements Callable<Integer> {
         }
         RobotSetup robot;
         try {
-            robot = RobotSetup.build(world, kind, kbOptions, speed);
+            robot = robotOptions.build();
         } catch (RobotSetup.BadOption e) {
             out.println("kbh: " + e.getMessage());
             return ExitCodes.BAD_INPUT;

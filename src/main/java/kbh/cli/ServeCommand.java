@@ -34,15 +34,7 @@ import picocli.CommandLine.Option;
             "Requests, their states, events and the audit log are kept in the data folder (SQLite)."})
 public final class ServeCommand implements Callable<Integer> {
     @Mixin
-    KbOptions kbOptions;
-
-    @Option(names = "--world", paramLabel = "hospital|office|FILE", defaultValue = "hospital",
-            description = "The bundled hospital or office world, or a world file (default: ${DEFAULT-VALUE}).")
-    String world;
-
-    @Option(names = "--kind", paramLabel = "hospital|office",
-            description = "Which service a world FILE is for (default: office when it has a secretaryDesk place).")
-    String kind;
+    RobotOptions robotOptions;
 
     @Option(names = "--data", paramLabel = "DIR", defaultValue = "kbh-data",
             description = "The data folder: users, requests, events, audit (default: ${DEFAULT-VALUE}).")
@@ -55,10 +47,6 @@ public final class ServeCommand implements Callable<Integer> {
     @Option(names = "--bind", paramLabel = "ADDRESS", defaultValue = "127.0.0.1",
             description = "Address to listen on (default: ${DEFAULT-VALUE}, this machine only).")
     String bind;
-
-    @Option(names = "--speed", paramLabel = "X", defaultValue = "1",
-            description = "Simulated seconds per real second (default: ${DEFAULT-VALUE}, real time).")
-    double speed;
 
     @Option(names = "--session-minutes", paramLabel = "N", defaultValue = "480",
             description = "How long a log-in lasts, in minutes (default: ${DEFAULT-VALUE}, a shift).")
@@ -100,7 +88,7 @@ public final class ServeCommand implements Callable<Integer> {
         try (FolderLock lock = FolderLock.take(data); Store store = Store.open(data)) {
             List<String> factsSaid = new ArrayList<>();
             FactsAdmin[] facts = new FactsAdmin[1];
-            RobotSetup robot = RobotSetup.build(world, kind, kbOptions, speed, kb -> {
+            RobotSetup robot = robotOptions.build(kb -> {
                 facts[0] = new FactsAdmin(new StoredFacts(kb), store);
                 factsSaid.addAll(facts[0].applyAtStart());
             });

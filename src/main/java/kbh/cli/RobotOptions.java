@@ -1,0 +1,34 @@
+package kbh.cli;
+
+import java.util.function.Consumer;
+import kbh.planner.KBPlanner;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+
+/** The options of every command that runs a robot (console, serve): which world, which setting, how fast. */
+public final class RobotOptions {
+    @Mixin
+    KbOptions kbOptions;
+
+    @Option(names = "--world", paramLabel = "hospital|office|FILE", defaultValue = "hospital",
+            description = "The bundled hospital or office world, or a world file (default: ${DEFAULT-VALUE}).")
+    String world;
+
+    @Option(names = "--kind", paramLabel = "hospital|office",
+            description = "Which service a world FILE is for (default: office when it has a secretaryDesk place).")
+    String kind;
+
+    @Option(names = "--speed", paramLabel = "X", defaultValue = "1",
+            description = "Simulated seconds per real second (default: ${DEFAULT-VALUE}, real time).")
+    double speed;
+
+    /** @throws RobotSetup.BadOption naming what is wrong */
+    RobotSetup build() {
+        return RobotSetup.build(world, kind, kbOptions, speed);
+    }
+
+    /** @param beforeSetting what is done with the loaded Policy-Base before the setting reads it */
+    RobotSetup build(Consumer<KBPlanner> beforeSetting) {
+        return RobotSetup.build(world, kind, kbOptions, speed, beforeSetting);
+    }
+}
