@@ -100,7 +100,6 @@ public final class ServeCommand implements Callable<Integer> {
             store.putSetting("setting", robot.kind());
             AccessPolicy access = new AccessPolicy(robot.kb());
             int run = store.startRun(robot.kind(), robot.world().source().toString());
-            firstManager(store);
             Accounts accounts = new Accounts(store, access::role, Duration.ofMinutes(sessionMinutes),
                     Clock.systemUTC());
             try (RobotControlUnit unit = new RobotControlUnit(robot.supervisor(), robot.world(), access, store,
@@ -108,6 +107,7 @@ public final class ServeCommand implements Callable<Integer> {
                 unit.start();
                 try (KbhServer server = listen(unit, store, facts[0])) {
                     running = server;
+                    firstManager(store); // only once it listens: a secret printed for a server that never ran is noise
                     factsSaid.forEach(line -> out.println("kbh serve: " + line));
                     out.println("kbh serve: the " + robot.kind() + " robot at http://" + bind + ":" + server.port()
                             + "/ (data folder " + data.toAbsolutePath().normalize() + ", start " + run
@@ -139,8 +139,10 @@ public final class ServeCommand implements Callable<Integer> {
         try {
             return new KbhServer(unit, new UserAdmin(unit, store), facts).start(bind, port);
         } catch (RuntimeException e) {
-            throw new RobotSetup.BadOption("cannot listen on " + bind + ":" + port + " (" + rootMessage(e)
-                    + "); is another server on that port? give --port N, or --port 0 for a free one");
+            String why = rootMessage(e);
+            throw new RobotSetup.BadOption("cannot listen on " + bind + ":" + port + " (" + why + "); "
+                    + (String.valueOf(why).contains("in use") ? "is another server on that port? give --port N, or"
+                            + " --port 0 for a free one" : "--bind takes an address of this machine, e.g. 127.0.0.1"));
         }
     }
 
