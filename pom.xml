@@ -89,6 +89,13 @@
       <scope>test</scope>
     </dependency>
     <dependency>
+      <!-- The web panel's test drives Debian's headless Chromium through its chromedriver. -->
+      <groupId>org.seleniumhq.selenium</groupId>
+      <artifactId>selenium-java</artifactId>
+      <version>4.53.0</version>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
       <groupId>org.junit.jupiter</groupId>
       <artifactId>junit-jupiter</artifactId>
       <version>${junit.version}</version>

@@ -397,6 +397,25 @@ paths:
         '401':
           $ref: '#/components/responses/Unauthorized'
 
+  /api/world:
+    get:
+      tags: [world]
+      operationId: world
+      summary: The floor plan, for a map
+      description: |
+        The world the server runs: its bounds [min x, min y, max x, max y] in
+        metres, the walls (centre, size, rotation), the places and the start
+        point. The robot's pose comes with the event stream (`pose=1`). Any
+        logged-in user.
+      responses:
+        '200':
+          description: The floor plan.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/WorldView'}
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+
   /api/services:
     get:
       tags: [world]
@@ -663,6 +682,15 @@ paths:
         - bearerAuth: []
         - tokenQuery: []
       parameters:
+        - name: pose
+          in: query
+          required: false
+          description: |
+            1 adds SSE events named `pose` ten times a second (real time): the
+            robot's x, y, yaw_deg, simulated t, the supervisor's state, the
+            target place, the route the current leg follows ([[x, y], ...]) and
+            the people walking ([[x, y], ...], no names). Other values: none.
+          schema: {type: string, enum: ['1']}
         - name: since
           in: query
           required: false
@@ -914,6 +942,35 @@ components:
         label: {type: string}
         x: {type: number}
         y: {type: number}
+
+    WorldView:
+      type: object
+      required: [setting, file, bounds, walls, places, start]
+      properties:
+        setting: {type: string, example: hospital}
+        file: {type: string, example: hospital.world}
+        bounds:
+          type: array
+          minItems: 4
+          maxItems: 4
+          items: {type: number}
+        walls:
+          type: array
+          items: {$ref: '#/components/schemas/WallView'}
+        places:
+          type: array
+          items: {$ref: '#/components/schemas/PlaceView'}
+        start: {type: string, description: The name of the place where the robot starts and returns.}
+
+    WallView:
+      type: object
+      required: [cx, cy, width, height, yaw_deg]
+      properties:
+        cx: {type: number}
+        cy: {type: number}
+        width: {type: number}
+        height: {type: number}
+        yaw_deg: {type: number}
 
     ServiceView:
       type: object

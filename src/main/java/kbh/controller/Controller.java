@@ -26,6 +26,8 @@ public final class Controller {
     private final List<StepObserver> observers = new CopyOnWriteArrayList<>();
     private volatile boolean abortRequested;
     private volatile double realTimeFactor;
+    /** The waypoints of the leg under way, as the leg follows them; empty when no leg runs. */
+    private volatile List<Point2> route = List.of();
 
     public Controller(SimWorld sim) {
         this.sim = sim;
@@ -91,7 +93,21 @@ public final class Controller {
 
     /** Drives to (x, y), blocking until arrived, blocked, unreachable or aborted. */
     public NavResult goTo(double x, double y, String goalName) {
-        return new Leg(this, x, y, goalName).run();
+        try {
+            return new Leg(this, x, y, goalName).run();
+        } finally {
+            route = List.of();
+        }
+    }
+
+    /** @return the path the robot follows now (the leg's own waypoints, re-planned as it re-plans), or empty */
+    public List<Point2> route() {
+        return route;
+    }
+
+    /** Called by the leg each time it sets its waypoints (robot controller thread). */
+    void showRoute(List<Point2> waypoints) {
+        route = List.copyOf(waypoints);
     }
 
     /** Forgets an {@link #abort()} that came after the leg it was meant for had ended. */

@@ -84,7 +84,7 @@ final class Leg {
         if (path.isEmpty()) {
             return result(NavOutcome.UNREACHABLE, "no path to " + goalName + " on the map");
         }
-        waypoints = path.get();
+        setWaypoints(path.get());
         while (true) {
             if (controller.takeAbort()) {
                 sim.command(0, 0);
@@ -184,7 +184,7 @@ final class Leg {
                 // Someone stands in the way: go round them if the map leaves room, else keep waiting.
                 nextDetour += DETOUR_AFTER;
                 planner.plan(s.x(), s.y(), gx, gy, List.copyOf(unmapped)).ifPresent(p -> {
-                    waypoints = p;
+                    setWaypoints(p);
                     next = 0;
                 });
             }
@@ -281,9 +281,15 @@ final class Leg {
         if (path.isEmpty()) {
             return false;
         }
-        waypoints = path.get();
+        setWaypoints(path.get());
         next = 0;
         return true;
+    }
+
+    /** The path followed from now on; the Controller shows it to whoever draws the route. */
+    private void setWaypoints(List<Point2> path) {
+        waypoints = path;
+        controller.showRoute(path);
     }
 
     private void step() {

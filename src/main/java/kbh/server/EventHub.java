@@ -18,8 +18,15 @@ import kbh.util.Timeline;
  * robot's threads, which record the events, never wait for a slow client.
  */
 public final class EventHub implements AutoCloseable {
-    private record Client(SseClient sse, Accounts.Session session) {
+    private record Client(SseClient sse, Accounts.Session session, boolean poses) {
     }
+
+    /** The robot's pose, sent as SSE event "pose" to the panels that asked for it (the web panel's map). */
+    private record Pose(Map<String, Object> json) {
+    }
+
+    /** How often the pose goes out, in real time: the map moves 10 times a second. */
+    static final long POSE_EVERY_MS = 100;
 
     /** An event and its place in this run's timeline (the SSE id a client may resume from). */
     private record Numbered(long seq, Timeline.Event event) {
@@ -39,10 +46,23 @@ public final class EventHub implements AutoCloseable {
     /** The last event sent (sender thread only). */
     private long sent;
     private final Thread sender;
+    private final java.util.concurrent.ScheduledExecutorService poses;
 
-    EventHub(Timeline timeline, BiPredicate<Accounts.Session, Timeline.Event> mayShow) {
+    /** @param pose the robot's pose now, as the "pose" event's JSON (called on a timer thread) */
+    EventHub(Timeline timeline, BiPredicate<Accounts.Session, Timeline.Event> mayShow,
+            java.util.function.Supplier<Map<String, Object>> pose) {
         this.timeline = timeline;
         this.mayShow = mayShow;
+        this.poses = java.util.concurrent.Executors.newSingleThreadScheduledExecutor(r -> {
+            Thread t = new Thread(r, "event-stream-pose");
+            t.setDaemon(true);
+            return t;
+        });
+        poses.scheduleAtFixedRate(() -> {
+            if (clients.stream().anyMatch(Client::poses)) {
+                queue.add(new Pose(pose.get()));
+            }
+        }, POSE_EVERY_MS, POSE_EVERY_MS, java.util.concurrent.TimeUnit.MILLISECONDS);
         long[] seq = {0};
         timeline.onEvent(e -> queue.add(new Numbered(++seq[0], e)));
         this.sender = new Thread(this::send, "event-stream");
@@ -54,9 +74,9 @@ public final class EventHub implements AutoCloseable {
      * A panel connects: it gets the events it may see from after {@code since} (0: none of the past, -1: all of
      * this run), then each new one.
      */
-    void connect(SseClient sse, Accounts.Session session, long since) {
+    void connect(SseClient sse, Accounts.Session session, long since, boolean withPoses) {
         sse.keepAlive();
-        Client c = new Client(sse, session);
+        Client c = new Client(sse, session, withPoses);
         sse.onClose(() -> clients.remove(c));
         queue.add(new Join(c, since));
     }
@@ -90,6 +110,10 @@ public final class EventHub implements AutoCloseable {
                     join(j);
                     continue;
                 }
+                if (next instanceof Pose p) {
+                    sendPose(p);
+                    continue;
+                }
                 Numbered n = (Numbered) next;
                 sent = n.seq();
                 for (Client c : clients) {
@@ -98,6 +122,24 @@ public final class EventHub implements AutoCloseable {
             }
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
+        }
+    }
+
+    private void sendPose(Pose p) {
+        String data;
+        try {
+            data = ApiJson.MAPPER.writeValueAsString(p.json());
+        } catch (JsonProcessingException e) {
+            return;
+        }
+        for (Client c : clients) {
+            if (c.poses() && !c.sse().terminated()) {
+                try {
+                    c.sse().sendEvent("pose", data);
+                } catch (RuntimeException e) {
+                    clients.remove(c); // gone away
+                }
+            }
         }
     }
 
@@ -133,6 +175,7 @@ public final class EventHub implements AutoCloseable {
 
     @Override
     public void close() {
+        poses.shutdownNow();
         queue.add(STOP);
         for (Client c : clients) {
             c.sse().close();

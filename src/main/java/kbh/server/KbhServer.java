@@ -45,6 +45,8 @@ public final class KbhServer implements AutoCloseable {
             config.startup.showOldJavalinVersionWarning = false;
             config.http.maxRequestSize = MAX_BODY;
             config.jsonMapper(new io.javalin.json.JavalinJackson(ApiJson.MAPPER, false));
+            // The web HRI panel: static files from the jar, no build step at run time.
+            config.staticFiles.add("/web", io.javalin.http.staticfiles.Location.CLASSPATH);
             config.routes.exception(ApiException.class, (e, ctx) -> error(ctx, e.status(), e.getMessage(), e.rule()));
             config.routes.exception(JsonProcessingException.class, (e, ctx) -> error(ctx, 400, jsonError(e), null));
             config.routes.exception(HttpResponseException.class, (e, ctx) -> error(ctx, e.getStatus(),
@@ -98,6 +100,10 @@ public final class KbhServer implements AutoCloseable {
             ctx.json(unit.places());
         });
         r.get("/api/services", ctx -> ctx.json(unit.services(session(ctx))));
+        r.get("/api/world", ctx -> {
+            session(ctx);
+            ctx.json(unit.world());
+        });
         r.get("/api/audit", ctx -> ctx.json(unit.audit(session(ctx), boundedInt(ctx, "last", 100, 1, 10_000))));
         users.routes(r, this::session, this::body);
         facts.routes(r, this::session, this::body, unit);
@@ -112,7 +118,7 @@ public final class KbhServer implements AutoCloseable {
         });
         r.sse("/api/events", client -> {
             Accounts.Session s = client.ctx().attribute("session");
-            unit.events().connect(client, s, since(client.ctx()));
+            unit.events().connect(client, s, since(client.ctx()), "1".equals(client.ctx().queryParam("pose")));
         });
     }
 

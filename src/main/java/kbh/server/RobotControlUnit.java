@@ -57,7 +57,7 @@ public final class RobotControlUnit implements AutoCloseable {
         this.accounts = accounts;
         this.run = run;
         this.journal = new Journal(store, run, es);
-        this.events = new EventHub(es.timeline(), this::mayShow);
+        this.events = new EventHub(es.timeline(), this::mayShow, this::pose);
     }
 
     /**
@@ -292,6 +292,33 @@ public final class RobotControlUnit implements AutoCloseable {
             }
         });
         return out;
+    }
+
+    /** @return the floor plan for a map: the world's bounds, walls, places and the robot's start */
+    public Views.WorldView world() {
+        double[] b = world.bounds();
+        List<Views.WallView> walls = world.walls().stream().map(w -> new Views.WallView(round(w.cx()), round(w.cy()),
+                round(w.width()), round(w.height()), round(Math.toDegrees(w.yaw())))).toList();
+        return new Views.WorldView(es.setting().name(), world.source().getFileName().toString(),
+                List.of(round(b[0]), round(b[1]), round(b[2]), round(b[3])), walls, places(),
+                es.setting().startPoint().name());
+    }
+
+    /** @return the robot's pose, the route it follows, its target and the people walking: one "pose" event */
+    private java.util.Map<String, Object> pose() {
+        RobotState r = es.robot();
+        Place target = es.currentTarget();
+        java.util.Map<String, Object> m = new java.util.LinkedHashMap<>();
+        m.put("t", round(r.time()));
+        m.put("x", round(r.x()));
+        m.put("y", round(r.y()));
+        m.put("yaw_deg", round(Math.toDegrees(r.yaw())));
+        m.put("state", es.state().name());
+        m.put("target", target == null ? null : target.name());
+        m.put("route", es.controller().route().stream().map(p -> List.of(round(p.x()), round(p.y()))).toList());
+        m.put("people", es.controller().sim().people().stream().map(p -> List.of(round(p.x()), round(p.y())))
+                .toList()); // positions only: a map names nobody
+        return m;
     }
 
     /** @return the places of the world */

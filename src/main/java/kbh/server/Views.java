@@ -55,6 +55,15 @@ public final class Views {
     public record PlaceView(String name, int id, String label, double x, double y) {
     }
 
+    /** The floor plan: bounds [min x, min y, max x, max y] in metres, walls, places, the start point's name. */
+    public record WorldView(String setting, String file, List<Double> bounds, List<WallView> walls,
+            List<PlaceView> places, String start) {
+    }
+
+    /** A wall: its centre, size and rotation (degrees). */
+    public record WallView(double cx, double cy, double width, double height, double yawDeg) {
+    }
+
     /** A service the caller may request. */
     public record ServiceView(String service, String words) {
     }

@@ -212,7 +212,7 @@ class OpenApiContractTest {
             }
         }
         assertTrue(wrong.isEmpty(), String.join("\n", wrong));
-        assertEquals(12 * 3, checked, "the plain GETs of the document");
+        assertEquals(13 * 3, checked, "the plain GETs of the document");
     }
 
     // ---- (c) the fixed contract
