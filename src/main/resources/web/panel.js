@@ -162,6 +162,7 @@ async function drawWorld() {
 
 function pose(p) {
   const robot = $('robot');
+  robot.dataset.poses = Number(robot.dataset.poses || 0) + 1; // how often the map moved (the test counts it)
   robot.setAttribute('transform', `translate(${p.x} ${-p.y}) rotate(${-p.yaw_deg})`);
   robot.dataset.x = p.x;
   robot.dataset.y = p.y;

@@ -138,6 +138,10 @@ class WebPanelTest {
         assertFalse(browser.findElement(By.cssSelector("#plan li .why")).getText().isBlank(), "no why beside the plan");
 
         wait.until(d -> robotAt() != null);
+        long poses = Long.parseLong(id("robot").getAttribute("data-poses"));
+        Thread.sleep(1000);
+        long perSecond = Long.parseLong(id("robot").getAttribute("data-poses")) - poses;
+        assertTrue(perSecond >= 5, "the map moved " + perSecond + " times in a second, not 5 or more");
         double[] at = robotAt();
         id("cmd-start").click();
         wait.until(d -> {
