@@ -115,7 +115,7 @@ async function drawWorld() {
   const w = r.json;
   const [x0, y0, x1, y1] = w.bounds;
   const m = 1;
-  const labels = 3; // room on the right for the labels of the places at the east wall
+  const labels = 5; // room on the right for the labels of the places at the east wall
   // World y points up, SVG y down: every y is drawn as -y.
   $('map').setAttribute('viewBox', [x0 - m, -(y1 + m), x1 - x0 + 2 * m + labels, y1 - y0 + 2 * m].join(' '));
   const walls = $('walls');

@@ -50,7 +50,7 @@ class WebPanelTest {
     static void start() throws Exception {
         assertTrue(Files.isExecutable(CHROMIUM) && Files.isExecutable(DRIVER), "the web panel's test needs Debian's"
                 + " chromium and chromium-driver: apt-get install chromium chromium-driver (./kbh test does)");
-        server = new TestServer(Files.createTempDirectory("kbh-web-panel"), "--speed", "4");
+        server = new TestServer(Files.createTempDirectory("kbh-web-panel"), "--speed", "8");
         String manager = server.manager();
         String nurse = server.addAndLogin(manager, "n01", "nurse-secret-1");
         server.addAndLogin(manager, "p02", "patient-secret-2");
