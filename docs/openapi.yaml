@@ -864,6 +864,12 @@ components:
           type: string
           enum: [accepted, scheduled, in_service, completed, failed, cancelled]
         reason: {type: string, description: 'Why it failed or was cancelled, when known.'}
+        may_cancel:
+          type: boolean
+          description: |
+            In GET /api/requests, for a request still to be served: whether the
+            caller may withdraw it, by the Policy-Base's cancellation policy
+            (may_cancel/2). Absent elsewhere.
 
     PlanView:
       type: object

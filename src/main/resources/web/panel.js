@@ -266,7 +266,7 @@ function showRequests(list) {
       tr.appendChild(td);
     });
     const td = document.createElement('td');
-    if (OPEN.has(q.state)) {
+    if (OPEN.has(q.state) && q.may_cancel) { // the server asked the Policy-Base's cancellation policy
       const b = document.createElement('button');
       b.type = 'button';
       b.textContent = 'Cancel';

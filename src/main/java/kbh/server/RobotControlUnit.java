@@ -183,14 +183,24 @@ public final class RobotControlUnit implements AutoCloseable {
 
     /** @return every request the caller may see, with its state, by id */
     public List<Views.RequestView> requests(Accounts.Session s) {
+        java.util.Set<Long> cancellable = await(es.cancellableBy(s.user()), "ask the cancellation policy");
         List<Views.RequestView> out = new ArrayList<>();
         for (Store.RequestRow r : store.requests()) {
             if (maySee(s.user(), r.requestedBy(), r.requestedFor())) {
                 String live = journal.state(r.id());
-                out.add(view(s, live == null ? r : withState(r, live)));
+                Views.RequestView v = view(s, live == null ? r : withState(r, live));
+                out.add(OPEN_STATES.contains(v.state()) ? withMayCancel(v, cancellable.contains(v.id())) : v);
             }
         }
         return out;
+    }
+
+    private static final java.util.Set<String> OPEN_STATES = java.util.Set.of(Journal.ACCEPTED, Journal.SCHEDULED,
+            Journal.IN_SERVICE);
+
+    private static Views.RequestView withMayCancel(Views.RequestView v, boolean may) {
+        return new Views.RequestView(v.id(), v.service(), v.requestedBy(), v.requestedFor(), v.from(), v.to(),
+                v.item(), v.state(), v.reason(), may);
     }
 
     /** Withdraws a request, if the Policy-Base's cancellation policy lets the caller. */
@@ -420,7 +430,7 @@ public final class RobotControlUnit implements AutoCloseable {
             item = new Views.Item(hidden ? "confidential" : r.itemCategory(), r.itemConfidential(), r.itemUrgent());
         }
         return new Views.RequestView(r.id(), r.service(), r.requestedBy(), r.requestedFor(), r.from(), r.to(), item,
-                r.state(), r.reason());
+                r.state(), r.reason(), null);
     }
 
     private static Store.RequestRow withState(Store.RequestRow r, String state) {

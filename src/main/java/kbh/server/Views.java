@@ -29,7 +29,7 @@ public final class Views {
     /** A request as the caller may see it. */
     @JsonInclude(JsonInclude.Include.NON_NULL)
     public record RequestView(long id, String service, String requestedBy, String requestedFor, String from,
-            String to, Item item, String state, String reason) {
+            String to, Item item, String state, String reason, Boolean mayCancel) {
     }
 
     /** The plan in force: the request ids in the order they are served, and the visits still ahead. */

@@ -107,9 +107,7 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
         if (setting.plansRounds()) {
             return planning.startRound();
         }
-        if (core.startService()) {
-            timeline().add(simMillis(), "start", "Start Service: the robot begins the service loop");
-        }
+        core.startService(() -> timeline().add(simMillis(), "start", "Start Service: the robot begins the service loop"));
         return CompletableFuture.completedFuture(null);
     }
 
@@ -157,6 +155,11 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
      */
     public CompletableFuture<CancelResult> cancel(long requestId, String userId) {
         return planning.cancel(requestId, userId, true);
+    }
+
+    /** @return the outstanding requests this user may withdraw (the Policy-Base's cancellation policy) */
+    public CompletableFuture<java.util.Set<Long>> cancellableBy(String userId) {
+        return planning.cancellableBy(userId);
     }
 
     /** The operator at the Executive Supervisor's front-end withdraws a request; no user policy applies. */

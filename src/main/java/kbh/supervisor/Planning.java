@@ -73,6 +73,20 @@ final class Planning implements ServiceCoordinator.Plans {
         return core.onPlannerThread(() -> List.copyOf(round.requests()));
     }
 
+    /** @return the outstanding requests the user may withdraw, by the setting's cancellation policy */
+    CompletableFuture<java.util.Set<Long>> cancellableBy(String user) {
+        return core.onPlannerThread(() -> {
+            java.util.Set<Long> ids = new java.util.TreeSet<>();
+            List<Request> open = requests.outstanding();
+            for (Request r : open) {
+                if (setting.mayCancel(user, r, open)) {
+                    ids.add(r.id());
+                }
+            }
+            return ids;
+        });
+    }
+
     CompletableFuture<Ack> submit(RequestForm form) {
         return core.onPlannerThread(() -> desk.accept(form));
     }

@@ -87,7 +87,20 @@ final class SupervisorCore {
      * @return true for the call that started it, false when it had started already
      */
     boolean startService() {
-        return started.compareAndSet(false, true);
+        return startService(() -> { });
+    }
+
+    /**
+     * Starts the service loop once; the announcement is recorded before the robot controller thread can see
+     * that it started, so that "Start Service" stands on the timeline before the first service it begins.
+     */
+    synchronized boolean startService(Runnable announcement) {
+        if (started.get()) {
+            return false;
+        }
+        announcement.run();
+        started.set(true);
+        return true;
     }
 
     boolean serviceStarted() {

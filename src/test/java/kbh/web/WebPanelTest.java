@@ -173,7 +173,12 @@ class WebPanelTest {
 
     @Test
     @Order(2)
-    void aPatientFindsNoOtherPatientOnThePage() {
+    void aPatientFindsNoOtherPatientOnThePage() throws Exception {
+        String nurse = server.login("n01", "nurse-secret-1");
+        long byNurse = server.post("/api/requests", nurse, "{\"service\":\"deliverMedicine\",\"for\":\"p02\","
+                + "\"from\":\"nursesRoom\",\"to\":\"femaleWard\"}").body().get("id").asLong();
+        long own = server.post("/api/requests", server.login("p02", "patient-secret-2"), "{\"service\":\"provideInfo\","
+                + "\"for\":\"p02\",\"from\":\"femaleWard\",\"to\":\"maleWard\"}").body().get("id").asLong();
         id("logout").click();
         wait.until(d -> id("login-view").isDisplayed());
         logIn("p02", "patient-secret-2");
@@ -183,6 +188,12 @@ class WebPanelTest {
             assertTrue(cells.get(2).getText().equals("p02") || cells.get(3).getText().equals("p02"),
                     "p02 sees another patient's request: " + row.getText());
         }
+        // Cancel only where the Policy-Base lets p02: their own request, not the nurse's for them.
+        wait.until(d -> !browser.findElements(By.cssSelector("#requests tr[data-id='" + own + "'] button")).isEmpty());
+        assertFalse(browser.findElements(By.cssSelector("#requests tr[data-id='" + byNurse + "']")).isEmpty(),
+                "p02 does not see the nurse's request for them");
+        assertTrue(browser.findElements(By.cssSelector("#requests tr[data-id='" + byNurse + "'] button")).isEmpty(),
+                "p02 is offered to cancel the nurse's request");
         String page = id("panel-view").getText();
         for (String other : List.of("p01", "p03", "p04", "p05", "C. Lee")) {
             assertFalse(page.contains(other), "p02's page names " + other + ":\n" + page);
