@@ -215,7 +215,7 @@ function follow() {
     li.dataset.kind = e.kind;
     if (e.request) li.dataset.request = e.request;
     $('events').prepend(li);
-    if (e.kind === 'plan') notice(e.text);
+    if (e.kind === 'plan') notice(e);
     refreshSoon();
   });
   events.onerror = () => {
@@ -223,10 +223,21 @@ function follow() {
   };
 }
 
-function notice(text) {
+// A plan event: say which request changed the plan, then why it stands where it does (the Policy-Base's
+// explain_plan line for it, fetched with the new plan), else the plan event's own sentence.
+let noticeFor = null;
+function notice(e) {
+  noticeFor = e.request || null;
   const n = $('notice');
-  n.textContent = 'The plan changed: ' + text;
+  n.textContent = 'The plan changed' + (e.request ? ' with request ' + e.request : '') + ': ' + e.text;
   n.hidden = false;
+}
+
+function explainNotice(reasons) {
+  if (noticeFor && reasons.has(noticeFor)) {
+    $('notice').textContent = 'The plan changed with request ' + noticeFor + ': ' + reasons.get(noticeFor);
+    noticeFor = null;
+  }
 }
 
 let soon = null;
@@ -299,6 +310,7 @@ function showPlan(plan, why) {
     if (m) reasons.set(Number(m[1]), line);
   }
   $('plan-none').textContent = plan.json.order.length ? '' : 'Nothing is planned.';
+  explainNotice(reasons);
   for (const id of plan.json.order) {
     const li = document.createElement('li');
     li.dataset.id = id;

@@ -134,6 +134,8 @@ class WebPanelTest {
         Thread.sleep(500);
         assertEquals(before + 1, requestsOnRecord(), "a double click made other than one request");
         wait.until(d -> !browser.findElements(By.cssSelector("#requests tr[data-id='" + mine + "']")).isEmpty());
+        id("cmd-schedule").click();
+        wait.until(d -> id("notice").isDisplayed() && id("notice").getText().contains("Service plan generated"));
         wait.until(d -> !browser.findElements(By.cssSelector("#plan li")).isEmpty());
         assertFalse(browser.findElement(By.cssSelector("#plan li .why")).getText().isBlank(), "no why beside the plan");
 
