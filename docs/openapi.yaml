@@ -608,12 +608,12 @@ paths:
     put:
       tags: [facts]
       operationId: putFact
-      summary: Add or replace one stored fact (in force from the next start)
+      summary: Add or replace one stored fact, in force at once
       description: |
         The fact is read by Prolog and must be a ground fact of the kind whose
-        first argument is the key (else 422). It applies when the server
-        starts next: the settings read their people once, before the robot's
-        threads start. Access policy action manage_users.
+        first argument is the key (else 422). It is stored, then put in force
+        on the planner thread between two planning calls: the next plan,
+        log-in and panel use it. Access policy action manage_users.
       requestBody:
         required: true
         content:
@@ -648,7 +648,7 @@ paths:
     delete:
       tags: [facts]
       operationId: removeFact
-      summary: Remove one stored fact (in force from the next start)
+      summary: Remove one stored fact, in force at once
       responses:
         '204':
           description: Removed.
@@ -1044,7 +1044,7 @@ components:
         kind: {type: string, example: user_facts:user/5}
         key: {type: string}
         fact: {type: string}
-        applies: {type: string, example: at the next start of the server}
+        applies: {type: string, example: now}
     UserAdded:
       type: object
       required: [user]

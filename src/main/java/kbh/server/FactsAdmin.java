@@ -18,8 +18,8 @@ import kbh.server.store.StoreException;
  * (access_policy:stored_facts/3): at the first start they are imported from
  * the Policy-Base folder; at every start the data folder's facts take the
  * place of the folder's; who may manage users edits them through the API,
- * and an edit applies at the server's next start (the settings read their
- * people once, before the robot's threads start).
+ * and an edit is stored, then put in force on the planner thread between two
+ * planning calls (the next plan, log-in and panel use it).
  */
 public final class FactsAdmin {
     /** PUT /api/facts/{module}/{name}/{key}. */
@@ -101,9 +101,9 @@ public final class FactsAdmin {
                         + " as the address says");
             }
             boolean replaced = store.putFact(k.label(), key, f.text());
+            inForce(unit, k);
             unit.audit(s.user(), replaced ? "edit fact" : "add fact", "allowed", f.text());
-            ctx.status(replaced ? 200 : 201).json(new FactReply(k.label(), key, f.text(),
-                    "at the next start of the server"));
+            ctx.status(replaced ? 200 : 201).json(new FactReply(k.label(), key, f.text(), "now"));
         });
         r.delete("/api/facts/{module}/{name}/{key}", ctx -> {
             Accounts.Session s = sessions.of(ctx);
@@ -112,9 +112,16 @@ public final class FactsAdmin {
             if (!store.removeFact(k.label(), ctx.pathParam("key"))) {
                 throw new ApiException(404, "there is no " + k.label() + " fact " + ctx.pathParam("key"));
             }
+            inForce(unit, k);
             unit.audit(s.user(), "remove fact", "allowed", k.label() + " " + ctx.pathParam("key"));
             ctx.status(204);
         });
+    }
+
+    /** Puts the stored facts of a kind in place of the Policy-Base's, on the planner thread. */
+    private void inForce(RobotControlUnit unit, StoredFacts.Kind k) {
+        List<String> texts = store.facts(k.label()).stream().map(Store.FactRow::text).toList();
+        unit.changeKnowledge(() -> facts.replace(k, texts), "put the new " + k.label() + " facts in force");
     }
 
     private StoredFacts.Kind kind(Context ctx) {

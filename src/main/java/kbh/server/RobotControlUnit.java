@@ -356,6 +356,11 @@ public final class RobotControlUnit implements AutoCloseable {
                 a.rule(), a.detail())).toList();
     }
 
+    /** Changes the Policy-Base's facts between two planning calls, and waits until it is done. */
+    public void changeKnowledge(Runnable change, String what) {
+        await(es.changeKnowledge(change), what);
+    }
+
     /** @throws ApiException 403 unless the caller manages users */
     public void checkManager(Accounts.Session s, String what) {
         check(s, what, access.decide(s.user(), "manage_users"));

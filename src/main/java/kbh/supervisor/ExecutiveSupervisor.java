@@ -157,6 +157,16 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
         return planning.cancel(requestId, userId, true);
     }
 
+    /**
+     * Changes the Policy-Base's facts on the planner thread, between two planning calls, then has the setting
+     * read its people again; the next plan uses the new knowledge.
+     *
+     * @param change what is done to the knowledge (a KB Planner call)
+     */
+    public CompletableFuture<Void> changeKnowledge(Runnable change) {
+        return planning.changeKnowledge(change);
+    }
+
     /** @return the outstanding requests this user may withdraw (the Policy-Base's cancellation policy) */
     public CompletableFuture<java.util.Set<Long>> cancellableBy(String userId) {
         return planning.cancellableBy(userId);

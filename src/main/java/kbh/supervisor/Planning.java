@@ -73,6 +73,14 @@ final class Planning implements ServiceCoordinator.Plans {
         return core.onPlannerThread(() -> List.copyOf(round.requests()));
     }
 
+    CompletableFuture<Void> changeKnowledge(Runnable change) {
+        return core.onPlannerThread(() -> {
+            change.run();
+            setting.reloadPeople();
+            return null;
+        });
+    }
+
     /** @return the outstanding requests the user may withdraw, by the setting's cancellation policy */
     CompletableFuture<java.util.Set<Long>> cancellableBy(String user) {
         return core.onPlannerThread(() -> {

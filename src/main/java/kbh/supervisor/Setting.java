@@ -41,6 +41,9 @@ public interface Setting {
     /** @return the people who may use the HRI Panel: id to a description */
     Map<String, String> people();
 
+    /** Reads the people again from the Policy-Base, after its user or person facts changed (planner thread). */
+    void reloadPeople();
+
     /** @return the services a request may name, in the Task-Procedure Base's order, as read at start-up */
     List<String> services();
 

@@ -10,14 +10,15 @@ import org.junit.jupiter.api.Test;
 
 /**
  * The user facts live in the data folder: imported from the Policy-Base at
- * the first start, edited through the API, and in force after the next start
- * (a new patient may log in, be served, and is named to the staff).
+ * the first start, edited through the API and in force at once (a new patient
+ * may log in, be served, and is named to the staff), and still so after the
+ * next start.
  */
 class StoredFactsTest {
     private static final String FACT = "user(p06,'F. Kay',patient,'Regular Patient',femaleWard)";
 
     @Test
-    void aPatientAddedThroughTheApiIsKnownAfterTheNextStart() throws Exception {
+    void aPatientAddedThroughTheApiIsKnownAtOnceAndAfterTheNextStart() throws Exception {
         Path data = Files.createTempDirectory("kbh-facts");
         String secret;
         try (TestServer first = new TestServer(data, "--speed", "20")) {
@@ -30,7 +31,7 @@ class StoredFactsTest {
             String body = TestServer.JSON.createObjectNode().put("fact", FACT).toString();
             TestServer.Reply put = first.put("/api/facts/user_facts/user/p06", manager, body);
             assertEquals(201, put.status(), put.raw());
-            assertEquals("at the next start of the server", put.body().get("applies").asText());
+            assertEquals("now", put.body().get("applies").asText());
             assertEquals(422, first.put("/api/facts/user_facts/user/p06", manager,
                     "{\"fact\":\"user(p06,'F. Kay'\"}").status());
             assertEquals(422, first.put("/api/facts/user_facts/user/p06", manager, "{\"fact\":\"room(8406)\"}").status());
@@ -40,9 +41,17 @@ class StoredFactsTest {
             assertEquals(403, first.put("/api/facts/user_facts/user/p06", nurse, body).status());
             assertEquals(201, first.post("/api/users", manager, "{\"user\":\"p06\",\"secret\":\"patient-secret-6\"}")
                     .status());
-            // Not yet: the Policy-Base of this run has no p06, so p06 has no role.
+            // At once: the Policy-Base of this run knows p06 (access_policy:role/2), and so does the setting.
+            assertEquals(200, first.post("/api/login", null, "{\"user\":\"p06\",\"secret\":\"patient-secret-6\"}")
+                    .status());
+            assertTrue(first.get("/api/people", nurse).raw().contains("F. Kay"), "the setting did not re-read its people");
+            assertEquals(201, first.post("/api/requests", nurse, "{\"service\":\"deliverMedicine\",\"for\":\"p06\","
+                    + "\"from\":\"nursesRoom\",\"to\":\"femaleWard\"}").status());
+            // Removed again, and put back: a removal is in force at once too.
+            assertEquals(204, first.delete("/api/facts/user_facts/user/p06", manager).status());
             assertEquals(403, first.post("/api/login", null, "{\"user\":\"p06\",\"secret\":\"patient-secret-6\"}")
                     .status());
+            assertEquals(201, first.put("/api/facts/user_facts/user/p06", manager, body).status());
         }
         try (TestServer second = new TestServer(data, "--speed", "20")) {
             assertTrue(second.output().contains("user_facts:user/5: 8 facts from the data folder"), second.output());

@@ -42,7 +42,8 @@ public final class HospitalSetting extends CatalogueSetting {
     private final WorldModel world;
     /** The Task-Procedure Base's console words, read once: the console asks them. */
     private final Map<String, String> consoleWords;
-    private final Map<String, HospitalUser> users = new LinkedHashMap<>();
+    /** The user DB as last read (replaced whole when the knowledge changes, so any thread may read it). */
+    private volatile Map<String, HospitalUser> users = Map.of();
 
     /**
      * @param planner the KB Planner of a hospital Policy-Base; its EDB of requests becomes the supervisor's
@@ -54,8 +55,15 @@ public final class HospitalSetting extends CatalogueSetting {
         this.catalogue = planner.taskProcedures();
         this.world = world;
         this.consoleWords = catalogue.consoleWords();
-        planner.users().stream().sorted((a, b) -> a.id().compareTo(b.id())).forEach(u -> users.put(u.id(), u));
+        reloadPeople();
         planner.setRequests(List.of()); // the supervisor's requests, not the sample facts, are the dynamic EDB
+    }
+
+    @Override
+    public void reloadPeople() {
+        Map<String, HospitalUser> read = new LinkedHashMap<>();
+        planner.users().stream().sorted((a, b) -> a.id().compareTo(b.id())).forEach(u -> read.put(u.id(), u));
+        users = java.util.Collections.unmodifiableMap(read);
     }
 
     @Override

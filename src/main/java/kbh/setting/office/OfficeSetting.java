@@ -39,7 +39,8 @@ public final class OfficeSetting extends CatalogueSetting {
     private final OfficePlanner planner;
     private final TaskProcedureBase catalogue;
     private final WorldModel world;
-    private final Map<String, Person> persons = new LinkedHashMap<>();
+    /** The persons DB as last read (replaced whole when the knowledge changes, so any thread may read it). */
+    private volatile Map<String, Person> persons = Map.of();
     private final List<String> requesters;
     /** Each accepted object's kind as object_kind/2 said it at intake, for reports made off the planner thread. */
     private final Map<Long, String> kinds = new java.util.concurrent.ConcurrentHashMap<>();
@@ -53,7 +54,7 @@ public final class OfficeSetting extends CatalogueSetting {
         this.planner = planner;
         this.catalogue = planner.taskProcedures();
         this.world = world;
-        planner.persons().forEach(p -> persons.put(p.id(), p));
+        reloadPeople();
         this.requesters = planner.requesters();
         planner.setObjects(List.of()); // the secretary's objects, not the sample facts, are the dynamic EDB
     }
@@ -64,6 +65,13 @@ public final class OfficeSetting extends CatalogueSetting {
         return (name == null ? java.util.Optional.<Place>empty() : world.findPlace(name))
                 .orElseThrow(() -> new IllegalArgumentException("the Policy-Base's service_start_point (" + name
                         + ") is not a place of the world " + world.source().getFileName()));
+    }
+
+    @Override
+    public void reloadPeople() {
+        Map<String, Person> read = new LinkedHashMap<>();
+        planner.persons().forEach(p -> read.put(p.id(), p));
+        persons = java.util.Collections.unmodifiableMap(read);
     }
 
     @Override
