@@ -82,8 +82,10 @@ kbh_facts_text(Module, Name/Arity, Texts) :-
 %   otherwise Error says what is wrong (a syntax error, another predicate,
 %   a variable, a rule).
 kbh_fact_text(Text, Name/Arity, Canonical, Key, Error) :-
-    catch(term_string(T, Text), E, true),
+    catch(one_term(Text, T, More), E, true),
     (   nonvar(E) -> fact_error_text(E, Error), Canonical = "", Key = ""
+    ;   T == end_of_file -> Error = "no fact in it", Canonical = "", Key = ""
+    ;   More \== end_of_file -> Error = "more than one clause", Canonical = "", Key = ""
     ;   T = (_ :- _) -> Error = "a rule, not a fact", Canonical = "", Key = ""
     ;   \+ ground(T) -> Error = "a fact with a variable in it", Canonical = "", Key = ""
     ;   \+ functor(T, Name, Arity) ->
@@ -91,6 +93,15 @@ kbh_fact_text(Text, Name/Arity, Canonical, Key, Error) :-
     ;   Error = "", format(string(Canonical), "~q", [T]),
         arg(1, T, K), format(string(Key), "~w", [K])
     ).
+
+%   The first term of Text (a final '.' optional) and what follows it.
+one_term(Text0, T, More) :-
+    split_string(Text0, "", " \t\r\n", [Trim]),
+    (   sub_string(Trim, _, 1, 0, ".") -> Text = Trim ; string_concat(Trim, " .", Text) ),
+    setup_call_cleanup(open_string(Text, S),
+                       ( read_term(S, T, [syntax_errors(error)]),
+                         read_term(S, More, [syntax_errors(error)]) ),
+                       close(S)).
 
 fact_error_text(E, Text) :-
     (   E = error(syntax_error(What), _) -> format(string(Text), "syntax error: ~w", [What])
