@@ -41,9 +41,47 @@ read_all(S, File, Terms, Errors) :-
     ;   T = (:- _)
     ->  read_all(S, File, Terms, Errors)
     ;   stream_position_data(line_count, P, Line),
+        too_big(T, Why)
+    ->  format(string(Msg), "~w:~w: ~w", [File, Line, Why]),
+        Errors = [Msg|Es],
+        read_all(S, File, Terms, Es)
+    ;   stream_position_data(line_count, P, Line),
         Terms = [T-Line|Ts],
         read_all(S, File, Ts, Errors)
     ).
+
+%   Limits on a fact read from a file, checked here before JPL turns it into
+%   Java: JPL converts a term recursively, and a term nested about 1,800
+%   deep overflows the C stack and kills the JVM (a list of 200,000 elements
+%   overflows Java's stack).  A fact of persons, rooms or objects needs a
+%   few levels and short lists.
+max_term_depth(64).
+max_list_length(10000).
+max_term_cells(200000).
+
+too_big(T, Why) :-
+    term_size(T, Cells), max_term_cells(Max), Cells > Max, !,
+    format(string(Why), "a clause of ~D cells: at most ~D are read from a facts file", [Cells, Max]).
+too_big(T, Why) :-
+    max_term_depth(Max), \+ within_depth(T, Max), !,
+    format(string(Why), "a term nested more than ~w levels deep: a fact here needs a few", [Max]).
+too_big(T, Why) :-
+    max_list_length(Max), long_list(T, Max, N), !,
+    format(string(Why), "a list of ~D elements: at most ~D are read from a facts file", [N, Max]).
+
+within_depth(T, _) :- \+ compound(T), !.
+within_depth(_, 0) :- !, fail.
+within_depth(T, D) :-
+    D1 is D - 1,
+    (   is_list(T) -> forall(member(X, T), within_depth(X, D1))
+    ;   forall(arg(_, T, A), within_depth(A, D1))
+    ).
+
+long_list(T, Max, N) :- is_list(T), length(T, N), N > Max, !.
+long_list(T, Max, N) :-
+    compound(T),
+    (   is_list(T) -> member(X, T) ; arg(_, T, X) ),
+    long_list(X, Max, N), !.
 
 error_text(File, error(syntax_error(What), stream(_, Line, _, _)), Msg) :- !,
     format(string(Msg), "~w:~w: syntax error: ~w", [File, Line, What]).

@@ -22,12 +22,17 @@ public final class PrologEngine {
     private static final Logger LOG = LoggerFactory.getLogger(PrologEngine.class);
     private static PrologEngine instance;
 
+    /** The native stack of the one Prolog thread, as large as swipl's main thread has (ulimit -s). */
+    static final long PROLOG_STACK_BYTES = 64L * 1024 * 1024;
+
     private final ExecutorService prologThread;
     private final String version;
 
     private PrologEngine() {
         prologThread = Executors.newSingleThreadExecutor(r -> {
-            Thread t = new Thread(r, "prolog");
+            // SWI-Prolog's reader and JPL's term conversion recurse on the C stack of the calling thread: with a
+            // Java thread's default 1 MB a fact nested about 1,800 deep killed the JVM (swipl's own 8 MB is fine).
+            Thread t = new Thread(null, r, "prolog", PROLOG_STACK_BYTES);
             t.setDaemon(true);
             return t;
         });
