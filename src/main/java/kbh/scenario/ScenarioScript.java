@@ -119,6 +119,11 @@ public final class ScenarioScript {
                     throw new ScenarioFileException(where + ": '" + verb + "' takes " + arity + " words ("
                             + usage(verb) + "), found " + args.size());
                 }
+                if (verb.equals("cancel") && !args.get(0).matches("[1-9]\\d{0,17}")) {
+                    // Read now: a bad id found while the robot runs would end the robot's thread, not the file.
+                    throw new ScenarioFileException(where + ": cancel takes a request's number (1, 2, ...), not '"
+                            + args.get(0) + "'");
+                }
                 actions.add(new ScenarioAction(t, verb, List.copyOf(args), where));
             }
             default -> throw new ScenarioFileException(where + ": unknown line '" + key

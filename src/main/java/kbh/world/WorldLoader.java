@@ -146,7 +146,11 @@ final class WorldLoader {
         boolean loop = e.get("loop").map(WorldValue::asInt).orElse(1) != 0;
         double start = e.get("start_time").map(WorldValue::asDouble).orElse(0.0);
         double radius = e.get("radius").map(WorldValue::asDouble).orElse(0.25);
-        people.add(new PersonSpec(e.name(), speed, route, loop, start, radius));
+        try {
+            people.add(new PersonSpec(e.name(), speed, route, loop, start, radius));
+        } catch (IllegalArgumentException bad) {
+            throw new WorldFileException(e.where(), bad.getMessage());
+        }
     }
 
     private void robot(WorldEntity e, double px, double py, double pyaw) {
