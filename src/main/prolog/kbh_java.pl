@@ -25,9 +25,16 @@ kbh_read_terms(File, Terms, Errors) :-
                        read_all(S, File, Terms, Errors),
                        close(S)).
 
+% A facts file in the thesis's XSB module form (:- export object/5.) reads
+% with XSB's operators, as the Policy-Base's own files are loaded; these
+% stay local to this module.
+:- op(1050, fy, import).
+:- op(1050, fx, export).
+:- op(1040, xfx, from).
+
 read_all(S, File, Terms, Errors) :-
     stream_property(S, position(Before)),
-    catch(read_term(S, T, [syntax_errors(error), term_position(P)]), E, true),
+    catch(read_term(S, T, [syntax_errors(error), term_position(P), module(kbh_java)]), E, true),
     (   nonvar(E)
     ->  error_text(File, E, Msg),
         Errors = [Msg|Es],
