@@ -45,11 +45,28 @@ public final class WorldCommand implements Callable<Integer> {
         @Option(names = "--scale", paramLabel = "PX", defaultValue = "25", description = "pixels per metre (default: ${DEFAULT-VALUE})")
         double scale;
 
+        /** The most pixels per metre: a wall then is a few pixels of a 1 cm grid. */
+        static final double MAX_SCALE = 400;
+        /** The largest image drawn, in pixels: about 400 MB of memory as ARGB. */
+        static final long MAX_PIXELS = 100_000_000L;
+
         @Override
         public Integer call() {
             PrintWriter err = spec.commandLine().getErr();
+            if (!(scale >= 1 && scale <= MAX_SCALE)) { // NaN too
+                err.println("kbh: --scale must be from 1 to " + (int) MAX_SCALE + " pixels per metre, not " + scale);
+                return ExitCodes.BAD_INPUT;
+            }
             Optional<WorldModel> world = WorldArgs.load(file, err);
             if (world.isEmpty()) {
+                return ExitCodes.BAD_INPUT;
+            }
+            double[] b = world.get().bounds();
+            double pixels = (b[2] - b[0] + 2) * scale * ((b[3] - b[1] + 2) * scale);
+            if (pixels > MAX_PIXELS) {
+                err.println(String.format(java.util.Locale.ROOT, "kbh: the image would have %.0f million pixels at"
+                        + " --scale %s; at most %d million: give a smaller --scale", pixels / 1e6, scale,
+                        MAX_PIXELS / 1_000_000));
                 return ExitCodes.BAD_INPUT;
             }
             try {

@@ -96,8 +96,18 @@ public final class WorldFileParser {
         including.remove(file);
     }
 
+    /** The deepest nesting of models in a world file: Stage worlds nest three or four. */
+    static final int MAX_NESTING = 64;
+
     /** Parses up to and including the closing parenthesis. */
     private Raw parseBody(List<Token> tokens, int[] pos, String type, String where) {
+        return parseBody(tokens, pos, type, where, 1);
+    }
+
+    private Raw parseBody(List<Token> tokens, int[] pos, String type, String where, int depth) {
+        if (depth > MAX_NESTING) {
+            throw new WorldFileException(where, "models nested more than " + MAX_NESTING + " deep");
+        }
         Map<String, WorldValue> props = new LinkedHashMap<>();
         List<Raw> children = new ArrayList<>();
         while (true) {
@@ -113,7 +123,7 @@ public final class WorldFileParser {
             }
             if (tokens.get(pos[0]).kind == Kind.LPAREN) {
                 pos[0]++;
-                children.add(parseBody(tokens, pos, t.text, t.where));
+                children.add(parseBody(tokens, pos, t.text, t.where, depth + 1));
             } else {
                 props.put(t.text, parseValue(tokens, pos, t));
             }

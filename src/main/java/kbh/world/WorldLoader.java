@@ -46,6 +46,7 @@ final class WorldLoader {
             throw new WorldFileException(parsed.file().getFileName() + ":1",
                     "no robot: add a pioneer2dx or position entity with a pose");
         }
+        l.checkSpan();
         l.checkPlacesAreFree();
         if (!l.ignored.isEmpty()) {
             // One line per load: Stage files are full of GUI and plugin settings we do not simulate.
@@ -94,12 +95,48 @@ final class WorldLoader {
             }
         });
         double[] p = e.get("pose").map(v -> v.asTuple(2)).orElse(new double[] {0, 0, 0, 0});
+        for (double v : p) {
+            if (!(Math.abs(v) <= MAX_COORDINATE)) {
+                throw new WorldFileException(e.get("pose").orElseThrow().where(), "pose " + v + " is not a finite number"
+                        + " within " + (long) MAX_COORDINATE + " (metres, degrees)");
+            }
+        }
         double x = p[0];
         double y = p[1];
         double yaw = p.length >= 4 ? Math.toRadians(p[3]) : 0;
         double c = Math.cos(pyaw);
         double s = Math.sin(pyaw);
         return new double[] {px + c * x - s * y, py + s * x + c * y, pyaw + yaw};
+    }
+
+    /** The largest coordinate or angle a pose may give: a building, not a continent. */
+    static final double MAX_COORDINATE = 10_000;
+    /** The largest side of a box or floor plan, in metres. */
+    static final double MAX_SIZE = 1_000;
+    /** The widest world, in metres: the Controller's map has a cell every 0.1 m (5,000 x 5,000 at most). */
+    static final double MAX_SPAN = 500;
+
+    /** @return the [w h] size of an entity, each side more than 0 and at most {@link #MAX_SIZE} m */
+    private static double[] size(WorldValue v) {
+        double[] size = v.asTuple(2);
+        for (int i = 0; i < 2; i++) {
+            if (!(size[i] > 0 && size[i] <= MAX_SIZE)) {
+                throw new WorldFileException(v.where(), "size " + size[i] + " must be more than 0 and at most "
+                        + (long) MAX_SIZE + " m");
+            }
+        }
+        return size;
+    }
+
+    /** The whole world must fit the Controller's map: refused before a grid of billions of cells is made. */
+    private void checkSpan() {
+        double[] b = new WorldModel(file, walls, places, robot, people, ignored).bounds();
+        double wide = Math.max(b[2] - b[0], b[3] - b[1]);
+        if (!(wide <= MAX_SPAN)) {
+            throw new WorldFileException(file.getFileName() + ":1", String.format(java.util.Locale.ROOT,
+                    "the world spans %.0f m (walls, places, robot and people's routes); at most %.0f m is simulated"
+                    + " (is a pose or size off by a factor?)", wide, MAX_SPAN));
+        }
     }
 
     private void ignoreOthers(WorldEntity e, Set<String> used) {
@@ -171,7 +208,7 @@ final class WorldLoader {
         double[] p = pose(e, px, py, pyaw);
         boolean solid = e.get("obstacle_return").map(WorldValue::asInt).orElse(1) != 0;
         if (solid && e.has("size")) {
-            double[] size = e.get("size").orElseThrow().asTuple(2);
+            double[] size = size(e.get("size").orElseThrow());
             walls.add(new Box(p[0], p[1], size[0], size[1], p[2]));
         }
         for (WorldEntity c : e.children()) {
@@ -184,7 +221,7 @@ final class WorldLoader {
         double[] p = pose(e, px, py, pyaw);
         WorldValue sizeValue = e.get("size").orElseThrow(() ->
                 new WorldFileException(e.where(), "floorplan '" + e.name() + "' needs a size [w h]"));
-        double[] size = sizeValue.asTuple(2);
+        double[] size = size(sizeValue);
         if (e.has("bitmap")) {
             WorldValue b = e.get("bitmap").orElseThrow();
             // Stage resolves the bitmap relative to the file that names the world, like includes.
