@@ -19,13 +19,19 @@ public final class OccupancyGrid {
     /** Distance from each cell centre to the nearest occupied cell centre, metres. */
     private final double[] clearance;
 
+    /** Free space around a world with no walls at all, in metres. */
+    static final double OPEN_WORLD_MARGIN = 2;
+
     public OccupancyGrid(WorldModel model, double resolution) {
         this.resolution = resolution;
         double[] b = model.bounds();
-        originX = b[0];
-        originY = b[1];
-        cols = Math.max(1, (int) Math.ceil((b[2] - b[0]) / resolution));
-        rows = Math.max(1, (int) Math.ceil((b[3] - b[1]) / resolution));
+        // The map's edge counts as a wall; a world that walls itself in keeps that edge beyond its walls, but a
+        // world without walls would have the robot and its goals on the edge, every goal unreachable.
+        double margin = model.walls().isEmpty() ? OPEN_WORLD_MARGIN : 0;
+        originX = b[0] - margin;
+        originY = b[1] - margin;
+        cols = Math.max(1, (int) Math.ceil((b[2] - b[0] + 2 * margin) / resolution));
+        rows = Math.max(1, (int) Math.ceil((b[3] - b[1] + 2 * margin) / resolution));
         occupied = new boolean[cols * rows];
         for (Box box : model.walls()) {
             rasterize(box);
