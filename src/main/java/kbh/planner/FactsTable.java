@@ -1,7 +1,6 @@
 package kbh.planner;
 
 import java.io.IOException;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -94,9 +93,9 @@ public final class FactsTable {
     private static List<Row> readCsv(Path file, List<Column> columns) {
         List<String> lines;
         try {
-            lines = Files.readAllLines(file, StandardCharsets.UTF_8);
+            lines = kbh.util.TextFiles.lines(file);
         } catch (IOException e) {
-            throw new FactsFileException(file + ": cannot read (" + e.getMessage() + ")");
+            throw new FactsFileException(file + ": cannot read (" + kbh.util.TextFiles.why(e) + ")");
         }
         List<Row> rows = new ArrayList<>();
         int[] order = null; // column i of the file holds predicate argument order[i]

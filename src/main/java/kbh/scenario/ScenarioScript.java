@@ -1,7 +1,6 @@
 package kbh.scenario;
 
 import java.io.IOException;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -41,14 +40,14 @@ public final class ScenarioScript {
     public static ScenarioScript read(Path file) {
         List<String> lines;
         try {
-            lines = Files.readAllLines(file, StandardCharsets.UTF_8);
+            lines = kbh.util.TextFiles.lines(file);
         } catch (IOException e) {
-            throw new ScenarioFileException(file + ": cannot read the scenario file (" + e.getMessage() + ")");
+            throw new ScenarioFileException(file + ": cannot read the scenario file (" + kbh.util.TextFiles.why(e) + ")");
         }
         ScenarioScript s = new ScenarioScript(file);
         for (int i = 0; i < lines.size(); i++) {
             String line = lines.get(i);
-            int hash = line.indexOf('#');
+            int hash = commentStart(line);
             if (hash >= 0) {
                 line = line.substring(0, hash);
             }
@@ -76,6 +75,20 @@ public final class ScenarioScript {
         s.checkStarts();
         s.checkKindAndTimes();
         return s;
+    }
+
+    /** @return where a # comment starts, outside double quotes ("Room #3" is a name), or -1 */
+    static int commentStart(String line) {
+        boolean quoted = false;
+        for (int i = 0; i < line.length(); i++) {
+            char c = line.charAt(i);
+            if (c == '"') {
+                quoted = !quoted;
+            } else if (c == '#' && !quoted) {
+                return i;
+            }
+        }
+        return -1;
     }
 
     private final java.util.Map<String, String> settingWhere = new java.util.HashMap<>();

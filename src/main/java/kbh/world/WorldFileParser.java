@@ -63,9 +63,9 @@ public final class WorldFileParser {
         }
         String text;
         try {
-            text = Files.readString(file);
+            text = kbh.util.TextFiles.read(file);
         } catch (IOException e) {
-            throw new WorldFileException(includedFrom, "cannot read " + file + ": " + e.getMessage(), e);
+            throw new WorldFileException(includedFrom, "cannot read " + file + ": " + kbh.util.TextFiles.why(e), e);
         }
         List<Token> tokens = tokenize(text, file.getFileName().toString());
         int[] pos = {0};

@@ -41,22 +41,9 @@ public final class FolderLock implements AutoCloseable {
             }
             return new FolderLock(ch, l);
         } catch (IOException e) {
-            throw new StoreException("cannot use the data folder " + dataDir + " (" + why(e) + "); give --data a folder"
+            throw new StoreException("cannot use the data folder " + dataDir + " (" + kbh.util.TextFiles.why(e) + "); give --data a folder"
                     + " this user may write");
         }
-    }
-
-    /** @return what went wrong, in words (the exception's message is often just the path) */
-    static String why(IOException e) {
-        String kind = e.getClass().getSimpleName();
-        return switch (kind) {
-            case "AccessDeniedException" -> "permission denied";
-            case "NoSuchFileException" -> "a folder on the way does not exist";
-            case "FileAlreadyExistsException" -> "a file of that name is in the way";
-            case "FileSystemException" -> e instanceof java.nio.file.FileSystemException f && f.getReason() != null
-                    ? f.getReason() : "the file system refused";
-            default -> e.getMessage();
-        };
     }
 
     @Override

@@ -43,7 +43,7 @@ public final class Store implements AutoCloseable {
         try {
             Files.createDirectories(dataDir);
         } catch (IOException e) {
-            throw new StoreException("cannot make the data folder " + dataDir + " (" + FolderLock.why(e) + ")");
+            throw new StoreException("cannot make the data folder " + dataDir + " (" + kbh.util.TextFiles.why(e) + ")");
         }
         Path file = dataDir.resolve(FILE).toAbsolutePath();
         String url = "jdbc:sqlite:" + file;
