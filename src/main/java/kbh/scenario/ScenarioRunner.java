@@ -109,7 +109,10 @@ public final class ScenarioRunner {
         report.addAll(hri.refusedAtTheHriPanel());
         String title = script.kind() + " scenario " + script.file().getFileName() + " on " + worldFile.getFileName()
                 + " with the Policy-Base " + kb.policyDir().getFileName();
-        boolean refused = office && (hri.refusal() != null || braked);
+        // Exit 1 when a request was refused or failed (README, "Exit codes"), in every setting.
+        boolean refused = hri.refusal() != null || (office && braked) || !hri.refusedAtTheHriPanel().isEmpty()
+                || es.requests().all().stream().anyMatch(e -> e.status() == RequestManager.Status.REFUSED
+                        || e.status() == RequestManager.Status.FAILED);
         return new ScenarioResult(title, timeline.events(), report, path.points(), world, es.robot(),
                 !timedOut[0] && !faulted[0] && !(office && braked), refused);
     }

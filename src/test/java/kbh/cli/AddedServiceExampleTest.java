@@ -56,7 +56,7 @@ class AddedServiceExampleTest {
     void aScenarioRunsTheNewServiceAsADeliverObjectAndThePolicyBaseRefusesAPatient() {
         CliRunner r = CliRunner.run("scenario", "--scenario",
                 KbhHome.worlds().resolve("scenarios/hospital-linen.scenario").toString());
-        assertEquals(0, r.code(), r.err());
+        assertEquals(1, r.code(), "a refused request makes the run exit 1 (README, Exit codes): " + r.err());
         assertTrue(r.out().contains("Execution of nurse A. Mim's request 1 (service #1, fetch linen) started"), r.out());
         assertTrue(r.out().contains("Target location #1 is Support Room (103): take the linen from n01"), r.out());
         assertTrue(r.out().contains("At femaleWard: hand the linen to n01"), r.out());

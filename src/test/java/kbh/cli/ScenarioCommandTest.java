@@ -67,7 +67,7 @@ class ScenarioCommandTest {
                 + "at 00:00:01 request zz9 guidePatient p02 nursesRoom femaleWard\n"
                 + "at 00:00:02 start\n");
         CliRunner r = CliRunner.run("scenario", "--scenario", file.toString());
-        assertEquals(0, r.code(), r.err());
+        assertEquals(1, r.code(), "a refused request makes the run exit 1 (README, Exit codes): " + r.err());
         assertTrue(r.out().contains("Request 2 refused: unknown location 'kitchen': the location database has no such"
                 + " place"), r.out());
         String report = r.out().substring(r.out().indexOf("Final report:"));
