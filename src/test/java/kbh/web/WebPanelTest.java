@@ -137,7 +137,8 @@ class WebPanelTest {
         id("cmd-schedule").click();
         wait.until(d -> id("notice").isDisplayed() && id("notice").getText().contains("Service plan generated"));
         wait.until(d -> !browser.findElements(By.cssSelector("#plan li")).isEmpty());
-        assertFalse(browser.findElement(By.cssSelector("#plan li .why")).getText().isBlank(), "no why beside the plan");
+        // The lists are drawn anew on every refresh: read them inside waits (which retry), or in one script call.
+        wait.until(d -> !d.findElement(By.cssSelector("#plan li .why")).getText().isBlank());
 
         wait.until(d -> robotAt() != null);
         long poses = Long.parseLong(id("robot").getAttribute("data-poses"));
@@ -185,10 +186,14 @@ class WebPanelTest {
         wait.until(d -> id("login-view").isDisplayed());
         logIn("p02", "patient-secret-2");
         wait.until(d -> !browser.findElements(By.cssSelector("#requests tbody tr")).isEmpty());
-        for (WebElement row : browser.findElements(By.cssSelector("#requests tbody tr"))) {
-            List<WebElement> cells = row.findElements(By.tagName("td"));
-            assertTrue(cells.get(2).getText().equals("p02") || cells.get(3).getText().equals("p02"),
-                    "p02 sees another patient's request: " + row.getText());
+        @SuppressWarnings("unchecked")
+        List<List<String>> rows = (List<List<String>>) ((ChromeDriver) browser).executeScript(
+                "return [...document.querySelectorAll('#requests tbody tr')]"
+                + ".map(tr => [...tr.cells].map(td => td.textContent));");
+        assertFalse(rows.isEmpty());
+        for (List<String> cells : rows) {
+            assertTrue(cells.get(2).equals("p02") || cells.get(3).equals("p02"), "p02 sees another patient's request: "
+                    + cells);
         }
         // Cancel only where the Policy-Base lets p02: their own request, not the nurse's for them.
         wait.until(d -> !browser.findElements(By.cssSelector("#requests tr[data-id='" + own + "'] button")).isEmpty());
