@@ -29,6 +29,73 @@
 
 :- dynamic collecting/1, collected/2.   % collecting(Id), collected(Id, String)
 
+%  A policy file's own goals (:- Goal. that is not a declaration) run
+%  guarded while a Policy-Base loads: an exception or a failure is reported
+%  with the file and line, output is kept off the caller's stdout (a
+%  --json run), and halt is refused: a Policy-Base must not end KBH.  (A
+%  goal that loops is not stopped yet: the alarm of call_with_time_limit/2
+%  is not delivered while load_files/2 runs a directive.)
+
+:- multifile user:term_expansion/2.
+:- dynamic user:term_expansion/2.
+user:term_expansion((:- Goal), (:- kbh_loader:guarded_directive(M:Goal, File, Line))) :-
+    collecting(_),
+    nonvar(Goal),
+    \+ declaration(Goal),
+    prolog_load_context(module, M),
+    source_location(File, Line).
+
+declaration(Goal) :-
+    functor(Goal, Name, _),
+    memberchk(Name, [export, import, dynamic, table, module, use_module, ensure_loaded, op,
+                     discontiguous, multifile, index, mode, hilog, local, thread_shared,
+                     thread_private, compiler_options, document_export, document_import,
+                     ldoption, initialization, set_prolog_flag, style_check, meta_predicate]).
+
+guarded_directive(Goal, File, Line) :-
+    catch(with_output_to(string(Out), (call(Goal) -> Ok = true ; Ok = false)), E, true),
+    (   nonvar(E)
+    ->  directive_error(E, Why), note(File, Line, error, Why)
+    ;   Ok == false
+    ->  note(File, Line, warning, "the directive failed")
+    ;   true
+    ),
+    (   nonvar(Out), Out \== ""
+    ->  split_string(Out, "", "\n ", [Shown]),
+        format(string(W), "the directive printed ~q; a Policy-Base's output is not shown", [Shown]),
+        note(File, Line, warning, W)
+    ;   true
+    ).
+
+directive_error(unwind(halt(_)), "the directive called halt; a Policy-Base may not end KBH") :- !.
+directive_error(E, Why) :-
+    (   catch('$messages':translate_message(E, Lines, []), _, fail),
+        Lines \= [],
+        \+ ( Lines = [Fmt-_|_], atomic(Fmt), sub_atom(Fmt, _, _, _, 'Unknown') )
+    ->  with_output_to(string(T), print_message_lines(current_output, '', Lines)),
+        split_string(T, "", "\n ", [Why0]),
+        format(string(Why), "the directive raised: ~w", [Why0])
+    ;   format(string(Why), "the directive raised ~q", [E])
+    ).
+
+note(File, Line, Kind, Why) :-
+    collecting(Id), !,
+    format(string(S), "~w:~w: ~w: ~w", [File, Line, Kind, Why]),
+    assertz(collected(Id, S)).
+note(_, _, _, _).
+
+%  halt/0 called from a policy goal deeper down: cancelled while loading.
+:- at_halt(kbh_loader:refuse_halt_while_loading).
+refuse_halt_while_loading :-
+    collecting(Id), !,
+    (   source_location(File, Line)
+    ->  format(string(S), "~w:~w: error: a directive called halt; a Policy-Base may not end KBH", [File, Line])
+    ;   S = "error: a directive called halt; a Policy-Base may not end KBH"
+    ),
+    assertz(collected(Id, S)),
+    cancel_halt('a Policy-Base may not end KBH').
+refuse_halt_while_loading.
+
 %! kbh_policy_files(+Dir, -AbsFiles) is det.
 %  Absolute paths of the .P files of Dir, sorted by name.
 kbh_policy_files(Dir, Files) :-
