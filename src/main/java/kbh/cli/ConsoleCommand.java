@@ -60,7 +60,7 @@ public final class ConsoleCommand implements Callable<Integer> {
         try {
             robot = robotOptions.build();
         } catch (RobotSetup.BadOption e) {
-            out.println("kbh: " + e.getMessage());
+            out.println("kbh: " + kbh.util.Printable.of(e.getMessage()));
             return ExitCodes.BAD_INPUT;
         }
         try (ConsoleIo io = openIo()) {
@@ -88,7 +88,7 @@ public final class ConsoleCommand implements Callable<Integer> {
         try {
             client.get("/api/health");
         } catch (RemoteException e) {
-            out.println("kbh: " + e.getMessage());
+            out.println("kbh: " + kbh.util.Printable.of(e.getMessage()));
             return ExitCodes.ENVIRONMENT;
         }
         try (ConsoleIo io = openIo()) {

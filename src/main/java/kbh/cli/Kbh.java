@@ -61,9 +61,9 @@ public final class Kbh {
             code = ExitCodes.BAD_INPUT;
             cause = e;
         }
-        err.println("kbh: " + cause.getMessage());
+        err.println("kbh: " + kbh.util.Printable.of(cause.getMessage())); // file text may carry terminal escapes
         if (e instanceof PolicyLoadException ple && ple.errors().size() > 1) {
-            ple.errors().stream().limit(10).forEach(line -> err.println("  " + line));
+            ple.errors().stream().limit(10).forEach(line -> err.println("  " + kbh.util.Printable.of(line)));
         }
         if (root != null && root.debug) {
             e.printStackTrace(err);

@@ -119,7 +119,7 @@ public final class ServeCommand implements Callable<Integer> {
                 }
             }
         } catch (RobotSetup.BadOption | StoreException e) {
-            return bad(e.getMessage());
+            return bad(kbh.util.Printable.of(e.getMessage()));
         } finally {
             closed.countDown();
         }

@@ -52,7 +52,7 @@ public final class UsersCommand implements Callable<Integer> {
             try (Store store = Store.open(data)) {
                 return run(store);
             } catch (StoreException e) {
-                out.println("kbh: " + e.getMessage());
+                out.println("kbh: " + kbh.util.Printable.of(e.getMessage()));
                 return ExitCodes.BAD_INPUT;
             }
         }

@@ -22,7 +22,7 @@ final class WorldArgs {
         try {
             return Optional.of(WorldModel.load(file));
         } catch (WorldFileException e) {
-            err.println("kbh: bad world file: " + e.getMessage());
+            err.println("kbh: bad world file: " + kbh.util.Printable.of(e.getMessage()));
             return Optional.empty();
         }
     }

@@ -75,7 +75,7 @@ public final class WorldFileParser {
                 throw new WorldFileException(t.where, "unbalanced parenthesis: ')' without a matching '('");
             }
             if (t.kind != Kind.WORD) {
-                throw new WorldFileException(t.where, "expected a keyword, found '" + t.text + "'");
+                throw new WorldFileException(t.where, "expected a keyword, found " + shown(t.text));
             }
             if (t.text.equals("include")) {
                 Token name = expect(tokens, pos, Kind.STRING, "a quoted file name after include");
@@ -94,6 +94,17 @@ public final class WorldFileParser {
             }
         }
         including.remove(file);
+    }
+
+    /**
+     * @return a word of the file as an error message quotes it: a setting name as it is, anything else only by
+     *     its length, so that an include of some other file (a password list, say) does not echo it
+     */
+    static String shown(String word) {
+        if (word.equals("end of file") || word.length() <= 1 || kbh.util.Printable.isSettingName(word)) {
+            return "'" + kbh.util.Printable.of(word) + "'";
+        }
+        return "a word of " + word.length() + " characters that is no world-file word";
     }
 
     /** The deepest nesting of models in a world file: Stage worlds nest three or four. */
@@ -119,7 +130,7 @@ public final class WorldFileParser {
                 throw new WorldFileException(where, "unbalanced parenthesis: '" + type + " (' is never closed");
             }
             if (t.kind != Kind.WORD) {
-                throw new WorldFileException(t.where, "expected a key or ')', found '" + t.text + "'");
+                throw new WorldFileException(t.where, "expected a key or ')', found " + shown(t.text));
             }
             if (tokens.get(pos[0]).kind == Kind.LPAREN) {
                 pos[0]++;
@@ -150,20 +161,20 @@ public final class WorldFileParser {
                     } else if (e.kind == Kind.STRING || e.kind == Kind.WORD) {
                         items.add(e.text);
                     } else {
-                        throw new WorldFileException(e.where, "bad tuple for '" + key.text + "': unexpected '"
-                                + e.text + "' (missing ']'?)");
+                        throw new WorldFileException(e.where, "bad tuple for " + shown(key.text) + ": unexpected "
+                                + shown(e.text) + " (missing ']'?)");
                     }
                 }
             }
             default:
-                throw new WorldFileException(t.where, "missing value for '" + key.text + "', found '" + t.text + "'");
+                throw new WorldFileException(t.where, "missing value for " + shown(key.text) + ", found " + shown(t.text));
         }
     }
 
     private static Token expect(List<Token> tokens, int[] pos, Kind kind, String what) {
         Token t = tokens.get(pos[0]++);
         if (t.kind != kind) {
-            throw new WorldFileException(t.where, "expected " + what + ", found '" + t.text + "'");
+            throw new WorldFileException(t.where, "expected " + what + ", found " + shown(t.text));
         }
         return t;
     }

@@ -49,9 +49,14 @@ final class WorldLoader {
         l.checkSpan();
         l.checkPlacesAreFree();
         if (!l.ignored.isEmpty()) {
-            // One line per load: Stage files are full of GUI and plugin settings we do not simulate.
-            LOG.warn("{}: ignored {} Stage settings that KBH does not simulate: {}",
-                    parsed.file().getFileName(), l.ignored.size(), String.join(", ", l.ignored));
+            // One line per load: Stage files are full of GUI and plugin settings we do not simulate. Only names
+            // that look like settings are shown: an include of some other file must not echo its contents.
+            List<String> shown = l.ignored.stream().filter(kbh.util.Printable::isSettingName).toList();
+            long others = l.ignored.size() - shown.size();
+            LOG.warn("{}: ignored {} Stage settings that KBH does not simulate: {}{}",
+                    parsed.file().getFileName(), l.ignored.size(), String.join(", ", shown),
+                    others == 0 ? "" : (shown.isEmpty() ? "" : ", and ") + others + " that are not setting names"
+                            + " (is an include a world file?)");
         }
         return new WorldModel(parsed.file(), l.walls, l.places, l.robot, l.people, l.ignored);
     }
