@@ -139,4 +139,10 @@ test(refusal_text_unknown, [T == "Unknown receiver(s): bob (object 1). The perso
     assertz(person_facts:person(kim,'B. Kim','Sr. Res. Scientist',200509,8408,'Present')),
     delivery_execution_policy:refusal_text(unknown_receivers([1-bob]), T).
 
+test(refusal_lists_at_most_20, T == "a1, a2, a3, a4, a5, a6, a7, a8, a9, a10, a11, a12, a13, a14, a15, a16, a17, a18, a19, a20 and 5 more") :-
+    numlist(1, 25, Ns), findall(A, ( member(N, Ns), atom_concat(a, N, A) ), As),
+    delivery_execution_policy:listed(As, T0), atom_string(T0, T).
+test(refusal_lists_few_whole, T == 'x, y') :-
+    delivery_execution_policy:listed([x, y], T).
+
 :- end_tests(delivery_execution_policy).
