@@ -57,7 +57,7 @@ read_all(S, File, Terms, Errors) :-
         read_all(S, File, Ts, Errors)
     ).
 
-%   Limits on a fact read from a file, checked here before JPL turns it into
+%   Limits on a fact read from a file or sent to a server, checked here before JPL turns it into
 %   Java: JPL converts a term recursively, and a term nested about 1,800
 %   deep overflows the C stack and kills the JVM (a list of 200,000 elements
 %   overflows Java's stack).  A fact of persons, rooms or objects needs a
@@ -130,6 +130,7 @@ kbh_fact_text(Text, Name/Arity, Canonical, Key, Error) :-
     catch(one_term(Text, T, More), E, true),
     (   nonvar(E) -> fact_error_text(E, Error), Canonical = "", Key = ""
     ;   T == end_of_file -> Error = "no fact in it", Canonical = "", Key = ""
+    ;   too_big(T, Why) -> Error = Why, Canonical = "", Key = ""
     ;   More \== end_of_file -> Error = "more than one clause", Canonical = "", Key = ""
     ;   T = (_ :- _) -> Error = "a rule, not a fact", Canonical = "", Key = ""
     ;   \+ ground(T) -> Error = "a fact with a variable in it", Canonical = "", Key = ""

@@ -83,7 +83,7 @@ public final class GotoCommand implements Callable<Integer> {
                 new WorldRenderer(model).withTrajectory(r.trajectory())
                         .withMarker(new Point2(f.x(), f.y()), r.outcome().name()).write(png);
             } catch (IOException e) {
-                err.println("kbh: cannot write " + png + ": " + IoErrors.why(e));
+                err.println("kbh: cannot write " + png + ": " + kbh.util.TextFiles.why(e));
                 return ExitCodes.BAD_INPUT; // a path the user gave that cannot be written
             }
         }

@@ -75,7 +75,7 @@ public final class ScenarioCommand implements Callable<Integer> {
                 spec.commandLine().getErr().println("kbh: drew " + png + "; its numbered markers:");
                 legend.forEach(line -> spec.commandLine().getErr().println("  " + line));
             } catch (java.io.IOException e) {
-                spec.commandLine().getErr().println("kbh: cannot write " + png + ": " + IoErrors.why(e));
+                spec.commandLine().getErr().println("kbh: cannot write " + png + ": " + kbh.util.TextFiles.why(e));
                 return ExitCodes.BAD_INPUT;
             }
         }

@@ -72,7 +72,7 @@ public final class WorldCommand implements Callable<Integer> {
             try {
                 new WorldRenderer(world.get(), scale).write(output);
             } catch (IOException e) {
-                err.println("kbh: cannot write " + output + ": " + IoErrors.why(e));
+                err.println("kbh: cannot write " + output + ": " + kbh.util.TextFiles.why(e));
                 return ExitCodes.BAD_INPUT; // a path the user gave that cannot be written
             }
             spec.commandLine().getOut().println("wrote " + output);

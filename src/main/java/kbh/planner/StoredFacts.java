@@ -59,56 +59,23 @@ public final class StoredFacts {
      * @throws PolicyException saying what is wrong with it
      */
     public Fact read(Kind k, String text) {
-        int depth = nesting(text);
-        if (depth > MAX_NESTING) {
-            // A term nested a few thousand deep overflows SWI-Prolog's C stack through JPL and kills the JVM.
-            throw new PolicyException("'" + shorten(text) + "' is not a fact of " + k.label() + ": it nests " + depth
-                    + " levels of brackets; a fact here nests at most " + MAX_NESTING);
-        }
         Map<String, Term> r = kb.once("kbh_java:kbh_fact_text(?, ?, C, K, E)", new org.jpl7.Atom(text, "string"),
                 indicator(k));
         String error = Terms.text(r.get("E"));
         if (!error.isEmpty()) {
-            throw new PolicyException("'" + text + "' is not a fact of " + k.label() + ": " + error);
+            throw new PolicyException("'" + shorten(text) + "' is not a fact of " + k.label() + ": " + error);
         }
         return new Fact(Terms.text(r.get("C")), Terms.text(r.get("K")));
-    }
-
-    /** The deepest brackets a stored fact may have: a person or room fact needs two or three. */
-    static final int MAX_NESTING = 32;
-
-    /** @return the deepest nesting of (), [] and {} outside quoted text */
-    static int nesting(String text) {
-        int depth = 0;
-        int max = 0;
-        char quote = 0;
-        for (int i = 0; i < text.length(); i++) {
-            char c = text.charAt(i);
-            if (quote != 0) {
-                if (c == '\\') {
-                    i++;
-                } else if (c == quote) {
-                    quote = 0;
-                }
-            } else if (c == '\'' || c == '"' || c == '`') {
-                quote = c;
-            } else if (c == '(' || c == '[' || c == '{') {
-                max = Math.max(max, ++depth);
-            } else if (c == ')' || c == ']' || c == '}') {
-                depth--;
-            }
-        }
-        return max;
-    }
-
-    private static String shorten(String text) {
-        return text.length() <= 60 ? text : text.substring(0, 57) + "...";
     }
 
     /** Puts these facts (each checked by {@link #read}) in place of the Policy-Base's facts of the kind. */
     public void replace(Kind k, List<String> texts) {
         Term list = Term.termArrayToList(texts.stream().map(t -> new org.jpl7.Atom(t, "string")).toArray(Term[]::new));
         kb.holds("kbh_java:kbh_replace_facts_text(?, ?, ?)", Terms.atom(k.module()), indicator(k), list);
+    }
+
+    private static String shorten(String text) {
+        return text.length() <= 60 ? text : text.substring(0, 57) + "...";
     }
 
     private static Term indicator(Kind k) {

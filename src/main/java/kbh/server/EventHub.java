@@ -94,11 +94,6 @@ public final class EventHub implements AutoCloseable {
         j.client().sse().sendComment("connected as " + j.client().session().user());
     }
 
-    /** @return how many panels are connected */
-    public int clients() {
-        return clients.size();
-    }
-
     private void send() {
         try {
             while (true) {

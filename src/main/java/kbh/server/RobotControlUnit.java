@@ -7,7 +7,6 @@ import java.util.concurrent.ExecutionException;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.TimeoutException;
 import java.util.List;
-import java.util.Locale;
 import kbh.planner.AccessPolicy;
 import kbh.server.auth.Accounts;
 import kbh.server.store.Store;
@@ -459,7 +458,4 @@ public final class RobotControlUnit implements AutoCloseable {
         return s == null || s.isBlank();
     }
 
-    static String lower(String s) {
-        return s.toLowerCase(Locale.ROOT);
-    }
 }

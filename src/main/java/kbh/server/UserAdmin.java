@@ -113,8 +113,4 @@ public final class UserAdmin {
             throw new ApiException(400, why);
         }
     }
-
-    static List<String> ids(Store store) {
-        return store.users().stream().map(Store.UserRow::id).toList();
-    }
 }

@@ -38,11 +38,12 @@ class StoredFactsTest {
             assertEquals(422, first.put("/api/facts/user_facts/user/p07", manager, body).status(), "key mismatch");
             assertEquals(422, first.put("/api/facts/user_facts/user/p06", manager, TestServer.JSON.createObjectNode()
                     .put("fact", FACT + ". halt.").toString()).status(), "a second clause after the fact");
-            // A term nested thousands deep would overflow Prolog's C stack through JPL: refused before Prolog.
+            // A term nested thousands deep once killed the JVM through JPL: refused with the facts files' limits.
             String deep = "user(p06," + "f(".repeat(3000) + "x" + ")".repeat(3000) + ",patient,'R',femaleWard)";
             TestServer.Reply nested = first.put("/api/facts/user_facts/user/p06", manager,
                     TestServer.JSON.createObjectNode().put("fact", deep).toString());
             assertEquals(422, nested.status(), nested.raw());
+            assertTrue(nested.body().get("error").asText().contains("nested more than 64 levels deep"), nested.raw());
             assertEquals(200, first.get("/api/health", null).status(), "the server died of a nested fact");
             assertEquals(404, first.put("/api/facts/object_facts/object/1", manager, body).status());
             String nurse = first.addAndLogin(manager, "n01", "nurse-secret-1");

@@ -171,11 +171,6 @@ public final class Store implements AutoCloseable {
                 + " WHERE state NOT IN ('completed', 'failed', 'cancelled') ORDER BY id");
     }
 
-    /** @return the states a request went through, oldest first */
-    public synchronized List<String> stateHistory(long id) {
-        return query("SELECT state FROM request_states WHERE request_id = ? ORDER BY seq", rs -> rs.getString(1), id);
-    }
-
     /** @return the largest request id ever given, or 0 */
     public synchronized long maxRequestId() {
         return query("SELECT COALESCE(MAX(id), 0) FROM requests", rs -> rs.getLong(1)).get(0);
@@ -247,11 +242,6 @@ public final class Store implements AutoCloseable {
     public synchronized void appendEvent(int run, long simMs, String kind, long requestId, String text) {
         update("INSERT INTO events(run, sim_ms, kind, request_id, text) VALUES (?, ?, ?, ?, ?)", run, simMs, kind,
                 requestId == 0 ? null : requestId, text);
-    }
-
-    /** @return how many events of a kind the journal holds */
-    public synchronized long countEvents(String kind) {
-        return query("SELECT COUNT(*) FROM events WHERE kind = ?", rs -> rs.getLong(1), kind).get(0);
     }
 
     /** One line of the audit log. */
