@@ -26,8 +26,13 @@ public final class Controller {
     private final List<StepObserver> observers = new CopyOnWriteArrayList<>();
     private volatile boolean abortRequested;
     private volatile double realTimeFactor;
-    /** The waypoints of the leg under way, as the leg follows them; empty when no leg runs. */
-    private volatile List<Point2> route = List.of();
+    /** The waypoints of the leg under way, as the leg follows them, and the first not yet passed. */
+    private record Route(List<Point2> points, int next) {
+    }
+
+    private static final Route NO_ROUTE = new Route(List.of(), 0);
+    /** Replaced whole, so that a reader on another thread sees points and index that belong together. */
+    private volatile Route route = NO_ROUTE;
 
     public Controller(SimWorld sim) {
         this.sim = sim;
@@ -96,18 +101,27 @@ public final class Controller {
         try {
             return new Leg(this, x, y, goalName).run();
         } finally {
-            route = List.of();
+            route = NO_ROUTE;
         }
     }
 
-    /** @return the path the robot follows now (the leg's own waypoints, re-planned as it re-plans), or empty */
+    /**
+     * @return the path the robot still follows (the leg's own waypoints not yet passed, re-planned as it
+     *     re-plans), or empty
+     */
     public List<Point2> route() {
-        return route;
+        Route r = route;
+        return r.points().subList(Math.min(r.next(), r.points().size()), r.points().size());
     }
 
     /** Called by the leg each time it sets its waypoints (robot controller thread). */
     void showRoute(List<Point2> waypoints) {
-        route = List.copyOf(waypoints);
+        route = new Route(List.copyOf(waypoints), 0);
+    }
+
+    /** Called by the leg when it has passed the waypoints before this one (robot controller thread). */
+    void showRouteFrom(int next) {
+        route = new Route(route.points(), next);
     }
 
     /** Forgets an {@link #abort()} that came after the leg it was meant for had ended. */

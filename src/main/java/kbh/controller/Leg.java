@@ -155,6 +155,7 @@ final class Leg {
         double d = Math.hypot(wp.x() - s.x(), wp.y() - s.y());
         while (!last && d < WAYPOINT_TOLERANCE) {
             next++;
+            controller.showRouteFrom(next);
             wp = waypoints.get(next);
             last = next == waypoints.size() - 1;
             d = Math.hypot(wp.x() - s.x(), wp.y() - s.y());

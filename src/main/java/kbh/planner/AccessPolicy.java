@@ -29,13 +29,13 @@ public final class AccessPolicy {
 
     /**
      * @param kb a loaded Policy-Base
-     * @throws PolicyException when it has no access_policy module
+     * @throws PolicyLoadException when it has no access_policy module (exit 2: the folder is incomplete)
      */
     public AccessPolicy(KBPlanner kb) {
         this.kb = kb;
         if (!kb.holds("current_predicate(access_policy:access/4)")) {
-            throw new PolicyException("the Policy-Base in " + kb.policyDir() + " has no access_policy.P (module"
-                    + " access_policy with access/4): kbh serve needs it to decide who may do what");
+            throw new PolicyLoadException("the Policy-Base in " + kb.policyDir() + " has no access_policy.P (module"
+                    + " access_policy with access/4): kbh serve needs it to decide who may do what", java.util.List.of());
         }
     }
 

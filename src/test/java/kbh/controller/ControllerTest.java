@@ -54,6 +54,33 @@ class ControllerTest {
     }
 
     @Test
+    void theRouteShownIsTheLegStillAheadEndingAtTheGoal() throws IOException {
+        // An obstacle in the middle makes the leg bend, so its route has waypoints to pass.
+        Controller c = controller(ROOM + "model ( pose [ 6 0 0 0 ] size [ 1 4 0.5 ] )\n");
+        java.util.List<Integer> sizes = new java.util.ArrayList<>();
+        java.util.List<String> wrong = new java.util.ArrayList<>();
+        c.addStepObserver(sim -> {
+            java.util.List<kbh.world.Point2> route = c.route();
+            sizes.add(route.size());
+            if (!route.isEmpty()) {
+                kbh.world.Point2 end = route.get(route.size() - 1);
+                if (Math.hypot(end.x() - 12, end.y()) > 1e-9) {
+                    wrong.add("the route ends at " + end + ", not at the goal");
+                }
+            }
+        });
+        NavResult r = c.goTo(c.sim().model().findPlace("goal").orElseThrow());
+        assertEquals(NavOutcome.ARRIVED, r.outcome(), r.reason());
+        assertTrue(wrong.isEmpty(), wrong.toString());
+        assertTrue(sizes.get(0) > 1, "no bend in the route: " + sizes.get(0));
+        assertEquals(1, (int) sizes.get(sizes.size() - 1), "passed waypoints stay on the route shown");
+        for (int i = 1; i < sizes.size(); i++) {
+            assertTrue(sizes.get(i) <= sizes.get(i - 1), "the route grew without a re-plan at step " + i);
+        }
+        assertTrue(c.route().isEmpty(), "a route is shown after the leg ended");
+    }
+
+    @Test
     void goalInsideAClosedBoxIsUnreachableWithoutDriving() throws IOException {
         Controller c = controller(ROOM + """
                 model ( pose [ 8 2 0 0 ] size [ 3 0.1 0.5 ] )
