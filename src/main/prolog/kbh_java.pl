@@ -173,5 +173,4 @@ kbh_reload_dir(Dir, Errors) :-
              source_file(M:H, F), predicate_property(M:H, dynamic) ),
            retractall(M:H)),
     kbh_loader:kbh_policy_files(Dir, Files),
-    kbh_loader:kbh_collect_messages(
-        load_files(Files, [dialect(xsb), imports([]), if(true)]), Errors).
+    kbh_loader:kbh_load_guarded(Files, true, Errors).

@@ -20,26 +20,50 @@
 :- module(kbh_loader,
           [ kbh_load_policy_dir/2,      % +Dir, -Errors
             kbh_policy_files/2,         % +Dir, -AbsFiles
-            kbh_collect_messages/2      % :Goal, -Errors
+            kbh_collect_messages/2,     % :Goal, -Errors
+            kbh_set_directive_time_limit/1, % +Seconds
+            kbh_load_guarded/3          % +Files, +If, -Errors
           ]).
 :- meta_predicate kbh_collect_messages(0, -).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(error)).
+:- use_module(library(time)).
 
 :- dynamic collecting/1, collected/2.   % collecting(Id), collected(Id, String)
 
 %  A policy file's own goals (:- Goal. that is not a declaration) run
-%  guarded while a Policy-Base loads: an exception or a failure is reported
-%  with the file and line, output is kept off the caller's stdout (a
-%  --json run), and halt is refused: a Policy-Base must not end KBH.  (A
-%  goal that loops is not stopped yet: the alarm of call_with_time_limit/2
-%  is not delivered while load_files/2 runs a directive.)
+%  guarded, with the file and line: an exception or a failure is reported,
+%  output is kept off the caller's stdout (a --json run), halt is refused
+%  (a Policy-Base must not end KBH), and a goal that runs past the
+%  directive time limit is stopped.  The goals are recorded while the
+%  files load and run, in load order, once load_files/2 has returned:
+%  SWI-Prolog 9 delivers no signal while load_files/2 runs a directive
+%  (not even one of initialization/1), so neither call_with_time_limit/2's
+%  alarm nor SIGTERM would stop a loop there.  Declarations (export,
+%  dynamic, op, ...) still run at once.  So a Policy-Base's goal sees every
+%  file loaded, but no load context (prolog_load_context/2 fails in it).
+
+:- dynamic loading_policy/1.       % loading_policy(Id): a Policy-Base is loading
+:- dynamic pending_directive/4.     % pending_directive(Id, M:Goal, File, Line)
+:- dynamic halt_refused/0.          % the running goal's halt was refused
+:- dynamic running_directive/2.     % running_directive(File, Line): the goal now running
+:- dynamic directive_time_limit/1.  % seconds; set by the KB Planner
+directive_time_limit(2).
+
+%! kbh_set_directive_time_limit(+Seconds) is det.
+%  The limit on each of a Policy-Base's own goals while it loads.
+kbh_set_directive_time_limit(Seconds) :-
+    must_be(positive_integer_or_float, Seconds),
+    retractall(directive_time_limit(_)),
+    assertz(directive_time_limit(Seconds)).
+
+error:has_type(positive_integer_or_float, X) :- number(X), X > 0.
 
 :- multifile user:term_expansion/2.
 :- dynamic user:term_expansion/2.
-user:term_expansion((:- Goal), (:- kbh_loader:guarded_directive(M:Goal, File, Line))) :-
-    collecting(_),
+user:term_expansion((:- Goal), (:- kbh_loader:defer_directive(Id, M:Goal, File, Line))) :-
+    loading_policy(Id),
     nonvar(Goal),
     \+ declaration(Goal),
     prolog_load_context(module, M),
@@ -50,13 +74,29 @@ declaration(Goal) :-
     memberchk(Name, [export, import, dynamic, table, module, use_module, ensure_loaded, op,
                      discontiguous, multifile, index, mode, hilog, local, thread_shared,
                      thread_private, compiler_options, document_export, document_import,
-                     ldoption, initialization, set_prolog_flag, style_check, meta_predicate]).
+                     ldoption, initialization, set_prolog_flag, style_check, meta_predicate,
+                     % these shape what the rest of the file compiles to (plunit's units, ...)
+                     begin_tests, end_tests, include, reexport, expects_dialect, encoding,
+                     license, public, non_terminal, det, create_prolog_flag]).
+
+defer_directive(Id, Goal, File, Line) :-
+    assertz(pending_directive(Id, Goal, File, Line)).
+
+%  Runs the goals recorded under Id, each once, in load order.
+run_deferred_directives(Id) :-
+    forall(retract(pending_directive(Id, Goal, File, Line)),
+           setup_call_cleanup(asserta(running_directive(File, Line)),
+                              guarded_directive(Goal, File, Line),
+                              ( retractall(running_directive(_, _)), retractall(halt_refused) ))).
 
 guarded_directive(Goal, File, Line) :-
-    catch(with_output_to(string(Out), (call(Goal) -> Ok = true ; Ok = false)), E, true),
+    directive_time_limit(Limit),
+    catch(with_output_to(string(Out),
+                         (call_with_time_limit(Limit, Goal) -> Ok = true ; Ok = false)),
+          E, true),
     (   nonvar(E)
     ->  directive_error(E, Why), note(File, Line, error, Why)
-    ;   Ok == false
+    ;   Ok == false, \+ retract(halt_refused)
     ->  note(File, Line, warning, "the directive failed")
     ;   true
     ),
@@ -68,6 +108,9 @@ guarded_directive(Goal, File, Line) :-
     ).
 
 directive_error(unwind(halt(_)), "the directive called halt; a Policy-Base may not end KBH") :- !.
+directive_error(time_limit_exceeded, Why) :- !,
+    directive_time_limit(Limit),
+    format(string(Why), "the directive ran past the time limit of ~w s and was stopped", [Limit]).
 directive_error(E, Why) :-
     (   catch('$messages':translate_message(E, Lines, []), _, fail),
         Lines \= [],
@@ -88,11 +131,12 @@ note(_, _, _, _).
 :- at_halt(kbh_loader:refuse_halt_while_loading).
 refuse_halt_while_loading :-
     collecting(Id), !,
-    (   source_location(File, Line)
+    (   ( running_directive(File, Line) -> true ; source_location(File, Line) )
     ->  format(string(S), "~w:~w: error: a directive called halt; a Policy-Base may not end KBH", [File, Line])
     ;   S = "error: a directive called halt; a Policy-Base may not end KBH"
     ),
     assertz(collected(Id, S)),
+    assertz(halt_refused),
     cancel_halt('a Policy-Base may not end KBH').
 refuse_halt_while_loading.
 
@@ -119,10 +163,22 @@ kbh_load_policy_dir(Dir, Errors) :-
     (   Files == []
     ->  format(string(E), "~w: no .P policy files in this directory", [Dir]),
         Errors = [E]
-    ;   kbh_collect_messages(
-            load_files(Files, [dialect(xsb), imports([]), if(changed)]),
-            Errors)
+    ;   kbh_load_guarded(Files, changed, Errors)
     ).
+
+%! kbh_load_guarded(+Files, +If, -Errors) is det.
+%  Loads Files as a Policy-Base (load_files/2 option if(If)), their own
+%  goals recorded while loading and run guarded afterwards (see above).
+kbh_load_guarded(Files, If, Errors) :-
+    gensym(kbh_policy_, Id),
+    setup_call_cleanup(
+        asserta(loading_policy(Id)),
+        kbh_collect_messages(
+            ( load_files(Files, [dialect(xsb), imports([]), if(If)]),
+              retractall(loading_policy(Id)),
+              run_deferred_directives(Id) ),
+            Errors),
+        ( retractall(loading_policy(Id)), retractall(pending_directive(Id, _, _, _)) )).
 
 %! kbh_collect_messages(:Goal, -Errors) is det.
 %  Runs Goal once; Errors are the error and warning messages printed

@@ -80,6 +80,12 @@ public final class KBPlanner {
             }
             new Query("use_module(?)", new Term[] {new Atom(p.toString())}).hasSolution();
         }
+        // A rule that writes (a KBA's write/1 while debugging) goes to standard error: KBH's
+        // standard output is the command's answer, JSON under --json.
+        new Query("set_stream(user_error, alias(user_output))").hasSolution();
+        // The Policy-Base's own goals run under the same limit as a planning query.
+        new Query("S is ? / 1000, kbh_loader:kbh_set_directive_time_limit(S)",
+                new Term[] {new org.jpl7.Integer(timeLimit.toMillis())}).hasSolution();
         String loader = "kbh_loader:kbh_load_policy_dir(?, Errors)";
         synchronized (KBPlanner.class) {
             if (policyDir.equals(loadedDir)) {

@@ -18,10 +18,10 @@ class PolicyDirectivePrintTest {
     void theDirectiveIsGuarded(@TempDir Path dir) throws Exception {
         Path kb = kbh.testing.PolicyBaseCopy.of("office", dir);
         Files.writeString(kb.resolve("zz_bad.P"), ":- write(hello_from_policy).\n");
-        CliRunner r = CliRunner.run("plan", "office", "--case", "3", "--json", "--kb", kb.toString());
+        CliProcess r = CliProcess.run(dir, 60, "plan", "office", "--case", "3", "--json", "--kb", kb.toString());
         assertEquals(0, r.code(), r.out() + r.err());
         assertTrue(r.out().isEmpty() || r.out().startsWith("{"), "the policy's output reached --json: " + r.out());
         assertTrue(!r.out().contains("hello_from_policy"), r.out());
-        assertTrue(r.err().contains(""), r.err());
+        assertTrue(r.err().contains("zz_bad.P:1: warning: the directive printed \"hello_from_policy\""), r.err());
     }
 }
