@@ -22,7 +22,8 @@
             kbh_policy_files/2,         % +Dir, -AbsFiles
             kbh_collect_messages/2,     % :Goal, -Errors
             kbh_set_directive_time_limit/1, % +Seconds
-            kbh_load_guarded/3          % +Files, +If, -Errors
+            kbh_load_guarded/3,         % +Files, +If, -Errors
+            kbh_undefined_calls/2       % +Dir, -Errors
           ]).
 :- meta_predicate kbh_collect_messages(0, -).
 :- use_module(library(lists)).
@@ -179,6 +180,42 @@ kbh_load_guarded(Files, If, Errors) :-
               run_deferred_directives(Id) ),
             Errors),
         ( retractall(loading_policy(Id)), retractall(pending_directive(Id, _, _, _)) )).
+
+%! kbh_undefined_calls(+Dir, -Errors) is det.
+%  Errors names each clause of the loaded Policy-Base of Dir that calls a
+%  predicate no module defines, with the clause's file and line, as
+%  "File:Line: error: ..." (a plan would otherwise stop with "unknown
+%  procedure", naming neither).  Walking the code costs about 0.1 s, so
+%  the KB Planner asks only when such a call has happened, and kbh doctor
+%  always.
+kbh_undefined_calls(Dir, Errors) :-
+    kbh_policy_files(Dir, Files),
+    findall(M, ( member(F, Files), module_property(M, file(F)) ), Ms0),
+    sort(Ms0, Ms),
+    use_module(library(prolog_codewalk)),
+    kbh_collect_messages(
+        (   Ms == []
+        ->  true
+        ;   prolog_walk_code([undefined(trace), modules(Ms), on_trace(kbh_loader:undefined_call),
+                              source(false), infer_meta_predicates(false)])
+        ),
+        Errors).
+
+:- public undefined_call/3.
+undefined_call(Callee, Caller, Where) :-
+    strip_module(Callee, CM, CG), functor(CG, CN, CA),
+    strip_module(Caller, _, RG), functor(RG, RN, RA),
+    (   clause_ref(Where, Ref),
+        clause_property(Ref, file(File)), clause_property(Ref, line_count(Line))
+    ->  true
+    ;   File = '?', Line = 0
+    ),
+    format(string(Why), "~w/~w calls ~w:~w/~w, which no module of the Policy-Base defines or imports",
+           [RN, RA, CM, CN, CA]),
+    note(File, Line, error, Why).
+
+clause_ref(clause_term_position(Ref, _), Ref).
+clause_ref(clause(Ref), Ref).
 
 %! kbh_collect_messages(:Goal, -Errors) is det.
 %  Runs Goal once; Errors are the error and warning messages printed

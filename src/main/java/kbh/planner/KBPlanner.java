@@ -230,6 +230,13 @@ public final class KBPlanner {
             Term pi = t.arg(1).arg(2);
             String what = pi.isCompound() && pi.name().equals(":") ? Terms.text(pi.arg(1)) + ":" + indicator(pi.arg(2))
                     : indicator(pi);
+            List<String> callers = Terms.strings(new Query("kbh_loader:kbh_undefined_calls(?, Es)",
+                    new Term[] {new Atom(policyDir.toString())}).oneSolution().get("Es"));
+            if (!callers.isEmpty()) {
+                // A rule of the Policy-Base calls what no module defines: name that rule's file and line.
+                return new PolicyException("the Policy-Base in " + policyDir + " has an error: " + callers.get(0)
+                        + (callers.size() > 1 ? " (and " + (callers.size() - 1) + " more)" : ""));
+            }
             return new PolicyException("the Policy-Base in " + policyDir + " has no " + what
                     + ", which KBH needs for " + goal.replace("?", "_")
                     + " (is --kb the right folder for this scenario?)");

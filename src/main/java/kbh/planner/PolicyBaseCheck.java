@@ -27,7 +27,7 @@ public final class PolicyBaseCheck {
         }
         Path loader = KbhHome.get().resolve("src/main/prolog/kbh_loader.pl");
         String goal = "use_module('" + quote(loader.toString()) + "'), kbh_load_policy_dir('" + quote(abs.toString())
-                + "', E), exclude([M]>>(sub_string(M, _, _, _, \": warning: \"), \\+ sub_string(M, _, _, _, \": error: \")), E, Es),"
+                + "', E0), kbh_undefined_calls('" + quote(abs.toString()) + "', U), append(E0, U, E), exclude([M]>>(sub_string(M, _, _, _, \": warning: \"), \\+ sub_string(M, _, _, _, \": error: \")), E, Es),"
                 + " length(Es, N), format('~w~n', [N]), forall(member(X, Es), format('~w~n', [X])), halt";
         Process p = new ProcessBuilder("swipl", "-q", "-g", goal, "-t", "halt(1)").redirectErrorStream(true).start();
         String out = new String(p.getInputStream().readAllBytes(), StandardCharsets.UTF_8).strip();

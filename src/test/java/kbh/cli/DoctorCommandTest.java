@@ -35,6 +35,17 @@ class DoctorCommandTest {
     }
 
     @Test
+    void namesTheClauseThatCallsAnUndefinedPredicate(@org.junit.jupiter.api.io.TempDir java.nio.file.Path dir)
+            throws java.io.IOException {
+        java.nio.file.Path kb = kbh.testing.PolicyBaseCopy.of("office", dir);
+        MissingPredicateTest.breakRank(kb);
+        CliRunner r = CliRunner.run("doctor", "--kb", kb.toString());
+        assertEquals(3, r.code(), r.out());
+        assertTrue(r.out().contains("senior.P:" + MissingPredicateTest.rankLine(kb)
+                + ": error: rank/2 calls senior:not_in_any_module/1"), r.out());
+    }
+
+    @Test
     void namesAServiceTheTaskProcedureBaseCannotRun(@org.junit.jupiter.api.io.TempDir java.nio.file.Path dir)
             throws java.io.IOException {
         java.nio.file.Path kb = kbh.testing.PolicyBaseCopy.of("hospital", dir);
