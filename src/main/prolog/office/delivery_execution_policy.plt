@@ -131,6 +131,12 @@ test(refusal_order, Rs == [too_many_confidential([ali,kim]), unknown_receivers([
     objs([]),
     delivery_execution_policy:plan_refusal(R3),
     Rs = [R1, R2, R3].
+test(refusal_unlisted_room, [R == unlisted_rooms([8410-park, 8410-smith]), cleanup(fixture)]) :-
+    retract(room_facts:room(8410)),
+    objs([object(1,'Mail',ali,0,0), object(2,'CD',park,0,0), object(3,'CD',smith,0,1)]),
+    delivery_execution_policy:plan_refusal(R).
+test(refusal_text_unlisted_room, T == "The rooms of the delivery service (room/1) do not list 8410 (the room of park, smith); add the room to the rooms file or correct the person database.") :-
+    delivery_execution_policy:refusal_text(unlisted_rooms([8410-park, 8410-smith]), T).
 test(refusal_text_confidential, T == "Too many confidential receivers: [ali,kim]. Please select only one receiver for your request.") :-
     delivery_execution_policy:refusal_text(too_many_confidential([ali,kim]), T).
 test(refusal_text_unknown, [T == "Unknown receiver(s): bob (object 1). The person database knows: ali, kim", cleanup(fixture)]) :-

@@ -97,6 +97,15 @@ class PlanCommandTest {
     }
 
     @Test
+    void aRoomsFileThatOmitsAReceiversRoomIsRefusedNotSilentlyReordered(@TempDir Path dir) throws IOException {
+        Path rooms = dir.resolve("rooms.P");
+        Files.writeString(rooms, "room(8406).\nroom(8408).\n");
+        CliRunner r = CliRunner.run("plan", "office", "--case", "3", "--rooms", rooms.toString());
+        assertEquals(1, r.code(), r.out() + r.err());
+        assertTrue(r.out().contains("do not list 8410 (the room of park, smith)"), r.out());
+    }
+
+    @Test
     void factsFileErrorsNameTheLineAndCsvHeadersMayComeInAnyOrder(@TempDir Path dir) throws IOException {
         Path facts = dir.resolve("objects.P");
         Files.writeString(facts, "object(1,'Mail',kim,0,1).\n\nobject(2,'Mail',kim,0,2).\n");
