@@ -39,8 +39,8 @@ public final class TextFiles {
         if (e instanceof AccessDeniedException) {
             return "permission denied";
         }
-        if (e instanceof NoSuchFileException) {
-            return "no such file or folder";
+        if (e instanceof NoSuchFileException n) {
+            return n.getReason() != null ? n.getReason() : "no such file or folder";
         }
         if (e instanceof FileSystemException f && f.getReason() != null) {
             return f.getReason();

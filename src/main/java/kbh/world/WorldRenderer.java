@@ -104,8 +104,10 @@ public final class WorldRenderer {
 
     public void write(Path png) throws IOException {
         Path parent = png.toAbsolutePath().getParent();
-        if (parent != null) {
-            java.nio.file.Files.createDirectories(parent);
+        // A mistyped folder is an error, not a folder made somewhere (at the filesystem's root, say).
+        if (parent != null && !java.nio.file.Files.isDirectory(parent)) {
+            throw new java.nio.file.NoSuchFileException(png.toString(), null,
+                    "the folder " + parent + " does not exist; create it first");
         }
         // Open the file ourselves: ImageIO prints its own stack trace when it cannot, and we want one line.
         try (var out = java.nio.file.Files.newOutputStream(png)) {

@@ -38,6 +38,15 @@ class WorldCommandTest {
     }
 
     @Test
+    void aMissingOutputFolderIsAnErrorNotMade(@TempDir Path dir) {
+        Path png = dir.resolve("no-such-folder").resolve("hospital.png");
+        assertEquals(ExitCodes.BAD_INPUT, run("render", world("hospital.world"), "-o", png.toString()));
+        assertTrue(err.toString().contains("the folder " + png.getParent() + " does not exist; create it first"),
+                err.toString());
+        assertTrue(!java.nio.file.Files.exists(png.getParent()), "the folder was made");
+    }
+
+    @Test
     void listsPlacesWithIdsAndCoordinates() {
         assertEquals(ExitCodes.OK, run("places", world("office.world")), err.toString());
         String text = out.toString();
