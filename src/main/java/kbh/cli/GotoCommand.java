@@ -16,7 +16,7 @@ import kbh.world.Point2;
 import kbh.world.WorldModel;
 import kbh.world.WorldRenderer;
 import kbh.util.Angles;
-import kbh.util.Json;
+import kbh.util.JsonOutput;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
@@ -73,7 +73,7 @@ public final class GotoCommand implements Callable<Integer> {
         Controller controller = new Controller(new SimWorld(model));
         NavResult r = controller.goTo(goal.get().x(), goal.get().y(), goal.get().name());
         if (json) {
-            out.println(toJson(fromName, goal.get().name(), r, controller.sim()));
+            out.println(JsonOutput.line(GotoJson.of(fromName, goal.get().name(), r, controller.sim())));
         } else {
             print(out, fromName, goal.get().name(), r, controller.sim());
         }
@@ -114,20 +114,5 @@ public final class GotoCommand implements Callable<Integer> {
 
     private static String metres(double d) {
         return Double.isInfinite(d) ? "none seen" : String.format(Locale.ROOT, "%.2f m", d);
-    }
-
-    private static String toJson(String from, String to, NavResult r, SimWorld sim) {
-        RobotState f = r.finalPose();
-        return String.format(Locale.ROOT, "{\"outcome\":\"%s\",\"from\":%s,\"to\":%s,\"startTime\":%.2f,\"endTime\":%.2f,"
-                        + "\"duration\":%.2f,\"clock\":\"%s\",\"pathLength\":%.3f,\"closestApproach\":%s,\"closestWall\":%s,"
-                        + "\"closestPerson\":%s,\"finalPose\":{\"x\":%.4f,\"y\":%.4f,\"yaw_deg\":%.1f},"
-                        + "\"localizationError\":%.4f,\"reason\":%s}",
-                r.outcome(), Json.string(from), Json.string(to), r.startTime(), r.endTime(), r.duration(), clock(r.duration()),
-                r.pathLength(), num(r.closestApproach()), num(sim.closestWall()), num(sim.closestPerson()),
-                f.x(), f.y(), Angles.degrees(f.yaw()), r.localizationError(), Json.string(r.reason()));
-    }
-
-    private static String num(double d) {
-        return Double.isFinite(d) ? String.format(Locale.ROOT, "%.3f", d) : "null";
     }
 }

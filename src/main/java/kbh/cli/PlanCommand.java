@@ -15,6 +15,7 @@ import kbh.planner.office.DeliveryObject;
 import kbh.planner.office.DeliveryPlan;
 import kbh.planner.office.OfficePlanner;
 import kbh.planner.office.Person;
+import kbh.util.JsonOutput;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
@@ -77,7 +78,7 @@ public final class PlanCommand {
                 planner.adoptBundledObjects();
             }
             DeliveryPlan plan = planner.plan();
-            out.println(json ? plan.toJson() : plan.thesisText());
+            out.println(json ? JsonOutput.line(plan) : plan.thesisText());
             out.flush();
             return plan.valid() ? ExitCodes.OK : ExitCodes.REJECTED;
         }
@@ -116,7 +117,7 @@ public final class PlanCommand {
             }
             ServicePlan plan = planner.plan();
             if (json) {
-                out.println(plan.toJson());
+                out.println(JsonOutput.line(plan));
             } else {
                 out.print(HospitalPlanText.of(planner, plan));
             }

@@ -2,9 +2,12 @@ package kbh.scenario;
 
 import java.io.IOException;
 import java.nio.file.Path;
+import com.fasterxml.jackson.annotation.JsonProperty;
+import java.util.List;
 import java.util.Set;
+import kbh.util.JsonOutput;
+import kbh.util.JsonPose;
 import kbh.util.Timeline;
-import kbh.util.Json;
 import kbh.world.Point2;
 import kbh.world.WorldRenderer;
 
@@ -13,6 +16,10 @@ public final class ScenarioText {
     /** Events marked on the map: where services start and end. */
     private static final Set<String> MARKED = Set.of("service_started", "service_completed", "service_failed",
             "back_at_start", "braked", "delivered", "not_delivered");
+
+    /** The last JSON line of a run: the final report, whether the run finished, where the robot stands. */
+    private record Outcome(List<String> report, boolean completed, @JsonProperty("final_pose") JsonPose finalPose) {
+    }
 
     private ScenarioText() {
     }
@@ -41,11 +48,10 @@ public final class ScenarioText {
     public static String jsonLines(ScenarioResult r) {
         StringBuilder b = new StringBuilder();
         for (Timeline.Event e : r.events()) {
-            b.append(e.toJson()).append('\n');
+            b.append(JsonOutput.line(e)).append('\n');
         }
-        b.append("{\"report\":").append(Json.strings(r.report())).append(",\"completed\":").append(r.completed())
-                .append(String.format(java.util.Locale.ROOT, ",\"final_pose\":{\"x\":%.4f,\"y\":%.4f,\"yaw_deg\":%.1f}}%n",
-                        r.finalPose().x(), r.finalPose().y(), kbh.util.Angles.degrees(r.finalPose().yaw())));
+        JsonPose pose = JsonPose.of(r.finalPose().x(), r.finalPose().y(), r.finalPose().yaw());
+        b.append(JsonOutput.line(new Outcome(r.report(), r.completed(), pose))).append(System.lineSeparator());
         return b.toString();
     }
 

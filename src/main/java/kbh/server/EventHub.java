@@ -2,7 +2,6 @@ package kbh.server;
 
 import com.fasterxml.jackson.core.JsonProcessingException;
 import io.javalin.http.sse.SseClient;
-import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.concurrent.BlockingQueue;
@@ -145,7 +144,7 @@ public final class EventHub implements AutoCloseable {
         }
         try {
             if (mayShow.test(c.session(), n.event())) {
-                c.sse().sendEvent("event", ApiJson.MAPPER.writeValueAsString(json(n.event())), String.valueOf(n.seq()));
+                c.sse().sendEvent("event", ApiJson.MAPPER.writeValueAsString(n.event()), String.valueOf(n.seq()));
             }
         } catch (JsonProcessingException | RuntimeException e) {
             // A client gone away, or a decision that failed: that client loses this event, the others do not.
@@ -153,19 +152,6 @@ public final class EventHub implements AutoCloseable {
                 clients.remove(c);
             }
         }
-    }
-
-    /** @return the event as the stream and the journal send it */
-    static Map<String, Object> json(Timeline.Event e) {
-        Map<String, Object> m = new LinkedHashMap<>(); // the timeline's own field order, every time
-        m.put("t", e.simMillis() / 1000.0);
-        m.put("clock", e.clock());
-        m.put("kind", e.kind());
-        if (e.requestId() != 0) {
-            m.put("request", e.requestId());
-        }
-        m.put("text", e.text());
-        return m;
     }
 
     @Override

@@ -1,5 +1,9 @@
 package kbh.util;
 
+import com.fasterxml.jackson.annotation.JsonIgnore;
+import com.fasterxml.jackson.annotation.JsonInclude;
+import com.fasterxml.jackson.annotation.JsonProperty;
+import com.fasterxml.jackson.annotation.JsonPropertyOrder;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.function.Consumer;
@@ -11,24 +15,28 @@ import java.util.function.Consumer;
  */
 public final class Timeline {
     /**
-     * One event.
+     * One event; as JSON (a {@code --json} line, the server's event stream)
+     * {@code {"t":35.0,"clock":"00:00:35","kind":"request","request":1,"text":"..."}}, with no
+     * {@code request} when it is about none.
      *
      * @param simMillis simulated time in milliseconds
      * @param kind a short machine-readable kind, e.g. "plan", "service_started"
      * @param text the sentence shown to people
      * @param requestId the request the event is about, or 0 when it is about none
      */
-    public record Event(long simMillis, String kind, String text, long requestId) {
-        /** @return the simulated clock as hh:mm:ss */
-        public String clock() {
-            return Timeline.clock(simMillis);
+    @JsonPropertyOrder({"t", "clock", "kind", "request", "text"})
+    public record Event(@JsonIgnore long simMillis, String kind, String text,
+            @JsonProperty("request") @JsonInclude(JsonInclude.Include.NON_DEFAULT) long requestId) {
+        /** @return the simulated time in seconds */
+        @JsonProperty("t")
+        public double seconds() {
+            return simMillis / 1000.0;
         }
 
-        /** @return the event as one JSON line */
-        public String toJson() {
-            return "{\"t\":" + (simMillis / 1000.0) + ",\"clock\":" + Json.string(clock()) + ",\"kind\":"
-                    + Json.string(kind) + (requestId == 0 ? "" : ",\"request\":" + requestId) + ",\"text\":"
-                    + Json.string(text) + "}";
+        /** @return the simulated clock as hh:mm:ss */
+        @JsonProperty("clock")
+        public String clock() {
+            return Timeline.clock(simMillis);
         }
     }
 

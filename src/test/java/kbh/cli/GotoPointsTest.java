@@ -32,6 +32,15 @@ class GotoPointsTest {
     }
 
     @Test
+    void aStartPointThatIsNotANumberIsRefusedWithOneLine() {
+        CliRunner r = CliRunner.run("goto", "--from=NaN,NaN", "--to", "vipCabin", "--json");
+        assertEquals(2, r.code(), r.out() + r.err());
+        assertEquals("", r.out());
+        assertEquals(1, r.err().lines().count(), r.err());
+        assertTrue(r.err().contains("the point 'NaN,NaN' is not inside the world"), r.err());
+    }
+
+    @Test
     void aWorldWithoutWallsIsOpenSpace(@TempDir Path dir) throws Exception {
         Path world = dir.resolve("open.world");
         Files.writeString(world, "position ( name \"r0\" pose [ 0 0 0 0 ] )\nplace ( name \"a\" pose [ 5 3 0 0 ] )\n");

@@ -82,7 +82,7 @@ class OfficePlannerTest {
         DeliveryPlan p = planner.plan();
         assertFalse(p.valid());
         assertEquals(List.of("kim", "smith"), p.confidentialReceivers());
-        assertTrue(p.toJson().startsWith("{\"valid\":false"), p.toJson());
+        assertTrue(kbh.util.JsonOutput.line(p).startsWith("{\"valid\":false"), kbh.util.JsonOutput.line(p));
     }
 
     @Test

@@ -1,11 +1,17 @@
 package kbh.planner.office;
 
+import com.fasterxml.jackson.annotation.JsonInclude;
+import com.fasterxml.jackson.annotation.JsonProperty;
+import com.fasterxml.jackson.annotation.JsonPropertyOrder;
+import com.fasterxml.jackson.annotation.JsonValue;
 import java.util.List;
-import kbh.util.Json;
 
 /**
  * The KB Planner's answer to a delivery request: the Strategic Planner's
- * order of persons and the Executive Planner's rooms, or why it was refused.
+ * order of persons and the Executive Planner's rooms, or why it was refused. As JSON
+ * ({@code plan office --json}) a plan and a refusal are two shapes: {@code {"valid":true,"persons":[...],
+ * "locations":[...],"visits":[{"room":8406,"persons":["ali"],"objects":[2]}],"notes":[...]}} (no
+ * {@code notes} when there are none) and {@code {"valid":false,"reason":"...","confidential_receivers":[...]}}.
  *
  * @param valid true when the request may be processed
  * @param persons receivers in delivery order (empty when refused)
@@ -47,20 +53,27 @@ public record DeliveryPlan(boolean valid, List<String> persons, List<Long> locat
                 + notes.stream().map(n -> "\nWhy: " + n).collect(java.util.stream.Collectors.joining());
     }
 
-    /** @return the plan as one JSON object */
-    public String toJson() {
-        if (!valid) {
-            return "{\"valid\":false,\"reason\":" + Json.string(reason) + ",\"confidential_receivers\":"
-                    + Json.strings(confidentialReceivers) + "}";
+    /** @return what Jackson writes for this plan: the plan's shape or the refusal's */
+    @JsonValue
+    Object json() {
+        return valid ? new Planned(persons, locations, visits, notes) : new Refused(reason, confidentialReceivers);
+    }
+
+    @JsonPropertyOrder({"valid", "persons", "locations", "visits", "notes"})
+    private record Planned(List<String> persons, List<Long> locations, List<Visit> visits,
+            @JsonInclude(JsonInclude.Include.NON_EMPTY) List<String> notes) {
+        @JsonProperty("valid")
+        boolean valid() {
+            return true;
         }
-        List<String> vs = new java.util.ArrayList<>();
-        for (Visit v : visits) {
-            vs.add("{\"room\":" + v.room() + ",\"persons\":" + Json.strings(v.persons()) + ",\"objects\":"
-                    + Json.numbers(v.objectIds()) + "}");
+    }
+
+    @JsonPropertyOrder({"valid", "reason", "confidential_receivers"})
+    private record Refused(String reason, @JsonProperty("confidential_receivers") List<String> confidentialReceivers) {
+        @JsonProperty("valid")
+        boolean valid() {
+            return false;
         }
-        return "{\"valid\":true,\"persons\":" + Json.strings(persons) + ",\"locations\":" + Json.numbers(locations)
-                + ",\"visits\":[" + String.join(",", vs) + "]" + (notes.isEmpty() ? "" : ",\"notes\":"
-                + Json.strings(notes)) + "}";
     }
 
     private static String prologList(List<?> items) {
