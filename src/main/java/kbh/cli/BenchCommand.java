@@ -159,7 +159,7 @@ public final class BenchCommand {
             } catch (ApiBenchmark.Failure e) {
                 stderr.println("kbh: bench api: " + e.getMessage());
                 stderr.flush();
-                return e.environment() ? ExitCodes.ENVIRONMENT : ExitCodes.REJECTED;
+                return ExceptionExitCodes.INSTANCE.getExitCode(e);
             }
             stdout.print(ApiReport.table(settings, r));
             Path csv = ApiReport.writeCsv(out, settings, r);

@@ -61,7 +61,7 @@ public final class ConsoleCommand implements Callable<Integer> {
             robot = robotOptions.build();
         } catch (RobotSetup.BadOption e) {
             out.println("kbh: " + kbh.util.Printable.of(e.getMessage()));
-            return ExitCodes.BAD_INPUT;
+            return ExceptionExitCodes.INSTANCE.getExitCode(e);
         }
         try (ConsoleIo io = openIo()) {
             Console console = robot.setting() instanceof OfficeSetting office
@@ -89,7 +89,7 @@ public final class ConsoleCommand implements Callable<Integer> {
             client.get("/api/health");
         } catch (RemoteException e) {
             out.println("kbh: " + kbh.util.Printable.of(e.getMessage()));
-            return ExitCodes.ENVIRONMENT;
+            return ExceptionExitCodes.INSTANCE.getExitCode(e);
         }
         try (ConsoleIo io = openIo()) {
             new RemoteConsole(io, client).run();

@@ -1,11 +1,7 @@
 package kbh.cli;
 
 import java.io.PrintWriter;
-import kbh.planner.FactsFileException;
-import kbh.planner.PlannerTimeoutException;
-import kbh.planner.PolicyException;
 import kbh.planner.PolicyLoadException;
-import kbh.planner.PrologUnavailableException;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -31,7 +27,7 @@ public final class Kbh {
             // picocli passes Errors through; a missing jpl.jar shows up here as NoClassDefFoundError.
             System.err.println("kbh: SWI-Prolog's Java interface (JPL) is missing (" + e.getMessage()
                     + "). Install it: apt-get install swi-prolog-nox swi-prolog-java (or run ./kbh, which does)");
-            code = ExitCodes.ENVIRONMENT;
+            code = ExceptionExitCodes.INSTANCE.getExitCode(e);
         }
         System.exit(code);
     }
@@ -40,28 +36,15 @@ public final class Kbh {
     public static CommandLine commandLine() {
         CommandLine cl = new CommandLine(new Kbh());
         cl.setExecutionExceptionHandler(Kbh::handle);
+        cl.setExitCodeExceptionMapper(ExceptionExitCodes.INSTANCE);
         return cl;
     }
 
-    /** Turns an exception into one line naming the problem and an exit code (README, "Exit codes"). */
+    /** Turns an exception into one line naming the problem; the exit code is the mapper's (README, "Exit codes"). */
     private static int handle(Exception e, CommandLine cl, CommandLine.ParseResult parsed) {
         PrintWriter err = cl.getErr();
         Kbh root = cl.getCommandSpec().root().userObject() instanceof Kbh k ? k : null;
-        Throwable cause = e;
-        int code;
-        if (e instanceof PrologUnavailableException) {
-            code = ExitCodes.ENVIRONMENT;
-        } else if (e instanceof PolicyLoadException || e instanceof FactsFileException
-                || e.getClass().getSimpleName().equals("WorldFileException")
-                || e.getClass().getSimpleName().equals("ScenarioFileException")) {
-            code = ExitCodes.BAD_INPUT;
-        } else if (e instanceof PlannerTimeoutException || e instanceof PolicyException) {
-            code = ExitCodes.REJECTED;
-        } else {
-            code = ExitCodes.BAD_INPUT;
-            cause = e;
-        }
-        err.println("kbh: " + kbh.util.Printable.of(cause.getMessage())); // file text may carry terminal escapes
+        err.println("kbh: " + kbh.util.Printable.of(e.getMessage())); // file text may carry terminal escapes
         if (e instanceof PolicyLoadException ple && ple.errors().size() > 1) {
             ple.errors().stream().limit(10).forEach(line -> err.println("  " + kbh.util.Printable.of(line)));
         }
@@ -73,7 +56,7 @@ public final class Kbh {
             err.println("kbh: run with --debug for the stack trace");
         }
         err.flush();
-        return code;
+        return cl.getExitCodeExceptionMapper().getExitCode(e);
     }
 
     /** Reports the version from the jar's manifest. */

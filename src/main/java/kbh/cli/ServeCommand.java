@@ -119,7 +119,8 @@ public final class ServeCommand implements Callable<Integer> {
                 }
             }
         } catch (RobotSetup.BadOption | StoreException e) {
-            return bad(kbh.util.Printable.of(e.getMessage()));
+            out.println("kbh: " + kbh.util.Printable.of(e.getMessage()));
+            return ExceptionExitCodes.INSTANCE.getExitCode(e);
         } finally {
             closed.countDown();
         }

@@ -53,7 +53,7 @@ public final class UsersCommand implements Callable<Integer> {
                 return run(store);
             } catch (StoreException e) {
                 out.println("kbh: " + kbh.util.Printable.of(e.getMessage()));
-                return ExitCodes.BAD_INPUT;
+                return ExceptionExitCodes.INSTANCE.getExitCode(e);
             }
         }
 
