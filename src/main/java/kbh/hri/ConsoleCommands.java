@@ -1,10 +1,11 @@
 package kbh.hri;
 
-import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
+import java.util.Optional;
+import kbh.util.LineWords;
 
 /**
  * The HRI Panel's command language: splits a typed line into a command and its
@@ -72,11 +73,11 @@ public final class ConsoleCommands {
 
     /** @return the parsed line; a blank line parses to null line and null error */
     public static Parsed parse(String text) {
-        List<String> words = new ArrayList<>();
-        String error = split(text, words);
-        if (error != null) {
-            return Parsed.bad(error);
+        Optional<List<String>> split = LineWords.TYPED.split(text);
+        if (split.isEmpty()) {
+            return Parsed.bad("a quote is not closed: write a name with spaces as \"Female Ward\"");
         }
+        List<String> words = split.get();
         if (words.isEmpty()) {
             return new Parsed(null, null);
         }
@@ -88,41 +89,6 @@ public final class ConsoleCommands {
                     + " Commands: " + String.join(", ", NAMES) + " (help explains them)");
         }
         return Parsed.ok(new Line(name, List.copyOf(words.subList(1, words.size()))));
-    }
-
-    /** Splits on blanks; "..." or '...' keep a phrase in one word. @return an error, or null */
-    private static String split(String text, List<String> out) {
-        StringBuilder cur = new StringBuilder();
-        char quote = 0;
-        boolean inWord = false;
-        for (char ch : text.toCharArray()) {
-            if (quote != 0) {
-                if (ch == quote) {
-                    quote = 0;
-                } else {
-                    cur.append(ch);
-                }
-            } else if (ch == '"' || ch == '\'') {
-                quote = ch;
-                inWord = true;
-            } else if (Character.isWhitespace(ch)) {
-                if (inWord) {
-                    out.add(cur.toString());
-                    cur.setLength(0);
-                    inWord = false;
-                }
-            } else {
-                cur.append(ch);
-                inWord = true;
-            }
-        }
-        if (quote != 0) {
-            return "a quote is not closed: write a name with spaces as \"Female Ward\"";
-        }
-        if (inWord) {
-            out.add(cur.toString());
-        }
-        return null;
     }
 
     /** @return the command name nearest to a mistyped word (edit distance 2 or less), or null */

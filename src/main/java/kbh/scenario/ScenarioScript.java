@@ -7,6 +7,7 @@ import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.List;
 import java.util.Map;
+import kbh.util.LineWords;
 import kbh.util.Timeline;
 import kbh.world.PersonSpec;
 
@@ -46,17 +47,12 @@ public final class ScenarioScript {
         }
         ScenarioScript s = new ScenarioScript(file);
         for (int i = 0; i < lines.size(); i++) {
-            String line = lines.get(i);
-            int hash = commentStart(line);
-            if (hash >= 0) {
-                line = line.substring(0, hash);
-            }
-            if (line.chars().filter(c -> c == '"').count() % 2 != 0) {
-                throw new ScenarioFileException(file + ":" + (i + 1) + ": a quote is not closed");
-            }
-            List<String> words = Words.split(line);
+            String where = file + ":" + (i + 1);
+            // "Room #3" is a name: a # starts a comment only outside quotes.
+            List<String> words = LineWords.SCRIPT.split(lines.get(i)).orElseThrow(
+                    () -> new ScenarioFileException(where + ": a quote is not closed"));
             if (!words.isEmpty()) {
-                s.parse(words, file + ":" + (i + 1));
+                s.parse(words, where);
             }
         }
         if (s.kind == null) {
@@ -75,20 +71,6 @@ public final class ScenarioScript {
         s.checkStarts();
         s.checkKindAndTimes();
         return s;
-    }
-
-    /** @return where a # comment starts, outside double quotes ("Room #3" is a name), or -1 */
-    static int commentStart(String line) {
-        boolean quoted = false;
-        for (int i = 0; i < line.length(); i++) {
-            char c = line.charAt(i);
-            if (c == '"') {
-                quoted = !quoted;
-            } else if (c == '#' && !quoted) {
-                return i;
-            }
-        }
-        return -1;
     }
 
     private final java.util.Map<String, String> settingWhere = new java.util.HashMap<>();

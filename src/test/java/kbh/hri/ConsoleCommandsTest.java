@@ -26,5 +26,7 @@ class ConsoleCommandsTest {
         assertTrue(ConsoleCommands.parse("reschedul").error().contains("did you mean reschedule?"));
         assertTrue(ConsoleCommands.parse("xyzzy").error().startsWith("unknown command 'xyzzy'"));
         assertTrue(ConsoleCommands.parse("request guide \"Female").error().contains("quote is not closed"));
+        assertEquals("a quote is not closed: write a name with spaces as \"Female Ward\"",
+                ConsoleCommands.parse("login 'n01").error());
     }
 }
