@@ -76,6 +76,18 @@
       <version>13.13.0</version>
     </dependency>
     <dependency>
+      <!-- CSV facts files (kbh plan with a .csv file) and the CSV files the benchmarks write. -->
+      <groupId>org.apache.commons</groupId>
+      <artifactId>commons-csv</artifactId>
+      <version>1.14.1</version>
+    </dependency>
+    <dependency>
+      <!-- The benchmark charts (kbh bench planner: fig-5.4-1.png, fig-5.4-2.png, growth.png). -->
+      <groupId>org.jfree</groupId>
+      <artifactId>jfreechart</artifactId>
+      <version>1.5.6</version>
+    </dependency>
+    <dependency>
       <!-- Secrets are stored only as bcrypt hashes. -->
       <groupId>at.favre.lib</groupId>
       <artifactId>bcrypt</artifactId>

@@ -1,7 +1,5 @@
 package kbh.planner;
 
-import java.io.IOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -46,7 +44,7 @@ public final class FactsTable {
      */
     public static List<Row> read(Path file, String functor, List<Column> columns) {
         String name = file.getFileName().toString().toLowerCase(Locale.ROOT);
-        return name.endsWith(".csv") ? readCsv(file, columns) : readFacts(file, functor, columns);
+        return name.endsWith(".csv") ? CsvFacts.read(file, columns) : readFacts(file, functor, columns);
     }
 
     /**
@@ -90,41 +88,8 @@ public final class FactsTable {
         return rows;
     }
 
-    private static List<Row> readCsv(Path file, List<Column> columns) {
-        List<String> lines;
-        try {
-            lines = kbh.util.TextFiles.lines(file);
-        } catch (IOException e) {
-            throw new FactsFileException(file + ": cannot read (" + kbh.util.TextFiles.why(e) + ")");
-        }
-        List<Row> rows = new ArrayList<>();
-        int[] order = null; // column i of the file holds predicate argument order[i]
-        for (int n = 0; n < lines.size(); n++) {
-            String line = lines.get(n).replace("\uFEFF", "").strip(); // spreadsheets start files with a BOM
-            if (line.isEmpty() || line.startsWith("#") || line.startsWith("%")) {
-                continue;
-            }
-            List<String> cells = splitCsv(line);
-            String where = file + ":" + (n + 1);
-            if (rows.isEmpty() && order == null && headerOrder(cells, columns) != null) {
-                order = headerOrder(cells, columns);
-                continue;
-            }
-            if (cells.size() != columns.size()) {
-                throw new FactsFileException(where + ": expected " + columns.size() + " columns ("
-                        + header(columns) + "), found " + cells.size());
-            }
-            Object[] values = new Object[columns.size()];
-            for (int i = 0; i < columns.size(); i++) {
-                int arg = order == null ? i : order[i];
-                values[arg] = convert(cells.get(i), false, columns.get(arg), where);
-            }
-            rows.add(new Row(java.util.Arrays.asList(values), where));
-        }
-        return rows;
-    }
-
-    private static Object convert(String raw, boolean isInteger, Column c, String where) {
+    /** @return the cell as the column's type: a Long for numbers and flags, the stripped text for atoms */
+    static Object convert(String raw, boolean isInteger, Column c, String where) {
         String v = raw.strip();
         switch (c.type()) {
             case INT:
@@ -155,59 +120,12 @@ public final class FactsTable {
         }
     }
 
-    /** @return where each header cell's column goes, when the cells are the column names in any order; else null */
-    private static int[] headerOrder(List<String> cells, List<Column> columns) {
-        if (cells.size() != columns.size()) {
-            return null;
-        }
-        int[] order = new int[cells.size()];
-        boolean[] used = new boolean[columns.size()];
-        for (int i = 0; i < cells.size(); i++) {
-            order[i] = -1;
-            for (int j = 0; j < columns.size(); j++) {
-                if (!used[j] && cells.get(i).strip().equalsIgnoreCase(columns.get(j).name())) {
-                    order[i] = j;
-                    used[j] = true;
-                    break;
-                }
-            }
-            if (order[i] < 0) {
-                return null;
-            }
-        }
-        return order;
-    }
-
-    private static String header(List<Column> columns) {
+    /** @return the column names, comma-separated */
+    static String header(List<Column> columns) {
         StringBuilder b = new StringBuilder();
         for (Column c : columns) {
             b.append(b.length() == 0 ? "" : ",").append(c.name());
         }
         return b.toString();
-    }
-
-    /** Splits one CSV line; double quotes may enclose a cell holding commas. */
-    static List<String> splitCsv(String line) {
-        List<String> cells = new ArrayList<>();
-        StringBuilder cur = new StringBuilder();
-        boolean quoted = false;
-        for (int i = 0; i < line.length(); i++) {
-            char ch = line.charAt(i);
-            if (ch == '"') {
-                if (quoted && i + 1 < line.length() && line.charAt(i + 1) == '"') {
-                    cur.append('"');
-                    i++;
-                } else {
-                    quoted = !quoted;
-                }
-            } else if (ch == ',' && !quoted) {
-                cells.add(cur.toString());
-                cur.setLength(0);
-            } else {
-                cur.append(ch);
-            }
-        }
-        cells.add(cur.toString());
-        return cells;
     }
 }

@@ -72,6 +72,15 @@ class PlanCommandTest {
     }
 
     @Test
+    void aBinaryCsvIsOneLineNamingFileAndLine(@TempDir Path dir) throws IOException {
+        Path csv = dir.resolve("objects.csv");
+        Files.write(csv, new byte[] {(byte) 0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0});
+        CliRunner r = CliRunner.run("plan", "office", "--objects", csv.toString());
+        assertEquals(2, r.code());
+        assertEquals("kbh: " + csv + ":1: not UTF-8 text (a binary file, or another encoding?)", r.err().strip());
+    }
+
+    @Test
     void unknownCaseIsBadUsage() {
         CliRunner r = CliRunner.run("plan", "office", "--case", "9");
         assertEquals(2, r.code());
