@@ -1,7 +1,6 @@
 package kbh.bench;
 
 import java.io.IOException;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -75,8 +74,7 @@ public final class ApiReport {
     public static Path writeCsv(Path out, Settings s, Result r) throws IOException {
         Throughput t = r.throughput();
         Latency l = r.latency();
-        List<String> lines = new ArrayList<>();
-        lines.add("metric,value,unit");
+        List<List<String>> lines = new ArrayList<>();
         csv(lines, "clients", t.clients(), "count");
         csv(lines, "requests_per_client", s.requestsPerClient(), "count");
         csv(lines, "warmup_requests", t.warmupPosted(), "count");
@@ -109,13 +107,13 @@ public final class ApiReport {
         csv(lines, "total_wall", r.wallSeconds(), "s");
         Files.createDirectories(out);
         Path f = out.resolve("api.csv");
-        Files.write(f, lines, StandardCharsets.UTF_8);
+        CsvFile.write(f, List.of("metric", "value", "unit"), lines);
         return f;
     }
 
     /** Whole numbers as integers, others with three decimals. */
-    private static void csv(List<String> lines, String metric, double v, String unit) {
-        lines.add(metric + "," + (v == Math.rint(v) && Math.abs(v) < 1e15 ? String.valueOf((long) v)
-                : String.format(Locale.ROOT, "%.3f", v)) + "," + unit);
+    private static void csv(List<List<String>> lines, String metric, double v, String unit) {
+        lines.add(List.of(metric, v == Math.rint(v) && Math.abs(v) < 1e15 ? String.valueOf((long) v)
+                : String.format(Locale.ROOT, "%.3f", v), unit));
     }
 }

@@ -1,5 +1,6 @@
 package kbh.bench;
 
+import java.util.List;
 import java.util.Locale;
 
 /**
@@ -17,11 +18,13 @@ import java.util.Locale;
 public record BenchResult(String set, int persons, int objects, int rules, String backend, int reps,
         double medianMs, double p95Ms) {
     /** The CSV header. */
-    public static final String HEADER = "set,persons,objects,rules,backend,reps,median_ms,p95_ms";
+    public static final List<String> HEADER = List.of("set", "persons", "objects", "rules", "backend", "reps",
+            "median_ms", "p95_ms");
 
-    /** @return the CSV line */
-    public String csv() {
-        return String.format(Locale.ROOT, "%s,%d,%d,%d,%s,%d,%.6f,%.6f", set, persons, objects, rules, backend, reps,
-                medianMs, p95Ms);
+    /** @return the CSV cells, the times in ms with six decimals */
+    public List<String> cells() {
+        return List.of(set, String.valueOf(persons), String.valueOf(objects), String.valueOf(rules), backend,
+                String.valueOf(reps), String.format(Locale.ROOT, "%.6f", medianMs),
+                String.format(Locale.ROOT, "%.6f", p95Ms));
     }
 }

@@ -296,11 +296,8 @@ public final class PlannerBenchmark {
 
     /** Writes planner.csv. */
     public static void writeCsv(Path file, List<BenchResult> results) {
-        List<String> lines = new ArrayList<>();
-        lines.add(BenchResult.HEADER);
-        results.forEach(r -> lines.add(r.csv()));
         try {
-            Files.write(file, lines, StandardCharsets.UTF_8);
+            CsvFile.write(file, BenchResult.HEADER, results.stream().map(BenchResult::cells).toList());
         } catch (IOException e) {
             throw new UncheckedIOException("cannot write " + file, e);
         }

@@ -14,6 +14,7 @@ import kbh.planner.KBPlanner;
 import kbh.scenario.ScenarioRunner;
 import kbh.scenario.ScenarioResult;
 import kbh.scenario.ScenarioScript;
+import kbh.bench.CsvFile;
 import kbh.bench.SimBenchmark;
 import kbh.world.WorldModel;
 import picocli.CommandLine.Command;
@@ -27,6 +28,9 @@ import picocli.CommandLine.Model.CommandSpec;
                 + "while the Controller drives a tour of every place; and the wall time of a whole hospital scenario.",
             "Writes sim.csv into --out."})
 public final class SimBenchCommand implements Callable<Integer> {
+    private static final List<String> HEADER = List.of("what", "laser", "sim_seconds", "runs", "median_wall_seconds",
+            "median_real_time_factor");
+
     @Spec
     CommandSpec spec;
 
@@ -42,7 +46,7 @@ public final class SimBenchCommand implements Callable<Integer> {
     @Override
     public Integer call() throws IOException, InterruptedException {
         PrintWriter pw = spec.commandLine().getOut();
-        List<String> csv = new ArrayList<>(List.of("what,laser,sim_seconds,runs,median_wall_seconds,median_real_time_factor"));
+        List<List<String>> csv = new ArrayList<>();
         pw.printf("%-32s %-6s %12s %12s %14s%n", "world / run", "laser", "simulated s", "median wall s", "x real time");
         for (String name : List.of("hospital.world", "office.world")) {
             WorldModel world = WorldModel.load(KbhHome.worlds().resolve(name));
@@ -58,7 +62,7 @@ public final class SimBenchCommand implements Callable<Integer> {
                 double med = median(wall);
                 pw.printf(Locale.ROOT, "%-32s %-6s %12.0f %12.3f %14.0f%n", name + " tour", laser ? "on" : "off", sim,
                         med, sim / med);
-                csv.add(String.format(Locale.ROOT, "%s tour,%s,%.0f,%d,%.4f,%.1f", name, laser, sim, runs, med, sim / med));
+                csv.add(row(name + " tour", laser, sim, med));
             }
         }
         KBPlanner kb = new KBPlanner(KbhHome.policyBase("hospital"), KBPlanner.DEFAULT_TIME_LIMIT);
@@ -76,12 +80,18 @@ public final class SimBenchCommand implements Callable<Integer> {
         double med = median(wall);
         pw.printf(Locale.ROOT, "%-32s %-6s %12.0f %12.3f %14.0f%n", "hospital scenario (whole run)", "on", sim, med,
                 sim / med);
-        csv.add(String.format(Locale.ROOT, "hospital scenario,true,%.0f,%d,%.4f,%.1f", sim, runs, med, sim / med));
+        csv.add(row("hospital scenario", true, sim, med));
         Files.createDirectories(out);
-        Files.write(out.resolve("sim.csv"), csv);
+        CsvFile.write(out.resolve("sim.csv"), HEADER, csv);
         pw.println("wrote " + out.resolve("sim.csv"));
         pw.flush();
         return ExitCodes.OK;
+    }
+
+    /** @return a row of sim.csv: seconds without decimals, the wall time with four, the factor with one */
+    private List<String> row(String what, boolean laser, double sim, double medianWall) {
+        return List.of(what, String.valueOf(laser), String.format(Locale.ROOT, "%.0f", sim), String.valueOf(runs),
+                String.format(Locale.ROOT, "%.4f", medianWall), String.format(Locale.ROOT, "%.1f", sim / medianWall));
     }
 
     private static double median(double[] xs) {

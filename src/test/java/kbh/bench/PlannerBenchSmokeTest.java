@@ -39,7 +39,7 @@ class PlannerBenchSmokeTest {
         assertEquals(ExitCodes.OK, code, se.toString());
 
         List<String> lines = Files.readAllLines(out.resolve("planner.csv"));
-        assertEquals(BenchResult.HEADER, lines.get(0));
+        assertEquals("set,persons,objects,rules,backend,reps,median_ms,p95_ms", lines.get(0));
         // 2 x 2 grid points with all policies, plus confid and confid_urgent at the two EDBs: 8 points x 3 backends
         assertEquals(1 + 8 * 3, lines.size(), String.join("\n", lines));
         Set<String> keys = lines.stream().skip(1).map(l -> {

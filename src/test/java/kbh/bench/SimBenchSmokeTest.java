@@ -25,6 +25,8 @@ class SimBenchSmokeTest {
         assertEquals(0, code, out.toString());
         List<String> rows = Files.readAllLines(dir.resolve("sim.csv"));
         assertEquals(6, rows.size(), String.join("\n", rows));
+        assertEquals("what,laser,sim_seconds,runs,median_wall_seconds,median_real_time_factor", rows.get(0));
+        assertTrue(rows.get(1).matches("hospital\\.world tour,true,5,1,\\d+\\.\\d{4},\\d+\\.\\d"), rows.get(1));
         assertTrue(rows.get(5).startsWith("hospital scenario,true,"), rows.get(5));
     }
 }
