@@ -3,30 +3,45 @@ package kbh.bench;
 import java.awt.BasicStroke;
 import java.awt.Color;
 import java.awt.Font;
-import java.awt.FontMetrics;
 import java.awt.Graphics2D;
-import java.awt.RenderingHints;
 import java.awt.Stroke;
-import java.awt.geom.AffineTransform;
-import java.awt.geom.Path2D;
+import java.awt.geom.Ellipse2D;
+import java.awt.geom.Line2D;
+import java.awt.geom.Rectangle2D;
 import java.awt.image.BufferedImage;
 import java.io.IOException;
+import java.io.OutputStream;
 import java.io.UncheckedIOException;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.Locale;
-import javax.imageio.ImageIO;
+import org.jfree.chart.ChartUtils;
+import org.jfree.chart.JFreeChart;
+import org.jfree.chart.annotations.XYTitleAnnotation;
+import org.jfree.chart.block.BlockBorder;
+import org.jfree.chart.block.ColumnArrangement;
+import org.jfree.chart.title.LegendTitle;
+import org.jfree.chart.title.TextTitle;
+import org.jfree.chart.plot.XYPlot;
+import org.jfree.chart.renderer.xy.XYLineAndShapeRenderer;
+import org.jfree.chart.ui.RectangleAnchor;
+import org.jfree.chart.ui.RectangleInsets;
+import org.jfree.data.xy.XYSeries;
+import org.jfree.data.xy.XYSeriesCollection;
 
 /**
- * A line chart drawn with Java2D (headless): axes with units, ticks, a legend
- * and a title; linear or logarithmic axes. Enough for the benchmark figures,
- * nothing more.
+ * A line chart of the benchmark figures, drawn by JFreeChart (headless): a title, axes with
+ * units, linear or logarithmic, a dot at every measured point, dashed reference lines that
+ * do not stretch the axes, and the legend inside the plot at the top left. Panels go side by
+ * side into one PNG.
  */
 final class Chart {
     /** Colours for the series, distinguishable in print. */
     static final Color[] PALETTE = {new Color(0x1f77b4), new Color(0xd62728), new Color(0x2ca02c),
         new Color(0x9467bd), new Color(0xff7f0e), new Color(0x8c564b), new Color(0xe377c2), new Color(0x17becf)};
+
+    private static final Font BASE = new Font(Font.SANS_SERIF, Font.PLAIN, 13);
 
     /** One line: points (x, y) joined in x order; reference lines are dashed and without markers. */
     record Series(String name, List<double[]> points, Color color, boolean reference, float[] dash) {
@@ -62,205 +77,106 @@ final class Chart {
     static void save(Path file, int panelWidth, int panelHeight, List<Chart> panels) {
         BufferedImage img = new BufferedImage(panelWidth * panels.size(), panelHeight, BufferedImage.TYPE_INT_RGB);
         Graphics2D g = img.createGraphics();
-        g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
-        g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
         g.setColor(Color.WHITE);
         g.fillRect(0, 0, img.getWidth(), img.getHeight());
         for (int i = 0; i < panels.size(); i++) {
-            panels.get(i).draw(g, i * panelWidth, 0, panelWidth, panelHeight);
+            panels.get(i).chart().draw(g, new Rectangle2D.Double(i * panelWidth, 0, panelWidth, panelHeight));
         }
         g.dispose();
-        try {
-            ImageIO.write(img, "png", file.toFile());
+        try (OutputStream out = Files.newOutputStream(file)) {
+            ChartUtils.writeBufferedImageAsPNG(out, img);
         } catch (IOException e) {
             throw new UncheckedIOException("cannot write " + file, e);
         }
     }
 
-    private void draw(Graphics2D g, int ox, int oy, int w, int h) {
-        int left = ox + 78;
-        int right = ox + w - 18;
-        int top = oy + 44;
-        int bottom = oy + h - 58;
-        double[] xr = range(true);
-        double[] yr = range(false);
-        Font base = new Font(Font.SANS_SERIF, Font.PLAIN, 13);
-        g.setFont(base.deriveFont(Font.BOLD, 15f));
-        FontMetrics fm = g.getFontMetrics();
-        g.setColor(Color.BLACK);
-        g.drawString(title, ox + (w - fm.stringWidth(title)) / 2, oy + 24);
-        g.setFont(base);
-        fm = g.getFontMetrics();
-        // grid and ticks
-        for (double[] t : ticks(xr, logX)) {
-            int px = (int) Math.round(map(t[0], xr, logX, left, right));
-            boolean major = t[1] > 0;
-            if (major) {
-                g.setColor(new Color(0xE6E6E6));
-                g.drawLine(px, top, px, bottom);
-                g.setColor(Color.BLACK);
-                String s = label(t[0]);
-                g.drawString(s, px - fm.stringWidth(s) / 2, bottom + 18);
-            }
-            g.setColor(Color.BLACK);
-            g.drawLine(px, bottom, px, bottom + (major ? 6 : 3));
-        }
-        for (double[] t : ticks(yr, logY)) {
-            int py = (int) Math.round(map(t[0], yr, logY, bottom, top));
-            boolean major = t[1] > 0;
-            if (major) {
-                g.setColor(new Color(0xE6E6E6));
-                g.drawLine(left, py, right, py);
-                g.setColor(Color.BLACK);
-                String s = label(t[0]);
-                g.drawString(s, left - 9 - fm.stringWidth(s), py + fm.getAscent() / 2 - 1);
-            }
-            g.setColor(Color.BLACK);
-            g.drawLine(left - (major ? 6 : 3), py, left, py);
-        }
-        g.setColor(Color.BLACK);
-        g.drawRect(left, top, right - left, bottom - top);
-        g.drawString(xLabel, (left + right - fm.stringWidth(xLabel)) / 2, bottom + 40);
-        AffineTransform saved = g.getTransform();
-        g.rotate(-Math.PI / 2);
-        g.drawString(yLabel, -(top + bottom + fm.stringWidth(yLabel)) / 2, ox + 20);
-        g.setTransform(saved);
-        // lines
+    /** @return this chart as a JFreeChart */
+    JFreeChart chart() {
+        XYSeriesCollection data = new XYSeriesCollection();
+        XYLineAndShapeRenderer renderer = new XYLineAndShapeRenderer(true, true);
         Stroke solid = new BasicStroke(2f);
-        g.setClip(left, top, right - left + 1, bottom - top + 1);
-        for (Series s : series) {
-            List<double[]> pts = s.points().stream().filter(p -> ok(p[0], logX) && ok(p[1], logY))
-                    .sorted((a, b) -> Double.compare(a[0], b[0])).toList();
-            g.setColor(s.color());
-            g.setStroke(s.reference() ? dash(s) : solid);
-            Path2D path = new Path2D.Double();
-            for (int i = 0; i < pts.size(); i++) {
-                double px = map(pts.get(i)[0], xr, logX, left, right);
-                double py = map(pts.get(i)[1], yr, logY, bottom, top);
-                if (i == 0) {
-                    path.moveTo(px, py);
-                } else {
-                    path.lineTo(px, py);
-                }
-            }
-            g.draw(path);
-            if (!s.reference()) {
-                for (double[] p : pts) {
-                    int px = (int) Math.round(map(p[0], xr, logX, left, right));
-                    int py = (int) Math.round(map(p[1], yr, logY, bottom, top));
-                    g.fillOval(px - 3, py - 3, 7, 7);
-                }
-            }
-        }
-        g.setClip(null);
-        g.setStroke(new BasicStroke(1f));
-        // legend, top left inside the plot
-        int lw = 0;
-        for (Series s : series) {
-            lw = Math.max(lw, fm.stringWidth(s.name()));
-        }
-        int lh = series.size() * 17 + 8;
-        int lx = left + 8;
-        int ly = top + 8;
-        g.setColor(new Color(255, 255, 255, 225));
-        g.fillRect(lx, ly, lw + 44, lh);
-        g.setColor(Color.GRAY);
-        g.drawRect(lx, ly, lw + 44, lh);
         for (int i = 0; i < series.size(); i++) {
             Series s = series.get(i);
-            int yy = ly + 16 + i * 17;
-            g.setColor(s.color());
-            g.setStroke(s.reference() ? dash(s) : solid);
-            g.drawLine(lx + 6, yy - 4, lx + 32, yy - 4);
-            g.setStroke(new BasicStroke(1f));
-            g.setColor(Color.BLACK);
-            g.drawString(s.name(), lx + 38, yy);
+            data.addSeries(points(s, i));
+            renderer.setSeriesPaint(i, s.color());
+            renderer.setSeriesStroke(i, s.reference()
+                    ? new BasicStroke(1.6f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10f, s.dash(), 0f) : solid);
+            renderer.setSeriesShapesVisible(i, !s.reference());
+            renderer.setSeriesShape(i, new Ellipse2D.Double(-3.5, -3.5, 7, 7));
         }
+        renderer.setLegendLine(new Line2D.Double(-13, 0, 13, 0));
+        double[] xRange = ChartAxes.range(dataPoints(true), logX);
+        double[] yRange = ChartAxes.range(dataPoints(false), logY);
+        XYPlot plot = new XYPlot(data, ChartAxes.axis(xLabel, logX, xRange, BASE),
+                ChartAxes.axis(yLabel, logY, yRange, BASE), renderer);
+        plot.setBackgroundPaint(Color.WHITE);
+        plot.setOutlinePaint(Color.BLACK);
+        plot.setAxisOffset(RectangleInsets.ZERO_INSETS);
+        Stroke grid = new BasicStroke(1f);
+        plot.setDomainGridlinePaint(new Color(0xE6E6E6));
+        plot.setRangeGridlinePaint(new Color(0xE6E6E6));
+        plot.setDomainGridlineStroke(grid);
+        plot.setRangeGridlineStroke(grid);
+        plot.setDomainMinorGridlinesVisible(logX);
+        plot.setRangeMinorGridlinesVisible(logY);
+        plot.setDomainMinorGridlinePaint(new Color(0xF3F3F3));
+        plot.setRangeMinorGridlinePaint(new Color(0xF3F3F3));
+        plot.setDomainMinorGridlineStroke(grid);
+        plot.setRangeMinorGridlineStroke(grid);
+        plot.addAnnotation(legendInside(plot, ChartAxes.valueFraction(0.012, xRange, logX),
+                ChartAxes.valueFraction(0.985, yRange, logY)));
+        JFreeChart chart = new JFreeChart(null, null, plot, false);
+        chart.setTitle(new TextTitle(title, BASE.deriveFont(Font.BOLD, 15f)));
+        chart.setBackgroundPaint(Color.WHITE);
+        chart.setPadding(new RectangleInsets(10, 8, 8, 16));
+        return chart;
     }
 
-    private static Stroke dash(Series s) {
-        return new BasicStroke(1.6f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10f, s.dash(), 0f);
+    /** The legend in a box at the plot's top left, where the lines of these figures leave room. */
+    private static XYTitleAnnotation legendInside(XYPlot plot, double x, double y) {
+        LegendTitle legend = new LegendTitle(plot, new ColumnArrangement(), new ColumnArrangement());
+        legend.setItemFont(BASE);
+        legend.setBackgroundPaint(new Color(255, 255, 255, 225));
+        legend.setFrame(new BlockBorder(Color.GRAY));
+        legend.setPadding(new RectangleInsets(3, 4, 3, 6));
+        XYTitleAnnotation a = new XYTitleAnnotation(x, y, legend, RectangleAnchor.TOP_LEFT);
+        a.setMaxWidth(0.95);
+        return a;
     }
 
-    private static boolean ok(double v, boolean log) {
-        return Double.isFinite(v) && (!log || v > 0);
+    /** @return the series' points a log axis can show, in x order */
+    private XYSeries points(Series s, int index) {
+        // the key must be unique: two series may share a name
+        XYSeries xy = new XYSeries(new SeriesKey(index, s.name()), true, true);
+        for (double[] p : s.points()) {
+            if (ChartAxes.shows(p[0], logX) && ChartAxes.shows(p[1], logY)) {
+                xy.add(p[0], p[1]);
+            }
+        }
+        return xy;
     }
 
-    private double[] range(boolean xAxis) {
-        boolean log = xAxis ? logX : logY;
-        double lo = Double.POSITIVE_INFINITY;
-        double hi = Double.NEGATIVE_INFINITY;
+    /** @return x (or y) of every measured point: reference lines must not stretch the axes */
+    private List<Double> dataPoints(boolean x) {
+        List<Double> vs = new ArrayList<>();
         for (Series s : series) {
-            if (s.reference()) {
-                continue; // reference lines must not stretch the axes
-            }
-            for (double[] p : s.points()) {
-                double v = xAxis ? p[0] : p[1];
-                if (ok(v, log)) {
-                    lo = Math.min(lo, v);
-                    hi = Math.max(hi, v);
-                }
+            if (!s.reference()) {
+                s.points().forEach(p -> vs.add(x ? p[0] : p[1]));
             }
         }
-        if (!Double.isFinite(lo)) {
-            lo = 1;
-            hi = 10;
-        }
-        if (log) {
-            double a = Math.floor(Math.log10(lo));
-            double b = Math.ceil(Math.log10(hi));
-            if (b <= a) {
-                b = a + 1;
-            }
-            return new double[] {Math.pow(10, a), Math.pow(10, b)};
-        }
-        double min = Math.min(0, lo);
-        double max = hi <= min ? min + 1 : hi * 1.08;
-        double step = niceStep((max - min) / 6);
-        return new double[] {Math.floor(min / step) * step, Math.ceil(max / step) * step};
+        return vs;
     }
 
-    private static double niceStep(double raw) {
-        double e = Math.pow(10, Math.floor(Math.log10(raw)));
-        double f = raw / e;
-        return (f <= 1 ? 1 : f <= 2 ? 2 : f <= 5 ? 5 : 10) * e;
-    }
-
-    /** @return ticks as {value, 1 for major / 0 for minor} */
-    private static List<double[]> ticks(double[] r, boolean log) {
-        List<double[]> out = new ArrayList<>();
-        if (log) {
-            for (double d = r[0]; d <= r[1] * 1.0001; d *= 10) {
-                out.add(new double[] {d, 1});
-                for (int k = 2; k <= 9 && d * k < r[1]; k++) {
-                    out.add(new double[] {d * k, 0});
-                }
-            }
-        } else {
-            double step = niceStep((r[1] - r[0]) / 6);
-            for (double v = r[0]; v <= r[1] + step * 1e-6; v += step) {
-                out.add(new double[] {Math.abs(v) < step * 1e-9 ? 0 : v, 1});
-            }
+    /** A series key that shows its name in the legend. */
+    private record SeriesKey(int index, String name) implements Comparable<SeriesKey> {
+        @Override
+        public int compareTo(SeriesKey o) {
+            return Integer.compare(index, o.index);
         }
-        return out;
-    }
 
-    private static double map(double v, double[] r, boolean log, double a, double b) {
-        double t = log ? (Math.log10(v) - Math.log10(r[0])) / (Math.log10(r[1]) - Math.log10(r[0]))
-                : (v - r[0]) / (r[1] - r[0]);
-        return a + t * (b - a);
-    }
-
-    static String label(double v) {
-        if (v == 0) {
-            return "0";
+        @Override
+        public String toString() {
+            return name;
         }
-        double a = Math.abs(v);
-        if (a >= 1e5 || a < 1e-4) {
-            return String.format(Locale.ROOT, "1e%d", (int) Math.round(Math.log10(a)));
-        }
-        String s = String.format(Locale.ROOT, "%.4f", v);
-        s = s.replaceAll("0+$", "");
-        return s.endsWith(".") ? s.substring(0, s.length() - 1) : s;
     }
 }
