@@ -55,7 +55,7 @@ final class CsvFacts {
                 long line = startLine(parser.getCurrentLineNumber(), cells);
                 lastLine = parser.getCurrentLineNumber();
                 String where = file + ":" + line;
-                if (isComment(cells)) {
+                if (isCommentOrBlank(cells)) {
                     continue;
                 }
                 if (line != parser.getCurrentLineNumber()) {
@@ -91,10 +91,13 @@ final class CsvFacts {
         return new Row(Arrays.asList(values), where);
     }
 
-    /** Commons CSV knows only a {@code #} at the very start of a line; Prolog users write {@code %}, some indent. */
-    private static boolean isComment(List<String> cells) {
+    /**
+     * Commons CSV knows only a {@code #} at the very start of a line and only an empty line as
+     * empty: Prolog users write {@code %}, some indent, and a line of spaces is blank too.
+     */
+    private static boolean isCommentOrBlank(List<String> cells) {
         String head = cells.get(0).strip();
-        return head.startsWith("#") || head.startsWith("%");
+        return head.startsWith("#") || head.startsWith("%") || (cells.size() == 1 && head.isEmpty());
     }
 
     /** @return the line a record began on, from the line it ended on and the line breaks inside its cells */

@@ -22,7 +22,7 @@ class CsvFactsTest {
 
     @Test
     void bomCrlfQuotedCommasQuotesAndCommentsAreRead() throws IOException {
-        Path f = write("objects.csv", "\uFEFF" + HEADER + "\r\n# a comment\r\n1,\"Mail, big\",kim,0,1\r\n\r\n"
+        Path f = write("objects.csv", "\uFEFF" + HEADER + "\r\n# a comment\r\n1,\"Mail, big\",kim,0,1\r\n \t \r\n"
                 + "% a Prolog-style comment\r\n  # an indented one\r\n2, \"Fax \"\"red\"\"\" ,park,no,yes\r\n");
         List<Row> rows = FactsTable.read(f, "object", DeliveryObject.COLUMNS);
         assertEquals(2, rows.size());
