@@ -111,6 +111,17 @@ class RestartAfterKillTest {
         return out;
     }
 
+    private static List<Long> journalIds(Path data, String sql) throws Exception {
+        List<Long> out = new ArrayList<>();
+        try (Connection c = DriverManager.getConnection("jdbc:sqlite:" + data.resolve("kbh.sqlite"));
+                ResultSet rs = c.createStatement().executeQuery(sql)) {
+            while (rs.next()) {
+                out.add(rs.getLong(1));
+            }
+        }
+        return out;
+    }
+
     @Test
     void everyOutstandingRequestIsBackExactlyOnceAfterSigkill() throws Exception {
         Path data = Files.createTempDirectory("kbh-restart-test");
@@ -154,16 +165,16 @@ class RestartAfterKillTest {
             String nurse = login(second.port, "n01", "nurse-secret-1");
             Map<Long, String> after = states(second.port, nurse);
             assertEquals(new HashSet<>(ids), after.keySet(), "every accepted request is listed once");
+            // The restarted robot serves at once, so the states now may be ahead of the replay; the journal's
+            // history (which run wrote which state) says what the replay did, whatever the timing.
+            assertEquals(outstandingAtKill, new HashSet<>(journalIds(data, "SELECT request_id FROM request_states"
+                    + " WHERE run = 2 AND reason = 'planned again after the server restarted'")),
+                    "exactly the outstanding requests are planned again");
             for (long id : ids) {
-                boolean wasOutstanding = outstandingAtKill.contains(id);
-                String s = after.get(id);
-                assertTrue(wasOutstanding ? !s.equals("completed") : s.equals("completed"), id + " is " + s);
+                List<Long> completedInRun1 = journalIds(data, "SELECT request_id FROM request_states WHERE run = 1"
+                        + " AND state = 'completed' AND request_id = " + id);
+                assertEquals(!outstandingAtKill.contains(id), !completedInRun1.isEmpty(), id + " completed in run 1");
             }
-            TestServer.Reply plan = call(second.port, "GET", "/api/plan", nurse, null);
-            List<Long> order = new ArrayList<>();
-            plan.body().get("order").forEach(n -> order.add(n.asLong()));
-            assertEquals(outstandingAtKill, new HashSet<>(order), "the plan holds exactly the outstanding requests");
-            assertEquals(order.size(), new HashSet<>(order).size(), "a request is planned twice: " + order);
             // The robot says it restarted, and serves them all, each once.
             long deadline = System.currentTimeMillis() + 120_000;
             while (!states(second.port, nurse).values().stream().allMatch(s -> s.equals("completed"))) {
