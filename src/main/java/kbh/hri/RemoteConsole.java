@@ -22,6 +22,11 @@ import kbh.world.Place;
  */
 public final class RemoteConsole extends Console {
     private static final Set<String> OPEN = Set.of("accepted", "scheduled", "in_service");
+    /** The events that end a request (its row then says completed, failed or cancelled). */
+    private static final Set<String> FINAL_EVENTS = Set.of("service_completed", "service_failed", "cancelled",
+            "refused");
+    private static final long STREAM_LAG_MS = 5_000;
+    private final Set<Long> endsShown = new java.util.HashSet<>();
     private static final long POLL_MS = 100;
 
     private final RobotClient server;
@@ -69,7 +74,7 @@ public final class RemoteConsole extends Console {
         for (JsonNode p : server.get("/api/people")) {
             people.put(p.get("id").asText(), p.get("description").asText());
         }
-        stream = server.events(e -> printEvent(new Timeline.Event(Math.round(e.path("t").asDouble() * 1000),
+        stream = server.events(e -> printStreamed(new Timeline.Event(Math.round(e.path("t").asDouble() * 1000),
                 e.path("kind").asText(), e.path("text").asText(), e.path("request").asLong())),
                 why -> io.event("(" + why + "; log in again to follow the robot)"));
     }
@@ -225,6 +230,46 @@ public final class RemoteConsole extends Console {
         return r.path("state").asText().equals("BRAKED") ? "BRAKED (say release): " + doing : doing;
     }
 
+    private void printStreamed(Timeline.Event e) {
+        printEvent(e);
+        if (FINAL_EVENTS.contains(e.kind()) && e.requestId() != 0) {
+            synchronized (endsShown) {
+                endsShown.add(e.requestId());
+                endsShown.notifyAll();
+            }
+        }
+    }
+
+    /**
+     * Waits (a few seconds at most) until the stream has shown how each of the given requests ended: the
+     * list of requests says "completed" a moment before the event reaches this panel, and a wait that
+     * returned first would leave its last event unprinted.
+     */
+    private void awaitEndsShown(Set<Long> ids) {
+        long deadline = System.currentTimeMillis() + STREAM_LAG_MS;
+        synchronized (endsShown) {
+            while (!endsShown.containsAll(ids) && System.currentTimeMillis() < deadline) {
+                try {
+                    endsShown.wait(Math.max(1, deadline - System.currentTimeMillis()));
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                    return;
+                }
+            }
+        }
+    }
+
+    /** @return the ids of the requests this user may see that are still to be served */
+    private Set<Long> openIds() {
+        Set<Long> ids = new java.util.HashSet<>();
+        for (JsonNode q : server.get("/api/requests")) {
+            if (OPEN.contains(q.get("state").asText())) {
+                ids.add(q.get("id").asLong());
+            }
+        }
+        return ids;
+    }
+
     @Override
     protected void waitFor(List<String> a) {
         if (user == null) {
@@ -236,6 +281,7 @@ public final class RemoteConsole extends Console {
             return;
         }
         double until = a.size() == 1 ? simSeconds() + number(a.get(0)) : Double.NaN;
+        Set<Long> waitedOn = a.isEmpty() ? openIds() : Set.of();
         while (a.size() == 1 ? simSeconds() < until : open() > 0) {
             if (a.isEmpty() && robot.path("state").asText().equals("BRAKED")) {
                 io.println("the robot is braked, so it would wait for ever: say release first");
@@ -248,6 +294,7 @@ public final class RemoteConsole extends Console {
                 return;
             }
         }
+        awaitEndsShown(waitedOn);
         io.println("[" + clock() + "] " + (a.size() == 1 ? "waited " + a.get(0) + " s"
                 : "none of the requests you may see is outstanding"));
     }
@@ -255,11 +302,7 @@ public final class RemoteConsole extends Console {
     /** @return how many of the requests this user may see are still to be served */
     private long open() {
         robot();
-        int n = 0;
-        for (JsonNode q : server.get("/api/requests")) {
-            n += OPEN.contains(q.get("state").asText()) ? 1 : 0;
-        }
-        return n;
+        return openIds().size();
     }
 
     @Override
