@@ -247,7 +247,9 @@ user:message_hook(Term, Kind, Lines) :-
     assertz(collected(Id, S)).
 
 message_location(Term, Loc) :-
-    (   sub_term(file(File, Line, _, _), Term), atomic(File), integer(Line)
+    (   Term = undefined_export(M, Name/Arity), module_property(M, file(File))
+    ->  export_line(File, Name/Arity, Line)     % the module's file, not the one loading when it is checked
+    ;   sub_term(file(File, Line, _, _), Term), atomic(File), integer(Line)
     ->  true
     ;   sub_term(stream(_, Line, _, _), Term), integer(Line),
         source_location(File, _)
@@ -261,6 +263,16 @@ message_location(Term, Loc) :-
     (   File == none
     ->  Loc = ""
     ;   format(string(Loc), "~w:~w: ", [File, Line])
+    ).
+
+%  The first line of File that names Name/Arity (its export list), else 1.
+export_line(File, Name/Arity, Line) :-
+    format(string(PI), "~w/~w", [Name, Arity]),
+    catch(read_file_to_string(File, Text, []), _, Text = ""),
+    split_string(Text, "\n", "", Lines),
+    (   nth1(Line, Lines, L), sub_string(L, _, _, _, PI)
+    ->  true
+    ;   Line = 1
     ).
 
 message_to_codes_(Ex, S) :-

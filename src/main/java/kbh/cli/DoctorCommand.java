@@ -66,7 +66,7 @@ public final class DoctorCommand implements Callable<Integer> {
             return result;
         } catch (Exception | LinkageError e) {
             failures++;
-            out.printf("FAIL  %-22s %s%n      fix: %s%n", what, e.getMessage(), fix);
+            out.printf("FAIL  %-22s %s%n      fix: %s%n", what, kbh.util.Failures.describe(e), fix);
             return null;
         }
     }

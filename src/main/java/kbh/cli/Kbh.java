@@ -20,6 +20,12 @@ public final class Kbh {
     /** @param args the command line */
     public static void main(String[] args) {
         System.setProperty("java.awt.headless", "true");
+        if (java.util.Arrays.asList(args).contains("--debug")) {
+            // Before the first logger exists: the threads' logs then carry their stack traces.
+            System.setProperty("org.slf4j.simpleLogger.defaultLogLevel", "debug");
+            System.setProperty("org.slf4j.simpleLogger.log.io.javalin", "info");
+            System.setProperty("org.slf4j.simpleLogger.log.org.eclipse.jetty", "info");
+        }
         int code;
         try {
             code = commandLine().execute(args);
@@ -44,7 +50,7 @@ public final class Kbh {
     private static int handle(Exception e, CommandLine cl, CommandLine.ParseResult parsed) {
         PrintWriter err = cl.getErr();
         Kbh root = cl.getCommandSpec().root().userObject() instanceof Kbh k ? k : null;
-        err.println("kbh: " + kbh.util.Printable.of(e.getMessage())); // file text may carry terminal escapes
+        err.println("kbh: " + kbh.util.Failures.describe(e)); // printable: file text may carry terminal escapes
         if (e instanceof PolicyLoadException ple && ple.errors().size() > 1) {
             ple.errors().stream().limit(10).forEach(line -> err.println("  " + kbh.util.Printable.of(line)));
         }

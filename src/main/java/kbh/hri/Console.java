@@ -178,7 +178,7 @@ public abstract class Console {
                 cause = cause.getCause(); // the planner thread's own message, not the future's wrapping
             }
             String verb = l.command().equals("why") ? "explain the plan" : l.command();
-            io.println("could not " + verb + ": " + cause.getMessage());
+            io.println("could not " + verb + ": " + kbh.util.Failures.describe(cause));
         }
         return true;
     }

@@ -52,7 +52,8 @@ public final class KbhServer implements AutoCloseable {
             config.routes.exception(HttpResponseException.class, (e, ctx) -> error(ctx, e.getStatus(),
                     e.getStatus() == 413 ? "the body is larger than " + MAX_BODY + " bytes" : e.getMessage(), null));
             config.routes.exception(Exception.class, (e, ctx) -> {
-                LOG.error("{} {} failed", ctx.method(), ctx.path(), e);
+                LOG.error("{} {} failed: {}", ctx.method(), ctx.path(), kbh.util.Failures.describe(e));
+                LOG.debug("{} {} failed", ctx.method(), ctx.path(), e);
                 error(ctx, 500, "the server could not do this (" + e.getClass().getSimpleName() + "); the robot is"
                         + " safe and nothing was changed; the server's log has the details", null);
             });

@@ -62,7 +62,8 @@ abstract class InboxThread<T> extends Thread {
             try {
                 handle(item);
             } catch (RuntimeException e) {
-                LOG.error("{} failed on {}", getName(), item, e);
+                LOG.error("{} failed: {}", getName(), kbh.util.Failures.describe(e));
+                LOG.debug("{} failed on {}", getName(), item, e);
             }
         }
     }

@@ -58,8 +58,8 @@ final class RobotControllerThread extends Thread {
             }
         } catch (RuntimeException | Error e) {
             // The thread that steps the world ends here: brake, and say why, so nobody waits on a silent robot.
-            LOG.error("robot controller thread failed", e);
-            core.fault("the robot controller failed: " + e);
+            LOG.debug("robot controller thread failed", e);
+            core.fault("the robot controller failed: " + kbh.util.Failures.describe(e));
         }
     }
 }

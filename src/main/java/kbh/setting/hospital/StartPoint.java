@@ -26,6 +26,11 @@ final class StartPoint {
      */
     static Place resolve(String name, WorldModel world) {
         Place named = name == null ? null : world.findPlace(name).orElse(null);
+        if (name == null) {
+            throw new IllegalArgumentException("the Policy-Base names no start location: service_execution_policy.P"
+                    + " needs a fact robot_start_location(Place), Place a place of the world "
+                    + world.source().getFileName());
+        }
         if (named == null) {
             throw new IllegalArgumentException("the Policy-Base's robot_start_location (" + name
                     + ") is not a place of the world " + world.source().getFileName());
