@@ -60,6 +60,11 @@ final class Leg {
     private double obstacleGap = Double.POSITIVE_INFINITY;
     private final List<Point2> unmapped = new ArrayList<>();
     private double nextDetour = DETOUR_AFTER;
+    /** The nearest laser point in the robot's lane ahead, of the last scan looked at; null when the lane is clear. */
+    private Point2 blocker;
+    private final GiveWay giveWay = new GiveWay();
+    /** Whether the last drive step waited for someone in the lane ahead. */
+    private boolean heldByObstacle;
 
     Leg(Controller controller, double gx, double gy, String goalName) {
         this.controller = controller;
@@ -108,10 +113,32 @@ final class Leg {
                 if (backingUp <= 0 && !replan(s)) {
                     return result(NavOutcome.BLOCKED, "stalled and found no path from here to " + goalName);
                 }
-            } else if (Math.hypot(gx - s.x(), gy - s.y()) < ARRIVE_TOLERANCE || passedGoal(s)) {
+            } else if (giveWay.waiting()) {
+                obstacleAhead(s); // looks at the newest scan: has the person gone by?
+                sim.command(0, giveWay.faceTurnRate(s, SimWorld.MAX_TURN_RATE / 2));
+                if (giveWay.mayGo(unmapped, SimWorld.DT) && !replan(s)) {
+                    return result(NavOutcome.BLOCKED, "gave way to a person and found no path from there to " + goalName);
+                }
+            } else if (!giveWay.movingAside()
+                    && (Math.hypot(gx - s.x(), gy - s.y()) < ARRIVE_TOLERANCE || passedGoal(s))) {
                 return arrive();
             } else {
                 drive(s);
+                if (giveWay.movingAside()) {
+                    giveWay.reachedRefuge(s, SimWorld.DT);
+                } else if (giveWay.heldTooLong(s, heldByObstacle, SimWorld.DT)) {
+                    if (giveWay.exhausted()) {
+                        sim.command(0, 0);
+                        return result(NavOutcome.BLOCKED, String.format(Locale.ROOT,
+                                "someone stays in the way: the robot gave way %d times and an obstacle still kept it"
+                                        + " waiting for %.0f s, on the way to %s", GiveWay.MAX_TIMES, GiveWay.AFTER,
+                                goalName));
+                    }
+                    giveWay.start(planner, s, blocker, List.copyOf(unmapped)).ifPresent(p -> {
+                        setWaypoints(p);
+                        next = 0;
+                    });
+                }
                 String stall = stallReason(s);
                 if (stall != null) {
                     recoveries++;
@@ -145,8 +172,10 @@ final class Leg {
         sim.command(0, 0);
         RobotState f = sim.robotState();
         double err = Math.hypot(gx - f.x(), gy - f.y());
+        String gaveWay = giveWay.times() == 0 ? ""
+                : "; gave way to a person " + (giveWay.times() == 1 ? "once" : giveWay.times() + " times");
         return result(NavOutcome.ARRIVED, String.format(Locale.ROOT,
-                "arrived at %s; localized at (%.2f, %.2f), %.2f m from the place", goalName, f.x(), f.y(), err));
+                "arrived at %s; localized at (%.2f, %.2f), %.2f m from the place%s", goalName, f.x(), f.y(), err, gaveWay));
     }
 
     private void drive(RobotState s) {
@@ -177,11 +206,13 @@ final class Leg {
         }
         double gap = obstacleAhead(s);
         double vObstacle = gap < SLOW_GAP ? SimWorld.MAX_SPEED * (gap - STOP_GAP) / (SLOW_GAP - STOP_GAP) : v;
+        // Held by someone in the lane ahead (turning in place with the lane clear is not being held).
+        heldByObstacle = gap < SLOW_GAP && (gap < STOP_GAP || vObstacle < CREEP);
         // Creeping towards someone is waiting for them, not progress.
         if (gap < STOP_GAP || vObstacle < CREEP) {
             v = 0;
             obstacleWait += SimWorld.DT;
-            if (obstacleWait >= nextDetour) {
+            if (obstacleWait >= nextDetour && !giveWay.movingAside()) {
                 // Someone stands in the way: go round them if the map leaves room, else keep waiting.
                 nextDetour += DETOUR_AFTER;
                 planner.plan(s.x(), s.y(), gx, gy, List.copyOf(unmapped)).ifPresent(p -> {
@@ -221,6 +252,7 @@ final class Leg {
         }
         checkedScan = scan;
         unmapped.clear();
+        blocker = null;
         double best = Double.POSITIVE_INFINITY;
         double cos = Math.cos(s.yaw());
         double sin = Math.sin(s.yaw());
@@ -240,8 +272,9 @@ final class Leg {
             double dy = py - s.y();
             double fx = cos * dx + sin * dy;
             double ly = -sin * dx + cos * dy;
-            if (fx > 0 && Math.abs(ly) < CORRIDOR_HALF_WIDTH) {
-                best = Math.min(best, fx - SimWorld.ROBOT_RADIUS);
+            if (fx > 0 && Math.abs(ly) < CORRIDOR_HALF_WIDTH && fx - SimWorld.ROBOT_RADIUS < best) {
+                best = fx - SimWorld.ROBOT_RADIUS;
+                blocker = unmapped.get(unmapped.size() - 1);
             }
         }
         obstacleGap = best;
@@ -273,6 +306,7 @@ final class Leg {
     }
 
     private boolean replan(RobotState s) {
+        giveWay.cancel();
         contactTime = 0;
         noProgress = 0;
         obstacleWait = 0;

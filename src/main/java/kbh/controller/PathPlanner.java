@@ -5,6 +5,7 @@ import java.util.Arrays;
 import java.util.Collections;
 import java.util.List;
 import java.util.Optional;
+import java.util.function.IntPredicate;
 import kbh.world.Point2;
 
 /**
@@ -28,6 +29,12 @@ public final class PathPlanner {
     /** Cells closed for the plan being computed (people standing in the way), or null. */
     private boolean[] overlay;
 
+    /** Tells the places a search looks for. */
+    @FunctionalInterface
+    public interface PlaceTest {
+        boolean wanted(double x, double y);
+    }
+
     public PathPlanner(OccupancyGrid grid) {
         this.grid = grid;
     }
@@ -50,6 +57,46 @@ public final class PathPlanner {
         if (obstacles.isEmpty()) {
             return plan(sx, sy, gx, gy);
         }
+        overlay = closedAround(obstacles, sx, sy);
+        try {
+            return plan(sx, sy, gx, gy);
+        } finally {
+            overlay = null;
+        }
+    }
+
+    /**
+     * Plans to the nearest place (by path cost) that the caller wants, around extra obstacles:
+     * where to step aside when a person needs the way.
+     *
+     * @param wanted  which free cell centres are places to go to
+     * @param maxPath the longest path searched, in metres of the planner's cost (a metre near a wall costs more)
+     * @return waypoints from (sx, sy) to the nearest wanted place, or empty when none is that near
+     */
+    public Optional<List<Point2>> planToNearest(double sx, double sy, List<Point2> obstacles,
+            PlaceTest wanted, double maxPath) {
+        overlay = obstacles.isEmpty() ? null : closedAround(obstacles, sx, sy);
+        try {
+            int[] start = snap(grid.col(sx), grid.row(sy));
+            if (start == null) {
+                return Optional.empty();
+            }
+            double maxCost = maxPath / grid.resolution();
+            // Dijkstra (no heuristic): the first wanted cell popped is the nearest one.
+            List<int[]> cells = search(start, i -> wanted.wanted(grid.x(i % grid.cols()), grid.y(i / grid.cols())),
+                    (c, r) -> 0.0, maxCost);
+            if (cells == null) {
+                return Optional.empty();
+            }
+            int[] end = cells.get(cells.size() - 1);
+            return Optional.of(waypoints(cells, grid.x(end[0]), grid.y(end[1])));
+        } finally {
+            overlay = null;
+        }
+    }
+
+    /** @return the cells closed around the obstacles, except near the start so the robot can always leave */
+    private boolean[] closedAround(List<Point2> obstacles, double sx, double sy) {
         boolean[] closed = new boolean[grid.cols() * grid.rows()];
         int reach = (int) Math.ceil(OBSTACLE_INFLATION / grid.resolution());
         for (Point2 o : obstacles) {
@@ -64,12 +111,7 @@ public final class PathPlanner {
                 }
             }
         }
-        overlay = closed;
-        try {
-            return plan(sx, sy, gx, gy);
-        } finally {
-            overlay = null;
-        }
+        return closed;
     }
 
     /**
@@ -81,17 +123,23 @@ public final class PathPlanner {
         if (start == null || goal == null) {
             return Optional.empty();
         }
-        List<int[]> cells = astar(start, goal);
+        int t = goal[1] * grid.cols() + goal[0];
+        List<int[]> cells = search(start, i -> i == t, (c, r) -> heuristic(c, r, goal), Double.POSITIVE_INFINITY);
         if (cells == null) {
             return Optional.empty();
         }
+        return Optional.of(waypoints(cells, gx, gy));
+    }
+
+    /** @return the pruned path's turning points after the start, then (gx, gy) */
+    private List<Point2> waypoints(List<int[]> cells, double gx, double gy) {
         List<Point2> out = new ArrayList<>();
         List<int[]> pruned = prune(cells);
         for (int i = 1; i < pruned.size() - 1; i++) {
             out.add(new Point2(grid.x(pruned.get(i)[0]), grid.y(pruned.get(i)[1])));
         }
         out.add(new Point2(gx, gy));
-        return Optional.of(out);
+        return out;
     }
 
     /** @return the nearest free cell within {@link #SNAP_RADIUS}, or null */
@@ -119,7 +167,17 @@ public final class PathPlanner {
         return 1 + NEAR_WALL_WEIGHT * Math.max(0, (NEAR_WALL - clear) / NEAR_WALL);
     }
 
-    private List<int[]> astar(int[] start, int[] goal) {
+    /** Cost-to-go estimate of a cell, in cells. */
+    private interface Heuristic {
+        double of(int c, int r);
+    }
+
+    /**
+     * A* from start until a cell passes the goal test, over free cells, no further than maxCost.
+     *
+     * @return the cells from start to the goal found, or null
+     */
+    private List<int[]> search(int[] start, IntPredicate isGoal, Heuristic h, double maxCost) {
         int cols = grid.cols();
         int n = cols * grid.rows();
         double[] g = new double[n];
@@ -128,18 +186,17 @@ public final class PathPlanner {
         boolean[] closed = new boolean[n];
         MinHeap open = new MinHeap();
         int s = start[1] * cols + start[0];
-        int t = goal[1] * cols + goal[0];
         g[s] = 0;
         parent[s] = -1;
-        open.push(s, heuristic(start[0], start[1], goal));
+        open.push(s, h.of(start[0], start[1]));
         while (!open.isEmpty()) {
             int cur = open.pop();
             if (closed[cur]) {
                 continue;
             }
-            if (cur == t) {
+            if (isGoal.test(cur)) {
                 List<int[]> path = new ArrayList<>();
-                for (int i = t; i != -1; i = parent[i]) {
+                for (int i = cur; i != -1; i = parent[i]) {
                     path.add(new int[] {i % cols, i / cols});
                 }
                 Collections.reverse(path);
@@ -165,10 +222,10 @@ public final class PathPlanner {
                     }
                     double step = (dc != 0 && dr != 0 ? Math.sqrt(2) : 1) * cellCost(nc, nr);
                     double ng = g[cur] + step;
-                    if (ng < g[ni]) {
+                    if (ng < g[ni] && ng <= maxCost) {
                         g[ni] = ng;
                         parent[ni] = cur;
-                        open.push(ni, ng + heuristic(nc, nr, goal));
+                        open.push(ni, ng + h.of(nc, nr));
                     }
                 }
             }

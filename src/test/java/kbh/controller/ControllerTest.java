@@ -162,6 +162,23 @@ class ControllerTest {
     }
 
     @Test
+    void followingASlowPersonDownANarrowCorridorIsNoStandoff() throws IOException {
+        Controller c = controller("""
+                position ( name "r" pose [ 0 0 0 0 ] )
+                model ( pose [ 6 0.75 0 0 ] size [ 14 0.1 0.5 ] )
+                model ( pose [ 6 -0.75 0 0 ] size [ 14 0.1 0.5 ] )
+                model ( pose [ -1 0 0 0 ] size [ 0.1 1.5 0.5 ] )
+                model ( pose [ 13 0 0 0 ] size [ 0.1 1.5 0.5 ] )
+                person ( name "slow" speed 0.04 route [ 1.2 0  4.2 0 ] loop 0 start_time 0 )
+                """);
+        NavResult r = c.goTo(3, 0);
+        assertEquals(NavOutcome.ARRIVED, r.outcome(), r.reason());
+        // Slower than the robot's creep, the person holds it far longer than the give-way time, but it gets on.
+        assertTrue(r.duration() > 4 * GiveWay.AFTER, "never caught up with the person: " + r.duration() + " s");
+        assertTrue(!r.reason().contains("gave way"), r.reason());
+    }
+
+    @Test
     void aPersonWhoNeverMovesAsideBlocksTheRobotInANarrowCorridor() throws IOException {
         Controller c = controller("""
                 position ( name "r" pose [ 0 0 0 0 ] )
@@ -175,5 +192,8 @@ class ControllerTest {
         assertEquals(NavOutcome.BLOCKED, r.outcome(), r.reason());
         assertTrue(r.reason().contains("obstacle"), r.reason());
         assertTrue(r.finalPose().x() < 6, "drove through the person");
+        // The robot gave way (backed off: no room beside the way), then gave up within a bound, not the leg's 600 s.
+        assertTrue(r.reason().contains("gave way 3 times"), r.reason());
+        assertTrue(r.duration() < 200, "took " + r.duration() + " s: " + r.reason());
     }
 }
