@@ -15,9 +15,22 @@
     <jpl.jar>/usr/share/java/jpl.jar</jpl.jar>
     <picocli.version>4.7.6</picocli.version>
     <slf4j.version>2.0.16</slf4j.version>
-    <junit.version>5.10.2</junit.version>
+    <junit.version>5.14.5</junit.version>
     <jline.version>3.26.3</jline.version>
   </properties>
+
+  <dependencyManagement>
+    <dependencies>
+      <dependency>
+        <!-- One JUnit Platform for both engines: jqwik 1.9.3 is built on Platform 1.13, Jupiter 5.10 brought 1.10. -->
+        <groupId>org.junit</groupId>
+        <artifactId>junit-bom</artifactId>
+        <version>${junit.version}</version>
+        <type>pom</type>
+        <scope>import</scope>
+      </dependency>
+    </dependencies>
+  </dependencyManagement>
 
   <dependencies>
     <dependency>
@@ -99,6 +112,13 @@
       <groupId>org.junit.jupiter</groupId>
       <artifactId>junit-jupiter</artifactId>
       <version>${junit.version}</version>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
+      <!-- Property-based tests: the readers of people's files and lines fuzzed (src/test/java/kbh/fuzz). 1.10+ print text into test output. -->
+      <groupId>net.jqwik</groupId>
+      <artifactId>jqwik</artifactId>
+      <version>1.9.3</version>
       <scope>test</scope>
     </dependency>
     <dependency>

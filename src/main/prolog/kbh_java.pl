@@ -126,7 +126,13 @@ kbh_facts_text(Module, Name/Arity, Texts) :-
 %   Canonical is the fact written back, Key its first argument as text;
 %   otherwise Error says what is wrong (a syntax error, another predicate,
 %   a variable, a rule).
-kbh_fact_text(Text, Name/Arity, Canonical, Key, Error) :-
+kbh_fact_text(Text, NameArity, Canonical, Key, Error) :-
+    (   catch(fact_text(Text, NameArity, Canonical0, Key0, Error0), _, fail)
+    ->  Canonical = Canonical0, Key = Key0, Error = Error0
+    ;   Canonical = "", Key = "", Error = "it cannot be read as a fact"   % det for the Java side, whatever the text
+    ).
+
+fact_text(Text, Name/Arity, Canonical, Key, Error) :-
     catch(one_term(Text, T, More), E, true),
     (   nonvar(E) -> fact_error_text(E, Error), Canonical = "", Key = ""
     ;   T == end_of_file -> Error = "no fact in it", Canonical = "", Key = ""

@@ -188,6 +188,7 @@ public final class KBPlanner {
         if (!Files.isRegularFile(file)) {
             throw new FactsFileException(file + ": file not found");
         }
+        checkCarried(file);
         PrologEngine engine = PrologEngine.get();
         return engine.call(() -> {
             Path support = KbhHome.get().resolve("src/main/prolog/kbh_java.pl");
@@ -200,6 +201,24 @@ public final class KBPlanner {
             }
             return new ArrayList<>(Arrays.asList(r.get("Terms").listToTermArray()));
         });
+    }
+
+    /**
+     * Refuses, before Prolog reads it, a facts file that is not UTF-8 (SWI-Prolog would only warn and read
+     * something else) or that holds a character JPL cannot bring back to Java unchanged.
+     */
+    private static void checkCarried(Path file) {
+        String text;
+        try {
+            text = kbh.util.TextFiles.read(file);
+        } catch (java.io.IOException e) {
+            throw new FactsFileException(file + ": cannot read (" + kbh.util.TextFiles.why(e) + ")");
+        }
+        int at = Terms.uncarriedAt(text);
+        if (at >= 0) {
+            long line = text.substring(0, at).chars().filter(ch -> ch == '\n').count() + 1;
+            throw new FactsFileException(file + ":" + line + ": " + Terms.uncarriedWhy(text, at));
+        }
     }
 
     private static String indicator(Term t) {
@@ -227,6 +246,12 @@ public final class KBPlanner {
             return new PolicyException("the Policy-Base in " + policyDir + " has no " + what
                     + ", which KBH needs for " + goal.replace("?", "_")
                     + " (is --kb the right folder for this scenario?)");
+        }
+        if (t.isCompound() && t.name().equals("error") && t.arg(1).isCompound()
+                && t.arg(1).name().equals("representation_error") && Terms.text(t.arg(1).arg(1)).equals("code_point")) {
+            // A person's text (a request typed at the console, a fact sent to the server) with an emoji in it.
+            return new PolicyException("a text given to the planner cannot be used: it holds a character beyond"
+                    + " U+FFFF (such as an emoji), which KBH's Prolog bridge (JPL 7.6.1) cannot carry");
         }
         return new PolicyException("the Policy-Base raised an error on " + goal.replace("?", "_") + ": " + t);
     }

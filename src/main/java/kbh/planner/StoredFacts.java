@@ -59,8 +59,21 @@ public final class StoredFacts {
      * @throws PolicyException saying what is wrong with it
      */
     public Fact read(Kind k, String text) {
+        int uncarried = Terms.uncarriedAt(text);
+        if (uncarried >= 0) {
+            throw new PolicyException("'" + shorten(text) + "' is not a fact of " + k.label() + ": "
+                    + Terms.uncarriedWhy(text, uncarried));
+        }
+        if (text.indexOf('\0') >= 0) {
+            // SWI-Prolog 9.0.4's split_string/4 stops at a NUL: the fact would be read cut short.
+            throw new PolicyException("'" + shorten(text) + "' is not a fact of " + k.label()
+                    + ": it holds a NUL character (U+0000)");
+        }
         Map<String, Term> r = kb.once("kbh_java:kbh_fact_text(?, ?, C, K, E)", new org.jpl7.Atom(text, "string"),
                 indicator(k));
+        if (r == null) {
+            throw new PolicyException("'" + shorten(text) + "' is not a fact of " + k.label() + ": it cannot be read");
+        }
         String error = Terms.text(r.get("E"));
         if (!error.isEmpty()) {
             throw new PolicyException("'" + shorten(text) + "' is not a fact of " + k.label() + ": " + error);
@@ -74,8 +87,10 @@ public final class StoredFacts {
         kb.holds("kbh_java:kbh_replace_facts_text(?, ?, ?)", Terms.atom(k.module()), indicator(k), list);
     }
 
+    /** @return the text as a one-line message quotes it: cut, and its line breaks and control characters shown */
     private static String shorten(String text) {
-        return text.length() <= 60 ? text : text.substring(0, 57) + "...";
+        String cut = text.length() <= 60 ? text : text.substring(0, 57) + "...";
+        return kbh.util.Printable.inLine(cut);
     }
 
     private static Term indicator(Kind k) {

@@ -38,6 +38,27 @@ public final class Terms {
         return List.of(list.listToTermArray());
     }
 
+    /**
+     * JPL 7.6.1 cannot carry a character beyond U+FFFF (an emoji, a rare CJK ideograph) between Java and
+     * Prolog: from Java it raises representation_error(code_point), from Prolog it arrives as another character.
+     *
+     * @return where the first such character (or a lone surrogate) is in the text, or -1 when there is none
+     */
+    public static int uncarriedAt(String text) {
+        for (int i = 0; i < text.length(); i++) {
+            if (Character.isSurrogate(text.charAt(i))) {
+                return i;
+            }
+        }
+        return -1;
+    }
+
+    /** @return why the character at {@code at} (found by {@link #uncarriedAt}) cannot be used, in words */
+    static String uncarriedWhy(String text, int at) {
+        return String.format("it holds the character U+%04X (beyond U+FFFF, such as an emoji), which KBH's Prolog"
+                + " bridge (JPL 7.6.1) cannot carry", text.codePointAt(at));
+    }
+
     /** @return an atom term */
     public static Term atom(String s) {
         return new Atom(s);

@@ -25,6 +25,14 @@ public final class Printable {
         return b.toString();
     }
 
+    /**
+     * @return the text as {@link #of} shows it, with line breaks shown as \\n (or \\u2028) too: a person's words
+     *     quoted inside a one-line message
+     */
+    public static String inLine(String text) {
+        return of(text).replace("\n", "\\n").replace("\u2028", "\\u2028").replace("\u2029", "\\u2029");
+    }
+
     /** @return true when the text is a name a Stage world uses for a setting or model: letters, digits, _ and - */
     public static boolean isSettingName(String text) {
         return text != null && text.matches("[A-Za-z_][A-Za-z0-9_.\\-]{0,63}");
