@@ -110,9 +110,9 @@ public final class ScenarioScript {
                 }
                 kind = w.get(1);
             }
-            case "world" -> world = resolve(need(w, 2, where).get(1));
-            case "kb" -> kb = resolve(need(w, 2, where).get(1));
-            case "objects" -> objects = resolve(need(w, 2, where).get(1));
+            case "world" -> world = resolve(need(w, 2, where).get(1), where);
+            case "kb" -> kb = resolve(need(w, 2, where).get(1), where);
+            case "objects" -> objects = resolve(need(w, 2, where).get(1), where);
             case "time-limit" -> timeLimitMillis = Clock.parse(need(w, 2, where).get(1), where);
             case "absent" -> absent.addAll(need(w, 2, where).subList(1, w.size()));
             case "person" -> walkers.add(Walkers.parse(w, where));
@@ -197,8 +197,14 @@ public final class ScenarioScript {
         return w;
     }
 
-    private Path resolve(String name) {
-        Path p = Path.of(name);
+    private Path resolve(String name, String where) {
+        Path p;
+        try {
+            p = Path.of(name);
+        } catch (java.nio.file.InvalidPathException e) {
+            throw new ScenarioFileException(where + ": '" + kbh.util.Printable.inLine(name) + "' is not a file name ("
+                    + e.getReason().toLowerCase(java.util.Locale.ROOT) + ")");
+        }
         return p.isAbsolute() ? p : file.toAbsolutePath().getParent().resolve(p).normalize();
     }
 

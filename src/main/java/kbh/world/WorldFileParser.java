@@ -79,7 +79,7 @@ public final class WorldFileParser {
             }
             if (t.text.equals("include")) {
                 Token name = expect(tokens, pos, Kind.STRING, "a quoted file name after include");
-                parseFile(file.resolveSibling(name.text).normalize(), name.where);
+                parseFile(sibling(file, name.text, name.where), name.where);
             } else if (t.text.equals("define")) {
                 Token name = expect(tokens, pos, Kind.WORD, "a macro name after define");
                 Token parent = expect(tokens, pos, Kind.WORD, "a parent type after define " + name.text);
@@ -94,6 +94,16 @@ public final class WorldFileParser {
             }
         }
         including.remove(file);
+    }
+
+    /** @return the file a world file names (an include, a bitmap), beside the world file */
+    static Path sibling(Path file, String name, String where) {
+        try {
+            return file.resolveSibling(name).normalize();
+        } catch (java.nio.file.InvalidPathException e) {
+            throw new WorldFileException(where, shown(name) + " is not a file name ("
+                    + e.getReason().toLowerCase(java.util.Locale.ROOT) + ")");
+        }
     }
 
     /**

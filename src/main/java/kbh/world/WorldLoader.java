@@ -230,7 +230,7 @@ final class WorldLoader {
         if (e.has("bitmap")) {
             WorldValue b = e.get("bitmap").orElseThrow();
             // Stage resolves the bitmap relative to the file that names the world, like includes.
-            Path image = file.resolveSibling(b.asString()).normalize();
+            Path image = WorldFileParser.sibling(file, b.asString(), b.where());
             walls.addAll(FloorplanBitmap.load(image, b.where()).toBoxes(p[0], p[1], size[0], size[1]));
         }
         if (e.get("boundary").map(WorldValue::asInt).orElse(0) != 0) {

@@ -17,6 +17,7 @@ import kbh.planner.hospital.ServiceRequest;
 import kbh.planner.office.DeliveryObject;
 import kbh.planner.office.Person;
 import kbh.testing.FuzzBudget;
+import kbh.testing.FuzzFolder;
 import kbh.testing.Hostile;
 import kbh.testing.OneLineError;
 import kbh.util.KbhHome;
@@ -59,18 +60,13 @@ class FactsFileFuzzTest {
 
     @BeforeContainer
     static void start() throws IOException {
-        dir = Files.createTempDirectory("kbh-facts-fuzz");
+        dir = FuzzFolder.create("kbh-facts-fuzz");
         office = new KBPlanner(PROLOG.resolve("office"), Duration.ofSeconds(5));
     }
 
     @AfterContainer
-    static void removeFiles() throws IOException {
-        try (var files = Files.list(dir)) {
-            for (Path p : files.toList()) {
-                Files.delete(p);
-            }
-        }
-        Files.delete(dir);
+    static void removeFiles() {
+        FuzzFolder.delete(dir);
     }
 
     @Property(tries = 120)
