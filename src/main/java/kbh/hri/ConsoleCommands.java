@@ -48,6 +48,9 @@ public final class ConsoleCommands {
         ALIASES.put("quit", List.of("exit", "q", "bye"));
     }
 
+    /** The longest word taken for a mistyped command (and quoted whole in the answer). */
+    private static final int MAX_TYPO_LENGTH = 32;
+
     /** The command names, in the order help lists them. */
     public static final List<String> NAMES = List.copyOf(ALIASES.keySet());
 
@@ -82,8 +85,12 @@ public final class ConsoleCommands {
         }
         String name = canonical(words.get(0));
         if (name == null) {
-            String guess = closest(words.get(0));
-            return Parsed.bad("unknown command '" + words.get(0) + "'"
+            String typed = words.get(0);
+            // A mistyped command is a short word; the edit distance of a pasted page would take seconds.
+            String guess = typed.length() <= MAX_TYPO_LENGTH ? closest(typed) : null;
+            // Shown, not echoed: what was typed may hold terminal escapes; a pasted page is cut.
+            String shown = typed.length() <= MAX_TYPO_LENGTH ? typed : typed.substring(0, MAX_TYPO_LENGTH) + "...";
+            return Parsed.bad("unknown command '" + kbh.util.Printable.inLine(shown) + "'"
                     + (guess != null ? "; did you mean " + guess + "?" : ".")
                     + " Commands: " + String.join(", ", NAMES) + " (help explains them)");
         }
