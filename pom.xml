@@ -17,6 +17,8 @@
     <slf4j.version>2.0.16</slf4j.version>
     <junit.version>5.14.5</junit.version>
     <jline.version>3.26.3</jline.version>
+    <!-- How many times its tries each property test runs (kbh.testing.FuzzBudget): 1 in the normal suite, more under -Pfuzz. -->
+    <kbh.fuzz.factor>1</kbh.fuzz.factor>
   </properties>
 
   <dependencyManagement>
@@ -168,6 +170,7 @@
           <trimStackTrace>false</trimStackTrace>
           <systemPropertyVariables>
             <kbh.home>${project.basedir}</kbh.home>
+            <kbh.fuzz.factor>${kbh.fuzz.factor}</kbh.fuzz.factor>
           </systemPropertyVariables>
         </configuration>
       </plugin>
@@ -210,4 +213,25 @@
       </plugin>
     </plugins>
   </build>
+
+  <profiles>
+    <profile>
+      <!-- The longer fuzz run (README, "Fuzzing"): only the property tests, 20 times their tries, random seeds. -->
+      <id>fuzz</id>
+      <properties>
+        <kbh.fuzz.factor>20</kbh.fuzz.factor>
+      </properties>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.apache.maven.plugins</groupId>
+            <artifactId>maven-surefire-plugin</artifactId>
+            <configuration>
+              <test>*FuzzTest</test>
+            </configuration>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
+  </profiles>
 </project>

@@ -205,7 +205,8 @@ public final class KBPlanner {
 
     /**
      * Refuses, before Prolog reads it, a facts file that is not UTF-8 (SWI-Prolog would only warn and read
-     * something else) or that holds a character JPL cannot bring back to Java unchanged.
+     * something else), that holds a character JPL cannot bring back to Java unchanged, or whose brackets nest
+     * so deep that SWI-Prolog's reader would overflow the Prolog thread's stack.
      */
     private static void checkCarried(Path file) {
         String text;
@@ -216,9 +217,16 @@ public final class KBPlanner {
         }
         int at = Terms.uncarriedAt(text);
         if (at >= 0) {
-            long line = text.substring(0, at).chars().filter(ch -> ch == '\n').count() + 1;
-            throw new FactsFileException(file + ":" + line + ": " + Terms.uncarriedWhy(text, at));
+            throw new FactsFileException(file + ":" + lineOf(text, at) + ": " + Terms.uncarriedWhy(text, at));
         }
+        int deep = Terms.tooDeepAt(text);
+        if (deep >= 0) {
+            throw new FactsFileException(file + ":" + lineOf(text, deep) + ": " + Terms.tooDeepWhy());
+        }
+    }
+
+    private static long lineOf(String text, int at) {
+        return text.substring(0, at).chars().filter(ch -> ch == '\n').count() + 1;
     }
 
     private static String indicator(Term t) {

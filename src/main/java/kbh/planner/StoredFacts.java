@@ -64,6 +64,10 @@ public final class StoredFacts {
             throw new PolicyException("'" + shorten(text) + "' is not a fact of " + k.label() + ": "
                     + Terms.uncarriedWhy(text, uncarried));
         }
+        if (Terms.tooDeepAt(text) >= 0) {
+            throw new PolicyException("'" + shorten(text) + "' is not a fact of " + k.label() + ": "
+                    + Terms.tooDeepWhy());
+        }
         if (text.indexOf('\0') >= 0) {
             // SWI-Prolog 9.0.4's split_string/4 stops at a NUL: the fact would be read cut short.
             throw new PolicyException("'" + shorten(text) + "' is not a fact of " + k.label()

@@ -59,6 +59,36 @@ public final class Terms {
                 + " bridge (JPL 7.6.1) cannot carry", text.codePointAt(at));
     }
 
+    /**
+     * The deepest bracket nesting handed to SWI-Prolog's reader. Its reader recurses on the C stack of the
+     * Prolog thread, and under JPL its own C-stack check does not catch the overflow: a file of 120,000 nested
+     * brackets killed the JVM (exit 139), 60,000 did not. The facts' own limit (64 levels, kbh_java.pl) is
+     * checked after reading; this one only keeps the reader alive, so quotes are not told apart.
+     */
+    static final int MAX_READ_NESTING = 10_000;
+
+    /** @return where the text's brackets first nest deeper than {@link #MAX_READ_NESTING}, or -1 */
+    static int tooDeepAt(String text) {
+        int depth = 0;
+        for (int i = 0; i < text.length(); i++) {
+            char c = text.charAt(i);
+            if (c == '(' || c == '[' || c == '{') {
+                if (++depth > MAX_READ_NESTING) {
+                    return i;
+                }
+            } else if ((c == ')' || c == ']' || c == '}') && depth > 0) {
+                depth--;
+            }
+        }
+        return -1;
+    }
+
+    /** What KBH says of a text that {@link #tooDeepAt} refuses. */
+    static String tooDeepWhy() {
+        return String.format(java.util.Locale.ROOT, "brackets nested more than %,d deep: a fact here needs a few",
+                MAX_READ_NESTING);
+    }
+
     /** @return an atom term */
     public static Term atom(String s) {
         return new Atom(s);

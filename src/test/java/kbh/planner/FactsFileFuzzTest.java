@@ -135,6 +135,31 @@ class FactsFileFuzzTest {
         assertTrue(r.error().getMessage().startsWith(f + ":2: it holds the character U+1F916"), r.error().getMessage());
     }
 
+    /**
+     * 120,000 nested brackets overflowed SWI-Prolog's reader on the Prolog thread and killed the JVM (exit 139;
+     * found by the -Pfuzz run); 60,000 were refused after reading.
+     */
+    @Example
+    void bracketsNestedTooDeepForTheReaderAreRefusedBeforeIt() throws IOException {
+        Path f = dir.resolve("deep.P");
+        Files.writeString(f, "room(8406).\n1.{" + "{".repeat(120_000) + "}".repeat(120_000) + "}.\n");
+        var r = OneLineError.expect(LIMIT, "", FactsFileException.class, () -> DeliveryObject.read(f));
+        assertEquals(f + ":2: brackets nested more than 10,000 deep: a fact here needs a few", r.error().getMessage());
+        var text = OneLineError.expect(LIMIT, "", PolicyException.class, () -> new StoredFacts(office)
+                .read(PERSON, "person(" + "[".repeat(120_000) + "]".repeat(120_000) + ",b,c,1,2,d)"));
+        assertTrue(text.error().getMessage().endsWith("brackets nested more than 10,000 deep: a fact here needs a few"),
+                text.error().getMessage());
+    }
+
+    /** A quoted atom with a line break in a number's column was quoted raw in the message (found reading the code). */
+    @Example
+    void aValueWithALineBreakIsQuotedOnOneLine() throws IOException {
+        Path f = dir.resolve("break.P");
+        Files.writeString(f, "object('1\\n2','Mail',kim,0,0).\n");
+        var r = OneLineError.expect(LIMIT, "", FactsFileException.class, () -> DeliveryObject.read(f));
+        assertEquals(f + ":1: column id must be a whole number, got '1\\n2'", r.error().getMessage());
+    }
+
     private static final StoredFacts.Kind PERSON = new StoredFacts.Kind("person_facts", "person", 6);
 
     private static void readOrRefuse(Case c) throws IOException {

@@ -67,6 +67,15 @@ class ScenarioFileFuzzTest {
                 r.error().getMessage());
     }
 
+    /** A word with a NEL (U+0085, a line break in Unicode) was quoted raw: the message was two lines (-Pfuzz). */
+    @Example
+    void aWordWithALineSeparatorIsQuotedOnOneLine() throws IOException {
+        Path file = dir.resolve("nel.scenario");
+        Files.writeString(file, "scenario office\u0085\n");
+        var r = OneLineError.expect(LIMIT, "", ScenarioFileException.class, () -> ScenarioScript.read(file));
+        assertEquals(file + ":1: scenario must be office or hospital, not 'office\\u0085'", r.error().getMessage());
+    }
+
     private static void readOrRefuse(Hostile.Input input) throws IOException {
         Path file = dir.resolve("fuzzed.scenario");
         Files.write(file, input.bytes());
