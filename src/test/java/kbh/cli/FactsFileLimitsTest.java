@@ -20,13 +20,15 @@ class FactsFileLimitsTest {
 
     @Test
     void deepFactsAreRefusedWithTheirLine(@TempDir Path dir) throws Exception {
-        for (int depth : new int[] {1_800, 60_000}) {
+        for (int depth : new int[] {1_800, 60_000, 120_000}) {
             Path f = dir.resolve("deep" + depth + ".P");
             Files.writeString(f, "% objects\nobject(1, 'Mail', " + "f(".repeat(depth) + "kim" + ")".repeat(depth)
                     + ", 1, 0).\n");
             CliRunner r = plan(f);
             assertEquals(2, r.code(), r.err());
-            assertTrue(r.err().contains(f + ":2: a term nested more than 64 levels deep"), r.err());
+            // Past 10,000 brackets the file is refused before SWI-Prolog's reader, which 120,000 overflowed.
+            assertTrue(r.err().contains(f + (depth < 10_000 ? ":2: a term nested more than 64 levels deep"
+                    : ":2: brackets nested more than 10,000 deep")), r.err());
         }
     }
 
