@@ -15,9 +15,24 @@
     <jpl.jar>/usr/share/java/jpl.jar</jpl.jar>
     <picocli.version>4.7.6</picocli.version>
     <slf4j.version>2.0.16</slf4j.version>
-    <junit.version>5.10.2</junit.version>
+    <junit.version>5.14.5</junit.version>
     <jline.version>3.26.3</jline.version>
+    <!-- How many times its tries each property test runs (kbh.testing.FuzzBudget): 1 in the normal suite, more under -Pfuzz. -->
+    <kbh.fuzz.factor>1</kbh.fuzz.factor>
   </properties>
+
+  <dependencyManagement>
+    <dependencies>
+      <dependency>
+        <!-- One JUnit Platform for both engines: jqwik 1.9.3 is built on Platform 1.13, Jupiter 5.10 brought 1.10. -->
+        <groupId>org.junit</groupId>
+        <artifactId>junit-bom</artifactId>
+        <version>${junit.version}</version>
+        <type>pom</type>
+        <scope>import</scope>
+      </dependency>
+    </dependencies>
+  </dependencyManagement>
 
   <dependencies>
     <dependency>
@@ -114,6 +129,13 @@
       <scope>test</scope>
     </dependency>
     <dependency>
+      <!-- Property-based tests: the readers of people's files and lines fuzzed (src/test/java/kbh/fuzz). 1.10+ print text into test output. -->
+      <groupId>net.jqwik</groupId>
+      <artifactId>jqwik</artifactId>
+      <version>1.9.3</version>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
       <groupId>com.tngtech.archunit</groupId>
       <artifactId>archunit-junit5</artifactId>
       <version>1.5.0</version>
@@ -160,6 +182,7 @@
           <trimStackTrace>false</trimStackTrace>
           <systemPropertyVariables>
             <kbh.home>${project.basedir}</kbh.home>
+            <kbh.fuzz.factor>${kbh.fuzz.factor}</kbh.fuzz.factor>
           </systemPropertyVariables>
         </configuration>
       </plugin>
@@ -202,4 +225,25 @@
       </plugin>
     </plugins>
   </build>
+
+  <profiles>
+    <profile>
+      <!-- The longer fuzz run (README, "Fuzzing"): only the property tests, 20 times their tries, random seeds. -->
+      <id>fuzz</id>
+      <properties>
+        <kbh.fuzz.factor>20</kbh.fuzz.factor>
+      </properties>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.apache.maven.plugins</groupId>
+            <artifactId>maven-surefire-plugin</artifactId>
+            <configuration>
+              <test>*FuzzTest</test>
+            </configuration>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
+  </profiles>
 </project>
