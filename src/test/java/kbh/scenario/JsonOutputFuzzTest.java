@@ -16,6 +16,7 @@ import kbh.planner.office.DeliveryPlan;
 import kbh.planner.office.Visit;
 import kbh.sim.RobotState;
 import kbh.testing.FuzzBudget;
+import kbh.util.JsonOutput;
 import kbh.util.Timeline;
 import net.jqwik.api.Arbitraries;
 import net.jqwik.api.Arbitrary;
@@ -39,7 +40,7 @@ class JsonOutputFuzzTest {
     void anEventIsOneJsonLineWithItsText(@ForAll long simMillis, @ForAll("texts") String kind,
             @ForAll("texts") String text, @ForAll long requestId) throws IOException {
         Timeline.Event e = new Timeline.Event(simMillis, kind, text, requestId);
-        JsonNode n = line(e.toJson());
+        JsonNode n = line(JsonOutput.line(e));
         assertEquals(simMillis / 1000.0, n.get("t").doubleValue());
         assertEquals(e.clock(), n.get("clock").textValue());
         assertEquals(kind, n.get("kind").textValue());
@@ -58,7 +59,7 @@ class JsonOutputFuzzTest {
         for (int i = 0; i < rooms.size(); i++) {
             visits.add(new Visit(rooms.get(i), persons.subList(0, Math.min(i, persons.size())), rooms.subList(0, i)));
         }
-        JsonNode plan = line(new DeliveryPlan(true, persons, rooms, visits, notes, null, List.of()).toJson());
+        JsonNode plan = line(JsonOutput.line(new DeliveryPlan(true, persons, rooms, visits, notes, null, List.of())));
         assertEquals(persons, texts(plan.get("persons")));
         assertEquals(rooms, numbers(plan.get("locations")));
         for (int i = 0; i < visits.size(); i++) {
@@ -68,7 +69,7 @@ class JsonOutputFuzzTest {
             assertEquals(visits.get(i).objectIds(), numbers(v.get("objects")));
         }
         assertEquals(notes, plan.has("notes") ? texts(plan.get("notes")) : List.of());
-        JsonNode refused = line(DeliveryPlan.refused(reason, persons).toJson());
+        JsonNode refused = line(JsonOutput.line(DeliveryPlan.refused(reason, persons)));
         assertEquals(reason, refused.get("reason").textValue());
         assertEquals(persons, texts(refused.get("confidential_receivers")));
         assertFalse(refused.get("valid").booleanValue());
@@ -77,7 +78,7 @@ class JsonOutputFuzzTest {
     @Property(tries = 100)
     void aHospitalPlanIsOneJsonLineWithItsRefusals(@ForAll List<Long> requests, @ForAll List<Long> locations,
             @ForAll("names") List<String> refused) throws IOException {
-        JsonNode plan = line(new ServicePlan(requests, locations, refused).toJson());
+        JsonNode plan = line(JsonOutput.line(new ServicePlan(requests, locations, refused)));
         assertEquals(requests, numbers(plan.get("requests")));
         assertEquals(locations, numbers(plan.get("locations")));
         assertEquals(refused.isEmpty(), plan.get("valid").booleanValue());
