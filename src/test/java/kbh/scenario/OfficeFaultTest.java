@@ -18,6 +18,9 @@ class OfficeFaultTest {
         Path kb = PolicyBaseCopy.of("office", dir);
         Path persons = kb.resolve("person_facts.P");
         Files.writeString(persons, Files.readString(persons).replace("200404,8406,", "200404,8412,"));
+        // The Policy-Base knows room 8412 (else it refuses the plan itself); the world has no such room.
+        Path rooms = kb.resolve("room_facts.P");
+        Files.writeString(rooms, Files.readString(rooms) + "room(8412).\n");
         ScenarioScript script = ScenarioScript.read(KbhHome.worlds().resolve("scenarios/office-case2.scenario"));
         ScenarioResult r = ScenarioRunner.run(script, new KBPlanner(kb, KBPlanner.DEFAULT_TIME_LIMIT),
                 KbhHome.worlds().resolve("office.world"));
