@@ -73,7 +73,7 @@ public final class ScenarioText {
                 }
             }
         }
-        w.write(png);
+        w.withTitle(r.title()).withEvents(legend).write(png);
         return legend;
     }
 

@@ -28,12 +28,16 @@ public final class WorldRenderer {
     }
 
     private static final int MARGIN = 30;
-    private static final Color WALL = new Color(60, 60, 60);
-    private static final Color PLACE = new Color(20, 90, 200);
-    private static final Color ROUTE = new Color(230, 130, 0);
-    private static final Color ROBOT = new Color(200, 30, 30);
-    private static final Color TRAJECTORY = new Color(0, 150, 60);
-    private static final Color MARKER = new Color(150, 0, 150);
+    static final Color WALL = new Color(60, 60, 60);
+    static final Color PLACE = new Color(20, 90, 200);
+    static final Color ROUTE = new Color(230, 130, 0);
+    static final Color ROBOT = new Color(200, 30, 30);
+    static final Color TRAJECTORY = new Color(0, 150, 60);
+    static final Color MARKER = new Color(150, 0, 150);
+    static final BasicStroke ROUTE_STROKE = new BasicStroke(1.5f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_ROUND,
+            1f, new float[] {6f, 4f}, 0f);
+    /** Metres of driven path between two arrows that show its direction. */
+    private static final double ARROW_EVERY = 4.0;
 
     private record Trajectory(List<Point2> points, Color color) {
     }
@@ -48,8 +52,13 @@ public final class WorldRenderer {
     private final double[] bounds;
     /** Label boxes drawn so far in the current render. */
     private final List<java.awt.Rectangle> labels = new ArrayList<>();
+    /** The walls' boxes on the image: a label is put where it hides the least of them. */
+    private final List<java.awt.Rectangle> wallBoxes = new ArrayList<>();
+    private final List<String> events = new ArrayList<>();
+    private String title;
     private int imageWidth;
-    private int imageHeight;
+    private int mapTop;
+    private int mapBottom;
 
     /** @param pixelsPerMetre drawing scale, e.g. 25 */
     public WorldRenderer(WorldModel model, double pixelsPerMetre) {
@@ -72,6 +81,18 @@ public final class WorldRenderer {
         return this;
     }
 
+    /** Sets the title drawn above the map (default: the world file and its size). */
+    public WorldRenderer withTitle(String text) {
+        this.title = text;
+        return this;
+    }
+
+    /** Adds the numbered events the markers stand for, listed under the map. */
+    public WorldRenderer withEvents(List<String> lines) {
+        events.addAll(lines);
+        return this;
+    }
+
     /** Adds an event marker: a small cross with a caption. */
     public WorldRenderer withMarker(Point2 at, String text) {
         markers.add(new Marker(at, text));
@@ -80,7 +101,11 @@ public final class WorldRenderer {
 
     public BufferedImage render() {
         int w = (int) Math.ceil((bounds[2] - bounds[0]) * scale) + 2 * MARGIN;
-        int h = (int) Math.ceil((bounds[3] - bounds[1]) * scale) + 2 * MARGIN;
+        int mapHeight = (int) Math.ceil((bounds[3] - bounds[1]) * scale) + 2 * MARGIN;
+        MapKey key = key();
+        mapTop = MapKey.TITLE_HEIGHT;
+        mapBottom = mapTop + mapHeight;
+        int h = mapBottom + key.bottomHeight(w);
         BufferedImage img = new BufferedImage(w, h, BufferedImage.TYPE_INT_RGB);
         Graphics2D g = img.createGraphics();
         g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
@@ -88,18 +113,75 @@ public final class WorldRenderer {
         g.setColor(Color.WHITE);
         g.fillRect(0, 0, w, h);
         labels.clear();
+        wallBoxes.clear();
         imageWidth = w;
-        imageHeight = h;
         drawWalls(g);
         drawRoutes(g);
         for (Trajectory t : trajectories) {
             drawPolyline(g, t.points(), t.color(), new BasicStroke(2f));
+            drawDirection(g, t);
         }
         drawPlaces(g);
         drawRobotStart(g);
         drawMarkers(g);
+        g.setColor(new Color(200, 200, 200));
+        g.drawLine(0, mapBottom, w, mapBottom);
+        key.drawTitle(g);
+        key.drawBottom(g, mapBottom, w);
         g.dispose();
         return img;
+    }
+
+    /** @return the key to what this picture shows: only the kinds of mark it holds */
+    private MapKey key() {
+        List<MapKey.Entry> entries = new ArrayList<>();
+        entries.add(new MapKey.Entry(MapKey.Mark.WALL, "wall"));
+        entries.add(new MapKey.Entry(MapKey.Mark.PLACE, "place: its name and id (the id the Policy-Base uses)"));
+        if (!model.people().isEmpty()) {
+            List<String> names = model.people().stream().map(PersonSpec::name).toList();
+            entries.add(new MapKey.Entry(MapKey.Mark.ROUTE, "a walking person's route (dashed) and start: "
+                    + String.join(", ", names)));
+        }
+        entries.add(new MapKey.Entry(MapKey.Mark.ROBOT_START, "the robot's start and heading"));
+        if (!trajectories.isEmpty()) {
+            entries.add(new MapKey.Entry(MapKey.Mark.PATH, "the path the robot drove; an arrow every "
+                    + (int) ARROW_EVERY + " m shows its direction"));
+        }
+        if (!markers.isEmpty()) {
+            entries.add(new MapKey.Entry(MapKey.Mark.EVENT, events.isEmpty() ? "where the robot ended"
+                    : "an event, numbered as listed below"));
+        }
+        double width = bounds[2] - bounds[0];
+        double height = bounds[3] - bounds[1];
+        String heading = title != null ? title : model.source().getFileName() + String.format(java.util.Locale.ROOT,
+                " (%.1f m by %.1f m)", width, height);
+        return new MapKey(heading, entries, events, scale);
+    }
+
+    /** Small arrowheads along a driven path, so that legs that share a corridor show their direction. */
+    private void drawDirection(Graphics2D g, Trajectory t) {
+        List<Point2> pts = t.points();
+        double run = 0;
+        g.setColor(t.color());
+        g.setStroke(new BasicStroke(2f));
+        for (int i = 1; i < pts.size(); i++) {
+            Point2 a = pts.get(i - 1);
+            Point2 b = pts.get(i);
+            double d = Math.hypot(b.x() - a.x(), b.y() - a.y());
+            run += d;
+            if (run < ARROW_EVERY || d < 1e-6) {
+                continue;
+            }
+            run = 0;
+            double ang = Math.atan2(-(b.y() - a.y()), b.x() - a.x()); // image y grows downwards
+            double x = px(b.x());
+            double y = py(b.y());
+            for (double side : new double[] {-1, 1}) {
+                double back = ang + Math.PI + side * Math.toRadians(28);
+                g.draw(new Line2D.Double(x, y, x + 7 * Math.cos(back), y + 7 * Math.sin(back)));
+            }
+        }
+        g.setStroke(new BasicStroke(1f));
     }
 
     public void write(Path png) throws IOException {
@@ -120,7 +202,7 @@ public final class WorldRenderer {
     }
 
     private double py(double y) {
-        return MARGIN + (bounds[3] - y) * scale;
+        return mapTop + MARGIN + (bounds[3] - y) * scale;
     }
 
     private void drawWalls(Graphics2D g) {
@@ -133,6 +215,7 @@ public final class WorldRenderer {
                 p.lineTo(px(c[i]), py(c[i + 1]));
             }
             p.closePath();
+            wallBoxes.add(p.getBounds());
             g.fill(p);
             g.draw(p); // thin bitmap lines stay visible when smaller than a pixel
         }
@@ -145,8 +228,7 @@ public final class WorldRenderer {
             if (person.loop() && pts.size() > 2) {
                 pts.add(pts.get(0));
             }
-            drawPolyline(g, pts, ROUTE, new BasicStroke(1.5f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_ROUND,
-                    1f, new float[] {6f, 4f}, 0f));
+            drawPolyline(g, pts, ROUTE, ROUTE_STROKE);
             Point2 start = pts.get(0);
             double r = person.radius() * scale;
             g.setColor(ROUTE);
@@ -215,6 +297,17 @@ public final class WorldRenderer {
         }
     }
 
+    private static long covered(java.awt.Rectangle r, List<java.awt.Rectangle> boxes) {
+        long area = 0;
+        for (java.awt.Rectangle b : boxes) {
+            if (r.intersects(b)) {
+                java.awt.Rectangle i = r.intersection(b);
+                area += (long) i.width * i.height;
+            }
+        }
+        return area;
+    }
+
     /**
      * Text on a translucent white box beside the anchor point, on the first side where it does
      * not cover an earlier label, so that neighbouring corridor points stay legible.
@@ -232,16 +325,13 @@ public final class WorldRenderer {
         long leastOverlap = Long.MAX_VALUE;
         for (double[] o : offsets) {
             java.awt.Rectangle r = new java.awt.Rectangle((int) (ax + o[0]) - 1, (int) (ay + o[1]) - fm.getAscent(), w, h);
-            boolean onImage = r.x >= 0 && r.y >= 0 && r.x + r.width <= imageWidth && r.y + r.height <= imageHeight;
+            boolean onImage = r.x >= 0 && r.y >= mapTop && r.x + r.width <= imageWidth && r.y + r.height <= mapBottom;
             if (!onImage) {
                 continue;
             }
             // The first free side wins; when none is free, the side that hides the least of earlier labels.
-            long overlap = 0;
-            for (java.awt.Rectangle l : labels) {
-                java.awt.Rectangle i = r.intersection(l);
-                overlap += i.isEmpty() ? 0 : (long) i.width * i.height;
-            }
+            // Hiding another label is worse than lying over a wall, which is worse than a free spot.
+            long overlap = 4 * covered(r, labels) + covered(r, wallBoxes);
             if (overlap < leastOverlap) {
                 leastOverlap = overlap;
                 chosen = r;

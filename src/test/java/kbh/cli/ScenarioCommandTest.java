@@ -24,7 +24,30 @@ class ScenarioCommandTest {
             assertTrue(line.startsWith("{") && line.endsWith("}"), line);
         }
         assertTrue(lines[lines.length - 1].contains("\"completed\":true"), lines[lines.length - 1]);
-        assertTrue(ImageIO.read(png.toFile()).getWidth() > 100);
+        java.awt.image.BufferedImage img = ImageIO.read(png.toFile());
+        assertTrue(img.getWidth() > 100);
+        // The picture explains itself: under the map (a light grey line across the image) its key and the
+        // numbered events, drawn in the markers' purple.
+        int mapBottom = -1;
+        for (int y = 0; y < img.getHeight() && mapBottom < 0; y++) {
+            boolean line = true;
+            for (int x = 0; x < img.getWidth() && line; x++) {
+                line = (img.getRGB(x, y) & 0xffffff) == 0xc8c8c8;
+            }
+            mapBottom = line ? y : -1;
+        }
+        assertTrue(mapBottom > 0 && img.getHeight() > mapBottom + 100, "no key under the map: " + mapBottom);
+        int purple = 0;
+        for (int y = mapBottom; y < img.getHeight(); y++) {
+            for (int x = 0; x < img.getWidth(); x++) {
+                int rgb = img.getRGB(x, y) & 0xffffff;
+                int red = rgb >> 16;
+                int green = (rgb >> 8) & 0xff;
+                int blue = rgb & 0xff;
+                purple += red > 100 && blue > 100 && green < 80 ? 1 : 0;
+            }
+        }
+        assertTrue(purple > 500, "the events are not listed under the map (" + purple + " purple pixels)");
     }
 
     @Test
