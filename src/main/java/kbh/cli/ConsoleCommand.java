@@ -29,6 +29,8 @@ import picocli.CommandLine.Option;
 public final class ConsoleCommand implements Callable<Integer> {
     @Mixin
     RobotOptions robotOptions;
+    @Mixin
+    MemoryOptions memoryOptions;
 
     @Option(names = "--connect", paramLabel = "URL",
             description = "Be an HRI panel of a kbh serve at URL (e.g. http://127.0.0.1:8080) instead of running a robot.")
@@ -56,20 +58,22 @@ public final class ConsoleCommand implements Callable<Integer> {
         if (connect != null) {
             return remote();
         }
-        RobotSetup robot;
-        try {
-            robot = robotOptions.build();
-        } catch (RobotSetup.BadOption e) {
-            out.println("kbh: " + kbh.util.Printable.of(e.getMessage()));
-            return ExceptionExitCodes.INSTANCE.getExitCode(e);
+        try (kbh.memory.MemoryManager memory = memoryOptions.open()) {
+            RobotSetup robot;
+            try {
+                robot = robotOptions.build(memory);
+            } catch (RobotSetup.BadOption e) {
+                out.println("kbh: " + kbh.util.Printable.of(e.getMessage()));
+                return ExceptionExitCodes.INSTANCE.getExitCode(e);
+            }
+            try (ConsoleIo io = openIo()) {
+                Console console = robot.setting() instanceof OfficeSetting office
+                        ? new OfficeConsole(io, robot.supervisor(), office)
+                        : new HospitalConsole(io, robot.supervisor(), (HospitalSetting) robot.setting(), robot.world());
+                console.run();
+            }
+            return ExitCodes.OK;
         }
-        try (ConsoleIo io = openIo()) {
-            Console console = robot.setting() instanceof OfficeSetting office
-                    ? new OfficeConsole(io, robot.supervisor(), office)
-                    : new HospitalConsole(io, robot.supervisor(), (HospitalSetting) robot.setting(), robot.world());
-            console.run();
-        }
-        return ExitCodes.OK;
     }
 
     private int remote() {

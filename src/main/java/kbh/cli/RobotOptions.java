@@ -23,12 +23,15 @@ public final class RobotOptions {
     double speed;
 
     /** @throws RobotSetup.BadOption naming what is wrong */
-    RobotSetup build() {
-        return RobotSetup.build(world, kind, kbOptions, speed);
+    RobotSetup build(kbh.memory.MemoryManager memory) {
+        return RobotSetup.build(world, kind, kbOptions, speed, kb -> { }, memory);
     }
 
-    /** @param beforeSetting what is done with the loaded Policy-Base before the setting reads it */
-    RobotSetup build(Consumer<KBPlanner> beforeSetting) {
-        return RobotSetup.build(world, kind, kbOptions, speed, beforeSetting);
+    /**
+     * @param beforeSetting what is done with the loaded Policy-Base before the setting reads it
+     * @param memory the Memory Manager the robot learns from and writes to
+     */
+    RobotSetup build(Consumer<KBPlanner> beforeSetting, kbh.memory.MemoryManager memory) {
+        return RobotSetup.build(world, kind, kbOptions, speed, beforeSetting, memory);
     }
 }

@@ -43,15 +43,16 @@ record RobotSetup(WorldModel world, String kind, KBPlanner kb, CatalogueSetting 
      * @throws BadOption naming what is wrong
      */
     static RobotSetup build(String world, String kind, KbOptions kbOptions, double speed) {
-        return build(world, kind, kbOptions, speed, kb -> { });
+        return build(world, kind, kbOptions, speed, kb -> { }, null);
     }
 
     /**
      * @param beforeSetting what is done with the loaded Policy-Base before the setting reads it (a server
      *     puts its stored facts in place)
+     * @param memory the Memory Manager (the caller closes it), or null for an empty one of the supervisor's own
      */
     static RobotSetup build(String world, String kind, KbOptions kbOptions, double speed,
-            java.util.function.Consumer<KBPlanner> beforeSetting) {
+            java.util.function.Consumer<KBPlanner> beforeSetting, kbh.memory.MemoryManager memory) {
         if (!(speed > 0) || Double.isInfinite(speed)) { // NaN and infinity too
             throw new BadOption("--speed must be more than 0 (1 is real time, 10 is ten times faster)");
         }
@@ -74,7 +75,12 @@ record RobotSetup(WorldModel world, String kind, KBPlanner kb, CatalogueSetting 
         controller.setRealTimeFactor(speed);
         CatalogueSetting setting = scenario.equals("office") ? new OfficeSetting(new OfficePlanner(kb), model)
                 : new HospitalSetting(new HospitalPlanner(kb), model);
+        if (memory == null) {
+            return new RobotSetup(model, scenario, kb, setting, new ExecutiveSupervisor(setting, controller,
+                    new Timeline()));
+        }
+        memory.teach(new kbh.planner.MemoryFacts(kb));
         return new RobotSetup(model, scenario, kb, setting, new ExecutiveSupervisor(setting, controller,
-                new Timeline()));
+                new Timeline(), memory));
     }
 }

@@ -26,6 +26,8 @@ public final class ScenarioCommand implements Callable<Integer> {
     CommandSpec spec;
     @Mixin
     KbOptions kbOptions;
+    @Mixin
+    MemoryOptions memoryOptions;
 
     @Parameters(index = "0", arity = "0..1", paramLabel = "office|hospital",
             description = "The bundled scenario to run (default: hospital; not needed with --scenario).")
@@ -65,7 +67,10 @@ public final class ScenarioCommand implements Callable<Integer> {
         }
         KBPlanner kb = kbOptions.load(script.kind());
         long wallStart = System.nanoTime();
-        ScenarioResult result = ScenarioRunner.run(script, kb, world);
+        ScenarioResult result;
+        try (kbh.memory.MemoryManager memory = memoryOptions.open()) {
+            result = ScenarioRunner.run(script, kb, world, memory);
+        }
         double wallSeconds = (System.nanoTime() - wallStart) / 1e9;
         out.print(json ? ScenarioText.jsonLines(result) : ScenarioText.table(result));
         out.flush();

@@ -77,6 +77,10 @@ public final class ServeCommand implements Callable<Integer> {
         stopped.countDown();
     }
 
+    @Option(names = "--retention-days", paramLabel = "DAYS", defaultValue = "" + kbh.memory.MemoryManager.DEFAULT_RETENTION_DAYS,
+            description = "Erase remembered experiences older than this on start (default: ${DEFAULT-VALUE}).")
+    int retentionDays;
+
     @Override
     public Integer call() {
         if (port < 0 || port > 65535) {
@@ -85,13 +89,19 @@ public final class ServeCommand implements Callable<Integer> {
         if (sessionMinutes < 1 || sessionMinutes > 7 * 24 * 60) {
             return bad("--session-minutes must be from 1 to 10080 (a week), not " + sessionMinutes);
         }
-        try (FolderLock lock = FolderLock.take(data); Store store = Store.open(data)) {
+        if (retentionDays < 1) {
+            return bad("--retention-days must be at least 1, not " + retentionDays);
+        }
+        try (FolderLock lock = FolderLock.take(data); Store store = Store.open(data);
+                kbh.memory.MemoryManager memory = kbh.memory.MemoryManager.open(store.file(), retentionDays,
+                        java.time.LocalDate::now)) {
+            // The Long-Term Memory is the data folder's own database: the same file, its own connection.
             List<String> factsSaid = new ArrayList<>();
             FactsAdmin[] facts = new FactsAdmin[1];
             RobotSetup robot = robotOptions.build(kb -> {
                 facts[0] = new FactsAdmin(new StoredFacts(kb), store);
                 factsSaid.addAll(facts[0].applyAtStart());
-            });
+            }, memory);
             String held = store.setting("setting");
             if (held != null && !held.equals(robot.kind())) {
                 return bad("the data folder " + data + " holds the " + held + "'s requests; serve the " + held
@@ -118,7 +128,7 @@ public final class ServeCommand implements Callable<Integer> {
                     return waitForEnd(unit);
                 }
             }
-        } catch (RobotSetup.BadOption | StoreException e) {
+        } catch (RobotSetup.BadOption | StoreException | kbh.memory.MemoryException e) {
             out.println("kbh: " + kbh.util.Printable.of(e.getMessage()));
             return ExceptionExitCodes.INSTANCE.getExitCode(e);
         } finally {

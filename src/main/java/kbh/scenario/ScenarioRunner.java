@@ -8,7 +8,9 @@ import java.util.Set;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import kbh.controller.Controller;
+import kbh.memory.MemoryManager;
 import kbh.planner.KBPlanner;
+import kbh.planner.MemoryFacts;
 import kbh.planner.hospital.HospitalPlanner;
 import kbh.planner.office.DeliveryObject;
 import kbh.planner.office.OfficePlanner;
@@ -41,6 +43,20 @@ public final class ScenarioRunner {
      * @return the timeline and report
      */
     public static ScenarioResult run(ScenarioScript script, KBPlanner kb, Path worldFile) throws InterruptedException {
+        try (MemoryManager memory = MemoryManager.empty()) {
+            return run(script, kb, worldFile, memory);
+        }
+    }
+
+    /**
+     * Runs a scenario with a Memory Manager: the run's experiences are archived in it, and what it learned before
+     * is recalled before each planning call (the Policy-Base sees it as memory_facts).
+     *
+     * @param memory the memory to learn from and to write to; the caller closes it
+     */
+    public static ScenarioResult run(ScenarioScript script, KBPlanner kb, Path worldFile, MemoryManager memory)
+            throws InterruptedException {
+        memory.teach(new MemoryFacts(kb));
         WorldModel world = Worlds.withWalkers(WorldModel.load(worldFile), script.walkers());
         boolean office = script.kind().equals("office");
         Setting setting = office ? office(script, kb, world) : new HospitalSetting(new HospitalPlanner(kb), world);
@@ -48,7 +64,7 @@ public final class ScenarioRunner {
         SimWorld sim = new SimWorld(world);
         Controller controller = new Controller(sim);
         Timeline timeline = new Timeline();
-        ExecutiveSupervisor es = new ExecutiveSupervisor(setting, controller, timeline);
+        ExecutiveSupervisor es = new ExecutiveSupervisor(setting, controller, timeline, memory);
 
         ScriptedHri hri = new ScriptedHri(script.actions(), es, timeline, atTheDesk);
         TrajectoryRecorder path = new TrajectoryRecorder();

@@ -5,6 +5,7 @@ import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.function.LongSupplier;
+import kbh.memory.ExperienceRecorder;
 import kbh.util.Timeline;
 
 /**
@@ -46,6 +47,7 @@ public final class ServiceCoordinator {
     private final TaskExecutor executor;
     private final Timeline timeline;
     private final LongSupplier simMillis;
+    private final ExperienceRecorder experiences;
     private final Map<Long, Integer> serviceNumbers = new HashMap<>();
     /** Who took the robot from a service that is not finished, by request id; written on this thread only. */
     private final Map<Long, String> interruptions = new java.util.concurrent.ConcurrentHashMap<>();
@@ -56,12 +58,15 @@ public final class ServiceCoordinator {
      * @param executor carries out the changes of location
      * @param timeline where service events are recorded
      * @param simMillis the simulated clock
+     * @param experiences where each leg, hand-over and service end is written for the Memory Manager
      */
-    public ServiceCoordinator(Plans plans, TaskExecutor executor, Timeline timeline, LongSupplier simMillis) {
+    public ServiceCoordinator(Plans plans, TaskExecutor executor, Timeline timeline, LongSupplier simMillis,
+            ExperienceRecorder experiences) {
         this.plans = plans;
         this.executor = executor;
         this.timeline = timeline;
         this.simMillis = simMillis;
+        this.experiences = experiences;
     }
 
     /** @return the service being carried out, or null */
@@ -83,6 +88,9 @@ public final class ServiceCoordinator {
         Service s = plans.service(visit.tasks().get(0).requestId());
         switchTo(s);
         TaskOutcome how = executor.changeLocation(visit, purposes(visit));
+        if (how.leg() != null) {
+            experiences.leg(visit.tasks().stream().map(TaskRef::requestId).distinct().toList(), how.leg());
+        }
         if (how.aborted()) {
             // Called off, not failed: a cancel already took the request out, a shut-down leaves it outstanding.
             current = null;
@@ -90,6 +98,7 @@ public final class ServiceCoordinator {
         }
         boolean goesOn = true;
         for (TaskResult r : plans.arrived(visit, how)) {
+            remember(r, how);
             record(r);
             if (r.ref().requestId() == s.requestId() && (r.serviceFinished() || r.outcome() != TaskResult.Outcome.DONE)) {
                 goesOn = false;
@@ -108,6 +117,22 @@ public final class ServiceCoordinator {
         return interruptions.get(requestId);
     }
 
+
+    /** The experience of the task: a hand-over attempt when the robot got there, and the end of its service. */
+    private void remember(TaskResult r, TaskOutcome how) {
+        long id = r.ref().requestId();
+        long now = simMillis.getAsLong();
+        Service s = plans.service(id);
+        if (how.arrived() && s != null && s.isHandOver(r.ref().task())) {
+            // The receiver could take it unless the hand-over policy answered otherwise.
+            experiences.handOver(id, s.requestedFor(), r.outcome() == TaskResult.Outcome.DONE, now);
+        }
+        if (r.outcome() == TaskResult.Outcome.FAILED) {
+            experiences.ended(id, "failed", r.reason(), now);
+        } else if (r.serviceFinished()) {
+            experiences.ended(id, "completed", null, now);
+        }
+    }
 
     private void record(TaskResult r) {
         long id = r.ref().requestId();

@@ -6,10 +6,21 @@ package kbh.service;
  * @param arrived true when the robot reached the place and localized
  * @param aborted true when the task was called off (a cancel or a shut-down), not failed
  * @param detail what happened, said to people (e.g. "arrived, 0.12 m from the place" or "blocked: ...")
+ * @param leg the leg driven, for the Memory Manager's experience; null when the robot did not set off
  */
-public record TaskOutcome(boolean arrived, boolean aborted, String detail) {
+public record TaskOutcome(boolean arrived, boolean aborted, String detail, kbh.memory.Experience.Leg leg) {
+    /** An outcome without a leg driven. */
+    public TaskOutcome(boolean arrived, boolean aborted, String detail) {
+        this(arrived, aborted, detail, null);
+    }
+
     /** @return an outcome that is neither arrived nor aborted: the task failed */
     public static TaskOutcome failed(String detail) {
         return new TaskOutcome(false, false, detail);
+    }
+
+    /** @return a failed outcome after a leg was driven */
+    public static TaskOutcome failed(String detail, kbh.memory.Experience.Leg leg) {
+        return new TaskOutcome(false, false, detail, leg);
     }
 }

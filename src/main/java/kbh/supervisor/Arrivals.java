@@ -85,6 +85,7 @@ final class Arrivals {
     /** abort_and_return: what is left of the round waits for the next one; the robot goes home. */
     private void rescheduleRound(String why) {
         p.round.callOff(p.requests, why);
-        p.inForce = p.setting.plan(p.waiting(), p.services::get);
+        p.memory.recorder().replanned("abort and return: " + why, p.core.simMillis());
+        p.inForce = p.plan(p.waiting());
     }
 }

@@ -2,7 +2,12 @@ package kbh.supervisor;
 
 import java.util.List;
 import java.util.concurrent.CompletableFuture;
+import java.util.Map;
 import kbh.controller.Controller;
+import kbh.memory.Eta;
+import kbh.memory.EtaEstimator;
+import kbh.memory.MemoryManager;
+import kbh.world.WorldModel;
 import kbh.service.ExecutivePlan;
 import kbh.service.Service;
 import kbh.service.Visit;
@@ -30,18 +35,57 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
     private final RequestManager requests = new RequestManager();
     private final Planning planning;
     private final ServiceLoop loop;
+    private final MemoryManager memory;
+    private final boolean ownsMemory;
 
     /**
+     * A supervisor with an empty memory of its own (a headless run without --memory).
+     *
      * @param setting the plug-in that answers from its Policy-Base (hospital, office, ...)
      * @param controller the robot's Controller on its simulated world
      * @param timeline where events are recorded
      */
     public ExecutiveSupervisor(Setting setting, Controller controller, Timeline timeline) {
+        this(setting, controller, timeline, MemoryManager.empty(), true);
+    }
+
+    /**
+     * @param memory the Memory Manager the experiences go to and recall comes from (the caller closes it)
+     */
+    public ExecutiveSupervisor(Setting setting, Controller controller, Timeline timeline, MemoryManager memory) {
+        this(setting, controller, timeline, memory, false);
+    }
+
+    private ExecutiveSupervisor(Setting setting, Controller controller, Timeline timeline, MemoryManager memory,
+            boolean ownsMemory) {
         this.setting = setting;
+        this.memory = memory;
+        this.ownsMemory = ownsMemory;
         this.core = new SupervisorCore(controller, timeline);
-        this.planning = new Planning(core, setting, requests);
+        this.planning = new Planning(core, setting, requests, memory);
         this.loop = new ServiceLoop(core, setting, planning);
         planning.onAbortLeg(loop::abortIfNobodyLeft);
+        core.onBrake(why -> memory.recorder().braked(why, core.simMillis()));
+    }
+
+    /** @return the Memory Manager */
+    public MemoryManager memory() {
+        return memory;
+    }
+
+    /**
+     * The estimated time of arrival of every request the robot still serves, in the order of the visits ahead:
+     * each leg takes its learned duration, the straight-line estimate when the robot never drove it.
+     */
+    public Map<Long, Eta> etas() {
+        WorldModel world = core.controller().sim().model();
+        EtaEstimator eta = new EtaEstimator(memory.stm(), name -> world.findPlace(name).orElse(null),
+                kbh.sim.SimWorld.MAX_SPEED);
+        List<EtaEstimator.Stop> stops = new java.util.ArrayList<>();
+        for (Visit v : visitsAhead()) {
+            stops.add(new EtaEstimator.Stop(v.place(), v.tasks().stream().map(t -> t.requestId()).distinct().toList()));
+        }
+        return eta.estimate(loop.position(), stops);
     }
 
     /**
@@ -256,6 +300,10 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
             planning.callOffRound().exceptionally(e -> null).join();
         }
         core.shutdown();
+        memory.recorder().shiftEnded(core.simMillis());
+        if (ownsMemory) {
+            memory.close();
+        }
     }
 
     long simMillis() {

@@ -34,6 +34,8 @@ final class Planning implements ServiceCoordinator.Plans {
     final SupervisorCore core;
     final Setting setting;
     final RequestManager requests;
+    /** The Memory Manager: experiences are reported to it, and it is asked before each planning call. */
+    final kbh.memory.MemoryManager memory;
     final Map<Long, Service> services = new ConcurrentHashMap<>();
     /** The plan of the requests not out on a round (the hospital: every outstanding request). */
     volatile ExecutivePlan inForce = ExecutivePlan.EMPTY;
@@ -48,10 +50,20 @@ final class Planning implements ServiceCoordinator.Plans {
     private final RequestDesk desk = new RequestDesk(this);
     private final Arrivals arrivals = new Arrivals(this);
 
-    Planning(SupervisorCore core, Setting setting, RequestManager requests) {
+    Planning(SupervisorCore core, Setting setting, RequestManager requests, kbh.memory.MemoryManager memory) {
         this.core = core;
         this.setting = setting;
         this.requests = requests;
+        this.memory = memory;
+    }
+
+    /**
+     * Plans requests through the setting, after the Memory Manager has given the Policy-Base what it learned
+     * (Fig. 4.2-3, steps 6-9); planner thread.
+     */
+    ExecutivePlan plan(List<Request> which) {
+        memory.beforePlanning();
+        return setting.plan(which, services::get);
     }
 
     /** Sets what stops the leg under way when a cancel takes out the last request it serves. */
@@ -122,6 +134,7 @@ final class Planning implements ServiceCoordinator.Plans {
 
     CompletableFuture<List<String>> explain() {
         return core.onPlannerThread(() -> {
+            memory.beforePlanning();
             if (round.requests().isEmpty()) {
                 return setting.explain(requests.outstanding());
             }
@@ -233,8 +246,9 @@ final class Planning implements ServiceCoordinator.Plans {
     /** @return null, or why the KB Planner failed (the last good plan then stays) */
     String replanNow(String why) {
         String failed = null;
+        memory.recorder().replanned(why, core.simMillis());
         try {
-            inForce = setting.plan(waiting(), services::get);
+            inForce = plan(waiting());
         } catch (PlannerTimeoutException | PolicyException e) {
             failed = e.getMessage();
             core.timeline().add(core.simMillis(), "planner_error", "Re-planning (" + why

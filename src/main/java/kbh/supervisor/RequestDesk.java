@@ -40,8 +40,9 @@ final class RequestDesk {
             // Planned before it is accepted: a request the planner cannot plan is refused, the plan in force stays.
             List<Request> trial = p.waiting();
             trial.add(r);
-            ExecutivePlan plan = p.setting.plan(trial, p.services::get);
+            ExecutivePlan plan = p.plan(trial);
             p.requests.accept(r);
+            p.memory.recorder().opened(id, r.service(), r.requestedBy(), r.requestedFor(), p.core.simMillis());
             String text = p.setting.receivedText(r);
             if (text != null) {
                 p.core.timeline().add(p.core.simMillis(), "request", text, id);
@@ -85,6 +86,7 @@ final class RequestDesk {
             return CancelResult.NOT_ALLOWED;
         }
         p.requests.cancel(id, by);
+        p.memory.recorder().cancelled(id, by, p.core.simMillis());
         p.round.withdraw(id);
         p.core.timeline().add(p.core.simMillis(), "cancelled", "Request " + id + " cancelled by " + by, id);
         p.replanNow("cancel");

@@ -5,6 +5,7 @@ import java.util.Optional;
 import kbh.controller.Controller;
 import kbh.controller.NavOutcome;
 import kbh.controller.NavResult;
+import kbh.memory.Experience;
 import kbh.service.ServiceCoordinator;
 import kbh.service.TaskExecutor;
 import kbh.service.TaskOutcome;
@@ -31,6 +32,9 @@ final class ServiceLoop implements TaskExecutor {
     private volatile Place target;
     private boolean atStart = true;
     private int leg;
+    /** The named place the robot last reached, or null when it stopped between places; controller thread. */
+    private volatile String lastPlace;
+    private volatile LegUnderWay underWay;
     /** The requests the leg under way serves, or none; guarded by this, so a cancel aborts only its own leg. */
     private java.util.Set<Long> drivingFor = java.util.Set.of();
 
@@ -40,7 +44,24 @@ final class ServiceLoop implements TaskExecutor {
         this.planning = planning;
         this.controller = core.controller();
         this.world = controller.sim().model();
-        this.coordinator = new ServiceCoordinator(planning, this, core.timeline(), core::simMillis);
+        this.coordinator = new ServiceCoordinator(planning, this, core.timeline(), core::simMillis,
+                planning.memory.recorder());
+        this.lastPlace = setting.startPoint().name();
+    }
+
+    /**
+     * Where the robot is for an estimate of arrival times: the named place it last reached (or set off from), and
+     * when the leg under way began.
+     */
+    kbh.memory.EtaEstimator.Position position() {
+        LegUnderWay l = underWay;
+        long now = core.simMillis();
+        return l == null ? new kbh.memory.EtaEstimator.Position(lastPlace, now, -1)
+                : new kbh.memory.EtaEstimator.Position(l.from(), now, l.startMs());
+    }
+
+    /** The leg being driven: from where (a place name, or null), to where, since when. */
+    private record LegUnderWay(String from, String to, long startMs) {
     }
 
     ServiceCoordinator coordinator() {
@@ -106,7 +127,10 @@ final class ServiceLoop implements TaskExecutor {
     }
 
     private NavResult drive(String behaviour, Place place) {
+        underWay = new LegUnderWay(lastPlace, place.name(), core.simMillis());
         NavResult r = core.drive(behaviour, () -> controller.goTo(place));
+        underWay = null;
+        lastPlace = r.arrived() ? place.name() : null;
         synchronized (this) {
             drivingFor = java.util.Set.of();
             if (!core.halting()) {
@@ -141,6 +165,24 @@ final class ServiceLoop implements TaskExecutor {
         }
     }
 
+    /** @return the length of the path the Controller plans from here to the place, or NaN when it finds none */
+    private double plannedMetres(Place place) {
+        var path = controller.plan(place.x(), place.y());
+        if (path.isEmpty()) {
+            return Double.NaN;
+        }
+        kbh.sim.RobotState at = controller.sim().robotState();
+        double metres = 0;
+        double x = at.x();
+        double y = at.y();
+        for (kbh.world.Point2 p : path.get()) {
+            metres += Math.hypot(p.x() - x, p.y() - y);
+            x = p.x();
+            y = p.y();
+        }
+        return metres;
+    }
+
     @Override
     public TaskOutcome changeLocation(Visit visit, String purposes) {
         long requestId = visit.tasks().get(0).requestId();
@@ -160,11 +202,16 @@ final class ServiceLoop implements TaskExecutor {
         activity = "going to " + place.label() + " to " + purposes;
         core.timeline().add(core.simMillis(), "leg", setting.legText(leg, place, visit.again(), purposes), requestId);
         target = place;
+        String from = lastPlace;
+        double planned = plannedMetres(place);
         NavResult r = drive("change location to " + place.label(), place);
         target = null;
+        Experience.Leg driven = new Experience.Leg(from, place.name(), planned, r.pathLength(),
+                Math.round(r.startTime() * 1000), Math.round(r.endTime() * 1000),
+                r.outcome().name().toLowerCase(Locale.ROOT));
         if (r.outcome() == NavOutcome.ABORTED) {
             activity = "stopped on the way to " + place.label() + ": the leg was called off";
-            return new TaskOutcome(false, true, "called off on the way to " + visit.place());
+            return new TaskOutcome(false, true, "called off on the way to " + visit.place(), driven);
         }
         if (r.arrived()) {
             String text = setting.arrivedText(place, r.localizationError());
@@ -172,11 +219,11 @@ final class ServiceLoop implements TaskExecutor {
                 core.timeline().add(core.simMillis(), "arrived", text, requestId);
             }
             return new TaskOutcome(true, false, String.format(Locale.ROOT, "arrived and localized %.2f m from %s",
-                    r.localizationError(), visit.place()));
+                    r.localizationError(), visit.place()), driven);
         }
         core.timeline().add(core.simMillis(), "nav_failed", "Could not reach " + place.label() + ": " + r.reason(),
                 requestId);
         return TaskOutcome.failed(r.outcome().name().toLowerCase(Locale.ROOT) + " on the way to " + visit.place()
-                + ": " + r.reason());
+                + ": " + r.reason(), driven);
     }
 }

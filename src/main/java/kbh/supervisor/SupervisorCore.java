@@ -24,6 +24,8 @@ final class SupervisorCore {
     private volatile RobotControllerThread controllerThread;
     private final java.util.concurrent.atomic.AtomicBoolean started = new java.util.concurrent.atomic.AtomicBoolean();
     private volatile Runnable idleListener = () -> { };
+    /** Told of every brake that took effect, with its reason (the Memory Manager's experiences note it). */
+    private volatile java.util.function.Consumer<String> brakeListener = why -> { };
 
     SupervisorCore(Controller controller, Timeline timeline) {
         this.controller = controller;
@@ -136,8 +138,17 @@ final class SupervisorCore {
         }
     }
 
+    void onBrake(java.util.function.Consumer<String> listener) {
+        brakeListener = listener;
+    }
+
     CompletableFuture<Boolean> brake(String reason) {
-        return brakeThread.brake(reason);
+        return brakeThread.brake(reason).thenApply(done -> {
+            if (done) {
+                brakeListener.accept(reason);
+            }
+            return done;
+        });
     }
 
     CompletableFuture<Boolean> release(String reason) {
@@ -149,6 +160,7 @@ final class SupervisorCore {
         brakeThread.haltNow();
         states.brakeIfInService();
         timeline.add(simMillis(), "fault", "Robot braked: " + why);
+        brakeListener.accept("fault: " + why);
     }
 
     /** Shuts down through BRAKED to IDLE and stops the threads. */

@@ -1,0 +1,219 @@
+package kbh.memory;
+
+import java.sql.Connection;
+import java.sql.PreparedStatement;
+import java.sql.ResultSet;
+import java.sql.SQLException;
+import java.sql.Statement;
+import java.time.LocalDate;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+
+/** The SQL of the Long-Term Memory: writing, reading and erasing experiences (callers hold the memory's lock). */
+final class ExperienceTables {
+    private static final String[] CHILDREN = {"experience_legs", "experience_hand_overs", "experience_brakes",
+        "experience_cancellations", "experience_replans"};
+
+    private final Connection db;
+
+    ExperienceTables(Connection db) {
+        this.db = db;
+    }
+
+    int queryInt(String sql, Object... args) {
+        return LongTermMemory.rows(db, rs -> rs.getInt(1), sql, args).get(0);
+    }
+
+    void insert(Experience e, LocalDate storedOn) {
+        try {
+            db.setAutoCommit(false);
+            long id;
+            try (PreparedStatement ps = LongTermMemory.prepare(db, "INSERT INTO experiences(shift, request_id, service,"
+                    + " requested_by, requested_for, outcome, reason, sim_start_ms, sim_end_ms, stored_on)"
+                    + " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)", e.shift(), e.requestId(), e.service(), e.requestedBy(),
+                    e.requestedFor(), e.outcome(), e.reason(), e.simStartMs(), e.simEndMs(), storedOn.toString())) {
+                ps.executeUpdate();
+            }
+            try (Statement s = db.createStatement(); ResultSet rs = s.executeQuery("SELECT last_insert_rowid()")) {
+                id = rs.getLong(1);
+            }
+            int seq = 0;
+            for (Experience.Leg l : e.legs()) {
+                update("INSERT INTO experience_legs VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)", id, ++seq, l.from(), l.to(),
+                        Double.isNaN(l.plannedMetres()) ? null : l.plannedMetres(), l.drivenMetres(), l.simStartMs(),
+                        l.simEndMs(), l.outcome());
+            }
+            seq = 0;
+            for (Experience.HandOver h : e.handOvers()) {
+                update("INSERT INTO experience_hand_overs VALUES (?, ?, ?, ?, ?, ?)", id, ++seq, h.receiver(),
+                        h.present() ? 1 : 0, h.simMs(), h.hourOfDay());
+            }
+            notes("experience_brakes", id, e.brakes());
+            notes("experience_cancellations", id, e.cancellations());
+            notes("experience_replans", id, e.replans());
+            db.commit();
+        } catch (SQLException ex) {
+            rollback();
+            throw new MemoryException("cannot store an experience (" + ex.getMessage() + ")");
+        } finally {
+            autoCommit();
+        }
+    }
+
+    private void notes(String table, long id, List<Experience.Note> notes) throws SQLException {
+        for (Experience.Note n : notes) {
+            update("INSERT INTO " + table + " VALUES (?, ?, ?)", id, n.simMs(), n.text());
+        }
+    }
+
+    private int update(String sql, Object... args) throws SQLException {
+        try (PreparedStatement ps = LongTermMemory.prepare(db, sql, args)) {
+            return ps.executeUpdate();
+        }
+    }
+
+    /**
+     * Legs shared by several experiences (an office visit serves everyone of a room) are counted once: a leg is
+     * one (shift, start, from, to).
+     */
+    List<Recall.LegDuration> legDurations(String from, String to) {
+        String where = from == null ? "" : " AND l.from_place = ? AND l.to_place = ?";
+        Object[] args = from == null ? new Object[0] : new Object[] {from, to};
+        return LongTermMemory.rows(db, rs -> new Recall.LegDuration(rs.getString(1), rs.getString(2),
+                rs.getDouble(3) / 1000.0, rs.getInt(4)),
+                "SELECT from_place, to_place, AVG(ms), COUNT(*) FROM (SELECT DISTINCT e.shift, l.sim_start_ms,"
+                + " l.from_place, l.to_place, l.sim_end_ms - l.sim_start_ms AS ms FROM experience_legs l"
+                + " JOIN experiences e ON e.id = l.experience_id WHERE l.outcome = 'arrived'"
+                + " AND l.from_place IS NOT NULL" + where + ") GROUP BY from_place, to_place ORDER BY from_place, to_place",
+                args);
+    }
+
+    List<Recall.AbsenceRate> absenceRates() {
+        return LongTermMemory.rows(db, rs -> new Recall.AbsenceRate(rs.getString(1), rs.getInt(2),
+                rs.getDouble(3), rs.getInt(4)),
+                "SELECT receiver, hour_of_day, AVG(1 - present), COUNT(*) FROM experience_hand_overs"
+                + " GROUP BY receiver, hour_of_day ORDER BY receiver, hour_of_day");
+    }
+
+    List<Recall.RecentHandOver> recentHandOvers(int perPerson) {
+        List<Recall.RecentHandOver> out = new ArrayList<>();
+        Map<String, Integer> seen = new LinkedHashMap<>();
+        for (Object[] r : LongTermMemory.rows(db, rs -> new Object[] {rs.getString(1), rs.getInt(2) == 1},
+                "SELECT h.receiver, h.present FROM experience_hand_overs h JOIN experiences e ON e.id = h.experience_id"
+                + " ORDER BY h.receiver, e.shift DESC, h.sim_ms DESC, e.id DESC, h.seq DESC")) {
+            int ago = seen.merge((String) r[0], 1, Integer::sum);
+            if (ago <= perPerson) {
+                out.add(new Recall.RecentHandOver((String) r[0], ago, (Boolean) r[1]));
+            }
+        }
+        return out;
+    }
+
+    List<LongTermMemory.Stored> experiences() {
+        List<LongTermMemory.Stored> out = new ArrayList<>();
+        for (Object[] row : LongTermMemory.rows(db, rs -> new Object[] {rs.getLong(1), rs.getString(2),
+                rs.getInt(3), rs.getLong(4), rs.getString(5), rs.getString(6), rs.getString(7), rs.getString(8),
+                rs.getString(9), rs.getLong(10), rs.getLong(11)},
+                "SELECT id, stored_on, shift, request_id, service, requested_by, requested_for, outcome, reason,"
+                + " sim_start_ms, sim_end_ms FROM experiences ORDER BY id")) {
+            long id = (Long) row[0];
+            List<Experience.Leg> legs = LongTermMemory.rows(db, rs -> new Experience.Leg(rs.getString(1),
+                    rs.getString(2), rs.getObject(3) == null ? Double.NaN : rs.getDouble(3), rs.getDouble(4),
+                    rs.getLong(5), rs.getLong(6), rs.getString(7)),
+                    "SELECT from_place, to_place, planned_m, driven_m, sim_start_ms, sim_end_ms, outcome"
+                    + " FROM experience_legs WHERE experience_id = ? ORDER BY seq", id);
+            List<Experience.HandOver> handOvers = LongTermMemory.rows(db, rs -> new Experience.HandOver(
+                    rs.getString(1), rs.getInt(2) == 1, rs.getLong(3)),
+                    "SELECT receiver, present, sim_ms FROM experience_hand_overs WHERE experience_id = ? ORDER BY seq",
+                    id);
+            Experience e = new Experience((Integer) row[2], (Long) row[3], (String) row[4], (String) row[5],
+                    (String) row[6], (String) row[7], (String) row[8], (Long) row[9], (Long) row[10], legs, handOvers,
+                    notes("experience_brakes", "reason", id), notes("experience_cancellations", "by_user", id),
+                    notes("experience_replans", "why", id));
+            out.add(new LongTermMemory.Stored(id, (String) row[1], e));
+        }
+        return out;
+    }
+
+    private List<Experience.Note> notes(String table, String column, long id) {
+        return LongTermMemory.rows(db, rs -> new Experience.Note(rs.getLong(1), rs.getString(2)),
+                "SELECT sim_ms, " + column + " FROM " + table + " WHERE experience_id = ? ORDER BY rowid", id);
+    }
+
+    /**
+     * Erases every experience that names the person anywhere (who asked, for whom, a receiver, who cancelled, or
+     * a text that holds the id), and the server's journal rows about them when this is a data folder.
+     */
+    int forgetPerson(String person) {
+        String like = "%" + person.replace("\\", "\\\\").replace("%", "\\%").replace("_", "\\_") + "%";
+        String mentions = " LIKE ? ESCAPE '\\'";
+        return inTransaction(() -> {
+            int n = update("DELETE FROM experiences WHERE requested_by = ? OR requested_for = ? OR reason" + mentions
+                    + " OR id IN (SELECT experience_id FROM experience_hand_overs WHERE receiver = ?)"
+                    + " OR id IN (SELECT experience_id FROM experience_cancellations WHERE by_user" + mentions + ")"
+                    + " OR id IN (SELECT experience_id FROM experience_brakes WHERE reason" + mentions + ")"
+                    + " OR id IN (SELECT experience_id FROM experience_replans WHERE why" + mentions + ")",
+                    person, person, like, person, like, like, like);
+            if (!hasTable("requests")) {
+                return n; // an in-memory memory has no journal
+            }
+            // The journal of kbh serve keeps requests and events too: what it says about the person goes as well.
+            update("DELETE FROM events WHERE text" + mentions + " OR request_id IN (SELECT id FROM requests"
+                    + " WHERE requested_by = ? OR requested_for = ?)", like, person, person);
+            update("DELETE FROM request_states WHERE reason" + mentions + " OR request_id IN (SELECT id FROM requests"
+                    + " WHERE requested_by = ? OR requested_for = ?)", like, person, person);
+            update("DELETE FROM requests WHERE requested_by = ? OR requested_for = ? OR reason" + mentions, person,
+                    person, like);
+            update("DELETE FROM audit WHERE user_id = ? OR detail" + mentions, person, like);
+            return n;
+        });
+    }
+
+    private boolean hasTable(String name) {
+        return queryInt("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = ?", name) == 1;
+    }
+
+    int forgetBefore(LocalDate date) {
+        return inTransaction(() -> update("DELETE FROM experiences WHERE stored_on < ?", date.toString()));
+    }
+
+    private interface Work {
+        int run() throws SQLException;
+    }
+
+    private int inTransaction(Work w) {
+        try {
+            db.setAutoCommit(false);
+            int n = w.run();
+            for (String t : CHILDREN) {
+                // ON DELETE CASCADE does it when foreign keys are on; this keeps a file opened without them clean too.
+                update("DELETE FROM " + t + " WHERE experience_id NOT IN (SELECT id FROM experiences)");
+            }
+            db.commit();
+            return n;
+        } catch (SQLException e) {
+            rollback();
+            throw new MemoryException("cannot erase from the memory (" + e.getMessage() + ")");
+        } finally {
+            autoCommit();
+        }
+    }
+
+    private void rollback() {
+        try {
+            db.rollback();
+        } catch (SQLException ignored) {
+            // the first failure is the one reported
+        }
+    }
+
+    private void autoCommit() {
+        try {
+            db.setAutoCommit(true);
+        } catch (SQLException ignored) {
+            // the connection is broken; the next call says so
+        }
+    }
+}
