@@ -870,6 +870,26 @@ components:
             In GET /api/requests, for a request still to be served: whether the
             caller may withdraw it, by the Policy-Base's cancellation policy
             (may_cancel/2). Absent elsewhere.
+        eta:
+          $ref: '#/components/schemas/EtaView'
+          description: |
+            In GET /api/requests, for a request in the visits ahead: when the
+            robot expects to have served it. Absent elsewhere.
+
+    EtaView:
+      type: object
+      description: |
+        The Memory Manager's estimated time of arrival: when the robot expects
+        to have made the request's last visit of the plan. Each leg takes the
+        mean of its learned durations; the straight-line distance at the
+        robot's top speed only where it never drove that leg.
+      required: [request, t, clock, from_experience, source]
+      properties:
+        request: {type: integer, format: int64}
+        t: {type: number, description: Simulated time in seconds.}
+        clock: {type: string, description: 'The simulated clock, hh:mm:ss.'}
+        from_experience: {type: boolean, description: 'True when every leg up to it has a learned duration.'}
+        source: {type: string, description: 'Said to people, e.g. "from experience (6 legs driven before)".'}
 
     PlanView:
       type: object
@@ -884,6 +904,10 @@ components:
           type: array
           items: {$ref: '#/components/schemas/VisitView'}
         refusal: {type: string, description: 'Why the Policy-Base refuses the plan; absent when it is valid.'}
+        etas:
+          type: array
+          description: The estimated time of arrival of every request in the visits ahead, in their order.
+          items: {$ref: '#/components/schemas/EtaView'}
 
     VisitView:
       type: object

@@ -145,6 +145,15 @@ public abstract class SupervisorConsole extends Console {
             io.println("nothing is planned: no outstanding requests");
         }
         lines.forEach(l -> io.println("  " + l));
+        etaLines().forEach(io::println);
+    }
+
+    /** @return one line per request the robot still serves: when it is expected done, and where the estimate comes from */
+    private List<String> etaLines() {
+        List<String> out = new ArrayList<>();
+        es.etas().forEach((id, eta) -> out.add("  ETA of request " + id + ": " + kbh.util.Timeline.clock(eta.simMs())
+                + " (" + eta.source() + ")"));
+        return out;
     }
 
     @Override
@@ -156,6 +165,7 @@ public abstract class SupervisorConsole extends Console {
         List<Visit> ahead = es.visitsAhead();
         if (!ahead.isEmpty()) {
             out.add("  visits ahead: " + visits(ahead));
+            out.addAll(etaLines());
         }
         if (!es.requests().outstanding().isEmpty()) {
             out.add("  plan" + (es.plansRounds() ? " of the requests waiting for a round" : "") + ": "

@@ -59,18 +59,16 @@ public final class EtaEstimator {
             Stop s = stops.get(i);
             // Every visit is a leg, even to the place the robot is named after (the hospital robot starts in
             // front of the Nurses Room, and that first leg takes it ten seconds).
-            {
-                Recall.LegDuration d = from == null ? null : stm.legDuration(from, s.place());
+            Recall.LegDuration d = from == null ? null : stm.legDuration(from, s.place());
                 double seconds = d != null ? d.meanSeconds() : straightLine(from, s.place());
                 if (i == 0 && at.legStartMs() >= 0) {
                     seconds = Math.max(0, seconds - (at.simMs() - at.legStartMs()) / 1000.0); // part of it is driven
                 }
                 t += seconds * 1000;
                 legs++;
-                if (d != null) {
-                    learned++;
-                    experiences += d.count();
-                }
+            if (d != null) {
+                learned++;
+                experiences += d.count();
             }
             from = s.place();
             for (long id : s.requestIds()) {

@@ -18,7 +18,7 @@ import kbh.world.PersonSpec;
  */
 public final class ScenarioScript {
     private static final Map<String, Integer> ARITY = Map.of("request", 5, "object", 5, "schedule", 0,
-            "reschedule", 0, "start", 0, "brake", -1, "release", -1, "cancel", 1);
+            "reschedule", 0, "start", 0, "brake", -1, "release", -1, "cancel", 1, "why", 0);
 
     private final Path file;
     private String kind;
@@ -59,12 +59,12 @@ public final class ScenarioScript {
             throw new ScenarioFileException(file + ": no 'scenario office' or 'scenario hospital' line");
         }
         for (ScenarioAction a : s.actions) {
-            boolean officeVerb = a.verb().equals("object") || a.verb().equals("start");
+            boolean officeVerb = a.verb().equals("object") || a.verb().equals("start") || a.verb().equals("why");
             boolean hospitalVerb = !a.verb().equals("object");
             if (s.kind.equals("office") ? !officeVerb : !hospitalVerb) {
                 throw new ScenarioFileException(a.where() + ": '" + a.verb() + "' is not an action of the " + s.kind
-                        + " scenario (office: object, start; hospital: request, schedule, reschedule, start, brake,"
-                        + " release, cancel)");
+                        + " scenario (office: object, start, why; hospital: request, schedule, reschedule, start, brake,"
+                        + " release, cancel, why)");
             }
         }
         s.actions.sort(Comparator.comparingLong(ScenarioAction::millis)); // stable: file order within a time

@@ -74,6 +74,8 @@ final class ScriptedHri implements StepObserver {
             case "schedule" -> supervisor.schedule().join();
             case "reschedule" -> supervisor.reschedule().join();
             case "start" -> start(a, now);
+            // The console's why, on the timeline: the Policy-Base's explanation of the plan in force.
+            case "why" -> supervisor.explain().join().forEach(line -> timeline.add(now, "why", "Why: " + line));
             case "brake" -> {
                 if (!supervisor.brake(w.isEmpty() ? "stop requested" : String.join(" ", w)).join()) {
                     timeline.add(now, "refused", "Brake refused (" + a.where() + "): the supervisor is "

@@ -183,12 +183,14 @@ public final class RobotControlUnit implements AutoCloseable {
     /** @return every request the caller may see, with its state, by id */
     public List<Views.RequestView> requests(Accounts.Session s) {
         java.util.Set<Long> cancellable = await(es.cancellableBy(s.user()), "ask the cancellation policy");
+        java.util.Map<Long, kbh.memory.Eta> etas = es.etas();
         List<Views.RequestView> out = new ArrayList<>();
         for (Store.RequestRow r : store.requests()) {
             if (maySee(s.user(), r.requestedBy(), r.requestedFor())) {
                 String live = journal.state(r.id());
                 Views.RequestView v = view(s, live == null ? r : withState(r, live));
-                out.add(OPEN_STATES.contains(v.state()) ? withMayCancel(v, cancellable.contains(v.id())) : v);
+                out.add(OPEN_STATES.contains(v.state()) ? withMayCancel(v, cancellable.contains(v.id()),
+                        etas.get(v.id())) : v);
             }
         }
         return out;
@@ -197,9 +199,9 @@ public final class RobotControlUnit implements AutoCloseable {
     private static final java.util.Set<String> OPEN_STATES = java.util.Set.of(Journal.ACCEPTED, Journal.SCHEDULED,
             Journal.IN_SERVICE);
 
-    private static Views.RequestView withMayCancel(Views.RequestView v, boolean may) {
+    private static Views.RequestView withMayCancel(Views.RequestView v, boolean may, kbh.memory.Eta eta) {
         return new Views.RequestView(v.id(), v.service(), v.requestedBy(), v.requestedFor(), v.from(), v.to(),
-                v.item(), v.state(), v.reason(), may);
+                v.item(), v.state(), v.reason(), may, eta == null ? null : Views.EtaView.of(v.id(), eta));
     }
 
     /** Withdraws a request, if the Policy-Base's cancellation policy lets the caller. */
@@ -230,7 +232,9 @@ public final class RobotControlUnit implements AutoCloseable {
         for (Visit v : es.visitsAhead()) {
             ahead.add(new Views.VisitView(v.place(), v.tasks().stream().map(t -> t.requestId()).distinct().toList()));
         }
-        return new Views.PlanView(p.order(), p.summary(), ahead, p.refusal());
+        List<Views.EtaView> etas = new ArrayList<>();
+        es.etas().forEach((id, eta) -> etas.add(Views.EtaView.of(id, eta)));
+        return new Views.PlanView(p.order(), p.summary(), ahead, p.refusal(), etas);
     }
 
     /** @return the Policy-Base's explanation of the plan, one line a step */
@@ -434,7 +438,7 @@ public final class RobotControlUnit implements AutoCloseable {
             item = new Views.Item(hidden ? "confidential" : r.itemCategory(), r.itemConfidential(), r.itemUrgent());
         }
         return new Views.RequestView(r.id(), r.service(), r.requestedBy(), r.requestedFor(), r.from(), r.to(), item,
-                r.state(), r.reason(), null);
+                r.state(), r.reason(), null, null);
     }
 
     private static Store.RequestRow withState(Store.RequestRow r, String state) {

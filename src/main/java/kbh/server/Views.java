@@ -29,12 +29,27 @@ public final class Views {
     /** A request as the caller may see it. */
     @JsonInclude(JsonInclude.Include.NON_NULL)
     public record RequestView(long id, String service, String requestedBy, String requestedFor, String from,
-            String to, Item item, String state, String reason, Boolean mayCancel) {
+            String to, Item item, String state, String reason, Boolean mayCancel, EtaView eta) {
+    }
+
+    /**
+     * When the robot expects to have served a request (its last visit of the plan), and where that comes from.
+     *
+     * @param t simulated seconds
+     * @param fromExperience true when every leg up to it has a learned duration
+     * @param source said to people: "from experience (6 legs driven before)" or "straight-line estimate"
+     */
+    public record EtaView(long request, double t, String clock, boolean fromExperience, String source) {
+        static EtaView of(long request, kbh.memory.Eta eta) {
+            return new EtaView(request, eta.simMs() / 1000.0, kbh.util.Timeline.clock(eta.simMs()),
+                    eta.fromExperience(), eta.source());
+        }
     }
 
     /** The plan in force: the request ids in the order they are served, and the visits still ahead. */
     @JsonInclude(JsonInclude.Include.NON_NULL)
-    public record PlanView(List<Long> order, String summary, List<VisitView> visitsAhead, String refusal) {
+    public record PlanView(List<Long> order, String summary, List<VisitView> visitsAhead, String refusal,
+            List<EtaView> etas) {
     }
 
     /** One visit of the plan: a place and the requests served there. */

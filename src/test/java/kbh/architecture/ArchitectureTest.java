@@ -27,6 +27,7 @@ class ArchitectureTest {
         {"Settings", "kbh.setting.."},
         {"Executive Supervisor", "kbh.supervisor.."},
         {"Service Coordinator", "kbh.service.."},
+        {"Memory Manager", "kbh.memory.."},
         {"KB Planner", "kbh.planner.."},
         {"Controller", "kbh.controller.."},
         {"Simulator", "kbh.sim.."},
