@@ -10,7 +10,7 @@ import picocli.CommandLine.ScopeType;
 /** The {@code kbh} command line: one entry point for every way a user meets the robot. */
 @Command(name = "kbh", mixinStandardHelpOptions = true, versionProvider = Kbh.Version.class,
         description = "KBH: a knowledge-based control system for human-centred service robots.",
-        subcommands = {PlanCommand.class, ScenarioCommand.class, ConsoleCommand.class, ServeCommand.class, UsersCommand.class, GotoCommand.class, WorldCommand.class,
+        subcommands = {PlanCommand.class, ScenarioCommand.class, ConsoleCommand.class, ServeCommand.class, UsersCommand.class, MemoryCommand.class, GotoCommand.class, WorldCommand.class,
             BenchCommand.class,
             DoctorCommand.class, CommandLine.HelpCommand.class})
 public final class Kbh {
