@@ -7,9 +7,7 @@ import java.sql.SQLException;
 import java.sql.Statement;
 import java.time.LocalDate;
 import java.util.ArrayList;
-import java.util.LinkedHashMap;
 import java.util.List;
-import java.util.Map;
 
 /** The SQL of the Long-Term Memory: writing, reading and erasing experiences (callers hold the memory's lock). */
 final class ExperienceTables {
@@ -41,9 +39,12 @@ final class ExperienceTables {
             }
             int seq = 0;
             for (Experience.Leg l : e.legs()) {
-                update("INSERT INTO experience_legs VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)", id, ++seq, l.from(), l.to(),
+                boolean copy = queryInt("SELECT COUNT(*) FROM experience_legs l JOIN experiences e ON e.id = l.experience_id"
+                        + " WHERE e.shift = ? AND l.sim_start_ms = ? AND l.from_place IS ? AND l.to_place = ?"
+                        + " AND l.counted = 1", e.shift(), l.simStartMs(), l.from(), l.to()) > 0;
+                update("INSERT INTO experience_legs VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)", id, ++seq, l.from(), l.to(),
                         Double.isNaN(l.plannedMetres()) ? null : l.plannedMetres(), l.drivenMetres(), l.simStartMs(),
-                        l.simEndMs(), l.outcome());
+                        l.simEndMs(), l.outcome(), copy ? 0 : 1);
             }
             seq = 0;
             for (Experience.HandOver h : e.handOvers()) {
@@ -76,18 +77,16 @@ final class ExperienceTables {
 
     /**
      * Legs shared by several experiences (an office visit serves everyone of a room) are counted once: a leg is
-     * one (shift, start, from, to).
+     * one (shift, start, from, to), and its copies were stored with counted = 0.
      */
     List<Recall.LegDuration> legDurations(String from, String to) {
-        String where = from == null ? "" : " AND l.from_place = ? AND l.to_place = ?";
+        String where = from == null ? "" : " AND from_place = ? AND to_place = ?";
         Object[] args = from == null ? new Object[0] : new Object[] {from, to};
         return LongTermMemory.rows(db, rs -> new Recall.LegDuration(rs.getString(1), rs.getString(2),
                 rs.getDouble(3) / 1000.0, rs.getInt(4)),
-                "SELECT from_place, to_place, AVG(ms), COUNT(*) FROM (SELECT DISTINCT e.shift, l.sim_start_ms,"
-                + " l.from_place, l.to_place, l.sim_end_ms - l.sim_start_ms AS ms FROM experience_legs l"
-                + " JOIN experiences e ON e.id = l.experience_id WHERE l.outcome = 'arrived'"
-                + " AND l.from_place IS NOT NULL" + where + ") GROUP BY from_place, to_place ORDER BY from_place, to_place",
-                args);
+                "SELECT from_place, to_place, AVG(sim_end_ms - sim_start_ms), COUNT(*) FROM experience_legs"
+                + " WHERE outcome = 'arrived' AND counted = 1 AND from_place IS NOT NULL" + where
+                + " GROUP BY from_place, to_place ORDER BY from_place, to_place", args);
     }
 
     List<Recall.AbsenceRate> absenceRates() {
@@ -98,17 +97,12 @@ final class ExperienceTables {
     }
 
     List<Recall.RecentHandOver> recentHandOvers(int perPerson) {
-        List<Recall.RecentHandOver> out = new ArrayList<>();
-        Map<String, Integer> seen = new LinkedHashMap<>();
-        for (Object[] r : LongTermMemory.rows(db, rs -> new Object[] {rs.getString(1), rs.getInt(2) == 1},
-                "SELECT h.receiver, h.present FROM experience_hand_overs h JOIN experiences e ON e.id = h.experience_id"
-                + " ORDER BY h.receiver, e.shift DESC, h.sim_ms DESC, e.id DESC, h.seq DESC")) {
-            int ago = seen.merge((String) r[0], 1, Integer::sum);
-            if (ago <= perPerson) {
-                out.add(new Recall.RecentHandOver((String) r[0], ago, (Boolean) r[1]));
-            }
-        }
-        return out;
+        return LongTermMemory.rows(db, rs -> new Recall.RecentHandOver(rs.getString(1), rs.getInt(2),
+                rs.getInt(3) == 1),
+                "SELECT receiver, ago, present FROM (SELECT h.receiver, h.present, ROW_NUMBER() OVER (PARTITION BY"
+                + " h.receiver ORDER BY e.shift DESC, h.sim_ms DESC, e.id DESC, h.seq DESC) AS ago"
+                + " FROM experience_hand_overs h JOIN experiences e ON e.id = h.experience_id) WHERE ago <= ?"
+                + " ORDER BY receiver, ago", perPerson);
     }
 
     List<LongTermMemory.Stored> experiences() {
@@ -191,6 +185,16 @@ final class ExperienceTables {
                 // ON DELETE CASCADE does it when foreign keys are on; this keeps a file opened without them clean too.
                 update("DELETE FROM " + t + " WHERE experience_id NOT IN (SELECT id FROM experiences)");
             }
+            // A shared leg whose counted copy went keeps being learned from through the first copy left.
+            update("UPDATE experience_legs SET counted = 1 WHERE counted = 0 AND rowid = (SELECT MIN(o.rowid)"
+                    + " FROM experience_legs o JOIN experiences eo ON eo.id = o.experience_id"
+                    + " JOIN experiences el ON el.id = experience_legs.experience_id WHERE eo.shift = el.shift"
+                    + " AND o.sim_start_ms = experience_legs.sim_start_ms AND o.to_place = experience_legs.to_place"
+                    + " AND o.from_place IS experience_legs.from_place) AND NOT EXISTS (SELECT 1 FROM experience_legs o"
+                    + " JOIN experiences eo ON eo.id = o.experience_id JOIN experiences el"
+                    + " ON el.id = experience_legs.experience_id WHERE eo.shift = el.shift AND o.counted = 1"
+                    + " AND o.sim_start_ms = experience_legs.sim_start_ms AND o.to_place = experience_legs.to_place"
+                    + " AND o.from_place IS experience_legs.from_place)");
             db.commit();
             return n;
         } catch (SQLException e) {

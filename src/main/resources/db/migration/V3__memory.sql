@@ -29,9 +29,12 @@ CREATE TABLE experience_legs (
     driven_m      REAL NOT NULL,
     sim_start_ms  INTEGER NOT NULL,
     sim_end_ms    INTEGER NOT NULL,
-    outcome       TEXT NOT NULL            -- arrived, blocked, unreachable, aborted
+    outcome       TEXT NOT NULL,           -- arrived, blocked, unreachable, aborted
+    counted       INTEGER NOT NULL DEFAULT 1 -- 0 for the copy of a leg another experience of the shift holds
+                                           -- (an office visit serves several requests): learning counts it once
 );
-CREATE INDEX experience_legs_route ON experience_legs(from_place, to_place, outcome);
+CREATE INDEX experience_legs_route ON experience_legs(from_place, to_place, outcome, counted);
+CREATE INDEX experience_legs_start ON experience_legs(sim_start_ms);
 
 CREATE TABLE experience_hand_overs (
     experience_id INTEGER NOT NULL REFERENCES experiences(id) ON DELETE CASCADE,

@@ -54,6 +54,11 @@ class LongTermMemoryTest {
                     .orElseThrow();
             assertEquals(0.5, rate.rate(), 1e-9);
             assertEquals(2, rate.count());
+            // Forgetting kim takes the leg's counted copy; lee's copy of the same leg is learned from now.
+            assertEquals(2, ltm.forgetPerson("kim"));
+            Recall.LegDuration left = ltm.legDuration("desk", "8408");
+            assertEquals(36.0, left.meanSeconds(), 1e-9);
+            assertEquals(1, left.count());
         }
     }
 
