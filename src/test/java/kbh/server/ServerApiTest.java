@@ -104,6 +104,31 @@ class ServerApiTest {
     }
 
     @Test
+    void thePlanAndTheRequestsGiveEachRequestAheadAnEta() throws Exception {
+        TestServer.Reply r = submit(nurse, "deliverMedicine", "p02", "nursesRoom", "femaleWard");
+        assertEquals(201, r.status(), r.raw());
+        long id = r.body().get("id").asLong();
+        JsonNode plan = server.get("/api/plan", nurse).body();
+        JsonNode eta = null;
+        for (JsonNode e : plan.get("etas")) {
+            if (e.get("request").asLong() == id) {
+                eta = e;
+            }
+        }
+        assertTrue(eta != null, "the plan gives request " + id + " an ETA: " + plan);
+        assertTrue(eta.get("t").asDouble() > 0 && eta.get("clock").asText().matches("\\d\\d:\\d\\d:\\d\\d"), plan.toString());
+        assertTrue(eta.has("from_experience") && !eta.get("source").asText().isEmpty(), plan.toString());
+        boolean listed = false;
+        for (JsonNode q : server.get("/api/requests", nurse).body()) {
+            if (q.get("id").asLong() == id) {
+                // The robot's clock runs between the two calls; the estimate is the same plan's.
+                listed = q.has("eta") && Math.abs(q.get("eta").get("t").asDouble() - eta.get("t").asDouble()) < 60;
+            }
+        }
+        assertTrue(listed, "GET /api/requests gives the request its ETA too");
+    }
+
+    @Test
     void aPatientSeesOnlyTheirOwnRequestsAndNoPlan() throws Exception {
         assertEquals(201, submit(nurse, "deliverMedicine", "p03", "nursesRoom", "vipCabin").status());
         assertEquals(201, submit(nurse, "deliverMedicine", "p02", "nursesRoom", "femaleWard").status());
