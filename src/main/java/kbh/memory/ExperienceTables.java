@@ -141,26 +141,26 @@ final class ExperienceTables {
      * a text that holds the id), and the server's journal rows about them when this is a data folder.
      */
     int forgetPerson(String person) {
-        String like = "%" + person.replace("\\", "\\\\").replace("%", "\\%").replace("_", "\\_") + "%";
-        String mentions = " LIKE ? ESCAPE '\\'";
+        // Free text (a reason, an event) names the person as a word: see PersonMentions.
         return inTransaction(() -> {
-            int n = update("DELETE FROM experiences WHERE requested_by = ? OR requested_for = ? OR reason" + mentions
+            PersonMentions.register(db);
+            int n = update("DELETE FROM experiences WHERE requested_by = ? OR requested_for = ? OR mentions(reason, ?) = 1"
                     + " OR id IN (SELECT experience_id FROM experience_hand_overs WHERE receiver = ?)"
-                    + " OR id IN (SELECT experience_id FROM experience_cancellations WHERE by_user" + mentions + ")"
-                    + " OR id IN (SELECT experience_id FROM experience_brakes WHERE reason" + mentions + ")"
-                    + " OR id IN (SELECT experience_id FROM experience_replans WHERE why" + mentions + ")",
-                    person, person, like, person, like, like, like);
+                    + " OR id IN (SELECT experience_id FROM experience_cancellations WHERE mentions(by_user, ?) = 1)"
+                    + " OR id IN (SELECT experience_id FROM experience_brakes WHERE mentions(reason, ?) = 1)"
+                    + " OR id IN (SELECT experience_id FROM experience_replans WHERE mentions(why, ?) = 1)",
+                    person, person, person, person, person, person, person);
             if (!hasTable("requests")) {
                 return n; // an in-memory memory has no journal
             }
             // The journal of kbh serve keeps requests and events too: what it says about the person goes as well.
-            update("DELETE FROM events WHERE text" + mentions + " OR request_id IN (SELECT id FROM requests"
-                    + " WHERE requested_by = ? OR requested_for = ?)", like, person, person);
-            update("DELETE FROM request_states WHERE reason" + mentions + " OR request_id IN (SELECT id FROM requests"
-                    + " WHERE requested_by = ? OR requested_for = ?)", like, person, person);
-            update("DELETE FROM requests WHERE requested_by = ? OR requested_for = ? OR reason" + mentions, person,
-                    person, like);
-            update("DELETE FROM audit WHERE user_id = ? OR detail" + mentions, person, like);
+            update("DELETE FROM events WHERE mentions(text, ?) = 1 OR request_id IN (SELECT id FROM requests"
+                    + " WHERE requested_by = ? OR requested_for = ?)", person, person, person);
+            update("DELETE FROM request_states WHERE mentions(reason, ?) = 1 OR request_id IN (SELECT id FROM requests"
+                    + " WHERE requested_by = ? OR requested_for = ?)", person, person, person);
+            update("DELETE FROM requests WHERE requested_by = ? OR requested_for = ? OR mentions(reason, ?) = 1", person,
+                    person, person);
+            update("DELETE FROM audit WHERE user_id = ? OR mentions(detail, ?) = 1", person, person);
             return n;
         });
     }

@@ -63,6 +63,27 @@ class LongTermMemoryTest {
     }
 
     @Test
+    void forgettingAPersonLeavesThoseWhoseIdsContainTheirs() {
+        try (LongTermMemory ltm = LongTermMemory.open(dir.resolve("m.sqlite"))) {
+            ltm.archive(delivery(1, 1, "p0", false, leg("desk", "8408", 0, 10_000)), TODAY);
+            ltm.archive(delivery(1, 2, "p01", false, leg("desk", "8410", 0, 12_000)), TODAY); // reason "p01 is not present"
+            ltm.archive(delivery(1, 3, "kim", false, leg("desk", "8406", 0, 9_000)), TODAY);
+            assertEquals(1, ltm.forgetPerson("p0"));
+            assertEquals(java.util.Set.of("p01", "kim"), java.util.Set.copyOf(ltm.absenceRates().stream()
+                    .map(Recall.AbsenceRate::person).toList()), "only p0 is forgotten");
+        }
+    }
+
+    @Test
+    void aPersonIsNamedAsAWordNotAsAPartOfOne() {
+        assertTrue(PersonMentions.names("p0 is not present", "p0"));
+        assertTrue(PersonMentions.names("cancelled by p0.", "p0"));
+        assertTrue(!PersonMentions.names("p01 is not present", "p0"));
+        assertTrue(!PersonMentions.names("xp0", "p0"));
+        assertTrue(!PersonMentions.names(null, "p0"));
+    }
+
+    @Test
     void retentionPrunesOnlyWhatIsOlderThanTheLimit() {
         Path file = dir.resolve("old.sqlite");
         try (LongTermMemory ltm = LongTermMemory.open(file)) {
