@@ -889,7 +889,7 @@ components:
         t: {type: number, description: Simulated time in seconds.}
         clock: {type: string, description: 'The simulated clock, hh:mm:ss.'}
         from_experience: {type: boolean, description: 'True when every leg up to it has a learned duration.'}
-        source: {type: string, description: 'Said to people, e.g. "from experience (6 legs driven before)".'}
+        source: {type: string, description: 'Said to people, e.g. "from experience: 6 legs driven before".'}
 
     PlanView:
       type: object

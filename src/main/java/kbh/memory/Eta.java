@@ -9,13 +9,14 @@ package kbh.memory;
  * @param experiences how many driven legs the learned durations come from
  */
 public record Eta(long simMs, int learnedLegs, int legs, int experiences) {
-    /** @return "from experience (7 legs driven before)", "straight-line estimate", or a mix, said to people */
+    /** @return "from experience: 7 legs driven before", "straight-line estimate", or a mix, said to people */
     public String source() {
         if (learnedLegs == 0) {
             return "straight-line estimate";
         }
-        String from = "from experience (" + experiences + " leg" + (experiences == 1 ? "" : "s") + " driven before)";
-        return learnedLegs == legs ? from : from + " for " + learnedLegs + " of " + legs + " legs, straight line for the rest";
+        String driven = experiences + " leg" + (experiences == 1 ? "" : "s") + " driven before";
+        return learnedLegs == legs ? "from experience: " + driven
+                : "from experience for " + learnedLegs + " of " + legs + " legs (" + driven + "), straight line for the rest";
     }
 
     /** @return true when every leg up to it has a learned duration */

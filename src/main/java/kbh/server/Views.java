@@ -37,7 +37,7 @@ public final class Views {
      *
      * @param t simulated seconds
      * @param fromExperience true when every leg up to it has a learned duration
-     * @param source said to people: "from experience (6 legs driven before)" or "straight-line estimate"
+     * @param source said to people: "from experience: 6 legs driven before" or "straight-line estimate"
      */
     public record EtaView(long request, double t, String clock, boolean fromExperience, String source) {
         static EtaView of(long request, kbh.memory.Eta eta) {

@@ -97,7 +97,7 @@ class HospitalMemoryTest {
     void afterOneRunTheNextRunsEtaComesFromExperience() {
         List<String> learned = consoleStatus("--memory", memory().toString());
         assertTrue(learned.stream().anyMatch(l -> l.startsWith("  ETA of request 1: ")
-                && l.endsWith("(from experience (2 legs driven before))")), String.join("\n", learned));
+                && l.endsWith("(from experience: 2 legs driven before)")), String.join("\n", learned));
         List<String> fresh = consoleStatus();
         assertTrue(fresh.stream().anyMatch(l -> l.startsWith("  ETA of request 1: ")
                 && l.endsWith("(straight-line estimate)")), String.join("\n", fresh));

@@ -116,7 +116,7 @@ class LongTermMemoryTest {
             assertEquals(1_000 + 36_000, out.get(7L).simMs());
             assertTrue(out.get(7L).fromExperience());
             assertEquals(1_000 + 36_000 + 12_000, out.get(8L).simMs(), "6 m at 0.5 m/s where nothing is known");
-            assertEquals("from experience (1 leg driven before) for 1 of 2 legs, straight line for the rest",
+            assertEquals("from experience for 1 of 2 legs (1 leg driven before), straight line for the rest",
                     out.get(8L).source());
             // Half-way through the learned leg, half of it is left.
             Map<Long, Eta> driving = eta.estimate(new EtaEstimator.Position("desk", 23_000, 5_000), List.of(
