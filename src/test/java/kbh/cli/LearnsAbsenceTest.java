@@ -45,6 +45,9 @@ class LearnsAbsenceTest {
         assertTrue(fourth.out().contains("Why: X. Park before B. Kim: kim was absent in 3 of the last 3 rounds"),
                 fourth.out());
         assertTrue(fourth.out().contains("Delivered object 1 (Mail, regular) to kim"), fourth.out());
+        // Park's room is not the nearest: the why line says of whom it is the nearest.
+        assertTrue(fourth.out().contains("Why: X. Park first: regular object, room 8410 is the nearest remaining from"
+                + " secretaryDesk of the receivers not mostly absent lately"), fourth.out());
         // The same memory gives the same run.
         assertEquals(fourth.out(), round("office-learns-absence", copy).out());
     }
