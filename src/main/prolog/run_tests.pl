@@ -2,7 +2,7 @@
 %
 %  From the repository root:
 %
-%  swipl src/main/prolog/run_tests.pl            # office/, hospital/, examples/hospital-linen/ and loader tests
+%  swipl src/main/prolog/run_tests.pl            # office/, office-scalable/, hospital/, examples/hospital-linen/ and loader tests
 %  swipl src/main/prolog/run_tests.pl DIR        # only the .plt files of policy DIR
 %
 %  Each policy directory runs in a swipl process of its own (office/ and
@@ -37,10 +37,11 @@ main :-
 run_all :-
     kbh_prolog_dir(Here),
     directory_file_path(Here, 'office', Office),
+    directory_file_path(Here, 'office-scalable', Scalable),
     directory_file_path(Here, 'hospital', Hospital),
     directory_file_path(Here, 'examples/hospital-linen', Linen),
-    maplist(run_child, [Office, Hospital, Linen, '--loader'], Codes),
-    pairs_keys_values(Pairs, [office, hospital, 'hospital-linen', loader], Codes),
+    maplist(run_child, [Office, Scalable, Hospital, Linen, '--loader'], Codes),
+    pairs_keys_values(Pairs, [office, 'office-scalable', hospital, 'hospital-linen', loader], Codes),
     (   maplist(==(0), Codes)
     ->  format("run_tests: PASSED ~w~n", [Pairs]), halt(0)
     ;   format("run_tests: FAILED ~w~n", [Pairs]), halt(1)

@@ -15,4 +15,37 @@ test(equal_persons_keep_input_order, [L == [t2,ali,t1], cleanup(thesis_persons),
     assertz(person_facts:person(t2,'T. Two','Director',200404,8406,'Present')),
     sort_by_senior:sort_by_senior([t2,ali,t1], L).
 
+
+% office-scalable: the keysort gives the thesis's quicksort's order
+% (office/sort_by_senior.P, copied here as quicksort_/2) also where the
+% quicksort is slow or odd: many equal persons, and persons it cannot
+% compare (x9 is not in person/6, joe has no rank), which it sends to the
+% junior side of every pivot.
+test(many_ties_as_the_quicksort, [L == Q, cleanup(thesis_persons), nondet]) :-
+    forall(between(1, 60, I),
+           ( format(atom(Id), "t~w", [I]), D is 200401 + I mod 2,
+             nth0(R, ['Director', 'Res. Scientist', 'Sr. Res. Scientist'], Des), R =:= I mod 3,
+             assertz(person_facts:person(Id, 'T', Des, D, 8406, 'Present')) )),
+    findall(Id, ( between(1, 60, I), J is (I * 37) mod 61, format(atom(Id), "t~w", [J]) ), Ids0),
+    exclude(==(t0), Ids0, Ids),
+    quicksort_(Ids, Q),
+    sort_by_senior:sort_by_senior(Ids, L).
+test(uncomparable_persons_where_the_quicksort_puts_them, [L == Q, cleanup(thesis_persons), nondet]) :-
+    assertz(person_facts:person(joe, 'J. Doe', 'Janitor', 201001, 8410, 'Present')),
+    In = [park, x9, kim, joe, ali, smith, x8, lee],
+    quicksort_(In, Q),
+    sort_by_senior:sort_by_senior(In, L).
+test(uncomparable_first_stays_first, L == [x9, ali, kim, park]) :-
+    sort_by_senior:sort_by_senior([x9, park, kim, ali], L).
+
+quicksort_([], []).
+quicksort_([X|Tail], Sorted) :-
+    split_(X, Tail, Small, Big), quicksort_(Small, SortedSmall),
+    quicksort_(Big, SortedBig), append(SortedSmall, [X|SortedBig], Sorted).
+split_(_, [], [], []).
+split_(X, [Y|Tail], [Y|Small], Big) :-
+    senior:senior(X, Y, Y), !, split_(X, Tail, Small, Big).
+split_(X, [Y|Tail], Small, [Y|Big]) :-
+    split_(X, Tail, Small, Big).
+
 :- end_tests(sort_by_senior).

@@ -65,6 +65,8 @@ public final class PlannerBenchmark {
     private final Sampler sampler;
     private final String swipl;
     private final PrintWriter log;
+    private final Path policyDir;
+    private Path secondDir;
     private final Map<PolicySet, Integer> rules = new LinkedHashMap<>();
     private double jplOverheadMs = Double.NaN;
     private Path keepKbs;
@@ -75,13 +77,29 @@ public final class PlannerBenchmark {
      * @param sampler repetition rule
      * @param swipl the swipl command, or null to skip that backend
      * @param log progress lines (stderr)
+     * @param policyDir the office Policy-Base folder the jpl and swipl backends run
      */
-    public PlannerBenchmark(Grid grid, long seed, Sampler sampler, String swipl, PrintWriter log) {
+    public PlannerBenchmark(Grid grid, long seed, Sampler sampler, String swipl, PrintWriter log, Path policyDir) {
         this.grid = grid;
         this.seed = seed;
         this.sampler = sampler;
         this.swipl = swipl;
         this.log = log;
+        this.policyDir = policyDir;
+    }
+
+    /**
+     * Measures a second office Policy-Base folder too (office-scalable beside office), through JPL in a
+     * child JVM -- one JVM holds one Policy-Base, and the two folders have the same module names -- and
+     * through the swipl driver.
+     */
+    public void alsoMeasure(Path dir) {
+        this.secondDir = dir;
+    }
+
+    /** @return the name a Policy-Base folder has in planner.csv's kb column: its own name */
+    public static String kbName(Path dir) {
+        return dir.toAbsolutePath().normalize().getFileName().toString();
     }
 
     /** @return the points: the grid with the full plan, then the two smaller IDB sets at Fig. 5.4-2's EDBs */
@@ -118,21 +136,39 @@ public final class PlannerBenchmark {
         return jplOverheadMs;
     }
 
-    /** Runs every point through every backend, one backend after the other. */
+    /** Runs every point through every backend, one backend after the other, then the second folder's. */
     public List<BenchResult> run() {
         List<Point> pts = points();
         List<BenchResult> out = new ArrayList<>(runJpl(pts));
         if (swipl != null) {
-            out.addAll(runSwipl(pts));
+            Map<String, Integer> counts = new HashMap<>();
+            rules.forEach((set, n) -> counts.put(set.label(), n));
+            out.addAll(runSwipl(pts, policyDir, counts));
         }
         out.addAll(runJava(pts));
+        if (secondDir != null) {
+            List<BenchResult> second = new SecondPolicyBase(secondDir, grid, seed, sampler, log).runJpl();
+            out.addAll(second);
+            if (swipl != null) {
+                Map<String, Integer> counts = new HashMap<>();
+                second.forEach(r -> counts.put(r.set(), r.rules()));
+                out.addAll(runSwipl(pts, secondDir, counts));
+            }
+        }
         Map<Point, Integer> order = new HashMap<>();
         for (int i = 0; i < pts.size(); i++) {
             order.put(pts.get(i), i);
         }
+        List<String> kbs = List.of(kbName(policyDir), BenchResult.NO_KB);
         out.sort(Comparator.comparingInt((BenchResult r) -> order.get(point(r)))
+                .thenComparingInt(r -> kbs.contains(r.kb()) ? 0 : 1)
                 .thenComparingInt(r -> BACKENDS.indexOf(r.backend())));
         return out;
+    }
+
+    /** Runs only the jpl backend on this benchmark's folder (the child JVM of {@link SecondPolicyBase}). */
+    public List<BenchResult> runJplOnly() {
+        return runJpl(points());
     }
 
     private static Point point(BenchResult r) {
@@ -145,7 +181,7 @@ public final class PlannerBenchmark {
     }
 
     private List<BenchResult> runJpl(List<Point> pts) {
-        Path dir = KbhHome.policyBase("office");
+        Path dir = policyDir;
         KBPlanner kb = new KBPlanner(dir, Duration.ofMinutes(30));
         OfficePlanner office = new OfficePlanner(kb);
         PlannerProbe probe = new PlannerProbe(kb);
@@ -176,7 +212,7 @@ public final class PlannerBenchmark {
                 }
                 return dt;
             });
-            out.add(result(p, "jpl", t));
+            out.add(result(p, "jpl", kbName(dir), t));
             progress(out.get(out.size() - 1));
         }
         return out;
@@ -190,7 +226,8 @@ public final class PlannerBenchmark {
         this.keepKbs = dir;
     }
 
-    private List<BenchResult> runSwipl(List<Point> pts) {
+    /** @param ruleCounts rules each set's goal reaches in dir, by set label (counted by the jpl run) */
+    private List<BenchResult> runSwipl(List<Point> pts, Path dir, Map<String, Integer> ruleCounts) {
         Path tmp = null;
         try {
             tmp = keepKbs != null ? Files.createDirectories(keepKbs) : Files.createTempDirectory("kbh-bench-");
@@ -212,7 +249,7 @@ public final class PlannerBenchmark {
             Files.writeString(pointsFile, points.toString(), StandardCharsets.UTF_8);
             List<String> cmd = new ArrayList<>(List.of(swipl,
                     KbhHome.get().resolve("src/main/prolog/bench/bench_planner.pl").toString(),
-                    KbhHome.policyBase("office").toString(), pointsFile.toString()));
+                    dir.toString(), pointsFile.toString()));
             cmd.addAll(sampler.driverArgs());
             Path errFile = tmp.resolve("stderr.txt");
             Process proc = new ProcessBuilder(cmd).redirectError(errFile.toFile()).start();
@@ -230,7 +267,7 @@ public final class PlannerBenchmark {
                         continue;
                     }
                     Point p = byKey.get(f[0] + "," + f[1] + "," + f[2]);
-                    out.add(result(p, "swipl", new Sampler.Timing(Integer.parseInt(f[4]),
+                    out.add(result(p, "swipl", kbName(dir), ruleCounts.getOrDefault(p.set().label(), -1), new Sampler.Timing(Integer.parseInt(f[4]),
                             Double.parseDouble(f[5]), Double.parseDouble(f[6]))));
                     progress(out.get(out.size() - 1));
                 }
@@ -263,7 +300,7 @@ public final class PlannerBenchmark {
                 sink[0] += floor.run(p.set());
                 return System.nanoTime() - t0;
             });
-            out.add(result(p, "java", t));
+            out.add(result(p, "java", BenchResult.NO_KB, t));
             progress(out.get(out.size() - 1));
         }
         if (sink[0] == 42) {
@@ -272,14 +309,20 @@ public final class PlannerBenchmark {
         return out;
     }
 
-    private BenchResult result(Point p, String backend, Sampler.Timing t) {
-        return new BenchResult(p.set().label(), p.persons(), p.objects(), rules.getOrDefault(p.set(), -1), backend,
-                t.reps(), t.medianMs(), t.p95Ms());
+    private BenchResult result(Point p, String backend, String kb, Sampler.Timing t) {
+        return result(p, backend, kb, rules.getOrDefault(p.set(), -1), t);
     }
 
+    private static BenchResult result(Point p, String backend, String kb, int ruleCount, Sampler.Timing t) {
+        return new BenchResult(p.set().label(), p.persons(), p.objects(), ruleCount, backend, kb, t.reps(),
+                t.medianMs(), t.p95Ms());
+    }
+
+
+
     private void progress(BenchResult r) {
-        log.printf(Locale.ROOT, "  %-6s %-13s persons %5d objects %4d: median %.4f ms (%d reps)%n", r.backend(),
-                r.set(), r.persons(), r.objects(), r.medianMs(), r.reps());
+        log.printf(Locale.ROOT, "  %-6s %-15s %-13s persons %5d objects %4d: median %.4f ms (%d reps)%n",
+                r.backend(), r.kb(), r.set(), r.persons(), r.objects(), r.medianMs(), r.reps());
         log.flush();
     }
 

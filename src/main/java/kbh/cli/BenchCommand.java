@@ -14,6 +14,7 @@ import kbh.bench.Figures;
 import kbh.bench.PlannerBenchmark;
 
 import kbh.bench.Sampler;
+import kbh.util.KbhHome;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -37,6 +38,8 @@ public final class BenchCommand {
             description = {"Time the office delivery planner on generated knowledge bases: persons x objects "
                     + "(Fig. 5.4-1) and three policy sets at EDB 30/60/120/240 (Fig. 5.4-2), through JPL, "
                     + "the swipl command alone and plain Java.",
+                "Measures the office Policy-Base (--kb) and, beside it, office-scalable (--compare-kb; the jpl "
+                    + "backend of that one in a child JVM, since one JVM holds one Policy-Base).",
                 "Writes planner.csv, fig-5.4-1.png, fig-5.4-2.png and growth.png into --out."})
     public static final class Planner implements Callable<Integer> {
         @Spec
@@ -53,6 +56,15 @@ public final class BenchCommand {
         String swipl = "swipl";
         @Option(names = "--no-swipl", description = "Leave out the swipl-alone backend.")
         boolean noSwipl;
+        @Option(names = "--kb", paramLabel = "DIR",
+                description = "The office Policy-Base folder to measure (default: the bundled office/).")
+        Path kb;
+        @Option(names = "--compare-kb", paramLabel = "DIR",
+                description = "A second office Policy-Base folder measured beside it, through JPL and swipl "
+                        + "(default: the bundled office-scalable/).")
+        Path compareKb;
+        @Option(names = "--no-compare", description = "Measure only --kb.")
+        boolean noCompare;
         @Option(names = "--keep-kbs", paramLabel = "DIR",
                 description = "Keep the generated knowledge bases (kb-PERSONS-OBJECTS.P) in DIR, e.g. for bench_breakdown.pl.")
         Path keepKbs;
@@ -79,7 +91,19 @@ public final class BenchCommand {
                     : PlannerBenchmark.Grid.full();
             g = new PlannerBenchmark.Grid(g.persons(), g.objects(), g.idbEdbs(), grid != null ? g.rooms() : rooms);
             Sampler s = sampler != null ? sampler : quick ? Sampler.quick() : Sampler.full();
-            PlannerBenchmark bench = new PlannerBenchmark(g, seed, s, noSwipl ? null : swipl, stderr);
+            Path main = kb != null ? kb : KbhHome.policyBase("office");
+            Path second = compareKb != null ? compareKb : KbhHome.policyBase("office-scalable");
+            for (Path dir : noCompare ? List.of(main) : List.of(main, second)) {
+                if (!Files.isDirectory(dir)) {
+                    stderr.println("kbh: " + dir + ": no such Policy-Base folder");
+                    return ExitCodes.BAD_INPUT;
+                }
+            }
+            PlannerBenchmark bench = new PlannerBenchmark(g, seed, s, noSwipl ? null : swipl, stderr, main);
+            boolean compare = !noCompare && !PlannerBenchmark.kbName(main).equals(PlannerBenchmark.kbName(second));
+            if (compare) {
+                bench.alsoMeasure(second);
+            }
             if (keepKbs != null) {
                 bench.keepKnowledgeBases(keepKbs);
             }
@@ -97,10 +121,17 @@ public final class BenchCommand {
             stdout.printf(Locale.ROOT, "KB Planner call overhead (goal true through JPL and the Prolog thread): "
                     + "median %.4f ms%n", bench.jplOverheadMs());
             results.stream().filter(x -> x.backend().equals("jpl") && x.set().equals(PolicySet.ALL.label())
-                    && x.persons() == 100 && x.objects() == 20).findFirst().ifPresent(x -> stdout.printf(Locale.ROOT,
-                    "100 persons / 20 objects, all three policies, through JPL: median %.4f ms, p95 %.4f ms "
-                            + "(%d reps; thesis: < 250 ms on a Pentium IV with XSB)%n", x.medianMs(), x.p95Ms(),
-                    x.reps()));
+                    && x.persons() == 100 && x.objects() == 20).forEach(x -> stdout.printf(Locale.ROOT,
+                    "100 persons / 20 objects, all three policies, through JPL, %s: median %.4f ms, p95 %.4f ms "
+                            + "(%d reps; thesis: < 250 ms on a Pentium IV with XSB)%n", x.kb(), x.medianMs(),
+                    x.p95Ms(), x.reps()));
+            int maxPersons = g.persons().stream().mapToInt(Integer::intValue).max().orElse(0);
+            int maxObjects = g.objects().stream().mapToInt(Integer::intValue).max().orElse(0);
+            results.stream().filter(x -> !x.backend().equals("java") && x.set().equals(PolicySet.ALL.label())
+                    && x.persons() == maxPersons && x.objects() == maxObjects).forEach(x -> stdout.printf(Locale.ROOT,
+                    "largest point, %d persons / %d objects, all three policies, %s on %s: median %.3f ms, "
+                            + "p95 %.3f ms (%d reps)%n", maxPersons, maxObjects, x.backend(), x.kb(), x.medianMs(),
+                    x.p95Ms(), x.reps()));
             stdout.printf(Locale.ROOT, "wrote %s, fig-5.4-1.png, fig-5.4-2.png, growth.png in %s (%.1f s)%n",
                     "planner.csv", out.toAbsolutePath().normalize(), (System.nanoTime() - t0) / 1e9);
             stdout.flush();

@@ -19,7 +19,11 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import picocli.CommandLine;
 
-/** {@code kbh bench planner} on a tiny grid: the CSV has a row per point and backend, the PNGs are images. */
+/**
+ * {@code kbh bench planner} on a tiny grid: the CSV has a row per point, backend and Policy-Base folder
+ * (office through jpl, swipl; office-scalable through jpl in a child JVM, and swipl; the Java floor once),
+ * the PNGs are images.
+ */
 class PlannerBenchSmokeTest {
     @TempDir
     Path out;
@@ -39,24 +43,25 @@ class PlannerBenchSmokeTest {
         assertEquals(ExitCodes.OK, code, se.toString());
 
         List<String> lines = Files.readAllLines(out.resolve("planner.csv"));
-        assertEquals("set,persons,objects,rules,backend,reps,median_ms,p95_ms", lines.get(0));
-        // 2 x 2 grid points with all policies, plus confid and confid_urgent at the two EDBs: 8 points x 3 backends
-        assertEquals(1 + 8 * 3, lines.size(), String.join("\n", lines));
+        assertEquals("set,persons,objects,rules,backend,kb,reps,median_ms,p95_ms", lines.get(0));
+        // 2 x 2 grid points with all policies, plus confid and confid_urgent at the two EDBs: 8 points x
+        // (jpl, swipl) x (office, office-scalable) + java
+        assertEquals(1 + 8 * 5, lines.size(), String.join("\n", lines));
         Set<String> keys = lines.stream().skip(1).map(l -> {
             String[] f = l.split(",");
-            return f[0] + "/" + f[1] + "/" + f[2] + "/" + f[4];
+            return f[0] + "/" + f[1] + "/" + f[2] + "/" + f[4] + "/" + f[5];
         }).collect(Collectors.toSet());
-        for (String b : PlannerBenchmark.BACKENDS) {
+        for (String b : List.of("jpl/office", "swipl/office", "java/-", "jpl/office-scalable", "swipl/office-scalable")) {
             assertTrue(keys.contains("all/50/7/" + b), keys.toString());
             assertTrue(keys.contains("confid/17/10/" + b), keys.toString());
             assertTrue(keys.contains("confid_urgent/50/7/" + b), keys.toString());
         }
         for (String l : lines.subList(1, lines.size())) {
             String[] f = l.split(",");
-            assertEquals(8, f.length, l);
+            assertEquals(9, f.length, l);
             assertTrue(Integer.parseInt(f[3]) > 0, "rules counted: " + l);
-            assertEquals(2, Integer.parseInt(f[5]), "reps: " + l);
-            assertTrue(Double.parseDouble(f[6]) >= 0 && Double.parseDouble(f[7]) >= Double.parseDouble(f[6]), l);
+            assertEquals(2, Integer.parseInt(f[6]), "reps: " + l);
+            assertTrue(Double.parseDouble(f[7]) >= 0 && Double.parseDouble(f[8]) >= Double.parseDouble(f[7]), l);
         }
         for (String png : List.of("fig-5.4-1.png", "fig-5.4-2.png", "growth.png")) {
             Path f = out.resolve(png);
