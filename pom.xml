@@ -176,8 +176,9 @@
         <artifactId>maven-surefire-plugin</artifactId>
         <version>3.5.2</version>
         <configuration>
-          <!-- JPL allows one Prolog per JVM and the office and hospital Policy-Bases share module names: each test class gets a fresh JVM. -->
-          <forkCount>1</forkCount>
+          <!-- JPL allows one Prolog per JVM and the office and hospital Policy-Bases share module names: each test class gets a fresh JVM.
+               Two at a time, one a core: the tests use ephemeral ports and their own temporary folders. -->
+          <forkCount>2</forkCount>
           <reuseForks>false</reuseForks>
           <trimStackTrace>false</trimStackTrace>
           <systemPropertyVariables>
