@@ -9,11 +9,14 @@ import picocli.CommandLine.ScopeType;
 
 /** The {@code kbh} command line: one entry point for every way a user meets the robot. */
 @Command(name = "kbh", mixinStandardHelpOptions = true, versionProvider = Kbh.Version.class,
-        description = "KBH: a knowledge-based control system for human-centred service robots.",
-        subcommands = {PlanCommand.class, ScenarioCommand.class, ConsoleCommand.class, ServeCommand.class, UsersCommand.class, MemoryCommand.class, GotoCommand.class, WorldCommand.class,
-            BenchCommand.class,
-            DoctorCommand.class, CommandLine.HelpCommand.class})
+        description = "KBH: a knowledge-based control system for human-centred service robots.")
 public final class Kbh {
+    /** The subcommands, in the order help lists them. */
+    private static final java.util.List<Class<?>> SUBCOMMANDS = java.util.List.of(PlanCommand.class,
+            ScenarioCommand.class, ConsoleCommand.class, ServeCommand.class, UsersCommand.class, MemoryCommand.class,
+            GotoCommand.class, WorldCommand.class, BenchCommand.class, DoctorCommand.class,
+            CommandLine.HelpCommand.class);
+
     @Option(names = "--debug", scope = ScopeType.INHERIT, description = "Print stack traces of errors.")
     boolean debug;
 
@@ -28,7 +31,7 @@ public final class Kbh {
         }
         int code;
         try {
-            code = commandLine().execute(args);
+            code = commandLine(args.length > 0 ? args[0] : null).execute(args);
         } catch (LinkageError e) {
             // picocli passes Errors through; a missing jpl.jar shows up here as NoClassDefFoundError.
             System.err.println("kbh: SWI-Prolog's Java interface (JPL) is missing (" + e.getMessage()
@@ -38,9 +41,27 @@ public final class Kbh {
         System.exit(code);
     }
 
-    /** @return the configured command line, with KBH's error handling (used by tests too) */
+    /** @return the configured command line with every subcommand, with KBH's error handling (used by tests too) */
     public static CommandLine commandLine() {
+        return commandLine(null);
+    }
+
+    /**
+     * @param first the first argument: when it names a subcommand, only that one is built
+     * @return the configured command line
+     */
+    static CommandLine commandLine(String first) {
+        // picocli builds each command's model by reflection when it is added: all eleven cost about 0.4 s of
+        // every start (measured with -Xlog:class+load:uptime), so a run builds only the one it runs. Help, a
+        // typo (picocli's suggestions) and no subcommand at all still get the full tree.
+        boolean one = first != null && SUBCOMMANDS.stream().anyMatch(c -> !c.equals(CommandLine.HelpCommand.class)
+                && nameOf(c).equals(first));
         CommandLine cl = new CommandLine(new Kbh());
+        for (Class<?> c : SUBCOMMANDS) {
+            if (!one || nameOf(c).equals(first)) {
+                cl.addSubcommand(c);
+            }
+        }
         cl.setExecutionExceptionHandler(Kbh::handle);
         cl.setExitCodeExceptionMapper(ExceptionExitCodes.INSTANCE);
         return cl;
@@ -63,6 +84,10 @@ public final class Kbh {
         }
         err.flush();
         return cl.getExitCodeExceptionMapper().getExitCode(e);
+    }
+
+    private static String nameOf(Class<?> command) {
+        return command.getAnnotation(Command.class).name();
     }
 
     /** Reports the version from the jar's manifest. */

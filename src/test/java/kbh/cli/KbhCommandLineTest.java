@@ -1,0 +1,28 @@
+package kbh.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.Set;
+import org.junit.jupiter.api.Test;
+
+/** A run builds only the subcommand it runs; help, a typo and no subcommand get the whole tree. */
+class KbhCommandLineTest {
+    private static final Set<String> ALL = Set.of("plan", "scenario", "console", "serve", "users", "memory", "goto",
+            "world", "bench", "doctor", "help");
+
+    @Test
+    void aNamedSubcommandIsTheOnlyOneBuilt() {
+        assertEquals(Set.of("plan"), Kbh.commandLine("plan").getSubcommands().keySet());
+        assertEquals(Set.of("doctor"), Kbh.commandLine("doctor").getSubcommands().keySet());
+    }
+
+    @Test
+    void helpATypoAndOptionsGetEverySubcommand() {
+        for (String first : new String[] {null, "help", "plam", "--help", "--debug"}) {
+            assertEquals(ALL, Kbh.commandLine(first).getSubcommands().keySet(), String.valueOf(first));
+        }
+        CliRunner r = CliRunner.run("plam");
+        assertTrue(r.err().contains("Did you mean: kbh plan?"), r.err());
+    }
+}
