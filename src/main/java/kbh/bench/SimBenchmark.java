@@ -62,6 +62,11 @@ public final class SimBenchmark {
         return new Result(world.source().getFileName().toString(), laser, sim.time(), wall);
     }
 
+    /** @return the world with n more people walking its corridors, the same crowd for the same n */
+    public static WorldModel crowded(WorldModel world, int n) {
+        return Crowd.of(world, n, 20261215L + n);
+    }
+
     /** @return the real-time factor; a short warm-up run first lets the JIT compile the hot paths */
     public static double realTimeFactor(WorldModel world, double simSeconds, boolean laser) {
         run(world, Math.min(60, simSeconds), laser);

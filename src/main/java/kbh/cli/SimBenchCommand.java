@@ -43,9 +43,19 @@ public final class SimBenchCommand implements Callable<Integer> {
     @Option(names = "--out", paramLabel = "DIR", defaultValue = ".", description = "Folder for sim.csv (default: here).")
     Path out;
 
+    @Option(names = "--walkers", split = ",", paramLabel = "N", defaultValue = "1,10,50,200",
+            description = "Crowds walking the hospital's corridors, laser on (default ${DEFAULT-VALUE}).")
+    List<Integer> walkers;
+
     @Override
     public Integer call() throws IOException, InterruptedException {
         PrintWriter pw = spec.commandLine().getOut();
+        if (!(seconds > 0 && seconds <= 86_400) || runs < 1 || runs > 100
+                || walkers.stream().anyMatch(n -> n < 0 || n > 1000)) {
+            spec.commandLine().getErr().println("kbh: bench sim takes --seconds in (0, 86400], --runs 1 to 100 and"
+                    + " --walkers from 0 to 1000 each");
+            return ExitCodes.BAD_INPUT;
+        }
         List<List<String>> csv = new ArrayList<>();
         pw.printf("%-32s %-6s %12s %12s %14s%n", "world / run", "laser", "simulated s", "median wall s", "x real time");
         for (String name : List.of("hospital.world", "office.world")) {
@@ -64,6 +74,22 @@ public final class SimBenchCommand implements Callable<Integer> {
                         med, sim / med);
                 csv.add(row(name + " tour", laser, sim, med));
             }
+        }
+        WorldModel hospital = WorldModel.load(KbhHome.worlds().resolve("hospital.world"));
+        for (int n : walkers) {
+            WorldModel crowd = SimBenchmark.crowded(hospital, n);
+            SimBenchmark.run(crowd, Math.min(60, seconds), true); // warm-up
+            double[] wall = new double[runs];
+            double sim = 0;
+            for (int i = 0; i < runs; i++) {
+                SimBenchmark.Result r = SimBenchmark.run(crowd, seconds, true);
+                wall[i] = r.wallSeconds();
+                sim = r.simSeconds();
+            }
+            double med = median(wall);
+            String what = "hospital.world tour, " + n + " walker" + (n == 1 ? "" : "s");
+            pw.printf(Locale.ROOT, "%-32s %-6s %12.0f %12.3f %14.0f%n", what, "on", sim, med, sim / med);
+            csv.add(row(what, true, sim, med));
         }
         KBPlanner kb = new KBPlanner(KbhHome.policyBase("hospital"), KBPlanner.DEFAULT_TIME_LIMIT);
         ScenarioScript script = ScenarioScript.read(KbhHome.worlds().resolve("scenarios/hospital.scenario"));
