@@ -37,6 +37,8 @@ public final class KBPlanner {
     private final PrologEngine engine;
     private final Path policyDir;
     private final Duration timeLimit;
+    /** Goal texts parsed into terms, on the Prolog thread only (read and filled there). */
+    private final Map<String, Term> parsedGoals = new java.util.HashMap<>();
 
     /**
      * Loads a Policy-Base folder, replacing any other one loaded before in this process.
@@ -140,11 +142,20 @@ public final class KBPlanner {
             all[0] = new org.jpl7.Float(seconds);
             System.arraycopy(args, 0, all, 1, args.length);
             try {
-                return new Query("call_with_time_limit(?, (" + goal + "))", all).oneSolution();
+                return new Query(parsed(goal).putParams(all)).oneSolution();
             } catch (PrologException e) {
                 throw translate(goal, e);
             }
         });
+    }
+
+    /**
+     * @return the goal under the time limit as a term with its {@code ?}s, parsed once: JPL parses a goal's
+     *     text in Prolog on every {@code new Query(text, args)}, about 10 us of each call (measured beside
+     *     a query built from a term), while a plan asks the same few goals again and again
+     */
+    private Term parsed(String goal) {
+        return parsedGoals.computeIfAbsent(goal, g -> org.jpl7.Util.textToTerm("call_with_time_limit(?, (" + g + "))"));
     }
 
     /** @return true when the goal has a solution (see {@link #once}) */

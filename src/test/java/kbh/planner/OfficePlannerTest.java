@@ -33,6 +33,17 @@ class OfficePlannerTest {
         planner = new OfficePlanner(new KBPlanner(KbhHome.policyBase("office"), KBPlanner.DEFAULT_TIME_LIMIT));
     }
 
+    @Test
+    void aGoalParsedOnceTakesNewArgumentsEachCall() {
+        KBPlanner kb = new KBPlanner(KbhHome.policyBase("office"), KBPlanner.DEFAULT_TIME_LIMIT);
+        for (String room : new String[] {"8406", "8408", "8406"}) {
+            var r = kb.once("findall(P, person_facts:person(P,_,_,_,?,_), L)",
+                    new org.jpl7.Integer(Long.parseLong(room)));
+            assertEquals(room.equals("8406") ? "[ali]" : "[kim,lee]", kbh.planner.Terms.strings(r.get("L")).toString()
+                    .replace(" ", ""), room);
+        }
+    }
+
     private DeliveryPlan planCase(String name) {
         planner.setObjects(DeliveryObject.read(KbhHome.get().resolve("src/main/prolog/cases/office_case" + name + ".P")));
         return planner.plan();
