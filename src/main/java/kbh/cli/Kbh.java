@@ -63,8 +63,23 @@ public final class Kbh {
             }
         }
         cl.setExecutionExceptionHandler(Kbh::handle);
+        cl.setParameterExceptionHandler(Kbh::badUsage);
         cl.setExitCodeExceptionMapper(ExceptionExitCodes.INSTANCE);
         return cl;
+    }
+
+    /**
+     * A mistyped command line gets the line that names the mistake, picocli's "did you mean", and where the
+     * usage is: not the whole usage, which buried the one line that mattered (25 lines for "kbh console office").
+     */
+    private static int badUsage(CommandLine.ParameterException e, String[] args) {
+        CommandLine cl = e.getCommandLine();
+        PrintWriter err = cl.getErr();
+        err.println("kbh: " + kbh.util.Printable.of(e.getMessage()));
+        CommandLine.UnmatchedArgumentException.printSuggestions(e, err);
+        err.println("kbh: see '" + cl.getCommandSpec().qualifiedName() + " --help' for how to use it");
+        err.flush();
+        return cl.getCommandSpec().exitCodeOnInvalidInput();
     }
 
     /** Turns an exception into one line naming the problem; the exit code is the mapper's (README, "Exit codes"). */

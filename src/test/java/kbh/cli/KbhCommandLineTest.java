@@ -25,4 +25,12 @@ class KbhCommandLineTest {
         CliRunner r = CliRunner.run("plam");
         assertTrue(r.err().contains("Did you mean: kbh plan?"), r.err());
     }
+
+    @Test
+    void aMistypedCommandLineGetsItsMistakeNotTheWholeUsage() {
+        CliRunner r = CliRunner.run("console", "office");
+        assertEquals(2, r.code());
+        assertEquals(java.util.List.of("kbh: Unmatched argument at index 1: 'office'",
+                "kbh: see 'kbh console --help' for how to use it"), r.err().lines().toList());
+    }
 }
