@@ -100,11 +100,19 @@ public final class ConsoleCommands {
 
     /** @return the command name nearest to a mistyped word (edit distance 2 or less), or null */
     static String closest(String word) {
+        return closest(word, NAMES);
+    }
+
+    /** @return the name nearest to a mistyped word (edit distance 2 or less, case ignored), or null */
+    static String closest(String word, java.util.Collection<String> names) {
+        if (word.length() > MAX_TYPO_LENGTH) {
+            return null; // a pasted page is no typo, and the distance would cost seconds
+        }
         String w = word.toLowerCase(Locale.ROOT);
         String best = null;
         int bestD = 3;
-        for (String n : NAMES) {
-            int d = distance(w, n);
+        for (String n : names) {
+            int d = distance(w, n.toLowerCase(Locale.ROOT));
             if (d < bestD) {
                 bestD = d;
                 best = n;

@@ -56,12 +56,31 @@ public final class HospitalConsole extends SupervisorConsole {
                     + requestUsage() + "; put a name with spaces in quotes, e.g. \"Female Ward\"");
             return;
         }
+        for (String place : List.of(a.get(2), a.get(3))) {
+            if (world.findPlace(place).isEmpty()) {
+                io.println(unknownPlace(place));
+                return;
+            }
+        }
         String service = service(a.get(0));
         String forWhom = userId(a.get(1));
         String from = world.findPlace(a.get(2)).map(Place::name).orElse(a.get(2));
         String to = world.findPlace(a.get(3)).map(Place::name).orElse(a.get(3));
         submit(new RequestForm(user, service, forWhom, from, to), service + " for " + forWhom + " from " + from
                 + " to " + to);
+    }
+
+    /** @return why the word is no place of the world, with the nearest place's name when it looks like a typo */
+    private String unknownPlace(String word) {
+        List<String> names = world.places().stream().map(Place::name).toList();
+        String guess = ConsoleCommands.closest(word, names);
+        if (guess == null) {
+            guess = ConsoleCommands.closest(word, world.places().stream().map(Place::label).toList());
+        }
+        Place p = guess == null ? null : world.findPlace(guess).orElse(null);
+        return "no place '" + kbh.util.Printable.inLine(word) + "' in " + world.source().getFileName()
+                + (p != null ? "; did you mean " + p.name() + " (" + p.label() + ", " + p.id() + ")?"
+                        : "; say places to list them");
     }
 
     @Override

@@ -69,6 +69,7 @@ class HospitalConsoleTest {
                 "request guide p99 doctorsRoom vipCabin",        // unknown patient
                 "request guide d01 doctorsRoom vipCabin",        // not a patient
                 "request guide p03 kitchen vipCabin",            // unknown place
+                "request guide p03 doctorsRoom vipCabn",          // a typo: the nearest place is named
                 "request guide p03 doctorsRoom \"VIP Room\"",    // unknown place label
                 "request guide p03 102 vipCabin",                // the same as request 1
                 "cancel 42",                                     // no such request
@@ -96,15 +97,18 @@ class HospitalConsoleTest {
         assertTrue(r.answerTo("request guide p03 102 vipCabin").get(0).contains("it is request 1"), r.output);
         assertTrue(r.answerTo("shedule").get(0).contains("did you mean schedule?"), r.output);
         assertTrue(r.answerTo("login zz9").get(0).contains("n01 (nurse A. Mim"), r.output);
-        assertTrue(r.answerTo("request guide p03 kitchen vipCabin").get(0).contains("unknown location 'kitchen'"),
-                r.output);
+        assertTrue(r.answerTo("request guide p03 kitchen vipCabin").get(0).contains("no place 'kitchen' in"
+                + " hospital.world; say places to list them"), r.output);
+        assertTrue(r.answerTo("request guide p03 doctorsRoom vipCabn").get(0).contains("no place 'vipCabn' in"
+                + " hospital.world; did you mean vipCabin (VIP Cabin, 111)?"), r.output);
         assertTrue(r.answerTo("request guide d01 doctorsRoom vipCabin").get(0).contains("is for a patient"), r.output);
         assertTrue(r.answerTo("request guide p03 doctorsRoom vipCabin").get(0).startsWith("nobody is logged in"));
         // The request accepted before the bad lines, and the one after them, are both planned.
         String plan = r.answerTo("schedule").get(0);
         assertTrue(plan.contains("request 1 (doctor A. Matin: guidePatient doctorsRoom -> vipCabin)"), plan);
-        // Refused requests keep their ids on record (status lists them), so the medicine is request 7.
-        assertTrue(plan.contains("request 7 (doctor A. Matin: deliverMedicine nursesRoom -> femaleWard)"), plan);
+        // Requests the Policy-Base refused keep their ids on record (status lists them); a place the world does
+        // not have is refused by the console before it becomes a request: so the medicine is request 5.
+        assertTrue(plan.contains("request 5 (doctor A. Matin: deliverMedicine nursesRoom -> femaleWard)"), plan);
         assertTrue(r.answerTo("status").stream().filter(l -> l.endsWith(": outstanding")).count() == 2, r.output);
     }
 
