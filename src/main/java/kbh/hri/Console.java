@@ -202,15 +202,35 @@ public abstract class Console {
 
     /** Logs a person in at this panel (the robot's own console: by id; a remote one asks the server). */
     protected void login(String id) {
+        List<String> matches = new ArrayList<>();
         for (String known : people().keySet()) {
             if (known.equalsIgnoreCase(id)) {
-                user = known;
-                io.println("logged in as " + known + " (" + people().get(known) + ")");
-                return;
+                matches = List.of(known);
+                break;
+            }
+            // A person is also found by a word of their name ("login Mim"), if only one has it.
+            String[] words = people().get(known).split("[^\\p{L}\\p{N}]+");
+            if (java.util.Arrays.stream(words).anyMatch(w -> w.equalsIgnoreCase(id))) {
+                matches.add(known);
             }
         }
-        io.println("unknown user '" + id + "'; the person database has: " + String.join(", ", peopleList()));
+        if (matches.size() == 1) {
+            user = matches.get(0);
+            io.println("logged in as " + user + " (" + people().get(user) + ")");
+            return;
+        }
+        List<String> shown = matches.isEmpty() ? peopleList() : matches.stream()
+                .map(k -> k + " (" + people().get(k) + ")").toList();
+        String listed = String.join(", ", shown.subList(0, Math.min(LISTED_PEOPLE, shown.size())))
+                + (shown.size() > LISTED_PEOPLE ? ", and " + (shown.size() - LISTED_PEOPLE) + " more (say people)" : "");
+        io.println(matches.isEmpty()
+                ? "unknown user '" + kbh.util.Printable.inLine(id) + "'; the person database has: " + listed
+                : "'" + kbh.util.Printable.inLine(id) + "' names " + matches.size() + " people: " + listed
+                        + "; say login with the id");
     }
+
+    /** People named in one refusal at most: the whole database on one line was unreadable. */
+    private static final int LISTED_PEOPLE = 8;
 
     /** @return true when someone is logged in; otherwise says how to log in */
     private boolean mayAct(String what) {

@@ -113,6 +113,17 @@ class HospitalConsoleTest {
     }
 
     @Test
+    void aPersonLogsInByIdOrByTheOneNameThatIsTheirs() {
+        ConsoleRun r = ConsoleRun.run("login Mim\nlogin patient\nlogin zz9\n", "--speed", FAST);
+        assertEquals(0, r.exitCode, r.output);
+        assertEquals("logged in as n01 (nurse A. Mim, Senior Nurse)", r.answerTo("login Mim").get(0));
+        String many = r.answerTo("login patient").get(0);
+        assertTrue(many.startsWith("'patient' names 5 people: p01 (patient A. Kim, Emergency Patient), ")
+                && many.endsWith("; say login with the id"), many);
+        assertTrue(r.answerTo("login zz9").get(0).startsWith("unknown user 'zz9'; the person database has: d01"));
+    }
+
+    @Test
     void whatAUserMayNotDoIsRefusedByThePolicyBaseInOneLine() {
         ConsoleRun r = ConsoleRun.run("login d01\nrequest guide p03 doctorsRoom vipCabin\n"
                 + "login p02\nrequest medicine p03 nursesRoom vipCabin\ncancel 1\n"
