@@ -61,35 +61,13 @@ public final class SimBenchCommand implements Callable<Integer> {
         for (String name : List.of("hospital.world", "office.world")) {
             WorldModel world = WorldModel.load(KbhHome.worlds().resolve(name));
             for (boolean laser : new boolean[] {true, false}) {
-                SimBenchmark.run(world, Math.min(60, seconds), laser); // warm-up: let the JIT compile the hot paths
-                double[] wall = new double[runs];
-                double sim = 0;
-                for (int i = 0; i < runs; i++) {
-                    SimBenchmark.Result r = SimBenchmark.run(world, seconds, laser);
-                    wall[i] = r.wallSeconds();
-                    sim = r.simSeconds();
-                }
-                double med = median(wall);
-                pw.printf(Locale.ROOT, "%-32s %-6s %12.0f %12.3f %14.0f%n", name + " tour", laser ? "on" : "off", sim,
-                        med, sim / med);
-                csv.add(row(name + " tour", laser, sim, med));
+                tour(pw, csv, name + " tour", world, laser);
             }
         }
         WorldModel hospital = WorldModel.load(KbhHome.worlds().resolve("hospital.world"));
         for (int n : walkers) {
-            WorldModel crowd = SimBenchmark.crowded(hospital, n);
-            SimBenchmark.run(crowd, Math.min(60, seconds), true); // warm-up
-            double[] wall = new double[runs];
-            double sim = 0;
-            for (int i = 0; i < runs; i++) {
-                SimBenchmark.Result r = SimBenchmark.run(crowd, seconds, true);
-                wall[i] = r.wallSeconds();
-                sim = r.simSeconds();
-            }
-            double med = median(wall);
-            String what = "hospital.world tour, " + n + " walker" + (n == 1 ? "" : "s");
-            pw.printf(Locale.ROOT, "%-32s %-6s %12.0f %12.3f %14.0f%n", what, "on", sim, med, sim / med);
-            csv.add(row(what, true, sim, med));
+            tour(pw, csv, "hospital.world tour, " + n + " walker" + (n == 1 ? "" : "s"),
+                    SimBenchmark.crowded(hospital, n), true);
         }
         KBPlanner kb = new KBPlanner(KbhHome.policyBase("hospital"), KBPlanner.DEFAULT_TIME_LIMIT);
         ScenarioScript script = ScenarioScript.read(KbhHome.worlds().resolve("scenarios/hospital.scenario"));
@@ -112,6 +90,21 @@ public final class SimBenchCommand implements Callable<Integer> {
         pw.println("wrote " + out.resolve("sim.csv"));
         pw.flush();
         return ExitCodes.OK;
+    }
+
+    /** Times a tour of the world: one warm-up run (the JIT compiles the hot paths), then the median of --runs. */
+    private void tour(PrintWriter pw, List<List<String>> csv, String what, WorldModel world, boolean laser) {
+        SimBenchmark.run(world, Math.min(60, seconds), laser);
+        double[] wall = new double[runs];
+        double sim = 0;
+        for (int i = 0; i < runs; i++) {
+            SimBenchmark.Result r = SimBenchmark.run(world, seconds, laser);
+            wall[i] = r.wallSeconds();
+            sim = r.simSeconds();
+        }
+        double med = median(wall);
+        pw.printf(Locale.ROOT, "%-32s %-6s %12.0f %12.3f %14.0f%n", what, laser ? "on" : "off", sim, med, sim / med);
+        csv.add(row(what, laser, sim, med));
     }
 
     /** @return a row of sim.csv: seconds without decimals, the wall time with four, the factor with one */
