@@ -88,6 +88,14 @@ public abstract class Console {
     /** @return one line naming what is left undone when the console closes, or null */
     protected abstract String leftUndone();
 
+    /**
+     * @return what leaving now would drop, asked about before the console closes ("2 requests are not
+     *         served yet: ..."), or null when leaving loses nothing
+     */
+    protected String leaveQuestion() {
+        return null;
+    }
+
     /** Starts the robot's threads. */
     protected abstract void activate();
 
@@ -110,13 +118,27 @@ public abstract class Console {
         }
         io.println("Type help for the commands; login USER first (people lists who may).");
         try {
-            String text;
-            while ((text = io.readLine()) != null) {
+            LeaveQuestion leave = new LeaveQuestion();
+            while (true) {
+                String text = io.readLine();
+                if (text == null) {
+                    // A pipe's end is final; on a terminal, Ctrl-D once with work left asks first.
+                    if (io.interactive() && leave.ask("end", this::leaveQuestion, "press Ctrl-D again")) {
+                        continue;
+                    }
+                    break;
+                }
                 ConsoleCommands.Parsed p = ConsoleCommands.parse(text);
                 if (p.error() != null) {
+                    leave.reset();
                     io.println(p.error());
-                } else if (p.line() != null && !carryOut(p.line())) {
-                    break;
+                } else if (p.line() != null && p.line().command().equals("quit") && p.line().args().isEmpty()) {
+                    if (!leave.ask("quit", this::leaveQuestion, "say quit again")) {
+                        break;
+                    }
+                } else if (p.line() != null) {
+                    leave.reset();
+                    carryOut(p.line());
                 }
             }
         } finally {
@@ -132,14 +154,38 @@ public abstract class Console {
         }
     }
 
-    /** @return false to leave the console */
-    private boolean carryOut(ConsoleCommands.Line l) {
+    /**
+     * Leaving while requests wait asks first: the same way of leaving twice in a row leaves. The question
+     * names what would be left undone, so that nothing accepted is dropped without a word.
+     */
+    private final class LeaveQuestion {
+        private String asked;
+
+        /** @return true when the question was asked now (stay), false to leave */
+        boolean ask(String how, java.util.function.Supplier<String> undone, String again) {
+            if (how.equals(asked)) {
+                return false;
+            }
+            String left = undone.get();
+            if (left == null) {
+                return false;
+            }
+            asked = how;
+            io.println(left + "; " + again + " to leave anyway, or carry on");
+            return true;
+        }
+
+        void reset() {
+            asked = null;
+        }
+    }
+
+    /** Carries out one command (quit is the loop's). */
+    private void carryOut(ConsoleCommands.Line l) {
         List<String> a = l.args();
         try {
             switch (l.command()) {
-                case "quit" -> {
-                    return false;
-                }
+                case "quit" -> io.println("quit takes no arguments: say just quit");
                 case "help" -> help();
                 case "login" -> {
                     if (a.size() != 1) {
@@ -166,7 +212,7 @@ public abstract class Console {
                 default -> {
                     if (!a.isEmpty()) {
                         io.println(l.command() + " takes no arguments: say just " + l.command());
-                        return true;
+                        return;
                     }
                     noArgs(l.command());
                 }
@@ -180,7 +226,6 @@ public abstract class Console {
             String verb = l.command().equals("why") ? "explain the plan" : l.command();
             io.println("could not " + verb + ": " + kbh.util.Failures.describe(cause));
         }
-        return true;
     }
 
     private void noArgs(String command) {

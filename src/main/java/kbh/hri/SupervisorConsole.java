@@ -234,6 +234,17 @@ public abstract class SupervisorConsole extends Console {
     }
 
     @Override
+    protected String leaveQuestion() {
+        List<Request> left = es.requests().outstanding();
+        if (left.isEmpty()) {
+            return null;
+        }
+        return (left.size() == 1 ? "1 request is" : left.size() + " requests are") + " not served yet ("
+                + String.join(", ", left.stream().map(q -> "request " + q.id()).toList())
+                + ") and would be dropped";
+    }
+
+    @Override
     protected String leftUndone() {
         List<Request> left = es.requests().outstanding();
         return left.isEmpty() ? null : "leaving with " + left.size() + " request(s) not served: "

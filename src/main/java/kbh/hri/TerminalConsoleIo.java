@@ -1,55 +1,65 @@
 package kbh.hri;
 
+import java.io.IOError;
 import java.io.IOException;
-import java.io.UncheckedIOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Map;
+import java.util.concurrent.BlockingQueue;
+import java.util.concurrent.LinkedBlockingQueue;
+import java.util.concurrent.Semaphore;
 import org.jline.reader.Candidate;
 import org.jline.reader.Completer;
 import org.jline.reader.EndOfFileException;
 import org.jline.reader.LineReader;
-import org.jline.reader.LineReaderBuilder;
 import org.jline.reader.ParsedLine;
 import org.jline.reader.UserInterruptException;
 import org.jline.terminal.Terminal;
 import org.jline.terminal.TerminalBuilder;
-import org.jline.utils.AttributedString;
-import org.jline.utils.Status;
 
 /**
  * The HRI Panel on a real terminal (JLine): line editing, history, tab
- * completion of commands, people and places; robot events are printed above
- * the line being typed and the current task shows on a status line.
+ * completion of commands, people and places.
+ *
+ * <p>One writer: the keyboard thread is always reading a line, so the prompt
+ * and what is typed stay on screen while a command runs (a {@code wait}), and
+ * every reply, robot event and status change is printed above that line under
+ * the reader's lock. The status is the prompt's first row. Lines typed while a
+ * command runs wait in a queue and run after it, in order.
  */
 public final class TerminalConsoleIo implements ConsoleIo {
+    private static final String PROMPT = "kbh> ";
+
     private final Terminal terminal;
-    private final LineReader reader;
-    private final Status statusBar;
+    private final KbhLineReader reader;
+    private final Thread console;
+    private final Thread keyboard;
+    private final BlockingQueue<Input> lines = new LinkedBlockingQueue<>();
+    private final BlockingQueue<Input> secrets = new LinkedBlockingQueue<>();
+    /** Released by the console thread when it wants input again after an end of input (Ctrl-D). */
+    private final Semaphore readAfterEnd = new Semaphore(0);
     private volatile CompletionWords words = (c, i) -> List.of();
-    private String lastStatus = "";
+    private volatile String status = "";
+    /** The prompt of a secret asked for; null while commands are read. */
+    private volatile String pendingSecret;
+    /** True while the console thread waits for a line: a Ctrl-C then only clears what is typed. */
+    private volatile boolean consoleIdle = true;
+    private volatile boolean closed;
+
+    /** A line read, or the end of input (Ctrl-D on an empty line). */
+    private record Input(String text) {
+        static final Input END = new Input(null);
+    }
 
     private TerminalConsoleIo(Terminal terminal) {
         this.terminal = terminal;
-        // Ctrl-C outside line editing (during wait) stops the wait instead of killing the robot mid-task.
-        Thread console = Thread.currentThread();
-        terminal.handle(Terminal.Signal.INT, sig -> console.interrupt());
-        this.reader = LineReaderBuilder.builder().terminal(terminal).appName("kbh")
-                .completer(new WordCompleter())
-                .variable(LineReader.HISTORY_FILE, Path.of(System.getProperty("user.home"), ".kbh_history"))
-                .build();
-        // Status needs a terminal that can set a scroll region; without one, the progress is in `status`.
-        Status s = null;
-        try {
-            s = Status.getStatus(terminal);
-        } catch (RuntimeException e) {
-            s = null;
-        }
-        this.statusBar = s;
-        if (s != null) {
-            // Reserve the bottom line before anything is printed; drawn later, it overwrote the first prompt.
-            s.update(List.of(new AttributedString("")));
-        }
+        this.console = Thread.currentThread();
+        this.reader = new KbhLineReader(terminal, Map.of(LineReader.HISTORY_FILE,
+                Path.of(System.getProperty("user.home"), ".kbh_history")));
+        reader.setCompleter(new WordCompleter());
+        this.keyboard = new Thread(this::readKeys, "hri-keyboard");
+        keyboard.setDaemon(true);
     }
 
     /** @return a terminal console, or null when the system terminal is a dumb one (use plain lines then) */
@@ -66,52 +76,117 @@ public final class TerminalConsoleIo implements ConsoleIo {
         }
     }
 
+    /** The keyboard thread: reads line after line until the console closes. */
+    private void readKeys() {
+        while (!closed) {
+            String secretPrompt = pendingSecret;
+            String input = secretPrompt != null ? secretPrompt : PROMPT;
+            reader.beginRead(input, secretPrompt != null);
+            try {
+                String text = secretPrompt != null ? reader.readLine(secretPrompt, '*')
+                        : reader.readLine(escape(KbhLineReader.promptText(status, PROMPT)));
+                (reader.readWasSecret() ? secrets : lines).add(new Input(text));
+            } catch (UserInterruptException e) {
+                interrupted();
+            } catch (EndOfFileException e) {
+                (reader.readWasSecret() ? secrets : lines).add(Input.END);
+                readAfterEnd.acquireUninterruptibly(); // a closed terminal would end every read at once
+            } catch (IOError | IllegalStateException e) {
+                if (!closed) {
+                    lines.add(Input.END); // the terminal went away: the console ends as at the end of input
+                }
+                return;
+            }
+        }
+    }
+
+    /** Ctrl-C: stops what the console is doing (a wait); at the prompt it only clears the line. */
+    private void interrupted() {
+        if (consoleIdle) {
+            println("(Ctrl-C clears the line; say quit to leave)");
+        } else {
+            console.interrupt();
+        }
+    }
+
+    /** JLine expands %-sequences in a prompt; the status says "55 %". */
+    private static String escape(String prompt) {
+        return prompt.replace("%", "%%");
+    }
+
     @Override
     public String readLine() {
-        try {
-            return reader.readLine("kbh> ");
-        } catch (EndOfFileException e) {
-            return null;
-        } catch (UserInterruptException e) {
-            println("(Ctrl-C clears the line; say quit to leave)");
-            return "";
-        }
+        return take(lines);
     }
 
     @Override
     public String readSecret(String prompt) {
+        pendingSecret = prompt;
         try {
-            return reader.readLine(prompt, '*');
-        } catch (EndOfFileException | UserInterruptException e) {
-            return null;
+            // The keyboard thread is already reading the next command: turn that read into the secret's.
+            while (!reader.maskCurrentRead(prompt)) {
+                if (!secrets.isEmpty()) {
+                    break;
+                }
+                sleepBriefly();
+            }
+            return take(secrets);
+        } finally {
+            pendingSecret = null;
+        }
+    }
+
+    private String take(BlockingQueue<Input> queue) {
+        startKeyboard();
+        consoleIdle = true;
+        try {
+            while (true) {
+                try {
+                    Input in = queue.take();
+                    if (in == Input.END) {
+                        readAfterEnd.release();
+                    }
+                    return in.text();
+                } catch (InterruptedException e) {
+                    // A Ctrl-C that arrived as a command ended: it was meant for that command, not for this read.
+                }
+            }
+        } finally {
+            consoleIdle = false;
+        }
+    }
+
+    private synchronized void startKeyboard() {
+        if (!keyboard.isAlive() && !closed) {
+            keyboard.start();
+        }
+    }
+
+    private static void sleepBriefly() {
+        try {
+            Thread.sleep(5);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
         }
     }
 
     @Override
     public void println(String line) {
-        synchronized (this) {
-            terminal.writer().println(line);
-            terminal.writer().flush();
-        }
+        reader.printAbove(line);
     }
 
     @Override
     public void event(String line) {
-        synchronized (this) {
-            reader.printAbove(line);
-        }
+        reader.printAbove(line);
     }
 
     @Override
     public void status(String line) {
-        synchronized (this) {
-            if (statusBar == null || line.equals(lastStatus)) {
-                return;
-            }
-            lastStatus = line;
-            int width = Math.max(20, terminal.getWidth() - 1);
-            String shown = line.length() > width ? line.substring(0, width) : line;
-            statusBar.update(List.of(new AttributedString(shown)));
+        int width = Math.max(20, terminal.getWidth() - 1);
+        String shown = line.length() > width ? line.substring(0, width) : line;
+        if (!shown.equals(status)) {
+            status = shown;
+            reader.showStatus(shown);
         }
     }
 
@@ -127,14 +202,17 @@ public final class TerminalConsoleIo implements ConsoleIo {
 
     @Override
     public void close() {
+        closed = true;
+        reader.clearInput();
         try {
-            if (statusBar != null) {
-                statusBar.update(List.of());
-            }
             reader.getHistory().save();
+        } catch (IOException e) {
+            // History is a convenience: a full disk must not hide the console's last words.
+        }
+        try {
             terminal.close();
         } catch (IOException e) {
-            throw new UncheckedIOException(e);
+            // Closing the terminal only restores its mode; nothing is lost if it fails.
         }
     }
 

@@ -138,6 +138,21 @@ class HospitalConsoleTest {
     }
 
     @Test
+    void quittingWithARequestWaitingAsksFirstAndAnyOtherCommandCancelsTheQuestion() {
+        ConsoleRun r = ConsoleRun.run("login n01\nrequest medicine p02 nursesRoom femaleWard\nquit\npeople\nquit\n"
+                + "quit\nstatus\n", "--speed", FAST);
+        assertEquals(0, r.exitCode, r.output);
+        String question = "1 request is not served yet (request 1) and would be dropped; say quit again to leave"
+                + " anyway, or carry on";
+        List<String> first = r.answerTo("quit");
+        assertEquals(List.of(question), first, r.output);
+        // people came between: the next quit asks again, the one after it leaves; status is never read.
+        assertEquals(2, r.lines.stream().filter(question::equals).count(), r.output);
+        assertTrue(r.output.contains("leaving with 1 request(s) not served: request 1 (deliverMedicine)"), r.output);
+        assertTrue(!r.output.contains("kbh> status"), r.output);
+    }
+
+    @Test
     void aSpeedThatIsNoNumberIsRefusedBeforeTheRobotStarts() {
         for (String speed : new String[] {"NaN", "Infinity", "0", "-3"}) {
             ConsoleRun r = ConsoleRun.run("quit\n", "--speed", speed);
