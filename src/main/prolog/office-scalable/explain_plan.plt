@@ -53,6 +53,16 @@ test(no_notes_when_rooms_do_not_repeat, Ls == [
     "B. Kim next: regular object, room 8408 is the nearest remaining from secretaryDesk (policy_regular_delivery)"]) :-
     objs([object(1,'Mail',lee,0,1), object(2,'Fax',park,0,1), object(3,'Notes',kim,0,0)]),
     explain_plan:explain_plan(Ls).
+% a tie (same rank, same start date) is ordered by staff id, as setof/3 lists the receivers: lee's
+% object was entered first, and kim is still named first
+test(tie_by_staff_id, Ls == [
+    "B. Kim first: urgent object, most senior urgent receiver (policy_urgent_delivery)",
+    "B. Kim before C. Lee: same rank and employment start date; by staff id, kim before lee, the order in which setof lists the receivers (senior)"],
+     [cleanup(fixture)]) :-
+    retract(person_facts:person(lee,N,D,_,R,A)),
+    assertz(person_facts:person(lee,N,D,200407,R,A)),
+    objs([object(1,'Mail',lee,0,1), object(2,'Notes',kim,0,1)]),
+    explain_plan:explain_plan(Ls).
 % derived from the facts, not hard-coded: change a designation, the text follows
 test(follows_facts, [L2 == "A. Ali before C. Lee: Project Manager ranks above Sr. Res. Scientist (senior)", cleanup(fixture)]) :-
     retract(person_facts:person(ali,N,_,S,R,A)),
