@@ -156,6 +156,15 @@ test(text_unknown_user, T == "unknown user 'x9': the user database has no such p
 test(text_unranked_user, [T == "unranked user 'v01' (a visitor, Visitor): the user priority policy gives this user no rank", cleanup(users)]) :-
     assertz(user_facts:user(v01,'V. Isitor',visitor,'Visitor',receptionRoom)),
     text(unranked_user(v01), T).
+test(same_place_refused, Bad == [1-same_place(femaleWard,femaleWard), 2-same_place(westCorridorLeft,hospitalEntrance)]) :-
+    reqs([service_request(1,provideInfo,p02,p03,femaleWard,femaleWard),
+          service_request(2,guidePatient,d01,p03,westCorridorLeft,hospitalEntrance),
+          service_request(3,provideInfo,p02,p03,femaleWard,maleWard)]),
+    findall(R-W, ( sorted_service_request:invalid_request(R, W), W = same_place(_, _) ), Bad).
+test(text_same_place, [T1, T2] == ["from and to are both femaleWard: the robot would not move; name two places",
+        "westCorridorLeft and hospitalEntrance are one place (location 1001): the robot would not move; name two places"]) :-
+    text(same_place(femaleWard, femaleWard), T1),
+    text(same_place(westCorridorLeft, hospitalEntrance), T2).
 test(text_unknown_location, T == "unknown location 'kitchen': the location database has no such place") :-
     text(unknown_location(kitchen), T).
 test(text_unknown_service, T == "unknown service 'fetchCoffee': the robot provides guidePatient, deliverMedicine, provideInfo, deliverObject") :-

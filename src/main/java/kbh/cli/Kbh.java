@@ -1,6 +1,7 @@
 package kbh.cli;
 
 import java.io.PrintWriter;
+import java.util.List;
 import kbh.planner.PolicyLoadException;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -75,11 +76,32 @@ public final class Kbh {
     private static int badUsage(CommandLine.ParameterException e, String[] args) {
         CommandLine cl = e.getCommandLine();
         PrintWriter err = cl.getErr();
-        err.println("kbh: " + kbh.util.Printable.of(e.getMessage()));
-        CommandLine.UnmatchedArgumentException.printSuggestions(e, err);
-        err.println("kbh: see '" + cl.getCommandSpec().qualifiedName() + " --help' for how to use it");
+        err.println("kbh: " + kbh.util.Printable.of(e.getMessage()) + hint(e, cl)
+                + "; see '" + cl.getCommandSpec().qualifiedName() + " --help' for how to use it");
         err.flush();
         return cl.getCommandSpec().exitCodeOnInvalidInput();
+    }
+
+    /**
+     * @return " (did you mean ...?)": an option whose value the stray word is ("kbh console office": --world
+     *     office), else picocli's nearest options or commands; "" when there is none
+     */
+    private static String hint(CommandLine.ParameterException e, CommandLine cl) {
+        if (!(e instanceof CommandLine.UnmatchedArgumentException u)) {
+            return "";
+        }
+        List<String> guesses = new java.util.ArrayList<>();
+        for (String word : u.getUnmatched()) {
+            for (CommandLine.Model.OptionSpec o : cl.getCommandSpec().options()) {
+                if (java.util.Arrays.asList(o.paramLabel().split("\\|")).contains(word)) {
+                    guesses.add(o.longestName() + " " + word);
+                }
+            }
+        }
+        if (guesses.isEmpty()) {
+            guesses.addAll(u.getSuggestions());
+        }
+        return guesses.isEmpty() ? "" : " (did you mean " + String.join(" or ", guesses.stream().limit(3).toList()) + "?)";
     }
 
     /** Turns an exception into one line naming the problem; the exit code is the mapper's (README, "Exit codes"). */

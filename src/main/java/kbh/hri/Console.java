@@ -68,7 +68,8 @@ public abstract class Console {
 
     protected abstract void cancel(long id);
 
-    protected abstract void why();
+    /** Explains the plan; with a request id, that request's place in it. */
+    protected abstract void why(Long requestId);
 
     /** @return the lines of the status command */
     protected abstract List<String> statusLines();
@@ -186,7 +187,7 @@ public abstract class Console {
         try {
             switch (l.command()) {
                 case "quit" -> io.println("quit takes no arguments: say just quit");
-                case "help" -> help();
+                case "help" -> help(a);
                 case "login" -> {
                     if (a.size() != 1) {
                         io.println("login needs one user id: login USER, e.g. login " + firstPerson()
@@ -209,6 +210,14 @@ public abstract class Console {
                     }
                 }
                 case "wait" -> waitFor(a);
+                case "why" -> {
+                    Long id = a.size() == 1 ? number(a.get(0)) : null;
+                    if (a.size() > 1 || (a.size() == 1 && (id == null || id < 1))) {
+                        io.println("why takes nothing or one request number: why, or why 2 (status lists them)");
+                    } else {
+                        why(id);
+                    }
+                }
                 default -> {
                     if (!a.isEmpty()) {
                         io.println(l.command() + " takes no arguments: say just " + l.command());
@@ -240,7 +249,6 @@ public abstract class Console {
             case "people" -> people().forEach((id, d) -> io.println(String.format(Locale.ROOT, "  %-8s %s%s", id, d,
                     id.equals(user) ? "  (logged in)" : "")));
             case "places" -> places();
-            case "why" -> why();
             default -> throw new IllegalStateException("no handler for " + command);
         }
     }
@@ -293,8 +301,29 @@ public abstract class Console {
     }
 
 
-    private void help() {
-        ConsoleHelp.print(io, requestUsage(), placesExample());
+    private void help(List<String> a) {
+        if (a.isEmpty()) {
+            ConsoleHelp.print(io, requestUsage(), placesExample());
+            return;
+        }
+        String command = a.size() == 1 ? ConsoleCommands.canonical(a.get(0)) : null;
+        if (command == null) {
+            String guess = a.size() == 1 ? ConsoleCommands.closest(a.get(0)) : null;
+            io.println("help takes nothing or one command: help, or help request"
+                    + (guess != null ? " (did you mean help " + guess + "?)" : ""));
+            return;
+        }
+        ConsoleHelp.printOne(io, command, requestUsage(), helpWords(command));
+    }
+
+    /** @return lines naming the words a command takes in this setting, for help COMMAND */
+    protected List<String> helpWords(String command) {
+        return switch (command) {
+            case "login" -> List.of("people: " + String.join(", ", people().keySet().stream().limit(12).toList())
+                    + (people().size() > 12 ? ", ... (say people)" : ""));
+            case "request", "places" -> List.of("places: " + placesExample() + " (say places for all)");
+            default -> List.of();
+        };
     }
 
     /** @return the places of the world, for the places command */
@@ -303,9 +332,24 @@ public abstract class Console {
     }
 
     private void places() {
-        for (Place p : placeList()) {
-            io.println(String.format(Locale.ROOT, "  %-22s %-5s %s", p.name(), p.id() >= 0 ? p.id() : "", p.label()));
+        List<Place> all = placeList();
+        for (int i = 0; i < all.size(); i++) {
+            Place p = all.get(i);
+            Place same = aliasOf(p, all.subList(0, i));
+            io.println(String.format(Locale.ROOT, "  %-22s %-5s %s%s", p.name(), p.id() >= 0 ? p.id() : "", p.label(),
+                    same == null ? "" : "  (another name of " + same.name() + ": " + p.id() + " means "
+                            + same.name() + ")"));
         }
+    }
+
+    /** @return the earlier place with this place's id at the same spot (the thesis's entrance and exit), or null */
+    private static Place aliasOf(Place p, List<Place> earlier) {
+        for (Place q : earlier) {
+            if (p.id() >= 0 && q.id() == p.id() && Math.hypot(p.x() - q.x(), p.y() - q.y()) < 0.5) {
+                return q;
+            }
+        }
+        return null;
     }
 
     private List<String> complete(String command, int argIndex) {

@@ -105,12 +105,20 @@ public final class ConsoleCommands {
 
     /** @return the name nearest to a mistyped word (edit distance 2 or less, case ignored), or null */
     static String closest(String word, java.util.Collection<String> names) {
+        return closest(word, names, 2);
+    }
+
+    /**
+     * @param maxDistance the most edits a typo may have: people's ids are short, and "p99" is no typo of "p01"
+     * @return the name nearest to a mistyped word, case ignored, or null
+     */
+    static String closest(String word, java.util.Collection<String> names, int maxDistance) {
         if (word.length() > MAX_TYPO_LENGTH) {
             return null; // a pasted page is no typo, and the distance would cost seconds
         }
         String w = word.toLowerCase(Locale.ROOT);
         String best = null;
-        int bestD = 3;
+        int bestD = maxDistance + 1;
         for (String n : names) {
             int d = distance(w, n.toLowerCase(Locale.ROOT));
             if (d < bestD) {

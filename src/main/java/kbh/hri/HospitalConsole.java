@@ -64,10 +64,32 @@ public final class HospitalConsole extends SupervisorConsole {
         }
         String service = service(a.get(0));
         String forWhom = userId(a.get(1));
+        String guess = people().containsKey(forWhom) ? null : ConsoleCommands.closest(forWhom, people().keySet(), 1);
+        if (guess != null) {
+            // A typo gets the nearest id; a name nobody is like goes to the Policy-Base, which refuses it with its reason.
+            io.println("nobody is '" + kbh.util.Printable.inLine(a.get(1)) + "'; did you mean " + guess + " ("
+                    + people().get(guess) + ")?");
+            return;
+        }
         String from = world.findPlace(a.get(2)).map(Place::name).orElse(a.get(2));
         String to = world.findPlace(a.get(3)).map(Place::name).orElse(a.get(3));
         submit(new RequestForm(user, service, forWhom, from, to), service + " for " + forWhom + " from " + from
                 + " to " + to);
+    }
+
+    @Override
+    protected List<String> helpWords(String command) {
+        if (!command.equals("request")) {
+            return super.helpWords(command);
+        }
+        List<String> services = new ArrayList<>();
+        words.forEach((w, srv) -> services.add(w + " (" + srv + ")"));
+        List<String> out = new ArrayList<>(List.of("SERVICE: " + String.join(", ", services)
+                + " (the Task-Procedure Base's words)", "FOR: the person served, by id (people lists them)",
+                "FROM, TO: two different places, e.g. request " + words.keySet().stream().findFirst().orElse("SERVICE")
+                        + " p02 nursesRoom femaleWard"));
+        out.addAll(super.helpWords(command));
+        return out;
     }
 
     /** @return why the word is no place of the world, with the nearest place's name when it looks like a typo */

@@ -46,6 +46,12 @@ public final class OfficeConsole extends SupervisorConsole {
             return;
         }
         Person receiver = person(a.get(1));
+        String guess = receiver != null ? null
+                : ConsoleCommands.closest(a.get(1), persons.stream().map(Person::id).toList(), 1);
+        if (guess != null) {
+            io.println("nobody is '" + kbh.util.Printable.inLine(a.get(1)) + "'; did you mean " + guess + "?");
+            return;
+        }
         String receiverId = receiver == null ? a.get(1) : receiver.id(); // an unknown one is the Policy-Base's to name
         OfficeWords.Parsed p = OfficeWords.item(a.get(0), a.subList(2, a.size()));
         if (p.error() != null) {
@@ -53,6 +59,16 @@ public final class OfficeConsole extends SupervisorConsole {
             return;
         }
         submit(new RequestForm(user, service, receiverId, p.item()), OfficeWords.describe(p.item(), receiverId));
+    }
+
+    @Override
+    protected List<String> helpWords(String command) {
+        if (!command.equals("request")) {
+            return super.helpWords(command);
+        }
+        return List.of("CATEGORY: " + String.join(", ", OfficeWords.CATEGORIES),
+                "RECEIVER: a person's id, e.g. " + persons.stream().map(Person::id).limit(5).toList() + " (people lists them)",
+                "then any of " + String.join(", ", OfficeWords.ATTRIBUTES) + ", e.g. " + EXAMPLE);
     }
 
     @Override
@@ -70,6 +86,13 @@ public final class OfficeConsole extends SupervisorConsole {
             case 1 -> persons.stream().map(Person::id).toList();
             default -> OfficeWords.ATTRIBUTES;
         };
+    }
+
+    /** The office's explanation speaks of receivers ("B. Kim first: ..."), not of object numbers. */
+    @Override
+    protected List<String> policyLinesAbout(kbh.supervisor.Request r, List<String> policy) {
+        Person p = person(r.requestedFor());
+        return p == null ? List.of() : policy.stream().filter(l -> l.contains(p.name())).toList();
     }
 
     private Person person(String key) {

@@ -180,12 +180,17 @@ public final class RemoteConsole extends Console {
     }
 
     @Override
-    protected void why() {
-        JsonNode lines = server.get("/api/why").path("lines");
+    protected void why(Long requestId) {
+        List<String> lines = new ArrayList<>();
+        server.get("/api/why").path("lines").forEach(l -> lines.add(l.asText()));
         if (lines.isEmpty()) {
             io.println("nothing is planned: no outstanding requests");
         }
-        lines.forEach(l -> io.println("  " + l.asText()));
+        List<String> shown = requestId == null ? lines : WhyLines.about(requestId, lines);
+        if (requestId != null && shown.isEmpty() && !lines.isEmpty()) {
+            io.println("the plan's explanation has no line about request " + requestId + "; why shows it all");
+        }
+        shown.forEach(l -> io.println("  " + l));
     }
 
     @Override

@@ -31,6 +31,7 @@ public abstract class SupervisorConsole extends Console {
     private static final long POLL_MS = 5;
 
     private final ProgressLine progress;
+    private final PlanChanges changes = new PlanChanges();
     /** Set by the robot controller thread each step it waits at its start; cleared when it sets off. */
     private volatile boolean idleAtStart = true;
 
@@ -44,6 +45,7 @@ public abstract class SupervisorConsole extends Console {
                 idleAtStart = false;
             }
             progress.eventAt(e.kind(), es.robot());
+            changes.event(e, es.currentPlan().order());
             printEvent(e);
         });
         es.onIdleAtStart(() -> idleAtStart = true);
@@ -139,13 +141,53 @@ public abstract class SupervisorConsole extends Console {
     }
 
     @Override
-    protected void why() {
-        List<String> lines = es.explain().join();
-        if (lines.isEmpty()) {
-            io.println("nothing is planned: no outstanding requests");
+    protected void why(Long id) {
+        List<String> policy = es.explain().join();
+        List<Visit> ahead = es.visitsAhead();
+        if (id != null) {
+            whyRequest(id, policy, ahead);
+            return;
         }
-        lines.forEach(l -> io.println("  " + l));
+        if (policy.isEmpty() && ahead.isEmpty()) {
+            io.println("nothing is planned: no outstanding requests");
+            return;
+        }
+        RunOrder.of(ahead, es.visitUnderWay(), es.currentPlan().order()).lines().forEach(l -> io.println("  " + l));
+        if (changes.last() != null) {
+            io.println("  " + changes.last());
+        }
+        policy.forEach(l -> io.println("  " + l));
         etaLines().forEach(io::println);
+    }
+
+    /** why N: where the request stands, its place in the order as it runs, the policy's lines about it. */
+    private void whyRequest(long id, List<String> policy, List<Visit> ahead) {
+        RequestManager.Entry e = es.requests().all().stream().filter(x -> x.request().id() == id).findFirst()
+                .orElse(null);
+        if (e == null) {
+            io.println("there is no request " + id + "; status lists them");
+            return;
+        }
+        io.println("  " + es.setting().reportLine(withProgress(e, es.currentService(),
+                es.plansRounds() ? es.roundRequests() : List.of())));
+        if (e.status() != RequestManager.Status.OUTSTANDING) {
+            return; // done, failed, refused or cancelled: the line above says why, the plan no longer holds it
+        }
+        String place = RunOrder.of(ahead, es.visitUnderWay(), es.currentPlan().order()).placeOf(id);
+        if (place != null) {
+            io.println("  " + place);
+        }
+        List<String> about = policyLinesAbout(e.request(), policy);
+        about.forEach(l -> io.println("  " + l));
+        if (about.isEmpty() && place == null) {
+            io.println("  request " + id + " waits: the plan in force does not hold it yet (say schedule)");
+        }
+        etaLines().stream().filter(l -> l.startsWith("  ETA of request " + id + ":")).forEach(io::println);
+    }
+
+    /** @return the lines of the Policy-Base's explanation about this request (the office overrides: by receiver) */
+    protected List<String> policyLinesAbout(Request r, List<String> policy) {
+        return WhyLines.about(r.id(), policy);
     }
 
     /** @return one line per request the robot still serves: when it is expected done, and where the estimate comes from */
@@ -163,15 +205,17 @@ public abstract class SupervisorConsole extends Console {
                 + "; robot " + whereIs(es.robot()) + (user == null ? "" : "; logged in: " + user));
         out.add("  doing: " + progress());
         List<Visit> ahead = es.visitsAhead();
+        List<Long> round = es.plansRounds() ? es.roundRequests() : List.of();
         if (!ahead.isEmpty()) {
+            RunOrder.of(ahead, es.visitUnderWay(), es.currentPlan().order()).lines().forEach(l -> out.add("  " + l));
             out.add("  visits ahead: " + visits(ahead));
             out.addAll(etaLines());
         }
-        if (!es.requests().outstanding().isEmpty()) {
-            out.add("  plan" + (es.plansRounds() ? " of the requests waiting for a round" : "") + ": "
-                    + es.currentPlan().summary());
+        boolean waitingForRound = es.requests().outstanding().stream().anyMatch(q -> !round.contains(q.id()));
+        if (es.plansRounds() ? waitingForRound : !es.requests().outstanding().isEmpty()) {
+            out.add("  plan in force" + (es.plansRounds() ? " for the next round" : " (the Policy-Base's order)")
+                    + ": " + es.currentPlan().summary());
         }
-        List<Long> round = es.plansRounds() ? es.roundRequests() : List.of();
         Service serving = es.currentService();
         for (RequestManager.Entry e : es.requests().all()) {
             out.add("  " + es.setting().reportLine(withProgress(e, serving, round)));
@@ -229,7 +273,11 @@ public abstract class SupervisorConsole extends Console {
 
     @Override
     protected String progress() {
+        Visit v = es.visitUnderWay();
         String p = progress.describe(es.currentTarget(), es.robot(), es.activity());
+        if (v != null && es.currentTarget() != null) {
+            p += " (" + RunOrder.requests(v) + ")";
+        }
         return es.state() == SupervisorState.BRAKED ? "BRAKED (say release): " + p : p;
     }
 

@@ -233,7 +233,12 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
 
     /** @return the visits the robot still makes, in order: what it is driving through now */
     public List<Visit> visitsAhead() {
-        return planning.executing();
+        return VisitsAhead.of(loop.visitUnderWay(), planning.executing());
+    }
+
+    /** @return the visit the robot is making now (driving there, or doing its tasks), or null */
+    public Visit visitUnderWay() {
+        return loop.visitUnderWay();
     }
 
     /** Calls the given listener on the controller thread each time the robot waits at its start with nothing to do. */

@@ -35,6 +35,8 @@ final class ServiceLoop implements TaskExecutor {
     /** The named place the robot last reached, or null when it stopped between places; controller thread. */
     private volatile String lastPlace;
     private volatile LegUnderWay underWay;
+    /** The visit being made now (driving there, or its tasks on arrival), or null; read by status and ETAs. */
+    private volatile Visit visitUnderWay;
     /** The requests the leg under way serves, or none; guarded by this, so a cancel aborts only its own leg. */
     private java.util.Set<Long> drivingFor = java.util.Set.of();
 
@@ -74,7 +76,13 @@ final class ServiceLoop implements TaskExecutor {
      * @return false when there is nothing to do and the robot waits at its start
      */
     boolean runNext() {
-        if (coordinator.runNextTask()) {
+        boolean ran;
+        try {
+            ran = coordinator.runNextTask();
+        } finally {
+            visitUnderWay = null;
+        }
+        if (ran) {
             atStart = false;
             return true;
         }
@@ -92,6 +100,11 @@ final class ServiceLoop implements TaskExecutor {
     /** @return what the robot is doing now, said to people */
     String activity() {
         return activity;
+    }
+
+    /** @return the visit the robot is making now, or null */
+    Visit visitUnderWay() {
+        return visitUnderWay;
     }
 
     /** @return the place the robot is driving to now, or null when it is not driving */
@@ -199,6 +212,7 @@ final class ServiceLoop implements TaskExecutor {
             return new TaskOutcome(false, true, "called off before the leg to " + visit.place());
         }
         leg++;
+        visitUnderWay = visit;
         activity = "going to " + place.label() + " to " + purposes;
         core.timeline().add(core.simMillis(), "leg", setting.legText(leg, place, visit.again(), purposes), requestId);
         target = place;

@@ -23,14 +23,15 @@ class KbhCommandLineTest {
             assertEquals(ALL, Kbh.commandLine(first).getSubcommands().keySet(), String.valueOf(first));
         }
         CliRunner r = CliRunner.run("plam");
-        assertTrue(r.err().contains("Did you mean: kbh plan?"), r.err());
+        assertTrue(r.err().contains("(did you mean plan?)"), r.err());
     }
 
     @Test
     void aMistypedCommandLineGetsItsMistakeNotTheWholeUsage() {
         CliRunner r = CliRunner.run("console", "office");
         assertEquals(2, r.code());
-        assertEquals(java.util.List.of("kbh: Unmatched argument at index 1: 'office'",
-                "kbh: see 'kbh console --help' for how to use it"), r.err().lines().toList());
+        // One line: the mistake, the option the word is a value of, where the usage is.
+        assertEquals(java.util.List.of("kbh: Unmatched argument at index 1: 'office' (did you mean --world office or"
+                + " --kind office?); see 'kbh console --help' for how to use it"), r.err().lines().toList());
     }
 }

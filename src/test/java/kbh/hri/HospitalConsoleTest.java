@@ -153,6 +153,35 @@ class HospitalConsoleTest {
     }
 
     @Test
+    void statusAndWhyAfterAnArrivalMidServiceSayTheTaskUnderWayIsFinishedFirst() {
+        // The nurse's medicine is on its way to the Female Ward (the robot leaves the Nurses Room at about 14 s and
+        // reaches the ward at about 46 s) when the doctor asks: the plan puts the doctor first, the robot finishes
+        // the hand-over under way first. The brake holds the robot on that leg while status and why are read.
+        ConsoleRun r = ConsoleRun.run(String.join("\n", "login p02", "request info p03 femaleWard maleWard",
+                "login n01", "request medicine p02 nursesRoom femaleWard", "start", "wait 25", "brake", "login d01",
+                "request guide p03 doctorsRoom vipCabin", "status", "why", "why 2", "why 1", "why 7", "release", "wait"),
+                "--speed", "50");
+        assertEquals(0, r.exitCode, r.output);
+        List<String> status = r.answerTo("status");
+        assertTrue(status.contains("  in this order: request 2 (under way), then request 3, then request 1"), r.output);
+        assertTrue(status.stream().anyMatch(l -> l.startsWith("  request 2 goes first although the plan in force puts"
+                + " request 3 first")), r.output);
+        assertTrue(status.stream().anyMatch(l -> l.startsWith("  visits ahead: Female Ward (request 2), Doctors Room"
+                + " (request 3)")), r.output);
+        assertTrue(status.get(1).contains("going to Female Ward") && status.get(1).endsWith("(request 2)"), r.output);
+        List<String> why = r.answerTo("why");
+        assertTrue(why.stream().anyMatch(l -> l.matches("  the plan last changed at 00:00:\\d\\d: request 3 arrived and"
+                + " the Policy-Base placed it before request 2, request 1 .*")), r.output);
+        assertTrue(r.answerTo("why 2").contains("  request 2 is served now (under way)"), r.output);
+        assertTrue(r.answerTo("why 1").contains("  request 1 is served after request 2, then request 3"), r.output);
+        assertEquals(List.of("there is no request 7; status lists them"), r.answerTo("why 7"), r.output);
+        // What was said is what was done: request 2's service ends before request 3's begins, then request 1.
+        int done2 = r.indexOf("Service #1 completed", r.lines.indexOf("kbh> wait"));
+        int start3 = r.indexOf("doctor A. Matin's request 3 (service #2", done2);
+        r.indexOf("patient B. Park's request 1 (service #3", start3);
+    }
+
+    @Test
     void aSpeedThatIsNoNumberIsRefusedBeforeTheRobotStarts() {
         for (String speed : new String[] {"NaN", "Infinity", "0", "-3"}) {
             ConsoleRun r = ConsoleRun.run("quit\n", "--speed", speed);

@@ -47,6 +47,31 @@ class OfficeConsoleTest {
         // The Executive Supervisor is in service, and the round is over: the robot waits at the desk.
         assertTrue(r.answerTo("status").get(0).contains("state IN_SERVICE"), r.output);
         assertTrue(r.answerTo("status").get(1).contains("Secretary's Desk, waiting for requests"), r.output);
+        List<String> objects = r.answerTo("status").stream().filter(l -> l.startsWith("  object ")).toList();
+        assertEquals(6, objects.size(), r.output);
+        assertTrue(objects.stream().allMatch(l -> l.endsWith(": delivered")), String.join("\n", objects));
+    }
+
+    @Test
+    void theStatusDuringARoundTellsTheObjectsOnItFromThoseWaitingForTheNext() {
+        ConsoleRun r = ConsoleRun.run("login secretary\nrequest Mail kim urgent\nrequest Notes park\nstart\n"
+                + "request Fax lee\nstatus\nwait\nstatus\n", "--world", "office", "--speed", FAST);
+        assertEquals(0, r.exitCode, r.output);
+        List<String> during = r.answerTo("status");
+        String all = String.join("\n", during);
+        assertTrue(during.stream().anyMatch(l -> l.startsWith("  in this order: request")), all);
+        assertTrue(during.stream().anyMatch(l -> l.startsWith("  plan in force for the next round: ")
+                && l.contains("lee")), all);
+        assertTrue(during.stream().anyMatch(l -> l.startsWith("  object 3 (Fax for lee") && l.endsWith("waiting for a round")),
+                all);
+        assertTrue(during.stream().anyMatch(l -> l.startsWith("  object 2 (Notes for park")
+                && (l.contains("on the round under way") || l.contains("being served"))), all);
+        // After the round: the two on it delivered, the third still waits (no second start was given).
+        List<String> after = r.lines.subList(r.lines.lastIndexOf("kbh> status") + 1, r.lines.size());
+        assertTrue(after.stream().anyMatch(l -> l.startsWith("  object 1 (Mail for kim") && l.endsWith(": delivered")),
+                String.join("\n", after));
+        assertTrue(after.stream().anyMatch(l -> l.startsWith("  object 3 (Fax for lee") && l.endsWith("waiting for a round")),
+                String.join("\n", after));
     }
 
     @Test

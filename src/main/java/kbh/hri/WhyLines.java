@@ -1,0 +1,16 @@
+package kbh.hri;
+
+import java.util.List;
+
+/** Picks the lines of the Policy-Base's explanation that are about one request. */
+final class WhyLines {
+    private WhyLines() {
+    }
+
+    /** @return the lines that begin with "request N " or name it as "request N" elsewhere */
+    static List<String> about(long id, List<String> lines) {
+        String name = "request " + id;
+        return lines.stream().filter(l -> l.startsWith(name + " ") || l.contains(" " + name + " ")
+                || l.endsWith(" " + name)).toList();
+    }
+}
