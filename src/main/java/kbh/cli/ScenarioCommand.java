@@ -6,6 +6,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import kbh.planner.KBPlanner;
+import kbh.scenario.PoseTrace;
 import kbh.scenario.ScenarioRunner;
 import kbh.scenario.ScenarioFileException;
 import kbh.scenario.ScenarioResult;
@@ -42,8 +43,13 @@ public final class ScenarioCommand implements Callable<Integer> {
     @Option(names = "--world", paramLabel = "FILE", description = "World file (default: the scenario's, or the bundled one).")
     Path worldFile;
 
-    @Option(names = "--json", description = "Write the whole trace as JSON lines.")
+    @Option(names = "--json", description = "Write the whole trace as JSON lines; the last line holds the robot's"
+            + " pose every --trace-every seconds.")
     boolean json;
+
+    @Option(names = "--trace-every", paramLabel = "SECONDS", description = "Simulated seconds between two poses of"
+            + " --json's trace (default 1; 0.05 to 3600).")
+    String traceEvery;
 
     @Option(names = "--png", paramLabel = "FILE", description = "Draw the robot's path and the events on the map.")
     Path png;
@@ -51,6 +57,10 @@ public final class ScenarioCommand implements Callable<Integer> {
     @Override
     public Integer call() throws Exception {
         PrintWriter out = spec.commandLine().getOut();
+        if (traceEvery != null && !json) {
+            throw new IllegalArgumentException("--trace-every sets the interval of --json's pose trace; add --json");
+        }
+        long traceMillis = traceEvery == null ? PoseTrace.DEFAULT_MILLIS : PoseTrace.checkedMillis(traceEvery);
         Path file = scenarioFile != null ? scenarioFile : bundled();
         if (!Files.isRegularFile(file)) {
             throw new ScenarioFileException(file + ": scenario file not found");
@@ -69,7 +79,7 @@ public final class ScenarioCommand implements Callable<Integer> {
         long wallStart = System.nanoTime();
         ScenarioResult result;
         try (kbh.memory.MemoryManager memory = memoryOptions.open()) {
-            result = ScenarioRunner.run(script, kb, world, memory);
+            result = ScenarioRunner.run(script, kb, world, memory, traceMillis);
         }
         double wallSeconds = (System.nanoTime() - wallStart) / 1e9;
         out.print(json ? ScenarioText.jsonLines(result) : ScenarioText.table(result));

@@ -7,7 +7,7 @@ import java.util.List;
  * would do at the HRI Panel or the Executive Supervisor front-end.
  *
  * @param millis simulated time in milliseconds
- * @param verb request, object, schedule, reschedule, start, brake, release, cancel, why
+ * @param verb request, object, schedule, reschedule, start, brake, release, cancel, stop, why, arrive, leave
  * @param args the words after the verb
  * @param where file:line, for messages
  */

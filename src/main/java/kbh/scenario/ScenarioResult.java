@@ -18,7 +18,13 @@ import kbh.world.WorldModel;
  * @param finalPose the robot's last pose
  * @param completed true when everything ended before the time limit
  * @param refused true when the request was refused before the robot moved, or the run stopped on a fault
+ * @param poses the robot's pose at the run's trace interval ({@code --trace-every}), for {@code --json}
  */
 public record ScenarioResult(String title, List<Timeline.Event> events, List<String> report, List<Point2> trajectory,
-        WorldModel world, RobotState finalPose, boolean completed, boolean refused) {
+        WorldModel world, RobotState finalPose, boolean completed, boolean refused, List<PoseTrace.Pose> poses) {
+    /** A result without a pose trace. */
+    public ScenarioResult(String title, List<Timeline.Event> events, List<String> report, List<Point2> trajectory,
+            WorldModel world, RobotState finalPose, boolean completed, boolean refused) {
+        this(title, events, report, trajectory, world, finalPose, completed, refused, List.of());
+    }
 }

@@ -56,18 +56,40 @@ public final class ScenarioRunner {
      */
     public static ScenarioResult run(ScenarioScript script, KBPlanner kb, Path worldFile, MemoryManager memory)
             throws InterruptedException {
+        return run(script, kb, worldFile, memory, PoseTrace.DEFAULT_MILLIS);
+    }
+
+    /**
+     * @param traceEveryMillis simulated time between two poses of the result's pose trace (whole physics steps;
+     *     see {@link PoseTrace#checkedMillis})
+     */
+    public static ScenarioResult run(ScenarioScript script, KBPlanner kb, Path worldFile, MemoryManager memory,
+            long traceEveryMillis) throws InterruptedException {
         memory.teach(new MemoryFacts(kb));
         WorldModel world = Worlds.withWalkers(WorldModel.load(worldFile), script.walkers());
         boolean office = script.kind().equals("office");
-        Setting setting = office ? office(script, kb, world) : new HospitalSetting(new HospitalPlanner(kb), world);
-        List<RequestForm> atTheDesk = office ? objects(script, (OfficeSetting) setting) : List.of();
+        Setting setting;
+        Attendance attendance;
+        if (office) {
+            OfficePlanner planner = officePlanner(script, kb);
+            setting = new OfficeSetting(planner, world);
+            attendance = Attendance.office(planner);
+        } else {
+            HospitalPlanner planner = new HospitalPlanner(kb);
+            setting = new HospitalSetting(planner, world);
+            attendance = Attendance.hospital(planner, setting::describeUser);
+            hospitalAttendance(script, planner, attendance);
+        }
+        checkPeople(script, setting, attendance);
+        SecretaryDesk desk = new SecretaryDesk(office ? objects(script, (OfficeSetting) setting) : List.of());
         SimWorld sim = new SimWorld(world);
         Controller controller = new Controller(sim);
         Timeline timeline = new Timeline();
         ExecutiveSupervisor es = new ExecutiveSupervisor(setting, controller, timeline, memory);
 
-        ScriptedHri hri = new ScriptedHri(script.actions(), es, timeline, atTheDesk);
+        ScriptedHri hri = new ScriptedHri(script.actions(), es, timeline, desk, attendance);
         TrajectoryRecorder path = new TrajectoryRecorder();
+        PoseTrace poses = new PoseTrace(traceEveryMillis);
         CountDownLatch finished = new CountDownLatch(1);
         boolean[] timedOut = {false};
         boolean[] faulted = {false};
@@ -78,11 +100,21 @@ public final class ScenarioRunner {
         });
         controller.addStepObserver(hri);
         controller.addStepObserver(path);
+        controller.addStepObserver(poses);
+        boolean[] stopped = {false};
         controller.addStepObserver(s -> {
             if (finished.getCount() > 0 && faulted[0] && !hri.releaseAhead()) {
                 // Nobody at a scripted panel will release the brake: end the run now, not at its time limit.
                 timeline.add(Math.round(s.time() * 1000), "time_limit", "Scenario stopped: the robot is braked by a"
                         + " fault and the scenario releases no brake");
+                es.haltSimulation();
+                finished.countDown();
+            } else if (finished.getCount() > 0 && !faulted[0] && hri.done() && !hri.releaseAhead()
+                    && es.state() == SupervisorState.BRAKED) {
+                // A scripted stop or brake that nothing releases: the run is over where the robot stands.
+                stopped[0] = true;
+                timeline.add(Math.round(s.time() * 1000), "stopped", "Scenario ended: the robot stands braked and"
+                        + " the scenario releases no brake; what is left stays on record");
                 es.haltSimulation();
                 finished.countDown();
             } else if (finished.getCount() > 0 && s.time() * 1000 >= script.timeLimitMillis()) {
@@ -126,16 +158,21 @@ public final class ScenarioRunner {
         String title = script.kind() + " scenario " + script.file().getFileName() + " on " + worldFile.getFileName()
                 + " with the Policy-Base " + kb.policyDir().getFileName();
         // Exit 1 when a request was refused or failed (README, "Exit codes"), in every setting.
-        boolean refused = hri.refusal() != null || (office && braked) || !hri.refusedAtTheHriPanel().isEmpty()
+        // An office round cut short by a fault is a failed run; one the scenario stopped is what it asked for.
+        boolean cutShort = office && braked && !stopped[0];
+        boolean refused = hri.refusal() != null || cutShort || !hri.refusedAtTheHriPanel().isEmpty()
                 || es.requests().all().stream().anyMatch(e -> e.status() == RequestManager.Status.REFUSED
                         || e.status() == RequestManager.Status.FAILED);
         return new ScenarioResult(title, timeline.events(), report, path.points(), world, es.robot(),
-                !timedOut[0] && !faulted[0] && !(office && braked), refused);
+                !timedOut[0] && !faulted[0] && !cutShort, refused, poses.poses());
     }
 
-    /** The office as the scenario has it: persons it says are absent are absent today. */
-    private static OfficeSetting office(ScenarioScript script, KBPlanner kb, WorldModel world) {
+    /** The office's KB Planner as the scenario has it: its persons file, and who is absent today. */
+    private static OfficePlanner officePlanner(ScenarioScript script, KBPlanner kb) {
         OfficePlanner planner = new OfficePlanner(kb);
+        if (script.persons() != null) {
+            planner.setPersons(Person.read(script.persons())); // its errors name the persons file and line
+        }
         List<Person> persons = new ArrayList<>();
         for (Person p : planner.persons()) {
             boolean absent = script.absent().contains(p.id());
@@ -143,40 +180,76 @@ public final class ScenarioRunner {
         }
         for (String id : script.absent()) {
             if (persons.stream().noneMatch(p -> p.id().equals(id))) {
-                throw new ScenarioFileException(script.file() + ": 'absent " + id + "' names nobody in the person database");
+                throw new ScenarioFileException(script.absentWhere(id) + ": 'absent " + id + "' names nobody in the"
+                        + " person database");
             }
         }
         planner.setPersons(persons);
-        return new OfficeSetting(planner, world);
+        return planner;
     }
 
-    /** @return the secretary's objects (the objects file, then the scenario's object lines) as request forms */
-    private static List<RequestForm> objects(ScenarioScript script, OfficeSetting office) {
-        List<DeliveryObject> objects = new ArrayList<>(script.objects() == null ? List.of()
-                : DeliveryObject.read(script.objects()));
-        boolean started = false;
+    /** The hospital's attendance at the start: nobody absent but whom the 'absent' line names. */
+    private static void hospitalAttendance(ScenarioScript script, HospitalPlanner planner, Attendance attendance) {
+        boolean changes = !script.absent().isEmpty()
+                || script.actions().stream().anyMatch(a -> a.verb().equals("arrive") || a.verb().equals("leave"));
+        if (!planner.keepsAttendance()) {
+            if (changes) {
+                throw new ScenarioFileException(script.file() + ": the scenario changes who is present, but the"
+                        + " Policy-Base in " + planner.kb().policyDir() + " keeps no attendance (attendance.P with"
+                        + " absent/1, as in src/main/prolog/hospital/)");
+            }
+            return;
+        }
+        for (String id : script.absent()) {
+            if (!attendance.knows(id)) {
+                throw new ScenarioFileException(script.absentWhere(id) + ": 'absent " + id + "' names nobody in the"
+                        + " user database");
+            }
+        }
+        planner.setAbsent(script.absent());
+    }
+
+    /** Whom arrive, leave and cancel-by lines name must be known: said before the run, with file and line. */
+    private static void checkPeople(ScenarioScript script, Setting setting, Attendance attendance) {
+        String db = setting.name().equals("office") ? "person database" : "user database";
+        for (ScenarioAction a : script.actions()) {
+            boolean moves = a.verb().equals("arrive") || a.verb().equals("leave");
+            if (moves && !attendance.knows(a.args().get(0))) {
+                throw new ScenarioFileException(a.where() + ": '" + a.verb() + " " + kbh.util.Printable.inLine(
+                        a.args().get(0)) + "' names nobody in the " + db);
+            }
+            if (a.verb().equals("cancel") && a.args().size() == 3 && !setting.people().containsKey(a.args().get(2))) {
+                throw new ScenarioFileException(a.where() + ": 'by " + kbh.util.Printable.inLine(a.args().get(2))
+                        + "' names nobody who may use the HRI Panel; people are "
+                        + String.join(", ", setting.people().keySet()));
+            }
+        }
+    }
+
+    /** @return the secretary's objects (the objects file at 00:00:00, then the object lines) as request forms */
+    private static List<SecretaryDesk.Entered> objects(ScenarioScript script, OfficeSetting office) {
+        List<SecretaryDesk.Entered> objects = new ArrayList<>();
+        if (script.objects() != null) {
+            DeliveryObject.read(script.objects()).forEach(o -> objects.add(entered(0, o, office)));
+        }
         for (ScenarioAction a : script.actions()) {
             if (a.verb().equals("object")) {
-                objects.add(OfficeObjects.parse(a));
-            } else if (a.verb().equals("start")) {
-                started = true;
+                objects.add(entered(a.millis(), OfficeObjects.parse(a), office));
             }
-        }
-        if (!started) {
-            throw new ScenarioFileException(script.file() + ": the office scenario needs an 'at hh:mm:ss start' line");
         }
         Set<Long> ids = new HashSet<>();
-        List<RequestForm> forms = new ArrayList<>();
-        String secretary = office.requesters().isEmpty() ? "secretary" : office.requesters().get(0);
-        String service = office.services().get(0);
-        for (DeliveryObject o : objects) {
-            if (!ids.add(o.id())) {
-                throw new ScenarioFileException(script.file() + ": object id " + o.id()
+        for (SecretaryDesk.Entered e : objects) {
+            if (!ids.add(e.form().id())) {
+                throw new ScenarioFileException(script.file() + ": object id " + e.form().id()
                         + " is given twice; every object needs its own id");
             }
-            forms.add(new RequestForm(o.id(), secretary, service, o.receiver(), null, null,
-                    new Request.Item(o.category(), o.confidential(), o.urgent())));
         }
-        return forms;
+        return objects;
+    }
+
+    private static SecretaryDesk.Entered entered(long millis, DeliveryObject o, OfficeSetting office) {
+        String secretary = office.requesters().isEmpty() ? "secretary" : office.requesters().get(0);
+        return new SecretaryDesk.Entered(millis, new RequestForm(o.id(), secretary, office.services().get(0),
+                o.receiver(), null, null, new Request.Item(o.category(), o.confidential(), o.urgent())));
     }
 }

@@ -17,17 +17,27 @@ import kbh.world.PersonSpec;
  * absent, and who walks where. Line based, {@code #} comments.
  */
 public final class ScenarioScript {
-    private static final Map<String, Integer> ARITY = Map.of("request", 5, "object", 5, "schedule", 0,
-            "reschedule", 0, "start", 0, "brake", -1, "release", -1, "cancel", 1, "why", 0);
+    /** Words each action takes; -1: any number (a reason), -2: checked by the action itself. */
+    private static final Map<String, Integer> ARITY = Map.ofEntries(Map.entry("request", 5), Map.entry("object", 5),
+            Map.entry("schedule", 0), Map.entry("reschedule", 0), Map.entry("start", 0), Map.entry("brake", -1),
+            Map.entry("release", -1), Map.entry("cancel", -2), Map.entry("why", 0), Map.entry("arrive", 1),
+            Map.entry("leave", 1), Map.entry("stop", 0));
+    /** The actions of each setting: an office has objects and rounds, a hospital requests and schedules. */
+    private static final Map<String, List<String>> VERBS = Map.of(
+            "office", List.of("object", "start", "why", "brake", "release", "cancel", "stop", "arrive", "leave"),
+            "hospital", List.of("request", "schedule", "reschedule", "start", "brake", "release", "cancel", "stop",
+                    "why", "arrive", "leave"));
 
     private final Path file;
     private String kind;
     private Path world;
     private Path kb;
     private Path objects;
+    private Path persons;
     private long timeLimitMillis = 2 * 3600_000L;
     private final List<ScenarioAction> actions = new ArrayList<>();
-    private final List<String> absent = new ArrayList<>();
+    /** Who is absent at the start, with the line that says so. */
+    private final Map<String, String> absent = new java.util.LinkedHashMap<>();
     private final List<PersonSpec> walkers = new ArrayList<>();
 
     private ScenarioScript(Path file) {
@@ -59,12 +69,10 @@ public final class ScenarioScript {
             throw new ScenarioFileException(file + ": no 'scenario office' or 'scenario hospital' line");
         }
         for (ScenarioAction a : s.actions) {
-            boolean officeVerb = a.verb().equals("object") || a.verb().equals("start") || a.verb().equals("why");
-            boolean hospitalVerb = !a.verb().equals("object");
-            if (s.kind.equals("office") ? !officeVerb : !hospitalVerb) {
+            if (!VERBS.get(s.kind).contains(a.verb())) {
                 throw new ScenarioFileException(a.where() + ": '" + a.verb() + "' is not an action of the " + s.kind
-                        + " scenario (office: object, start, why; hospital: request, schedule, reschedule, start, brake,"
-                        + " release, cancel, why)");
+                        + " scenario (office: " + String.join(", ", VERBS.get("office")) + "; hospital: "
+                        + String.join(", ", VERBS.get("hospital")) + ")");
             }
         }
         s.actions.sort(Comparator.comparingLong(ScenarioAction::millis)); // stable: file order within a time
@@ -77,7 +85,7 @@ public final class ScenarioScript {
 
     private void parse(List<String> w, String where) {
         String key = w.get(0);
-        if (java.util.Set.of("scenario", "world", "kb", "objects", "time-limit").contains(key)) {
+        if (java.util.Set.of("scenario", "world", "kb", "objects", "persons", "time-limit").contains(key)) {
             String before = settingWhere.putIfAbsent(key, where);
             if (before != null) {
                 throw new ScenarioFileException(where + ": a second '" + key + "' line (the first is at " + before
@@ -95,8 +103,9 @@ public final class ScenarioScript {
             case "world" -> world = resolve(need(w, 2, where).get(1), where);
             case "kb" -> kb = resolve(need(w, 2, where).get(1), where);
             case "objects" -> objects = resolve(need(w, 2, where).get(1), where);
+            case "persons" -> persons = existing(resolve(need(w, 2, where).get(1), where), "persons", where);
             case "time-limit" -> timeLimitMillis = Clock.parse(need(w, 2, where).get(1), where);
-            case "absent" -> absent.addAll(need(w, 2, where).subList(1, w.size()));
+            case "absent" -> need(w, 2, where).subList(1, w.size()).forEach(id -> absent.putIfAbsent(id, where));
             case "person" -> walkers.add(Walkers.parse(w, where));
             case "at" -> {
                 if (w.size() < 3) {
@@ -114,19 +123,38 @@ public final class ScenarioScript {
                     throw new ScenarioFileException(where + ": '" + verb + "' takes " + arity + " words ("
                             + usage(verb) + "), found " + args.size());
                 }
-                if (verb.equals("cancel") && !args.get(0).matches("[1-9]\\d{0,17}")) {
-                    // Read now: a bad id found while the robot runs would end the robot's thread, not the file.
-                    throw new ScenarioFileException(where + ": cancel takes a request's number (1, 2, ...), not '"
-                            + args.get(0) + "'");
+                if (verb.equals("cancel")) {
+                    checkCancel(args, where);
                 }
                 actions.add(new ScenarioAction(t, verb, List.copyOf(args), where));
             }
             default -> throw new ScenarioFileException(where + ": unknown line '" + key
-                    + "'; lines are scenario, world, kb, objects, time-limit, absent, person, at");
+                    + "'; lines are scenario, world, kb, objects, persons, time-limit, absent, person, at");
         }
     }
 
-    /** A run that never starts, or an office round started twice, is a mistake in the file: say so before running. */
+    /** {@code cancel ID} (the operator) or {@code cancel ID by USER} (a user, by the Policy-Base's may_cancel/2). */
+    private static void checkCancel(List<String> args, String where) {
+        if (args.size() != 1 && !(args.size() == 3 && args.get(1).equals("by"))) {
+            throw new ScenarioFileException(where + ": write 'cancel ID' (the operator withdraws it) or 'cancel ID by"
+                    + " USER' (the user asks; the Policy-Base's may_cancel/2 decides), found " + args.size()
+                    + " word(s) after cancel");
+        }
+        if (!args.get(0).matches("[1-9]\\d{0,17}")) {
+            // Read now: a bad id found while the robot runs would end the robot's thread, not the file.
+            throw new ScenarioFileException(where + ": cancel takes a request's number (1, 2, ...), not '"
+                    + kbh.util.Printable.inLine(args.get(0)) + "'");
+        }
+    }
+
+    private static Path existing(Path p, String what, String where) {
+        if (!Files.isRegularFile(p)) {
+            throw new ScenarioFileException(where + ": the " + what + " file " + p + " does not exist");
+        }
+        return p;
+    }
+
+    /** A run that never starts, or an office object that no round would take, is a mistake in the file. */
     private void checkStarts() {
         List<ScenarioAction> starts = actions.stream().filter(a -> a.verb().equals("start")).toList();
         if (starts.isEmpty()) {
@@ -134,23 +162,21 @@ public final class ScenarioScript {
                     + " would never serve; add a start line");
         }
         if (kind.equals("office")) {
-            if (starts.size() > 1) {
-                throw new ScenarioFileException(starts.get(1).where() + ": an office scenario is one delivery round:"
-                        + " give one start line");
-            }
+            ScenarioAction last = starts.get(starts.size() - 1);
             for (ScenarioAction a : actions) {
-                if (a.verb().equals("object") && a.millis() > starts.get(0).millis()) {
-                    throw new ScenarioFileException(a.where() + ": the object is entered after the start at "
-                            + starts.get(0).where() + "; the secretary enters every object before she starts the round");
+                if (a.verb().equals("object") && a.millis() > last.millis()) {
+                    throw new ScenarioFileException(a.where() + ": the object is entered after the last start, at "
+                            + last.where() + ", so no round would take it; add a start line after it");
                 }
             }
         }
     }
 
     private void checkKindAndTimes() {
-        if (kind.equals("hospital") && (!absent.isEmpty() || objects != null)) {
-            throw new ScenarioFileException(file + ": 'absent' and 'objects' are for the office scenario;"
-                    + " a hospital scenario says who asks for what with 'at ... request'");
+        if (kind.equals("hospital") && (objects != null || persons != null)) {
+            throw new ScenarioFileException(settingWhere.get(objects != null ? "objects" : "persons") + ": 'objects'"
+                    + " and 'persons' are for the office scenario; a hospital scenario says who asks for what with"
+                    + " 'at ... request'");
         }
         for (ScenarioAction a : actions) {
             if (a.verb().equals("object")) {
@@ -167,7 +193,7 @@ public final class ScenarioScript {
         return switch (verb) {
             case "request" -> "requested_by service requested_for from to";
             case "object" -> "id category receiver confidential urgent";
-            case "cancel" -> "request_id";
+            case "arrive", "leave" -> "person_id";
             default -> "no words";
         };
     }
@@ -210,6 +236,11 @@ public final class ScenarioScript {
         return objects;
     }
 
+    /** @return an office persons file (person/6 facts or CSV) that replaces the Policy-Base's persons, or null */
+    public Path persons() {
+        return persons;
+    }
+
     /** @return the simulated time at which the run stops whatever happens */
     public long timeLimitMillis() {
         return timeLimitMillis;
@@ -220,9 +251,14 @@ public final class ScenarioScript {
         return List.copyOf(actions);
     }
 
-    /** @return ids of people absent from their rooms */
+    /** @return ids of people absent at the start of the run (office: from their rooms; hospital: from the wards) */
     public List<String> absent() {
-        return List.copyOf(absent);
+        return List.copyOf(absent.keySet());
+    }
+
+    /** @return the file:line of the 'absent' line that names this person, or null */
+    public String absentWhere(String id) {
+        return absent.get(id);
     }
 
     /** @return people who walk in the world besides those of the world file */

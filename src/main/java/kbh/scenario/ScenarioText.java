@@ -17,8 +17,12 @@ public final class ScenarioText {
     private static final Set<String> MARKED = Set.of("service_started", "service_completed", "service_failed",
             "back_at_start", "braked", "delivered", "not_delivered");
 
-    /** The last JSON line of a run: the final report, whether the run finished, where the robot stands. */
-    private record Outcome(List<String> report, boolean completed, @JsonProperty("final_pose") JsonPose finalPose) {
+    /**
+     * The last JSON line of a run: the final report, whether the run finished, where the robot stands, and its
+     * pose at every trace interval (--trace-every) until then.
+     */
+    private record Outcome(List<String> report, boolean completed, @JsonProperty("final_pose") JsonPose finalPose,
+            List<PoseTrace.Pose> trace) {
     }
 
     private ScenarioText() {
@@ -51,7 +55,7 @@ public final class ScenarioText {
             b.append(JsonOutput.line(e)).append('\n');
         }
         JsonPose pose = JsonPose.of(r.finalPose().x(), r.finalPose().y(), r.finalPose().yaw());
-        b.append(JsonOutput.line(new Outcome(r.report(), r.completed(), pose))).append(System.lineSeparator());
+        b.append(JsonOutput.line(new Outcome(r.report(), r.completed(), pose, r.poses()))).append(System.lineSeparator());
         return b.toString();
     }
 

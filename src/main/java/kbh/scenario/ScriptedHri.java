@@ -19,24 +19,29 @@ import kbh.util.Timeline;
  * controller thread after each physics step and waits for each action to be
  * taken (request planned, brake applied), so the same scenario always gives
  * the same timeline: planning takes no simulated time. In the office the
- * secretary enters her objects, schedules and starts the round at the start
- * time.
+ * secretary sends the objects entered by then, schedules and starts a round
+ * at each start time.
  */
 final class ScriptedHri implements StepObserver {
     private final Deque<ScenarioAction> pending;
     private final ExecutiveSupervisor supervisor;
     private final Timeline timeline;
-    private final List<RequestForm> atTheDesk;
+    private final SecretaryDesk desk;
+    private final Attendance attendance;
     private final List<String> refusedAtTheHriPanel = new ArrayList<>();
     private String refusal;
 
-    /** @param atTheDesk the objects the office's secretary enters when she starts the round (none in the hospital) */
-    ScriptedHri(List<ScenarioAction> actions, ExecutiveSupervisor supervisor, Timeline timeline,
-            List<RequestForm> atTheDesk) {
+    /**
+     * @param desk the objects the office's secretary enters, sent at each start (empty in the hospital)
+     * @param attendance how arrive and leave lines change the Policy-Base's attendance facts
+     */
+    ScriptedHri(List<ScenarioAction> actions, ExecutiveSupervisor supervisor, Timeline timeline, SecretaryDesk desk,
+            Attendance attendance) {
         this.pending = new ArrayDeque<>(actions.stream().filter(a -> !a.verb().equals("object")).toList());
         this.supervisor = supervisor;
         this.timeline = timeline;
-        this.atTheDesk = List.copyOf(atTheDesk);
+        this.desk = desk;
+        this.attendance = attendance;
     }
 
     /** @return requests the HRI Panel refused before they got an id, for the final report */
@@ -87,22 +92,28 @@ final class ScriptedHri implements StepObserver {
                     timeline.add(now, "refused", "Release refused (" + a.where() + "): the robot is not braked");
                 }
             }
-            case "cancel" -> {
-                long id = parseId(w.get(0), a);
-                CancelResult r = supervisor.cancelAsOperator(id, "the scenario").join();
-                if (r != CancelResult.CANCELLED) {
-                    timeline.add(now, "refused", "Cancel refused (" + a.where() + "): " + (r == CancelResult.UNKNOWN
-                            ? "there is no request " + id : "request " + id + " is not outstanding"), id);
+            case "stop" -> {
+                // The thesis's Stop Service, as the console's stop: the robot halts where it is until released.
+                if (!supervisor.brake("Stop Service by the operator").join()) {
+                    timeline.add(now, "refused", "Stop refused (" + a.where() + "): the supervisor is "
+                            + supervisor.state() + ", not IN_SERVICE");
                 }
+            }
+            case "cancel" -> cancel(a, now);
+            case "arrive", "leave" -> {
+                boolean present = a.verb().equals("arrive");
+                supervisor.changeKnowledge(attendance.change(w.get(0), present)).join();
+                timeline.add(now, "attendance", attendance.text(w.get(0), present));
             }
             default -> throw new ScenarioFileException(a.where() + ": action '" + a.verb() + "' is not for this setting");
         }
     }
 
     private void start(ScenarioAction a, long now) {
-        if (!atTheDesk.isEmpty()) {
+        List<RequestForm> sent = desk.send(now);
+        if (!sent.isEmpty()) {
             List<String> refused = new ArrayList<>();
-            for (RequestForm f : atTheDesk) {
+            for (RequestForm f : sent) {
                 Ack ack = supervisor.submit(f).join();
                 if (!ack.accepted()) {
                     String what = "object " + f.id() + " (" + f.item().category() + " for " + f.requestedFor() + ")";
@@ -111,7 +122,7 @@ final class ScriptedHri implements StepObserver {
                     refused.add(what);
                 }
             }
-            timeline.add(now, "request", "The secretary requests the delivery of " + atTheDesk.size() + " object(s)");
+            timeline.add(now, "request", "The secretary requests the delivery of " + sent.size() + " object(s)");
             if (!refused.isEmpty()) {
                 // As kbh plan office: a request with an object the Policy-Base refuses is refused as a whole.
                 refusal = "the request holds " + String.join(", ", refused) + ", which the Policy-Base refuses;"
@@ -119,6 +130,14 @@ final class ScriptedHri implements StepObserver {
                 timeline.add(now, "refused", ExecutiveSupervisor.REFUSED_BEFORE_MOVING + refusal);
                 return;
             }
+        }
+        if (supervisor.plansRounds() && supervisor.roundUnderWay()) {
+            // The office robot plans at its start point only: what was sent waits there for the next start.
+            timeline.add(now, "refused", "Start refused (" + a.where() + "): the robot is out on a round; what"
+                    + " waits goes out with the next start");
+            return;
+        }
+        if (!sent.isEmpty()) {
             ExecutivePlan plan = supervisor.schedule().join();
             if (!plan.valid()) {
                 refusal = plan.refusal();
@@ -129,6 +148,33 @@ final class ScriptedHri implements StepObserver {
         if (why != null) {
             refusal = why;
             timeline.add(now, "refused", "Start refused (" + a.where() + "): " + why);
+        }
+    }
+
+    /** {@code cancel ID}: the operator withdraws it; {@code cancel ID by USER}: the user asks, the Policy-Base decides. */
+    private void cancel(ScenarioAction a, long now) {
+        long id = parseId(a.args().get(0), a);
+        String user = a.args().size() == 3 ? a.args().get(2) : null;
+        if (desk.holds(id, now)) {
+            if (user == null) {
+                desk.takeBack(id, now);
+                timeline.add(now, "cancelled", "Object " + id + " taken back from the secretary's desk before it"
+                        + " went out", id);
+            } else {
+                timeline.add(now, "refused", "Cancel refused (" + a.where() + "): object " + id + " is still on the"
+                        + " secretary's desk, not a request; 'cancel " + id + "' takes it back", id);
+            }
+            return;
+        }
+        CancelResult r = user == null ? supervisor.cancelAsOperator(id, "the scenario").join()
+                : supervisor.cancel(id, user).join();
+        if (r != CancelResult.CANCELLED) {
+            timeline.add(now, "refused", "Cancel refused (" + a.where() + "): " + switch (r) {
+                case UNKNOWN -> "there is no request " + id;
+                case NOT_ALLOWED -> "the Policy-Base's may_cancel/2 does not let " + supervisor.describeUser(user)
+                        + " (" + user + ") withdraw request " + id;
+                default -> "request " + id + " is not outstanding";
+            }, id);
         }
     }
 

@@ -86,6 +86,39 @@ public final class HospitalPlanner {
         kb.replaceFacts("user_facts", "user", 5, users.stream().map(Facts::of).toList());
     }
 
+    /** @return true when the Policy-Base keeps the hospital's attendance (attendance:absent/1) */
+    public boolean keepsAttendance() {
+        return kb.holds("current_predicate(attendance:absent/1)");
+    }
+
+    /** Replaces who has left the hospital for now (attendance:absent/1); call only when {@link #keepsAttendance()}. */
+    public void setAbsent(java.util.Collection<String> userIds) {
+        kb.replaceFacts("attendance", "absent", 1, userIds.stream()
+                .map(id -> (Term) new org.jpl7.Compound("absent", new Term[] {Terms.atom(id)})).toList());
+    }
+
+    /** @return who has left the hospital for now, as the Policy-Base has it (none when it keeps no attendance) */
+    public List<String> absent() {
+        if (!keepsAttendance()) {
+            return List.of();
+        }
+        return Terms.strings(kb.once("findall(U, attendance:absent(U), L)").get("L"));
+    }
+
+    /**
+     * @param task 1 (the request's From) or 2 (its To)
+     * @return the absent person the robot must find at this task of a request (attendance:missing_at_task/5),
+     *     or null when the task can be done (or the Policy-Base keeps no attendance)
+     */
+    public String missingAtTask(String service, int task, String by, String requestedFor) {
+        if (!keepsAttendance()) {
+            return null;
+        }
+        Map<String, Term> r = kb.once("attendance:missing_at_task(?, ?, ?, ?, P)", Terms.atom(service),
+                Terms.integer(task), Terms.atom(by), Terms.atom(requestedFor));
+        return r == null ? null : Terms.text(r.get("P"));
+    }
+
     /** @return the users the Policy-Base knows */
     public List<HospitalUser> users() {
         Map<String, Term> r = kb.once("findall(user(A,B,C,D,E), user_facts:user(A,B,C,D,E), L)");

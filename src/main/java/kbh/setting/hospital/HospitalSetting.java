@@ -179,6 +179,14 @@ public final class HospitalSetting extends CatalogueSetting {
     @Override
     public TaskResult arrived(TaskRef task, Visit visit, Service s, Request r, TaskOutcome how, List<Request> round) {
         ChangeLocation t = s.tasks().get(task.task());
+        String missing = how.arrived() ? planner.missingAtTask(r.service(), task.task() + 1, r.requestedBy(),
+                r.requestedFor()) : null;
+        if (missing != null) {
+            // The hospital's attendance: whom the task must find has left, so the task fails where the robot is.
+            String why = describeUser(missing) + " is not at " + visit.place() + " (absent, attendance.P)";
+            return TaskResult.of(task, TaskResult.Outcome.FAILED, new TaskResult.Event("not_met", "At "
+                    + visit.place() + ": cannot " + t.purpose() + ": " + why), why);
+        }
         if (how.arrived()) {
             // Where the robot is: the place of the location id service_plan/1 gave, which the visit went to.
             return TaskResult.of(task, TaskResult.Outcome.DONE, new TaskResult.Event("task", "At " + visit.place() + ": "
