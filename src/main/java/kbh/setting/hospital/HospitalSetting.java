@@ -183,7 +183,7 @@ public final class HospitalSetting extends CatalogueSetting {
                 r.requestedFor()) : null;
         if (missing != null) {
             // The hospital's attendance: whom the task must find has left, so the task fails where the robot is.
-            String why = describeUser(missing) + " is not at " + visit.place() + " (absent, attendance.P)";
+            String why = describeUser(missing) + " is not at " + visit.place() + " (attendance: absent)";
             return TaskResult.of(task, TaskResult.Outcome.FAILED, new TaskResult.Event("not_met", "At "
                     + visit.place() + ": cannot " + t.purpose() + ": " + why), why);
         }
