@@ -120,7 +120,8 @@ public final class ScenarioScript {
                 }
                 List<String> args = w.subList(3, w.size());
                 if (arity >= 0 && args.size() != arity) {
-                    throw new ScenarioFileException(where + ": '" + verb + "' takes " + arity + " words ("
+                    throw new ScenarioFileException(where + ": '" + verb + "' takes " + arity
+                            + (arity == 1 ? " word (" : " words (")
                             + usage(verb) + "), found " + args.size());
                 }
                 if (verb.equals("cancel")) {

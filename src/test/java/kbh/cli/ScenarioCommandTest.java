@@ -105,7 +105,15 @@ class ScenarioCommandTest {
     void scenarioMistakesAreNamedBeforeTheRun(@TempDir Path dir) throws IOException {
         String[][] cases = {
             {"scenario hospital\nscenario office\nat 1 start\n", "x.scenario:2: a second 'scenario' line"},
-            {"scenario hospital\nabsent kim\nat 1 start\n", "'absent' and 'objects' are for the office scenario"},
+            {"scenario hospital\nabsent kim\nat 1 start\n", "x.scenario:2: 'absent kim' names nobody in the user database"},
+            {"scenario hospital\nobjects o.P\nat 1 start\n", "x.scenario:2: 'objects' and 'persons' are for the office"},
+            {"scenario office\npersons nobody.csv\nat 1 start\n", "x.scenario:2: the persons file "},
+            {"scenario hospital\nat 1 start\nat 2 cancel 1 by\n", "x.scenario:3: write 'cancel ID' (the operator"},
+            {"scenario hospital\nat 1 start\nat 2 cancel 1 from n01\n", "x.scenario:3: write 'cancel ID' (the operator"},
+            {"scenario hospital\nat 1 start\nat 2 arrive\n", "x.scenario:3: 'arrive' takes 1 word (person_id), found 0"},
+            {"scenario hospital\nat 1 start\nat 2 stop now\n", "x.scenario:3: 'stop' takes 0 words"},
+            {"scenario office\nat 1 start\nat 2 object 1 Mail kim 0 0\n", "x.scenario:3: the object is entered after"
+                + " the last start, at "},
             {"scenario hospital\nat 1 request n01 \"deliverMedicine p02 nursesRoom femaleWard\nat 2 start\n",
                 "x.scenario:2: a quote is not closed"},
             {"scenario hospital\ntime-limit 00:10:00\nat 00:20:00 start\n", "comes after the scenario's time limit"},
@@ -118,6 +126,27 @@ class ScenarioCommandTest {
             CliRunner r = CliRunner.run("scenario", "--scenario", file.toString());
             assertEquals(2, r.code(), c[0] + r.out() + r.err());
             assertTrue(r.err().contains(c[1]), c[1] + " in: " + r.err());
+        }
+    }
+
+    @Test
+    void aBadTraceIntervalIsOneLineAndExit2() {
+        String[][] cases = {
+            {"--json", "--trace-every", "0", "--trace-every takes seconds of simulated time from 0.05 (one physics step)"
+                + " to 3600, not '0'"},
+            {"--json", "--trace-every", "NaN", "not 'NaN'"},
+            {"--json", "--trace-every", "1e6", "not '1e6'"},
+            {"--trace-every", "2", "--trace-every sets the interval of --json's pose trace; add --json"},
+        };
+        for (String[] c : cases) {
+            String[] args = new String[c.length + 1];
+            args[0] = "scenario";
+            args[1] = "hospital";
+            System.arraycopy(c, 0, args, 2, c.length - 1);
+            CliRunner r = CliRunner.run(args);
+            assertEquals(2, r.code(), String.join(" ", args) + r.err());
+            assertTrue(r.err().contains(c[c.length - 1]) && r.err().strip().lines().count() == 1, r.err());
+            assertEquals("", r.out());
         }
     }
 }

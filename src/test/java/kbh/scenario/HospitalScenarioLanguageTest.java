@@ -47,11 +47,11 @@ class HospitalScenarioLanguageTest {
         ScenarioResult r = run(KbhHome.worlds().resolve("scenarios/hospital-attendance.scenario"));
         // p03 left: the information for her cannot be given at the Male Ward, so request 1 fails there.
         Timeline.Event notMet = event(r, "not_met", "cannot provide the information to p03");
-        assertEquals(83_000, notMet.simMillis(), text(r));
+        assertEquals("00:01:23", notMet.clock(), text(r));
         assertTrue(event(r, "service_failed", "patient C. Lee is not at maleWard").simMillis() == notMet.simMillis());
         // p02 left too, but was back (00:00:40) before the medicine reached the Female Ward (00:00:50).
         assertEquals(40_000, event(r, "attendance", "B. Park (p02) is back").simMillis());
-        assertEquals(50_000, event(r, "task", "hand the medicine to p02").simMillis());
+        assertEquals("00:00:50", event(r, "task", "hand the medicine to p02").clock());
         assertTrue(r.report().get(0).startsWith("request 1 ") && r.report().get(0).contains("failed (patient C. Lee"
                 + " is not at maleWard (attendance: absent))"), String.join("\n", r.report()));
         assertTrue(r.report().get(1).startsWith("request 2 ") && r.report().get(1).endsWith("completed"));

@@ -67,7 +67,7 @@ class OfficeScenarioLanguageTest {
         int remaining = at(r, "delivered", "object 4 (Notes, urgent) to smith");
         int retried = at(r, "delivered", "Delivered object 1 (Mail, urgent) to kim on attempt 2");
         assertTrue(failed < arrives && arrives < remaining && remaining < retried, text(r));
-        assertEquals(62_000, r.events().get(failed).simMillis(), "the first attempt at Room 8408");
+        assertEquals("00:01:02", r.events().get(failed).clock(), "the first attempt at Room 8408");
         assertEquals(80_000, r.events().get(arrives).simMillis(), "the scripted arrival");
         assertTrue(r.events().get(retried).simMillis() > r.events().get(remaining).simMillis(), text(r));
         assertTrue(r.report().contains("object 1 (Mail for kim, urgent): delivered on attempt 2"),
