@@ -13,6 +13,10 @@ final class OfficeObjects {
         if (w.get(0).startsWith("-")) {
             throw new ScenarioFileException(a.where() + ": object id must not be negative, got " + w.get(0));
         }
+        if (w.get(0).matches("0+")) {
+            // An id 0 would be numbered by the supervisor and take another object's id.
+            throw new ScenarioFileException(a.where() + ": object ids are numbered from 1, got " + w.get(0));
+        }
         try {
             return new DeliveryObject(Long.parseLong(w.get(0)), w.get(1), w.get(2), flag(w.get(3), a), flag(w.get(4), a));
         } catch (NumberFormatException e) {

@@ -230,7 +230,13 @@ public final class ScenarioRunner {
     private static List<SecretaryDesk.Entered> objects(ScenarioScript script, OfficeSetting office) {
         List<SecretaryDesk.Entered> objects = new ArrayList<>();
         if (script.objects() != null) {
-            DeliveryObject.read(script.objects()).forEach(o -> objects.add(entered(0, o, office)));
+            for (DeliveryObject o : DeliveryObject.read(script.objects())) {
+                if (o.id() == 0) {
+                    throw new ScenarioFileException(script.objects() + ": object id 0: the scenario's objects are"
+                            + " numbered from 1 (an id 0 would take another object's id)");
+                }
+                objects.add(entered(0, o, office));
+            }
         }
         for (ScenarioAction a : script.actions()) {
             if (a.verb().equals("object")) {

@@ -119,6 +119,7 @@ class ScenarioCommandTest {
             {"scenario hospital\ntime-limit 00:10:00\nat 00:20:00 start\n", "comes after the scenario's time limit"},
             {"scenario hospital\nat 1 request n01 deliverMedicine p02 nursesRoom femaleWard\n", "never says 'at hh:mm:ss start'"},
             {"scenario office\nat 1 object -3 Mail kim 0 1\nat 2 start\n", "object id must not be negative"},
+            {"scenario office\nat 1 object 0 Mail kim 0 1\nat 2 start\n", "x.scenario:2: object ids are numbered from 1"},
         };
         for (String[] c : cases) {
             Path file = dir.resolve("x.scenario");

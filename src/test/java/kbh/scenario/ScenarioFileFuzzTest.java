@@ -115,7 +115,8 @@ class ScenarioFileFuzzTest {
     /** Lines and words of the scenario format, spliced in at random. */
     private static final List<String> WORDS = List.of("scenario office\n", "scenario hospital\n", "world ", "kb ",
             "objects ", "time-limit ", "absent ", "person ", "at ", "request ", "object ", "schedule", "reschedule",
-            "start", "brake", "release", "cancel ", "speed ", "loop ", "route ", "0,0 1,1 ", "1e308,0 ", "NaN,NaN ",
+            "start", "brake", "release", "cancel ", "stop", "arrive ", "leave ", "persons ", " by ",
+            "at 00:00:05 cancel 2 by p04\n", "at 00:00:06 leave kim\n", "speed ", "loop ", "route ", "0,0 1,1 ", "1e308,0 ", "NaN,NaN ",
             "at 00:00:01 start\n", "at 00:00:02 cancel 1\n", "at 00:00:03 brake \"too fast\"\n",
             "at 00:00:04 object 7 Mail kim 1 0\n", "person walker speed 0.5 route 0,0 1,0\n",
             "time-limit 00:00:01\n", "\"Dr. Matin\"", "\"Room #3\"", "00:00:10", "1000:00:00", "1000:00:01",
