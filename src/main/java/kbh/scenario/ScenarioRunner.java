@@ -2,25 +2,15 @@ package kbh.scenario;
 
 import java.nio.file.Path;
 import java.util.ArrayList;
-import java.util.HashSet;
 import java.util.List;
-import java.util.Set;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import kbh.controller.Controller;
 import kbh.memory.MemoryManager;
 import kbh.planner.KBPlanner;
 import kbh.planner.MemoryFacts;
-import kbh.planner.hospital.HospitalPlanner;
-import kbh.planner.office.DeliveryObject;
-import kbh.planner.office.OfficePlanner;
-import kbh.planner.office.Person;
-import kbh.setting.hospital.HospitalSetting;
-import kbh.setting.office.OfficeSetting;
 import kbh.sim.SimWorld;
 import kbh.supervisor.ExecutiveSupervisor;
-import kbh.supervisor.Request;
-import kbh.supervisor.RequestForm;
 import kbh.supervisor.RequestManager;
 import kbh.supervisor.Setting;
 import kbh.supervisor.SupervisorState;
@@ -68,26 +58,14 @@ public final class ScenarioRunner {
         memory.teach(new MemoryFacts(kb));
         WorldModel world = Worlds.withWalkers(WorldModel.load(worldFile), script.walkers());
         boolean office = script.kind().equals("office");
-        Setting setting;
-        Attendance attendance;
-        if (office) {
-            OfficePlanner planner = officePlanner(script, kb);
-            setting = new OfficeSetting(planner, world);
-            attendance = Attendance.office(planner);
-        } else {
-            HospitalPlanner planner = new HospitalPlanner(kb);
-            setting = new HospitalSetting(planner, world);
-            attendance = Attendance.hospital(planner, setting::describeUser);
-            hospitalAttendance(script, planner, attendance);
-        }
-        checkPeople(script, setting, attendance);
-        SecretaryDesk desk = new SecretaryDesk(office ? objects(script, (OfficeSetting) setting) : List.of());
+        ScenarioCast cast = ScenarioCast.of(script, kb, world);
+        Setting setting = cast.setting();
         SimWorld sim = new SimWorld(world);
         Controller controller = new Controller(sim);
         Timeline timeline = new Timeline();
         ExecutiveSupervisor es = new ExecutiveSupervisor(setting, controller, timeline, memory);
 
-        ScriptedHri hri = new ScriptedHri(script.actions(), es, timeline, desk, attendance);
+        ScriptedHri hri = new ScriptedHri(script.actions(), es, timeline, cast.desk(), cast.attendance());
         TrajectoryRecorder path = new TrajectoryRecorder();
         PoseTrace poses = new PoseTrace(traceEveryMillis);
         CountDownLatch finished = new CountDownLatch(1);
@@ -165,97 +143,5 @@ public final class ScenarioRunner {
                         || e.status() == RequestManager.Status.FAILED);
         return new ScenarioResult(title, timeline.events(), report, path.points(), world, es.robot(),
                 !timedOut[0] && !faulted[0] && !cutShort, refused, poses.poses());
-    }
-
-    /** The office's KB Planner as the scenario has it: its persons file, and who is absent today. */
-    private static OfficePlanner officePlanner(ScenarioScript script, KBPlanner kb) {
-        OfficePlanner planner = new OfficePlanner(kb);
-        if (script.persons() != null) {
-            planner.setPersons(Person.read(script.persons())); // its errors name the persons file and line
-        }
-        List<Person> persons = new ArrayList<>();
-        for (Person p : planner.persons()) {
-            boolean absent = script.absent().contains(p.id());
-            persons.add(absent ? new Person(p.id(), p.name(), p.designation(), p.employmentStart(), p.room(), "Absent") : p);
-        }
-        for (String id : script.absent()) {
-            if (persons.stream().noneMatch(p -> p.id().equals(id))) {
-                throw new ScenarioFileException(script.absentWhere(id) + ": 'absent " + id + "' names nobody in the"
-                        + " person database");
-            }
-        }
-        planner.setPersons(persons);
-        return planner;
-    }
-
-    /** The hospital's attendance at the start: nobody absent but whom the 'absent' line names. */
-    private static void hospitalAttendance(ScenarioScript script, HospitalPlanner planner, Attendance attendance) {
-        boolean changes = !script.absent().isEmpty()
-                || script.actions().stream().anyMatch(a -> a.verb().equals("arrive") || a.verb().equals("leave"));
-        if (!planner.keepsAttendance()) {
-            if (changes) {
-                throw new ScenarioFileException(script.file() + ": the scenario changes who is present, but the"
-                        + " Policy-Base in " + planner.kb().policyDir() + " keeps no attendance (attendance.P with"
-                        + " absent/1, as in src/main/prolog/hospital/)");
-            }
-            return;
-        }
-        for (String id : script.absent()) {
-            if (!attendance.knows(id)) {
-                throw new ScenarioFileException(script.absentWhere(id) + ": 'absent " + id + "' names nobody in the"
-                        + " user database");
-            }
-        }
-        planner.setAbsent(script.absent());
-    }
-
-    /** Whom arrive, leave and cancel-by lines name must be known: said before the run, with file and line. */
-    private static void checkPeople(ScenarioScript script, Setting setting, Attendance attendance) {
-        String db = setting.name().equals("office") ? "person database" : "user database";
-        for (ScenarioAction a : script.actions()) {
-            boolean moves = a.verb().equals("arrive") || a.verb().equals("leave");
-            if (moves && !attendance.knows(a.args().get(0))) {
-                throw new ScenarioFileException(a.where() + ": '" + a.verb() + " " + kbh.util.Printable.inLine(
-                        a.args().get(0)) + "' names nobody in the " + db);
-            }
-            if (a.verb().equals("cancel") && a.args().size() == 3 && !setting.people().containsKey(a.args().get(2))) {
-                throw new ScenarioFileException(a.where() + ": 'by " + kbh.util.Printable.inLine(a.args().get(2))
-                        + "' names nobody who may use the HRI Panel; people are "
-                        + String.join(", ", setting.people().keySet()));
-            }
-        }
-    }
-
-    /** @return the secretary's objects (the objects file at 00:00:00, then the object lines) as request forms */
-    private static List<SecretaryDesk.Entered> objects(ScenarioScript script, OfficeSetting office) {
-        List<SecretaryDesk.Entered> objects = new ArrayList<>();
-        if (script.objects() != null) {
-            for (DeliveryObject o : DeliveryObject.read(script.objects())) {
-                if (o.id() == 0) {
-                    throw new ScenarioFileException(script.objects() + ": object id 0: the scenario's objects are"
-                            + " numbered from 1 (an id 0 would take another object's id)");
-                }
-                objects.add(entered(0, o, office));
-            }
-        }
-        for (ScenarioAction a : script.actions()) {
-            if (a.verb().equals("object")) {
-                objects.add(entered(a.millis(), OfficeObjects.parse(a), office));
-            }
-        }
-        Set<Long> ids = new HashSet<>();
-        for (SecretaryDesk.Entered e : objects) {
-            if (!ids.add(e.form().id())) {
-                throw new ScenarioFileException(script.file() + ": object id " + e.form().id()
-                        + " is given twice; every object needs its own id");
-            }
-        }
-        return objects;
-    }
-
-    private static SecretaryDesk.Entered entered(long millis, DeliveryObject o, OfficeSetting office) {
-        String secretary = office.requesters().isEmpty() ? "secretary" : office.requesters().get(0);
-        return new SecretaryDesk.Entered(millis, new RequestForm(o.id(), secretary, office.services().get(0),
-                o.receiver(), null, null, new Request.Item(o.category(), o.confidential(), o.urgent())));
     }
 }
