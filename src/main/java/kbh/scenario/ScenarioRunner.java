@@ -2,25 +2,15 @@ package kbh.scenario;
 
 import java.nio.file.Path;
 import java.util.ArrayList;
-import java.util.HashSet;
 import java.util.List;
-import java.util.Set;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import kbh.controller.Controller;
 import kbh.memory.MemoryManager;
 import kbh.planner.KBPlanner;
 import kbh.planner.MemoryFacts;
-import kbh.planner.hospital.HospitalPlanner;
-import kbh.planner.office.DeliveryObject;
-import kbh.planner.office.OfficePlanner;
-import kbh.planner.office.Person;
-import kbh.setting.hospital.HospitalSetting;
-import kbh.setting.office.OfficeSetting;
 import kbh.sim.SimWorld;
 import kbh.supervisor.ExecutiveSupervisor;
-import kbh.supervisor.Request;
-import kbh.supervisor.RequestForm;
 import kbh.supervisor.RequestManager;
 import kbh.supervisor.Setting;
 import kbh.supervisor.SupervisorState;
@@ -56,18 +46,28 @@ public final class ScenarioRunner {
      */
     public static ScenarioResult run(ScenarioScript script, KBPlanner kb, Path worldFile, MemoryManager memory)
             throws InterruptedException {
+        return run(script, kb, worldFile, memory, PoseTrace.DEFAULT_MILLIS);
+    }
+
+    /**
+     * @param traceEveryMillis simulated time between two poses of the result's pose trace (whole physics steps;
+     *     see {@link PoseTrace#checkedMillis})
+     */
+    public static ScenarioResult run(ScenarioScript script, KBPlanner kb, Path worldFile, MemoryManager memory,
+            long traceEveryMillis) throws InterruptedException {
         memory.teach(new MemoryFacts(kb));
         WorldModel world = Worlds.withWalkers(WorldModel.load(worldFile), script.walkers());
         boolean office = script.kind().equals("office");
-        Setting setting = office ? office(script, kb, world) : new HospitalSetting(new HospitalPlanner(kb), world);
-        List<RequestForm> atTheDesk = office ? objects(script, (OfficeSetting) setting) : List.of();
+        ScenarioCast cast = ScenarioCast.of(script, kb, world);
+        Setting setting = cast.setting();
         SimWorld sim = new SimWorld(world);
         Controller controller = new Controller(sim);
         Timeline timeline = new Timeline();
         ExecutiveSupervisor es = new ExecutiveSupervisor(setting, controller, timeline, memory);
 
-        ScriptedHri hri = new ScriptedHri(script.actions(), es, timeline, atTheDesk);
+        ScriptedHri hri = new ScriptedHri(script.actions(), es, timeline, cast.desk(), cast.attendance());
         TrajectoryRecorder path = new TrajectoryRecorder();
+        PoseTrace poses = new PoseTrace(traceEveryMillis);
         CountDownLatch finished = new CountDownLatch(1);
         boolean[] timedOut = {false};
         boolean[] faulted = {false};
@@ -78,11 +78,21 @@ public final class ScenarioRunner {
         });
         controller.addStepObserver(hri);
         controller.addStepObserver(path);
+        controller.addStepObserver(poses);
+        boolean[] stopped = {false};
         controller.addStepObserver(s -> {
             if (finished.getCount() > 0 && faulted[0] && !hri.releaseAhead()) {
                 // Nobody at a scripted panel will release the brake: end the run now, not at its time limit.
                 timeline.add(Math.round(s.time() * 1000), "time_limit", "Scenario stopped: the robot is braked by a"
                         + " fault and the scenario releases no brake");
+                es.haltSimulation();
+                finished.countDown();
+            } else if (finished.getCount() > 0 && !faulted[0] && hri.done() && !hri.releaseAhead()
+                    && es.state() == SupervisorState.BRAKED) {
+                // A scripted stop or brake that nothing releases: the run is over where the robot stands.
+                stopped[0] = true;
+                timeline.add(Math.round(s.time() * 1000), "stopped", "Scenario ended: the robot stands braked and"
+                        + " the scenario releases no brake; what is left stays on record");
                 es.haltSimulation();
                 finished.countDown();
             } else if (finished.getCount() > 0 && s.time() * 1000 >= script.timeLimitMillis()) {
@@ -126,57 +136,12 @@ public final class ScenarioRunner {
         String title = script.kind() + " scenario " + script.file().getFileName() + " on " + worldFile.getFileName()
                 + " with the Policy-Base " + kb.policyDir().getFileName();
         // Exit 1 when a request was refused or failed (README, "Exit codes"), in every setting.
-        boolean refused = hri.refusal() != null || (office && braked) || !hri.refusedAtTheHriPanel().isEmpty()
+        // An office round cut short by a fault is a failed run; one the scenario stopped is what it asked for.
+        boolean cutShort = office && braked && !stopped[0];
+        boolean refused = hri.refusal() != null || cutShort || !hri.refusedAtTheHriPanel().isEmpty()
                 || es.requests().all().stream().anyMatch(e -> e.status() == RequestManager.Status.REFUSED
                         || e.status() == RequestManager.Status.FAILED);
         return new ScenarioResult(title, timeline.events(), report, path.points(), world, es.robot(),
-                !timedOut[0] && !faulted[0] && !(office && braked), refused);
-    }
-
-    /** The office as the scenario has it: persons it says are absent are absent today. */
-    private static OfficeSetting office(ScenarioScript script, KBPlanner kb, WorldModel world) {
-        OfficePlanner planner = new OfficePlanner(kb);
-        List<Person> persons = new ArrayList<>();
-        for (Person p : planner.persons()) {
-            boolean absent = script.absent().contains(p.id());
-            persons.add(absent ? new Person(p.id(), p.name(), p.designation(), p.employmentStart(), p.room(), "Absent") : p);
-        }
-        for (String id : script.absent()) {
-            if (persons.stream().noneMatch(p -> p.id().equals(id))) {
-                throw new ScenarioFileException(script.file() + ": 'absent " + id + "' names nobody in the person database");
-            }
-        }
-        planner.setPersons(persons);
-        return new OfficeSetting(planner, world);
-    }
-
-    /** @return the secretary's objects (the objects file, then the scenario's object lines) as request forms */
-    private static List<RequestForm> objects(ScenarioScript script, OfficeSetting office) {
-        List<DeliveryObject> objects = new ArrayList<>(script.objects() == null ? List.of()
-                : DeliveryObject.read(script.objects()));
-        boolean started = false;
-        for (ScenarioAction a : script.actions()) {
-            if (a.verb().equals("object")) {
-                objects.add(OfficeObjects.parse(a));
-            } else if (a.verb().equals("start")) {
-                started = true;
-            }
-        }
-        if (!started) {
-            throw new ScenarioFileException(script.file() + ": the office scenario needs an 'at hh:mm:ss start' line");
-        }
-        Set<Long> ids = new HashSet<>();
-        List<RequestForm> forms = new ArrayList<>();
-        String secretary = office.requesters().isEmpty() ? "secretary" : office.requesters().get(0);
-        String service = office.services().get(0);
-        for (DeliveryObject o : objects) {
-            if (!ids.add(o.id())) {
-                throw new ScenarioFileException(script.file() + ": object id " + o.id()
-                        + " is given twice; every object needs its own id");
-            }
-            forms.add(new RequestForm(o.id(), secretary, service, o.receiver(), null, null,
-                    new Request.Item(o.category(), o.confidential(), o.urgent())));
-        }
-        return forms;
+                !timedOut[0] && !faulted[0] && !cutShort, refused, poses.poses());
     }
 }
