@@ -11,10 +11,14 @@ import kbh.bench.ApiBenchmark;
 import kbh.bench.ApiReport;
 import kbh.bench.BenchResult;
 import kbh.bench.Figures;
+import kbh.bench.HospitalBenchRow;
+import kbh.bench.HospitalPlannerBenchmark;
+import kbh.bench.HospitalReport;
 import kbh.bench.PlannerBenchmark;
 
 import kbh.bench.Sampler;
 import kbh.util.KbhHome;
+import kbh.util.Printable;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -40,12 +44,18 @@ public final class BenchCommand {
                     + "the swipl command alone and plain Java.",
                 "Measures the office Policy-Base (--kb) and, beside it, office-scalable (--compare-kb; the jpl "
                     + "backend of that one in a child JVM, since one JVM holds one Policy-Base).",
-                "Writes planner.csv, fig-5.4-1.png, fig-5.4-2.png and growth.png into --out."})
+                "Writes planner.csv, fig-5.4-1.png, fig-5.4-2.png and growth.png into --out.",
+                "With --policy hospital: time planning 10 to 10,000 pending requests of generated hospitals "
+                    + "(sorted_service_request/1, service_plan/1) through JPL, the swipl command alone and plain "
+                    + "Java; writes planner-hospital.csv and growth-hospital.png."})
     public static final class Planner implements Callable<Integer> {
         @Spec
         CommandSpec spec;
         @Option(names = "--out", paramLabel = "DIR", description = "Output folder (default: the current folder).")
         Path out = Path.of(".");
+        @Option(names = "--policy", paramLabel = "WORD",
+                description = "Which planner: office (default) or hospital.")
+        String policy = OFFICE;
         @Option(names = "--seed", description = "Seed of the generated knowledge bases (default: ${DEFAULT-VALUE}).")
         long seed = 5_4L;
         @Option(names = "--quick", description = "A reduced grid that finishes in under a minute.")
@@ -57,7 +67,8 @@ public final class BenchCommand {
         @Option(names = "--no-swipl", description = "Leave out the swipl-alone backend.")
         boolean noSwipl;
         @Option(names = "--kb", paramLabel = "DIR",
-                description = "The office Policy-Base folder to measure (default: the bundled office/).")
+                description = "The Policy-Base folder to measure (default: the bundled office/, or hospital/ with "
+                        + "--policy hospital).")
         Path kb;
         @Option(names = "--compare-kb", paramLabel = "DIR",
                 description = "A second office Policy-Base folder measured beside it, through JPL and swipl "
@@ -69,7 +80,13 @@ public final class BenchCommand {
                 description = "Keep the generated knowledge bases (kb-PERSONS-OBJECTS.P) in DIR, e.g. for bench_breakdown.pl.")
         Path keepKbs;
 
+        private static final String OFFICE = "office";
+        private static final String HOSPITAL = "hospital";
+        /** Options that only the office benchmark has. */
+        private static final List<String> OFFICE_ONLY = List.of("--rooms", "--compare-kb", "--no-compare");
+
         private PlannerBenchmark.Grid grid;
+        private HospitalPlannerBenchmark.Grid hospitalGrid;
         private Sampler sampler;
 
         /** For tests: measures this grid with this budget instead of the full or quick ones. */
@@ -78,10 +95,23 @@ public final class BenchCommand {
             this.sampler = s;
         }
 
+        /** For tests: measures this hospital grid with this budget instead of the full or quick ones. */
+        public void hospitalGrid(HospitalPlannerBenchmark.Grid g, Sampler s) {
+            this.hospitalGrid = g;
+            this.sampler = s;
+        }
+
         @Override
         public Integer call() throws Exception {
             PrintWriter stdout = spec.commandLine().getOut();
             PrintWriter stderr = spec.commandLine().getErr();
+            if (!policy.equals(OFFICE) && !policy.equals(HOSPITAL)) {
+                stderr.println("kbh: --policy must be office or hospital, not '" + Printable.of(policy) + "'");
+                return ExitCodes.BAD_INPUT;
+            }
+            if (policy.equals(HOSPITAL)) {
+                return hospital(stdout, stderr);
+            }
             if (rooms < 1) {
                 stderr.println("kbh: --rooms must be at least 1");
                 return ExitCodes.BAD_INPUT;
@@ -134,6 +164,41 @@ public final class BenchCommand {
                     x.p95Ms(), x.reps()));
             stdout.printf(Locale.ROOT, "wrote %s, fig-5.4-1.png, fig-5.4-2.png, growth.png in %s (%.1f s)%n",
                     "planner.csv", out.toAbsolutePath().normalize(), (System.nanoTime() - t0) / 1e9);
+            stdout.flush();
+            return ExitCodes.OK;
+        }
+
+        /** {@code --policy hospital}: the hospital planner against the number of pending requests. */
+        private int hospital(PrintWriter stdout, PrintWriter stderr) throws Exception {
+            for (String o : OFFICE_ONLY) {
+                if (spec.commandLine().getParseResult().hasMatchedOption(o)) {
+                    stderr.println("kbh: " + o + " is an option of the office benchmark, not of --policy hospital");
+                    return ExitCodes.BAD_INPUT;
+                }
+            }
+            Path dir = kb != null ? kb : KbhHome.policyBase(HOSPITAL);
+            if (!Files.isDirectory(dir)) {
+                stderr.println("kbh: " + dir + ": no such Policy-Base folder");
+                return ExitCodes.BAD_INPUT;
+            }
+            Files.createDirectories(out);
+            HospitalPlannerBenchmark.Grid g = hospitalGrid != null ? hospitalGrid
+                    : quick ? HospitalPlannerBenchmark.Grid.quick() : HospitalPlannerBenchmark.Grid.full();
+            Sampler s = sampler != null ? sampler : quick ? Sampler.quick() : Sampler.full();
+            HospitalPlannerBenchmark bench = new HospitalPlannerBenchmark(g, seed, s, noSwipl ? null : swipl,
+                    stderr, dir);
+            if (keepKbs != null) {
+                bench.keepKnowledgeBases(keepKbs);
+            }
+            long t0 = System.nanoTime();
+            List<HospitalBenchRow> rows = bench.run();
+            HospitalPlannerBenchmark.writeCsv(out.resolve("planner-hospital.csv"), rows);
+            HospitalReport.writeChart(out.resolve("growth-hospital.png"), rows);
+            stdout.print(HospitalPlannerBenchmark.table(rows));
+            stdout.println();
+            HospitalReport.summary(rows).forEach(stdout::println);
+            stdout.printf(Locale.ROOT, "wrote planner-hospital.csv, growth-hospital.png in %s (%.1f s)%n",
+                    out.toAbsolutePath().normalize(), (System.nanoTime() - t0) / 1e9);
             stdout.flush();
             return ExitCodes.OK;
         }
