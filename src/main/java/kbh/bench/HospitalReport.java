@@ -19,6 +19,9 @@ public final class HospitalReport {
     /** The target: 1,000 pending requests planned within this many ms through JPL. */
     public static final double TARGET_MS_AT_1000 = 10.0;
 
+    /** The guide lines go through the first JPL point with at least this many requests. */
+    private static final int GUIDE_FROM = 100;
+
     private static final Map<String, String> NAMES = Map.of("jpl", "KB Planner through JPL",
             "swipl", "swipl command alone", "java", "plain Java floor");
 
@@ -77,12 +80,16 @@ public final class HospitalReport {
         }
         List<HospitalBenchRow> jpl = line(rows, HospitalPlannerBenchmark.PLAN, "jpl");
         if (jpl.size() >= 2) {
-            HospitalBenchRow first = jpl.get(0);
+            // At 10 requests the fixed cost of a call is most of the time: a guide through that point would
+            // make any growth look slow. Anchor at the first point with 100 or more requests.
+            HospitalBenchRow first = jpl.stream().filter(r -> r.requests() >= GUIDE_FROM).findFirst()
+                    .orElse(jpl.get(0));
             double last = jpl.get(jpl.size() - 1).requests();
-            c.reference("reference n log n (through the first JPL plan point)",
+            String through = " (through the JPL plan point at " + first.requests() + " requests)";
+            c.reference("reference n log n" + through,
                     guide(first.requests(), first.medianMs(), last, n -> n * Math.log(n)), Color.GRAY,
                     new float[] {8f, 5f});
-            c.reference("reference n^2 (through the first JPL plan point)",
+            c.reference("reference n^2" + through,
                     guide(first.requests(), first.medianMs(), last, n -> n * n), Color.BLACK, new float[] {2f, 4f});
         }
         Chart.save(file, 760, 560, List.of(c));
