@@ -13,7 +13,8 @@
         swipl src/main/prolog/bench/bench_hospital.pl -- PolicyDir PointsFile
               WarmReps WarmSecs MinReps MinSecs MaxSecs FloorReps MaxReps
 
-    PointsFile holds terms point(Set, Requests, Users, FactsFile, Goal).
+    PointsFile holds terms point(Set, Requests, Users, FactsFile); Set is
+    plan or plan_checked (set_goal/2 below).
     Output, one CSV line per point on stdout:
         set,requests,users,swipl,reps,median_ms,p95_ms
     A point whose answer differs from the floor's stops the run (exit 3),
@@ -47,7 +48,22 @@ main :-
     read_file_to_terms(PointsFile, Points, []),
     forall(member(P, Points), run_point(P, Budget)).
 
-run_point(point(Set, Requests, Users, FactsFile, Goal), Budget) :-
+%! set_goal(?Set, -Goal) is nondet.
+%  What each set times: plan is the two goals the hospital KB Planner
+%  asks to plan; plan_checked asks first, for every request, why it
+%  would be refused, as HospitalPlanner.plan() does (there one KB Planner
+%  call per request).
+set_goal(plan, ( sorted_service_request:sorted_service_request(_),
+                 service_plan:service_plan(_) )).
+set_goal(plan_checked,
+         ( forall(service_request_facts:service_request(Id,_,_,_,_,_),
+                  ignore(( sorted_service_request:invalid_request(Id, Why),
+                           sorted_service_request:reason_text(Why, _) ))),
+           sorted_service_request:sorted_service_request(_),
+           service_plan:service_plan(_) )).
+
+run_point(point(Set, Requests, Users, FactsFile), Budget) :-
+    set_goal(Set, Goal),
     read_file_to_terms(FactsFile, Facts, []),
     partition([F]>>(F = user(_,_,_,_,_)), Facts, Us, Rest),
     partition([F]>>(F = service_request(_,_,_,_,_,_)), Rest, Rs, [expected(Ids, Locs)]),

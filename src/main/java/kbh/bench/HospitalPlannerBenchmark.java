@@ -35,17 +35,13 @@ public final class HospitalPlannerBenchmark {
     public static final List<String> BACKENDS = PlannerBenchmark.BACKENDS;
     /** The two goals the hospital planner asks to plan: the order of the requests, then their locations. */
     public static final String PLAN = "plan";
-    /** {@link #PLAN} after asking, for every request, why the Policy-Base would refuse it: HospitalPlanner.plan(). */
+    /**
+     * {@link #PLAN} after asking, for every request, why the Policy-Base would refuse it: HospitalPlanner.plan().
+     * The swipl driver's set_goal/2 says the same in Prolog.
+     */
     public static final String PLAN_CHECKED = "plan_checked";
     /** The sets, in the order they are reported; the Java floor runs {@link #PLAN} only. */
     public static final List<String> SETS = List.of(PLAN, PLAN_CHECKED);
-
-    private static final Map<String, String> SWIPL_GOALS = Map.of(
-            PLAN, "sorted_service_request:sorted_service_request(_), service_plan:service_plan(_)",
-            PLAN_CHECKED, "forall(service_request_facts:service_request(Id,_,_,_,_,_),"
-                    + " ignore((sorted_service_request:invalid_request(Id, Why),"
-                    + " sorted_service_request:reason_text(Why, _)))),"
-                    + " sorted_service_request:sorted_service_request(_), service_plan:service_plan(_)");
 
     /** @param requests the pending-request counts, ascending */
     public record Grid(List<Integer> requests) {
@@ -183,8 +179,8 @@ public final class HospitalPlannerBenchmark {
                         + floor.servicePlan() + ").\n", StandardCharsets.UTF_8);
                 for (String set : SETS) {
                     points.append("point(").append(set).append(',').append(n).append(',')
-                            .append(data.users().size()).append(',').append(OfficeKb.q(f.toString())).append(",(")
-                            .append(SWIPL_GOALS.get(set)).append(")).\n");
+                            .append(data.users().size()).append(',').append(OfficeKb.q(f.toString()))
+                            .append(").\n"); // the driver knows each set's goal
                     byKey.put(set + "," + n, data);
                 }
             }
