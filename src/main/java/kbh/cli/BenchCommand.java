@@ -77,7 +77,8 @@ public final class BenchCommand {
         @Option(names = "--no-compare", description = "Measure only --kb.")
         boolean noCompare;
         @Option(names = "--keep-kbs", paramLabel = "DIR",
-                description = "Keep the generated knowledge bases (kb-PERSONS-OBJECTS.P) in DIR, e.g. for bench_breakdown.pl.")
+                description = "Keep the generated knowledge bases (kb-PERSONS-OBJECTS.P; hospital-N.P with --policy "
+                        + "hospital) in DIR, e.g. for bench_breakdown.pl or bench_hospital_breakdown.pl.")
         Path keepKbs;
 
         private static final String OFFICE = "office";
