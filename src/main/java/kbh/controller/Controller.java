@@ -148,6 +148,29 @@ public final class Controller {
         }
     }
 
+    /**
+     * Stands still, stepping the world, until {@code done} holds, for at most {@code seconds} of simulated time
+     * (e.g. waiting for a person to confirm a hand-over); an {@link #abort()} ends the wait too.
+     *
+     * @param done asked before each step, on this thread (the step observers may have made it true)
+     * @return true when {@code done} held; false when the time ran out or the wait was aborted
+     */
+    public boolean idleUntil(double seconds, java.util.function.BooleanSupplier done) {
+        long steps = Math.round(seconds / SimWorld.DT);
+        Pacer pacer = new Pacer();
+        for (long i = 0; i < steps; i++) {
+            if (done.getAsBoolean()) {
+                return true;
+            }
+            if (takeAbort()) {
+                return false;
+            }
+            sim.command(0, 0);
+            stepOnce(pacer);
+        }
+        return done.getAsBoolean();
+    }
+
     /** Steps the world once and tells the observers; called by the leg under way too. */
     void stepOnce(Pacer pacer) {
         sim.step();

@@ -55,6 +55,20 @@ public final class TaskProcedureBase {
     }
 
 
+    /**
+     * @param index the task's place in the procedure, from 0
+     * @return what the task does (take, hand, meet, ...: service_task_kind/3), or null when the Task-Procedure
+     *     Base gives it no kind (or is an older copy without task kinds)
+     */
+    public String taskKind(String service, int index) {
+        if (!kb.holds("current_predicate(task_procedure_base:service_task_kind/3)")) {
+            return null;
+        }
+        Map<String, Term> r = kb.once("task_procedure_base:service_task_kind(?, ?, K)", Terms.atom(service),
+                Terms.integer(index + 1L));
+        return r == null ? null : Terms.text(r.get("K"));
+    }
+
     /** @return how the robot re-plans: "task_boundary" (hospital) or "round" (office) */
     public String replanning() {
         return Terms.text(kb.once("task_procedure_base:replanning(M)").get("M"));

@@ -65,6 +65,7 @@ public final class ScenarioRunner {
         Controller controller = new Controller(sim);
         Timeline timeline = new Timeline();
         ExecutiveSupervisor es = new ExecutiveSupervisor(setting, controller, timeline, memory);
+        es.confirmHandOvers(script.handOversConfirmed());
 
         ScriptedHri hri = new ScriptedHri(script.actions(), es, timeline, atTheDesk);
         TrajectoryRecorder path = new TrajectoryRecorder();

@@ -18,7 +18,7 @@ import kbh.world.PersonSpec;
  */
 public final class ScenarioScript {
     private static final Map<String, Integer> ARITY = Map.of("request", 5, "object", 5, "schedule", 0,
-            "reschedule", 0, "start", 0, "brake", -1, "release", -1, "cancel", 1, "why", 0);
+            "reschedule", 0, "start", 0, "brake", -1, "release", -1, "cancel", 1, "why", 0, "received", 1);
 
     private final Path file;
     private String kind;
@@ -26,6 +26,8 @@ public final class ScenarioScript {
     private Path kb;
     private Path objects;
     private long timeLimitMillis = 2 * 3600_000L;
+    /** "handovers confirmed": the robot waits at each hand-over for a scripted "received ID". */
+    private boolean handOversConfirmed;
     private final List<ScenarioAction> actions = new ArrayList<>();
     private final List<String> absent = new ArrayList<>();
     private final List<PersonSpec> walkers = new ArrayList<>();
@@ -59,12 +61,13 @@ public final class ScenarioScript {
             throw new ScenarioFileException(file + ": no 'scenario office' or 'scenario hospital' line");
         }
         for (ScenarioAction a : s.actions) {
-            boolean officeVerb = a.verb().equals("object") || a.verb().equals("start") || a.verb().equals("why");
+            boolean officeVerb = a.verb().equals("object") || a.verb().equals("start") || a.verb().equals("why")
+                    || a.verb().equals("received");
             boolean hospitalVerb = !a.verb().equals("object");
             if (s.kind.equals("office") ? !officeVerb : !hospitalVerb) {
                 throw new ScenarioFileException(a.where() + ": '" + a.verb() + "' is not an action of the " + s.kind
-                        + " scenario (office: object, start, why; hospital: request, schedule, reschedule, start, brake,"
-                        + " release, cancel, why)");
+                        + " scenario (office: object, start, why, received; hospital: request, schedule, reschedule, start,"
+                        + " brake, release, cancel, why, received)");
             }
         }
         s.actions.sort(Comparator.comparingLong(ScenarioAction::millis)); // stable: file order within a time
@@ -77,7 +80,7 @@ public final class ScenarioScript {
 
     private void parse(List<String> w, String where) {
         String key = w.get(0);
-        if (java.util.Set.of("scenario", "world", "kb", "objects", "time-limit").contains(key)) {
+        if (java.util.Set.of("scenario", "world", "kb", "objects", "time-limit", "handovers").contains(key)) {
             String before = settingWhere.putIfAbsent(key, where);
             if (before != null) {
                 throw new ScenarioFileException(where + ": a second '" + key + "' line (the first is at " + before
@@ -97,6 +100,14 @@ public final class ScenarioScript {
             case "objects" -> objects = resolve(need(w, 2, where).get(1), where);
             case "time-limit" -> timeLimitMillis = Clock.parse(need(w, 2, where).get(1), where);
             case "absent" -> absent.addAll(need(w, 2, where).subList(1, w.size()));
+            case "handovers" -> {
+                String mode = need(w, 2, where).get(1);
+                if (w.size() != 2 || !mode.equals("confirmed") && !mode.equals("immediate")) {
+                    throw new ScenarioFileException(where + ": write 'handovers confirmed' (the robot waits at each"
+                            + " hand-over for 'at hh:mm:ss received ID') or 'handovers immediate' (the default)");
+                }
+                handOversConfirmed = mode.equals("confirmed");
+            }
             case "person" -> walkers.add(Walkers.parse(w, where));
             case "at" -> {
                 if (w.size() < 3) {
@@ -114,15 +125,15 @@ public final class ScenarioScript {
                     throw new ScenarioFileException(where + ": '" + verb + "' takes " + arity + " words ("
                             + usage(verb) + "), found " + args.size());
                 }
-                if (verb.equals("cancel") && !args.get(0).matches("[1-9]\\d{0,17}")) {
+                if ((verb.equals("cancel") || verb.equals("received")) && !args.get(0).matches("[1-9]\\d{0,17}")) {
                     // Read now: a bad id found while the robot runs would end the robot's thread, not the file.
-                    throw new ScenarioFileException(where + ": cancel takes a request's number (1, 2, ...), not '"
+                    throw new ScenarioFileException(where + ": " + verb + " takes a request's number (1, 2, ...), not '"
                             + args.get(0) + "'");
                 }
                 actions.add(new ScenarioAction(t, verb, List.copyOf(args), where));
             }
             default -> throw new ScenarioFileException(where + ": unknown line '" + key
-                    + "'; lines are scenario, world, kb, objects, time-limit, absent, person, at");
+                    + "'; lines are scenario, world, kb, objects, time-limit, handovers, absent, person, at");
         }
     }
 
@@ -167,7 +178,7 @@ public final class ScenarioScript {
         return switch (verb) {
             case "request" -> "requested_by service requested_for from to";
             case "object" -> "id category receiver confidential urgent";
-            case "cancel" -> "request_id";
+            case "cancel", "received" -> "request_id";
             default -> "no words";
         };
     }
@@ -213,6 +224,11 @@ public final class ScenarioScript {
     /** @return the simulated time at which the run stops whatever happens */
     public long timeLimitMillis() {
         return timeLimitMillis;
+    }
+
+    /** @return true when the robot waits at each hand-over for a scripted confirmation ("handovers confirmed") */
+    public boolean handOversConfirmed() {
+        return handOversConfirmed;
     }
 
     /** @return the actions in time order */

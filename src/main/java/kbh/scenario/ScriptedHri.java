@@ -10,6 +10,7 @@ import kbh.sim.SimWorld;
 import kbh.supervisor.Ack;
 import kbh.supervisor.CancelResult;
 import kbh.supervisor.ExecutiveSupervisor;
+import kbh.supervisor.HandOverResult;
 import kbh.supervisor.RequestForm;
 import kbh.util.Timeline;
 
@@ -93,6 +94,14 @@ final class ScriptedHri implements StepObserver {
                 if (r != CancelResult.CANCELLED) {
                     timeline.add(now, "refused", "Cancel refused (" + a.where() + "): " + (r == CancelResult.UNKNOWN
                             ? "there is no request " + id : "request " + id + " is not outstanding"), id);
+                }
+            }
+            case "received" -> {
+                long id = parseId(w.get(0), a);
+                if (supervisor.confirmHandOver(id, "the scenario") != HandOverResult.CONFIRMED) {
+                    timeline.add(now, "refused", "Received refused (" + a.where() + "): the robot is not waiting at a"
+                            + " hand-over of request " + id + (supervisor.confirmsHandOvers() ? ""
+                            : " (the scenario has no 'handovers confirmed' line)"), id);
                 }
             }
             default -> throw new ScenarioFileException(a.where() + ": action '" + a.verb() + "' is not for this setting");

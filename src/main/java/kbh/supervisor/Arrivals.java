@@ -67,7 +67,10 @@ final class Arrivals {
                     p.round.completed();
                 }
             }
-            case FAILED -> p.requests.fail(id, r.reason());
+            case FAILED -> {
+                p.requests.fail(id, r.reason());
+                p.breakOff(id);
+            }
             case RETRY_LATER -> {
                 if (!p.round.retryLater(visit, r.ref())) {
                     p.requests.fail(id, r.reason() + " (given up after " + Round.MAX_ATTEMPTS + " attempts, though"

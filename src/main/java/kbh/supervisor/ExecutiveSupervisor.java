@@ -96,6 +96,31 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
         requests.numberFrom(first);
     }
 
+    /**
+     * Whether the robot waits at each hand-over (what the Policy-Base's handover_wait/3 names) until someone
+     * confirms it ({@link #confirmHandOver}), as long as the Policy-Base gives, before it drives on; off by default,
+     * when a hand-over is taken as done on arrival. Call it before {@link #activate()}.
+     */
+    public void confirmHandOvers(boolean confirm) {
+        loop.confirmHandOvers(confirm);
+    }
+
+    /** @return whether the robot waits at hand-overs for a confirmation */
+    public boolean confirmsHandOvers() {
+        return loop.confirmsHandOvers();
+    }
+
+    /**
+     * Received: someone confirms that the hand-over of a request took place (the receiver took the medicine, the
+     * nurse gave it, the patient joined the robot); the robot drives on.
+     *
+     * @param by who confirmed, for the timeline ("n01", "the scenario")
+     * @return CONFIRMED, or NOT_AWAITED when the robot is not waiting at a hand-over of this request now
+     */
+    public HandOverResult confirmHandOver(long requestId, String by) {
+        return loop.confirm(requestId, by);
+    }
+
     /** IDLE to IN_SERVICE: starts the four threads. */
     public void activate() {
         if (setting.plansRounds()) {

@@ -46,6 +46,15 @@ final class Planning implements ServiceCoordinator.Plans {
     /** Planner thread only: the round under way, where the setting plans rounds. */
     final Round round = new Round();
     volatile java.util.function.BooleanSupplier abortLeg = () -> false;
+    /**
+     * The cancellation procedures still to be driven, oldest first: written on the planner thread when a request
+     * ends early, taken by the robot controller thread before its next visit.
+     */
+    private final java.util.Queue<BreakOff> breakOffs = new java.util.concurrent.ConcurrentLinkedQueue<>();
+
+    /** One step of a request's cancellation procedure, for the robot controller thread. */
+    record BreakOff(long requestId, Setting.BreakOffStep step) {
+    }
 
     private final RequestDesk desk = new RequestDesk(this);
     private final Arrivals arrivals = new Arrivals(this);
@@ -201,6 +210,56 @@ final class Planning implements ServiceCoordinator.Plans {
             round.callOff(requests, "the round was called off");
             return null;
         });
+    }
+
+    /**
+     * A request ended before its service was done (cancelled, or failed): the setting's cancellation procedure
+     * says what the robot does with what it carries for it; the robot drives it before its next visit, and the
+     * timeline says so then, after the lines of the request's end (planner thread).
+     */
+    void breakOff(long requestId) {
+        Service s = services.get(requestId);
+        Request r = requests.get(requestId);
+        if (s == null || r == null || s.notStarted() || s.isFinished()) {
+            return; // nothing was taken on board for it, or everything was handed over
+        }
+        for (Setting.BreakOffStep step : setting.cancellationProcedure(s, r)) {
+            breakOffs.add(new BreakOff(requestId, step));
+        }
+    }
+
+    /** @return the next step of a cancellation procedure to drive, or null (robot controller thread) */
+    BreakOff nextBreakOff() {
+        return breakOffs.poll();
+    }
+
+    /**
+     * @return how long the robot waits at this visit for each request's hand-over to be confirmed (simulated
+     *     seconds, by request id, in the visit's order); only the tasks still to do, only those the Policy-Base
+     *     calls hand-overs
+     */
+    java.util.Map<Long, Double> handOverWaits(Visit visit) {
+        try {
+            return core.onPlannerThread(() -> {
+                java.util.Map<Long, Double> out = new java.util.LinkedHashMap<>();
+                for (TaskRef t : visit.tasks()) {
+                    if (toDo(t)) {
+                        double w = setting.handOverWait(t, services.get(t.requestId()), requests.get(t.requestId()));
+                        if (w > 0) {
+                            out.put(t.requestId(), w);
+                        }
+                    }
+                }
+                return out;
+            }).join();
+        } catch (java.util.concurrent.CompletionException e) {
+            if (e.getCause() instanceof PlannerTimeoutException || e.getCause() instanceof PolicyException) {
+                // The tasks stay undone: after a release the robot makes the visit again.
+                core.fault("the KB Planner failed on a hand-over: " + e.getCause().getMessage()
+                        + " (release the brake to go on)");
+            }
+            return java.util.Map.of(); // or the planner shut down first
+        }
     }
 
     /** @return true while the request is to be served (any thread: the request records are thread-safe) */

@@ -89,6 +89,7 @@ final class RequestDesk {
         p.memory.recorder().cancelled(id, by, p.core.simMillis());
         p.round.withdraw(id);
         p.core.timeline().add(p.core.simMillis(), "cancelled", "Request " + id + " cancelled by " + by, id);
+        p.breakOff(id); // queued before the leg under way is stopped, so the robot drives it next
         p.replanNow("cancel");
         p.abortLeg.getAsBoolean(); // the leg under way stops when nobody is served any more where the robot is going
         return CancelResult.CANCELLED;

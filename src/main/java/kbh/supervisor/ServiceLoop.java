@@ -37,6 +37,9 @@ final class ServiceLoop implements TaskExecutor {
     private volatile LegUnderWay underWay;
     /** The requests the leg under way serves, or none; guarded by this, so a cancel aborts only its own leg. */
     private java.util.Set<Long> drivingFor = java.util.Set.of();
+    /** Whether the robot waits at a hand-over for a confirmation (set before activation); else it drives on. */
+    private volatile boolean confirmHandOvers;
+    private final HandOvers handOvers = new HandOvers();
 
     ServiceLoop(SupervisorCore core, Setting setting, Planning planning) {
         this.core = core;
@@ -74,6 +77,12 @@ final class ServiceLoop implements TaskExecutor {
      * @return false when there is nothing to do and the robot waits at its start
      */
     boolean runNext() {
+        Planning.BreakOff breakOff = planning.nextBreakOff();
+        if (breakOff != null) {
+            atStart = false;
+            runBreakOff(breakOff);
+            return true;
+        }
         if (coordinator.runNextTask()) {
             atStart = false;
             return true;
@@ -87,6 +96,26 @@ final class ServiceLoop implements TaskExecutor {
         }
         activity = "at the start point, " + setting.startPoint().label() + ", waiting for requests";
         return false;
+    }
+
+    /** From now on the robot waits at each hand-over for a confirmation, as long as the Policy-Base gives. */
+    void confirmHandOvers(boolean confirm) {
+        confirmHandOvers = confirm;
+    }
+
+    /** @return whether the robot waits at hand-overs for a confirmation */
+    boolean confirmsHandOvers() {
+        return confirmHandOvers;
+    }
+
+    /** Someone confirms that the hand-over of a request took place (any thread). */
+    HandOverResult confirm(long requestId, String by) {
+        if (!handOvers.confirm(requestId)) {
+            return HandOverResult.NOT_AWAITED;
+        }
+        core.timeline().add(core.simMillis(), "handover_confirmed", "Hand-over of request " + requestId
+                + " confirmed by " + by, requestId);
+        return HandOverResult.CONFIRMED;
     }
 
     /** @return what the robot is doing now, said to people */
@@ -218,12 +247,88 @@ final class ServiceLoop implements TaskExecutor {
             if (text != null) {
                 core.timeline().add(core.simMillis(), "arrived", text, requestId);
             }
-            return new TaskOutcome(true, false, String.format(Locale.ROOT, "arrived and localized %.2f m from %s",
-                    r.localizationError(), visit.place()), driven);
+            TaskOutcome there = new TaskOutcome(true, false, String.format(Locale.ROOT,
+                    "arrived and localized %.2f m from %s", r.localizationError(), visit.place()), driven);
+            return confirmHandOvers ? awaitConfirmations(visit, place, there) : there;
         }
         core.timeline().add(core.simMillis(), "nav_failed", "Could not reach " + place.label() + ": " + r.reason(),
                 requestId);
         return TaskOutcome.failed(r.outcome().name().toLowerCase(Locale.ROOT) + " on the way to " + visit.place()
                 + ": " + r.reason(), driven);
+    }
+
+    /**
+     * Stands at the place until every hand-over of the visit is confirmed (received ID), or the time the
+     * Policy-Base gives it has run out, or its request was withdrawn; the world goes on stepping meanwhile.
+     *
+     * @return the outcome, naming the requests whose hand-over nobody confirmed in time
+     */
+    private TaskOutcome awaitConfirmations(Visit visit, Place place, TaskOutcome there) {
+        java.util.Map<Long, Double> waits = planning.handOverWaits(visit);
+        if (waits.isEmpty() || core.halting()) {
+            return there;
+        }
+        double start = controller.sim().time();
+        double longest = 0;
+        for (var w : waits.entrySet()) {
+            handOvers.open(w.getKey());
+            longest = Math.max(longest, w.getValue());
+            core.timeline().add(core.simMillis(), "handover_wait", String.format(Locale.ROOT,
+                    "At %s: waiting up to %.0f s for the hand-over of request %d to be confirmed (received %d)",
+                    visit.place(), w.getValue(), w.getKey(), w.getKey()), w.getKey());
+        }
+        activity = "waiting at " + place.label() + " for a hand-over to be confirmed (received "
+                + waits.keySet().stream().map(String::valueOf).collect(java.util.stream.Collectors.joining(", ")) + ")";
+        controller.idleUntil(longest, () -> waits.entrySet().stream().allMatch(w -> handOvers.confirmed(w.getKey())
+                || !planning.isOutstanding(w.getKey()) || controller.sim().time() - start >= w.getValue()));
+        java.util.Set<Long> unconfirmed = new java.util.LinkedHashSet<>();
+        for (var w : waits.entrySet()) {
+            long id = w.getKey();
+            if (!handOvers.confirmed(id) && planning.isOutstanding(id) && !core.halting()) {
+                unconfirmed.add(id);
+                core.timeline().add(core.simMillis(), "handover_timeout", String.format(Locale.ROOT,
+                        "No confirmation of the hand-over of request %d within %.0f s", id, w.getValue()), id);
+            }
+        }
+        handOvers.closeAll();
+        return there.withUnconfirmed(unconfirmed);
+    }
+
+    /**
+     * One step of a request's cancellation procedure: the robot takes the person or the goods it carries for a
+     * request that ended early where the Policy-Base says, and the timeline says what became of them.
+     */
+    private void runBreakOff(Planning.BreakOff b) {
+        if (core.halting()) {
+            return;
+        }
+        Setting.BreakOffStep step = b.step();
+        core.timeline().add(core.simMillis(), "cancellation_procedure", "Cancellation procedure of request "
+                + b.requestId() + ": " + step.purpose(), b.requestId());
+        Optional<Place> found = world.findPlace(step.place());
+        if (found.isEmpty()) {
+            core.timeline().add(core.simMillis(), "nav_failed", "Could not " + step.purpose() + ": the world has no"
+                    + " place named " + step.place(), b.requestId());
+            return;
+        }
+        Place place = found.get();
+        leg++;
+        activity = "going to " + place.label() + " to " + step.purpose();
+        core.timeline().add(core.simMillis(), "leg", setting.legText(leg, place, false, step.purpose()), b.requestId());
+        target = place;
+        String from = lastPlace;
+        double planned = plannedMetres(place);
+        NavResult r = drive("cancellation procedure to " + place.label(), place);
+        target = null;
+        planning.memory.recorder().leg(java.util.List.of(b.requestId()), new Experience.Leg(from, place.name(),
+                planned, r.pathLength(), Math.round(r.startTime() * 1000), Math.round(r.endTime() * 1000),
+                r.outcome().name().toLowerCase(Locale.ROOT)));
+        if (r.arrived()) {
+            core.timeline().add(core.simMillis(), "cancellation_done", "At " + place.name() + ": " + step.outcome()
+                    + " (request " + b.requestId() + ")", b.requestId());
+        } else if (!core.halting()) {
+            core.timeline().add(core.simMillis(), "nav_failed", "Could not reach " + place.label() + " to "
+                    + step.purpose() + ": " + r.reason(), b.requestId());
+        }
     }
 }

@@ -88,6 +88,36 @@ public interface Setting {
      */
     TaskResult arrived(TaskRef task, Visit visit, Service s, Request r, TaskOutcome how, List<Request> round);
 
+    /**
+     * How long the robot waits at this task for a confirmation that the hand-over took place (received ID), when
+     * it is run with confirmed hand-overs (planner thread).
+     *
+     * @return simulated seconds, or -1 when the task is no hand-over (or the Policy-Base says nothing)
+     */
+    default double handOverWait(TaskRef task, Service s, Request r) {
+        return -1;
+    }
+
+    /**
+     * What the robot does with what it carries for a request that ended before its service was done (cancelled,
+     * or failed): the Policy-Base's cancellation procedure for the tasks already done (planner thread).
+     *
+     * @return the steps, in order; none when it carries nothing for the request
+     */
+    default List<BreakOffStep> cancellationProcedure(Service s, Request r) {
+        return List.of();
+    }
+
+    /**
+     * One step of a cancellation procedure.
+     *
+     * @param place where the robot takes the person or the goods (a place of the world, by name or id)
+     * @param purpose said when it sets off
+     * @param outcome said when it is there: what became of the person or the goods
+     */
+    record BreakOffStep(String place, String purpose, String outcome) {
+    }
+
     // ---- words
 
     /** @return the timeline's line when a request was accepted, or null for none */

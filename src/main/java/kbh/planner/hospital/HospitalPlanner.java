@@ -18,6 +18,7 @@ import org.jpl7.Term;
 public final class HospitalPlanner {
     private final KBPlanner kb;
     private final TaskProcedureBase tasks;
+    private final kbh.planner.HandOverPolicy handOvers;
     private List<ServiceRequest> requests = List.of();
     private ServicePlan lastGoodPlan;
 
@@ -29,6 +30,12 @@ public final class HospitalPlanner {
         this.kb = kb;
         kbh.planner.PolicyContract.check(kb, kbh.planner.PolicyContract.HOSPITAL);
         this.tasks = new TaskProcedureBase(kb);
+        this.handOvers = new kbh.planner.HandOverPolicy(kb);
+    }
+
+    /** @return the Policy-Base's hand-over and cancellation knowledge (handover_policy.P) */
+    public kbh.planner.HandOverPolicy handOvers() {
+        return handOvers;
     }
 
     /** @return the Task-Procedure Base beside this Policy-Base: the catalogue of services */

@@ -7,6 +7,7 @@ import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;
 import java.util.function.LongFunction;
+import kbh.planner.HandOverPolicy;
 import kbh.planner.PolicyException;
 import kbh.planner.TaskProcedureBase;
 import kbh.planner.hospital.HospitalPlanner;
@@ -177,14 +178,54 @@ public final class HospitalSetting extends CatalogueSetting {
     }
 
     @Override
+    public double handOverWait(TaskRef task, Service s, Request r) {
+        return planner.handOvers().waitSeconds(r.service(), catalogue.taskKind(r.service(), task.task()));
+    }
+
+    @Override
+    public List<BreakOffStep> cancellationProcedure(Service s, Request r) {
+        List<String> done = new ArrayList<>();
+        for (int i = 0; i < s.tasksDone(); i++) {
+            String kind = catalogue.taskKind(r.service(), i);
+            if (kind == null) {
+                return List.of(); // a procedure whose tasks have no kinds: the policy cannot tell what is on board
+            }
+            done.add(kind);
+        }
+        List<BreakOffStep> out = new ArrayList<>();
+        for (HandOverPolicy.Step step : planner.handOvers().cancellationProcedure(r.service(), r.requestedBy(),
+                r.requestedFor(), r.from(), r.to(), done)) {
+            out.add(new BreakOffStep(step.place(), step.purpose(), step.outcome()));
+        }
+        return out;
+    }
+
+    @Override
     public TaskResult arrived(TaskRef task, Visit visit, Service s, Request r, TaskOutcome how, List<Request> round) {
         ChangeLocation t = s.tasks().get(task.task());
+        if (how.arrived() && how.unconfirmed(r.id())) {
+            return unconfirmed(task, visit, t, r);
+        }
         if (how.arrived()) {
             // Where the robot is: the place of the location id service_plan/1 gave, which the visit went to.
             return TaskResult.of(task, TaskResult.Outcome.DONE, new TaskResult.Event("task", "At " + visit.place() + ": "
                     + t.purpose()), null);
         }
         return TaskResult.of(task, TaskResult.Outcome.FAILED, null, how.detail());
+    }
+
+    /** Nobody confirmed the hand-over in time: the Policy-Base's failure action follows. */
+    private TaskResult unconfirmed(TaskRef task, Visit visit, ChangeLocation t, Request r) {
+        String kind = catalogue.taskKind(r.service(), task.task());
+        HandOverPolicy.FailureAction action = planner.handOvers().failureAction(r.service(), kind);
+        String said = action.name().toLowerCase(Locale.ROOT);
+        TaskResult.Event event = new TaskResult.Event("handover_failed", "At " + visit.place() + ": nobody confirmed '"
+                + t.purpose() + "'; policy says " + said);
+        return switch (action) {
+            case GIVE_UP -> TaskResult.of(task, TaskResult.Outcome.FAILED, event, "the hand-over '" + t.purpose()
+                    + "' was not confirmed in time (handover_failure_action: " + said + ")");
+            case CARRY_ON -> TaskResult.of(task, TaskResult.Outcome.DONE, event, null);
+        };
     }
 
     @Override

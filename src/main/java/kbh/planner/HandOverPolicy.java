@@ -1,0 +1,110 @@
+package kbh.planner;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import org.jpl7.Term;
+
+/**
+ * The Policy-Base's hand-over and cancellation knowledge (module
+ * {@code handover_policy}, a port addition): how long the robot waits at a
+ * hand-over for a confirmation, what follows when none comes, and what the
+ * robot does with what it carries when a service is broken off. A Policy-Base
+ * without the module (an older copy) has none of it: hand-overs need no
+ * confirmation and a cancel leaves things where they stand, as before.
+ */
+public final class HandOverPolicy {
+    /** What {@code handover_failure_action/3} may answer. */
+    public enum FailureAction {
+        /** The request fails; what the robot carries for it is brought back. */
+        GIVE_UP,
+        /** The task counts as done without a confirmation. */
+        CARRY_ON
+    }
+
+    /**
+     * One step of a cancellation procedure: go to a place, then say what became of the person or the goods.
+     *
+     * @param place a location name
+     * @param purpose said when the robot sets off, e.g. "take p03 to nursesRoom, where a nurse looks after them"
+     * @param outcome said on arrival, e.g. "p03 is left in the care of the nurses in nursesRoom"
+     */
+    public record Step(String place, String purpose, String outcome) {
+    }
+
+    private static final String MODULE = "handover_policy";
+    private final KBPlanner kb;
+    private final boolean present;
+
+    /** @param kb a loaded Policy-Base, with or without a handover_policy module */
+    public HandOverPolicy(KBPlanner kb) {
+        this.kb = kb;
+        this.present = kb.holds("current_predicate(" + MODULE + ":handover_wait/3)");
+    }
+
+    /** @return true when the Policy-Base has the module */
+    public boolean present() {
+        return present;
+    }
+
+    /**
+     * @param service the service's name in the Task-Procedure Base
+     * @param kind the task's kind (take, hand, meet, ...)
+     * @return the simulated seconds the robot waits for a confirmation, or -1 when the task is no hand-over
+     */
+    public double waitSeconds(String service, String kind) {
+        if (!present || kind == null) {
+            return -1;
+        }
+        Map<String, Term> r = kb.once(MODULE + ":handover_wait(?, ?, S)", Terms.atom(service), Terms.atom(kind));
+        if (r == null) {
+            return -1;
+        }
+        Term s = r.get("S");
+        if (!(s.isInteger() || s.isFloat()) || !(s.doubleValue() > 0)) {
+            throw new PolicyException("handover_wait/3 gave " + s + " seconds for the " + kind + " task of " + service
+                    + "; it must be a number above 0");
+        }
+        return s.doubleValue();
+    }
+
+    /** @return what follows when nobody confirmed the hand-over in time */
+    public FailureAction failureAction(String service, String kind) {
+        Map<String, Term> r = kb.once(MODULE + ":handover_failure_action(?, ?, A)", Terms.atom(service),
+                Terms.atom(kind));
+        String a = r == null ? "give_up" : Terms.text(r.get("A"));
+        return switch (a) {
+            case "give_up" -> FailureAction.GIVE_UP;
+            case "carry_on" -> FailureAction.CARRY_ON;
+            default -> throw new PolicyException("handover_failure_action/3 answered '" + a + "' for the " + kind
+                    + " task of " + service + ", which KBH does not know (give_up or carry_on)");
+        };
+    }
+
+    /**
+     * @param done the kinds of the tasks already carried out, in order
+     * @return the cancellation procedure of a request broken off after those tasks; empty when the robot carries
+     *     nothing for it, or the Policy-Base has no procedure
+     */
+    public List<Step> cancellationProcedure(String service, String by, String forWhom, String from, String to,
+            List<String> done) {
+        if (!present) {
+            return List.of();
+        }
+        Term kinds = org.jpl7.Util.termArrayToList(done.stream().map(Terms::atom).toArray(Term[]::new));
+        Map<String, Term> r = kb.once(MODULE + ":cancellation_procedure(?, ?, ?, ?, ?, ?, Steps)",
+                Terms.atom(service), Terms.atom(by), Terms.atom(forWhom), Terms.atom(from), Terms.atom(to), kinds);
+        if (r == null) {
+            return List.of();
+        }
+        List<Step> out = new ArrayList<>();
+        for (Term t : Terms.list(r.get("Steps"))) {
+            if (!t.hasFunctor("step", 3)) {
+                throw new PolicyException("cancellation_procedure/7 gave " + t + "; each step must be"
+                        + " step(Place, Purpose, Outcome)");
+            }
+            out.add(new Step(Terms.text(t.arg(1)), Terms.text(t.arg(2)), Terms.text(t.arg(3))));
+        }
+        return out;
+    }
+}
