@@ -222,6 +222,41 @@ paths:
             application/json:
               schema: {$ref: '#/components/schemas/ErrorView'}
 
+  /api/requests/{id}/received:
+    post:
+      tags: [requests]
+      operationId: confirmHandOver
+      summary: Confirm the hand-over the robot waits at
+      description: |
+        The console's `received ID`. When the server runs with
+        `--handovers confirmed`, the robot waits at each hand-over the
+        Policy-Base names (handover_policy:handover_wait/3) until someone
+        confirms it, then drives on; without a confirmation in time the
+        Policy-Base's failure action follows. Whoever may see the request may
+        confirm it. A body, if any, is ignored.
+      parameters:
+        - $ref: '#/components/parameters/RequestId'
+      responses:
+        '200':
+          description: Confirmed; the request as it stands (the robot drives on).
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/RequestView'}
+        '400':
+          description: The id is not a whole number from 1.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/ErrorView'}
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '409':
+          description: The robot is not waiting at a hand-over of this request now.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/ErrorView'}
+
   /api/plan:
     get:
       tags: [robot]

@@ -22,9 +22,15 @@ public final class RobotOptions {
             description = "Simulated seconds per real second (default: ${DEFAULT-VALUE}, real time).")
     double speed;
 
+    @Option(names = "--handovers", paramLabel = "immediate|confirmed", defaultValue = "immediate",
+            description = {"immediate: a hand-over is done on arrival (default); confirmed: the robot waits at each"
+                + " hand-over the Policy-Base names until someone confirms it (received ID), as long as the"
+                + " Policy-Base says, then applies its failure action."})
+    String handOvers;
+
     /** @throws RobotSetup.BadOption naming what is wrong */
     RobotSetup build(kbh.memory.MemoryManager memory) {
-        return RobotSetup.build(world, kind, kbOptions, speed, kb -> { }, memory);
+        return build(kb -> { }, memory);
     }
 
     /**
@@ -32,6 +38,12 @@ public final class RobotOptions {
      * @param memory the Memory Manager the robot learns from and writes to
      */
     RobotSetup build(Consumer<KBPlanner> beforeSetting, kbh.memory.MemoryManager memory) {
-        return RobotSetup.build(world, kind, kbOptions, speed, beforeSetting, memory);
+        if (!handOvers.equals("immediate") && !handOvers.equals("confirmed")) {
+            throw new RobotSetup.BadOption("--handovers must be immediate (done on arrival) or confirmed (the robot"
+                    + " waits for received ID), not '" + kbh.util.Printable.inLine(handOvers) + "'");
+        }
+        RobotSetup setup = RobotSetup.build(world, kind, kbOptions, speed, beforeSetting, memory);
+        setup.supervisor().confirmHandOvers(handOvers.equals("confirmed"));
+        return setup;
     }
 }

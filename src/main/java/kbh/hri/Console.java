@@ -68,6 +68,9 @@ public abstract class Console {
 
     protected abstract void cancel(long id);
 
+    /** The logged-in person confirms the hand-over of a request the robot waits at (received ID). */
+    protected abstract void received(long id);
+
     protected abstract void why();
 
     /** @return the lines of the status command */
@@ -160,6 +163,15 @@ public abstract class Console {
                         io.println("cancel needs the request's number: cancel ID, e.g. cancel 2 (status lists them)");
                     } else if (mayAct("cancel a request")) {
                         cancel(id);
+                    }
+                }
+                case "received" -> {
+                    Long id = a.size() == 1 ? number(a.get(0)) : null;
+                    if (id == null) {
+                        io.println("received needs the request's number: received ID, e.g. received 2, when the"
+                                + " robot waits at its hand-over");
+                    } else if (mayAct("confirm a hand-over")) {
+                        received(id);
                     }
                 }
                 case "wait" -> waitFor(a);

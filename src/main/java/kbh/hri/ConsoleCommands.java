@@ -43,6 +43,7 @@ public final class ConsoleCommands {
         ALIASES.put("people", List.of("users", "persons", "who"));
         ALIASES.put("places", List.of("rooms", "locations", "pl"));
         ALIASES.put("cancel", List.of("c", "del", "delete"));
+        ALIASES.put("received", List.of("recv", "got"));
         ALIASES.put("why", List.of("explain", "y"));
         ALIASES.put("wait", List.of("w"));
         ALIASES.put("help", List.of("h", "?"));

@@ -24,6 +24,7 @@ final class ConsoleHelp {
         line(io, "status", "status", "state, where the robot is, what it does, the visits ahead, the plan");
         line(io, "people / places", "people", "who may log in / where the robot can go");
         line(io, "cancel ID", "cancel", "take a request out, wherever it stands");
+        line(io, "received ID", "received", "confirm the hand-over the robot waits at");
         line(io, "why", "why", "the Policy-Base's explanation of the plan");
         line(io, "wait [N]", "wait", "until the robot is done, or N simulated seconds");
         line(io, "help / quit", "quit", "this list / leave (end of input also leaves)");

@@ -180,6 +180,11 @@ public final class RemoteConsole extends Console {
     }
 
     @Override
+    protected void received(long id) {
+        server.post("/api/requests/" + id + "/received", null); // the event stream says it
+    }
+
+    @Override
     protected void why() {
         JsonNode lines = server.get("/api/why").path("lines");
         if (lines.isEmpty()) {

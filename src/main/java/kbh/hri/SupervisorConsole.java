@@ -139,6 +139,14 @@ public abstract class SupervisorConsole extends Console {
     }
 
     @Override
+    protected void received(long id) {
+        if (es.confirmHandOver(id, who()) == kbh.supervisor.HandOverResult.NOT_AWAITED) {
+            io.println("the robot is not waiting at a hand-over of request " + id + (es.confirmsHandOvers() ? ""
+                    : " (it takes hand-overs as done on arrival; kbh console --handovers confirmed makes it wait)"));
+        } // else the timeline says it
+    }
+
+    @Override
     protected void why() {
         List<String> lines = es.explain().join();
         if (lines.isEmpty()) {

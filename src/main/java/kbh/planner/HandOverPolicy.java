@@ -11,7 +11,9 @@ import org.jpl7.Term;
  * hand-over for a confirmation, what follows when none comes, and what the
  * robot does with what it carries when a service is broken off. A Policy-Base
  * without the module (an older copy) has none of it: hand-overs need no
- * confirmation and a cancel leaves things where they stand, as before.
+ * confirmation and a cancel leaves things where they stand, as before; the
+ * office's module gives only the waits (its failure action is the thesis's
+ * failure_action/3).
  */
 public final class HandOverPolicy {
     /** What {@code handover_failure_action/3} may answer. */
@@ -35,11 +37,15 @@ public final class HandOverPolicy {
     private static final String MODULE = "handover_policy";
     private final KBPlanner kb;
     private final boolean present;
+    private final boolean hasFailureAction;
+    private final boolean hasProcedure;
 
     /** @param kb a loaded Policy-Base, with or without a handover_policy module */
     public HandOverPolicy(KBPlanner kb) {
         this.kb = kb;
         this.present = kb.holds("current_predicate(" + MODULE + ":handover_wait/3)");
+        this.hasFailureAction = kb.holds("current_predicate(" + MODULE + ":handover_failure_action/3)");
+        this.hasProcedure = kb.holds("current_predicate(" + MODULE + ":cancellation_procedure/7)");
     }
 
     /** @return true when the Policy-Base has the module */
@@ -70,8 +76,8 @@ public final class HandOverPolicy {
 
     /** @return what follows when nobody confirmed the hand-over in time */
     public FailureAction failureAction(String service, String kind) {
-        Map<String, Term> r = kb.once(MODULE + ":handover_failure_action(?, ?, A)", Terms.atom(service),
-                Terms.atom(kind));
+        Map<String, Term> r = !hasFailureAction || kind == null ? null
+                : kb.once(MODULE + ":handover_failure_action(?, ?, A)", Terms.atom(service), Terms.atom(kind));
         String a = r == null ? "give_up" : Terms.text(r.get("A"));
         return switch (a) {
             case "give_up" -> FailureAction.GIVE_UP;
@@ -88,7 +94,7 @@ public final class HandOverPolicy {
      */
     public List<Step> cancellationProcedure(String service, String by, String forWhom, String from, String to,
             List<String> done) {
-        if (!present) {
+        if (!hasProcedure) {
             return List.of();
         }
         Term kinds = org.jpl7.Util.termArrayToList(done.stream().map(Terms::atom).toArray(Term[]::new));

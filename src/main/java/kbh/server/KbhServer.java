@@ -89,6 +89,7 @@ public final class KbhServer implements AutoCloseable {
         });
         r.get("/api/requests", ctx -> ctx.json(unit.requests(session(ctx))));
         r.post("/api/requests/{id}/cancel", ctx -> ctx.json(unit.cancel(session(ctx), id(ctx))));
+        r.post("/api/requests/{id}/received", ctx -> ctx.json(unit.received(session(ctx), id(ctx))));
         r.get("/api/plan", ctx -> ctx.json(unit.plan(session(ctx))));
         r.get("/api/why", ctx -> ctx.json(Map.of("lines", unit.why(session(ctx)))));
         r.get("/api/robot", ctx -> ctx.json(unit.robot(session(ctx))));

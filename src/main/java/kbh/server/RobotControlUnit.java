@@ -222,6 +222,24 @@ public final class RobotControlUnit implements AutoCloseable {
         return view(s, withState(Journal.row(r, journal.state(id), null), journal.state(id)));
     }
 
+    /**
+     * Received: the caller confirms the hand-over of a request the robot waits at. Whoever may see the request
+     * (the access policy's see/2: the people it is by and for, the staff) may confirm it.
+     */
+    public Views.RequestView received(Accounts.Session s, long id) {
+        Request r = es.requests().get(id);
+        if (r == null || !maySee(s.user(), r.requestedBy(), r.requestedFor())) {
+            throw new ApiException(404, "there is no request " + id + " that you may see");
+        }
+        if (es.confirmHandOver(id, s.user()) != kbh.supervisor.HandOverResult.CONFIRMED) {
+            throw refused(s, "received", 409, "the robot is not waiting at a hand-over of request " + id
+                    + (es.confirmsHandOvers() ? "" : " (this server takes hand-overs as done on arrival;"
+                    + " kbh serve --handovers confirmed makes it wait)"), null);
+        }
+        store.audit(s.user(), "received", "allowed", null, "request " + id);
+        return view(s, withState(Journal.row(r, journal.state(id), null), journal.state(id)));
+    }
+
     // ---- the plan and the robot
 
     /** @return the plan in force, for who may see it */

@@ -1,7 +1,7 @@
 package kbh.supervisor;
 
+import java.util.HashMap;
 import java.util.Map;
-import java.util.concurrent.ConcurrentHashMap;
 
 /**
  * The hand-overs the robot waits at now, and their confirmations: the robot
@@ -13,25 +13,35 @@ import java.util.concurrent.ConcurrentHashMap;
  */
 final class HandOvers {
     /** Request id to whether its hand-over was confirmed, for the hand-overs open now. */
-    private final Map<Long, Boolean> open = new ConcurrentHashMap<>();
+    private final Map<Long, Boolean> open = new HashMap<>();
 
     /** The robot waits at this request's hand-over from now (controller thread). */
-    void open(long requestId) {
+    synchronized void open(long requestId) {
         open.put(requestId, false);
     }
 
     /** @return true when this request's hand-over is open and confirmed */
-    boolean confirmed(long requestId) {
+    synchronized boolean confirmed(long requestId) {
         return open.getOrDefault(requestId, false);
     }
 
-    /** @return true when the robot waits for this request's hand-over and it was not confirmed before */
-    boolean confirm(long requestId) {
-        return open.replace(requestId, false, true);
+    /**
+     * Confirms the hand-over if the robot waits for it and it was not confirmed before.
+     *
+     * @param announce run before the waiting robot can see the confirmation, so that the timeline says it first
+     * @return true when it was confirmed now
+     */
+    synchronized boolean confirm(long requestId, Runnable announce) {
+        if (!Boolean.FALSE.equals(open.get(requestId))) {
+            return false;
+        }
+        announce.run();
+        open.put(requestId, true);
+        return true;
     }
 
     /** The robot drives on: no hand-over is open any more (controller thread). */
-    void closeAll() {
+    synchronized void closeAll() {
         open.clear();
     }
 }

@@ -110,12 +110,9 @@ final class ServiceLoop implements TaskExecutor {
 
     /** Someone confirms that the hand-over of a request took place (any thread). */
     HandOverResult confirm(long requestId, String by) {
-        if (!handOvers.confirm(requestId)) {
-            return HandOverResult.NOT_AWAITED;
-        }
-        core.timeline().add(core.simMillis(), "handover_confirmed", "Hand-over of request " + requestId
-                + " confirmed by " + by, requestId);
-        return HandOverResult.CONFIRMED;
+        boolean confirmed = handOvers.confirm(requestId, () -> core.timeline().add(core.simMillis(),
+                "handover_confirmed", "Hand-over of request " + requestId + " confirmed by " + by, requestId));
+        return confirmed ? HandOverResult.CONFIRMED : HandOverResult.NOT_AWAITED;
     }
 
     /** @return what the robot is doing now, said to people */

@@ -20,6 +20,7 @@ import org.jpl7.Term;
 public final class OfficePlanner {
     private final KBPlanner kb;
     private final TaskProcedureBase tasks;
+    private final kbh.planner.HandOverPolicy handOvers;
     private List<DeliveryObject> objects = List.of();
     private DeliveryPlan lastGoodPlan;
 
@@ -31,6 +32,12 @@ public final class OfficePlanner {
         this.kb = kb;
         kbh.planner.PolicyContract.check(kb, kbh.planner.PolicyContract.OFFICE);
         this.tasks = new TaskProcedureBase(kb);
+        this.handOvers = new kbh.planner.HandOverPolicy(kb);
+    }
+
+    /** @return how long a hand-over waits for the receiver's confirmation (handover_policy.P, a port addition) */
+    public kbh.planner.HandOverPolicy handOvers() {
+        return handOvers;
     }
 
     /** @return the Task-Procedure Base beside this Policy-Base: the catalogue of services */

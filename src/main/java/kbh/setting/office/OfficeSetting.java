@@ -189,6 +189,14 @@ public final class OfficeSetting extends CatalogueSetting {
     }
 
     @Override
+    public double handOverWait(TaskRef task, Service s, Request r) {
+        if (!s.isHandOver(task.task()) || !planner.canReceive(r.requestedFor())) {
+            return -1; // an absent receiver is not waited for: the failure action follows on arrival
+        }
+        return planner.handOvers().waitSeconds(r.service(), "hand");
+    }
+
+    @Override
     public TaskResult arrived(TaskRef task, Visit visit, Service s, Request r, TaskOutcome how, List<Request> round) {
         planner.setObjects(edb(round.isEmpty() ? List.of(r) : round));
         String kind = planner.objectKind(r.id());
@@ -198,11 +206,13 @@ public final class OfficeSetting extends CatalogueSetting {
             return TaskResult.of(task, TaskResult.Outcome.DONE, new TaskResult.Event("task", "At " + visit.place() + ": "
                     + t.purpose()), null);
         }
-        if (how.arrived() && planner.canReceive(r.requestedFor())) {
+        boolean unconfirmed = how.arrived() && how.unconfirmed(r.id());
+        if (how.arrived() && !unconfirmed && planner.canReceive(r.requestedFor())) {
             return TaskResult.of(task, TaskResult.Outcome.DONE, new TaskResult.Event("delivered", "Delivered " + what
                     + " to " + r.requestedFor() + (task.attempt() > 1 ? " on attempt " + task.attempt() : "")), null);
         }
-        String why = how.arrived() ? r.requestedFor() + " is not present"
+        String why = unconfirmed ? r.requestedFor() + " did not confirm the hand-over in time"
+                : how.arrived() ? r.requestedFor() + " is not present"
                 : "the robot could not reach Room " + r.to() + ": " + how.detail();
         String action = planner.failureAction(kind, task.attempt());
         TaskResult.Event event = new TaskResult.Event("not_delivered", "Could not deliver object " + r.id() + " ("
