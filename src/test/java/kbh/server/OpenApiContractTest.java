@@ -65,7 +65,8 @@ class OpenApiContractTest {
                 Path.of(System.getProperty("kbh.home", "."), "docs", "openapi.yaml").toString()));
         doc = new YAMLMapper().readTree(file.toFile());
         data = Files.createTempDirectory("kbh-openapi-test");
-        server = new TestServer(data, "--speed", "20");
+        // Hand-overs wait for a confirmation, so that POST .../received can be seen to answer 200.
+        server = new TestServer(data, "--speed", "20", "--handovers", "confirmed");
         manager = server.manager();
         record("POST", "/api/login", 200);
         nurse = server.addAndLogin(manager, "n01", "nurse-secret-1");
@@ -432,6 +433,40 @@ class OpenApiContractTest {
         record("POST", "/api/login", 200);
         assertEquals(204, call("POST", "/api/logout", "/api/logout", token, null).status());
         assertEquals(401, call("GET", "/api/me", "/api/me", token, null).status());
+    }
+
+    @Test
+    @Order(12)
+    void confirmingAHandOverAnswersAsDocumented() throws Exception {
+        Op received = op("POST", "/api/requests/{id}/received");
+        TestServer.Reply r = submit(nurse, hospital("deliverMedicine", "p02", "nursesRoom", "femaleWard"));
+        assertEquals(201, r.status(), r.raw());
+        assertEquals(400, call("POST", received.path(), "/api/requests/abc/received", nurse, null).status());
+        assertEquals(404, call("POST", received.path(), "/api/requests/99999/received", nurse, null).status());
+        command("start", nurse, 200);
+        // The robot serves the requests of the tests before; it waits at each hand-over (60 or 120 simulated s, 3 or
+        // 6 s at --speed 20) until confirmed: confirm whichever it waits at.
+        List<TestServer.Reply> replies = new ArrayList<>();
+        TestServer.Reply yes = null;
+        long deadline = System.nanoTime() + 120_000_000_000L;
+        while (yes == null && System.nanoTime() < deadline) {
+            for (JsonNode q : send("GET", "/api/requests", nurse, null).body()) {
+                TestServer.Reply x = call("POST", received.path(), "/api/requests/" + q.path("id").asLong()
+                        + "/received", nurse, null);
+                replies.add(x);
+                if (x.status() == 200) {
+                    yes = x;
+                    break;
+                }
+                assertEquals(409, x.status(), x.raw());
+            }
+            Thread.sleep(100);
+        }
+        assertTrue(yes != null, "the robot never waited at a hand-over");
+        assertTrue(replies.stream().anyMatch(x -> x.status() == 409), "no 409 was seen");
+        for (TestServer.Reply x : replies.subList(Math.max(0, replies.size() - 3), replies.size())) {
+            assertNoProblems(conforms(received, x));
+        }
     }
 
     @Test
