@@ -96,12 +96,14 @@ public final class ServiceCoordinator {
             current = null;
             return true;
         }
-        boolean goesOn = true;
+        // A service goes on only when its task here was done and was not its last: one withdrawn while the robot
+        // stood here (waiting at a hand-over) has no result, and is not "interrupted" by the next service.
+        boolean goesOn = false;
         for (TaskResult r : plans.arrived(visit, how)) {
             remember(r, how);
             record(r);
-            if (r.ref().requestId() == s.requestId() && (r.serviceFinished() || r.outcome() != TaskResult.Outcome.DONE)) {
-                goesOn = false;
+            if (r.ref().requestId() == s.requestId()) {
+                goesOn = r.outcome() == TaskResult.Outcome.DONE && !r.serviceFinished();
             }
         }
         // A service that goes on stays current, so that a plan change before its next task interrupts it.

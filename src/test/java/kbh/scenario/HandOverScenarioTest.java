@@ -141,6 +141,20 @@ class HandOverScenarioTest {
     }
 
     @Test
+    void aCancelWhileTheRobotWaitsAtTheHandOverEndsTheWaitAndBringsTheMedicineBack() throws Exception {
+        // The robot waits at the Female Ward from 00:01:32; the patient's provideInfo waits behind it.
+        ScenarioResult r = medicine("handovers confirmed", "at 00:00:36 request p02 provideInfo p03 femaleWard maleWard",
+                "at 00:01:00 received 1", "at 00:01:40 cancel 1");
+        assertTrue(all(r, "handover_timeout").isEmpty(), ScenarioText.table(r));
+        Timeline.Event back = first(r, "cancellation_done");
+        assertTrue(back.text().contains("the medicine is back in nursesRoom (request 1)"), back.text());
+        assertEquals(100_000L, first(r, "cancellation_procedure").simMillis(), "the wait ended at the cancel");
+        // The withdrawn service is not said to be interrupted by the next one, nor to resume.
+        assertTrue(all(r, "service_interrupted").isEmpty(), ScenarioText.table(r));
+        assertTrue(r.report().stream().anyMatch(l -> l.startsWith("request 2") && l.endsWith("completed")));
+    }
+
+    @Test
     void aCancelBeforeAnythingWasTakenHasNothingToBringBack() throws Exception {
         ScenarioResult r = medicine("", "at 00:00:45 cancel 1"); // still driving to the Nurses Room
         assertTrue(all(r, "cancellation_procedure").isEmpty(), ScenarioText.table(r));
