@@ -38,6 +38,9 @@ final class ConsoleHelp {
                         "places shows each place's name, number and label; another name of a place is marked as such"),
                 new Entry("cancel", "cancel ID", "take a request out, wherever it stands",
                         "ID is the request's number (status lists them); the Policy-Base says who may withdraw whose"),
+                new Entry("received", "received ID", "confirm the hand-over the robot waits at",
+                        "ID is the request's number; the robot waits only with --handovers confirmed, for the time"
+                                + " the Policy-Base's handover_policy.P gives, then applies its failure action"),
                 new Entry("why", "why [ID]", "the order as it runs, the last change, the Policy-Base's reasons",
                         "why ID explains one request: where it stands, its place in the order, its reasons, its ETA"),
                 new Entry("wait", "wait [N]", "until the robot is done, or N simulated seconds",

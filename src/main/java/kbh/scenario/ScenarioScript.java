@@ -21,12 +21,13 @@ public final class ScenarioScript {
     private static final Map<String, Integer> ARITY = Map.ofEntries(Map.entry("request", 5), Map.entry("object", 5),
             Map.entry("schedule", 0), Map.entry("reschedule", 0), Map.entry("start", 0), Map.entry("brake", -1),
             Map.entry("release", -1), Map.entry("cancel", -2), Map.entry("why", 0), Map.entry("arrive", 1),
-            Map.entry("leave", 1), Map.entry("stop", 0));
+            Map.entry("leave", 1), Map.entry("stop", 0), Map.entry("received", 1));
     /** The actions of each setting: an office has objects and rounds, a hospital requests and schedules. */
     private static final Map<String, List<String>> VERBS = Map.of(
-            "office", List.of("object", "start", "why", "brake", "release", "cancel", "stop", "arrive", "leave"),
+            "office", List.of("object", "start", "why", "brake", "release", "cancel", "stop", "arrive", "leave",
+                    "received"),
             "hospital", List.of("request", "schedule", "reschedule", "start", "brake", "release", "cancel", "stop",
-                    "why", "arrive", "leave"));
+                    "why", "arrive", "leave", "received"));
 
     private final Path file;
     private String kind;
@@ -35,6 +36,8 @@ public final class ScenarioScript {
     private Path objects;
     private Path persons;
     private long timeLimitMillis = 2 * 3600_000L;
+    /** "handovers confirmed": the robot waits at each hand-over for a scripted "received ID". */
+    private boolean handOversConfirmed;
     private final List<ScenarioAction> actions = new ArrayList<>();
     /** Who is absent at the start, with the line that says so. */
     private final Map<String, String> absent = new java.util.LinkedHashMap<>();
@@ -85,7 +88,7 @@ public final class ScenarioScript {
 
     private void parse(List<String> w, String where) {
         String key = w.get(0);
-        if (java.util.Set.of("scenario", "world", "kb", "objects", "persons", "time-limit").contains(key)) {
+        if (java.util.Set.of("scenario", "world", "kb", "objects", "persons", "time-limit", "handovers").contains(key)) {
             String before = settingWhere.putIfAbsent(key, where);
             if (before != null) {
                 throw new ScenarioFileException(where + ": a second '" + key + "' line (the first is at " + before
@@ -106,6 +109,14 @@ public final class ScenarioScript {
             case "persons" -> persons = existing(resolve(need(w, 2, where).get(1), where), "persons", where);
             case "time-limit" -> timeLimitMillis = Clock.parse(need(w, 2, where).get(1), where);
             case "absent" -> need(w, 2, where).subList(1, w.size()).forEach(id -> absent.putIfAbsent(id, where));
+            case "handovers" -> {
+                String mode = need(w, 2, where).get(1);
+                if (w.size() != 2 || !mode.equals("confirmed") && !mode.equals("immediate")) {
+                    throw new ScenarioFileException(where + ": write 'handovers confirmed' (the robot waits at each"
+                            + " hand-over for 'at hh:mm:ss received ID') or 'handovers immediate' (the default)");
+                }
+                handOversConfirmed = mode.equals("confirmed");
+            }
             case "person" -> walkers.add(Walkers.parse(w, where));
             case "at" -> {
                 if (w.size() < 3) {
@@ -126,11 +137,15 @@ public final class ScenarioScript {
                 }
                 if (verb.equals("cancel")) {
                     checkCancel(args, where);
+                } else if (verb.equals("received") && !args.get(0).matches("[1-9]\\d{0,17}")) {
+                    // Read now: a bad id found while the robot runs would end the robot's thread, not the file.
+                    throw new ScenarioFileException(where + ": received takes a request's number (1, 2, ...), not '"
+                            + kbh.util.Printable.inLine(args.get(0)) + "'");
                 }
                 actions.add(new ScenarioAction(t, verb, List.copyOf(args), where));
             }
             default -> throw new ScenarioFileException(where + ": unknown line '" + key
-                    + "'; lines are scenario, world, kb, objects, persons, time-limit, absent, person, at");
+                    + "'; lines are scenario, world, kb, objects, persons, time-limit, handovers, absent, person, at");
         }
     }
 
@@ -195,6 +210,7 @@ public final class ScenarioScript {
             case "request" -> "requested_by service requested_for from to";
             case "object" -> "id category receiver confidential urgent";
             case "arrive", "leave" -> "person_id";
+            case "received" -> "request_id";
             default -> "no words";
         };
     }
@@ -245,6 +261,11 @@ public final class ScenarioScript {
     /** @return the simulated time at which the run stops whatever happens */
     public long timeLimitMillis() {
         return timeLimitMillis;
+    }
+
+    /** @return true when the robot waits at each hand-over for a scripted confirmation ("handovers confirmed") */
+    public boolean handOversConfirmed() {
+        return handOversConfirmed;
     }
 
     /** @return the actions in time order */
