@@ -73,6 +73,8 @@ typed "stop"
 typed "status"
 typed "release"
 typed "wait" 40
+typed "start" 1
+typed "wait" 25
 typed "status"
 typed "quit" 3
 capture

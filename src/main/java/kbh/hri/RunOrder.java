@@ -24,7 +24,8 @@ final class RunOrder {
     /**
      * @param ahead the visits still to make, the one under way first
      * @param underWay the visit under way, or null
-     * @param planOrder the request order of the plan in force
+     * @param planOrder the request order of the plan in force over these visits; none where the plan in force is
+     *     the next round's (the office), which the round under way does not follow
      */
     static RunOrder of(List<Visit> ahead, Visit underWay, List<Long> planOrder) {
         List<List<Long>> groups = new ArrayList<>();
@@ -63,7 +64,8 @@ final class RunOrder {
         }
         List<String> out = new ArrayList<>(List.of("in this order: " + String.join(", then ", parts)));
         if (firstUnderWay && !planOrder.isEmpty() && !groups.get(0).contains(planOrder.get(0))) {
-            out.add(words(groups.get(0)) + " goes first although the plan in force puts request " + planOrder.get(0)
+            out.add(words(groups.get(0)) + (groups.get(0).size() == 1 ? " goes" : " go")
+                    + " first although the plan in force puts request " + planOrder.get(0)
                     + " first: the robot was already on its way, and a new plan takes effect when the task under way"
                     + " is done");
         }

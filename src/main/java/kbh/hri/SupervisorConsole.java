@@ -160,7 +160,7 @@ public abstract class SupervisorConsole extends Console {
             io.println("nothing is planned: no outstanding requests");
             return;
         }
-        RunOrder.of(ahead, es.visitUnderWay(), es.currentPlan().order()).lines().forEach(l -> io.println("  " + l));
+        RunOrder.of(ahead, es.visitUnderWay(), planOrder()).lines().forEach(l -> io.println("  " + l));
         if (changes.last() != null) {
             io.println("  " + changes.last());
         }
@@ -181,7 +181,7 @@ public abstract class SupervisorConsole extends Console {
         if (e.status() != RequestManager.Status.OUTSTANDING) {
             return; // done, failed, refused or cancelled: the line above says why, the plan no longer holds it
         }
-        String place = RunOrder.of(ahead, es.visitUnderWay(), es.currentPlan().order()).placeOf(id);
+        String place = RunOrder.of(ahead, es.visitUnderWay(), planOrder()).placeOf(id);
         if (place != null) {
             io.println("  " + place);
         }
@@ -191,6 +191,11 @@ public abstract class SupervisorConsole extends Console {
             io.println("  request " + id + " waits: the plan in force does not hold it yet (say schedule)");
         }
         etaLines().stream().filter(l -> l.startsWith("  ETA of request " + id + ":")).forEach(io::println);
+    }
+
+    /** @return the order of the plan the visits ahead follow: in a setting of rounds the plan in force is the next round's */
+    private List<Long> planOrder() {
+        return es.plansRounds() ? List.of() : es.currentPlan().order();
     }
 
     /** @return the lines of the Policy-Base's explanation about this request (the office overrides: by receiver) */
@@ -215,7 +220,7 @@ public abstract class SupervisorConsole extends Console {
         List<Visit> ahead = es.visitsAhead();
         List<Long> round = es.plansRounds() ? es.roundRequests() : List.of();
         if (!ahead.isEmpty()) {
-            RunOrder.of(ahead, es.visitUnderWay(), es.currentPlan().order()).lines().forEach(l -> out.add("  " + l));
+            RunOrder.of(ahead, es.visitUnderWay(), planOrder()).lines().forEach(l -> out.add("  " + l));
             out.add("  visits ahead: " + visits(ahead));
             out.addAll(etaLines());
         }
