@@ -12,7 +12,7 @@ import org.junit.jupiter.api.io.TempDir;
  * The console in a real pseudo-terminal (tmux, 140x45), typed at high speed while the robot runs at ten
  * times real time: every reply reaches the screen, robot events and the status row never overwrite
  * the line being typed, the cursor is back at the prompt, text typed during a wait is kept, and
- * leaving with a request not served asks first.
+ * leaving with a request not served (Ctrl-D) asks first.
  */
 class TerminalConsoleTest {
     @TempDir
@@ -42,9 +42,10 @@ class TerminalConsoleTest {
 
             t.typeLine("request info p03 femaleWard maleWard");
             t.awaitText("request 2 accepted", 30);
-            t.typeLine("quit");
-            t.awaitText("say quit again to leave anyway", 30);
-            t.typeLine("quit");
+            // Ctrl-D on an empty line with a request waiting asks first; a second Ctrl-D leaves.
+            t.press("C-d");
+            t.awaitText("press Ctrl-D again to leave anyway", 30);
+            t.press("C-d");
             String end = t.awaitText("EXIT=0", 60);
             assertTrue(end.contains("KBH console closed."), end);
         }
