@@ -87,8 +87,11 @@ final class RequestDesk {
         }
         p.requests.cancel(id, by);
         p.memory.recorder().cancelled(id, by, p.core.simMillis());
-        p.round.withdraw(id);
-        p.core.timeline().add(p.core.simMillis(), "cancelled", "Request " + id + " cancelled by " + by, id);
+        boolean aboard = p.round.withdraw(id);
+        // What is printed is what is done: the object does not vanish from the robot's tray.
+        p.core.timeline().add(p.core.simMillis(), "cancelled", "Request " + id + " cancelled by " + by + (aboard
+                ? "; its object stays on board and goes back to " + p.setting.startPoint().name() + " with the robot"
+                : ""), id);
         p.breakOff(id); // queued before the leg under way is stopped, so the robot drives it next
         p.replanNow("cancel");
         p.abortLeg.getAsBoolean(); // the leg under way stops when nobody is served any more where the robot is going

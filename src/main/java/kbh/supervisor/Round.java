@@ -18,6 +18,8 @@ final class Round {
     private final List<Visit> visits = new ArrayList<>();
     private final Set<Long> requests = new LinkedHashSet<>();
     private boolean away;
+    /** Objects withdrawn while on board: the robot brings them back to the start. */
+    private int broughtBack;
     private int done;
     private int rescheduled;
 
@@ -88,16 +90,25 @@ final class Round {
         visits.clear();
     }
 
-    /** A cancelled request leaves the round; its tasks are skipped where they stand in a visit. */
-    void withdraw(long id) {
-        requests.remove(id);
+    /**
+     * A cancelled request leaves the round; its tasks are skipped where they stand in a visit.
+     *
+     * @return true when its object is on board (the round is away): it comes back to the start with the robot
+     */
+    boolean withdraw(long id) {
+        boolean aboard = requests.remove(id) && away;
+        if (aboard) {
+            broughtBack++;
+        }
+        return aboard;
     }
 
-    /** The robot is back at its start: the round is over. @return {completed, re-scheduled} */
+    /** The robot is back at its start: the round is over. @return {completed, re-scheduled, brought back} */
     int[] end() {
-        int[] counts = {done, rescheduled};
+        int[] counts = {done, rescheduled, broughtBack};
         done = 0;
         rescheduled = 0;
+        broughtBack = 0;
         away = false;
         requests.clear();
         visits.clear();

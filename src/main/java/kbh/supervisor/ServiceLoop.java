@@ -196,7 +196,7 @@ final class ServiceLoop implements TaskExecutor {
             atStart = true;
             int[] counts = planning.roundEnded().join();
             core.timeline().add(core.simMillis(), "back_at_start", setting.backAtStartText(start,
-                    r.localizationError(), counts[0], counts[1]));
+                    r.localizationError(), counts[0], counts[1], counts[2]));
         } else if (!core.halting()) {
             core.timeline().add(core.simMillis(), "nav_failed", "Could not return to " + start.name() + ": "
                     + r.reason());

@@ -133,7 +133,7 @@ public interface Setting {
     String returningText(Place start);
 
     /** @return the timeline's line when the robot is back at its start */
-    String backAtStartText(Place start, double localizationError, int done, int rescheduled);
+    String backAtStartText(Place start, double localizationError, int done, int rescheduled, int broughtBack);
 
     /** @return one line of the final report on a request */
     String reportLine(RequestManager.Entry e);

@@ -75,6 +75,17 @@ class OfficeConsoleTest {
     }
 
     @Test
+    void anObjectWithdrawnDuringTheRoundIsSaidToComeBackWithTheRobot() {
+        ConsoleRun r = ConsoleRun.run("login secretary\nrequest Mail kim urgent\nrequest Notes park\nstart\nwait 10\n"
+                + "cancel 2\nwait\n", "--world", "office", "--speed", FAST);
+        assertEquals(0, r.exitCode, r.output);
+        r.indexOf("Request 2 cancelled by secretary; its object stays on board and goes back to secretaryDesk with the"
+                + " robot", 0);
+        r.indexOf("Robot back at secretaryDesk; reporting: 1 delivered, 1 withdrawn and brought back", 0);
+        assertTrue(!r.output.contains("Delivered object 2"), r.output);
+    }
+
+    @Test
     void badLinesGetOneLineAndAWaitingObjectIsStillPlanned() {
         List<String> bad = List.of(
                 "login mrx",                           // unknown person

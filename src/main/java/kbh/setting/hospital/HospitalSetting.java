@@ -258,7 +258,7 @@ public final class HospitalSetting extends CatalogueSetting {
     }
 
     @Override
-    public String backAtStartText(Place start, double localizationError, int done, int rescheduled) {
+    public String backAtStartText(Place start, double localizationError, int done, int rescheduled, int broughtBack) {
         return "Robot back at its start point, " + start.label()
                 + String.format(Locale.ROOT, " (localized %.2f m from it)", localizationError);
     }

@@ -250,9 +250,10 @@ public final class OfficeSetting extends CatalogueSetting {
     }
 
     @Override
-    public String backAtStartText(Place start, double localizationError, int done, int rescheduled) {
+    public String backAtStartText(Place start, double localizationError, int done, int rescheduled, int broughtBack) {
         return "Robot back at " + startPoint().name() + "; reporting: " + done + " delivered"
-                + (rescheduled == 0 ? "" : ", " + rescheduled + " re-scheduled");
+                + (rescheduled == 0 ? "" : ", " + rescheduled + " re-scheduled")
+                + (broughtBack == 0 ? "" : ", " + broughtBack + " withdrawn and brought back");
     }
 
     @Override
