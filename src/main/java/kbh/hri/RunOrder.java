@@ -35,7 +35,9 @@ final class RunOrder {
                 groups.add(ids);
             }
         }
-        boolean first = underWay != null && !ahead.isEmpty() && ahead.get(0).equals(underWay);
+        // The first visit ahead is the one under way, or what is left of it after a cancel took some of its tasks.
+        boolean first = underWay != null && !ahead.isEmpty() && ahead.get(0).place().equals(underWay.place())
+                && underWay.tasks().containsAll(ahead.get(0).tasks());
         return new RunOrder(groups, first, planOrder);
     }
 

@@ -11,7 +11,7 @@ import kbh.service.Visit;
  * The visits still to make, as the robot will make them. A plan that changes
  * while a leg is driven puts the visit under way wherever the new order has
  * its tasks, but the robot finishes that visit first (plans change at task
- * boundaries): it is listed first, and its tasks are not listed twice.
+ * boundaries): it is listed first, with the tasks of it still planned, and they are not listed twice.
  */
 final class VisitsAhead {
     private VisitsAhead() {
@@ -26,7 +26,12 @@ final class VisitsAhead {
             return planned;
         }
         Set<TaskRef> doing = new HashSet<>(underWay.tasks());
-        List<Visit> out = new ArrayList<>(List.of(underWay));
+        List<TaskRef> stillPlanned = planned.stream().flatMap(v -> v.tasks().stream()).filter(doing::contains).toList();
+        if (stillPlanned.isEmpty()) {
+            return planned; // every task of the visit was withdrawn: the leg is being called off
+        }
+        List<Visit> out = new ArrayList<>(List.of(new Visit(underWay.place(), underWay.tasks().stream()
+                .filter(stillPlanned::contains).toList(), underWay.again())));
         for (Visit v : planned) {
             List<TaskRef> rest = v.tasks().stream().filter(t -> !doing.contains(t)).toList();
             if (!rest.isEmpty()) {

@@ -149,7 +149,7 @@ class ExecutiveSupervisorTest {
     void stressHundredsOfRequestsFromSeveralThreadsAreEachServedOnceOrRefused() throws Exception {
         String[] users = {"d01", "n01", "p01", "p02", "p03", "x99"};
         String[][] legs = {{"nursesRoom", "westCorridorRight"}, {"westCorridorRight", "nursesRoom"},
-            {"nursesRoom", "nursesRoom"}, {"nursesRoom", "nowhere"}};
+            {"westCorridorRight", "westCorridorMiddle"}, {"nursesRoom", "nowhere"}};
         ConcurrentLinkedQueue<Ack> acks = new ConcurrentLinkedQueue<>();
         List<Thread> threads = new ArrayList<>();
         es.startService().join();
