@@ -11,7 +11,7 @@ import kbh.planner.hospital.ServiceRequest;
 /**
  * A generated hospital knowledge base for the hospital planner benchmark (issue 16, item 3): the static
  * EDB of users and the dynamic EDB of pending service requests, every request one the bundled hospital
- * Policy-Base accepts.
+ * Policy-Base accepts (From and To are two different places).
  *
  * <p>Users come in every category of user_priority_policy.P -- doctors, nurses, emergency, VIP and
  * regular patients -- and the first five are one of each, so even the smallest point has all five ranks.
@@ -84,8 +84,8 @@ public record HospitalKb(List<HospitalUser> users, List<ServiceRequest> requests
             String service = services.get(rnd.nextInt(services.size()));
             // A patient asks for itself half the time; every service of the hospital may be for a patient.
             HospitalUser forUser = patient && rnd.nextBoolean() ? by : patients.get(rnd.nextInt(patients.size()));
-            reqs.add(new ServiceRequest(id, service, by.id(), forUser.id(), places.get(rnd.nextInt(places.size())),
-                    places.get(rnd.nextInt(places.size()))));
+            String from = places.get(rnd.nextInt(places.size()));
+            reqs.add(new ServiceRequest(id, service, by.id(), forUser.id(), from, elsewhere(from, places, rnd)));
         }
         return new HospitalKb(List.copyOf(users), List.copyOf(reqs));
     }
@@ -103,6 +103,16 @@ public record HospitalKb(List<HospitalUser> users, List<ServiceRequest> requests
         }
         throw new IllegalArgumentException("no rank for user " + u.id() + " (" + u.category() + ", "
                 + u.designation() + ")");
+    }
+
+    /**
+     * @return a place with another location id than from: the Policy-Base refuses a request to the same place
+     *     (same_place), and hospitalEntrance is another name of westCorridorLeft
+     */
+    private static String elsewhere(String from, List<String> places, Random rnd) {
+        Long id = LOCATION_IDS.get(from);
+        List<String> others = places.stream().filter(p -> !LOCATION_IDS.get(p).equals(id)).toList();
+        return others.get(rnd.nextInt(others.size()));
     }
 
     private static Kind kind(double u) {
