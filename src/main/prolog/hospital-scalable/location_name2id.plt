@@ -51,4 +51,18 @@ test(alias_needs_location_fact, [fail, cleanup(fixture)]) :-
     retract(location_facts:location(hospitalExit)),
     location_name2id:location_id(hospitalExit, _).
 
+% hospital-scalable: the name table answers as the thesis's clauses
+% (by_id_/2 here), name by name, and the thesis's clauses answer when the
+% name is unbound.
+test(table_as_the_thesis_clauses, Bad == []) :-
+    findall(N, location_facts:location(N), Ns),
+    findall(N-T-C, ( member(N, [kitchen, 1001, f(x)|Ns]),
+                     findall(I, location_name2id:location_id(N, I), T),
+                     findall(I, location_name2id:by_id_(N, I), C), T \== C ), Bad).
+test(by_id_unchanged, L == [westCorridorLeft, hospitalEntrance]) :-
+    findall(N, location_name2id:location_id(N, 1001), L).
+test(name_without_location_fact, [fail, cleanup(fixture)]) :-
+    retract(location_facts:location(drugStore)),
+    location_name2id:location_id(drugStore, _).
+
 :- end_tests(location_name2id).

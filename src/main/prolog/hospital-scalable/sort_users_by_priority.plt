@@ -44,4 +44,35 @@ test(same_rank_keeps_input_order, [true(L == [n01,p05,p02,p04]), nondet]) :-
     sort_users_by_priority:sort_users_by_priority([p05,p02,n01,p04], L).
 test(empty, L == []) :- sort_users_by_priority:sort_users_by_priority([], L).
 
+% hospital-scalable: the keysort gives the thesis's quicksort's order
+% (hospital/sort_users_by_priority.P, copied here as quicksort_/2), on
+% many users of one rank and on users prioritized_user/3 cannot compare
+% (x9 not in user/5; u01 a patient of no ranked class).
+test(many_of_one_rank_as_the_quicksort, [L == Q, cleanup(users), nondet]) :-
+    forall(between(1, 120, I),
+           ( format(atom(Id), "t~w", [I]), K is I mod 4,
+             nth0(K, ['Regular Patient', 'VIP Patient', 'Regular Patient', 'Emergency Patient'], Class),
+             assertz(user_facts:user(Id, 'T', patient, Class, maleWard)) )),
+    findall(Id, ( between(1, 120, I), J is 121 - I, format(atom(Id), "t~w", [J]) ), Ids0),
+    append(Ids0, [n01, d01, p02, p03], Ids),
+    quicksort_(Ids, Q),
+    sort_users_by_priority:sort_users_by_priority(Ids, L).
+test(uncomparable_users_where_the_quicksort_puts_them, [L == Q, cleanup(users), nondet]) :-
+    assertz(user_facts:user(u01, 'U', patient, 'Day Patient', maleWard)),
+    In = [p02, x9, p03, u01, d01, p05, x8, n01, p01],
+    quicksort_(In, Q),
+    sort_users_by_priority:sort_users_by_priority(In, L).
+test(uncomparable_first_stays_first, L == [x9, d01, n01, p02]) :-
+    sort_users_by_priority:sort_users_by_priority([x9, p02, n01, d01], L).
+
+quicksort_([], []).
+quicksort_([X|Tail], Sorted) :-
+    split_(X, Tail, Small, Big), quicksort_(Small, SortedSmall),
+    quicksort_(Big, SortedBig), append(SortedSmall, [X|SortedBig], Sorted).
+split_(_, [], [], []).
+split_(X, [Y|Tail], [Y|Small], Big) :-
+    user_priority_policy:prioritized_user(X, Y, Y), !, split_(X, Tail, Small, Big).
+split_(X, [Y|Tail], Small, [Y|Big]) :-
+    split_(X, Tail, Small, Big).
+
 :- end_tests(sort_users_by_priority).

@@ -186,4 +186,30 @@ test(text_is_string_for_every_reason) :-
 test(text_det, N == 1) :-
     aggregate_all(count, text(not_allowed(p02, deliverMedicine), _), N).
 
+% hospital-scalable: a request id used twice goes through invalid_request/2
+% itself, which looks at both requests, as hospital/ does: id 2 is valid
+% as p04's provideInfo but refused as p02's deliverMedicine, so it is left
+% out; id 3, twice the same valid request, is planned once.
+test(request_id_used_twice, [L, Bad] == [[1,3], [2-not_allowed(p02,deliverMedicine)]]) :-
+    reqs([service_request(1,provideInfo,p01,p01,intensiveCareUnit,nursesRoom),
+          service_request(2,provideInfo,p04,p04,maleWard,nursesRoom),
+          service_request(2,deliverMedicine,p02,p01,nursesRoom,femaleWard),
+          service_request(3,provideInfo,p05,p05,femaleWard,maleWard),
+          service_request(3,provideInfo,p05,p05,femaleWard,maleWard)]),
+    sorted_service_request:sorted_service_request(L),
+    findall(I-W, sorted_service_request:invalid_request(I, W), Bad).
+% every reason leaves its request out, and only that one
+test(each_reason_left_out, L == [9,1]) :-
+    reqs([service_request(1,provideInfo,p02,p02,femaleWard,maleWard),
+          service_request(2,provideInfo,x9,p02,femaleWard,maleWard),
+          service_request(3,provideInfo,p02,p99,femaleWard,maleWard),
+          service_request(4,provideInfo,p02,p02,kitchen,maleWard),
+          service_request(5,provideInfo,p02,p02,femaleWard,kitchen),
+          service_request(6,provideInfo,p02,p02,westCorridorLeft,hospitalEntrance),
+          service_request(7,dance,n01,p02,femaleWard,maleWard),
+          service_request(8,deliverMedicine,p02,p02,femaleWard,maleWard),
+          service_request(10,guidePatient,n01,d01,femaleWard,maleWard),
+          service_request(9,deliverObject,n01,d01,femaleWard,maleWard)]),
+    sorted_service_request:sorted_service_request(L).
+
 :- end_tests(sorted_service_request).
