@@ -59,4 +59,13 @@ test(tasks_none, [error(existence_error(task_procedure, fetchCoffee))]) :-
 test(replanning, M == task_boundary) :-
     tpb(replanning(M)).
 
+test(task_kinds_medicine, Ks == [take, hand]) :-
+    findall(K, ( member(N, [1, 2]), tpb(service_task_kind(deliverMedicine, N, K)) ), Ks).
+test(task_kinds_guide, Ks == [meet, guide]) :-
+    findall(K, ( member(N, [1, 2]), tpb(service_task_kind(guidePatient, N, K)) ), Ks).
+test(task_kind_none, [fail]) :-
+    tpb(service_task_kind(deliverObject, 3, _)).
+test(task_kind_bad_index, [error(type_error(positive_integer, 0))]) :-
+    tpb(service_task_kind(deliverObject, 0, _)).
+
 :- end_tests(task_procedure_base).
