@@ -14,6 +14,13 @@
     PointsFile holds terms point(Set, Persons, Objects, FactsFile, Goal).
     Output, one CSV line per point on stdout:
         set,persons,objects,swipl,reps,median_ms,p95_ms
+
+    With PointsFile `-' the driver prints `ready' once the Policy-Base is
+    loaded, then reads one point term at a time from standard input and
+    answers each with its CSV line, until end of file: the Java side runs
+    each point through JPL and through this driver one right after the
+    other, so that both see the same machine (a shared machine's speed
+    drifts over a sweep of minutes).
 */
 :- module(bench_planner, []).
 :- use_module(library(lists)).
@@ -38,8 +45,20 @@ main :-
     ;   forall(member(E, Errors), format(user_error, "~w~n", [E])), halt(2)
     ),
     Budget = budget(WarmReps, WarmSecs, MinReps, MinSecs, MaxSecs, FloorReps, MaxReps),
-    read_file_to_terms(PointsFile, Points, []),
-    forall(member(P, Points), run_point(P, Budget)).
+    (   PointsFile == '-'
+    ->  format("ready~n", []), flush_output,
+        serve_points(Budget)
+    ;   read_file_to_terms(PointsFile, Points, []),
+        forall(member(P, Points), run_point(P, Budget))
+    ).
+
+serve_points(Budget) :-
+    read_term(user_input, P, []),
+    (   P == end_of_file
+    ->  true
+    ;   run_point(P, Budget),
+        serve_points(Budget)
+    ).
 
 run_point(point(Set, Persons, Objects, FactsFile, Goal), Budget) :-
     read_file_to_terms(FactsFile, Facts, []),

@@ -1,11 +1,8 @@
 package kbh.bench;
 
-import java.io.BufferedReader;
 import java.io.IOException;
-import java.io.InputStreamReader;
 import java.io.PrintWriter;
 import java.io.UncheckedIOException;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
@@ -18,7 +15,6 @@ import java.util.Locale;
 import java.util.Map;
 import java.util.TreeMap;
 import java.util.stream.Stream;
-import kbh.util.KbhHome;
 import kbh.planner.KBPlanner;
 import kbh.planner.PlannerProbe;
 import kbh.planner.PolicySet;
@@ -136,15 +132,14 @@ public final class PlannerBenchmark {
         return jplOverheadMs;
     }
 
-    /** Runs every point through every backend, one backend after the other, then the second folder's. */
+    /**
+     * Runs every point through JPL and the swipl driver one right after the other (so that both backends of a
+     * point see the same minute of a shared machine; which one goes first alternates from point to point), then
+     * through the Java floor, then the second folder's backends.
+     */
     public List<BenchResult> run() {
         List<Point> pts = points();
-        List<BenchResult> out = new ArrayList<>(runJpl(pts));
-        if (swipl != null) {
-            Map<String, Integer> counts = new HashMap<>();
-            rules.forEach((set, n) -> counts.put(set.label(), n));
-            out.addAll(runSwipl(pts, policyDir, counts));
-        }
+        List<BenchResult> out = new ArrayList<>(runJplAndSwipl(pts));
         out.addAll(runJava(pts));
         if (secondDir != null) {
             List<BenchResult> second = new SecondPolicyBase(secondDir, grid, seed, sampler, log).runJpl();
@@ -168,7 +163,7 @@ public final class PlannerBenchmark {
 
     /** Runs only the jpl backend on this benchmark's folder (the child JVM of {@link SecondPolicyBase}). */
     public List<BenchResult> runJplOnly() {
-        return runJpl(points());
+        return runJpl(points(), null);
     }
 
     private static Point point(BenchResult r) {
@@ -180,7 +175,25 @@ public final class PlannerBenchmark {
         throw new IllegalStateException("unknown set " + r.set());
     }
 
-    private List<BenchResult> runJpl(List<Point> pts) {
+    /** Runs the points through JPL and, when there is a swipl command, through the driver beside each. */
+    private List<BenchResult> runJplAndSwipl(List<Point> pts) {
+        if (swipl == null) {
+            return runJpl(pts, null);
+        }
+        Path tmp = kbFolder();
+        try (SwiplDriver driver = new SwiplDriver(swipl, policyDir, tmp, sampler)) {
+            return runJpl(pts, driver);
+        } catch (IOException e) {
+            throw new UncheckedIOException("cannot run " + swipl + " (give --swipl PATH or --no-swipl)", e);
+        } finally {
+            if (keepKbs == null) {
+                deleteTree(tmp);
+            }
+        }
+    }
+
+    /** @param driver the swipl driver to measure each point with right after (or before) JPL, or null */
+    private List<BenchResult> runJpl(List<Point> pts, SwiplDriver driver) {
         Path dir = policyDir;
         KBPlanner kb = new KBPlanner(dir, Duration.ofMinutes(30));
         OfficePlanner office = new OfficePlanner(kb);
@@ -194,8 +207,13 @@ public final class PlannerBenchmark {
             return System.nanoTime() - t0;
         }).medianMs();
         List<BenchResult> out = new ArrayList<>();
-        for (Point p : pts) {
+        for (int i = 0; i < pts.size(); i++) {
+            Point p = pts.get(i);
             OfficeKb data = kb(p);
+            boolean swiplFirst = driver != null && i % 2 == 1;
+            if (swiplFirst) {
+                out.add(swipl(driver, p, data));
+            }
             office.setPersons(data.persons());
             office.setRooms(data.rooms());
             office.setObjects(data.objects());
@@ -214,8 +232,30 @@ public final class PlannerBenchmark {
             });
             out.add(result(p, "jpl", kbName(dir), t));
             progress(out.get(out.size() - 1));
+            if (driver != null && !swiplFirst) {
+                out.add(swipl(driver, p, data));
+            }
         }
         return out;
+    }
+
+    private BenchResult swipl(SwiplDriver driver, Point p, OfficeKb data) {
+        try {
+            BenchResult r = result(p, "swipl", kbName(policyDir), driver.measure(p, data));
+            progress(r);
+            return r;
+        } catch (IOException e) {
+            throw new UncheckedIOException("the swipl benchmark driver stopped", e);
+        }
+    }
+
+    /** @return the folder for the swipl driver's facts files: --keep-kbs's, or a fresh temporary one */
+    private Path kbFolder() {
+        try {
+            return keepKbs != null ? Files.createDirectories(keepKbs) : Files.createTempDirectory("kbh-bench-");
+        } catch (IOException e) {
+            throw new UncheckedIOException("cannot make a folder for the generated knowledge bases", e);
+        }
     }
 
     /**
@@ -228,61 +268,17 @@ public final class PlannerBenchmark {
 
     /** @param ruleCounts rules each set's goal reaches in dir, by set label (counted by the jpl run) */
     private List<BenchResult> runSwipl(List<Point> pts, Path dir, Map<String, Integer> ruleCounts) {
-        Path tmp = null;
-        try {
-            tmp = keepKbs != null ? Files.createDirectories(keepKbs) : Files.createTempDirectory("kbh-bench-");
-            StringBuilder points = new StringBuilder();
-            Map<String, Path> factsFiles = new HashMap<>();
-            for (Point p : pts) {
-                String key = p.persons() + "-" + p.objects();
-                Path f = factsFiles.get(key);
-                if (f == null) {
-                    f = tmp.resolve("kb-" + key + ".P");
-                    Files.writeString(f, kb(p).toPrologFacts(), StandardCharsets.UTF_8);
-                    factsFiles.put(key, f);
-                }
-                points.append("point(").append(p.set().label()).append(',').append(p.persons()).append(',')
-                        .append(p.objects()).append(',').append(OfficeKb.q(f.toString())).append(",(")
-                        .append(p.set().goal()).append(")).\n");
-            }
-            Path pointsFile = tmp.resolve("points.P");
-            Files.writeString(pointsFile, points.toString(), StandardCharsets.UTF_8);
-            List<String> cmd = new ArrayList<>(List.of(swipl,
-                    KbhHome.get().resolve("src/main/prolog/bench/bench_planner.pl").toString(),
-                    dir.toString(), pointsFile.toString()));
-            cmd.addAll(sampler.driverArgs());
-            Path errFile = tmp.resolve("stderr.txt");
-            Process proc = new ProcessBuilder(cmd).redirectError(errFile.toFile()).start();
+        Path tmp = kbFolder();
+        try (SwiplDriver driver = new SwiplDriver(swipl, dir, tmp, sampler)) {
             List<BenchResult> out = new ArrayList<>();
-            Map<String, Point> byKey = new HashMap<>();
             for (Point p : pts) {
-                byKey.put(p.set().label() + "," + p.persons() + "," + p.objects(), p);
-            }
-            try (BufferedReader r = new BufferedReader(
-                    new InputStreamReader(proc.getInputStream(), StandardCharsets.UTF_8))) {
-                for (String line; (line = r.readLine()) != null; ) {
-                    String[] f = line.split(",");
-                    if (f.length != 7 || !f[3].equals("swipl")) {
-                        log.println("swipl: " + line);
-                        continue;
-                    }
-                    Point p = byKey.get(f[0] + "," + f[1] + "," + f[2]);
-                    out.add(result(p, "swipl", kbName(dir), ruleCounts.getOrDefault(p.set().label(), -1), new Sampler.Timing(Integer.parseInt(f[4]),
-                            Double.parseDouble(f[5]), Double.parseDouble(f[6]))));
-                    progress(out.get(out.size() - 1));
-                }
-            }
-            int code = proc.waitFor();
-            if (code != 0 || out.size() != pts.size()) {
-                throw new IllegalStateException("the swipl benchmark driver failed (exit " + code + "): "
-                        + String.join(" | ", Files.readAllLines(errFile)));
+                out.add(result(p, "swipl", kbName(dir), ruleCounts.getOrDefault(p.set().label(), -1),
+                        driver.measure(p, kb(p))));
+                progress(out.get(out.size() - 1));
             }
             return out;
         } catch (IOException e) {
             throw new UncheckedIOException("cannot run " + swipl + " (give --swipl PATH or --no-swipl)", e);
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-            throw new IllegalStateException("interrupted", e);
         } finally {
             if (keepKbs == null) {
                 deleteTree(tmp);
@@ -344,6 +340,42 @@ public final class PlannerBenchmark {
         } catch (IOException e) {
             throw new UncheckedIOException("cannot write " + file, e);
         }
+    }
+
+    /**
+     * @return for each Policy-Base folder measured through both JPL and swipl: the JPL/swipl ratio of the medians
+     *     at the largest point (set all), then the highest ratio over the grid's points (set all) and where it is
+     */
+    public static List<String> ratioLines(List<BenchResult> results, int maxPersons, int maxObjects) {
+        Map<String, List<BenchResult>> jplByKb = new LinkedHashMap<>();
+        for (BenchResult r : results) {
+            if (r.backend().equals("jpl") && r.set().equals(PolicySet.ALL.label()) && swiplOf(r, results) != null) {
+                jplByKb.computeIfAbsent(r.kb(), k -> new ArrayList<>()).add(r);
+            }
+        }
+        List<String> lines = new ArrayList<>();
+        jplByKb.forEach((kb, jpl) -> {
+            for (BenchResult j : jpl) {
+                if (j.persons() == maxPersons && j.objects() == maxObjects) {
+                    BenchResult s = swiplOf(j, results);
+                    lines.add(String.format(Locale.ROOT, "largest point, %d persons / %d objects, %s: JPL/swipl %.2f"
+                            + " (medians: JPL %.3f ms, swipl alone %.3f ms)", maxPersons, maxObjects, kb,
+                            j.medianMs() / s.medianMs(), j.medianMs(), s.medianMs()));
+                }
+            }
+            BenchResult w = jpl.stream().max(Comparator.comparingDouble(j -> j.medianMs()
+                    / swiplOf(j, results).medianMs())).orElseThrow();
+            lines.add(String.format(Locale.ROOT, "highest JPL/swipl over the grid, %s: %.2f at %d persons / %d objects",
+                    kb, w.medianMs() / swiplOf(w, results).medianMs(), w.persons(), w.objects()));
+        });
+        return lines;
+    }
+
+    /** @return the swipl row of the same folder, set and point as a jpl row, or null */
+    private static BenchResult swiplOf(BenchResult jpl, List<BenchResult> results) {
+        return results.stream().filter(x -> x.backend().equals("swipl") && x.kb().equals(jpl.kb())
+                && x.set().equals(jpl.set()) && x.persons() == jpl.persons() && x.objects() == jpl.objects())
+                .findFirst().orElse(null);
     }
 
     /** @return the results as a fixed-width table, one row per point, the backends side by side */

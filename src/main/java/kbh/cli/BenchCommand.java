@@ -163,6 +163,7 @@ public final class BenchCommand {
                     "largest point, %d persons / %d objects, all three policies, %s on %s: median %.3f ms, "
                             + "p95 %.3f ms (%d reps)%n", maxPersons, maxObjects, x.backend(), x.kb(), x.medianMs(),
                     x.p95Ms(), x.reps()));
+            PlannerBenchmark.ratioLines(results, maxPersons, maxObjects).forEach(stdout::println);
             stdout.printf(Locale.ROOT, "wrote %s, fig-5.4-1.png, fig-5.4-2.png, growth.png in %s (%.1f s)%n",
                     "planner.csv", out.toAbsolutePath().normalize(), (System.nanoTime() - t0) / 1e9);
             stdout.flush();

@@ -73,5 +73,9 @@ class PlannerBenchSmokeTest {
         String text = so.toString();
         assertTrue(text.contains("IDB rules reached"), text);
         assertTrue(text.contains("confid_urgent"), text);
+        // JPL and swipl are measured point by point, one beside the other; the ratio at the largest point is printed
+        assertTrue(text.matches("(?s).*largest point, 50 persons / 10 objects, office: JPL/swipl \\d+\\.\\d\\d .*"), text);
+        assertTrue(text.contains("largest point, 50 persons / 10 objects, office-scalable: JPL/swipl "), text);
+        assertTrue(text.contains("highest JPL/swipl over the grid, office: "), text);
     }
 }
