@@ -11,7 +11,8 @@
             kbh_facts_text/3,       % +Module, +Name/Arity, -Texts
             kbh_fact_text/5,        % +Text, +Name/Arity, -Canonical, -Key, -Error
             kbh_replace_facts_text/3, % +Module, +Name/Arity, +Texts
-            kbh_reload_dir/2        % +Dir, -Errors
+            kbh_reload_dir/2,       % +Dir, -Errors
+            kbh_call_with_time_limit/2 % +Seconds, :Goal
           ]).
 
 %!  kbh_read_terms(+File, -Terms, -Errors) is det.
@@ -180,3 +181,77 @@ kbh_reload_dir(Dir, Errors) :-
            retractall(M:H)),
     kbh_loader:kbh_policy_files(Dir, Files),
     kbh_loader:kbh_load_guarded(Files, true, Errors).
+
+%!  kbh_call_with_time_limit(+Seconds, :Goal) is semidet.
+%
+%   call_with_time_limit/2 for the KB Planner's queries: Goal is run as by
+%   once/1, and when it runs past Seconds it is stopped with the exception
+%   time_limit_exceeded (at once when Seconds =< 0).  Nested calls keep the
+%   earliest deadline.
+%
+%   Why not call_with_time_limit/2 itself: its alarm is installed and removed
+%   on every call, and each time it wakes library(time)'s scheduler thread.
+%   Measured through JPL on Debian's 9.0.4, one query after another from
+%   Java (the Prolog thread waits between them), that costs about 20-25 us a
+%   query, more than all the rest of a small query's cost in JPL.  Here a
+%   query only writes its deadline into a global flag (about 1 us); one
+%   watchdog thread, started on first use, reads the flag at least every
+%   50 ms (or at the deadline, if sooner) and, once the deadline has passed,
+%   signals the thread that set it.  The signal's goal checks the deadline
+%   again in that thread, so a signal that arrives after the query ended, or
+%   in another query, does nothing.  A goal is therefore stopped at most
+%   about 50 ms after its limit (when its query started while the watchdog
+%   was sleeping), never before.  For one Prolog thread, as the KB Planner
+%   runs every query on one thread (PrologEngine).
+:- meta_predicate kbh_call_with_time_limit(+, 0).
+
+kbh_call_with_time_limit(Seconds, Goal) :-
+    Seconds > 0,
+    !,
+    kbh_time_limit_watchdog,
+    get_time(Now),
+    Deadline0 is Now + Seconds,
+    flag(kbh_time_limit_deadline, Outer, Outer),
+    (   Outer > 0, Outer < Deadline0 -> Deadline = Outer ; Deadline = Deadline0 ),
+    setup_call_cleanup(flag(kbh_time_limit_deadline, _, Deadline),
+                       once(Goal),
+                       flag(kbh_time_limit_deadline, _, Outer)).
+kbh_call_with_time_limit(_, _) :-
+    throw(time_limit_exceeded).
+
+kbh_time_limit_watchdog :-
+    flag(kbh_time_limit_watchdog, W, W),
+    W =:= 1,
+    !.
+kbh_time_limit_watchdog :-
+    thread_self(Me),
+    thread_create(time_limit_watchdog(Me, 0), _, [alias(kbh_time_limit_watchdog), detached(true)]),
+    flag(kbh_time_limit_watchdog, _, 1).
+
+%   time_limit_watchdog(+Thread, +Signalled): Signalled is the last deadline
+%   signalled, so that one deadline is signalled once.
+time_limit_watchdog(Thread, Signalled) :-
+    flag(kbh_time_limit_deadline, Deadline, Deadline),
+    get_time(Now),
+    (   Deadline > 0, Now >= Deadline, Deadline =\= Signalled
+    ->  catch(thread_signal(Thread, kbh_java:time_limit_passed), _, true),
+        Next = Deadline,
+        Wait = 0.05
+    ;   Deadline > 0, Now < Deadline
+    ->  Next = Signalled,
+        Wait is min(0.05, Deadline - Now)
+    ;   Next = Signalled,
+        Wait = 0.05
+    ),
+    sleep(Wait),
+    time_limit_watchdog(Thread, Next).
+
+%   Run by the watched thread when signalled: throws only when its own
+%   current deadline has passed.
+time_limit_passed :-
+    flag(kbh_time_limit_deadline, Deadline, Deadline),
+    get_time(Now),
+    (   Deadline > 0, Now >= Deadline
+    ->  throw(time_limit_exceeded)
+    ;   true
+    ).

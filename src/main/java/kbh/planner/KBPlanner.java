@@ -155,7 +155,7 @@ public final class KBPlanner {
      *     a query built from a term), while a plan asks the same few goals again and again
      */
     private Term parsed(String goal) {
-        return parsedGoals.computeIfAbsent(goal, g -> org.jpl7.Util.textToTerm("call_with_time_limit(?, (" + g + "))"));
+        return parsedGoals.computeIfAbsent(goal, g -> org.jpl7.Util.textToTerm("kbh_java:kbh_call_with_time_limit(?, user:(" + g + "))"));
     }
 
     /** @return true when the goal has a solution (see {@link #once}) */
