@@ -135,20 +135,14 @@ public final class PlannerBenchmark {
     /**
      * Runs every point through JPL and the swipl driver one right after the other (so that both backends of a
      * point see the same minute of a shared machine; which one goes first alternates from point to point), then
-     * through the Java floor, then the second folder's backends.
+     * through the Java floor, then the second folder's two backends in the same way in a child JVM.
      */
     public List<BenchResult> run() {
         List<Point> pts = points();
         List<BenchResult> out = new ArrayList<>(runJplAndSwipl(pts));
         out.addAll(runJava(pts));
         if (secondDir != null) {
-            List<BenchResult> second = new SecondPolicyBase(secondDir, grid, seed, sampler, log).runJpl();
-            out.addAll(second);
-            if (swipl != null) {
-                Map<String, Integer> counts = new HashMap<>();
-                second.forEach(r -> counts.put(r.set(), r.rules()));
-                out.addAll(runSwipl(pts, secondDir, counts));
-            }
+            out.addAll(new SecondPolicyBase(secondDir, grid, seed, sampler, log, swipl).run());
         }
         Map<Point, Integer> order = new HashMap<>();
         for (int i = 0; i < pts.size(); i++) {
@@ -161,9 +155,12 @@ public final class PlannerBenchmark {
         return out;
     }
 
-    /** Runs only the jpl backend on this benchmark's folder (the child JVM of {@link SecondPolicyBase}). */
-    public List<BenchResult> runJplOnly() {
-        return runJpl(points(), null);
+    /**
+     * Runs the jpl backend and, with a swipl command, the swipl driver beside it on this benchmark's folder (the
+     * child JVM of {@link SecondPolicyBase}).
+     */
+    public List<BenchResult> runJplBesideSwipl() {
+        return runJplAndSwipl(points());
     }
 
     private static Point point(BenchResult r) {
@@ -264,26 +261,6 @@ public final class PlannerBenchmark {
      */
     public void keepKnowledgeBases(Path dir) {
         this.keepKbs = dir;
-    }
-
-    /** @param ruleCounts rules each set's goal reaches in dir, by set label (counted by the jpl run) */
-    private List<BenchResult> runSwipl(List<Point> pts, Path dir, Map<String, Integer> ruleCounts) {
-        Path tmp = kbFolder();
-        try (SwiplDriver driver = new SwiplDriver(swipl, dir, tmp, sampler)) {
-            List<BenchResult> out = new ArrayList<>();
-            for (Point p : pts) {
-                out.add(result(p, "swipl", kbName(dir), ruleCounts.getOrDefault(p.set().label(), -1),
-                        driver.measure(p, kb(p))));
-                progress(out.get(out.size() - 1));
-            }
-            return out;
-        } catch (IOException e) {
-            throw new UncheckedIOException("cannot run " + swipl + " (give --swipl PATH or --no-swipl)", e);
-        } finally {
-            if (keepKbs == null) {
-                deleteTree(tmp);
-            }
-        }
     }
 
     private List<BenchResult> runJava(List<Point> pts) {

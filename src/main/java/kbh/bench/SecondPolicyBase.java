@@ -14,10 +14,11 @@ import java.util.stream.Collectors;
 import kbh.util.KbhHome;
 
 /**
- * The jpl backend of the planner benchmark on a second office Policy-Base folder, run in a child JVM: one
- * JVM holds one Policy-Base, and office/ and office-scalable/ have the same module names. The child runs
- * the same grid, seed and sampler, and sends its rows back on stdout (lines {@code row,<planner.csv cells>});
- * every other line it prints is progress, passed on to the log.
+ * The jpl and swipl backends of the planner benchmark on a second office Policy-Base folder, run in a child
+ * JVM: one JVM holds one Policy-Base, and office/ and office-scalable/ have the same module names. The child
+ * runs the same grid, seed and sampler, each point through JPL and its own swipl driver side by side (as the
+ * first folder's), and sends its rows back on stdout (lines {@code row,<planner.csv cells>}); every other
+ * line it prints is progress, passed on to the log.
  */
 final class SecondPolicyBase {
     private static final String ROW = "row,";
@@ -27,8 +28,11 @@ final class SecondPolicyBase {
     private final long seed;
     private final Sampler sampler;
     private final PrintWriter log;
+    private final String swipl;
 
-    SecondPolicyBase(Path dir, PlannerBenchmark.Grid grid, long seed, Sampler sampler, PrintWriter log) {
+    /** @param swipl the swipl command, or null for the jpl backend alone */
+    SecondPolicyBase(Path dir, PlannerBenchmark.Grid grid, long seed, Sampler sampler, PrintWriter log, String swipl) {
+        this.swipl = swipl;
         this.dir = dir;
         this.grid = grid;
         this.seed = seed;
@@ -36,8 +40,8 @@ final class SecondPolicyBase {
         this.log = log;
     }
 
-    /** @return the child's jpl rows, in its order */
-    List<BenchResult> runJpl() {
+    /** @return the child's jpl (and swipl) rows, in its order */
+    List<BenchResult> run() {
         List<String> cmd = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
                 "-Djava.awt.headless=true", "-Dkbh.home=" + KbhHome.get()));
         String libPath = System.getProperty("java.library.path");
@@ -78,12 +82,16 @@ final class SecondPolicyBase {
         }
     }
 
-    /** @return what {@link #main} reads: folder, seed, rooms, persons, objects, Fig. 5.4-2's EDBs, the sampler */
+    /**
+     * @return what {@link #main} reads: folder, seed, rooms, persons, objects, Fig. 5.4-2's EDBs, the sampler,
+     *     the swipl command ("-" for none)
+     */
     private List<String> arguments() {
         List<String> a = new ArrayList<>(List.of(dir.toString(), Long.toString(seed), Integer.toString(grid.rooms()),
                 join(grid.persons()), join(grid.objects()),
                 grid.idbEdbs().stream().map(e -> e[0] + "x" + e[1]).collect(Collectors.joining(","))));
         a.addAll(sampler.driverArgs());
+        a.add(swipl == null ? "-" : swipl);
         return a;
     }
 
@@ -91,10 +99,11 @@ final class SecondPolicyBase {
         return xs.stream().map(String::valueOf).collect(Collectors.joining(","));
     }
 
-    /** The child: runs the jpl backend on the folder and prints its rows. Not a user command. */
+    /** The child: runs the jpl (and swipl) backends on the folder and prints their rows. Not a user command. */
     public static void main(String[] args) {
-        if (args.length != 13) {
-            System.err.println("usage: SecondPolicyBase DIR SEED ROOMS PERSONS OBJECTS IDB_EDBS and the 7 sampler numbers");
+        if (args.length != 14) {
+            System.err.println("usage: SecondPolicyBase DIR SEED ROOMS PERSONS OBJECTS IDB_EDBS, the 7 sampler numbers,"
+                    + " SWIPL (- for none)");
             System.exit(2);
         }
         List<int[]> edbs = new ArrayList<>();
@@ -108,9 +117,9 @@ final class SecondPolicyBase {
                 Integer.parseInt(args[8]), Double.parseDouble(args[9]), Double.parseDouble(args[10]),
                 Integer.parseInt(args[11]), Integer.parseInt(args[12]));
         PrintWriter progress = new PrintWriter(System.out, true);
-        PlannerBenchmark bench = new PlannerBenchmark(grid, Long.parseLong(args[1]), sampler, null, progress,
-                Path.of(args[0]));
-        for (BenchResult r : bench.runJplOnly()) {
+        PlannerBenchmark bench = new PlannerBenchmark(grid, Long.parseLong(args[1]), sampler,
+                args[13].equals("-") ? null : args[13], progress, Path.of(args[0]));
+        for (BenchResult r : bench.runJplBesideSwipl()) {
             progress.println(ROW + String.join(",", r.cells()));
         }
         progress.flush();
