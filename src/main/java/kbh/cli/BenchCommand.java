@@ -42,8 +42,10 @@ public final class BenchCommand {
             description = {"Time the office delivery planner on generated knowledge bases: persons x objects "
                     + "(Fig. 5.4-1) and three policy sets at EDB 30/60/120/240 (Fig. 5.4-2), through JPL, "
                     + "the swipl command alone and plain Java.",
-                "Measures the office Policy-Base (--kb) and, beside it, office-scalable (--compare-kb; the jpl "
-                    + "backend of that one in a child JVM, since one JVM holds one Policy-Base).",
+                "Measures the office Policy-Base (--kb) and, beside it, office-scalable (--compare-kb; that one "
+                    + "in a child JVM, since one JVM holds one Policy-Base). Each point runs through JPL and then "
+                    + "swipl alone (or the other way round), side by side; it prints the JPL/swipl ratio at the "
+                    + "largest point.",
                 "Writes planner.csv, fig-5.4-1.png, fig-5.4-2.png and growth.png into --out.",
                 "With --policy hospital: time planning 10 to 10,000 pending requests of generated hospitals "
                     + "(sorted_service_request/1, service_plan/1) through JPL, the swipl command alone and plain "

@@ -1,0 +1,12 @@
+#!/bin/bash
+cd /work/wt-jpl
+R=$1; N=$2; P=$3; O=$4; KB=${5:-office-scalable}
+TC=/lib/x86_64-linux-gnu/libtcmalloc_minimal.so.4
+CP=target/kbh.jar:/tmp/jplw/cls
+ext() { grep "loop per run" | sed -E 's/.*wall ([0-9.]+) ms, on-cpu ([0-9.]+) ms, runqueue wait ([0-9.]+).*/\1 \2 \3/'; }
+for r in $(seq $R); do
+  l=$(cut -d' ' -f1 /proc/loadavg)
+  echo "jpl $l $(java -Dprobe.kb=src/main/prolog/$KB -cp $CP JplProbe $P $O $N 2>&1 | ext)"
+  echo "jpl-slept $l $(java -Dprobe.sleep=6000 -Dprobe.kb=src/main/prolog/$KB -cp $CP JplProbe $P $O $N 2>&1 | ext)"
+  echo "swipl $l $(swipl /tmp/jplw/Main.pl src/main/prolog/$KB /tmp/jplw/kb-$P-$O.P $N 2>&1 | ext)"
+done
