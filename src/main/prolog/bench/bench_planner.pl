@@ -28,7 +28,8 @@
 
 :- prolog_load_context(directory, D),
    atom_concat(D, '/../kbh_loader', L), use_module(L),
-   atom_concat(D, '/../kbh_java', J), use_module(J).
+   atom_concat(D, '/../kbh_java', J), use_module(J),
+   atom_concat(D, '/bench_sampler', S), use_module(S).
 
 :- initialization(main, main).
 
@@ -71,50 +72,3 @@ run_point(point(Set, Persons, Objects, FactsFile, Goal), Budget) :-
     measure(Goal, Budget, Reps, Median, P95),
     format("~w,~w,~w,swipl,~w,~6f,~6f~n", [Set, Persons, Objects, Reps, Median, P95]),
     flush_output.
-
-%! measure(+Goal, +Budget, -Reps, -MedianMs, -P95Ms) is det.
-%  Warm-up: WarmReps runs or WarmSecs, whichever comes first (at least one).
-%  Then run until (Reps >= MinReps and MinSecs elapsed), or (MaxSecs
-%  elapsed and Reps >= FloorReps), or Reps = MaxReps.  Each run is timed
-%  alone with get_time/1 (wall clock, as Java's System.nanoTime).
-measure(Goal, budget(WR, WS, MinR, MinS, MaxS, FloorR, MaxR), Reps, Median, P95) :-
-    get_time(W0),
-    warm(Goal, WR, WS, W0, 0),
-    get_time(T0),
-    sample(Goal, T0, 0, MinR, MinS, MaxS, FloorR, MaxR, [], Times),
-    length(Times, Reps),
-    msort(Times, Sorted),
-    median(Sorted, Reps, Median),
-    Rank is max(1, ceiling(0.95 * Reps)),
-    nth1(Rank, Sorted, P95).
-
-warm(Goal, WR, WS, W0, N) :-
-    run(Goal, _),
-    N1 is N + 1,
-    get_time(Now),
-    (   ( N1 >= WR ; Now - W0 >= WS ) -> true
-    ;   warm(Goal, WR, WS, W0, N1)
-    ).
-
-sample(Goal, T0, N, MinR, MinS, MaxS, FloorR, MaxR, Acc, Times) :-
-    run(Goal, Ms),
-    N1 is N + 1,
-    get_time(Now),
-    E is Now - T0,
-    (   ( N1 >= MinR, E >= MinS ; E >= MaxS, N1 >= FloorR ; N1 >= MaxR )
-    ->  Times = [Ms|Acc]
-    ;   sample(Goal, T0, N1, MinR, MinS, MaxS, FloorR, MaxR, [Ms|Acc], Times)
-    ).
-
-run(Goal, Ms) :-
-    copy_term(Goal, G),
-    get_time(T0),
-    (   call(G) -> true ; throw(error(goal_failed(Goal), _)) ),
-    get_time(T1),
-    Ms is (T1 - T0) * 1000.
-
-median(Sorted, N, M) :-
-    (   N mod 2 =:= 1
-    ->  I is N // 2 + 1, nth1(I, Sorted, M)
-    ;   I is N // 2, nth1(I, Sorted, A), J is I + 1, nth1(J, Sorted, B), M is (A + B) / 2
-    ).

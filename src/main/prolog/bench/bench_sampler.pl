@@ -2,8 +2,7 @@
 
     Not a policy module.  The same rule as kbh.bench.Sampler on the Java
     side, so that a point run by `swipl' alone gets as many runs as through
-    JPL.  (bench_planner.pl, the office driver, still has its own copy of
-    these predicates.)
+    JPL.  Used by bench_planner.pl (office) and bench_hospital.pl.
 */
 :- module(bench_sampler, [measure/5]).
 :- use_module(library(lists)).
