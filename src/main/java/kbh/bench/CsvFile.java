@@ -28,4 +28,25 @@ public final class CsvFile {
             out.printRecords(rows);
         }
     }
+
+    /** As {@link #write}, for a benchmark's result file: a failure to write it ends the run, naming the file. */
+    public static void writeResults(Path file, List<String> header, List<List<String>> rows) {
+        try {
+            write(file, header, rows);
+        } catch (IOException e) {
+            throw new java.io.UncheckedIOException("cannot write " + file, e);
+        }
+    }
+
+    /** Deletes a scratch folder and what is in it; a folder left behind is harmless, so failures are ignored. */
+    static void deleteTree(Path dir) {
+        if (dir == null) {
+            return;
+        }
+        try (java.util.stream.Stream<Path> s = Files.walk(dir)) {
+            s.sorted(java.util.Comparator.reverseOrder()).forEach(p -> p.toFile().delete());
+        } catch (IOException e) {
+            // a temp folder left behind is harmless
+        }
+    }
 }

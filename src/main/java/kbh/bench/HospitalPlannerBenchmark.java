@@ -17,7 +17,6 @@ import java.util.Locale;
 import java.util.Map;
 import java.util.function.LongSupplier;
 import java.util.stream.Collectors;
-import java.util.stream.Stream;
 import kbh.planner.HospitalProbe;
 import kbh.planner.KBPlanner;
 import kbh.planner.hospital.HospitalPlanner;
@@ -220,7 +219,7 @@ public final class HospitalPlannerBenchmark {
             throw new IllegalStateException("interrupted", e);
         } finally {
             if (keepKbs == null) {
-                deleteTree(tmp);
+                CsvFile.deleteTree(tmp);
             }
         }
     }
@@ -260,24 +259,9 @@ public final class HospitalPlannerBenchmark {
         return r;
     }
 
-    private static void deleteTree(Path dir) {
-        if (dir == null) {
-            return;
-        }
-        try (Stream<Path> s = Files.walk(dir)) {
-            s.sorted(Comparator.reverseOrder()).forEach(p -> p.toFile().delete());
-        } catch (IOException e) {
-            // a temp folder left behind is harmless
-        }
-    }
-
     /** Writes planner-hospital.csv. */
     public static void writeCsv(Path file, List<HospitalBenchRow> rows) {
-        try {
-            CsvFile.write(file, HospitalBenchRow.HEADER, rows.stream().map(HospitalBenchRow::cells).toList());
-        } catch (IOException e) {
-            throw new UncheckedIOException("cannot write " + file, e);
-        }
+        CsvFile.writeResults(file, HospitalBenchRow.HEADER, rows.stream().map(HospitalBenchRow::cells).toList());
     }
 
     /** @return the rows as a fixed-width table, one line per point and set, the backends side by side */

@@ -14,7 +14,6 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.TreeMap;
-import java.util.stream.Stream;
 import kbh.planner.KBPlanner;
 import kbh.planner.PlannerProbe;
 import kbh.planner.PolicySet;
@@ -184,7 +183,7 @@ public final class PlannerBenchmark {
             throw new UncheckedIOException("cannot run " + swipl + " (give --swipl PATH or --no-swipl)", e);
         } finally {
             if (keepKbs == null) {
-                deleteTree(tmp);
+                CsvFile.deleteTree(tmp);
             }
         }
     }
@@ -299,24 +298,9 @@ public final class PlannerBenchmark {
         log.flush();
     }
 
-    private static void deleteTree(Path dir) {
-        if (dir == null) {
-            return;
-        }
-        try (Stream<Path> s = Files.walk(dir)) {
-            s.sorted(Comparator.reverseOrder()).forEach(p -> p.toFile().delete());
-        } catch (IOException e) {
-            // a temp folder left behind is harmless
-        }
-    }
-
     /** Writes planner.csv. */
     public static void writeCsv(Path file, List<BenchResult> results) {
-        try {
-            CsvFile.write(file, BenchResult.HEADER, results.stream().map(BenchResult::cells).toList());
-        } catch (IOException e) {
-            throw new UncheckedIOException("cannot write " + file, e);
-        }
+        CsvFile.writeResults(file, BenchResult.HEADER, results.stream().map(BenchResult::cells).toList());
     }
 
     /**
