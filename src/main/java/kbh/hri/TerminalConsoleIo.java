@@ -85,7 +85,11 @@ public final class TerminalConsoleIo implements ConsoleIo {
             try {
                 String text = secretPrompt != null ? reader.readLine(secretPrompt, '*')
                         : reader.readLine(escape(KbhLineReader.promptText(status, PROMPT)));
-                (reader.readWasSecret() ? secrets : lines).add(new Input(text));
+                boolean secret = reader.readWasSecret();
+                if (secret) {
+                    pendingSecret = null; // the secret is read: the next line is a command again
+                }
+                (secret ? secrets : lines).add(new Input(text));
             } catch (UserInterruptException e) {
                 interrupted();
             } catch (EndOfFileException e) {
@@ -121,12 +125,16 @@ public final class TerminalConsoleIo implements ConsoleIo {
 
     @Override
     public String readSecret(String prompt) {
+        startKeyboard();
         pendingSecret = prompt;
         try {
             // The keyboard thread is already reading the next command: turn that read into the secret's.
             while (!reader.maskCurrentRead(prompt)) {
                 if (!secrets.isEmpty()) {
                     break;
+                }
+                if (!keyboard.isAlive()) {
+                    return null; // the terminal has gone: nobody can type the secret
                 }
                 sleepBriefly();
             }
