@@ -13,7 +13,7 @@ import java.util.function.Predicate;
  * command; keys are sent as a person types them and the screen is read back as tmux draws it (with
  * its scroll-back), so escape sequences that garble a screen garble this one too.
  */
-final class TmuxTerminal implements AutoCloseable {
+public final class TmuxTerminal implements AutoCloseable {
     private final String socket;
 
     private TmuxTerminal(String socket) {
@@ -21,7 +21,7 @@ final class TmuxTerminal implements AutoCloseable {
     }
 
     /** Starts {@code command} in a new tmux server of its own (socket name), columns x rows. */
-    static TmuxTerminal start(Path dir, int columns, int rows, List<String> command) throws Exception {
+    public static TmuxTerminal start(Path dir, int columns, int rows, List<String> command) throws Exception {
         String socket = "kbh-test-" + ProcessHandle.current().pid() + "-" + System.nanoTime();
         TmuxTerminal t = new TmuxTerminal(socket);
         // The command goes into a script: a test classpath is longer than tmux takes on its command line.
@@ -43,22 +43,22 @@ final class TmuxTerminal implements AutoCloseable {
     }
 
     /** Types text as keys (no Enter). */
-    void type(String text) throws Exception {
+    public void type(String text) throws Exception {
         tmux("send-keys", "-l", text);
     }
 
     /** Presses a key by tmux's name: Enter, C-c, C-d. */
-    void press(String key) throws Exception {
+    public void press(String key) throws Exception {
         tmux("send-keys", key);
     }
 
-    void typeLine(String text) throws Exception {
+    public void typeLine(String text) throws Exception {
         type(text);
         press("Enter");
     }
 
     /** @return every row of the screen and its scroll-back, trailing blanks trimmed */
-    List<String> rows() throws Exception {
+    public List<String> rows() throws Exception {
         String out = tmux("capture-pane", "-p", "-S", "-5000");
         List<String> rows = new ArrayList<>();
         for (String r : out.split("\n", -1)) {
@@ -82,7 +82,7 @@ final class TmuxTerminal implements AutoCloseable {
     }
 
     /** Waits until the screen's text satisfies the condition; fails naming what was awaited. */
-    String awaitText(String what, Predicate<String> condition, long timeoutSeconds) throws Exception {
+    public String awaitText(String what, Predicate<String> condition, long timeoutSeconds) throws Exception {
         long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(timeoutSeconds);
         String text = "";
         while (System.nanoTime() < end) {
@@ -96,7 +96,7 @@ final class TmuxTerminal implements AutoCloseable {
                 + text);
     }
 
-    String awaitText(String needle, long timeoutSeconds) throws Exception {
+    public String awaitText(String needle, long timeoutSeconds) throws Exception {
         return awaitText("'" + needle + "'", t -> t.contains(needle), timeoutSeconds);
     }
 
