@@ -114,7 +114,12 @@ public abstract class SupervisorConsole extends Console {
             return;
         }
         String why = es.startService().join();
-        if (why != null) {
+        String refusal = es.currentPlan().refusal();
+        if (why != null && refusal != null && why.contains(refusal)) {
+            // The timeline has just said the Policy-Base's refusal: say it once.
+            io.println("not started: the plan is refused (above); the requests stay waiting: cancel ID takes one out"
+                    + " (status lists them)");
+        } else if (why != null) {
             io.println("not started: " + why);
         } else if (es.requests().outstanding().isEmpty()) {
             io.println("started; the robot waits at its start point for requests");

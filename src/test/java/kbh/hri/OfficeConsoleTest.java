@@ -86,6 +86,15 @@ class OfficeConsoleTest {
     }
 
     @Test
+    void aPlanThePolicyBaseRefusesAtStartIsSaidOnce() {
+        ConsoleRun r = ConsoleRun.run("login secretary\nrequest Fax lee confidential\nrequest CD kim confidential\n"
+                + "start\n", "--world", "office", "--speed", FAST);
+        List<String> start = r.answerTo("start");
+        assertEquals(1, start.stream().filter(l -> l.contains("Too many confidential receivers")).count(), r.output);
+        assertTrue(start.stream().anyMatch(l -> l.startsWith("not started: the plan is refused (above)")), r.output);
+    }
+
+    @Test
     void badLinesGetOneLineAndAWaitingObjectIsStillPlanned() {
         List<String> bad = List.of(
                 "login mrx",                           // unknown person
