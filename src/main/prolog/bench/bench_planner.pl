@@ -34,18 +34,7 @@
 :- initialization(main, main).
 
 main :-
-    current_prolog_flag(argv, Argv),
-    (   Argv = [Dir, PointsFile | Nums], length(Nums, 7)
-    ->  maplist([A,N]>>atom_number(A, N), Nums,
-                [WarmReps, WarmSecs, MinReps, MinSecs, MaxSecs, FloorReps, MaxReps])
-    ;   format(user_error, "usage: swipl bench_planner.pl -- PolicyDir PointsFile WarmReps WarmSecs MinReps MinSecs MaxSecs FloorReps MaxReps~n", []),
-        halt(2)
-    ),
-    kbh_load_policy_dir(Dir, Errors),
-    (   Errors == [] -> true
-    ;   forall(member(E, Errors), format(user_error, "~w~n", [E])), halt(2)
-    ),
-    Budget = budget(WarmReps, WarmSecs, MinReps, MinSecs, MaxSecs, FloorReps, MaxReps),
+    driver_start('bench_planner.pl', PointsFile, Budget),
     (   PointsFile == '-'
     ->  format("ready~n", []), flush_output,
         serve_points(Budget)

@@ -4,8 +4,28 @@
     side, so that a point run by `swipl' alone gets as many runs as through
     JPL.  Used by bench_planner.pl (office) and bench_hospital.pl.
 */
-:- module(bench_sampler, [measure/5]).
+:- module(bench_sampler, [measure/5, driver_start/3]).
 :- use_module(library(lists)).
+:- use_module(library(apply)).
+
+%! driver_start(+Script, -PointsFile, -Budget) is det.
+%  The start of a swipl benchmark driver: reads its command line
+%  (-- PolicyDir PointsFile and the seven numbers of the repetition rule)
+%  and loads the Policy-Base folder; halts with exit 2 and a line on
+%  standard error when the command line or the folder is wrong.
+driver_start(Script, PointsFile, Budget) :-
+    current_prolog_flag(argv, Argv),
+    (   Argv = [Dir, PointsFile | Nums], length(Nums, 7)
+    ->  maplist([A,N]>>atom_number(A, N), Nums,
+                [WarmReps, WarmSecs, MinReps, MinSecs, MaxSecs, FloorReps, MaxReps])
+    ;   format(user_error, "usage: swipl ~w -- PolicyDir PointsFile WarmReps WarmSecs MinReps MinSecs MaxSecs FloorReps MaxReps~n", [Script]),
+        halt(2)
+    ),
+    kbh_loader:kbh_load_policy_dir(Dir, Errors),
+    (   Errors == [] -> true
+    ;   forall(member(E, Errors), format(user_error, "~w~n", [E])), halt(2)
+    ),
+    Budget = budget(WarmReps, WarmSecs, MinReps, MinSecs, MaxSecs, FloorReps, MaxReps).
 
 %! measure(+Goal, +Budget, -Reps, -MedianMs, -P95Ms) is det.
 %  Budget is budget(WarmReps, WarmSecs, MinReps, MinSecs, MaxSecs,
