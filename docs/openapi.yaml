@@ -1043,6 +1043,10 @@ components:
       properties:
         service: {type: string}
         words: {type: string}
+        categories:
+          type: array
+          items: {type: string}
+          description: The categories of object a request of this service may name (the office's object_category/1 of the Task-Procedure Base); absent where there are none.
 
     AuditView:
       type: object

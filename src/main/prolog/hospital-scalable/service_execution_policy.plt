@@ -76,4 +76,26 @@ test(nurse_may_cancel_a_doctors, [setup(reqs([service_request(1, guidePatient, d
 test(patient_may_not_cancel_anothers, [fail, setup(reqs([service_request(1, guidePatient, d01, p03, doctorsRoom, vipCabin)]))]) :-
     service_execution_policy:may_cancel(p02, 1).
 
+% the door's duplicate rule: the same request again, by any name of its places
+test(duplicate_same_names, E == 1) :-
+    reqs([service_request(1, deliverMedicine, n01, p04, nursesRoom, maleWard),
+          service_request(2, deliverMedicine, n01, p04, nursesRoom, maleWard)]),
+    service_execution_policy:duplicate_request(2, E).
+test(duplicate_other_name_of_a_place, E == 1) :-
+    reqs([service_request(1, guidePatient, d01, p03, westCorridorLeft, vipCabin),
+          service_request(2, guidePatient, d01, p03, hospitalEntrance, vipCabin)]),
+    service_execution_policy:duplicate_request(2, E).
+test(not_duplicate_other_patient, fail) :-
+    reqs([service_request(1, deliverMedicine, n01, p04, nursesRoom, maleWard),
+          service_request(2, deliverMedicine, n01, p03, nursesRoom, maleWard)]),
+    service_execution_policy:duplicate_request(2, _).
+test(not_duplicate_of_a_later_one, fail) :-
+    reqs([service_request(1, deliverMedicine, n01, p04, nursesRoom, maleWard),
+          service_request(2, deliverMedicine, n01, p04, nursesRoom, maleWard)]),
+    service_execution_policy:duplicate_request(1, _).
+test(duplicate_text, T == "request 1, still outstanding, asks for this already (deliverMedicine for p04 from nursesRoom to maleWard); cancel it first to ask again") :-
+    reqs([service_request(1, deliverMedicine, n01, p04, nursesRoom, maleWard),
+          service_request(2, deliverMedicine, n01, p04, nursesRoom, maleWard)]),
+    service_execution_policy:duplicate_text(2, 1, T).
+
 :- end_tests(service_execution_policy).

@@ -3,14 +3,20 @@
 
 ap(G) :- call(access_policy:G).
 
-test(roles, Rs == [manager-manager, d01-doctor, n01-nurse, p01-patient]) :-
-    findall(U-R, ( ap(role(U, R)), memberchk(U, [manager, d01, n01, p01]) ), Rs).
+test(roles, Rs == [manager-manager, operator-operator, d01-doctor, n01-nurse, p01-patient]) :-
+    findall(U-R, ( ap(role(U, R)), memberchk(U, [manager, operator, d01, n01, p01]) ), Rs).
 test(patient_no_medicine, D-R == deny-category_may_request) :-
     ap(access(p02, request(deliverMedicine, p02), D, R)).
 test(patient_info_for_self, D-R == allow-category_may_request) :-
     ap(access(p02, request(provideInfo, p02), D, R)).
-test(patient_not_for_another, D-R == deny-patients_ask_for_themselves) :-
+test(patient_info_for_another, D-R == allow-patients_may_ask_information_for_others) :-
     ap(access(p02, request(provideInfo, p03), D, R)).
+test(patient_not_guided_for_another, D-R == deny-patients_ask_for_themselves) :-
+    ap(access(p02, request(guidePatient, p03), D, R)).
+test(operator_starts, D-R == allow-staff_drive_the_robot) :-
+    ap(access(operator, start, D, R)).
+test(operator_orders_nothing, D-R == deny-operator_orders_nothing) :-
+    ap(access(operator, request(provideInfo, p02), D, R)).
 test(nurse_medicine, D-R == allow-category_may_request) :-
     ap(access(n01, request(deliverMedicine, p02), D, R)).
 test(manager_orders_nothing, D-R == deny-manager_orders_nothing) :-
@@ -39,7 +45,7 @@ test(access_det, N == 1) :-
     aggregate_all(count, ap(access(n01, start, _, _)), N).
 test(text_medicine, T == "only a doctor or nurse may request deliverMedicine") :-
     ap(refusal_text(category_may_request, request(deliverMedicine, p02), T)).
-test(text_release, T == "only the ward's staff (doctors, nurses, the manager) may release the robot") :-
+test(text_release, T == "only the ward's staff (doctors, nurses, the manager, the operator) may release the robot") :-
     ap(refusal_text(no_rule_allows, release, T)).
 
 :- end_tests(access_policy).

@@ -5,6 +5,10 @@ ap(G) :- call(access_policy:G).
 
 test(roles, Rs == [manager, secretary, staff]) :-
     findall(R, ( member(U, [manager, secretary, kim]), ap(role(U, R)) ), Rs).
+test(operator_drives, D-R == allow-desk_drives_the_robot) :-
+    ap(access(operator, start, D, R)).
+test(operator_orders_nothing, D-R == deny-requester_may_request) :-
+    ap(access(operator, request(deliverObject, kim), D, R)).
 test(secretary_requests, D-R == allow-requester_may_request) :-
     ap(access(secretary, request(deliverObject, kim), D, R)).
 test(staff_may_not_request, D-R == deny-requester_may_request) :-

@@ -38,4 +38,11 @@ test(object_tasks_unknown_receiver, [fail]) :-
 test(object_tasks_det, N == 1) :-
     objs([object(3,'Mail',kim,0,1)]), aggregate_all(count, tpb(object_tasks(3, _)), N).
 
+test(categories, Cs == ['Mail', 'Fax', 'Notes', 'Report', 'Parcel', 'CD']) :-
+    findall(C, task_procedure_base:object_category(C), Cs).
+test(category_taken, fail) :-
+    task_procedure_base:category_refusal('Mail', _).
+test(category_typo, T == "unknown category 'Mial': the desk takes Mail, Fax, Notes, Report, Parcel, CD (object_category/1 of the Task-Procedure Base)") :-
+    task_procedure_base:category_refusal('Mial', T).
+
 :- end_tests(task_procedure_base).

@@ -335,6 +335,13 @@ async function fillForm() {
     o.textContent = s.words + ' (' + s.service + ')';
     return o;
   }));
+  // The office's object categories are the Task-Procedure Base's (object_category/1), sent with its service.
+  $('categories-list').replaceChildren(...(services.status === 200 ? services.json : []).flatMap((s) => s.categories || [])
+    .map((c) => {
+      const o = document.createElement('option');
+      o.value = c;
+      return o;
+    }));
   $('people-list').replaceChildren(...(people.status === 200 ? people.json : []).map((p) => {
     const o = document.createElement('option');
     o.value = p.id;

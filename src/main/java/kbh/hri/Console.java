@@ -59,6 +59,11 @@ public abstract class Console {
         }
     }
 
+    /** The thesis's Stop Service: the robot halts where it is until released. */
+    protected void stop() {
+        brake("Stop Service by " + who());
+    }
+
     /** Releases the brake. */
     protected void release() {
         if (!emergencyBrake().release("asked by " + who()).join()) {
@@ -254,7 +259,7 @@ public abstract class Console {
             case "schedule" -> schedule();
             case "reschedule" -> reschedule();
             case "start" -> start();
-            case "stop" -> brake("Stop Service by " + who());
+            case "stop" -> stop();
             case "brake" -> brake("asked by " + who());
             case "release" -> release();
             case "status" -> statusLines().forEach(io::println);
@@ -393,6 +398,11 @@ public abstract class Console {
 
     protected String who() {
         return user == null ? "the console" : user;
+    }
+
+    /** @return who acts at the Executive Supervisor's door: the logged-in person, or the operator */
+    protected String actingUser() {
+        return user == null ? kbh.supervisor.Door.OPERATOR : user;
     }
 
     protected String clock() {

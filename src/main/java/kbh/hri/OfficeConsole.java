@@ -66,7 +66,7 @@ public final class OfficeConsole extends SupervisorConsole {
         if (!command.equals("request")) {
             return super.helpWords(command);
         }
-        return List.of("CATEGORY: " + String.join(", ", OfficeWords.CATEGORIES),
+        return List.of("CATEGORY: " + String.join(", ", es.setting().categories()),
                 "RECEIVER: a person's id, e.g. " + persons.stream().map(Person::id).limit(5).toList() + " (people lists them)",
                 "then any of " + String.join(", ", OfficeWords.ATTRIBUTES) + ", e.g. " + EXAMPLE);
     }
@@ -82,7 +82,7 @@ public final class OfficeConsole extends SupervisorConsole {
             return List.of();
         }
         return switch (argIndex) {
-            case 0 -> OfficeWords.CATEGORIES;
+            case 0 -> es.setting().categories();
             case 1 -> persons.stream().map(Person::id).toList();
             default -> OfficeWords.ATTRIBUTES;
         };

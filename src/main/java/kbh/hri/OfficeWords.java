@@ -16,7 +16,6 @@ final class OfficeWords {
 
     static final String USAGE = "request CATEGORY RECEIVER [confidential] [urgent]";
     static final String EXAMPLE = "request Mail kim urgent";
-    static final List<String> CATEGORIES = List.of("Notes", "Mail", "Fax", "Parcel");
     static final List<String> ATTRIBUTES = List.of("confidential", "urgent", "regular");
 
     private OfficeWords() {

@@ -34,6 +34,8 @@ public final class RemoteConsole extends Console {
     private List<Place> places = List.of();
     /** Service names and words the logged-in user may request (from the Policy-Base, through the server). */
     private final Map<String, String> services = new LinkedHashMap<>();
+    /** The categories of object a request may name (the Task-Procedure Base's, through the server). */
+    private List<String> categories = List.of();
     private Map<String, String> people = new LinkedHashMap<>();
     private AutoCloseable stream;
     private volatile JsonNode robot;
@@ -69,7 +71,11 @@ public final class RemoteConsole extends Console {
                     p.get("x").asDouble(), p.get("y").asDouble(), 0));
         }
         services.clear();
-        server.get("/api/services").forEach(s -> services.put(s.get("service").asText(), s.get("words").asText()));
+        categories = new ArrayList<>();
+        server.get("/api/services").forEach(s -> {
+            services.put(s.get("service").asText(), s.get("words").asText());
+            s.path("categories").forEach(c -> categories.add(c.asText()));
+        });
         people = new LinkedHashMap<>();
         for (JsonNode p : server.get("/api/people")) {
             people.put(p.get("id").asText(), p.get("description").asText());
@@ -116,22 +122,12 @@ public final class RemoteConsole extends Console {
                         + " (services: " + String.join(", ", services.keySet()) + ")");
                 return;
             }
-            body.put("service", service(a.get(0))).put("for", a.get(1)).put("from", a.get(2)).put("to", a.get(3));
+            // The word as typed: the server's door reads it as a service or its console word (console_word/2).
+            body.put("service", a.get(0)).put("for", a.get(1)).put("from", a.get(2)).put("to", a.get(3));
         }
         JsonNode r = server.post("/api/requests", body);
         io.println("request " + r.get("id").asText() + " accepted: " + r.get("service").asText() + " for "
                 + r.get("requested_for").asText());
-    }
-
-    /** @return the service a word names (its name or its first word, any case), or the word as typed */
-    private String service(String word) {
-        for (Map.Entry<String, String> e : services.entrySet()) {
-            if (e.getKey().equalsIgnoreCase(word) || e.getValue().equalsIgnoreCase(word)
-                    || e.getValue().toLowerCase(Locale.ROOT).endsWith(" " + word.toLowerCase(Locale.ROOT))) {
-                return e.getKey();
-            }
-        }
-        return word;
     }
 
     @Override
@@ -241,7 +237,11 @@ public final class RemoteConsole extends Console {
     }
 
     private void printStreamed(Timeline.Event e) {
-        printEvent(e);
+        // A request refused at intake is answered to whoever asked, in the door's sentence (the reply of POST
+        // /api/requests): said once, not again when its event comes down the stream.
+        if (!(e.kind().equals("refused") && e.text().startsWith("Request " + e.requestId() + " refused: "))) {
+            printEvent(e);
+        }
         if (FINAL_EVENTS.contains(e.kind()) && e.requestId() != 0) {
             synchronized (endsShown) {
                 endsShown.add(e.requestId());
@@ -328,7 +328,7 @@ public final class RemoteConsole extends Console {
         }
         if (setting.equals("office")) {
             return switch (argIndex) {
-                case 0 -> OfficeWords.CATEGORIES;
+                case 0 -> categories;
                 case 1 -> new ArrayList<>(people.keySet());
                 default -> OfficeWords.ATTRIBUTES;
             };

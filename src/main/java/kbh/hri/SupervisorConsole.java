@@ -11,6 +11,7 @@ import kbh.service.Service;
 import kbh.service.Visit;
 import kbh.supervisor.Ack;
 import kbh.supervisor.CancelResult;
+import kbh.supervisor.Door;
 import kbh.supervisor.EmergencyBrake;
 import kbh.supervisor.ExecutiveSupervisor;
 import kbh.supervisor.Request;
@@ -58,14 +59,6 @@ public abstract class SupervisorConsole extends Console {
 
     /** Hands a filled-in form to the supervisor and says what became of it. */
     protected void submit(RequestForm form, String accepted) {
-        for (Request q : es.requests().outstanding()) {
-            // Pressing Done twice on the thesis's panel would queue the same service twice; say so instead.
-            if (same(q, form)) {
-                io.println("you asked for this already: it is request " + q.id() + ", still outstanding"
-                        + " (cancel " + q.id() + " withdraws it)");
-                return;
-            }
-        }
         Ack ack = es.submit(form).join();
         if (ack.accepted()) {
             io.println("request " + ack.requestId() + " accepted: " + accepted + (es.plansRounds()
@@ -76,22 +69,17 @@ public abstract class SupervisorConsole extends Console {
         }
     }
 
-    /**
-     * A hospital form equal to an outstanding request (the same service for the same patient between the same
-     * places). Two objects alike are two objects: the office's forms are never the same.
-     */
-    private static boolean same(Request q, RequestForm f) {
-        return f.item() == null && q.service().equals(f.service()) && q.requestedBy().equals(f.requestedBy())
-                && q.requestedFor().equals(f.requestedFor()) && q.from().equals(f.from()) && q.to().equals(f.to());
-    }
-
     @Override
     protected void schedule() {
         if (es.requests().outstanding().isEmpty()) {
             io.println("nothing to schedule: no outstanding requests (say " + requestUsage() + ")");
             return;
         }
-        ExecutivePlan p = es.schedule().join();
+        Door.Answer<ExecutivePlan> a = es.schedule(actingUser()).join();
+        if (refused(a)) {
+            return;
+        }
+        ExecutivePlan p = a.value();
         if (!p.valid()) {
             io.println("the requests stay waiting: cancel ID takes one out (status lists them)");
         }
@@ -103,17 +91,58 @@ public abstract class SupervisorConsole extends Console {
             io.println("nothing to reschedule: no outstanding requests");
             return;
         }
-        es.reschedule().join();
+        refused(es.reschedule(actingUser()).join());
+    }
+
+    /** @return true when the door refused a command; the refusal is said, as every front-end says it */
+    private boolean refused(Door.Answer<?> a) {
+        if (!a.allowed()) {
+            io.println(a.refusal().sentence());
+        }
+        return !a.allowed();
+    }
+
+    @Override
+    protected void brake(String reason) {
+        Door.Answer<Boolean> a = es.brake(actingUser(), reason).join();
+        if (!refused(a) && !a.value()) {
+            io.println("the robot is already braked: say release to let it go on");
+        }
+    }
+
+    @Override
+    protected void stop() {
+        Door.Answer<Boolean> a = es.stopService(actingUser()).join();
+        if (!refused(a) && !a.value()) {
+            io.println("the robot is already braked: say release to let it go on");
+        }
+    }
+
+    @Override
+    protected void release() {
+        Door.Answer<Boolean> a = es.release(actingUser(), "asked by " + who()).join();
+        if (!refused(a) && !a.value()) {
+            io.println("the robot is not braked");
+        }
     }
 
     @Override
     protected void start() {
         if (!es.plansRounds() && es.serviceStarted()) {
+            Door.Refusal no = es.door().command(actingUser(), "start"); // the door answers first, as on every front-end
+            if (no != null) {
+                io.println(no.sentence());
+                return;
+            }
             io.println("the robot is already in service" + (es.state() == SupervisorState.BRAKED
                     ? " but braked: say release" : ""));
             return;
         }
-        String why = es.startService().join();
+        Door.Answer<String> a = es.startService(actingUser()).join();
+        if (refused(a)) {
+            return;
+        }
+        String why = a.value();
         String refusal = es.currentPlan().refusal();
         if (why != null && refusal != null && why.contains(refusal)) {
             // The timeline has just said the Policy-Base's refusal: say it once.

@@ -39,6 +39,14 @@ public final class AccessPolicy {
         }
     }
 
+    /**
+     * @return the access policy of a Policy-Base, or null when the folder has none (a folder written before
+     *     issue 22, or a KBA's experiment: the one door then lets every action through, as the thesis's system did)
+     */
+    public static AccessPolicy ifPresent(KBPlanner kb) {
+        return kb.holds("current_predicate(access_policy:access/4)") ? new AccessPolicy(kb) : null;
+    }
+
     /** @return the user's role (doctor, nurse, patient, secretary, staff, manager...), or null for nobody known */
     public String role(String user) {
         Map<String, Term> r = kb.once("access_policy:role(?, R)", Terms.atom(user));

@@ -54,6 +54,25 @@ public final class TaskProcedureBase {
         return out;
     }
 
+    /**
+     * @return the categories of object the desk takes (object_category/1), in the catalogue's order; empty when
+     *     the Task-Procedure Base names none (the hospital's, or an office copy from before issue 22)
+     */
+    public List<String> categories() {
+        if (!kb.holds("current_predicate(task_procedure_base:object_category/1)")) {
+            return List.of();
+        }
+        return Terms.strings(kb.once("findall(C, task_procedure_base:object_category(C), L)").get("L"));
+    }
+
+    /** @return why the desk does not take an object of this category (category_refusal/2), or null when it does */
+    public String categoryRefusal(String category) {
+        if (!kb.holds("current_predicate(task_procedure_base:category_refusal/2)")) {
+            return null;
+        }
+        Map<String, Term> r = kb.once("task_procedure_base:category_refusal(?, T)", Terms.atom(category));
+        return r == null ? null : Terms.text(r.get("T"));
+    }
 
     /**
      * @param index the task's place in the procedure, from 0

@@ -130,6 +130,11 @@ public final class ScenarioScript {
                             + String.join(", ", ARITY.keySet().stream().sorted().toList()));
                 }
                 List<String> args = w.subList(3, w.size());
+                if (arity == 0 && args.size() == 2 && args.get(0).equals("by")) {
+                    // 'at T start by p02': a user, not the operator, acts; the Policy-Base's access policy decides.
+                    actions.add(new ScenarioAction(t, verb, List.copyOf(args), where));
+                    return;
+                }
                 if (arity >= 0 && args.size() != arity) {
                     throw new ScenarioFileException(where + ": '" + verb + "' takes " + arity
                             + (arity == 1 ? " word (" : " words (")
@@ -211,7 +216,7 @@ public final class ScenarioScript {
             case "object" -> "id category receiver confidential urgent";
             case "arrive", "leave" -> "person_id";
             case "received" -> "request_id";
-            default -> "no words";
+            default -> "no words, or 'by USER' for a user who acts instead of the operator";
         };
     }
 

@@ -75,27 +75,33 @@ final class ScriptedHri implements StepObserver {
 
     private void play(ScenarioAction a, long now) {
         List<String> w = a.args();
+        String actor = actor(a);
         switch (a.verb()) {
             case "request" -> submit(new RequestForm(w.get(0), w.get(1), w.get(2), w.get(3), w.get(4)), a, now);
-            case "schedule" -> supervisor.schedule().join();
-            case "reschedule" -> supervisor.reschedule().join();
+            case "schedule" -> allowed(supervisor.schedule(actor).join(), a, now);
+            case "reschedule" -> allowed(supervisor.reschedule(actor).join(), a, now);
             case "start" -> start(a, now);
             // The console's why, on the timeline: the Policy-Base's explanation of the plan in force.
             case "why" -> supervisor.explain().join().forEach(line -> timeline.add(now, "why", "Why: " + line));
             case "brake" -> {
-                if (!supervisor.brake(w.isEmpty() ? "stop requested" : String.join(" ", w)).join()) {
+                Boolean done = allowed(supervisor.brake(actor, w.isEmpty() ? "stop requested" : String.join(" ", w))
+                        .join(), a, now);
+                if (Boolean.FALSE.equals(done)) {
                     timeline.add(now, "refused", "Brake refused (" + a.where() + "): the supervisor is "
                             + supervisor.state() + ", not IN_SERVICE");
                 }
             }
             case "release" -> {
-                if (!supervisor.release(w.isEmpty() ? "released" : String.join(" ", w)).join()) {
+                Boolean done = allowed(supervisor.release(actor, w.isEmpty() ? "released" : String.join(" ", w))
+                        .join(), a, now);
+                if (Boolean.FALSE.equals(done)) {
                     timeline.add(now, "refused", "Release refused (" + a.where() + "): the robot is not braked");
                 }
             }
             case "stop" -> {
                 // The thesis's Stop Service, as the console's stop: the robot halts where it is until released.
-                if (!supervisor.brake("Stop Service by the operator").join()) {
+                Boolean done = allowed(supervisor.stopService(actor).join(), a, now);
+                if (Boolean.FALSE.equals(done)) {
                     timeline.add(now, "refused", "Stop refused (" + a.where() + "): the supervisor is "
                             + supervisor.state() + ", not IN_SERVICE");
                 }
@@ -118,7 +124,34 @@ final class ScriptedHri implements StepObserver {
         }
     }
 
+    /** @return who acts in a line: the user of 'by USER' after a command, or the operator */
+    private static String actor(ScenarioAction a) {
+        List<String> w = a.args();
+        boolean byUser = w.size() == 2 && w.get(0).equals("by") && !a.verb().equals("cancel");
+        return byUser ? w.get(1) : kbh.supervisor.Door.OPERATOR;
+    }
+
+    /**
+     * @return the command's own answer, or null when the door refused it: the refusal is on the timeline in the
+     *     door's sentence, and in the final report
+     */
+    private <T> T allowed(kbh.supervisor.Door.Answer<T> answer, ScenarioAction a, long now) {
+        if (answer.allowed()) {
+            return answer.value();
+        }
+        String verb = Character.toUpperCase(a.verb().charAt(0)) + a.verb().substring(1);
+        timeline.add(now, "refused", verb + " refused (" + a.where() + "): " + answer.refusal().sentence());
+        refusedAtTheHriPanel.add(a.verb() + " of " + a.where() + ": refused (" + answer.refusal().sentence() + ")");
+        return null;
+    }
+
     private void start(ScenarioAction a, long now) {
+        kbh.supervisor.Door.Refusal no = supervisor.door().command(actor(a), "start");
+        if (no != null) {
+            // Asked before the desk sends anything: what the secretary entered stays on the desk.
+            allowed(new kbh.supervisor.Door.Answer<>(null, no), a, now);
+            return;
+        }
         List<RequestForm> sent = desk.send(now);
         if (!sent.isEmpty()) {
             List<String> refused = new ArrayList<>();
@@ -147,13 +180,16 @@ final class ScriptedHri implements StepObserver {
             return;
         }
         if (!sent.isEmpty()) {
-            ExecutivePlan plan = supervisor.schedule().join();
+            ExecutivePlan plan = allowed(supervisor.schedule(actor(a)).join(), a, now);
+            if (plan == null) {
+                return;
+            }
             if (!plan.valid()) {
                 refusal = plan.refusal();
                 return;
             }
         }
-        String why = supervisor.startService().join();
+        String why = supervisor.startService(actor(a)).join().value(); // the door let this actor start, above
         if (why != null) {
             refusal = why;
             timeline.add(now, "refused", "Start refused (" + a.where() + "): " + why);

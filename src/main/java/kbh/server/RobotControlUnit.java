@@ -131,53 +131,28 @@ public final class RobotControlUnit implements AutoCloseable {
 
     // ---- requests
 
-    /** Takes a request: the access policy, then the Policy-Base's intake; 201's body, or 403 / 422. */
+    /**
+     * Takes a request through the Executive Supervisor's one door (the access policy for the logged-in user, then
+     * the Policy-Base's intake); this layer only maps the door's answer to a status code: 201, or 400 (a form the
+     * setting cannot read), 403 (the access policy), 422 (the Policy-Base's refusal).
+     */
     public Views.RequestView submit(Accounts.Session s, Views.NewRequest n) {
-        checkForm(n);
-        if (!es.setting().services().contains(n.service())) {
-            throw refused(s, "request", 422, "the Policy-Base offers no service '" + n.service() + "'; it offers "
-                    + String.join(", ", es.setting().services()), null);
-        }
-        check(s, "request " + n.service() + " for " + n.requestedFor(),
-                access.decide(s.user(), "request", n.service(), n.requestedFor()));
         Request.Item item = n.item() == null ? null : new Request.Item(n.item().category(),
                 Boolean.TRUE.equals(n.item().confidential()), Boolean.TRUE.equals(n.item().urgent()));
         Ack ack = await(es.submit(new RequestForm(0, s.user(), n.service(), n.requestedFor(), n.from(), n.to(),
                 item)), "take the request");
         if (!ack.accepted()) {
-            throw refused(s, "request", 422, ack.message(), null);
+            int status = switch (ack.kind()) {
+                case MALFORMED -> 400;
+                case ACCESS -> 403;
+                default -> 422;
+            };
+            throw refused(s, "request", status, ack.message(), ack.rule());
         }
         store.audit(s.user(), "request", "allowed", null, "request " + ack.requestId() + ": " + n.service() + " for "
                 + n.requestedFor());
         // The 201 says what was done: accepted (it may be scheduled already; GET /api/requests says so).
         return view(s, Journal.row(es.requests().get(ack.requestId()), Journal.ACCEPTED, null));
-    }
-
-    /**
-     * The fields a setting's form has: the hospital's from and to, the office's object (taken at the desk).
-     *
-     * @throws ApiException 400 naming the missing or extra field
-     */
-    private void checkForm(Views.NewRequest n) {
-        if (es.plansRounds()) {
-            if (n.item() == null || blank(n.item().category())) {
-                throw new ApiException(400, "an office request names its object: \"item\": {\"category\": \"Mail\","
-                        + " \"confidential\": false, \"urgent\": true}");
-            }
-            if (n.from() != null || n.to() != null) {
-                throw new ApiException(400, "an office request has no 'from' or 'to': the robot takes the object at"
-                        + " its start point and brings it to the receiver");
-            }
-            return;
-        }
-        for (String[] f : new String[][] {{"from", n.from()}, {"to", n.to()}}) {
-            if (blank(f[1])) {
-                throw new ApiException(400, "the request has no '" + f[0] + "'");
-            }
-        }
-        if (n.item() != null) {
-            throw new ApiException(400, "a " + es.setting().name() + " request has no 'item'; it names from and to");
-        }
     }
 
     /** @return every request the caller may see, with its state, by id */
@@ -261,29 +236,41 @@ public final class RobotControlUnit implements AutoCloseable {
         return await(es.explain(), "explain the plan");
     }
 
-    /** Carries out one of the Executive Supervisor's buttons: schedule, reschedule, start, stop, brake, release. */
+    /**
+     * Carries out one of the Executive Supervisor's buttons (schedule, reschedule, start, stop, brake, release)
+     * through its one door, as the logged-in user; a refusal of the access policy is a 403.
+     */
     public Views.CommandReply command(Accounts.Session s, String command) {
-        check(s, command, access.decide(s.user(), command));
+        String u = s.user();
         Views.CommandReply reply = switch (command) {
-            case "schedule" -> planned(command, await(es.schedule(), command));
-            case "reschedule" -> planned(command, await(es.reschedule(), command));
+            case "schedule" -> planned(command, allowed(s, command, await(es.schedule(u), command)));
+            case "reschedule" -> planned(command, allowed(s, command, await(es.reschedule(u), command)));
             case "start" -> {
-                String why = await(es.startService(), command);
+                String why = allowed(s, command, await(es.startService(u), command));
                 if (why == null) {
                     store.putSetting("service_started", "true");
                 }
                 yield reply(command, why == null, why == null ? "started" : "not started: " + why);
             }
-            case "stop" -> braked(command, await(es.brake("Stop Service by " + s.user()), command), "stopped");
-            case "brake" -> braked(command, await(es.brake("asked by " + s.user()), command), "braked");
+            case "stop" -> braked(command, allowed(s, command, await(es.stopService(u), command)), "stopped");
+            case "brake" -> braked(command, allowed(s, command, await(es.brake(u, "asked by " + u), command)),
+                    "braked");
             case "release" -> {
-                boolean done = await(es.release("asked by " + s.user()), command);
+                boolean done = allowed(s, command, await(es.release(u, "asked by " + u), command));
                 yield reply(command, done, done ? "released" : "the robot is not braked");
             }
             default -> throw new ApiException(404, "no command " + command);
         };
         store.audit(s.user(), command, "allowed", null, reply.message());
         return reply;
+    }
+
+    /** @return the command's own answer, or a 403 with the door's sentence when the access policy refused it */
+    private <T> T allowed(Accounts.Session s, String command, kbh.supervisor.Door.Answer<T> a) {
+        if (!a.allowed()) {
+            throw refused(s, command, 403, a.refusal().sentence(), a.refusal().rule());
+        }
+        return a.value();
     }
 
     private Views.CommandReply reply(String command, boolean done, String message) {
@@ -364,7 +351,8 @@ public final class RobotControlUnit implements AutoCloseable {
         for (String service : es.setting().services()) {
             if (access.decide(s.user(), "request", service, s.user()).allowed()
                     || access.decide(s.user(), "request", service, "").allowed()) {
-                out.add(new Views.ServiceView(service, es.setting().serviceWords(service)));
+                // The office's object categories are the Task-Procedure Base's: the web form and remote console offer them.
+                out.add(new Views.ServiceView(service, es.setting().serviceWords(service), es.setting().categories()));
             }
         }
         return out;

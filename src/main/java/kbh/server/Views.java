@@ -80,7 +80,8 @@ public final class Views {
     }
 
     /** A service the caller may request. */
-    public record ServiceView(String service, String words) {
+    @JsonInclude(JsonInclude.Include.NON_EMPTY)
+    public record ServiceView(String service, String words, List<String> categories) {
     }
 
     /** One line of the audit log. */

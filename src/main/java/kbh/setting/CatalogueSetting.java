@@ -17,13 +17,20 @@ public abstract class CatalogueSetting implements Setting {
     private final boolean plansRounds;
     private final List<String> services;
     private final java.util.Map<String, String> words = new java.util.LinkedHashMap<>();
+    /** The Task-Procedure Base's console words (medicine to deliverMedicine, ...), read once. */
+    private final java.util.Map<String, String> consoleWords;
+    private final kbh.planner.AccessPolicy access;
+    private final List<String> categories;
 
     /**
      * @param name e.g. "hospital"
      * @param start the start point, resolved in the world
      */
-    protected CatalogueSetting(String name, Place start, TaskProcedureBase catalogue) {
+    protected CatalogueSetting(String name, Place start, TaskProcedureBase catalogue, kbh.planner.KBPlanner kb) {
         this.name = name;
+        this.consoleWords = catalogue.consoleWords();
+        this.access = kbh.planner.AccessPolicy.ifPresent(kb);
+        this.categories = catalogue.categories();
         this.start = start;
         this.plansRounds = catalogue.replanning().equals("round");
         this.services = catalogue.services();
@@ -33,6 +40,36 @@ public abstract class CatalogueSetting implements Setting {
     @Override
     public final String serviceWords(String service) {
         return words.getOrDefault(service, service);
+    }
+
+    @Override
+    public final String serviceNamed(String word) {
+        for (String s : services) {
+            if (s.equalsIgnoreCase(word)) {
+                return s;
+            }
+        }
+        for (java.util.Map.Entry<String, String> e : consoleWords.entrySet()) {
+            if (e.getKey().equalsIgnoreCase(word) && services.contains(e.getValue())) {
+                return e.getValue();
+            }
+        }
+        return null;
+    }
+
+    /** @return the console's words for services (medicine to deliverMedicine, ...), from the Task-Procedure Base */
+    public final java.util.Map<String, String> consoleWords() {
+        return consoleWords;
+    }
+
+    @Override
+    public final List<String> categories() {
+        return categories;
+    }
+
+    @Override
+    public final kbh.planner.AccessPolicy accessPolicy() {
+        return access;
     }
 
     @Override

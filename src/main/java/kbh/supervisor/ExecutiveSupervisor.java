@@ -156,6 +156,52 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
                 Ack.refused(0, "the Executive Supervisor shut down before the request was taken", null));
     }
 
+    /** @return the one door every front-end's request and robot command passes, with the acting user */
+    public Door door() {
+        return planning.door;
+    }
+
+    /** Schedule Service by a user, if the access policy lets them (the door). */
+    public CompletableFuture<Door.Answer<ExecutivePlan>> schedule(String user) {
+        return through(user, "schedule", this::schedule);
+    }
+
+    /** Reschedule Service by a user, if the access policy lets them (the door). */
+    public CompletableFuture<Door.Answer<ExecutivePlan>> reschedule(String user) {
+        return through(user, "reschedule", this::reschedule);
+    }
+
+    /** Start Service by a user, if the access policy lets them (the door); the answer's value is why not started. */
+    public CompletableFuture<Door.Answer<String>> startService(String user) {
+        return through(user, "start", this::startService);
+    }
+
+    /** Stop Service by a user (the robot halts where it is until released), if the access policy lets them. */
+    public CompletableFuture<Door.Answer<Boolean>> stopService(String user) {
+        return through(user, "stop", () -> brake("Stop Service by " + (Door.OPERATOR.equals(user) ? "the operator"
+                : user)));
+    }
+
+    /** The brake, by a user, if the access policy lets them (the door); the answer's value is whether it braked. */
+    public CompletableFuture<Door.Answer<Boolean>> brake(String user, String reason) {
+        return through(user, "brake", () -> brake(reason));
+    }
+
+    /** Releases the brake for a user, if the access policy lets them (the door). */
+    public CompletableFuture<Door.Answer<Boolean>> release(String user, String reason) {
+        return through(user, "release", () -> release(reason));
+    }
+
+    /** A robot command through the door: the access policy first, the command only when it allows. */
+    private <T> CompletableFuture<Door.Answer<T>> through(String user, String command,
+            java.util.function.Supplier<CompletableFuture<T>> action) {
+        Door.Refusal no = planning.door.command(user, command);
+        if (no != null) {
+            return CompletableFuture.completedFuture(new Door.Answer<>(null, no));
+        }
+        return action.get().thenApply(v -> new Door.Answer<>(v, null));
+    }
+
     /** Schedule Service: plans the requests that wait and records the plan on the timeline. */
     public CompletableFuture<ExecutivePlan> schedule() {
         return planning.schedule(false);

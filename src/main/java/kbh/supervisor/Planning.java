@@ -33,6 +33,8 @@ final class Planning implements ServiceCoordinator.Plans {
 
     final SupervisorCore core;
     final Setting setting;
+    /** The one door every front-end's request passes: the access policy, asked with the acting user. */
+    final Door door;
     final RequestManager requests;
     /** The Memory Manager: experiences are reported to it, and it is asked before each planning call. */
     final kbh.memory.MemoryManager memory;
@@ -62,6 +64,7 @@ final class Planning implements ServiceCoordinator.Plans {
     Planning(SupervisorCore core, Setting setting, RequestManager requests, kbh.memory.MemoryManager memory) {
         this.core = core;
         this.setting = setting;
+        this.door = new Door(setting.accessPolicy());
         this.requests = requests;
         this.memory = memory;
     }

@@ -20,18 +20,37 @@ final class RequestDesk {
         this.p = planning;
     }
 
-    /** @return accepted with its id and the plan that holds it, or refused with why (planner thread) */
-    Ack accept(RequestForm form) {
-        String missing = form.missingField();
+    /**
+     * The door's intake, the same for every front-end: the form's fields, the service its word names, the access
+     * policy for the acting user (who requests), then the setting's intake against the Policy-Base, once each.
+     *
+     * @return accepted with its id and the plan that holds it, or refused with why (planner thread)
+     */
+    Ack accept(RequestForm typed) {
+        String missing = typed.missingField();
         if (missing != null) {
-            return Ack.refused(0, "the request has no '" + missing + "'", p.inForce);
+            return Ack.refused(Ack.Kind.MALFORMED, "the request has no '" + missing + "'", null, p.inForce);
+        }
+        String service = p.setting.serviceNamed(typed.service());
+        if (service == null) {
+            return Ack.refused(Ack.Kind.POLICY, "unknown service '" + kbh.util.Printable.inLine(typed.service())
+                    + "': the robot provides " + String.join(", ", p.setting.services()), null, p.inForce);
+        }
+        RequestForm form = new RequestForm(typed.id(), typed.requestedBy(), service, typed.requestedFor(), typed.from(),
+                typed.to(), typed.item());
+        Door.Refusal denied = p.door.request(form.requestedBy(), service, form.requestedFor());
+        if (denied != null) {
+            return Ack.refused(Ack.Kind.ACCESS, denied.sentence(), denied.rule(), p.inForce);
         }
         long id = form.id() > 0 ? form.id() : p.requests.nextId();
         if (p.requests.get(id) != null) {
-            return Ack.refused(0, "request id " + id + " is taken by another request", p.inForce);
+            return Ack.refused(Ack.Kind.MALFORMED, "request id " + id + " is taken by another request", null, p.inForce);
         }
         try {
             Setting.Intake in = p.setting.intake(form, id, p.requests.outstanding());
+            if (in.malformed()) {
+                return Ack.refused(Ack.Kind.MALFORMED, in.refusal(), null, p.inForce);
+            }
             if (in.refusal() != null) {
                 return refuse(in.request(), id, in.refusal());
             }
@@ -53,7 +72,7 @@ final class RequestDesk {
                 p.core.timeline().add(p.core.simMillis(), "plan", Planning.RESCHEDULED + p.inForce.summary(), id);
                 p.lastShown = p.inForce.summary();
             }
-            return new Ack(true, id, "request " + id + " accepted", p.inForce);
+            return Ack.accepted(id, "request " + id + " accepted", p.inForce);
         } catch (PlannerTimeoutException | PolicyException e) {
             // The new request is not accepted; the plan in force stays.
             p.services.remove(id);

@@ -47,6 +47,18 @@ public interface Setting {
     /** @return the services a request may name, in the Task-Procedure Base's order, as read at start-up */
     List<String> services();
 
+    /**
+     * @return the service a word names: the service's own name or its console word (console_word/2), in any case;
+     *     null when the Task-Procedure Base has neither
+     */
+    String serviceNamed(String word);
+
+    /** @return the categories of object a request may name (the office's object_category/1), or none */
+    List<String> categories();
+
+    /** @return the Policy-Base's access policy, or null when the folder has none */
+    kbh.planner.AccessPolicy accessPolicy();
+
     /** @return a service as people say it ("deliver medicine"), as read at start-up */
     String serviceWords(String service);
 
@@ -60,8 +72,21 @@ public interface Setting {
      */
     Intake intake(RequestForm form, long id, List<Request> outstanding);
 
-    /** Intake's answer: the request, or the Policy-Base's reason for refusing it. */
-    record Intake(Request request, String refusal) {
+    /**
+     * Intake's answer: the request, or the Policy-Base's reason for refusing it.
+     *
+     * @param malformed true when the form lacks a field of this setting or has one it does not take (nothing was
+     *     asked of the Policy-Base)
+     */
+    record Intake(Request request, String refusal, boolean malformed) {
+        public Intake(Request request, String refusal) {
+            this(request, refusal, false);
+        }
+
+        /** @return a refusal of a form this setting cannot read */
+        public static Intake malformed(String why) {
+            return new Intake(null, why, true);
+        }
     }
 
     /** @return the executive service of an accepted request, with its tasks from the Task-Procedure Base */

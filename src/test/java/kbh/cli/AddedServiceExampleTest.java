@@ -60,8 +60,10 @@ class AddedServiceExampleTest {
         assertTrue(r.out().contains("Execution of nurse A. Mim's request 1 (service #1, fetch linen) started"), r.out());
         assertTrue(r.out().contains("Target location #1 is Support Room (103): take the linen from n01"), r.out());
         assertTrue(r.out().contains("At femaleWard: hand the linen to n01"), r.out());
-        assertTrue(r.out().contains("Request 2 refused: p02 (a patient) may not request fetchLinen"), r.out());
-        assertTrue(r.out().contains("request 3 (nurse A. Mim: deliverMedicine for p02, nursesRoom -> femaleWard):"
+        // Refused at the door by the access policy, before it gets an id: the nurse's next request is request 2.
+        assertTrue(r.out().contains("p02 may not request fetchLinen for p02: only a doctor or nurse may request"
+                + " fetchLinen (rule access_policy:category_may_request)"), r.out());
+        assertTrue(r.out().contains("request 2 (nurse A. Mim: deliverMedicine for p02, nursesRoom -> femaleWard):"
                 + " completed"), r.out());
     }
 

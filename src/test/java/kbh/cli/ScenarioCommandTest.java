@@ -96,7 +96,9 @@ class ScenarioCommandTest {
         String report = r.out().substring(r.out().indexOf("Final report:"));
         assertTrue(report.contains("request 2 (nurse A. Mim: deliverMedicine for p02, kitchen -> femaleWard): refused"
                 + " (unknown location 'kitchen'"), report);
-        assertTrue(r.out().contains("refused: unknown user 'zz9'"), r.out());
+        // Nobody zz9 is known to the access policy, which the door asks first.
+        assertTrue(r.out().contains("zz9 may not request guidePatient for p02: the Policy-Base gives this user no role"),
+                r.out());
         assertTrue(r.out().contains("request 1 (nurse A. Mim: deliverMedicine for p02, nursesRoom -> femaleWard): completed"),
                 r.out());
     }

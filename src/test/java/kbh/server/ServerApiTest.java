@@ -97,7 +97,7 @@ class ServerApiTest {
         assertEquals("category_may_request", r.body().get("rule").asText());
         assertTrue(r.body().get("error").asText().contains("only a doctor or nurse may request deliverMedicine"),
                 r.raw());
-        TestServer.Reply other = submit(patient, "provideInfo", "p03", "femaleWard", "maleWard");
+        TestServer.Reply other = submit(patient, "guidePatient", "p03", "femaleWard", "maleWard");
         assertEquals(403, other.status());
         assertEquals("patients_ask_for_themselves", other.body().get("rule").asText());
         assertEquals(201, submit(patient, "provideInfo", "p02", "femaleWard", "maleWard").status());
@@ -131,7 +131,7 @@ class ServerApiTest {
     @Test
     void aPatientSeesOnlyTheirOwnRequestsAndNoPlan() throws Exception {
         assertEquals(201, submit(nurse, "deliverMedicine", "p03", "nursesRoom", "vipCabin").status());
-        assertEquals(201, submit(nurse, "deliverMedicine", "p02", "nursesRoom", "femaleWard").status());
+        assertEquals(201, submit(nurse, "deliverMedicine", "p02", "drugStore", "femaleWard").status());
         TestServer.Reply mine = server.get("/api/requests", patient);
         assertEquals(200, mine.status());
         assertTrue(mine.body().size() >= 1);
@@ -270,7 +270,7 @@ class ServerApiTest {
 
     @Test
     void cancellingFollowsThePolicyBase() throws Exception {
-        TestServer.Reply r = submit(nurse, "deliverMedicine", "p02", "nursesRoom", "femaleWard");
+        TestServer.Reply r = submit(nurse, "deliverMedicine", "p02", "supportRoom", "femaleWard");
         long id = r.body().get("id").asLong();
         TestServer.Reply no = server.post("/api/requests/" + id + "/cancel", patient, null);
         assertEquals(403, no.status(), no.raw());

@@ -72,7 +72,7 @@ class StoredFactsTest {
             }
             assertTrue(named, "the staff do not see the new patient");
             TestServer.Reply r = second.post("/api/requests", nurse, "{\"service\":\"deliverMedicine\",\"for\":\"p06\","
-                    + "\"from\":\"nursesRoom\",\"to\":\"femaleWard\"}");
+                    + "\"from\":\"drugStore\",\"to\":\"femaleWard\"}");
             assertEquals(201, r.status(), r.raw());
             assertEquals(200, second.get("/api/requests", patient).status());
             assertEquals(null, secret == null ? null : second.managerSecret, "a second start made another manager");

@@ -63,7 +63,10 @@ class ExecutiveSupervisorTest {
         assertEquals("unknown service 'fetchCoffee': the robot provides guidePatient, deliverMedicine, provideInfo,"
                 + " deliverObject", bad[1].message(), "the Policy-Base's sentence, its list from service/1");
         assertTrue(bad[2].message().contains("unknown location 'kitchen'"), bad[2].message());
-        assertTrue(bad[3].message().contains("unknown user 'x99'"), bad[3].message());
+        // Asked at the door: the access policy knows nobody x99, and says so before the planner is asked.
+        assertTrue(bad[3].message().contains("x99 may not request guidePatient for p02: the Policy-Base gives this"
+                + " user no role"), bad[3].message());
+        assertEquals(Ack.Kind.ACCESS, bad[3].kind());
         assertTrue(bad[4].message().contains("may not request deliverMedicine"), bad[4].message());
         assertTrue(bad[5].message().contains("is for a patient"), bad[5].message());
         for (Ack a : bad) {
@@ -186,10 +189,13 @@ class ExecutiveSupervisorTest {
                 assertEquals(RequestManager.Status.COMPLETED, statusOf(a.requestId()));
             } else {
                 assertNotNull(a.message());
-                assertFalse(a.message().isBlank());
+                // The same few requests are asked again and again: while one is outstanding, its repeats are
+                // duplicates (the Policy-Base's duplicate_request/2); the others name their unknown place or user.
+                assertTrue(a.message().contains("asks for this already") || a.message().contains("'nowhere'")
+                        || a.message().contains("x99 may not request"), a.message());
             }
         }
-        assertTrue(accepted > 100, "most requests are valid: " + accepted);
+        assertTrue(accepted >= 12, "every request that is not a repeat of an outstanding one is valid: " + accepted);
         assertEquals(accepted, starts.size(), "no service ran that was not accepted");
     }
 

@@ -183,7 +183,10 @@ class OfficeRoundTest {
     void onlyTheSecretaryMayRequestAndWithdraw() {
         Ack kim = es.submit(new RequestForm("kim", "deliverObject", "ali", new Request.Item("Mail", false, false))).join();
         assertFalse(kim.accepted());
-        assertTrue(kim.message().contains("only secretary may"), kim.message());
+        // The door's access policy answers first, with its rule's name (the same sentence on every front-end).
+        assertTrue(kim.message().contains("only the secretary may ask for deliveries (rule"
+                + " access_policy:requester_may_request)"), kim.message());
+        assertEquals(Ack.Kind.ACCESS, kim.kind());
         Ack a = object("Mail", "ali", false, false);
         assertEquals(CancelResult.NOT_ALLOWED, es.cancel(a.requestId(), "ali").join());
         assertEquals(CancelResult.CANCELLED, es.cancel(a.requestId(), "secretary").join());

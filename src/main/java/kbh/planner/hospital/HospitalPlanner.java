@@ -155,6 +155,20 @@ public final class HospitalPlanner {
     }
 
     /**
+     * @return why a request of the EDB asks again for what an outstanding one asks (the Policy-Base's
+     *     duplicate_request/2), or null when it does not (or the folder has no such rule)
+     */
+    public String duplicateReason(long requestId) {
+        if (!kb.holds("current_predicate(service_execution_policy:duplicate_request/2)")) {
+            return null;
+        }
+        Map<String, Term> r = kb.once("service_execution_policy:duplicate_request(?, E),"
+                + " service_execution_policy:duplicate_text(?, E, Text)", Terms.integer(requestId),
+                Terms.integer(requestId));
+        return r == null ? null : Terms.text(r.get("Text"));
+    }
+
+    /**
      * Plans the outstanding requests.
      *
      * @return the schedule; requests refused by the Policy-Base are listed with their reasons

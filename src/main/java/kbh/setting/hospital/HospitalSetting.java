@@ -41,8 +41,6 @@ public final class HospitalSetting extends CatalogueSetting {
     private final HospitalPlanner planner;
     private final TaskProcedureBase catalogue;
     private final WorldModel world;
-    /** The Task-Procedure Base's console words, read once: the console asks them. */
-    private final Map<String, String> consoleWords;
     /** The user DB as last read (replaced whole when the knowledge changes, so any thread may read it). */
     private volatile Map<String, HospitalUser> users = Map.of();
 
@@ -51,11 +49,10 @@ public final class HospitalSetting extends CatalogueSetting {
      * @throws IllegalArgumentException when the Policy-Base's start location is not a place of the world
      */
     public HospitalSetting(HospitalPlanner planner, WorldModel world) {
-        super("hospital", StartPoint.resolve(planner.startLocation(), world), planner.taskProcedures());
+        super("hospital", StartPoint.resolve(planner.startLocation(), world), planner.taskProcedures(), planner.kb());
         this.planner = planner;
         this.catalogue = planner.taskProcedures();
         this.world = world;
-        this.consoleWords = catalogue.consoleWords();
         reloadPeople();
         planner.setRequests(List.of()); // the supervisor's requests, not the sample facts, are the dynamic EDB
     }
@@ -90,17 +87,15 @@ public final class HospitalSetting extends CatalogueSetting {
         return Map.copyOf(users);
     }
 
-    /** @return the console's words for services (medicine to deliverMedicine, ...), from the Task-Procedure Base */
-    public Map<String, String> consoleWords() {
-        return consoleWords;
-    }
-
     @Override
     public Intake intake(RequestForm form, long id, List<Request> outstanding) {
         for (String[] f : new String[][] {{"from", form.from()}, {"to", form.to()}}) {
             if (f[1] == null || f[1].isBlank()) {
-                return new Intake(null, "the request has no '" + f[0] + "'");
+                return Intake.malformed("the request has no '" + f[0] + "'");
             }
+        }
+        if (form.item() != null) {
+            return Intake.malformed("a " + name() + " request has no 'item'; it names from and to");
         }
         Request r = new Request(id, form.service(), form.requestedBy(), form.requestedFor(), placeName(form.from()),
                 placeName(form.to()), null);
@@ -108,6 +103,9 @@ public final class HospitalSetting extends CatalogueSetting {
         trial.add(edb(r));
         planner.setRequests(trial);
         String why = planner.invalidReason(id);
+        if (why == null) {
+            why = planner.duplicateReason(id);
+        }
         planner.setRequests(edb(outstanding));
         if (why == null) {
             for (String place : List.of(r.from(), r.to())) {

@@ -50,7 +50,7 @@ public final class OfficeSetting extends CatalogueSetting {
      * @throws IllegalArgumentException when the Policy-Base's start point is not a place of the world
      */
     public OfficeSetting(OfficePlanner planner, WorldModel world) {
-        super("office", startOf(planner, world), planner.taskProcedures());
+        super("office", startOf(planner, world), planner.taskProcedures(), planner.kb());
         this.planner = planner;
         this.catalogue = planner.taskProcedures();
         this.world = world;
@@ -108,19 +108,26 @@ public final class OfficeSetting extends CatalogueSetting {
 
     @Override
     public Intake intake(RequestForm form, long id, List<Request> outstanding) {
-        if (form.item() == null) {
-            return new Intake(null, "an office request names the object: its category, and whether it is"
+        if (form.item() == null || form.item().category() == null || form.item().category().isBlank()) {
+            return Intake.malformed("an office request names its object: its category, and whether it is"
                     + " confidential or urgent");
         }
-        if (!catalogue.has(form.service())) {
-            return new Intake(null, "unknown service '" + form.service() + "': the robot provides "
-                    + String.join(", ", services()));
+        if (form.from() != null || form.to() != null) {
+            return Intake.malformed("an office request has no 'from' or 'to': the robot takes the object at its"
+                    + " start point and brings it to the receiver");
         }
         if (!planner.mayRequest(form.requestedBy())) {
             return new Intake(null, form.requestedBy() + " may not request deliveries: only "
                     + String.join(", ", requesters) + " may (delivery_execution_policy:may_request/1)");
         }
-        Request.Item item = form.item();
+        // "mail" typed at a console is the catalogue's Mail: the case is how it was typed, not another category.
+        String category = categories().stream().filter(c -> c.equalsIgnoreCase(form.item().category())).findFirst()
+                .orElse(form.item().category());
+        String unknown = catalogue.categoryRefusal(category);
+        if (unknown != null) {
+            return new Intake(null, unknown);
+        }
+        Request.Item item = new Request.Item(category, form.item().confidential(), form.item().urgent());
         planner.setObjects(List.of(new DeliveryObject(id, item.category(), form.requestedFor(), item.confidential(),
                 item.urgent())));
         String why = planner.refusal(); // an unknown receiver, an urgent one the seniority policy cannot rank
@@ -129,7 +136,7 @@ public final class OfficeSetting extends CatalogueSetting {
         }
         Person receiver = persons.get(form.requestedFor());
         Request r = new Request(id, form.service(), form.requestedBy(), receiver.id(), startPoint().name(),
-                String.valueOf(receiver.room()), form.item());
+                String.valueOf(receiver.room()), item);
         return new Intake(r, null);
     }
 
