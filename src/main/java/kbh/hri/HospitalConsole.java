@@ -73,8 +73,12 @@ public final class HospitalConsole extends SupervisorConsole {
         }
         String from = world.findPlace(a.get(2)).map(Place::name).orElse(a.get(2));
         String to = world.findPlace(a.get(3)).map(Place::name).orElse(a.get(3));
-        submit(new RequestForm(user, service, forWhom, from, to), service + " for " + forWhom + " from " + from
-                + " to " + to);
+        submit(new RequestForm(user, service, forWhom, from, to));
+    }
+
+    @Override
+    protected String accepted(kbh.supervisor.Request r) {
+        return r.service() + " for " + r.requestedFor() + " from " + r.from() + " to " + r.to();
     }
 
     @Override

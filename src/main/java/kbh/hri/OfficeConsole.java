@@ -58,7 +58,12 @@ public final class OfficeConsole extends SupervisorConsole {
             io.println(p.error());
             return;
         }
-        submit(new RequestForm(user, service, receiverId, p.item()), OfficeWords.describe(p.item(), receiverId));
+        submit(new RequestForm(user, service, receiverId, p.item()));
+    }
+
+    @Override
+    protected String accepted(kbh.supervisor.Request r) {
+        return OfficeWords.describe(r.item(), r.requestedFor());
     }
 
     @Override

@@ -58,16 +58,21 @@ public abstract class SupervisorConsole extends Console {
     }
 
     /** Hands a filled-in form to the supervisor and says what became of it. */
-    protected void submit(RequestForm form, String accepted) {
+    protected void submit(RequestForm form) {
         Ack ack = es.submit(form).join();
         if (ack.accepted()) {
-            io.println("request " + ack.requestId() + " accepted: " + accepted + (es.plansRounds()
+            // Said as the supervisor took it (the door may have read "mail" as the catalogue's Mail).
+            io.println("request " + ack.requestId() + " accepted: " + accepted(es.requests().get(ack.requestId()))
+                    + (es.plansRounds()
                     ? "; say schedule to see the plan, start to send the robot out"
                     : es.serviceStarted() ? "" : "; say schedule to see the plan, start to begin"));
         } else if (ack.requestId() == 0) {
             io.println("request refused: " + ack.message()); // the timeline says the others
         }
     }
+
+    /** @return an accepted request as the person reads it, e.g. "guidePatient for p03 from doctorsRoom to vipCabin" */
+    protected abstract String accepted(Request r);
 
     @Override
     protected void schedule() {

@@ -94,7 +94,8 @@ class HospitalConsoleTest {
             assertEquals(1, answer.size(), "one line for '" + b + "', got " + answer);
         }
         assertTrue(r.answerTo("request guide p03 doctorsRoom").get(0).contains("has no TO"), r.output);
-        assertTrue(r.answerTo("request guide p03 102 vipCabin").get(0).contains("it is request 1"), r.output);
+        assertTrue(r.answerTo("request guide p03 102 vipCabin").get(0).contains("request 1, still outstanding, asks for"
+                + " this already"), r.output);
         assertTrue(r.answerTo("shedule").get(0).contains("did you mean schedule?"), r.output);
         assertTrue(r.answerTo("login zz9").get(0).contains("n01 (nurse A. Mim"), r.output);
         assertTrue(r.answerTo("request guide p03 kitchen vipCabin").get(0).contains("no place 'kitchen' in"
@@ -130,7 +131,8 @@ class HospitalConsoleTest {
                 + "login n01\ncancel 1\n", "--speed", FAST);
         assertEquals(0, r.exitCode, r.output);
         List<String> medicine = r.answerTo("request medicine p03 nursesRoom vipCabin");
-        assertTrue(medicine.get(medicine.size() - 1).contains("p02 (a patient) may not request deliverMedicine"), r.output);
+        assertTrue(medicine.get(medicine.size() - 1).contains("p02 may not request deliverMedicine for p03: a"
+                + " patient may request services only for themselves"), r.output);
         List<String> patientCancels = r.answerTo("cancel 1");
         assertEquals(1, patientCancels.size(), r.output);
         assertTrue(patientCancels.get(0).contains("p02 may not withdraw request 1"), r.output);
