@@ -824,10 +824,16 @@ components:
 
     Health:
       type: object
-      required: [status, setting]
+      required: [status, setting, title, contract]
       properties:
         status: {type: string, enum: [ok]}
-        setting: {type: string, description: 'The setting served: hospital or office.'}
+        setting: {type: string, description: 'The setting served, as its folder''s kbh_setting.P names it (hospital, office, ...).'}
+        title: {type: string, description: 'How the panels name the place, e.g. "the hospital" (kbh_setting.P).'}
+        contract:
+          type: string
+          enum: [requests, objects]
+          description: 'The planning contract of the setting''s Policy-Base: requests name from and to; objects name an item for a receiver (kbh_setting.P).'
+
 
     LoginBody:
       type: object

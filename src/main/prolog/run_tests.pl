@@ -2,7 +2,7 @@
 %
 %  From the repository root:
 %
-%  swipl src/main/prolog/run_tests.pl            # office/, office-scalable/, hospital/, hospital-scalable/, examples/hospital-linen/, examples/office-learns-absence/ and loader tests
+%  swipl src/main/prolog/run_tests.pl            # office/, office-scalable/, hospital/, hospital-scalable/, examples/hospital-linen/, examples/office-learns-absence/, carehome/ and loader tests
 %  swipl src/main/prolog/run_tests.pl DIR        # only the .plt files of policy DIR
 %
 %  Each policy directory runs in a swipl process of its own (office/ and
@@ -42,8 +42,9 @@ run_all :-
     directory_file_path(Here, 'hospital-scalable', HScalable),
     directory_file_path(Here, 'examples/hospital-linen', Linen),
     directory_file_path(Here, 'examples/office-learns-absence', Learns),
-    maplist(run_child, [Office, Scalable, Hospital, HScalable, Linen, Learns, '--loader'], Codes),
-    pairs_keys_values(Pairs, [office, 'office-scalable', hospital, 'hospital-scalable', 'hospital-linen', 'office-learns-absence', loader], Codes),
+    directory_file_path(Here, 'carehome', Care),
+    maplist(run_child, [Office, Scalable, Hospital, HScalable, Linen, Learns, Care, '--loader'], Codes),
+    pairs_keys_values(Pairs, [office, 'office-scalable', hospital, 'hospital-scalable', 'hospital-linen', 'office-learns-absence', carehome, loader], Codes),
     (   maplist(==(0), Codes)
     ->  format("run_tests: PASSED ~w~n", [Pairs]), halt(0)
     ;   format("run_tests: FAILED ~w~n", [Pairs]), halt(1)

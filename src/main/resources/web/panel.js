@@ -8,7 +8,8 @@ const SVG = 'http://www.w3.org/2000/svg';
 const OPEN = new Set(['accepted', 'scheduled', 'in_service']);
 const STATE_WORDS = { IDLE: 'Idle', IN_SERVICE: 'InService', BRAKED: 'Braked' };
 
-const session = { token: sessionStorage.getItem('kbh-token'), user: null, role: null, setting: 'hospital' };
+const session = { token: sessionStorage.getItem('kbh-token'), user: null, role: null, setting: 'hospital',
+  contract: 'requests' };
 let events = null;
 let trail = [];
 let refreshTimer = null;
@@ -39,6 +40,7 @@ async function start() {
   const health = await call('GET', '/api/health');
   if (health.json && health.json.setting) {
     session.setting = health.json.setting;
+    session.contract = health.json.contract || 'requests';
     $('setting-name').textContent = '— ' + session.setting;
   }
   if (session.token) {
@@ -95,8 +97,8 @@ async function enter(me) {
   $('login-view').hidden = true;
   $('panel-view').hidden = false;
   $('hospital-fields').querySelectorAll('label[for=rq-from], #rq-from, label[for=rq-to], #rq-to')
-    .forEach((el) => { el.hidden = session.setting === 'office'; });
-  $('office-fields').hidden = session.setting !== 'office';
+    .forEach((el) => { el.hidden = session.contract === 'objects'; });
+  $('office-fields').hidden = session.contract !== 'objects';
   $('events').replaceChildren();
   await Promise.all([drawWorld(), fillForm()]);
   follow();
@@ -366,7 +368,7 @@ $('request-form').addEventListener('submit', async (e) => {
   $('rq-error').textContent = '';
   $('rq-done').textContent = '';
   const body = { service: $('rq-service').value, for: $('rq-for').value.trim() };
-  if (session.setting === 'office') {
+  if (session.contract === 'objects') {
     body.item = { category: $('rq-category').value.trim(), confidential: $('rq-confidential').checked,
       urgent: $('rq-urgent').checked };
   } else {

@@ -43,7 +43,7 @@ public final class DoctorCommand implements Callable<Integer> {
             check("library(time)", PrologDiagnostics::timeLibrary,
                     "native SWI-Prolog packages do not load: reinstall swi-prolog-nox");
             List<Path> dirs = kbs.isEmpty()
-                    ? List.of(KbhHome.policyBase("office"), KbhHome.policyBase("hospital")) : kbs;
+                    ? kbh.planner.SettingFolder.bundledNames().stream().map(KbhHome::policyBase).toList() : kbs;
             for (Path dir : dirs) {
                 check("Policy-Base " + dir.getFileName(), () -> PolicyBaseCheck.run(dir),
                         "fix the file and line named above, point --kb at a Policy-Base folder, or set KBH_HOME to the KBH project");

@@ -17,11 +17,16 @@ public final class KbOptions {
     long timeLimitMs;
 
     /**
-     * @param scenario "office" or "hospital"
-     * @return a KB Planner loaded with the chosen Policy-Base
+     * @param scenario a bundled setting's name, e.g. "hospital"
+     * @return a KB Planner loaded with the chosen Policy-Base: --kb, or the setting's bundled folder
      */
     public KBPlanner load(String scenario) {
-        Path dir = kb != null ? kb : KbhHome.policyBase(scenario);
+        return load(KbhHome.policyBase(scenario));
+    }
+
+    /** @return a KB Planner loaded with --kb, or else with the given folder */
+    public KBPlanner load(Path bundled) {
+        Path dir = kb != null ? kb : bundled;
         return new KBPlanner(dir, Duration.ofMillis(timeLimitMs));
     }
 }

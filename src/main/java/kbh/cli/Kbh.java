@@ -93,7 +93,10 @@ public final class Kbh {
         List<String> guesses = new java.util.ArrayList<>();
         for (String word : u.getUnmatched()) {
             for (CommandLine.Model.OptionSpec o : cl.getCommandSpec().options()) {
-                if (java.util.Arrays.asList(o.paramLabel().split("\\|")).contains(word)) {
+                List<String> labels = java.util.Arrays.asList(o.paramLabel().split("\\|"));
+                // SETTING stands for the bundled settings' names (kbh_setting.P's folders).
+                if (labels.contains(word) || labels.contains("SETTING")
+                        && kbh.planner.SettingFolder.bundledNames().contains(word)) {
                     guesses.add(o.longestName() + " " + word);
                 }
             }

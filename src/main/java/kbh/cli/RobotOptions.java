@@ -10,12 +10,15 @@ public final class RobotOptions {
     @Mixin
     KbOptions kbOptions;
 
-    @Option(names = "--world", paramLabel = "hospital|office|FILE", defaultValue = "hospital",
-            description = "The bundled hospital or office world, or a world file (default: ${DEFAULT-VALUE}).")
+    @Option(names = "--world", paramLabel = "SETTING|FILE",
+            description = "A bundled setting (hospital, office, ...: a folder of src/main/prolog/ with a"
+                + " kbh_setting.P), whose world the robot runs in, or a world file (default: the world of --kb's"
+                + " or --kind's setting, else hospital).")
     String world;
 
-    @Option(names = "--kind", paramLabel = "hospital|office",
-            description = "Which service a world FILE is for (default: office when it has a secretaryDesk place).")
+    @Option(names = "--kind", paramLabel = "SETTING",
+            description = "Which bundled setting a world FILE is for (default: the one whose kbh_setting.P names"
+                + " that world).")
     String kind;
 
     @Option(names = "--speed", paramLabel = "X", defaultValue = "1",

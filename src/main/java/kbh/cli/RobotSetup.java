@@ -4,6 +4,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
+import kbh.planner.SettingFolder;
 import kbh.controller.Controller;
 import kbh.planner.KBPlanner;
 import kbh.planner.hospital.HospitalPlanner;
@@ -37,13 +38,56 @@ record RobotSetup(WorldModel world, String kind, KBPlanner kb, CatalogueSetting 
     }
 
     /**
-     * @param world "hospital", "office" or a world file
-     * @param kind "hospital", "office", or null to tell by the world (office when it has a secretaryDesk)
+     * @param world a bundled setting's name (hospital, office, ...: its world) or a world file
+     * @param kind a bundled setting's name, for a world file; or null to find the setting whose world it is
      * @param speed simulated seconds per real second, checked
      * @throws BadOption naming what is wrong
      */
     static RobotSetup build(String world, String kind, KbOptions kbOptions, double speed) {
         return build(world, kind, kbOptions, speed, kb -> { }, null);
+    }
+
+    /**
+     * The Policy-Base folder of a robot: --kb; else the bundled setting --kind names; else the bundled setting
+     * --world names; else the bundled setting whose world is the --world file.
+     */
+    private static SettingFolder folder(String world, String kind, KbOptions kbOptions) {
+        List<String> names = SettingFolder.bundledNames();
+        if (kbOptions.kb != null) {
+            return SettingFolder.read(kbOptions.kb);
+        }
+        if (kind != null) {
+            SettingFolder f = SettingFolder.bundled(kind);
+            if (f == null) {
+                throw new BadOption("unknown --kind '" + kbh.util.Printable.inLine(kind) + "': say one of "
+                        + String.join(", ", names) + " (a folder of src/main/prolog/ with a kbh_setting.P)");
+            }
+            return f;
+        }
+        if (world == null) {
+            return SettingFolder.bundled(SettingFolder.DEFAULT);
+        }
+        if (names.contains(world.toLowerCase(Locale.ROOT))) {
+            return SettingFolder.bundled(world);
+        }
+        String fileName = Path.of(world).getFileName() == null ? world : Path.of(world).getFileName().toString();
+        for (String n : names) {
+            SettingFolder f = SettingFolder.bundled(n);
+            if (fileName.equals(f.world())) {
+                return f;
+            }
+        }
+        throw new BadOption("which setting is " + world + " for? say --kind SETTING (" + String.join(", ", names)
+                + ") or --kb DIR");
+    }
+
+    /** @return the world the folder's kbh_setting.P names */
+    private static Path worldOf(SettingFolder folder) {
+        if (folder.world() == null) {
+            throw new BadOption("the Policy-Base " + folder.dir() + " names no world (it has no " + SettingFolder.FILE
+                    + "): say --world SETTING or --world FILE");
+        }
+        return folder.worldFile();
     }
 
     /**
@@ -56,25 +100,22 @@ record RobotSetup(WorldModel world, String kind, KBPlanner kb, CatalogueSetting 
         if (!(speed > 0) || Double.isInfinite(speed)) { // NaN and infinity too
             throw new BadOption("--speed must be more than 0 (1 is real time, 10 is ten times faster)");
         }
-        Path file = switch (world.toLowerCase(Locale.ROOT)) {
-            case "hospital", "office" -> KbhHome.worlds().resolve(world.toLowerCase(Locale.ROOT) + ".world");
-            default -> Path.of(world);
-        };
+        SettingFolder folder = folder(world, kind, kbOptions);
+        Path file = world == null ? worldOf(folder) : SettingFolder.bundledNames().contains(world.toLowerCase(
+                Locale.ROOT)) ? SettingFolder.bundled(world).worldFile() : Path.of(world);
         if (!Files.isRegularFile(file)) {
-            throw new BadOption("no world file " + file + " (say --world hospital, --world office or --world FILE)");
+            throw new BadOption("no world file " + file + " (say --world SETTING, one of "
+                    + String.join(", ", SettingFolder.bundledNames()) + ", or --world FILE)");
         }
         WorldModel model = WorldModel.load(file);
-        String scenario = kind != null ? kind.toLowerCase(Locale.ROOT)
-                : model.findPlace("secretaryDesk").isPresent() ? "office" : "hospital";
-        if (!List.of("hospital", "office").contains(scenario)) {
-            throw new BadOption("unknown --kind '" + kind + "': say hospital or office");
-        }
-        KBPlanner kb = kbOptions.load(scenario);
+        KBPlanner kb = kbOptions.load(folder.dir());
         beforeSetting.accept(kb);
         Controller controller = new Controller(new SimWorld(model));
         controller.setRealTimeFactor(speed);
-        CatalogueSetting setting = scenario.equals("office") ? new OfficeSetting(new OfficePlanner(kb), model)
-                : new HospitalSetting(new HospitalPlanner(kb), model);
+        // The folder's planning contract chooses the mechanism; its name is the folder's, never Java's.
+        CatalogueSetting setting = folder.contract() == SettingFolder.Contract.OBJECTS
+                ? new OfficeSetting(new OfficePlanner(kb), model) : new HospitalSetting(new HospitalPlanner(kb), model);
+        String scenario = setting.name();
         if (memory == null) {
             return new RobotSetup(model, scenario, kb, setting, new ExecutiveSupervisor(setting, controller,
                     new Timeline()));

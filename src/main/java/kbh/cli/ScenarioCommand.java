@@ -4,6 +4,8 @@ import kbh.util.KbhHome;
 import java.io.PrintWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import kbh.planner.SettingFolder;
+import java.util.List;
 import java.util.concurrent.Callable;
 import kbh.planner.KBPlanner;
 import kbh.scenario.PoseTrace;
@@ -30,8 +32,9 @@ public final class ScenarioCommand implements Callable<Integer> {
     @Mixin
     MemoryOptions memoryOptions;
 
-    @Parameters(index = "0", arity = "0..1", paramLabel = "office|hospital",
-            description = "The bundled scenario to run (default: hospital; not needed with --scenario).")
+    @Parameters(index = "0", arity = "0..1", paramLabel = "SETTING",
+            description = "The bundled setting whose scenario to run: a folder of src/main/prolog/ with a"
+                + " kbh_setting.P (hospital, office, ...; default: hospital; not needed with --scenario).")
     String which;
 
     @Option(names = "--case", paramLabel = "CASE", description = "Office: the thesis's case 1a, 1b, 2 or 3 (default 3).")
@@ -71,11 +74,8 @@ public final class ScenarioCommand implements Callable<Integer> {
                     + script.kind() + " scenario; leave out the word or give a " + which + " scenario file");
         }
         Path world = worldFile != null ? worldFile
-                : script.world() != null ? script.world() : KbhHome.worlds().resolve(script.kind() + ".world");
-        if (kbOptions.kb == null && script.kb() != null) {
-            kbOptions.kb = script.kb();
-        }
-        KBPlanner kb = kbOptions.load(script.kind());
+                : script.world() != null ? script.world() : script.folder().worldFile();
+        KBPlanner kb = kbOptions.load(script.folder().dir()); // --kb, or the scenario's kb line, or its setting's
         long wallStart = System.nanoTime();
         ScenarioResult result;
         try (kbh.memory.MemoryManager memory = memoryOptions.open()) {
@@ -101,22 +101,41 @@ public final class ScenarioCommand implements Callable<Integer> {
         return result.completed() && !result.refused() ? ExitCodes.OK : ExitCodes.REJECTED;
     }
 
+    /**
+     * The bundled scenario of a setting: worlds/scenarios/NAME.scenario, or, for a setting whose scenarios are
+     * cases (the thesis's office cases), NAME-caseC.scenario for --case C (default: the last case).
+     */
     private Path bundled() {
-        String kind = which == null ? "hospital" : which;
-        if (kind.equals("hospital")) {
+        String kind = which == null ? SettingFolder.DEFAULT : which;
+        if (!SettingFolder.bundledNames().contains(kind)) {
+            throw new IllegalArgumentException("unknown scenario '" + kind + "': say one of "
+                    + String.join(", ", SettingFolder.bundledNames()) + ", or give --scenario FILE");
+        }
+        Path own = KbhHome.worlds().resolve("scenarios/" + kind + ".scenario");
+        List<String> cases = cases(kind);
+        if (cases.isEmpty() || (officeCase == null && Files.isRegularFile(own))) {
             if (officeCase != null) {
-                throw new IllegalArgumentException("--case is for the office scenario");
+                throw new IllegalArgumentException("--case is for a setting whose scenarios are cases (" + kind
+                        + " has one scenario, " + own.getFileName() + ")");
             }
-            return KbhHome.worlds().resolve("scenarios/hospital.scenario");
+            return own;
         }
-        if (kind.equals("office")) {
-            String c = officeCase == null ? "3" : officeCase.toLowerCase(java.util.Locale.ROOT);
-            if (!OfficeCases.NAMES.contains(c)) {
-                throw new IllegalArgumentException("unknown case '" + officeCase + "': the thesis's office cases are "
-                        + String.join(", ", OfficeCases.NAMES));
-            }
-            return KbhHome.worlds().resolve("scenarios/office-case" + c + ".scenario");
+        String c = officeCase == null ? cases.get(cases.size() - 1) : officeCase.toLowerCase(java.util.Locale.ROOT);
+        if (!cases.contains(c)) {
+            throw new IllegalArgumentException("unknown case '" + officeCase + "': the " + kind + " cases are "
+                    + String.join(", ", cases));
         }
-        throw new IllegalArgumentException("unknown scenario '" + kind + "': say office or hospital, or give --scenario FILE");
+        return KbhHome.worlds().resolve("scenarios/" + kind + "-case" + c + ".scenario");
+    }
+
+    /** @return the cases of a setting's bundled scenarios (NAME-caseC.scenario), in order: office's 1a, 1b, 2, 3 */
+    private static List<String> cases(String kind) {
+        String prefix = kind + "-case";
+        try (java.util.stream.Stream<Path> s = Files.list(KbhHome.worlds().resolve("scenarios"))) {
+            return s.map(p -> p.getFileName().toString()).filter(n -> n.startsWith(prefix) && n.endsWith(".scenario"))
+                    .map(n -> n.substring(prefix.length(), n.length() - ".scenario".length())).sorted().toList();
+        } catch (java.io.IOException e) {
+            return List.of();
+        }
     }
 }

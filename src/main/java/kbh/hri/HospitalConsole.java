@@ -31,7 +31,7 @@ public final class HospitalConsole extends SupervisorConsole {
 
     @Override
     protected String banner() {
-        return "Welcome to Knowledge-Based Human-Centered Robot (KBH) services at the hospital ("
+        return "Welcome to Knowledge-Based Human-Centered Robot (KBH) services at " + es.setting().title() + " ("
                 + world.source().getFileName() + ").";
     }
 

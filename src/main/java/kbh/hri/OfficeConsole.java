@@ -30,7 +30,7 @@ public final class OfficeConsole extends SupervisorConsole {
 
     @Override
     protected String banner() {
-        return "Welcome to Knowledge-Based Human-Centered Robot (KBH) object delivery at the office ("
+        return "Welcome to Knowledge-Based Human-Centered Robot (KBH) object delivery at " + es.setting().title() + " ("
                 + world.source().getFileName() + ").";
     }
 

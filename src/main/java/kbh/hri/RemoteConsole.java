@@ -31,6 +31,8 @@ public final class RemoteConsole extends Console {
 
     private final RobotClient server;
     private String setting = "hospital";
+    /** True when the server's setting plans objects from a desk (its folder's planning contract): the office's form. */
+    private boolean objects;
     private List<Place> places = List.of();
     /** Service names and words the logged-in user may request (from the Policy-Base, through the server). */
     private final Map<String, String> services = new LinkedHashMap<>();
@@ -49,6 +51,7 @@ public final class RemoteConsole extends Console {
     protected String banner() {
         JsonNode h = server.get("/api/health");
         setting = h.path("setting").asText("hospital");
+        objects = h.path("contract").asText("requests").equals("objects");
         return "Connected to the KBH " + setting + " robot at " + server.base() + " (kbh serve). Log in with login"
                 + " USER; the secret is asked next.";
     }
@@ -97,13 +100,13 @@ public final class RemoteConsole extends Console {
 
     @Override
     protected String requestUsage() {
-        return setting.equals("office") ? OfficeWords.USAGE : "request SERVICE FOR FROM TO";
+        return objects ? OfficeWords.USAGE : "request SERVICE FOR FROM TO";
     }
 
     @Override
     protected void request(List<String> a) {
         ObjectNode body = RobotClient.object();
-        if (setting.equals("office")) {
+        if (objects) {
             if (a.size() < 2) {
                 io.println("say " + OfficeWords.USAGE + ", e.g. " + OfficeWords.EXAMPLE);
                 return;
@@ -326,7 +329,7 @@ public final class RemoteConsole extends Console {
         if (!command.equals("request")) {
             return List.of();
         }
-        if (setting.equals("office")) {
+        if (objects) {
             return switch (argIndex) {
                 case 0 -> categories;
                 case 1 -> new ArrayList<>(people.keySet());

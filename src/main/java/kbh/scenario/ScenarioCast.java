@@ -32,7 +32,7 @@ record ScenarioCast(Setting setting, Attendance attendance, SecretaryDesk desk) 
         Setting setting;
         Attendance attendance;
         SecretaryDesk desk;
-        if (script.kind().equals("office")) {
+        if (script.contract() == kbh.planner.SettingFolder.Contract.OBJECTS) {
             OfficePlanner planner = officePlanner(script, kb);
             OfficeSetting office = new OfficeSetting(planner, world);
             setting = office;
@@ -93,7 +93,8 @@ record ScenarioCast(Setting setting, Attendance attendance, SecretaryDesk desk) 
 
     /** Whom arrive, leave and cancel-by lines name must be known: said before the run, with file and line. */
     private static void checkPeople(ScenarioScript script, Setting setting, Attendance attendance) {
-        String db = setting.name().equals("office") ? "person database" : "user database";
+        String db = script.contract() == kbh.planner.SettingFolder.Contract.OBJECTS ? "person database"
+                : "user database";
         for (ScenarioAction a : script.actions()) {
             boolean moves = a.verb().equals("arrive") || a.verb().equals("leave");
             if (moves && !attendance.knows(a.args().get(0))) {

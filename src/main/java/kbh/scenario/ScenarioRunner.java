@@ -57,7 +57,7 @@ public final class ScenarioRunner {
             long traceEveryMillis) throws InterruptedException {
         memory.teach(new MemoryFacts(kb));
         WorldModel world = Worlds.withWalkers(WorldModel.load(worldFile), script.walkers());
-        boolean office = script.kind().equals("office");
+        boolean office = script.contract() == kbh.planner.SettingFolder.Contract.OBJECTS;
         ScenarioCast cast = ScenarioCast.of(script, kb, world);
         Setting setting = cast.setting();
         SimWorld sim = new SimWorld(world);

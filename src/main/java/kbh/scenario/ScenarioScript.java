@@ -7,6 +7,7 @@ import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.List;
 import java.util.Map;
+import kbh.planner.SettingFolder;
 import kbh.util.LineWords;
 import kbh.util.Timeline;
 import kbh.world.PersonSpec;
@@ -22,15 +23,20 @@ public final class ScenarioScript {
             Map.entry("schedule", 0), Map.entry("reschedule", 0), Map.entry("start", 0), Map.entry("brake", -1),
             Map.entry("release", -1), Map.entry("cancel", -2), Map.entry("why", 0), Map.entry("arrive", 1),
             Map.entry("leave", 1), Map.entry("stop", 0), Map.entry("received", 1));
-    /** The actions of each setting: an office has objects and rounds, a hospital requests and schedules. */
-    private static final Map<String, List<String>> VERBS = Map.of(
-            "office", List.of("object", "start", "why", "brake", "release", "cancel", "stop", "arrive", "leave",
-                    "received"),
-            "hospital", List.of("request", "schedule", "reschedule", "start", "brake", "release", "cancel", "stop",
-                    "why", "arrive", "leave", "received"));
+    /**
+     * The actions of each planning contract (the setting folder's kbh_setting.P says which): a setting of objects
+     * (the office) has objects and rounds, a setting of requests (the hospital) requests and schedules.
+     */
+    private static final Map<SettingFolder.Contract, List<String>> VERBS = Map.of(
+            SettingFolder.Contract.OBJECTS, List.of("object", "start", "why", "brake", "release", "cancel", "stop",
+                    "arrive", "leave", "received"),
+            SettingFolder.Contract.REQUESTS, List.of("request", "schedule", "reschedule", "start", "brake", "release",
+                    "cancel", "stop", "why", "arrive", "leave", "received"));
 
     private final Path file;
     private String kind;
+    private String kindWhere;
+    private SettingFolder folder;
     private Path world;
     private Path kb;
     private Path objects;
@@ -69,13 +75,15 @@ public final class ScenarioScript {
             }
         }
         if (s.kind == null) {
-            throw new ScenarioFileException(file + ": no 'scenario office' or 'scenario hospital' line");
+            throw new ScenarioFileException(file + ": no 'scenario NAME' line (NAME: "
+                    + String.join(", ", SettingFolder.bundledNames()) + ")");
         }
+        s.folder = s.settingFolder();
         for (ScenarioAction a : s.actions) {
-            if (!VERBS.get(s.kind).contains(a.verb())) {
+            if (!VERBS.get(s.contract()).contains(a.verb())) {
                 throw new ScenarioFileException(a.where() + ": '" + a.verb() + "' is not an action of the " + s.kind
-                        + " scenario (office: " + String.join(", ", VERBS.get("office")) + "; hospital: "
-                        + String.join(", ", VERBS.get("hospital")) + ")");
+                        + " scenario, whose Policy-Base plans " + s.contract().word() + " (its actions: "
+                        + String.join(", ", VERBS.get(s.contract())) + ")");
             }
         }
         s.actions.sort(Comparator.comparingLong(ScenarioAction::millis)); // stable: file order within a time
@@ -98,10 +106,13 @@ public final class ScenarioScript {
         switch (key) {
             case "scenario" -> {
                 need(w, 2, where);
-                if (!w.get(1).equals("office") && !w.get(1).equals("hospital")) {
-                    throw new ScenarioFileException(where + ": scenario must be office or hospital, not '" + w.get(1) + "'");
+                if (w.size() != 2 || !w.get(1).matches("[A-Za-z][A-Za-z0-9_]{0,63}")) {
+                    throw new ScenarioFileException(where + ": scenario must name a setting ("
+                            + String.join(", ", SettingFolder.bundledNames()) + "), not '"
+                            + String.join(" ", w.subList(1, w.size())) + "'");
                 }
                 kind = w.get(1);
+                kindWhere = where;
             }
             case "world" -> world = resolve(need(w, 2, where).get(1), where);
             case "kb" -> kb = resolve(need(w, 2, where).get(1), where);
@@ -182,7 +193,7 @@ public final class ScenarioScript {
             throw new ScenarioFileException(file + ": the scenario never says 'at hh:mm:ss start', so the robot"
                     + " would never serve; add a start line");
         }
-        if (kind.equals("office")) {
+        if (contract() == SettingFolder.Contract.OBJECTS) {
             ScenarioAction last = starts.get(starts.size() - 1);
             for (ScenarioAction a : actions) {
                 if (a.verb().equals("object") && a.millis() > last.millis()) {
@@ -194,10 +205,10 @@ public final class ScenarioScript {
     }
 
     private void checkKindAndTimes() {
-        if (kind.equals("hospital") && (objects != null || persons != null)) {
+        if (contract() == SettingFolder.Contract.REQUESTS && (objects != null || persons != null)) {
             throw new ScenarioFileException(settingWhere.get(objects != null ? "objects" : "persons") + ": 'objects'"
-                    + " and 'persons' are for the office scenario; a hospital scenario says who asks for what with"
-                    + " 'at ... request'");
+                    + " and 'persons' are for a setting of objects (the office); a " + kind + " scenario says who"
+                    + " asks for what with 'at ... request'");
         }
         for (ScenarioAction a : actions) {
             if (a.verb().equals("object")) {
@@ -238,9 +249,36 @@ public final class ScenarioScript {
         return p.isAbsolute() ? p : file.toAbsolutePath().getParent().resolve(p).normalize();
     }
 
-    /** @return "office" or "hospital" */
+    /** @return the setting's name, as the 'scenario' line says it (hospital, office, ...) */
     public String kind() {
         return kind;
+    }
+
+    /** @return the setting folder: the kb line's, or the bundled one the 'scenario' line names */
+    public SettingFolder folder() {
+        return folder;
+    }
+
+    /** @return which planning contract the setting's Policy-Base follows: which actions a scenario has */
+    public SettingFolder.Contract contract() {
+        return folder.contract();
+    }
+
+    /** The kb line's folder, or the bundled setting of the 'scenario' line; read before the actions are checked. */
+    private SettingFolder settingFolder() {
+        try {
+            if (kb != null) {
+                return SettingFolder.read(kb);
+            }
+            SettingFolder bundled = SettingFolder.bundled(kind);
+            if (bundled == null) {
+                throw new ScenarioFileException(kindWhere + ": no bundled setting '" + kind + "' (there are "
+                        + String.join(", ", SettingFolder.bundledNames()) + "); give a 'kb DIR' line for another");
+            }
+            return bundled;
+        } catch (kbh.planner.PolicyLoadException e) {
+            throw new ScenarioFileException(kindWhere + ": " + e.getMessage());
+        }
     }
 
     /** @return the world file, or null for the bundled one */

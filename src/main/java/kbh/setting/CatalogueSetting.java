@@ -13,6 +13,8 @@ import kbh.world.Place;
  */
 public abstract class CatalogueSetting implements Setting {
     private final String name;
+    private final String title;
+    private final String contract;
     private final Place start;
     private final boolean plansRounds;
     private final List<String> services;
@@ -23,11 +25,14 @@ public abstract class CatalogueSetting implements Setting {
     private final List<String> categories;
 
     /**
-     * @param name e.g. "hospital"
      * @param start the start point, resolved in the world
+     * @param kb the loaded Policy-Base: its folder's kbh_setting.P names the setting
      */
-    protected CatalogueSetting(String name, Place start, TaskProcedureBase catalogue, kbh.planner.KBPlanner kb) {
-        this.name = name;
+    protected CatalogueSetting(Place start, TaskProcedureBase catalogue, kbh.planner.KBPlanner kb) {
+        kbh.planner.SettingFolder folder = kbh.planner.SettingFolder.read(kb.policyDir());
+        this.name = folder.name();
+        this.title = folder.title();
+        this.contract = folder.contract().word();
         this.consoleWords = catalogue.consoleWords();
         this.access = kbh.planner.AccessPolicy.ifPresent(kb);
         this.categories = catalogue.categories();
@@ -70,6 +75,16 @@ public abstract class CatalogueSetting implements Setting {
     @Override
     public final kbh.planner.AccessPolicy accessPolicy() {
         return access;
+    }
+
+    @Override
+    public final String contract() {
+        return contract;
+    }
+
+    @Override
+    public final String title() {
+        return title;
     }
 
     @Override

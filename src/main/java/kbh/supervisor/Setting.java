@@ -20,8 +20,14 @@ import kbh.world.Place;
  * called only there, so the setting's KB Planner is entered from one thread.
  */
 public interface Setting {
-    /** @return e.g. "hospital" */
+    /** @return e.g. "hospital": the setting's name, from its folder's kbh_setting.P */
     String name();
+
+    /** @return e.g. "the hospital": how the HRI panels name the place (kbh_setting.P) */
+    String title();
+
+    /** @return "requests" or "objects": the planning contract of the setting's folder, which shapes its forms */
+    String contract();
 
     /** @return where the robot starts and returns, resolved in the world */
     Place startPoint();

@@ -35,7 +35,7 @@ public final class KbhHome {
         return get().resolve("worlds");
     }
 
-    /** @return the bundled Policy-Base folder of one scenario ("office" or "hospital") */
+    /** @return the bundled Policy-Base folder of one setting, by its name (a folder of src/main/prolog/) */
     public static Path policyBase(String scenario) {
         return get().resolve("src/main/prolog").resolve(scenario);
     }

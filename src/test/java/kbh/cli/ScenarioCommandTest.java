@@ -108,7 +108,7 @@ class ScenarioCommandTest {
         String[][] cases = {
             {"scenario hospital\nscenario office\nat 1 start\n", "x.scenario:2: a second 'scenario' line"},
             {"scenario hospital\nabsent kim\nat 1 start\n", "x.scenario:2: 'absent kim' names nobody in the user database"},
-            {"scenario hospital\nobjects o.P\nat 1 start\n", "x.scenario:2: 'objects' and 'persons' are for the office"},
+            {"scenario hospital\nobjects o.P\nat 1 start\n", "x.scenario:2: 'objects' and 'persons' are for a setting of objects"},
             {"scenario office\npersons nobody.csv\nat 1 start\n", "x.scenario:2: the persons file "},
             {"scenario hospital\nat 1 start\nat 2 cancel 1 by\n", "x.scenario:3: write 'cancel ID' (the operator"},
             {"scenario hospital\nat 1 start\nat 2 cancel 1 from n01\n", "x.scenario:3: write 'cancel ID' (the operator"},

@@ -73,7 +73,8 @@ class ScenarioFileFuzzTest {
         Path file = dir.resolve("nel.scenario");
         Files.writeString(file, "scenario office\u0085\n");
         var r = OneLineError.expect(LIMIT, "", ScenarioFileException.class, () -> ScenarioScript.read(file));
-        assertEquals(file + ":1: scenario must be office or hospital, not 'office\\u0085'", r.error().getMessage());
+        assertEquals(file + ":1: scenario must name a setting (" + String.join(", ",
+                kbh.planner.SettingFolder.bundledNames()) + "), not 'office\\u0085'", r.error().getMessage());
     }
 
     private static void readOrRefuse(Hostile.Input input) throws IOException {
@@ -89,7 +90,7 @@ class ScenarioFileFuzzTest {
                         + " after the time limit: " + a);
                 before = a.millis();
             }
-            assertTrue(s.kind().equals("office") || s.kind().equals("hospital"), s.kind());
+            assertTrue(kbh.planner.SettingFolder.bundledNames().contains(s.kind()) || s.kb() != null, s.kind());
         } else {
             assertTrue(r.error().getMessage().startsWith(file.toString()), "the error names the file: "
                     + r.error().getMessage());

@@ -44,8 +44,8 @@ class ScenarioScriptTest {
         Files.writeString(dir.resolve("a.csv"), "id,name,designation,start_date,room,attendance\n");
         String[][] cases = {
             {"scenario office\nat 1 request n01 provideInfo p03 a b\nat 2 start\n",
-                ":2: 'request' is not an action of the office scenario (office: object, start, why, brake, release,"
-                    + " cancel, stop, arrive, leave, received; hospital: "},
+                ":2: 'request' is not an action of the office scenario, whose Policy-Base plans objects (its actions:"
+                    + " object, start, why, brake, release, cancel, stop, arrive, leave, received)"},
             {"scenario hospital\nat 1 object 1 Mail kim 0 0\nat 2 start\n", ":2: 'object' is not an action of the"
                 + " hospital scenario"},
             {"scenario hospital\nat 1 start\nat 2 cancel 1 by n01 now\n", ":3: write 'cancel ID' (the operator"

@@ -49,7 +49,7 @@ public final class HospitalSetting extends CatalogueSetting {
      * @throws IllegalArgumentException when the Policy-Base's start location is not a place of the world
      */
     public HospitalSetting(HospitalPlanner planner, WorldModel world) {
-        super("hospital", StartPoint.resolve(planner.startLocation(), world), planner.taskProcedures(), planner.kb());
+        super(StartPoint.resolve(planner.startLocation(), world), planner.taskProcedures(), planner.kb());
         this.planner = planner;
         this.catalogue = planner.taskProcedures();
         this.world = world;

@@ -50,7 +50,7 @@ public final class OfficeSetting extends CatalogueSetting {
      * @throws IllegalArgumentException when the Policy-Base's start point is not a place of the world
      */
     public OfficeSetting(OfficePlanner planner, WorldModel world) {
-        super("office", startOf(planner, world), planner.taskProcedures(), planner.kb());
+        super(startOf(planner, world), planner.taskProcedures(), planner.kb());
         this.planner = planner;
         this.catalogue = planner.taskProcedures();
         this.world = world;
