@@ -56,8 +56,8 @@ class ScenarioScriptTest {
             {"scenario hospital\nat 1 start\nat 2 leave\n", ":3: 'leave' takes 1 word (person_id), found 0"},
             {"scenario office\npersons nobody.csv\nat 1 start\n", ":2: the persons file "},
             {"scenario office\npersons a.csv\npersons b.csv\nat 1 start\n", ":3: a second 'persons' line"},
-            {"scenario hospital\npersons a.csv\nat 1 start\n", ":2: 'objects' and 'persons' are for the office"
-                + " scenario"},
+            {"scenario hospital\npersons a.csv\nat 1 start\n", ":2: 'objects' and 'persons' are for a setting of"
+                + " objects"},
             {"scenario office\nat 1 start\nat 3 object 1 Mail kim 0 0\nat 2 start\n", ":3: the object is entered"
                 + " after the last start, at "},
         };
