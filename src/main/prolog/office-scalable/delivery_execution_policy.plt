@@ -151,4 +151,7 @@ test(refusal_lists_at_most_20, T == "a1, a2, a3, a4, a5, a6, a7, a8, a9, a10, a1
 test(refusal_lists_few_whole, T == 'x, y') :-
     delivery_execution_policy:listed([x, y], T).
 
+test(retry_limit, N == 10) :-
+    delivery_execution_policy:retry_limit(N).
+
 :- end_tests(delivery_execution_policy).

@@ -47,6 +47,10 @@ public final class KBPlanner {
      * @param timeLimit limit for each query
      * @throws PolicyLoadException when the folder is missing or any module has an error
      */
+    /** Goals asked and facts written, for tests and benchmarks that count the questions an answer costs. */
+    private final java.util.concurrent.atomic.LongAdder goals = new java.util.concurrent.atomic.LongAdder();
+    private final java.util.concurrent.atomic.LongAdder factsWritten = new java.util.concurrent.atomic.LongAdder();
+
     public KBPlanner(Path policyDir, Duration timeLimit) {
         this.policyDir = policyDir.toAbsolutePath().normalize();
         this.timeLimit = timeLimit;
@@ -136,6 +140,7 @@ public final class KBPlanner {
      * @throws PolicyException when the goal raises a Prolog error
      */
     public Map<String, Term> once(String goal, Term... args) {
+        goals.increment();
         return engine.call(() -> {
             double seconds = timeLimit.toMillis() / 1000.0;
             Term[] all = new Term[args.length + 1];
@@ -163,6 +168,16 @@ public final class KBPlanner {
         return once(goal, args) != null;
     }
 
+    /** @return how many goals this Policy-Base was asked so far (each {@link #once}, {@link #holds}, fact change) */
+    public long goalsAsked() {
+        return goals.sum();
+    }
+
+    /** @return how many EDB facts {@link #replaceFacts} wrote so far: the work of the scratch-pad EDB */
+    public long factsWritten() {
+        return factsWritten.sum();
+    }
+
     /**
      * Replaces the facts of one dynamic EDB predicate.
      *
@@ -172,6 +187,8 @@ public final class KBPlanner {
      * @param facts the new facts, each a compound name/arity
      */
     public void replaceFacts(String module, String name, int arity, List<Term> facts) {
+        goals.increment();
+        factsWritten.add(facts.size());
         engine.call(() -> {
             Term indicator = new Compound("/", new Term[] {new Atom(name), new org.jpl7.Integer(arity)});
             Term list = Term.termArrayToList(facts.toArray(new Term[0]));

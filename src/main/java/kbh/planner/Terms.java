@@ -94,6 +94,24 @@ public final class Terms {
         return new Atom(s);
     }
 
+    /** @return a Prolog list of integers */
+    public static Term integers(java.util.List<Long> ns) {
+        Term[] ts = new Term[ns.size()];
+        for (int i = 0; i < ts.length; i++) {
+            ts[i] = integer(ns.get(i));
+        }
+        return Term.termArrayToList(ts);
+    }
+
+    /** @return the integers of a Prolog list, in order, as a set */
+    public static java.util.Set<Long> longs(Term list) {
+        java.util.Set<Long> out = new java.util.LinkedHashSet<>();
+        for (Term t : list(list)) {
+            out.add(t.longValue());
+        }
+        return out;
+    }
+
     /** @return an integer term */
     public static Term integer(long n) {
         return new org.jpl7.Integer(n);

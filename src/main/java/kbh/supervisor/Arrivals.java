@@ -72,9 +72,9 @@ final class Arrivals {
                 p.breakOff(id);
             }
             case RETRY_LATER -> {
-                if (!p.round.retryLater(visit, r.ref())) {
-                    p.requests.fail(id, r.reason() + " (given up after " + Round.MAX_ATTEMPTS + " attempts, though"
-                            + " failure_action/3 asked for another)");
+                if (!p.round.retryLater(visit, r.ref(), p.setting.retryLimit())) {
+                    p.requests.fail(id, r.reason() + " (given up after " + p.setting.retryLimit() + " attempts, the"
+                            + " Policy-Base's retry_limit/1, though failure_action/3 asked for another)");
                 }
             }
             case ABORT_ROUND -> {

@@ -108,14 +108,8 @@ final class Planning implements ServiceCoordinator.Plans {
     /** @return the outstanding requests the user may withdraw, by the setting's cancellation policy */
     CompletableFuture<java.util.Set<Long>> cancellableBy(String user) {
         return core.onPlannerThread(() -> {
-            java.util.Set<Long> ids = new java.util.TreeSet<>();
-            List<Request> open = requests.outstanding();
-            for (Request r : open) {
-                if (setting.mayCancel(user, r, open)) {
-                    ids.add(r.id());
-                }
-            }
-            return ids;
+            // One write of the outstanding requests and one question, not one of each per request.
+            return new java.util.TreeSet<>(setting.cancellable(user, requests.outstanding()));
         });
     }
 

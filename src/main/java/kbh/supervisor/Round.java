@@ -55,16 +55,14 @@ final class Round {
         }
     }
 
-    /** Attempts of one task after which KBH gives up whatever failure_action/3 says: a policy must not loop. */
-    static final int MAX_ATTEMPTS = 10;
-
     /**
      * retry_after_remaining: the task is tried once more after the visits left.
      *
-     * @return false when it was tried {@link #MAX_ATTEMPTS} times already: it is given up
+     * @param limit the Policy-Base's retry limit
+     * @return false when it was tried limit times already: it is given up
      */
-    boolean retryLater(Visit v, TaskRef t) {
-        if (t.attempt() >= MAX_ATTEMPTS) {
+    boolean retryLater(Visit v, TaskRef t, int limit) {
+        if (t.attempt() >= limit) {
             return false;
         }
         return visits.add(new Visit(v.place(), List.of(new TaskRef(t.requestId(), t.task(), t.attempt() + 1)), true));

@@ -62,6 +62,17 @@ public interface Setting {
     /** @return the categories of object a request may name (the office's object_category/1), or none */
     List<String> categories();
 
+    /**
+     * @return how many times one task of a round is tried at most, whatever the failure action says (the office's
+     *     retry_limit/1), read at start-up
+     */
+    default int retryLimit() {
+        return DEFAULT_RETRY_LIMIT;
+    }
+
+    /** Attempts of one task when the Policy-Base says none: a policy must not loop. */
+    int DEFAULT_RETRY_LIMIT = 10;
+
     /** @return the Policy-Base's access policy, or null when the folder has none */
     kbh.planner.AccessPolicy accessPolicy();
 
@@ -108,8 +119,16 @@ public interface Setting {
     /** @return the Policy-Base's explanation of the plan of these requests, one line per step */
     List<String> explain(List<Request> requests);
 
+    /**
+     * @return the outstanding requests this user may withdraw, by the Policy-Base's cancellation policy, asked
+     *     with the outstanding requests written once (linear in them, whatever a panel lists)
+     */
+    java.util.Set<Long> cancellable(String userId, List<Request> outstanding);
+
     /** @return whether the Policy-Base lets this user withdraw this outstanding request */
-    boolean mayCancel(String userId, Request r, List<Request> outstanding);
+    default boolean mayCancel(String userId, Request r, List<Request> outstanding) {
+        return cancellable(userId, outstanding).contains(r.id());
+    }
 
     /**
      * Decides what became of one task of a visit: the execution-time policies (hand-over, failure actions).

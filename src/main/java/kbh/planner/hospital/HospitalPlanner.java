@@ -49,9 +49,14 @@ public final class HospitalPlanner {
         return r == null ? null : Terms.text(r.get("S"));
     }
 
-    /** @return whether a user may withdraw a request of the EDB (service_execution_policy:may_cancel/2) */
-    public boolean mayCancel(String userId, long requestId) {
-        return kb.holds("service_execution_policy:may_cancel(?, ?)", Terms.atom(userId), Terms.integer(requestId));
+    /**
+     * @return the requests of the EDB among these that a user may withdraw (service_execution_policy:may_cancel/2),
+     *     asked in one goal: a panel's list of N requests costs one question, not N
+     */
+    public java.util.Set<Long> mayCancel(String userId, List<Long> requestIds) {
+        Map<String, Term> r = kb.once("findall(I, ( member(I, ?), service_execution_policy:may_cancel(?, I) ), L)",
+                Terms.integers(requestIds), Terms.atom(userId));
+        return Terms.longs(r.get("L"));
     }
 
     /** @return the Policy-Base's explanation of the plan of the EDB's requests, one line per step */

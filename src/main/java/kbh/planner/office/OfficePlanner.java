@@ -111,9 +111,27 @@ public final class OfficePlanner {
         return kb.holds("delivery_execution_policy:may_request(?)", Terms.atom(user));
     }
 
-    /** @return whether a user may withdraw an object of the EDB (delivery_execution_policy:may_cancel/2) */
-    public boolean mayCancel(String user, long objectId) {
-        return kb.holds("delivery_execution_policy:may_cancel(?, ?)", Terms.atom(user), Terms.integer(objectId));
+    /** @return the objects of the EDB among these that a user may withdraw (delivery_execution_policy:may_cancel/2), in one goal */
+    public java.util.Set<Long> mayCancel(String user, List<Long> objectIds) {
+        Map<String, Term> r = kb.once("findall(I, ( member(I, ?), delivery_execution_policy:may_cancel(?, I) ), L)",
+                Terms.integers(objectIds), Terms.atom(user));
+        return Terms.longs(r.get("L"));
+    }
+
+    /**
+     * @return how many times one object's task is tried on a round at most (delivery_execution_policy:retry_limit/1),
+     *     or the default when the Policy-Base does not say
+     */
+    public int retryLimit(int byDefault) {
+        if (!kb.holds("current_predicate(delivery_execution_policy:retry_limit/1)")) {
+            return byDefault;
+        }
+        Map<String, Term> r = kb.once("delivery_execution_policy:retry_limit(N), integer(N), N >= 1");
+        if (r == null) {
+            throw new kbh.planner.PolicyException("delivery_execution_policy:retry_limit/1 must give a whole number of"
+                    + " attempts from 1");
+        }
+        return r.get("N").intValue();
     }
 
     /** @return whether the person can take an object now (delivery_execution_policy:can_receive/1) */

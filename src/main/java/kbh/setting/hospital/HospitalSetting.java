@@ -170,9 +170,9 @@ public final class HospitalSetting extends CatalogueSetting {
     }
 
     @Override
-    public boolean mayCancel(String userId, Request r, List<Request> outstanding) {
+    public java.util.Set<Long> cancellable(String userId, List<Request> outstanding) {
         planner.setRequests(edb(outstanding));
-        return planner.mayCancel(userId, r.id());
+        return planner.mayCancel(userId, outstanding.stream().map(Request::id).toList());
     }
 
     @Override

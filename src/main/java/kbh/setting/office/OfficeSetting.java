@@ -42,6 +42,8 @@ public final class OfficeSetting extends CatalogueSetting {
     /** The persons DB as last read (replaced whole when the knowledge changes, so any thread may read it). */
     private volatile Map<String, Person> persons = Map.of();
     private final List<String> requesters;
+    /** The Policy-Base's retry_limit/1, read once. */
+    private final int retryLimit;
     /** Each accepted object's kind as object_kind/2 said it at intake, for reports made off the planner thread. */
     private final Map<Long, String> kinds = new java.util.concurrent.ConcurrentHashMap<>();
 
@@ -56,6 +58,7 @@ public final class OfficeSetting extends CatalogueSetting {
         this.world = world;
         reloadPeople();
         this.requesters = planner.requesters();
+        this.retryLimit = planner.retryLimit(DEFAULT_RETRY_LIMIT);
         planner.setObjects(List.of()); // the secretary's objects, not the sample facts, are the dynamic EDB
     }
 
@@ -72,6 +75,11 @@ public final class OfficeSetting extends CatalogueSetting {
         Map<String, Person> read = new LinkedHashMap<>();
         planner.persons().forEach(p -> read.put(p.id(), p));
         persons = java.util.Collections.unmodifiableMap(read);
+    }
+
+    @Override
+    public int retryLimit() {
+        return retryLimit;
     }
 
     @Override
@@ -190,9 +198,9 @@ public final class OfficeSetting extends CatalogueSetting {
     }
 
     @Override
-    public boolean mayCancel(String userId, Request r, List<Request> outstanding) {
+    public java.util.Set<Long> cancellable(String userId, List<Request> outstanding) {
         planner.setObjects(edb(outstanding));
-        return planner.mayCancel(userId, r.id());
+        return planner.mayCancel(userId, outstanding.stream().map(Request::id).toList());
     }
 
     @Override

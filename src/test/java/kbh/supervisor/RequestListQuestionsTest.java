@@ -1,0 +1,67 @@
+package kbh.supervisor;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.List;
+import java.util.Set;
+import kbh.controller.Controller;
+import kbh.planner.KBPlanner;
+import kbh.planner.hospital.HospitalPlanner;
+import kbh.setting.hospital.HospitalSetting;
+import kbh.sim.SimWorld;
+import kbh.util.KbhHome;
+import kbh.util.Timeline;
+import kbh.world.WorldModel;
+import org.junit.jupiter.api.Test;
+
+/**
+ * What a panel's list of requests costs the Policy-Base (GET /api/requests asks which of them the caller may
+ * cancel): the outstanding requests are written once and one goal asks may_cancel/2 for all of them, so the
+ * questions do not grow with the list and the facts written grow linearly. Before, each request rewrote all N
+ * (2N goals and N squared facts).
+ */
+class RequestListQuestionsTest {
+    private static final List<String> PLACES = List.of("nursesRoom", "doctorsRoom", "supportRoom", "drugStore",
+            "receptionRoom", "intensiveCareUnit", "dinningRoom", "diagnosticLab", "femaleWard", "maleWard",
+            "vipCabin");
+    private static final List<String> SERVICES = List.of("guidePatient", "provideInfo", "deliverMedicine");
+
+    /** @return goals asked and facts written by one cancellable-by question with n requests outstanding */
+    private static long[] cost(int n) {
+        KBPlanner kb = new KBPlanner(KbhHome.policyBase("hospital-scalable"), KBPlanner.DEFAULT_TIME_LIMIT);
+        WorldModel world = WorldModel.load(KbhHome.worlds().resolve("hospital.world"));
+        ExecutiveSupervisor es = new ExecutiveSupervisor(new HospitalSetting(new HospitalPlanner(kb), world),
+                new Controller(new SimWorld(world, false)), new Timeline());
+        es.activate();
+        try {
+            for (int i = 0; i < n; i++) {
+                // distinct requests (no duplicates): by, for, service, from, to in a mixed radix of i
+                int from = (i / 30) % PLACES.size();
+                String to = PLACES.get((from + 1 + (i / 330) % 10) % PLACES.size());
+                Ack a = es.submit(new RequestForm(i % 2 == 0 ? "d01" : "n01", SERVICES.get((i / 10) % 3),
+                        "p0" + (1 + (i / 2) % 5), PLACES.get(from), to)).join();
+                assertTrue(a.accepted(), a.message());
+            }
+            long goals = kb.goalsAsked();
+            long facts = kb.factsWritten();
+            Set<Long> mine = es.cancellableBy("n01").join();
+            assertEquals(n, mine.size(), "a nurse may withdraw every request (service_execution_policy:may_cancel/2)");
+            assertEquals(Set.of(), es.cancellableBy("p01").join(), "a patient may withdraw none of the staff's");
+            return new long[] {kb.goalsAsked() - goals, kb.factsWritten() - facts};
+        } finally {
+            es.shutdown();
+        }
+    }
+
+    @Test
+    void askingWhichRequestsAUserMayCancelIsLinearInTheRequests() {
+        long[] small = cost(100);
+        long[] large = cost(400);
+        // two questions each: the nurse's and the patient's; each writes the EDB once and asks one goal
+        assertEquals(small[0], large[0], "goals asked: " + small[0] + " for 100 requests, " + large[0] + " for 400");
+        assertTrue(small[0] <= 4, "goals for two questions: " + small[0]);
+        assertEquals(2 * 100, small[1], "facts written for 100 requests");
+        assertEquals(2 * 400, large[1], "facts written for 400 requests");
+    }
+}
