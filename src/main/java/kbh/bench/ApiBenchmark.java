@@ -259,7 +259,7 @@ public final class ApiBenchmark {
             for (int i = 0; i < settings.latencyWarmup() + settings.latencySamples(); i++) {
                 boolean timed = i >= settings.latencyWarmup();
                 long t0 = System.nanoTime();
-                HttpResponse<String> r = api.deliverMedicine(s, token, i);
+                HttpResponse<String> r = api.request(s, token, i);
                 long t1 = System.nanoTime();
                 if (r.statusCode() != 201) {
                     refused++;

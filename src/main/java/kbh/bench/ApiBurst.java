@@ -52,8 +52,10 @@ final class ApiBurst {
                 List<Call> mine = new ArrayList<>(perClient);
                 go.await();
                 for (int i = 0; i < perClient && System.nanoTime() < deadline[0]; i++) {
-                    // offset by client, so that concurrent clients ask for different patients
-                    mine.add(call(api, s, tokens[client], client, seqBase + i, client + i));
+                    // a number of its own for every call of the run (warm-up and measured), so that no request
+                    // repeats an outstanding one: the Policy-Base refuses such a duplicate
+                    int n = (seqBase == 0 ? 0 : ApiCalls.DISTINCT / 2) + client * perClient + i;
+                    mine.add(call(api, s, tokens[client], client, seqBase + i, n));
                 }
                 return mine;
             }));
@@ -81,7 +83,7 @@ final class ApiBurst {
     private static Call call(ApiCalls api, ServeProcess s, String token, int client, int seq, int patient) {
         long t0 = System.nanoTime();
         try {
-            HttpResponse<String> r = api.deliverMedicine(s, token, patient);
+            HttpResponse<String> r = api.request(s, token, patient);
             long t1 = System.nanoTime();
             if (r.statusCode() == 201) {
                 return new Call(client, seq, t0, t1, 201, api.parse(r.body()).path("id").asLong(), null);

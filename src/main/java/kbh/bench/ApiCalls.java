@@ -82,15 +82,26 @@ final class ApiCalls {
     }
 
     /**
-     * Posts a hospital request: medicine from the nurses' room to a patient's ward.
-     *
-     * @param n picks the patient, cyclically, so that successive requests spread over the wards
+     * Posts a hospital request, a different one for each n below {@link #DISTINCT} (the Policy-Base refuses a
+     * request that repeats an outstanding one of the same user): n picks, as digits of a mixed radix, the
+     * patient, the place from, the place to and the service, so that successive requests spread over the wards.
      */
-    HttpResponse<String> deliverMedicine(ServeProcess s, String token, int n) throws IOException, InterruptedException {
-        String[] patient = PATIENTS[n % PATIENTS.length];
-        return post(s, "/api/requests", token, Map.of("service", "deliverMedicine", "for", patient[0], "from",
-                "nursesRoom", "to", patient[1]));
+    HttpResponse<String> request(ServeProcess s, String token, int n) throws IOException, InterruptedException {
+        String patient = PATIENTS[n % PATIENTS.length][0];
+        int from = (n / PATIENTS.length) % PLACES.length;
+        String to = PLACES[(from + 1 + (n / (PATIENTS.length * PLACES.length)) % (PLACES.length - 1)) % PLACES.length];
+        String service = SERVICES[(n / (PATIENTS.length * PLACES.length * (PLACES.length - 1))) % SERVICES.length];
+        return post(s, "/api/requests", token, Map.of("service", service, "for", patient, "from", PLACES[from],
+                "to", to));
     }
+
+    /** The rooms of the bundled hospital. */
+    private static final String[] PLACES = {"nursesRoom", "doctorsRoom", "supportRoom", "drugStore", "receptionRoom",
+        "intensiveCareUnit", "dinningRoom", "diagnosticLab", "femaleWard", "maleWard", "vipCabin"};
+    /** The services a nurse or a doctor may ask for any patient. */
+    private static final String[] SERVICES = {"deliverMedicine", "guidePatient", "provideInfo", "deliverObject"};
+    /** How many different requests {@link #request} makes for one user: 2,200. */
+    static final int DISTINCT = PATIENTS.length * PLACES.length * (PLACES.length - 1) * SERVICES.length;
 
     JsonNode parse(String body) throws JsonProcessingException {
         return json.readTree(body);
