@@ -38,6 +38,8 @@ test(object_tasks_unknown_receiver, [fail]) :-
 test(object_tasks_det, N == 1) :-
     objs([object(3,'Mail',kim,0,1)]), aggregate_all(count, tpb(object_tasks(3, _)), N).
 
+test(task_kinds, Ks == [take, hand]) :-
+    findall(K, ( member(N, [1, 2]), task_procedure_base:service_task_kind(deliverObject, N, K) ), Ks).
 test(categories, Cs == ['Mail', 'Fax', 'Notes', 'Report', 'Parcel', 'CD']) :-
     findall(C, task_procedure_base:object_category(C), Cs).
 test(category_taken, fail) :-

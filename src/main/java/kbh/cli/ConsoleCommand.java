@@ -67,8 +67,9 @@ public final class ConsoleCommand implements Callable<Integer> {
                 return ExceptionExitCodes.INSTANCE.getExitCode(e);
             }
             try (ConsoleIo io = openIo()) {
-                Console console = robot.setting() instanceof OfficeSetting office
-                        ? new OfficeConsole(io, robot.supervisor(), office)
+                // The form follows the folder's planning contract: objects for a receiver, or requests from and to.
+                Console console = robot.setting().contract().equals("objects")
+                        ? new OfficeConsole(io, robot.supervisor(), (OfficeSetting) robot.setting())
                         : new HospitalConsole(io, robot.supervisor(), (HospitalSetting) robot.setting(), robot.world());
                 console.run();
             }

@@ -74,6 +74,21 @@ public final class HandOverPolicy {
         return s.doubleValue();
     }
 
+    /**
+     * @param kind the task's kind (take, hand, meet, ...), or null when the Task-Procedure Base gives none
+     * @return true when something changes hands at a task of this kind: the hand-over policy names it
+     *     (handover_wait/3); a folder without the module (an older copy) has the thesis's one, the hand
+     */
+    public boolean namesHandOver(String service, String kind) {
+        if (kind == null) {
+            return false;
+        }
+        if (!present) {
+            return kind.equals("hand");
+        }
+        return waitSeconds(service, kind) > 0;
+    }
+
     /** @return what follows when nobody confirmed the hand-over in time */
     public FailureAction failureAction(String service, String kind) {
         Map<String, Term> r = !hasFailureAction || kind == null ? null

@@ -50,8 +50,19 @@ public final class PolicyContract {
         return missing.size() + " predicates (" + String.join(", ", missing.subList(0, 3)) + ", ...)";
     }
 
-    /** @return the contract a Policy-Base folder is meant for, judged by its files, or an empty list */
+    /**
+     * @return the predicates of the contract a Policy-Base folder is meant for: the one its kbh_setting.P names;
+     *     for a folder without one (written before settings were folders), judged by its files; or an empty list
+     */
     public static List<String> forFolder(java.nio.file.Path dir) {
+        if (java.nio.file.Files.isRegularFile(dir.resolve(SettingFolder.FILE))) {
+            return SettingFolder.read(dir).contract() == SettingFolder.Contract.OBJECTS ? OFFICE : HOSPITAL;
+        }
+        return byFiles(dir);
+    }
+
+    /** @return the contract of a folder without kbh_setting.P, judged by the modules it has */
+    static List<String> byFiles(java.nio.file.Path dir) {
         if (java.nio.file.Files.exists(dir.resolve("plan_obj_delivery.P"))) {
             return OFFICE;
         }

@@ -58,7 +58,7 @@ public record SettingFolder(Path dir, String name, String title, String world, C
     public static SettingFolder read(Path dir) {
         Path file = dir.resolve(FILE);
         if (!Files.isRegularFile(file)) {
-            List<String> modules = PolicyContract.forFolder(dir);
+            List<String> modules = PolicyContract.byFiles(dir);
             if (modules.isEmpty()) {
                 throw new PolicyLoadException("the Policy-Base folder " + dir + " has no " + FILE + " (which says the"
                         + " setting's name, world and planning contract) and none of the modules of a known contract",

@@ -63,11 +63,16 @@ public class Service {
     }
 
     /**
-     * @return true when arriving for this task means handing something over, which the receiver may not be
-     *     able to take (the Policy-Base's hand-over policy is asked); plain services have no hand-over
+     * @return true when something changes hands at this task (the Policy-Base's hand-over policy named its
+     *     kind when the service was made): the person there may not be able to take it
      */
     public boolean isHandOver(int task) {
-        return false;
+        return tasks.get(task).handOverWith() != null;
+    }
+
+    /** @return who takes or gives what the robot carries at this task, or null when nothing changes hands */
+    public String handOverWith(int task) {
+        return tasks.get(task).handOverWith();
     }
 
     /** @return all tasks */

@@ -126,8 +126,8 @@ public final class ServiceCoordinator {
         long now = simMillis.getAsLong();
         Service s = plans.service(id);
         if (how.arrived() && s != null && s.isHandOver(r.ref().task())) {
-            // The receiver could take it unless the hand-over policy answered otherwise.
-            experiences.handOver(id, s.requestedFor(), r.outcome() == TaskResult.Outcome.DONE, now);
+            // The person could take (or give) it unless the hand-over policy answered otherwise.
+            experiences.handOver(id, s.handOverWith(r.ref().task()), r.outcome() == TaskResult.Outcome.DONE, now);
         }
         if (r.outcome() == TaskResult.Outcome.FAILED) {
             experiences.ended(id, "failed", r.reason(), now);

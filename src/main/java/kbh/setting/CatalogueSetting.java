@@ -23,6 +23,7 @@ public abstract class CatalogueSetting implements Setting {
     private final java.util.Map<String, String> consoleWords;
     private final kbh.planner.AccessPolicy access;
     private final List<String> categories;
+    private final TaskProcedureBase catalogue;
 
     /**
      * @param start the start point, resolved in the world
@@ -34,6 +35,7 @@ public abstract class CatalogueSetting implements Setting {
         this.title = folder.title();
         this.contract = folder.contract().word();
         this.consoleWords = catalogue.consoleWords();
+        this.catalogue = catalogue;
         this.access = kbh.planner.AccessPolicy.ifPresent(kb);
         this.categories = catalogue.categories();
         this.start = start;
@@ -45,6 +47,30 @@ public abstract class CatalogueSetting implements Setting {
     @Override
     public final String serviceWords(String service) {
         return words.getOrDefault(service, service);
+    }
+
+    /**
+     * The change-location tasks of a request, each a hand-over where the Policy-Base's hand-over policy names
+     * its kind (take, hand, meet, ...: the Task-Procedure Base's), with whom it changes hands: the person the
+     * setting's policy says the robot meets there, else the requester at the first task and the person served
+     * at the last.
+     *
+     * @param metAt whom the setting's Policy-Base says the robot meets at a task (from 0), or null for nobody named
+     */
+    protected final List<kbh.service.ChangeLocation> changeLocations(kbh.supervisor.Request r,
+            List<TaskProcedureBase.Step> steps, kbh.planner.HandOverPolicy handOvers,
+            java.util.function.IntFunction<String> metAt) {
+        List<kbh.service.ChangeLocation> tasks = new java.util.ArrayList<>();
+        for (int i = 0; i < steps.size(); i++) {
+            TaskProcedureBase.Step s = steps.get(i);
+            String with = null;
+            if (handOvers.namesHandOver(r.service(), catalogue.taskKind(r.service(), i))) {
+                String met = metAt.apply(i);
+                with = met != null ? met : i == steps.size() - 1 ? r.requestedFor() : r.requestedBy();
+            }
+            tasks.add(new kbh.service.ChangeLocation(s.place(), s.purpose(), with));
+        }
+        return tasks;
     }
 
     @Override

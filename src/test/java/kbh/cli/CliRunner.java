@@ -5,8 +5,8 @@ import java.io.StringWriter;
 import picocli.CommandLine;
 
 /** Runs the {@code kbh} command line in-process and keeps its exit code and output. */
-record CliRunner(int code, String out, String err) {
-    static CliRunner run(String... args) {
+public record CliRunner(int code, String out, String err) {
+    public static CliRunner run(String... args) {
         CommandLine cl = Kbh.commandLine();
         StringWriter out = new StringWriter();
         StringWriter err = new StringWriter();

@@ -80,8 +80,11 @@ class HospitalMemoryTest {
                     remembered.add(new long[] {l.simStartMs(), l.simEndMs(), s.experience().requestId()});
                 }
             }
-            assertEquals(1, all.stream().mapToInt(s -> s.experience().handOvers().size()).sum(),
-                    "one hand-over: the medicine to p02");
+            // The hand-over policy's tasks (take, hand, meet), each with whom it changed hands: the nurse gives the
+            // medicine, p02 takes it, p03 joins the robot to be guided; the information's tasks are none.
+            assertEquals(List.of("n01", "p02", "p03"), all.stream().flatMap(s -> s.experience().handOvers().stream())
+                    .sorted((a, b) -> Long.compare(a.simMs(), b.simMs())).map(h -> h.receiver()).toList(),
+                    "the hand-overs");
         }
         remembered.sort((a, b) -> Long.compare(a[0], b[0]));
         assertEquals(6, legEvents.size(), "the timeline's legs");

@@ -3,27 +3,19 @@ package kbh.door;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.io.ByteArrayInputStream;
-import java.io.ByteArrayOutputStream;
 import java.io.IOException;
-import java.io.PrintStream;
-import java.io.PrintWriter;
-import java.io.StringWriter;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.stream.Stream;
-import kbh.cli.ConsoleCommand;
-import kbh.cli.Kbh;
+import kbh.cli.CliRunner;
 import kbh.planner.SettingFolder;
 import kbh.server.TestServer;
 import kbh.util.KbhHome;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import picocli.CommandLine;
 
 /**
  * A setting is a folder: the care home (src/main/prolog/carehome/, worlds/carehome.world and its scenario) runs
@@ -71,17 +63,17 @@ class CareHomeFolderTest {
 
     @Test
     void kbhPlan() {
-        String[] out = cli("plan", SETTING);
-        assertEquals("0", out[0], out[2]);
+        CliRunner out = CliRunner.run("plan", SETTING);
+        assertEquals(0, out.code(), out.err());
         // Care level before arrival order: K. Sato (level 3), H. Dahl (level 2), I. Moreau (level 1).
-        assertTrue(out[1].contains("Requests: [2,3,1]"), out[1]);
+        assertTrue(out.out().contains("Requests: [2,3,1]"), out.out());
     }
 
     @Test
     void kbhScenario() {
-        String[] out = cli("scenario", SETTING);
-        assertEquals("0", out[0], out[1] + out[2]);
-        String t = out[1];
+        CliRunner out = CliRunner.run("scenario", SETTING);
+        assertEquals(0, out.code(), out.out() + out.err());
+        String t = out.out();
         // E. Novak (care level 3, in) first; K. Sato (care level 3) is out at first and visited later, but her
         // medicine goes before I. Moreau's breakfast (care level 1) once she is back.
         int novak = t.indexOf("Execution of resident E. Novak's request 4");
@@ -92,12 +84,13 @@ class CareHomeFolderTest {
         assertTrue(novak > 0 && novak < escort && escort < back && back < medicine && medicine < breakfast, t);
         assertTrue(t.contains("At kitchen: collect the meal at kitchen"), t);
         assertTrue(t.contains("Robot back at its start point, in front of Nurses' Station"), t);
-        assertEquals(cli("scenario", SETTING)[1], t, "the same scenario gives the same timeline");
+        assertEquals(CliRunner.run("scenario", SETTING).out(), t, "the same scenario gives the same timeline");
     }
 
     @Test
     void theConsole() {
-        String out = console("login r01\nrequest meal r01 kitchen room1\nrequest meal r02 kitchen room2\nstart\n"
+        String out = FrontEnds.console("login r01\nrequest meal r01 kitchen room1\n"
+                + "request meal r02 kitchen room2\nstart\n"
                 + "login c01\nrequest medicine r03 nursesStation room3\nrequest escort r02 room2 garden\nwhy\n"
                 + "quit\nquit\n", "--world", SETTING);
         assertTrue(out.startsWith("Welcome to Knowledge-Based Human-Centered Robot (KBH) services at the care home"
@@ -131,7 +124,8 @@ class CareHomeFolderTest {
                     + "\"r03\",\"from\":\"kitchen\",\"to\":\"room3\"}");
             assertEquals(422, again.status(), again.raw());
             assertTrue(again.raw().contains("asks for this already"), again.raw());
-            String out = console("login r03\nresident-secret-3\nrequest escort r03 room3 lounge\nrequest meal r02"
+            String out = FrontEnds.console("login r03\nresident-secret-3\nrequest escort r03 room3 lounge\n"
+                    + "request meal r02"
                     + " kitchen room2\nstart\nquit\nquit\n", "--connect", "http://127.0.0.1:" + server.port);
             assertTrue(out.contains("accepted: escortResident for r03"), out);
             assertTrue(out.contains("r03 may not request deliverMeal for r02: a resident may request services only"
@@ -140,22 +134,5 @@ class CareHomeFolderTest {
         }
     }
 
-    /** @return exit code, standard output and standard error of kbh ARGS */
-    private static String[] cli(String... args) {
-        CommandLine cl = Kbh.commandLine();
-        StringWriter out = new StringWriter();
-        StringWriter err = new StringWriter();
-        cl.setOut(new PrintWriter(out, true));
-        cl.setErr(new PrintWriter(err, true));
-        int code = cl.execute(args);
-        return new String[] {String.valueOf(code), out.toString(), err.toString()};
-    }
 
-    private static String console(String script, String... args) {
-        ByteArrayOutputStream bytes = new ByteArrayOutputStream();
-        ConsoleCommand c = new ConsoleCommand(new ByteArrayInputStream(script.getBytes(StandardCharsets.UTF_8)),
-                new PrintStream(bytes, true, StandardCharsets.UTF_8));
-        new CommandLine(c).execute(args);
-        return bytes.toString(StandardCharsets.UTF_8);
-    }
 }

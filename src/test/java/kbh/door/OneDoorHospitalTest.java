@@ -4,15 +4,10 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import com.fasterxml.jackson.databind.node.ObjectNode;
-import java.io.ByteArrayInputStream;
-import java.io.ByteArrayOutputStream;
-import java.io.PrintStream;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import kbh.cli.ConsoleCommand;
 import kbh.planner.KBPlanner;
 import kbh.scenario.ScenarioResult;
 import kbh.scenario.ScenarioRunner;
@@ -21,7 +16,6 @@ import kbh.server.TestServer;
 import kbh.util.KbhHome;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import picocli.CommandLine;
 
 /**
  * One Policy-Base, one answer: the same five questions of the bundled hospital folder through each front-end
@@ -56,7 +50,8 @@ class OneDoorHospitalTest {
 
     @Test
     void theConsole() {
-        String out = console("login p02\nrequest info p03 femaleWard maleWard\nrequest guide p03 femaleWard maleWard\n"
+        String out = FrontEnds.console("login p02\nrequest info p03 femaleWard maleWard\n"
+                + "request guide p03 femaleWard maleWard\n"
                 + "start\nlogin n01\nrequest medicine p02 nursesRoom femaleWard\nrequest medicine p02 nursesRoom 109\n"
                 + "request guidPatient p02 nursesRoom femaleWard\nquit\nquit\n", "--world", "hospital");
         DoorQuestions.assertAnswered(out);
@@ -72,11 +67,11 @@ class OneDoorHospitalTest {
             TestServer.Reply info = submit(server, patient, "provideInfo", "p03", "femaleWard", "maleWard");
             assertEquals(201, info.status(), info.raw());
             shown.add("request " + info.body().get("id").asLong() + " accepted");
-            shown.add(refused(submit(server, patient, "guidePatient", "p03", "femaleWard", "maleWard"), 403));
-            shown.add(refused(server.post("/api/robot/start", patient, null), 403));
+            shown.add(FrontEnds.refused(submit(server, patient, "guidePatient", "p03", "femaleWard", "maleWard"), 403));
+            shown.add(FrontEnds.refused(server.post("/api/robot/start", patient, null), 403));
             assertEquals(201, submit(server, nurse, "deliverMedicine", "p02", "nursesRoom", "femaleWard").status());
-            shown.add(refused(submit(server, nurse, "deliverMedicine", "p02", "nursesRoom", "109"), 422));
-            shown.add(refused(submit(server, nurse, "guidPatient", "p02", "nursesRoom", "femaleWard"), 422));
+            shown.add(FrontEnds.refused(submit(server, nurse, "deliverMedicine", "p02", "nursesRoom", "109"), 422));
+            shown.add(FrontEnds.refused(submit(server, nurse, "guidPatient", "p02", "nursesRoom", "femaleWard"), 422));
             DoorQuestions.assertAnswered(String.join("\n", shown));
         }
     }
@@ -87,7 +82,7 @@ class OneDoorHospitalTest {
             String manager = server.manager();
             server.addAndLogin(manager, "p02", "patient-secret-2");
             server.addAndLogin(manager, "n01", "nurse-secret-1");
-            String out = console("login p02\npatient-secret-2\nrequest info p03 femaleWard maleWard\n"
+            String out = FrontEnds.console("login p02\npatient-secret-2\nrequest info p03 femaleWard maleWard\n"
                     + "request guide p03 femaleWard maleWard\nstart\nlogin n01\nnurse-secret-1\n"
                     + "request medicine p02 nursesRoom femaleWard\nrequest medicine p02 nursesRoom 109\n"
                     + "request guidPatient p02 nursesRoom femaleWard\nquit\nquit\n",
@@ -100,19 +95,13 @@ class OneDoorHospitalTest {
     void theDocumentedConsoleWordWorksOnTheRemoteConsole(@TempDir Path data) throws Exception {
         try (TestServer server = new TestServer(data, "--speed", "20")) {
             server.addAndLogin(server.manager(), "d01", "doctor-secret-1");
-            String out = console("login d01\ndoctor-secret-1\nrequest guide p03 femaleWard vipCabin\nquit\nquit\n",
+            String out = FrontEnds.console("login d01\ndoctor-secret-1\n"
+                    + "request guide p03 femaleWard vipCabin\nquit\nquit\n",
                     "--connect", "http://127.0.0.1:" + server.port);
             assertTrue(out.contains("request 1 accepted: guidePatient for p03"), out);
         }
     }
 
-    private static String console(String script, String... args) {
-        ByteArrayOutputStream bytes = new ByteArrayOutputStream();
-        ConsoleCommand c = new ConsoleCommand(new ByteArrayInputStream(script.getBytes(StandardCharsets.UTF_8)),
-                new PrintStream(bytes, true, StandardCharsets.UTF_8));
-        new CommandLine(c).execute(args);
-        return bytes.toString(StandardCharsets.UTF_8);
-    }
 
     private static TestServer.Reply submit(TestServer server, String token, String service, String forWhom,
             String from, String to) throws Exception {
@@ -121,9 +110,4 @@ class OneDoorHospitalTest {
         return server.post("/api/requests", token, body.toString());
     }
 
-    /** @return the refusal's sentence, after checking its status */
-    private static String refused(TestServer.Reply r, int status) {
-        assertEquals(status, r.status(), r.raw());
-        return r.body().get("error").asText();
-    }
 }

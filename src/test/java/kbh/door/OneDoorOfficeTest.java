@@ -3,15 +3,10 @@ package kbh.door;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.io.ByteArrayInputStream;
-import java.io.ByteArrayOutputStream;
-import java.io.PrintStream;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import kbh.cli.ConsoleCommand;
 import kbh.planner.KBPlanner;
 import kbh.scenario.ScenarioResult;
 import kbh.scenario.ScenarioRunner;
@@ -20,7 +15,6 @@ import kbh.server.TestServer;
 import kbh.util.KbhHome;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import picocli.CommandLine;
 
 /**
  * The office's questions at the one door, through a scenario script, the console, the HTTP API and the remote
@@ -63,7 +57,8 @@ class OneDoorOfficeTest {
 
     @Test
     void theConsole() {
-        String out = console("login secretary\nrequest Mial kim\nrequest mail kim\nlogin kim\nrequest Mail ali\n"
+        String out = FrontEnds.console("login secretary\nrequest Mial kim\nrequest mail kim\nlogin kim\n"
+                + "request Mail ali\n"
                 + "start\nquit\nquit\n", "--world", "office");
         assertAnswered(out, true);
         // A category typed in another case is the catalogue's own: accepted as Mail.
@@ -77,9 +72,9 @@ class OneDoorOfficeTest {
             String secretary = server.addAndLogin(manager, "secretary", "desk-secret-1");
             String kim = server.addAndLogin(manager, "kim", "staff-secret-1");
             List<String> shown = new ArrayList<>();
-            shown.add(refused(object(server, secretary, "Mial", "kim"), 422));
-            shown.add(refused(object(server, kim, "Mail", "ali"), 403));
-            shown.add(refused(server.post("/api/robot/start", kim, null), 403));
+            shown.add(FrontEnds.refused(object(server, secretary, "Mial", "kim"), 422));
+            shown.add(FrontEnds.refused(object(server, kim, "Mail", "ali"), 403));
+            shown.add(FrontEnds.refused(server.post("/api/robot/start", kim, null), 403));
             assertAnswered(String.join("\n", shown), true);
             // The web form's categories are the Task-Procedure Base's.
             TestServer.Reply services = server.get("/api/services", secretary);
@@ -94,7 +89,8 @@ class OneDoorOfficeTest {
             String manager = server.manager();
             server.addAndLogin(manager, "secretary", "desk-secret-1");
             server.addAndLogin(manager, "kim", "staff-secret-1");
-            String out = console("login secretary\ndesk-secret-1\nrequest Mial kim\nlogin kim\nstaff-secret-1\n"
+            String out = FrontEnds.console("login secretary\ndesk-secret-1\nrequest Mial kim\nlogin kim\n"
+                    + "staff-secret-1\n"
                     + "request Mail ali\nstart\nquit\nquit\n", "--connect", "http://127.0.0.1:" + server.port);
             assertAnswered(out, true);
         }
@@ -107,16 +103,5 @@ class OneDoorOfficeTest {
         return server.post("/api/requests", token, body.toString());
     }
 
-    private static String refused(TestServer.Reply r, int status) {
-        assertEquals(status, r.status(), r.raw());
-        return r.body().get("error").asText();
-    }
 
-    private static String console(String script, String... args) {
-        ByteArrayOutputStream bytes = new ByteArrayOutputStream();
-        ConsoleCommand c = new ConsoleCommand(new ByteArrayInputStream(script.getBytes(StandardCharsets.UTF_8)),
-                new PrintStream(bytes, true, StandardCharsets.UTF_8));
-        new CommandLine(c).execute(args);
-        return bytes.toString(StandardCharsets.UTF_8);
-    }
 }

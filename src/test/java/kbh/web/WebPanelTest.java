@@ -24,8 +24,6 @@ import org.openqa.selenium.OutputType;
 import org.openqa.selenium.WebDriver;
 import org.openqa.selenium.WebElement;
 import org.openqa.selenium.chrome.ChromeDriver;
-import org.openqa.selenium.chrome.ChromeDriverService;
-import org.openqa.selenium.chrome.ChromeOptions;
 import org.openqa.selenium.interactions.Actions;
 import org.openqa.selenium.support.ui.Select;
 import org.openqa.selenium.support.ui.WebDriverWait;
@@ -39,17 +37,13 @@ import org.openqa.selenium.support.ui.WebDriverWait;
  */
 @TestMethodOrder(MethodOrderer.OrderAnnotation.class)
 class WebPanelTest {
-    private static final Path CHROMIUM = Path.of("/usr/bin/chromium");
-    private static final Path DRIVER = Path.of("/usr/bin/chromedriver");
-
     private static TestServer server;
+    private static PanelBrowser panel;
     private static WebDriver browser;
     private static WebDriverWait wait;
 
     @BeforeAll
     static void start() throws Exception {
-        assertTrue(Files.isExecutable(CHROMIUM) && Files.isExecutable(DRIVER), "the web panel's test needs Debian's"
-                + " chromium and chromium-driver: apt-get install chromium chromium-driver (./kbh test does)");
         server = new TestServer(Files.createTempDirectory("kbh-web-panel"), "--speed", "8");
         String manager = server.manager();
         String nurse = server.addAndLogin(manager, "n01", "nurse-secret-1");
@@ -57,21 +51,15 @@ class WebPanelTest {
         // Another patient's request, which p02's panel must not show.
         assertEquals(201, server.post("/api/requests", nurse, "{\"service\":\"provideInfo\",\"for\":\"p03\","
                 + "\"from\":\"femaleWard\",\"to\":\"vipCabin\"}").status());
-        ChromeOptions options = new ChromeOptions();
-        options.setBinary(CHROMIUM.toFile());
-        options.addArguments("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
-                "--window-size=1280,800");
-        ChromeDriverService service = new ChromeDriverService.Builder().usingDriverExecutable(DRIVER.toFile())
-                .usingAnyFreePort().build();
-        browser = new ChromeDriver(service, options);
-        wait = new WebDriverWait(browser, Duration.ofSeconds(60));
-        wait.ignoring(StaleElementReferenceException.class); // the tables are drawn anew as the robot works
+        panel = new PanelBrowser(server);
+        browser = panel.browser;
+        wait = panel.wait;
     }
 
     @AfterAll
     static void stop() throws Exception {
-        if (browser != null) {
-            browser.quit();
+        if (panel != null) {
+            panel.close();
         }
         if (server != null) {
             server.close();
@@ -79,23 +67,15 @@ class WebPanelTest {
     }
 
     private static WebElement id(String id) {
-        return browser.findElement(By.id(id));
+        return panel.id(id);
     }
 
     private static void logIn(String user, String secret) {
-        browser.get(server.uri("/").toString());
-        wait.until(d -> id("login-user").isDisplayed());
-        id("login-user").clear();
-        id("login-user").sendKeys(user);
-        id("login-secret").sendKeys(secret);
-        id("login-submit").click();
-        wait.until(d -> id("panel-view").isDisplayed() && id("who").getText().startsWith(user));
+        panel.logIn(user, secret);
     }
 
     private static void fill(String field, String value) {
-        WebElement e = id(field);
-        e.clear();
-        e.sendKeys(value);
+        panel.fill(field, value);
     }
 
     private static double[] robotAt() {

@@ -131,6 +131,20 @@ public final class HospitalPlanner {
         return r == null ? null : Terms.text(r.get("P"));
     }
 
+    /**
+     * @param task the task's number, from 1
+     * @return whom the robot must find at this task of a request (attendance:met_at_task/5), or null when the
+     *     Policy-Base names nobody (or keeps no attendance)
+     */
+    public String metAtTask(String service, int task, String by, String requestedFor) {
+        if (!keepsAttendance()) {
+            return null;
+        }
+        Map<String, Term> r = kb.once("attendance:met_at_task(?, ?, ?, ?, P)", Terms.atom(service),
+                Terms.integer(task), Terms.atom(by), Terms.atom(requestedFor));
+        return r == null ? null : Terms.text(r.get("P"));
+    }
+
     /** @return the users the Policy-Base knows */
     public List<HospitalUser> users() {
         Map<String, Term> r = kb.once("findall(user(A,B,C,D,E), user_facts:user(A,B,C,D,E), L)");

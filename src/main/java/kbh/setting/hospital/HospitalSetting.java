@@ -121,11 +121,9 @@ public final class HospitalSetting extends CatalogueSetting {
 
     @Override
     public Service service(Request r) {
-        List<ChangeLocation> tasks = new ArrayList<>();
-        for (TaskProcedureBase.Step s : catalogue.tasks(r.service(), r.requestedBy(), r.requestedFor(), r.from(),
-                r.to())) {
-            tasks.add(new ChangeLocation(s.place(), s.purpose()));
-        }
+        List<ChangeLocation> tasks = changeLocations(r, catalogue.tasks(r.service(), r.requestedBy(),
+                r.requestedFor(), r.from(), r.to()), planner.handOvers(),
+                task -> planner.metAtTask(r.service(), task + 1, r.requestedBy(), r.requestedFor()));
         if (tasks.size() != 2) {
             throw new PolicyException("the Task-Procedure Base gives " + tasks.size() + " task(s) for " + r.service()
                     + ", but the hospital's service_plan/1 gives two locations (From, To) per request");

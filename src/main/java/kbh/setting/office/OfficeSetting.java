@@ -152,10 +152,8 @@ public final class OfficeSetting extends CatalogueSetting {
     public Service service(Request r) {
         planner.setObjects(List.of(edb(r)));
         kinds.put(r.id(), planner.objectKind(r.id()));
-        List<ChangeLocation> tasks = new ArrayList<>();
-        for (TaskProcedureBase.Step s : planner.objectTasks(r.id())) {
-            tasks.add(new ChangeLocation(s.place(), s.purpose()));
-        }
+        // The office keeps no attendance policy naming whom the robot meets: the receiver, at the hand.
+        List<ChangeLocation> tasks = changeLocations(r, planner.objectTasks(r.id()), planner.handOvers(), task -> null);
         return ServiceProvider.make(new Service.Spec(r.id(), r.service(), catalogue.words(r.service()),
                 r.requestedBy(), r.requestedFor()), catalogue.chain(r.service()), tasks);
     }
@@ -208,7 +206,7 @@ public final class OfficeSetting extends CatalogueSetting {
         if (!s.isHandOver(task.task()) || !planner.canReceive(r.requestedFor())) {
             return -1; // an absent receiver is not waited for: the failure action follows on arrival
         }
-        return planner.handOvers().waitSeconds(r.service(), "hand");
+        return planner.handOvers().waitSeconds(r.service(), catalogue.taskKind(r.service(), task.task()));
     }
 
     @Override
