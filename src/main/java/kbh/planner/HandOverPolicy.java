@@ -16,14 +16,6 @@ import org.jpl7.Term;
  * failure_action/3).
  */
 public final class HandOverPolicy {
-    /** What {@code handover_failure_action/3} may answer. */
-    public enum FailureAction {
-        /** The request fails; what the robot carries for it is brought back. */
-        GIVE_UP,
-        /** The task counts as done without a confirmation. */
-        CARRY_ON
-    }
-
     /**
      * One step of a cancellation procedure: go to a place, then say what became of the person or the goods.
      *
@@ -89,17 +81,14 @@ public final class HandOverPolicy {
         return waitSeconds(service, kind) > 0;
     }
 
-    /** @return what follows when nobody confirmed the hand-over in time */
-    public FailureAction failureAction(String service, String kind) {
+    /**
+     * @return what follows when nobody confirmed the hand-over in time: a word of the one outcome vocabulary
+     *     (give_up, carry_on, ... : kbh/service/OutcomeWords), give_up when the Policy-Base says nothing
+     */
+    public String failureAction(String service, String kind) {
         Map<String, Term> r = !hasFailureAction || kind == null ? null
                 : kb.once(MODULE + ":handover_failure_action(?, ?, A)", Terms.atom(service), Terms.atom(kind));
-        String a = r == null ? "give_up" : Terms.text(r.get("A"));
-        return switch (a) {
-            case "give_up" -> FailureAction.GIVE_UP;
-            case "carry_on" -> FailureAction.CARRY_ON;
-            default -> throw new PolicyException("handover_failure_action/3 answered '" + a + "' for the " + kind
-                    + " task of " + service + ", which KBH does not know (give_up or carry_on)");
-        };
+        return r == null ? "give_up" : Terms.text(r.get("A"));
     }
 
     /**

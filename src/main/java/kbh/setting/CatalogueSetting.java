@@ -15,6 +15,7 @@ public abstract class CatalogueSetting implements Setting {
     private final String name;
     private final String title;
     private final String contract;
+    private final kbh.service.OutcomeWords outcomes;
     private final Place start;
     private final boolean plansRounds;
     private final List<String> services;
@@ -34,6 +35,7 @@ public abstract class CatalogueSetting implements Setting {
         this.name = folder.name();
         this.title = folder.title();
         this.contract = folder.contract().word();
+        this.outcomes = new kbh.service.OutcomeWords(folder.outcomeWords(), catalogue.replanning().equals("round"));
         this.consoleWords = catalogue.consoleWords();
         this.catalogue = catalogue;
         this.access = kbh.planner.AccessPolicy.ifPresent(kb);
@@ -101,6 +103,11 @@ public abstract class CatalogueSetting implements Setting {
     @Override
     public final kbh.planner.AccessPolicy accessPolicy() {
         return access;
+    }
+
+    /** @return the one vocabulary of what becomes of a task on arrival, with the folder's own words */
+    protected final kbh.service.OutcomeWords outcomes() {
+        return outcomes;
     }
 
     @Override

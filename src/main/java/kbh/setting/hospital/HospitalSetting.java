@@ -221,14 +221,14 @@ public final class HospitalSetting extends CatalogueSetting {
     /** Nobody confirmed the hand-over in time: the Policy-Base's failure action follows. */
     private TaskResult unconfirmed(TaskRef task, Visit visit, ChangeLocation t, Request r) {
         String kind = catalogue.taskKind(r.service(), task.task());
-        HandOverPolicy.FailureAction action = planner.handOvers().failureAction(r.service(), kind);
-        String said = action.name().toLowerCase(Locale.ROOT);
+        String said = planner.handOvers().failureAction(r.service(), kind);
         TaskResult.Event event = new TaskResult.Event("handover_failed", "At " + visit.place() + ": nobody confirmed '"
                 + t.purpose() + "'; policy says " + said);
-        return switch (action) {
-            case GIVE_UP -> TaskResult.of(task, TaskResult.Outcome.FAILED, event, "the hand-over '" + t.purpose()
+        return switch (outcomes().of(said, "handover_failure_action/3")) {
+            case DONE -> TaskResult.of(task, TaskResult.Outcome.DONE, event, null);
+            // The one vocabulary refuses the mechanisms of rounds here: what is left is giving up.
+            default -> TaskResult.of(task, TaskResult.Outcome.FAILED, event, "the hand-over '" + t.purpose()
                     + "' was not confirmed in time (handover_failure_action: " + said + ")");
-            case CARRY_ON -> TaskResult.of(task, TaskResult.Outcome.DONE, event, null);
         };
     }
 

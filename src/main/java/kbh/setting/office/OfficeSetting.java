@@ -230,15 +230,14 @@ public final class OfficeSetting extends CatalogueSetting {
         String action = planner.failureAction(kind, task.attempt());
         TaskResult.Event event = new TaskResult.Event("not_delivered", "Could not deliver object " + r.id() + " ("
                 + kind + ") to " + r.requestedFor() + ": " + why + "; policy says " + action);
-        return switch (action) {
-            case "give_up" -> TaskResult.of(task, TaskResult.Outcome.FAILED, event, why + " (give_up, attempt "
+        return switch (outcomes().of(action, "failure_action/3")) {
+            case FAILED -> TaskResult.of(task, TaskResult.Outcome.FAILED, event, why + " (" + action + ", attempt "
                     + task.attempt() + ")");
-            case "retry_after_remaining" -> TaskResult.of(task, TaskResult.Outcome.RETRY_LATER, event, why);
+            case RETRY_LATER -> TaskResult.of(task, TaskResult.Outcome.RETRY_LATER, event, why);
             // Thesis 5.2.1: return to the start point, report the failure and re-schedule the service.
-            case "abort_and_return" -> TaskResult.of(task, TaskResult.Outcome.ABORT_ROUND, event, "the " + kind
+            case ABORT_ROUND -> TaskResult.of(task, TaskResult.Outcome.ABORT_ROUND, event, "the " + kind
                     + " delivery of object " + r.id() + " failed");
-            default -> throw new PolicyException("failure_action/3 answered '" + action + "', which KBH does not know"
-                    + " (abort_and_return, retry_after_remaining or give_up)");
+            case DONE -> TaskResult.of(task, TaskResult.Outcome.DONE, event, null);
         };
     }
 
