@@ -181,7 +181,11 @@ public abstract class SupervisorConsole extends Console {
 
     @Override
     protected void received(long id) {
-        if (es.confirmHandOver(id, who()) == kbh.supervisor.HandOverResult.NOT_AWAITED) {
+        Door.Answer<kbh.supervisor.HandOverResult> a = es.confirmHandOver(actingUser(), id, who());
+        if (refused(a)) {
+            return;
+        }
+        if (a.value() == kbh.supervisor.HandOverResult.NOT_AWAITED) {
             io.println("the robot is not waiting at a hand-over of request " + id + (es.confirmsHandOvers() ? ""
                     : " (it takes hand-overs as done on arrival; kbh console --handovers confirmed makes it wait)"));
         } // else the timeline says it

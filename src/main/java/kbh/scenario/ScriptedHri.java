@@ -114,7 +114,9 @@ final class ScriptedHri implements StepObserver {
             }
             case "received" -> {
                 long id = parseId(w.get(0), a);
-                if (supervisor.confirmHandOver(id, "the scenario") != HandOverResult.CONFIRMED) {
+                HandOverResult done = allowed(supervisor.confirmHandOver(kbh.supervisor.Door.OPERATOR, id,
+                        "the scenario"), a, now);
+                if (done != null && done != HandOverResult.CONFIRMED) {
                     timeline.add(now, "refused", "Received refused (" + a.where() + "): the robot is not waiting at a"
                             + " hand-over of request " + id + (supervisor.confirmsHandOvers() ? ""
                             : " (the scenario has no 'handovers confirmed' line)"), id);

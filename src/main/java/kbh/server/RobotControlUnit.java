@@ -206,7 +206,8 @@ public final class RobotControlUnit implements AutoCloseable {
         if (r == null || !maySee(s.user(), r.requestedBy(), r.requestedFor())) {
             throw new ApiException(404, "there is no request " + id + " that you may see");
         }
-        if (es.confirmHandOver(id, s.user()) != kbh.supervisor.HandOverResult.CONFIRMED) {
+        kbh.supervisor.HandOverResult done = allowed(s, "received", es.confirmHandOver(s.user(), id, s.user()));
+        if (done != kbh.supervisor.HandOverResult.CONFIRMED) {
             throw refused(s, "received", 409, "the robot is not waiting at a hand-over of request " + id
                     + (es.confirmsHandOvers() ? "" : " (this server takes hand-overs as done on arrival;"
                     + " kbh serve --handovers confirmed makes it wait)"), null);

@@ -121,6 +121,18 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
         return loop.confirm(requestId, by);
     }
 
+    /**
+     * Received, through the one door: the acting user confirms a hand-over of a request they may see (the access
+     * policy's see/2: whom it is by and for, and the staff).
+     *
+     * @param by who confirms, as the timeline says it
+     */
+    public Door.Answer<HandOverResult> confirmHandOver(String actingUser, long requestId, String by) {
+        Request r = requests.get(requestId);
+        Door.Refusal no = r == null ? null : planning.door.see(actingUser, r);
+        return no != null ? new Door.Answer<>(null, no) : new Door.Answer<>(loop.confirm(requestId, by), null);
+    }
+
     /** IDLE to IN_SERVICE: starts the four threads. */
     public void activate() {
         if (setting.plansRounds()) {

@@ -58,6 +58,16 @@ class OneDoorHospitalTest {
     }
 
     @Test
+    void aPatientMayNotConfirmAnotherPatientsHandOverAtTheDoor() {
+        String out = FrontEnds.console("login n01\nrequest medicine p02 nursesRoom femaleWard\nlogin p03\nreceived 1\n"
+                + "login p02\nreceived 1\nquit\nquit\n", "--world", "hospital", "--handovers", "confirmed");
+        assertTrue(out.contains("p03 may not confirm request 1: a patient sees (and confirms) only the requests by or"
+                + " for themselves (rule access_policy:no_rule_allows)"), out);
+        // The patient it is for passes the door; the robot is not there yet.
+        assertTrue(out.contains("the robot is not waiting at a hand-over of request 1"), out);
+    }
+
+    @Test
     void theHttpApi(@TempDir Path data) throws Exception {
         try (TestServer server = new TestServer(data, "--speed", "20")) {
             String manager = server.manager();
