@@ -879,14 +879,14 @@ components:
 
     NewRequest:
       type: object
-      description: A hospital request names from and to (an item is ignored); an office request names its item.
+      description: A request of a setting of requests (the hospital, the care home) names from and to, and no item (400); one of a setting of objects (the office) names its item, and no from or to (400).
       required: [service, for]
       additionalProperties: false
       properties:
-        service: {type: string, description: 'A service of the setting, e.g. deliverMedicine, provideInfo, guidePatient.'}
+        service: {type: string, description: 'A service of the setting, e.g. deliverMedicine, or its console word (medicine): GET /api/services lists both. An unknown one is a 422.'}
         for: {type: string, description: Who the service is for (a user id).}
-        from: {type: string, description: A place name.}
-        to: {type: string, description: A place name.}
+        from: {type: string, description: 'A place name or id (femaleWard, 109).'}
+        to: {type: string, description: 'A place name or id.'}
         item: {$ref: '#/components/schemas/NewItem'}
 
     RequestView:
@@ -1049,6 +1049,7 @@ components:
       properties:
         service: {type: string}
         words: {type: string}
+        console_word: {type: string, description: 'The short word people type for the service (console_word/2 of the Task-Procedure Base); a request may name it in place of the service.'}
         categories:
           type: array
           items: {type: string}

@@ -36,6 +36,8 @@ public final class RemoteConsole extends Console {
     private List<Place> places = List.of();
     /** Service names and words the logged-in user may request (from the Policy-Base, through the server). */
     private final Map<String, String> services = new LinkedHashMap<>();
+    /** The Task-Procedure Base's console words (guide to guidePatient, ...), through the server. */
+    private final Map<String, String> consoleWords = new LinkedHashMap<>();
     /** The categories of object a request may name (the Task-Procedure Base's, through the server). */
     private List<String> categories = List.of();
     private Map<String, String> people = new LinkedHashMap<>();
@@ -74,9 +76,13 @@ public final class RemoteConsole extends Console {
                     p.get("x").asDouble(), p.get("y").asDouble(), 0));
         }
         services.clear();
+        consoleWords.clear();
         categories = new ArrayList<>();
         server.get("/api/services").forEach(s -> {
             services.put(s.get("service").asText(), s.get("words").asText());
+            if (s.hasNonNull("console_word")) {
+                consoleWords.put(s.get("console_word").asText(), s.get("service").asText());
+            }
             s.path("categories").forEach(c -> categories.add(c.asText()));
         });
         people = new LinkedHashMap<>();
@@ -121,8 +127,11 @@ public final class RemoteConsole extends Console {
                     .put("urgent", p.item().urgent());
         } else {
             if (a.size() != 4) {
-                io.println("say request SERVICE FOR FROM TO, e.g. request deliverMedicine p02 nursesRoom femaleWard"
-                        + " (services: " + String.join(", ", services.keySet()) + ")");
+                List<String> offered = new ArrayList<>();
+                services.keySet().forEach(id -> offered.add(consoleWords.entrySet().stream()
+                        .filter(e -> e.getValue().equals(id)).map(e -> e.getKey() + " (" + id + ")").findFirst()
+                        .orElse(id)));
+                io.println("say request SERVICE FOR FROM TO; the services you may ask for: " + String.join(", ", offered));
                 return;
             }
             // The word as typed: the server's door reads it as a service or its console word (console_word/2).
@@ -337,7 +346,11 @@ public final class RemoteConsole extends Console {
             };
         }
         return switch (argIndex) {
-            case 0 -> new ArrayList<>(services.keySet());
+            case 0 -> {
+                List<String> words = new ArrayList<>(consoleWords.keySet());
+                words.addAll(services.keySet());
+                yield words;
+            }
             case 1 -> new ArrayList<>(people.keySet());
             case 2, 3 -> places.stream().map(Place::name).toList();
             default -> List.of();

@@ -353,7 +353,8 @@ public final class RobotControlUnit implements AutoCloseable {
             if (access.decide(s.user(), "request", service, s.user()).allowed()
                     || access.decide(s.user(), "request", service, "").allowed()) {
                 // The office's object categories are the Task-Procedure Base's: the web form and remote console offer them.
-                out.add(new Views.ServiceView(service, es.setting().serviceWords(service), es.setting().categories()));
+                out.add(new Views.ServiceView(service, es.setting().serviceWords(service),
+                        es.setting().consoleWord(service), es.setting().categories()));
             }
         }
         return out;

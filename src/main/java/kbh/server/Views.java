@@ -81,7 +81,8 @@ public final class Views {
 
     /** A service the caller may request. */
     @JsonInclude(JsonInclude.Include.NON_EMPTY)
-    public record ServiceView(String service, String words, List<String> categories) {
+    public record ServiceView(String service, String words, @JsonProperty("console_word") String consoleWord,
+            List<String> categories) {
     }
 
     /** One line of the audit log. */

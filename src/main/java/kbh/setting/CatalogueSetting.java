@@ -90,6 +90,12 @@ public abstract class CatalogueSetting implements Setting {
         return null;
     }
 
+    @Override
+    public final String consoleWord(String service) {
+        return consoleWords.entrySet().stream().filter(e -> e.getValue().equals(service)).map(java.util.Map.Entry::getKey)
+                .findFirst().orElse(null);
+    }
+
     /** @return the console's words for services (medicine to deliverMedicine, ...), from the Task-Procedure Base */
     public final java.util.Map<String, String> consoleWords() {
         return consoleWords;

@@ -59,6 +59,9 @@ public interface Setting {
      */
     String serviceNamed(String word);
 
+    /** @return the short word people type for a service (console_word/2), or null when it has none */
+    String consoleWord(String service);
+
     /** @return the categories of object a request may name (the office's object_category/1), or none */
     List<String> categories();
 

@@ -124,15 +124,16 @@ class CareHomeFolderTest {
                     + "\"r03\",\"from\":\"kitchen\",\"to\":\"room3\"}");
             assertEquals(422, again.status(), again.raw());
             assertTrue(again.raw().contains("asks for this already"), again.raw());
-            String out = FrontEnds.console("login r03\nresident-secret-3\nrequest escort r03 room3 lounge\n"
-                    + "request meal r02"
-                    + " kitchen room2\nstart\nquit\nquit\n", "--connect", "http://127.0.0.1:" + server.port);
+            TestServer.Reply services = server.get("/api/services", carer);
+            assertEquals("meal", services.body().get(0).get("console_word").asText(), services.raw());
+            String out = FrontEnds.console("login r03\nresident-secret-3\nrequest meal\n"
+                    + "request escort r03 room3 lounge\nrequest meal r02 kitchen room2\nstart\nquit\nquit\n",
+                    "--connect", "http://127.0.0.1:" + server.port);
+            assertTrue(out.contains("the services you may ask for: meal (deliverMeal), escort (escortResident)"), out);
             assertTrue(out.contains("accepted: escortResident for r03"), out);
             assertTrue(out.contains("r03 may not request deliverMeal for r02: a resident may request services only"
                     + " for themselves"), out);
             assertTrue(out.contains("r03 may not start: only the staff"), out);
         }
     }
-
-
 }
