@@ -42,6 +42,12 @@ test(phase1, Ls == [
     "request 2 (deliverMedicine by n01, nursesRoom->femaleWard) first: A. Mim (nurse, rank 201) has the highest priority of the requesters (user priority policy)",
     "request 1 (provideInfo by p02, femaleWard->maleWard): A. Mim (nurse, rank 201) before B. Park (patient, rank 321): user priority policy"]) :-
     phase1(Rs), reqs(Rs), explain_plan:explain_plan(Ls).
+test(steps_name_their_requests, Ids == [3, 2, 1]) :-
+    phase2(Rs), reqs(Rs), explain_plan:explanation(Steps),
+    findall(Id, member(step(Id, _), Steps), Ids).
+test(steps_and_lines_agree, Ts == Ls) :-
+    phase2(Rs), reqs(Rs), explain_plan:explanation(Steps), explain_plan:explain_plan(Ls),
+    findall(T, member(step(_, T), Steps), Ts).
 test(phase2_doctor_before_nurse, L2 == "request 2 (deliverMedicine by n01, nursesRoom->femaleWard): A. Matin (doctor, rank 101) before A. Mim (nurse, rank 201): user priority policy") :-
     phase2(Rs), reqs(Rs), explain_plan:explain_plan([_, L2, _]).
 test(same_user_and_same_rank, Ls == [

@@ -193,10 +193,11 @@ public abstract class SupervisorConsole extends Console {
 
     @Override
     protected void why(Long id) {
-        List<String> policy = es.explain().join();
+        List<kbh.planner.ExplanationStep> steps = es.explanation().join();
+        List<String> policy = steps.stream().map(kbh.planner.ExplanationStep::text).toList();
         List<Visit> ahead = es.visitsAhead();
         if (id != null) {
-            whyRequest(id, policy, ahead);
+            whyRequest(id, steps, ahead);
             return;
         }
         if (policy.isEmpty() && ahead.isEmpty()) {
@@ -212,7 +213,7 @@ public abstract class SupervisorConsole extends Console {
     }
 
     /** why N: where the request stands, its place in the order as it runs, the policy's lines about it. */
-    private void whyRequest(long id, List<String> policy, List<Visit> ahead) {
+    private void whyRequest(long id, List<kbh.planner.ExplanationStep> steps, List<Visit> ahead) {
         RequestManager.Entry e = es.requests().all().stream().filter(x -> x.request().id() == id).findFirst()
                 .orElse(null);
         if (e == null) {
@@ -228,7 +229,7 @@ public abstract class SupervisorConsole extends Console {
         if (place != null) {
             io.println("  " + place);
         }
-        List<String> about = policyLinesAbout(e.request(), policy);
+        List<String> about = policyLinesAbout(e.request(), steps);
         about.forEach(l -> io.println("  " + l));
         if (about.isEmpty() && place == null) {
             io.println("  request " + id + " waits: the plan in force does not hold it yet (say schedule)");
@@ -241,9 +242,16 @@ public abstract class SupervisorConsole extends Console {
         return es.plansRounds() ? List.of() : es.currentPlan().order();
     }
 
-    /** @return the lines of the Policy-Base's explanation about this request (the office overrides: by receiver) */
-    protected List<String> policyLinesAbout(Request r, List<String> policy) {
-        return WhyLines.about(r.id(), policy);
+    /**
+     * @return the steps of the Policy-Base's explanation about this request: those it names (explanation/1's
+     *     step(RequestId, Text)); from a Policy-Base whose lines name no request, the lines that mention it
+     *     (the office overrides: by receiver)
+     */
+    protected List<String> policyLinesAbout(Request r, List<kbh.planner.ExplanationStep> steps) {
+        if (steps.stream().anyMatch(s -> s.requestId() != 0)) {
+            return steps.stream().filter(s -> s.requestId() == r.id()).map(kbh.planner.ExplanationStep::text).toList();
+        }
+        return WhyLines.about(r.id(), steps.stream().map(kbh.planner.ExplanationStep::text).toList());
     }
 
     /** @return one line per request the robot still serves: when it is expected done, and where the estimate comes from */

@@ -306,6 +306,11 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
 
     /** @return the Policy-Base's explanation of the plan in force, one line per step (runs on the planner thread) */
     public CompletableFuture<List<String>> explain() {
+        return planning.explain().thenApply(steps -> steps.stream().map(kbh.planner.ExplanationStep::text).toList());
+    }
+
+    /** @return the Policy-Base's explanation of the plan in force, step by step, each naming its request if one */
+    public CompletableFuture<List<kbh.planner.ExplanationStep>> explanation() {
         return planning.explain();
     }
 

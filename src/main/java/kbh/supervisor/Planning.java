@@ -138,17 +138,18 @@ final class Planning implements ServiceCoordinator.Plans {
         lastShown = p.summary();
     }
 
-    CompletableFuture<List<String>> explain() {
+    CompletableFuture<List<kbh.planner.ExplanationStep>> explain() {
         return core.onPlannerThread(() -> {
             memory.beforePlanning();
             if (round.requests().isEmpty()) {
                 return setting.explain(requests.outstanding());
             }
-            List<String> lines = new ArrayList<>();
+            List<kbh.planner.ExplanationStep> lines = new ArrayList<>();
             int waiting = waiting().size();
             if (waiting > 0) {
                 // Two plans stand: say which one this is.
-                lines.add("The round under way (" + waiting + " request(s) wait for the next round; schedule plans them):");
+                lines.add(kbh.planner.ExplanationStep.line("The round under way (" + waiting + " request(s) wait for"
+                        + " the next round; schedule plans them):"));
             }
             lines.addAll(setting.explain(roundList()));
             return lines;

@@ -119,8 +119,8 @@ public interface Setting {
      */
     ExecutivePlan plan(List<Request> requests, LongFunction<Service> services);
 
-    /** @return the Policy-Base's explanation of the plan of these requests, one line per step */
-    List<String> explain(List<Request> requests);
+    /** @return the Policy-Base's explanation of the plan of these requests, step by step */
+    List<kbh.planner.ExplanationStep> explain(List<Request> requests);
 
     /**
      * @return the outstanding requests this user may withdraw, by the Policy-Base's cancellation policy, asked

@@ -59,6 +59,22 @@ public final class HospitalPlanner {
         return Terms.longs(r.get("L"));
     }
 
+    /**
+     * @return the Policy-Base's explanation of the plan of the EDB's requests, a step per request
+     *     (explain_plan:explanation/1), or its lines, each about no one request, from a folder without it
+     */
+    public List<kbh.planner.ExplanationStep> explanation() {
+        if (!kb.holds("current_predicate(explain_plan:explanation/1)")) {
+            return explain().stream().map(kbh.planner.ExplanationStep::line).toList();
+        }
+        Map<String, Term> r = kb.once("explain_plan:explanation(S)");
+        List<kbh.planner.ExplanationStep> out = new ArrayList<>();
+        for (Term t : r == null ? List.<Term>of() : Terms.list(r.get("S"))) {
+            out.add(new kbh.planner.ExplanationStep(t.arg(1).longValue(), Terms.text(t.arg(2))));
+        }
+        return out;
+    }
+
     /** @return the Policy-Base's explanation of the plan of the EDB's requests, one line per step */
     public List<String> explain() {
         Map<String, Term> r = kb.once("explain_plan:explain_plan(L)");

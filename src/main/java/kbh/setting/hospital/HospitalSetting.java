@@ -162,9 +162,9 @@ public final class HospitalSetting extends CatalogueSetting {
     }
 
     @Override
-    public List<String> explain(List<Request> requests) {
+    public List<kbh.planner.ExplanationStep> explain(List<Request> requests) {
         planner.setRequests(edb(requests));
-        return planner.explain();
+        return planner.explanation();
     }
 
     @Override

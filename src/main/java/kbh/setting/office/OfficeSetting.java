@@ -190,9 +190,10 @@ public final class OfficeSetting extends CatalogueSetting {
     }
 
     @Override
-    public List<String> explain(List<Request> requests) {
+    public List<kbh.planner.ExplanationStep> explain(List<Request> requests) {
         planner.setObjects(edb(requests));
-        return planner.explain();
+        // The office explains by receiver, not by object: its lines are about no one request.
+        return planner.explain().stream().map(kbh.planner.ExplanationStep::line).toList();
     }
 
     @Override
