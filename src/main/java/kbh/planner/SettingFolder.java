@@ -110,12 +110,33 @@ public record SettingFolder(Path dir, String name, String title, String world, C
         }
     }
 
+    /** What a setting's name is: a Prolog atom without quotes, and its folder's name. */
+    public static final String NAME = "[a-z][A-Za-z0-9_]{0,63}";
+
+    /** The bundled settings' names, read once: the folders do not change while KBH runs. */
+    private static volatile List<String> bundledNames;
+
     /**
-     * @return the names of the bundled settings, e.g. [hospital, office]: the folders named after the
-     *     setting their kbh_setting.P declares (hospital-scalable/ is another Policy-Base of the hospital)
+     * @return the names of the bundled settings, e.g. [hospital, office]: the folders of src/main/prolog/ with a
+     *     kbh_setting.P whose names are setting names (hospital-scalable/ is another Policy-Base of the hospital,
+     *     for --kb); {@link #bundled} checks that the folder's setting/1 says its name
      */
     public static List<String> bundledNames() {
-        return bundledFolders().stream().map(d -> d.getFileName().toString()).filter(n -> !n.contains("-")).toList();
+        List<String> names = bundledNames;
+        if (names == null) {
+            List<String> found = new ArrayList<>();
+            for (Path d : bundledFolders()) {
+                String dirName = d.getFileName().toString();
+                // A folder named as a setting may be (letters, digits, _): listed even when its kbh_setting.P
+                // says another name or cannot be read, so that bundled(name) says what is wrong with it.
+                if (dirName.matches(NAME)) {
+                    found.add(dirName);
+                }
+            }
+            names = List.copyOf(found);
+            bundledNames = names;
+        }
+        return names;
     }
 
     /**
@@ -126,6 +147,11 @@ public record SettingFolder(Path dir, String name, String title, String world, C
         if (name == null || !bundledNames().contains(name.toLowerCase(Locale.ROOT))) {
             return null;
         }
-        return read(KbhHome.policyBase(name.toLowerCase(Locale.ROOT)));
+        SettingFolder f = read(KbhHome.policyBase(name.toLowerCase(Locale.ROOT)));
+        if (!f.name().equals(name.toLowerCase(Locale.ROOT))) {
+            throw new PolicyLoadException(f.dir().resolve(FILE) + " says setting(" + f.name() + "); a bundled setting's"
+                    + " folder is named after it: rename the folder or the setting", List.of());
+        }
+        return f;
     }
 }

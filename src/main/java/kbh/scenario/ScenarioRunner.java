@@ -96,6 +96,14 @@ public final class ScenarioRunner {
                         + " the scenario releases no brake; what is left stays on record");
                 es.haltSimulation();
                 finished.countDown();
+            } else if (finished.getCount() > 0 && !faulted[0] && !office && hri.done() && !es.serviceStarted()) {
+                // Every action is played and none started the robot (the door refused the start): nothing more
+                // can happen, so the run ends here rather than at its time limit.
+                stopped[0] = true;
+                timeline.add(Math.round(s.time() * 1000), "stopped", "Scenario ended: every action is played and"
+                        + " none started the robot; what is left stays on record");
+                es.haltSimulation();
+                finished.countDown();
             } else if (finished.getCount() > 0 && s.time() * 1000 >= script.timeLimitMillis()) {
                 timedOut[0] = true;
                 timeline.add(Math.round(s.time() * 1000), "time_limit", "Scenario time limit reached; stopping");

@@ -18,6 +18,9 @@ import kbh.world.PersonSpec;
  * absent, and who walks where. Line based, {@code #} comments.
  */
 public final class ScenarioScript {
+    /** The commands a user other than the operator may give in a scenario: 'at T start by p02'. */
+    static final java.util.Set<String> BY_USER = java.util.Set.of("schedule", "reschedule", "start", "stop");
+
     /** Words each action takes; -1: any number (a reason), -2: checked by the action itself. */
     private static final Map<String, Integer> ARITY = Map.ofEntries(Map.entry("request", 5), Map.entry("object", 5),
             Map.entry("schedule", 0), Map.entry("reschedule", 0), Map.entry("start", 0), Map.entry("brake", -1),
@@ -106,7 +109,7 @@ public final class ScenarioScript {
         switch (key) {
             case "scenario" -> {
                 need(w, 2, where);
-                if (w.size() != 2 || !w.get(1).matches("[A-Za-z][A-Za-z0-9_]{0,63}")) {
+                if (w.size() != 2 || !w.get(1).matches(SettingFolder.NAME)) {
                     throw new ScenarioFileException(where + ": scenario must name a setting ("
                             + String.join(", ", SettingFolder.bundledNames()) + "), not '"
                             + String.join(" ", w.subList(1, w.size())) + "'");
@@ -141,7 +144,7 @@ public final class ScenarioScript {
                             + String.join(", ", ARITY.keySet().stream().sorted().toList()));
                 }
                 List<String> args = w.subList(3, w.size());
-                if (arity == 0 && args.size() == 2 && args.get(0).equals("by")) {
+                if (BY_USER.contains(verb) && args.size() == 2 && args.get(0).equals("by")) {
                     // 'at T start by p02': a user, not the operator, acts; the Policy-Base's access policy decides.
                     actions.add(new ScenarioAction(t, verb, List.copyOf(args), where));
                     return;
@@ -268,7 +271,13 @@ public final class ScenarioScript {
     private SettingFolder settingFolder() {
         try {
             if (kb != null) {
-                return SettingFolder.read(kb);
+                SettingFolder f = SettingFolder.read(kb);
+                if (f.world() != null && !f.name().equals(kind)) {
+                    throw new ScenarioFileException(kindWhere + ": the scenario is for '" + kind + "', but the kb"
+                            + " folder " + kb + " is the setting '" + f.name() + "' (its kbh_setting.P); say 'scenario "
+                            + f.name() + "' or give a kb folder of " + kind);
+                }
+                return f;
             }
             SettingFolder bundled = SettingFolder.bundled(kind);
             if (bundled == null) {

@@ -129,7 +129,7 @@ final class ScriptedHri implements StepObserver {
     /** @return who acts in a line: the user of 'by USER' after a command, or the operator */
     private static String actor(ScenarioAction a) {
         List<String> w = a.args();
-        boolean byUser = w.size() == 2 && w.get(0).equals("by") && !a.verb().equals("cancel");
+        boolean byUser = w.size() == 2 && w.get(0).equals("by") && ScenarioScript.BY_USER.contains(a.verb());
         return byUser ? w.get(1) : kbh.supervisor.Door.OPERATOR;
     }
 

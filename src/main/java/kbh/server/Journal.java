@@ -122,8 +122,9 @@ final class Journal {
             Request.Item item = r.itemCategory() == null ? null
                     : new Request.Item(r.itemCategory(), Boolean.TRUE.equals(r.itemConfidential()),
                             Boolean.TRUE.equals(r.itemUrgent()));
-            Ack ack = es.submit(new RequestForm(r.id(), r.requestedBy(), r.service(), r.requestedFor(), r.from(),
-                    r.to(), item)).join();
+            // As it was posted: an object's from and to are the setting's to fill in (its start, the receiver's room).
+            Ack ack = es.submit(new RequestForm(r.id(), r.requestedBy(), r.service(), r.requestedFor(),
+                    item == null ? r.from() : null, item == null ? r.to() : null, item)).join();
             if (replaying.remove(r.id())) { // refused before the intake could record it: say so, or it comes back
                 store.updateState(r.id(), "failed", "after the restart it could not be taken again: " + ack.message(),
                         run, 0);

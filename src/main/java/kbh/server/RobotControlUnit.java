@@ -145,6 +145,7 @@ public final class RobotControlUnit implements AutoCloseable {
             int status = switch (ack.kind()) {
                 case MALFORMED -> 400;
                 case ACCESS -> 403;
+                case UNAVAILABLE -> 503;
                 default -> 422;
             };
             throw refused(s, "request", status, ack.message(), ack.rule());

@@ -19,7 +19,9 @@ public record Ack(boolean accepted, long requestId, String message, ExecutivePla
         /** The access policy does not let the acting user do it. */
         ACCESS,
         /** The Policy-Base refuses the request itself (an unknown person, place, service; a duplicate...). */
-        POLICY
+        POLICY,
+        /** The supervisor could not take it (shut down): nothing was decided about the request. */
+        UNAVAILABLE
     }
 
     static Ack accepted(long id, String message, ExecutivePlan plan) {

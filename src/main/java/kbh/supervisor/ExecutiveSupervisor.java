@@ -164,8 +164,8 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
 
     /** Request Service: a person's request goes to the HRI panel thread, then to the planner at once. */
     public CompletableFuture<Ack> submit(RequestForm form) {
-        return core.onHriThread(() -> planning.submit(form),
-                Ack.refused(0, "the Executive Supervisor shut down before the request was taken", null));
+        return core.onHriThread(() -> planning.submit(form), Ack.refused(Ack.Kind.UNAVAILABLE,
+                "the Executive Supervisor shut down before the request was taken", null, null));
     }
 
     /** @return the one door every front-end's request and robot command passes, with the acting user */
@@ -194,9 +194,14 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
                 : user)));
     }
 
-    /** The brake, by a user, if the access policy lets them (the door); the answer's value is whether it braked. */
+    /**
+     * The brake, by a user: the one command the door does not put to the Policy-Base. Asking it would queue the
+     * brake behind planning on the one Prolog thread (up to a query's time limit), and safety comes first: the
+     * access policy's anyone_may_brake lets every known user brake, and only a logged-in user reaches it over
+     * HTTP. The answer's value is whether it braked.
+     */
     public CompletableFuture<Door.Answer<Boolean>> brake(String user, String reason) {
-        return through(user, "brake", () -> brake(reason));
+        return brake(reason).thenApply(done -> new Door.Answer<>(done, null));
     }
 
     /** Releases the brake for a user, if the access policy lets them (the door). */

@@ -49,6 +49,17 @@ class OneDoorHospitalTest {
     }
 
     @Test
+    void aScenarioWhoseOnlyStartIsRefusedEndsWhenItsActionsAreDone(@TempDir Path dir) throws Exception {
+        Path file = Files.writeString(dir.resolve("nostart.scenario"), "scenario hospital\nworld " + WORLD + "\n"
+                + "at 1 request n01 deliverMedicine p02 nursesRoom femaleWard\nat 2 start by p02\n");
+        ScenarioResult r = ScenarioRunner.run(ScenarioScript.read(file),
+                new KBPlanner(KbhHome.policyBase("hospital"), KBPlanner.DEFAULT_TIME_LIMIT), WORLD);
+        assertTrue(r.events().stream().anyMatch(e -> e.simMillis() == 2_000 && e.text().startsWith("Scenario ended:"
+                + " every action is played and none started the robot")), r.events().toString());
+        assertTrue(r.completed() && r.refused(), "ended by the script, with a refusal");
+    }
+
+    @Test
     void theConsole() {
         String out = FrontEnds.console("login p02\nrequest info p03 femaleWard maleWard\n"
                 + "request guide p03 femaleWard maleWard\n"

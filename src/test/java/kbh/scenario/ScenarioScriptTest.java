@@ -40,6 +40,16 @@ class ScenarioScriptTest {
     }
 
     @Test
+    void aScenarioForOneSettingWithAnotherSettingsFolderIsRefused(@TempDir Path dir) throws Exception {
+        Path file = Files.writeString(dir.resolve("x.scenario"), "scenario office\nkb "
+                + kbh.util.KbhHome.policyBase("hospital") + "\nat 1 start\n");
+        ScenarioFileException e = assertThrows(ScenarioFileException.class,
+                () -> ScenarioScript.read(file));
+        assertTrue(e.getMessage().contains("the scenario is for 'office', but the kb folder")
+                && e.getMessage().contains("is the setting 'hospital'"), e.getMessage());
+    }
+
+    @Test
     void theWordsOfTheNewLinesAreChecked(@TempDir Path dir) throws Exception {
         Files.writeString(dir.resolve("a.csv"), "id,name,designation,start_date,room,attendance\n");
         String[][] cases = {
