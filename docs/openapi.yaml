@@ -18,7 +18,7 @@ info:
     changes nothing. Unknown endpoints, and methods a path does not have, are
     404 with an ErrorView ("Endpoint METHOD PATH not found"). An unexpected
     failure inside the server is 500 with an ErrorView, and an Executive
-    Supervisor that does not answer within 30 s is 503 with an ErrorView;
+    Supervisor that does not answer within 30 s (or has shut down) is 503 with an ErrorView;
     neither is listed per operation, because no operation is meant to give
     them.
 servers:
