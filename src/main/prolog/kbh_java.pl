@@ -8,6 +8,7 @@
 :- module(kbh_java,
           [ kbh_read_terms/3,       % +File, -Terms, -Errors
             kbh_replace_facts/3,    % +Module, +Name/Arity, +Facts
+            kbh_with_facts/4,       % +Module, +Name/Arity, +Facts, :Goal
             kbh_facts_text/3,       % +Module, +Name/Arity, -Texts
             kbh_fact_text/5,        % +Text, +Name/Arity, -Canonical, -Key, -Error
             kbh_replace_facts_text/3, % +Module, +Name/Arity, +Texts
@@ -113,6 +114,19 @@ kbh_replace_facts(Module, Name/Arity, Facts) :-
     retractall(Module:Head),
     forall(member(F, Facts), assertz(Module:F)).
 
+%!  kbh_with_facts(+Module, +NameArity, +Facts:list, :Goal) is semidet.
+%
+%   Asks Goal (once) with Module:Name/Arity being Facts, and puts back
+%   the facts it had before, whatever Goal does (succeeds, fails, raises,
+%   or is stopped at its time limit): the facts of one question travel
+%   with the question, and the EDB is not left as the last question had it.
+kbh_with_facts(Module, Name/Arity, Facts, Goal) :-
+    functor(Head, Name, Arity),
+    findall(Head, Module:Head, Before),
+    setup_call_cleanup(kbh_replace_facts(Module, Name/Arity, Facts),
+                       once(Goal),
+                       kbh_replace_facts(Module, Name/Arity, Before)).
+
 %!  kbh_facts_text(+Module, +NameArity, -Texts:list(string)) is det.
 %
 %   The facts of Module:Name/Arity, each written as Prolog reads it back
@@ -204,6 +218,7 @@ kbh_reload_dir(Dir, Errors) :-
 %   was sleeping), never before.  For one Prolog thread, as the KB Planner
 %   runs every query on one thread (PrologEngine).
 :- meta_predicate kbh_call_with_time_limit(+, 0).
+:- meta_predicate kbh_with_facts(+, +, +, 0).
 
 kbh_call_with_time_limit(Seconds, Goal) :-
     Seconds > 0,

@@ -163,6 +163,24 @@ public final class KBPlanner {
         return parsedGoals.computeIfAbsent(goal, g -> org.jpl7.Util.textToTerm("kbh_java:kbh_call_with_time_limit(?, user:(" + g + "))"));
     }
 
+    /**
+     * Asks a goal with the facts of one EDB predicate for this question only (kbh_java:kbh_with_facts/4): they
+     * are asserted, the goal is asked once, and the facts the predicate had before are put back, in one call.
+     *
+     * @param facts the facts of module:name/arity for this question
+     * @param goal as for {@link #once}, its {@code ?}s filled from args
+     */
+    public Map<String, Term> onceWith(String module, String name, int arity, List<Term> facts, String goal,
+            Term... args) {
+        factsWritten.add(facts.size());
+        Term[] all = new Term[args.length + 3];
+        all[0] = new Atom(module);
+        all[1] = new Compound("/", new Term[] {new Atom(name), new org.jpl7.Integer(arity)});
+        all[2] = Term.termArrayToList(facts.toArray(new Term[0]));
+        System.arraycopy(args, 0, all, 3, args.length);
+        return once("kbh_java:kbh_with_facts(?, ?, ?, (" + goal + "))", all);
+    }
+
     /** @return true when the goal has a solution (see {@link #once}) */
     public boolean holds(String goal, Term... args) {
         return once(goal, args) != null;

@@ -17,8 +17,8 @@ import org.junit.jupiter.api.Test;
 
 /**
  * What a panel's list of requests costs the Policy-Base (GET /api/requests asks which of them the caller may
- * cancel): the outstanding requests are written once and one goal asks may_cancel/2 for all of them, so the
- * questions do not grow with the list and the facts written grow linearly. Before, each request rewrote all N
+ * cancel): one goal carries the outstanding requests as its facts and asks may_cancel/2 for all of them, so the
+ * questions do not grow with the list and the facts sent grow linearly. Before, each request rewrote all N
  * (2N goals and N squared facts).
  */
 class RequestListQuestionsTest {
@@ -58,9 +58,9 @@ class RequestListQuestionsTest {
     void askingWhichRequestsAUserMayCancelIsLinearInTheRequests() {
         long[] small = cost(100);
         long[] large = cost(400);
-        // two questions each: the nurse's and the patient's; each writes the EDB once and asks one goal
+        // two questions each, the nurse's and the patient's: one goal each, with the requests as its facts
         assertEquals(small[0], large[0], "goals asked: " + small[0] + " for 100 requests, " + large[0] + " for 400");
-        assertTrue(small[0] <= 4, "goals for two questions: " + small[0]);
+        assertEquals(2, small[0], "goals for two questions");
         assertEquals(2 * 100, small[1], "facts written for 100 requests");
         assertEquals(2 * 400, large[1], "facts written for 400 requests");
     }

@@ -50,13 +50,36 @@ public final class HospitalPlanner {
     }
 
     /**
-     * @return the requests of the EDB among these that a user may withdraw (service_execution_policy:may_cancel/2),
-     *     asked in one goal: a panel's list of N requests costs one question, not N
+     * @return the requests among these that a user may withdraw (service_execution_policy:may_cancel/2), asked
+     *     in one goal with the requests as its facts: a panel's list of N requests costs one question, not N
      */
-    public java.util.Set<Long> mayCancel(String userId, List<Long> requestIds) {
-        Map<String, Term> r = kb.once("findall(I, ( member(I, ?), service_execution_policy:may_cancel(?, I) ), L)",
-                Terms.integers(requestIds), Terms.atom(userId));
+    public java.util.Set<Long> mayCancel(String userId, List<ServiceRequest> requests) {
+        Map<String, Term> r = kb.onceWith("service_request_facts", "service_request", 6,
+                requests.stream().map(Facts::of).toList(),
+                "findall(I, ( member(I, ?), service_execution_policy:may_cancel(?, I) ), L)",
+                Terms.integers(requests.stream().map(ServiceRequest::id).toList()), Terms.atom(userId));
         return Terms.longs(r.get("L"));
+    }
+
+    /**
+     * The door's question about a new request, in one goal with the requests as its facts: why the Policy-Base
+     * refuses it (invalid_request/2's first reason, else duplicate_request/2), or null when it takes it.
+     *
+     * @param requests the outstanding requests and the new one
+     */
+    public String intakeRefusal(List<ServiceRequest> requests, long requestId) {
+        Map<String, Term> r = kb.onceWith("service_request_facts", "service_request", 6,
+                requests.stream().map(Facts::of).toList(),
+                "( sorted_service_request:invalid_request(?, W), sorted_service_request:reason_text(W, T) -> true"
+                        + " ; current_predicate(service_execution_policy:duplicate_request/2),"
+                        + " service_execution_policy:duplicate_request(?, E),"
+                        + " service_execution_policy:duplicate_text(?, E, T) -> true ; T = none )",
+                Terms.integer(requestId), Terms.integer(requestId), Terms.integer(requestId));
+        if (r == null) {
+            return null;
+        }
+        Term t = r.get("T");
+        return t.isAtom() && t.name().equals("none") ? null : Terms.text(t);
     }
 
     /**
@@ -186,20 +209,6 @@ public final class HospitalPlanner {
     public String invalidReason(long requestId) {
         Map<String, Term> r = kb.once("sorted_service_request:invalid_request(?, Why),"
                 + " sorted_service_request:reason_text(Why, Text)", Terms.integer(requestId));
-        return r == null ? null : Terms.text(r.get("Text"));
-    }
-
-    /**
-     * @return why a request of the EDB asks again for what an outstanding one asks (the Policy-Base's
-     *     duplicate_request/2), or null when it does not (or the folder has no such rule)
-     */
-    public String duplicateReason(long requestId) {
-        if (!kb.holds("current_predicate(service_execution_policy:duplicate_request/2)")) {
-            return null;
-        }
-        Map<String, Term> r = kb.once("service_execution_policy:duplicate_request(?, E),"
-                + " service_execution_policy:duplicate_text(?, E, Text)", Terms.integer(requestId),
-                Terms.integer(requestId));
         return r == null ? null : Terms.text(r.get("Text"));
     }
 

@@ -111,10 +111,14 @@ public final class OfficePlanner {
         return kb.holds("delivery_execution_policy:may_request(?)", Terms.atom(user));
     }
 
-    /** @return the objects of the EDB among these that a user may withdraw (delivery_execution_policy:may_cancel/2), in one goal */
-    public java.util.Set<Long> mayCancel(String user, List<Long> objectIds) {
-        Map<String, Term> r = kb.once("findall(I, ( member(I, ?), delivery_execution_policy:may_cancel(?, I) ), L)",
-                Terms.integers(objectIds), Terms.atom(user));
+    /**
+     * @return the objects among these that a user may withdraw (delivery_execution_policy:may_cancel/2), in one
+     *     goal with the objects as its facts
+     */
+    public java.util.Set<Long> mayCancel(String user, List<DeliveryObject> objects) {
+        Map<String, Term> r = kb.onceWith("object_facts", "object", 5, objects.stream().map(Facts::of).toList(),
+                "findall(I, ( member(I, ?), delivery_execution_policy:may_cancel(?, I) ), L)",
+                Terms.integers(objects.stream().map(DeliveryObject::id).toList()), Terms.atom(user));
         return Terms.longs(r.get("L"));
     }
 

@@ -99,14 +99,10 @@ public final class HospitalSetting extends CatalogueSetting {
         }
         Request r = new Request(id, form.service(), form.requestedBy(), form.requestedFor(), placeName(form.from()),
                 placeName(form.to()), null);
+        // One question, its requests with it (the outstanding ones and this one), not a rewrite of the EDB.
         List<ServiceRequest> trial = new ArrayList<>(edb(outstanding));
         trial.add(edb(r));
-        planner.setRequests(trial);
-        String why = planner.invalidReason(id);
-        if (why == null) {
-            why = planner.duplicateReason(id);
-        }
-        planner.setRequests(edb(outstanding));
+        String why = planner.intakeRefusal(trial, id);
         if (why == null) {
             for (String place : List.of(r.from(), r.to())) {
                 if (world.findPlace(place).isEmpty()) {
@@ -169,8 +165,7 @@ public final class HospitalSetting extends CatalogueSetting {
 
     @Override
     public java.util.Set<Long> cancellable(String userId, List<Request> outstanding) {
-        planner.setRequests(edb(outstanding));
-        return planner.mayCancel(userId, outstanding.stream().map(Request::id).toList());
+        return planner.mayCancel(userId, edb(outstanding));
     }
 
     @Override

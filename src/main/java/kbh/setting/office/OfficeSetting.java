@@ -198,8 +198,7 @@ public final class OfficeSetting extends CatalogueSetting {
 
     @Override
     public java.util.Set<Long> cancellable(String userId, List<Request> outstanding) {
-        planner.setObjects(edb(outstanding));
-        return planner.mayCancel(userId, outstanding.stream().map(Request::id).toList());
+        return planner.mayCancel(userId, edb(outstanding));
     }
 
     @Override
