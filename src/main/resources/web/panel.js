@@ -41,7 +41,8 @@ async function start() {
   if (health.json && health.json.setting) {
     session.setting = health.json.setting;
     session.contract = health.json.contract || 'requests';
-    $('setting-name').textContent = '— ' + session.setting;
+    // How the setting's folder names the place (kbh_setting.P's setting_title/1), e.g. "the care home".
+    $('setting-name').textContent = '— ' + (health.json.title || session.setting);
   }
   if (session.token) {
     const me = await call('GET', '/api/me');

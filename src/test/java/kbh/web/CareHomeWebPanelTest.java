@@ -50,7 +50,7 @@ class CareHomeWebPanelTest {
     @Test
     void aCarerOrdersAMealAndAResidentCannotOrderForANeighbour() {
         panel.logIn("c01", "carer-secret-1");
-        wait.until(d -> id("setting-name").getText().contains("carehome"));
+        wait.until(d -> id("setting-name").getText().contains("the care home"));
         wait.until(d -> new Select(id("rq-service")).getOptions().size() == 3);
         List<String> offered = new Select(id("rq-service")).getOptions().stream()
                 .map(o -> o.getAttribute("value")).toList();
