@@ -100,14 +100,13 @@ record RobotSetup(WorldModel world, String kind, KBPlanner kb, CatalogueSetting 
         if (!(speed > 0) || Double.isInfinite(speed)) { // NaN and infinity too
             throw new BadOption("--speed must be more than 0 (1 is real time, 10 is ten times faster)");
         }
-        if (world != null && !SettingFolder.bundledNames().contains(world.toLowerCase(Locale.ROOT))
-                && !Files.isRegularFile(Path.of(world))) {
+        boolean named = world != null && SettingFolder.bundledNames().contains(world.toLowerCase(Locale.ROOT));
+        if (world != null && !named && !Files.isRegularFile(Path.of(world))) {
             throw new BadOption("no world file " + world + " (say --world SETTING, one of "
                     + String.join(", ", SettingFolder.bundledNames()) + ", or --world FILE)");
         }
         SettingFolder folder = folder(world, kind, kbOptions);
-        Path file = world == null ? worldOf(folder) : SettingFolder.bundledNames().contains(world.toLowerCase(
-                Locale.ROOT)) ? SettingFolder.bundled(world).worldFile() : Path.of(world);
+        Path file = world == null ? worldOf(folder) : named ? SettingFolder.bundled(world).worldFile() : Path.of(world);
         if (!Files.isRegularFile(file)) {
             throw new BadOption("no world file " + file + " (say --world SETTING, one of "
                     + String.join(", ", SettingFolder.bundledNames()) + ", or --world FILE)");

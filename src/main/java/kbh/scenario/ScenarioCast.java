@@ -101,8 +101,11 @@ record ScenarioCast(Setting setting, Attendance attendance, SecretaryDesk desk) 
                 throw new ScenarioFileException(a.where() + ": '" + a.verb() + " " + kbh.util.Printable.inLine(
                         a.args().get(0)) + "' names nobody in the " + db);
             }
-            if (a.verb().equals("cancel") && a.args().size() == 3 && !setting.people().containsKey(a.args().get(2))) {
-                throw new ScenarioFileException(a.where() + ": 'by " + kbh.util.Printable.inLine(a.args().get(2))
+            // Who a 'by USER' names (cancel 3 by p02, start by p02) must be someone of the setting's people.
+            String by = a.verb().equals("cancel") && a.args().size() == 3 ? a.args().get(2)
+                    : ScenarioScript.BY_USER.contains(a.verb()) && a.args().size() == 2 ? a.args().get(1) : null;
+            if (by != null && !setting.people().containsKey(by)) {
+                throw new ScenarioFileException(a.where() + ": 'by " + kbh.util.Printable.inLine(by)
                         + "' names nobody who may use the HRI Panel; people are "
                         + String.join(", ", setting.people().keySet()));
             }

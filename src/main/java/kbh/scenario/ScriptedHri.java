@@ -147,10 +147,13 @@ final class ScriptedHri implements StepObserver {
         return null;
     }
 
+    /**
+     * Start: the door is asked once, before the desk sends anything (a refused start leaves what the secretary
+     * entered on the desk); what the start then does (send, schedule, start) is that one decision's.
+     */
     private void start(ScenarioAction a, long now) {
         kbh.supervisor.Door.Refusal no = supervisor.door().command(actor(a), "start");
         if (no != null) {
-            // Asked before the desk sends anything: what the secretary entered stays on the desk.
             allowed(new kbh.supervisor.Door.Answer<>(null, no), a, now);
             return;
         }
@@ -182,16 +185,13 @@ final class ScriptedHri implements StepObserver {
             return;
         }
         if (!sent.isEmpty()) {
-            ExecutivePlan plan = allowed(supervisor.schedule(actor(a)).join(), a, now);
-            if (plan == null) {
-                return;
-            }
+            ExecutivePlan plan = supervisor.schedule().join();
             if (!plan.valid()) {
                 refusal = plan.refusal();
                 return;
             }
         }
-        String why = supervisor.startService(actor(a)).join().value(); // the door let this actor start, above
+        String why = supervisor.startService().join();
         if (why != null) {
             refusal = why;
             timeline.add(now, "refused", "Start refused (" + a.where() + "): " + why);

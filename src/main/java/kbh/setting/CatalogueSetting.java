@@ -35,13 +35,13 @@ public abstract class CatalogueSetting implements Setting {
         this.name = folder.name();
         this.title = folder.title();
         this.contract = folder.contract().word();
-        this.outcomes = new kbh.service.OutcomeWords(folder.outcomeWords(), catalogue.replanning().equals("round"));
+        this.plansRounds = catalogue.replanning().equals("round");
+        this.outcomes = new kbh.service.OutcomeWords(folder.outcomeWords(), plansRounds);
         this.consoleWords = catalogue.consoleWords();
         this.catalogue = catalogue;
         this.access = kbh.planner.AccessPolicy.ifPresent(kb);
         this.categories = catalogue.categories();
         this.start = start;
-        this.plansRounds = catalogue.replanning().equals("round");
         this.services = catalogue.services();
         services.forEach(s -> words.put(s, catalogue.words(s)));
     }

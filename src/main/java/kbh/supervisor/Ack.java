@@ -7,7 +7,7 @@ import kbh.service.ExecutivePlan;
  * and the plan that now holds it, or refused with what kind of refusal it is, the sentence the person reads and
  * the name of the rule that decided (when a named rule did).
  *
- * @param rule for a refusal by a named rule, e.g. "access_policy:patients_ask_for_themselves"; else null
+ * @param rule for a refusal by a named rule of the access policy, e.g. "patients_ask_for_themselves"; else null
  */
 public record Ack(boolean accepted, long requestId, String message, ExecutivePlan plan, Kind kind, String rule) {
     /** What became of a request at the door: an HTTP front-end maps it to a status code (201, 400, 403, 422). */

@@ -124,7 +124,7 @@ public interface Setting {
 
     /**
      * @return the outstanding requests this user may withdraw, by the Policy-Base's cancellation policy, asked
-     *     with the outstanding requests written once (linear in them, whatever a panel lists)
+     *     in one question that carries the outstanding requests (linear in them, whatever a panel lists)
      */
     java.util.Set<Long> cancellable(String userId, List<Request> outstanding);
 

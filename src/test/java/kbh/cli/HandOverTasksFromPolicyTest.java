@@ -2,7 +2,6 @@ package kbh.cli;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import kbh.memory.LongTermMemory;
@@ -26,11 +25,7 @@ class HandOverTasksFromPolicyTest {
     @Test
     void aKbaWhoTakesTheMeetingOutOfTheHandOverPolicyHasOneHandOverFewer(@TempDir Path dir) throws Exception {
         Path kb = PolicyBaseCopy.of("hospital", dir);
-        Path policy = kb.resolve("handover_policy.P");
-        String text = Files.readString(policy);
-        String noMeeting = text.replace("wait_(guidePatient, meet, 180).", "");
-        assertEquals(false, noMeeting.equals(text), "the copy was not edited");
-        Files.writeString(policy, noMeeting);
+        PolicyBaseCopy.edit(kb, "handover_policy.P", "wait_(guidePatient, meet, 180).", "");
         // One Policy-Base per process: the bundled folder's take, hand and meet are HospitalMemoryTest's.
         Path edited = dir.resolve("edited.sqlite");
         CliRunner second = CliRunner.run("scenario", "hospital", "--kb", kb.toString(), "--memory", edited.toString());

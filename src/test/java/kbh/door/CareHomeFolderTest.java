@@ -11,6 +11,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.stream.Stream;
 import kbh.cli.CliRunner;
+import kbh.hri.ConsoleRun;
 import kbh.planner.SettingFolder;
 import kbh.server.TestServer;
 import kbh.util.KbhHome;
@@ -89,10 +90,10 @@ class CareHomeFolderTest {
 
     @Test
     void theConsole() {
-        String out = FrontEnds.console("login r01\nrequest meal r01 kitchen room1\n"
+        String out = ConsoleRun.run("login r01\nrequest meal r01 kitchen room1\n"
                 + "request meal r02 kitchen room2\nstart\n"
                 + "login c01\nrequest medicine r03 nursesStation room3\nrequest escort r02 room2 garden\nwhy\n"
-                + "quit\nquit\n", "--world", SETTING);
+                + "quit\nquit\n", "--world", SETTING).output;
         assertTrue(out.startsWith("Welcome to Knowledge-Based Human-Centered Robot (KBH) services at the care home"
                 + " (carehome.world)."), out);
         assertTrue(out.contains("request 1 accepted: deliverMeal for r01 from kitchen to room1"), out);
@@ -126,9 +127,9 @@ class CareHomeFolderTest {
             assertTrue(again.raw().contains("asks for this already"), again.raw());
             TestServer.Reply services = server.get("/api/services", carer);
             assertEquals("meal", services.body().get(0).get("console_word").asText(), services.raw());
-            String out = FrontEnds.console("login r03\nresident-secret-3\nrequest meal\n"
+            String out = ConsoleRun.run("login r03\nresident-secret-3\nrequest meal\n"
                     + "request escort r03 room3 lounge\nrequest meal r02 kitchen room2\nstart\nquit\nquit\n",
-                    "--connect", "http://127.0.0.1:" + server.port);
+                    "--connect", "http://127.0.0.1:" + server.port).output;
             assertTrue(out.contains("the services you may ask for: meal (deliverMeal), escort (escortResident)"), out);
             assertTrue(out.contains("accepted: escortResident for r03"), out);
             assertTrue(out.contains("r03 may not request deliverMeal for r02: a resident may request services only"

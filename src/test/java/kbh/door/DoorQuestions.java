@@ -35,6 +35,12 @@ final class DoorQuestions {
     /** The answers, in the order they are asked. */
     static final List<String> REFUSALS = List.of(GUIDE_FOR_ANOTHER, PATIENT_STARTS, DUPLICATE, TYPO);
 
+    /** @return the sentence of an HTTP refusal, after checking its status */
+    static String refused(kbh.server.TestServer.Reply r, int status) {
+        org.junit.jupiter.api.Assertions.assertEquals(status, r.status(), r.raw());
+        return r.body().get("error").asText();
+    }
+
     /** Asserts that what a front-end showed holds every answer, each exactly once. */
     static void assertAnswered(String shown) {
         assertTrue(shown.contains(INFO_FOR_ANOTHER), "the thesis's request was not accepted:\n" + shown);

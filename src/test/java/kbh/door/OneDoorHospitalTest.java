@@ -8,6 +8,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import kbh.hri.ConsoleRun;
 import kbh.planner.KBPlanner;
 import kbh.scenario.ScenarioResult;
 import kbh.scenario.ScenarioRunner;
@@ -61,17 +62,17 @@ class OneDoorHospitalTest {
 
     @Test
     void theConsole() {
-        String out = FrontEnds.console("login p02\nrequest info p03 femaleWard maleWard\n"
+        String out = ConsoleRun.run("login p02\nrequest info p03 femaleWard maleWard\n"
                 + "request guide p03 femaleWard maleWard\n"
                 + "start\nlogin n01\nrequest medicine p02 nursesRoom femaleWard\nrequest medicine p02 nursesRoom 109\n"
-                + "request guidPatient p02 nursesRoom femaleWard\nquit\nquit\n", "--world", "hospital");
+                + "request guidPatient p02 nursesRoom femaleWard\nquit\nquit\n", "--world", "hospital").output;
         DoorQuestions.assertAnswered(out);
     }
 
     @Test
     void aPatientMayNotConfirmAnotherPatientsHandOverAtTheDoor() {
-        String out = FrontEnds.console("login n01\nrequest medicine p02 nursesRoom femaleWard\nlogin p03\nreceived 1\n"
-                + "login p02\nreceived 1\nquit\nquit\n", "--world", "hospital", "--handovers", "confirmed");
+        String out = ConsoleRun.run("login n01\nrequest medicine p02 nursesRoom femaleWard\nlogin p03\nreceived 1\n"
+                + "login p02\nreceived 1\nquit\nquit\n", "--world", "hospital", "--handovers", "confirmed").output;
         assertTrue(out.contains("p03 may not confirm request 1: a patient sees (and confirms) only the requests by or"
                 + " for themselves (rule access_policy:no_rule_allows)"), out);
         // The patient it is for passes the door; the robot is not there yet.
@@ -88,11 +89,13 @@ class OneDoorHospitalTest {
             TestServer.Reply info = submit(server, patient, "provideInfo", "p03", "femaleWard", "maleWard");
             assertEquals(201, info.status(), info.raw());
             shown.add("request " + info.body().get("id").asLong() + " accepted");
-            shown.add(FrontEnds.refused(submit(server, patient, "guidePatient", "p03", "femaleWard", "maleWard"), 403));
-            shown.add(FrontEnds.refused(server.post("/api/robot/start", patient, null), 403));
+            shown.add(DoorQuestions.refused(submit(server, patient, "guidePatient", "p03", "femaleWard", "maleWard"),
+                    403));
+            shown.add(DoorQuestions.refused(server.post("/api/robot/start", patient, null), 403));
             assertEquals(201, submit(server, nurse, "deliverMedicine", "p02", "nursesRoom", "femaleWard").status());
-            shown.add(FrontEnds.refused(submit(server, nurse, "deliverMedicine", "p02", "nursesRoom", "109"), 422));
-            shown.add(FrontEnds.refused(submit(server, nurse, "guidPatient", "p02", "nursesRoom", "femaleWard"), 422));
+            shown.add(DoorQuestions.refused(submit(server, nurse, "deliverMedicine", "p02", "nursesRoom", "109"), 422));
+            shown.add(DoorQuestions.refused(submit(server, nurse, "guidPatient", "p02", "nursesRoom", "femaleWard"),
+                    422));
             DoorQuestions.assertAnswered(String.join("\n", shown));
         }
     }
@@ -103,11 +106,11 @@ class OneDoorHospitalTest {
             String manager = server.manager();
             server.addAndLogin(manager, "p02", "patient-secret-2");
             server.addAndLogin(manager, "n01", "nurse-secret-1");
-            String out = FrontEnds.console("login p02\npatient-secret-2\nrequest info p03 femaleWard maleWard\n"
+            String out = ConsoleRun.run("login p02\npatient-secret-2\nrequest info p03 femaleWard maleWard\n"
                     + "request guide p03 femaleWard maleWard\nstart\nlogin n01\nnurse-secret-1\n"
                     + "request medicine p02 nursesRoom femaleWard\nrequest medicine p02 nursesRoom 109\n"
                     + "request guidPatient p02 nursesRoom femaleWard\nquit\nquit\n",
-                    "--connect", "http://127.0.0.1:" + server.port);
+                    "--connect", "http://127.0.0.1:" + server.port).output;
             DoorQuestions.assertAnswered(out);
         }
     }
@@ -116,9 +119,9 @@ class OneDoorHospitalTest {
     void theDocumentedConsoleWordWorksOnTheRemoteConsole(@TempDir Path data) throws Exception {
         try (TestServer server = new TestServer(data, "--speed", "20")) {
             server.addAndLogin(server.manager(), "d01", "doctor-secret-1");
-            String out = FrontEnds.console("login d01\ndoctor-secret-1\n"
+            String out = ConsoleRun.run("login d01\ndoctor-secret-1\n"
                     + "request guide p03 femaleWard vipCabin\nquit\nquit\n",
-                    "--connect", "http://127.0.0.1:" + server.port);
+                    "--connect", "http://127.0.0.1:" + server.port).output;
             assertTrue(out.contains("request 1 accepted: guidePatient for p03"), out);
         }
     }

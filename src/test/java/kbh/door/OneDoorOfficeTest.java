@@ -7,6 +7,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import kbh.hri.ConsoleRun;
 import kbh.planner.KBPlanner;
 import kbh.scenario.ScenarioResult;
 import kbh.scenario.ScenarioRunner;
@@ -57,9 +58,9 @@ class OneDoorOfficeTest {
 
     @Test
     void theConsole() {
-        String out = FrontEnds.console("login secretary\nrequest Mial kim\nrequest mail kim\nlogin kim\n"
+        String out = ConsoleRun.run("login secretary\nrequest Mial kim\nrequest mail kim\nlogin kim\n"
                 + "request Mail ali\n"
-                + "start\nquit\nquit\n", "--world", "office");
+                + "start\nquit\nquit\n", "--world", "office").output;
         assertAnswered(out, true);
         // A category typed in another case is the catalogue's own: accepted as Mail.
         assertTrue(out.contains("request 1 accepted: Mail for kim"), out);
@@ -72,9 +73,9 @@ class OneDoorOfficeTest {
             String secretary = server.addAndLogin(manager, "secretary", "desk-secret-1");
             String kim = server.addAndLogin(manager, "kim", "staff-secret-1");
             List<String> shown = new ArrayList<>();
-            shown.add(FrontEnds.refused(object(server, secretary, "Mial", "kim"), 422));
-            shown.add(FrontEnds.refused(object(server, kim, "Mail", "ali"), 403));
-            shown.add(FrontEnds.refused(server.post("/api/robot/start", kim, null), 403));
+            shown.add(DoorQuestions.refused(object(server, secretary, "Mial", "kim"), 422));
+            shown.add(DoorQuestions.refused(object(server, kim, "Mail", "ali"), 403));
+            shown.add(DoorQuestions.refused(server.post("/api/robot/start", kim, null), 403));
             assertAnswered(String.join("\n", shown), true);
             // The web form's categories are the Task-Procedure Base's.
             TestServer.Reply services = server.get("/api/services", secretary);
@@ -89,9 +90,9 @@ class OneDoorOfficeTest {
             String manager = server.manager();
             server.addAndLogin(manager, "secretary", "desk-secret-1");
             server.addAndLogin(manager, "kim", "staff-secret-1");
-            String out = FrontEnds.console("login secretary\ndesk-secret-1\nrequest Mial kim\nlogin kim\n"
+            String out = ConsoleRun.run("login secretary\ndesk-secret-1\nrequest Mial kim\nlogin kim\n"
                     + "staff-secret-1\n"
-                    + "request Mail ali\nstart\nquit\nquit\n", "--connect", "http://127.0.0.1:" + server.port);
+                    + "request Mail ali\nstart\nquit\nquit\n", "--connect", "http://127.0.0.1:" + server.port).output;
             assertAnswered(out, true);
         }
     }

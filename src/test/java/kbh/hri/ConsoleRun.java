@@ -11,10 +11,10 @@ import kbh.cli.ConsoleCommand;
 import picocli.CommandLine;
 
 /** Runs {@code kbh console} in-process on a typed script and keeps what it printed. */
-final class ConsoleRun {
-    final int exitCode;
-    final String output;
-    final List<String> lines;
+public final class ConsoleRun {
+    public final int exitCode;
+    public final String output;
+    public final List<String> lines;
 
     private ConsoleRun(int exitCode, String output) {
         this.exitCode = exitCode;
@@ -23,7 +23,7 @@ final class ConsoleRun {
     }
 
     /** @param script the commands, one a line, as a person would type them */
-    static ConsoleRun run(String script, String... args) {
+    public static ConsoleRun run(String script, String... args) {
         ByteArrayOutputStream bytes = new ByteArrayOutputStream();
         PrintStream out = new PrintStream(bytes, true, StandardCharsets.UTF_8);
         var in = new ByteArrayInputStream(script.getBytes(StandardCharsets.UTF_8));

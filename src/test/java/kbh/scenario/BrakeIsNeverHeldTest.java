@@ -21,12 +21,8 @@ class BrakeIsNeverHeldTest {
     @Test
     void aBrakeBrakesWhateverTheAccessPolicySays(@TempDir Path dir) throws Exception {
         Path kb = PolicyBaseCopy.of("hospital", dir);
-        Path policy = kb.resolve("access_policy.P");
-        String text = Files.readString(policy);
-        String refusing = text.replace("rule(unknown_user, User, _, deny) :-",
+        PolicyBaseCopy.edit(kb, "access_policy.P", "rule(unknown_user, User, _, deny) :-",
                 "rule(nobody_brakes, _, brake, deny).\nrule(unknown_user, User, _, deny) :-");
-        assertTrue(!refusing.equals(text), "the copy was not edited");
-        Files.writeString(policy, refusing);
         Path world = KbhHome.worlds().resolve("hospital.world");
         Path file = Files.writeString(dir.resolve("brake.scenario"), "scenario hospital\nworld " + world + "\nkb " + kb
                 + "\nat 1 request n01 deliverMedicine p02 nursesRoom femaleWard\nat 2 start\nat 5 brake by hand\n"

@@ -20,12 +20,10 @@ class OfficeRetryLimitTest {
     @Test
     void anUrgentObjectForSomeoneAwayIsTriedAsOftenAsThePolicyBaseSays(@TempDir Path dir) throws Exception {
         Path kb = PolicyBaseCopy.of("office", dir);
-        Path policy = kb.resolve("delivery_execution_policy.P");
-        String text = Files.readString(policy);
-        String always = text.replace("failure_action_(urgent, 1, retry_after_remaining) :- !.",
-                "failure_action_(urgent, _, retry_after_remaining) :- !.").replace("retry_limit(10).", "retry_limit(3).");
-        assertTrue(!always.equals(text) && always.contains("retry_limit(3)."), "the copy was not edited");
-        Files.writeString(policy, always);
+        PolicyBaseCopy.edit(kb, "delivery_execution_policy.P",
+                "failure_action_(urgent, 1, retry_after_remaining) :- !.",
+                "failure_action_(urgent, _, retry_after_remaining) :- !.");
+        PolicyBaseCopy.edit(kb, "delivery_execution_policy.P", "retry_limit(10).", "retry_limit(3).");
         Path world = KbhHome.worlds().resolve("office.world");
         Path file = dir.resolve("away.scenario");
         Files.writeString(file, "scenario office\nworld " + world + "\nkb " + kb + "\nabsent kim\n"

@@ -170,5 +170,9 @@ class OfficeScenarioLanguageTest {
         ScenarioFileException e2 = assertThrows(ScenarioFileException.class, () -> run(byNobody));
         assertTrue(e2.getMessage().startsWith(byNobody + ":5: 'by x' names nobody who may use the HRI Panel"),
                 e2.getMessage());
+        Path startByNobody = write(dir, "at 00:00:02 object 1 Mail kim 0 0\nat 00:00:05 start by kimm\n");
+        ScenarioFileException e3 = assertThrows(ScenarioFileException.class, () -> run(startByNobody));
+        assertTrue(e3.getMessage().startsWith(startByNobody + ":4: 'by kimm' names nobody who may use the HRI"
+                + " Panel"), e3.getMessage());
     }
 }

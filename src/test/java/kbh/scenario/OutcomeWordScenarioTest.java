@@ -19,11 +19,10 @@ class OutcomeWordScenarioTest {
     @Test
     void aKbaWordForTheFailureActionNamesAnExistingOutcome(@TempDir Path dir) throws Exception {
         Path kb = PolicyBaseCopy.of("hospital", dir);
-        Path policy = kb.resolve("handover_policy.P");
-        Files.writeString(policy, Files.readString(policy).replace("failure_(deliverObject, hand, give_up).",
-                "failure_(deliverObject, hand, leave_it_at_the_bedside)."));
-        Path setting = kb.resolve("kbh_setting.P");
-        Files.writeString(setting, Files.readString(setting) + "outcome_means(leave_it_at_the_bedside, carry_on).\n");
+        PolicyBaseCopy.edit(kb, "handover_policy.P", "failure_(deliverObject, hand, give_up).",
+                "failure_(deliverObject, hand, leave_it_at_the_bedside).");
+        PolicyBaseCopy.edit(kb, "kbh_setting.P", "planning_contract(requests).",
+                "planning_contract(requests).\noutcome_means(leave_it_at_the_bedside, carry_on).");
         Path world = KbhHome.worlds().resolve("hospital.world");
         Path file = Files.writeString(dir.resolve("bedside.scenario"), "scenario hospital\nworld " + world + "\nkb "
                 + kb + "\nhandovers confirmed\nat 00:00:35 request n01 deliverMedicine p02 nursesRoom femaleWard\n"

@@ -16,6 +16,20 @@ public final class PolicyBaseCopy {
         return without(scenario, dir, Set.of());
     }
 
+    /**
+     * Edits one module of a copy as a KBA would: every {@code from} becomes {@code to}.
+     *
+     * @throws AssertionError when the module does not hold {@code from} (the test would prove nothing)
+     */
+    public static void edit(Path kb, String module, String from, String to) throws IOException {
+        Path file = kb.resolve(module);
+        String text = Files.readString(file);
+        if (!text.contains(from)) {
+            throw new AssertionError(module + " of the copy holds no '" + from + "'");
+        }
+        Files.writeString(file, text.replace(from, to));
+    }
+
     /** @return a copy that leaves out the named module files (e.g. "explain_plan.P") */
     public static Path without(String scenario, Path dir, Set<String> leftOut) throws IOException {
         Path kb = dir.resolve(scenario);
