@@ -98,8 +98,8 @@ class ExecutiveSupervisorTest {
     @Test
     void brakeHaltsTheRobotAndReleaseResumes() {
         es.submit(new RequestForm("d01", "guidePatient", "p03", "doctorsRoom", "vipCabin")).join();
-        es.startService().join();
-        SimSteps.within(controller, 20_000, "the robot drives, and brakes",
+        // Started on the robot controller thread, between two steps: the leg cannot end before the test looks.
+        SimSteps.within(controller, 20_000, "the robot starts, drives, and brakes", () -> es.startService().join(),
                 () -> es.robot().v() > 0.3 && es.brake("test").join());
         assertEquals(SupervisorState.BRAKED, es.state());
         SimSteps.within(controller, 100, "two steps pass while braked", () -> true);
@@ -123,9 +123,9 @@ class ExecutiveSupervisorTest {
     void cancellingTheRequestBeingDrivenForStopsThatLegAndTheNextIsServed() {
         Ack guide = es.submit(new RequestForm("d01", "guidePatient", "p03", "doctorsRoom", "vipCabin")).join();
         Ack medicine = es.submit(new RequestForm("n01", "deliverMedicine", "p02", "nursesRoom", "femaleWard")).join();
-        es.startService().join();
         CancelResult[] cancel = new CancelResult[1];
-        SimSteps.within(controller, 20_000, "driving for the doctor's request, then cancelled", () -> {
+        SimSteps.within(controller, 20_000, "driving for the doctor's request, then cancelled",
+                () -> es.startService().join(), () -> {
             if (es.currentService() == null || es.currentService().requestId() != guide.requestId()
                     || es.robot().v() < 0.3) {
                 return false;

@@ -77,8 +77,8 @@ class OfficeRoundTest {
         Ack fax = object("Fax", "lee", true, false);
         Ack mail = object("Mail", "lee", true, false);
         Ack notes = object("Notes", "ali", false, true);
-        assertNull(es.startService().join());
-        SimSteps.within(controller, 20_000, "on the way to lee, both of lee's objects are withdrawn", () -> {
+        SimSteps.within(controller, 20_000, "on the way to lee, both of lee's objects are withdrawn",
+                () -> assertNull(es.startService().join()), () -> {
             if (es.robot().v() < 0.3) {
                 return false;
             }
@@ -104,10 +104,10 @@ class OfficeRoundTest {
     void cancellingOneOfTwoObjectsOfAVisitLetsTheRobotServeTheOther() {
         Ack mail = object("Mail", "lee", false, false);
         Ack notes = object("Notes", "kim", false, false);
-        assertNull(es.startService().join());
-        assertEquals(1, es.visitsAhead().size(), "lee and kim share Room 8408: one visit");
-        SimSteps.within(controller, 20_000, "on the way, kim's notes are withdrawn", () -> es.robot().v() > 0.3
-                && es.cancel(notes.requestId(), "secretary").join() == CancelResult.CANCELLED);
+        SimSteps.within(controller, 20_000, "on the way, kim's notes are withdrawn", () -> {
+            assertNull(es.startService().join());
+            assertEquals(1, es.visitsAhead().size(), "lee and kim share Room 8408: one visit");
+        }, () -> es.robot().v() > 0.3 && es.cancel(notes.requestId(), "secretary").join() == CancelResult.CANCELLED);
         SimSteps.within(controller, 200_000, "the round ends", () -> !es.requests().isOutstanding(mail.requestId())
                 && es.visitsAhead().isEmpty());
         assertEquals(RequestManager.Status.COMPLETED, es.requests().all().get(0).status());
@@ -119,9 +119,9 @@ class OfficeRoundTest {
     @Test
     void noRoundStartsWhileTheRobotIsStillOnItsWayBack() {
         Ack first = object("Mail", "kim", false, true);
-        assertNull(es.startService().join());
         String[] second = new String[1];
-        SimSteps.within(controller, 20_000, "on the way, the only object is withdrawn and another is sent", () -> {
+        SimSteps.within(controller, 20_000, "on the way, the only object is withdrawn and another is sent",
+                () -> assertNull(es.startService().join()), () -> {
             if (es.robot().v() < 0.3) {
                 return false;
             }
@@ -140,11 +140,11 @@ class OfficeRoundTest {
         Ack a = object("Mail", "kim", false, true);
         assertEquals(1, a.requestId());
         assertTrue(es.schedule().join().valid());
-        assertNull(es.startService().join());
-        assertEquals(List.of(1L), es.roundRequests());
-        // Braked on the robot controller thread, between two steps: the round cannot end first.
-        SimSteps.within(controller, 20_000, "the robot drives, and brakes",
-                () -> es.robot().v() > 0.3 && es.brake("test").join());
+        // Started and braked on the robot controller thread, between two steps: the round cannot end first.
+        SimSteps.within(controller, 20_000, "the robot starts, drives, and brakes", () -> {
+            assertNull(es.startService().join());
+            assertEquals(List.of(1L), es.roundRequests());
+        }, () -> es.robot().v() > 0.3 && es.brake("test").join());
         assertEquals(SupervisorState.BRAKED, es.state());
         assertFalse(es.brake("again").join(), "a second brake is refused: the supervisor is not in service");
         SimSteps.within(controller, 2, "halted from the step after the brake", () -> es.robot().v() == 0.0);

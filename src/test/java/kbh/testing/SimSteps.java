@@ -46,6 +46,26 @@ public final class SimSteps {
         }
     }
 
+    /**
+     * Does something on the robot controller thread between two steps, then blocks until the condition holds
+     * after a later step: nothing runs in between, so a fast headless robot cannot finish what the condition
+     * waits for before the test looks (as it could when the action ran on the test's thread first).
+     *
+     * @param first done once, before the first step the condition sees
+     */
+    public static long within(Controller controller, long maxSteps, String what, Runnable first,
+            BooleanSupplier condition) {
+        boolean[] done = {false};
+        return within(controller, maxSteps, what, () -> {
+            if (!done[0]) {
+                first.run();
+                done[0] = true;
+                return false;
+            }
+            return condition.getAsBoolean();
+        });
+    }
+
     /** @return the index of the first element equal to x; fails the test when there is none */
     public static <T> int indexOf(java.util.List<T> list, T x) {
         int i = list.indexOf(x);
