@@ -195,7 +195,20 @@ class ExecutiveSupervisorTest {
                         || a.message().contains("x99 may not request"), a.message());
             }
         }
-        assertTrue(accepted >= 12, "every request that is not a repeat of an outstanding one is valid: " + accepted);
+        // The first of each different valid request (a known user, a known place) has no outstanding repeat, so at
+        // least that many are accepted; how many repeats come after an earlier one was served depends on timing.
+        java.util.Set<String> distinctValid = new java.util.HashSet<>();
+        for (int t = 0; t < 4; t++) {
+            for (int i = 0; i < 60; i++) {
+                String user = users[(i * 7 + t) % users.length];
+                String[] leg = legs[(i + t) % legs.length];
+                if (!user.equals("x99") && !leg[1].equals("nowhere")) {
+                    distinctValid.add(user + " " + leg[0] + " " + leg[1]);
+                }
+            }
+        }
+        assertTrue(accepted >= distinctValid.size(), "each different valid request is accepted at least once: "
+                + accepted + " of " + distinctValid.size());
         assertEquals(accepted, starts.size(), "no service ran that was not accepted");
     }
 
