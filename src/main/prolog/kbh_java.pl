@@ -189,11 +189,9 @@ kbh_replace_facts_text(Module, NameArity, Texts) :-
 %   the facts asserted at run time), then every file is consulted again.
 %   Errors as for kbh_loader:kbh_load_policy_dir/2.
 kbh_reload_dir(Dir, Errors) :-
-    atom_concat(Dir, '/', Prefix),
-    forall(( source_file(F), atom_concat(Prefix, _, F),
-             source_file(M:H, F), predicate_property(M:H, dynamic) ),
+    kbh_loader:kbh_policy_files(Dir, Files),       % an overlay's and its bases'
+    forall(( member(F, Files), source_file(M:H, F), predicate_property(M:H, dynamic) ),
            retractall(M:H)),
-    kbh_loader:kbh_policy_files(Dir, Files),
     kbh_loader:kbh_load_guarded(Files, true, Errors).
 
 %!  kbh_call_with_time_limit(+Seconds, :Goal) is semidet.

@@ -20,6 +20,9 @@
 :- module(kbh_loader,
           [ kbh_load_policy_dir/2,      % +Dir, -Errors
             kbh_policy_files/2,         % +Dir, -AbsFiles
+            kbh_policy_chain/3,         % +Dir, -Chain, -Errors
+            kbh_policy_file/3,          % +Dir, +FileName, -AbsFile
+            kbh_replaced_modules/3,     % +Dir, +BaseDir, -Modules
             kbh_collect_messages/2,     % :Goal, -Errors
             kbh_set_directive_time_limit/1, % +Seconds
             kbh_load_guarded/3,         % +Files, +If, -Errors
@@ -30,6 +33,7 @@
 :- use_module(library(apply)).
 :- use_module(library(error)).
 :- use_module(library(time)).
+:- use_module(library(pairs)).
 
 :- dynamic collecting/1, collected/2.   % collecting(Id), collected(Id, String)
 
@@ -141,15 +145,144 @@ refuse_halt_while_loading :-
     cancel_halt('a Policy-Base may not end KBH').
 refuse_halt_while_loading.
 
-%! kbh_policy_files(+Dir, -AbsFiles) is det.
-%  Absolute paths of the .P files of Dir, sorted by name.
-kbh_policy_files(Dir, Files) :-
+%  ---------------------------------------------------------------- overlays
+%
+%  A Policy-Base folder may be an overlay: its kbh_folder.P names the
+%  folder it builds on, base('../hospital'), and it holds only the modules
+%  it adds or replaces.  Its Policy-Base is then its own modules and every
+%  module of the base (and of the base's base, ...) it does not replace,
+%  and every "import ... from m" of any of them resolves to that one set:
+%  a replaced module is replaced for the base's modules too.  After the
+%  chain, src/main/prolog/lib/ holds the shared library (mechanism a
+%  policy imports, not knowledge).  kbh_folder.P is read, never loaded.
+
+%! kbh_policy_chain(+Dir, -Chain, -Errors) is det.
+%  Chain is [Dir, Base, BaseOfBase, ...] as absolute folders, Dir first.
+%  Errors names each fault of a kbh_folder.P ("File:Line: error: ...");
+%  the chain stops at a fault.
+kbh_policy_chain(Dir, Chain, Errors) :-
     must_be(atom, Dir),
     absolute_file_name(Dir, AbsDir, [file_type(directory), access(read)]),
-    directory_files(AbsDir, Entries),
-    include([E]>>file_name_extension(_, 'P', E), Entries, PFiles0),
-    msort(PFiles0, PFiles),
-    maplist([E,F]>>directory_file_path(AbsDir, E, F), PFiles, Files).
+    chain_from(AbsDir, [], Chain, Errors).
+
+chain_from(Dir, Seen, [Dir|Rest], Errors) :-
+    directory_file_path(Dir, 'kbh_folder.P', Spec),
+    (   \+ exists_file(Spec)
+    ->  Rest = [], Errors = []
+    ;   folder_base(Spec, Base, Line, Errors0),
+        (   Errors0 \== []
+        ->  Rest = [], Errors = Errors0
+        ;   memberchk(Base, [Dir|Seen])
+        ->  format(string(E), "~w:~w: error: base ~w makes a cycle of overlays", [Spec, Line, Base]),
+            Rest = [], Errors = [E]
+        ;   chain_from(Base, [Dir|Seen], Rest, Errors)
+        )
+    ).
+
+%  The one base/1 fact of a kbh_folder.P, as an absolute folder.
+folder_base(Spec, Base, Line, Errors) :-
+    file_directory_name(Spec, Here),
+    catch(setup_call_cleanup(open(Spec, read, In),
+                             folder_terms(In, Terms),
+                             close(In)),
+          E, ( message_to_codes_(E, S), Terms = error(S) )),
+    (   Terms = error(S0)
+    ->  format(string(S), "~w: ~w", [Spec, S0]), Errors = [S], Line = 0
+    ;   Terms = [base(Rel)-Line]
+    ->  (   ( atom(Rel) ; string(Rel) ),
+            absolute_file_name(Rel, Base, [relative_to(Here), file_type(directory),
+                                           access(read), file_errors(fail)])
+        ->  Errors = []
+        ;   format(string(S), "~w:~w: error: base(~q) is no folder (relative to ~w)", [Spec, Line, Rel, Here]),
+            Errors = [S]
+        )
+    ;   format(string(S), "~w:1: error: kbh_folder.P holds one fact, base('FOLDER'): the folder this one builds on",
+               [Spec]),
+        Errors = [S], Line = 1
+    ).
+
+folder_terms(In, Terms) :-
+    read_term(In, T, [term_position(P)]),
+    (   T == end_of_file
+    ->  Terms = []
+    ;   stream_position_data(line_count, P, L),
+        Terms = [T-L|More],
+        folder_terms(In, More)
+    ).
+
+%! kbh_policy_files(+Dir, -AbsFiles) is det.
+%  Absolute paths of the .P modules of the Policy-Base of Dir, sorted by
+%  name: Dir's own, and for an overlay each module of its base chain that
+%  no folder nearer Dir replaces.  Throws when a kbh_folder.P is faulty.
+kbh_policy_files(Dir, Files) :-
+    chain_or_throw(Dir, Chain),
+    chain_files(Chain, 'P', Files).
+
+chain_or_throw(Dir, Chain) :-
+    kbh_policy_chain(Dir, Chain, Errors),
+    (   Errors = [E|_] -> throw(error(domain_error(policy_folder, Dir), context(_, E))) ; true ).
+
+%  The files of extension Ext along a chain, the nearest folder's winning.
+chain_files(Chain, Ext, Files) :-
+    findall(Name-File,
+            ( nth1(I, Chain, D), directory_files(D, Entries), member(Name, Entries),
+              file_name_extension(_, Ext, Name), Name \== 'kbh_folder.P',
+              \+ ( nth1(J, Chain, Nearer), J < I, directory_file_path(Nearer, Name, F0), exists_file(F0) ),
+              directory_file_path(D, Name, File) ),
+            Pairs0),
+    msort(Pairs0, Pairs),
+    pairs_values(Pairs, Files).
+
+%! kbh_policy_file(+Dir, +FileName, -AbsFile) is semidet.
+%  The file FileName (e.g. 'kbh_setting.P', 'user_facts.P') of the
+%  Policy-Base of Dir: Dir's own, else its base chain's nearest.
+kbh_policy_file(Dir, Name, File) :-
+    chain_or_throw(Dir, Chain),
+    member(D, Chain), directory_file_path(D, Name, File), exists_file(File), !.
+
+%! kbh_replaced_modules(+Dir, +BaseDir, -Modules) is det.
+%  The modules whose file in the Policy-Base of Dir is not the one in
+%  that of BaseDir (an overlay's replacements and additions), sorted.
+kbh_replaced_modules(Dir, BaseDir, Modules) :-
+    kbh_policy_files(Dir, Mine),
+    kbh_policy_files(BaseDir, Theirs),
+    findall(M, ( member(F, Mine), \+ memberchk(F, Theirs), file_base_name(F, B),
+                 file_name_extension(M, _, B) ), Ms),
+    sort(Ms, Modules).
+
+%  The shared library's modules (src/main/prolog/lib/*.pl) by name.
+lib_module(Module, Path) :-
+    module_property(kbh_loader, file(Me)),
+    file_directory_name(Me, Here),
+    directory_file_path(Here, lib, Lib),
+    exists_directory(Lib),
+    directory_files(Lib, Entries),
+    member(E, Entries),
+    file_name_extension(Module, pl, E),
+    directory_file_path(Lib, Module, Path).
+
+%  While a Policy-Base loads, "import P from m" of a module of its set
+%  (or of the shared library) names that module's file, so that an
+%  overlay's module is the one imported wherever the import is written.
+%  SWI-Prolog's XSB emulation moves a file's imports to its head and
+%  resolves each through xsb:mapped__module/2 (XSB name -> ours) before
+%  it looks beside the importing file: KBH maps every module of the set
+%  to its file for the time of the load.
+:- use_module(library(dialect/xsb), []).
+
+map_policy_modules(Id, Files) :-
+    forall(( member(F, Files), file_name_extension(Path, _, F), file_base_name(Path, M) ),
+           map_module(Id, M, Path)),
+    forall(( lib_module(M, Path), \+ xsb:mapped__module(M, _) ), map_module(Id, M, Path)).
+
+map_module(Id, M, Path) :-
+    assertz(policy_module(Id, M)),
+    asserta(xsb:mapped__module(M, Path)).
+
+unmap_policy_modules(Id) :-
+    forall(retract(policy_module(Id, M)), retract(xsb:mapped__module(M, _))).
+
+:- dynamic policy_module/2.        % policy_module(Id, Module): mapped while Id loads
 
 %! kbh_load_policy_dir(+Dir, -Errors) is det.
 %  Loads every .P file of Dir under the XSB dialect, all in one
@@ -160,8 +293,11 @@ kbh_policy_files(Dir, Files) :-
 %  the clause being loaded when the position is not known otherwise);
 %  [] when all is clean.  The messages are not printed.
 kbh_load_policy_dir(Dir, Errors) :-
-    kbh_policy_files(Dir, Files),
-    (   Files == []
+    kbh_policy_chain(Dir, Chain, ChainErrors),
+    chain_files(Chain, 'P', Files),
+    (   ChainErrors \== []
+    ->  Errors = ChainErrors
+    ;   Files == []
     ->  format(string(E), "~w: no .P policy files in this directory", [Dir]),
         Errors = [E]
     ;   kbh_load_guarded(Files, changed, Errors)
@@ -173,13 +309,14 @@ kbh_load_policy_dir(Dir, Errors) :-
 kbh_load_guarded(Files, If, Errors) :-
     gensym(kbh_policy_, Id),
     setup_call_cleanup(
-        asserta(loading_policy(Id)),
+        ( asserta(loading_policy(Id)), map_policy_modules(Id, Files) ),
         kbh_collect_messages(
             ( load_files(Files, [dialect(xsb), imports([]), if(If)]),
               retractall(loading_policy(Id)),
               run_deferred_directives(Id) ),
             Errors),
-        ( retractall(loading_policy(Id)), retractall(pending_directive(Id, _, _, _)) )).
+        ( retractall(loading_policy(Id)), retractall(pending_directive(Id, _, _, _)),
+          unmap_policy_modules(Id) )).
 
 %! kbh_undefined_calls(+Dir, -Errors) is det.
 %  Errors names each clause of the loaded Policy-Base of Dir that calls a

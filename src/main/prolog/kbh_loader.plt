@@ -55,3 +55,59 @@ test(missing_dir, [throws(error(existence_error(_, _), _))]) :-
     kbh_load_policy_dir('/nonexistent/kbh/policy', _).
 
 :- end_tests(kbh_loader).
+
+% Overlays: a folder naming its base in kbh_folder.P.  Each test makes its
+% folders in a temporary directory; the ones that load a Policy-Base run in
+% their own process (run_tests.pl --loader), after the tests above.
+:- begin_tests(kbh_overlays).
+
+:- dynamic here/1.
+:- prolog_load_context(directory, D), retractall(here(_)), assertz(here(D)).
+
+tmp_dir(Prefix, Dir) :- tmp_file(Prefix, Dir), make_directory(Dir).
+
+write_file(Dir, Name, Text) :-
+    directory_file_path(Dir, Name, F),
+    setup_call_cleanup(open(F, write, Out), write(Out, Text), close(Out)).
+
+test(overlay_takes_the_base_modules_it_does_not_replace, [true(Own-Base == overlay-hospital)]) :-
+    here(Here), directory_file_path(Here, hospital, Hospital),
+    tmp_dir(kbh_overlay, Tmp),
+    format(string(K), "base('~w').~n", [Hospital]), write_file(Tmp, 'kbh_folder.P', K),
+    directory_file_path(Hospital, 'location_facts.P', LF), directory_file_path(Tmp, 'location_facts.P', LF2),
+    copy_file(LF, LF2),
+    kbh_policy_files(Tmp, Files),
+    maplist([F, D]>>( file_directory_name(F, D0), ( D0 == Tmp -> D = overlay ; D = hospital ) ), Files, Ds),
+    msort(Ds, Sorted), Sorted = [Base|_], last(Sorted, Own),
+    kbh_policy_file(Tmp, 'location_facts.P', Mine), file_directory_name(Mine, Tmp),
+    kbh_replaced_modules(Tmp, Hospital, Replaced), Replaced == [location_facts],
+    delete_directory_and_contents(Tmp).
+test(chain_of_overlays, [true(Chain == [C, B, Hospital])]) :-
+    here(Here), directory_file_path(Here, hospital, Hospital),
+    tmp_dir(kbh_chain, Tmp),
+    directory_file_path(Tmp, b, B), make_directory(B),
+    directory_file_path(Tmp, c, C), make_directory(C),
+    format(string(KB), "base('~w').~n", [Hospital]), write_file(B, 'kbh_folder.P', KB),
+    write_file(C, 'kbh_folder.P', "% the folder beside this one\nbase('../b')."),
+    kbh_policy_chain(C, Chain, []),
+    delete_directory_and_contents(Tmp).
+test(missing_base_names_file_and_line, [true(sub_string(E, _, _, _, "kbh_folder.P:2: error: base('../nowhere') is no folder"))]) :-
+    tmp_dir(kbh_nobase, Tmp),
+    write_file(Tmp, 'kbh_folder.P', "% a typo\nbase('../nowhere')."),
+    kbh_load_policy_dir(Tmp, [E]),
+    delete_directory_and_contents(Tmp).
+test(cycle_of_overlays_is_an_error, [true(sub_string(E, _, _, _, "makes a cycle of overlays"))]) :-
+    tmp_dir(kbh_cycle, Tmp),
+    directory_file_path(Tmp, a, A), make_directory(A),
+    directory_file_path(Tmp, b, B), make_directory(B),
+    write_file(A, 'kbh_folder.P', "base('../b')."),
+    write_file(B, 'kbh_folder.P', "base('../a')."),
+    kbh_load_policy_dir(A, [E]),
+    delete_directory_and_contents(Tmp).
+test(other_facts_are_refused, [true(sub_string(E, _, _, _, "holds one fact, base('FOLDER')"))]) :-
+    tmp_dir(kbh_twofacts, Tmp),
+    write_file(Tmp, 'kbh_folder.P', "base('..').\nbase('.')."),
+    kbh_load_policy_dir(Tmp, [E]),
+    delete_directory_and_contents(Tmp).
+
+:- end_tests(kbh_overlays).

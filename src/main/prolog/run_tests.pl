@@ -2,14 +2,17 @@
 %
 %  From the repository root:
 %
-%  swipl src/main/prolog/run_tests.pl            # office/, office-scalable/, hospital/, hospital-scalable/, examples/hospital-linen/, examples/office-learns-absence/, carehome/ and loader tests
-%  swipl src/main/prolog/run_tests.pl DIR        # only the .plt files of policy DIR
+%  swipl src/main/prolog/run_tests.pl            # office/, office-scalable/, hospital/, hospital-scalable/, examples/hospital-linen/, examples/office-learns-absence/, carehome/, loader and lib/ tests
+%  swipl src/main/prolog/run_tests.pl DIR        # only the .plt files of policy DIR (an overlay's and its bases')
 %
 %  Each policy directory runs in a swipl process of its own (office/ and
 %  hospital/ share module names, e.g. explain_plan), started with the same
 %  swipl executable.  In a process: DIR is loaded with
-%  kbh_loader:kbh_load_policy_dir/2, then every DIR/*.plt is loaded and
-%  run_tests/0 runs them.
+%  kbh_loader:kbh_load_policy_dir/2, then every DIR/*.plt is loaded (for
+%  an overlay, also each .plt of its bases that it does not replace) and
+%  each unit runs.  A base's unit that fails against an overlay which
+%  replaces the unit's module or a module it imports is reported as
+%  changed by the overlay, not as a failure.
 %
 %  Exit status 0 only if every policy file loaded without error or
 %  warning, every .plt loaded cleanly and all tests passed; 1 otherwise.
@@ -23,11 +26,13 @@
 :- use_module(library(process)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+:- use_module(library(pairs)).
 
 main :-
     current_prolog_flag(argv, Argv),
     (   Argv = []             -> run_all
     ;   Argv = ['--loader']   -> run_loader_tests
+    ;   Argv = ['--lib']      -> run_lib_tests
     ;   Argv = [Dir]          -> run_dir(Dir)
     ;   format(user_error, "usage: swipl run_tests.pl [POLICY_DIR]~n", []),
         halt(2)
@@ -43,8 +48,8 @@ run_all :-
     directory_file_path(Here, 'examples/hospital-linen', Linen),
     directory_file_path(Here, 'examples/office-learns-absence', Learns),
     directory_file_path(Here, 'carehome', Care),
-    maplist(run_child, [Office, Scalable, Hospital, HScalable, Linen, Learns, Care, '--loader'], Codes),
-    pairs_keys_values(Pairs, [office, 'office-scalable', hospital, 'hospital-scalable', 'hospital-linen', 'office-learns-absence', carehome, loader], Codes),
+    maplist(run_child, [Office, Scalable, Hospital, HScalable, Linen, Learns, Care, '--loader', '--lib'], Codes),
+    pairs_keys_values(Pairs, [office, 'office-scalable', hospital, 'hospital-scalable', 'hospital-linen', 'office-learns-absence', carehome, loader, lib], Codes),
     (   maplist(==(0), Codes)
     ->  format("run_tests: PASSED ~w~n", [Pairs]), halt(0)
     ;   format("run_tests: FAILED ~w~n", [Pairs]), halt(1)
@@ -62,34 +67,95 @@ run_dir(Dir0) :-
     absolute_file_name(Dir0, Dir, [file_type(directory), access(read)]),
     kbh_load_policy_dir(Dir, LoadErrors),
     report(Dir, "policy load", LoadErrors),
-    directory_files(Dir, Entries),
-    include([E]>>file_name_extension(_, plt, E), Entries, Plts0),
-    msort(Plts0, Plts),
-    maplist([E,F]>>directory_file_path(Dir, E, F), Plts, Files),
+    % an overlay's own tests, and its bases' tests that it does not replace
+    kbh_policy_chain(Dir, Chain, _),
+    findall(Name-F, ( nth1(I, Chain, D), directory_files(D, Es), member(Name, Es),
+                      file_name_extension(_, plt, Name),
+                      \+ ( nth1(J, Chain, Near), J < I, directory_file_path(Near, Name, F0), exists_file(F0) ),
+                      directory_file_path(D, Name, F) ), Pairs0),
+    msort(Pairs0, Pairs), pairs_values(Pairs, Files),
     load_plts(Dir, Files, PltErrors),
-    run_and_exit(Dir, LoadErrors, PltErrors, Files).
+    run_units(Dir, Failed, Changed),
+    run_and_exit(Dir, LoadErrors, PltErrors, Files, Failed, Changed).
+
+%  Every unit on its own: a base's unit that fails against an overlay
+%  which replaces a module the unit's module imports (or the module
+%  itself) tests the base's module, not this Policy-Base's: it is
+%  reported as changed by the overlay, not as a failure.
+run_units(Dir, Failed, Changed) :-
+    findall(U, current_test_unit(U, _), Units),
+    foldl(run_unit(Dir), Units, []-[], Failed-Changed).
+
+run_unit(Dir, Unit, F0-C0, F-C) :-
+    (   run_tests(Unit)
+    ->  F = F0, C = C0
+    ;   plunit:unit_file(Unit, File), file_directory_name(File, Home), Home \== Dir,
+        kbh_replaced_modules(Dir, Home, Replaced),
+        file_base_name(File, B), file_name_extension(Subject, _, B),
+        module_closure(Subject, Uses),
+        ( Uses == [] -> Touched = Replaced ; intersection(Uses, Replaced, Touched) ),
+        Touched \== []
+    ->  format("run_tests: ~w: ~w (~w) fails against this overlay, which replaces ~w: a test of the base's module, not a failure~n",
+               [Dir, Unit, File, Touched]),
+        F = F0, C = [Unit|C0]
+    ;   F = [Unit|F0], C = C0
+    ).
+
+%  Module and the policy modules it imports from, directly or not.
+module_closure(Module, Closure) :-
+    (   current_module(Module) -> closure_([Module], [], Closure) ; Closure = [] ).
+
+closure_([], Seen, Seen).
+closure_([M|Ms], Seen, Closure) :-
+    (   memberchk(M, Seen)
+    ->  closure_(Ms, Seen, Closure)
+    ;   findall(S, ( current_predicate(_, M:H), \+ predicate_property(M:H, built_in),
+                     predicate_property(M:H, imported_from(S)), module_property(S, file(SF)),
+                     file_name_extension(_, 'P', SF) ), Ss0),
+        sort(Ss0, Ss), append(Ms, Ss, Next),
+        closure_(Next, [M|Seen], Closure)
+    ).
 
 run_loader_tests :-
     kbh_prolog_dir(Here),
     directory_file_path(Here, 'kbh_loader.plt', Plt),
     load_plts(Here, [Plt], PltErrors),
-    run_and_exit(loader, [], PltErrors, [Plt]).
+    (   run_tests -> Failed = [] ; Failed = [kbh_loader] ),
+    run_and_exit(loader, [], PltErrors, [Plt], Failed, []).
+
+%  The shared library: each lib/*.pl module with its lib/*.plt.
+run_lib_tests :-
+    kbh_prolog_dir(Here),
+    directory_file_path(Here, lib, Lib),
+    directory_files(Lib, Es),
+    findall(F, ( member(E, Es), file_name_extension(_, pl, E), directory_file_path(Lib, E, F) ), Mods),
+    findall(F, ( member(E, Es), file_name_extension(_, plt, E), directory_file_path(Lib, E, F) ), Plts0),
+    msort(Plts0, Plts),
+    kbh_collect_messages(use_module(Mods), LoadErrors),
+    report(Lib, "library load", LoadErrors),
+    load_plts(Lib, Plts, PltErrors),
+    (   run_tests -> Failed = [] ; Failed = [lib] ),
+    run_and_exit(lib, LoadErrors, PltErrors, Plts, Failed, []).
 
 load_plts(Dir, Files, Errors) :-
     kbh_collect_messages(load_files(user:Files, [if(changed)]), Errors),
     report(Dir, "test load", Errors).
 
-run_and_exit(What, LoadErrors, PltErrors, Files) :-
+run_and_exit(What, LoadErrors, PltErrors, Files, Failed, Changed) :-
     (   Files == []
     ->  format("run_tests: ~w: no .plt files~n", [What]), Ok0 = false
     ;   Ok0 = true
     ),
-    (   run_tests -> Passed = true ; Passed = false ),
-    (   Ok0 == true, Passed == true, LoadErrors == [], PltErrors == []
-    ->  format("run_tests: ~w: PASSED~n", [What]), halt(0)
+    length(Changed, NC),
+    (   Ok0 == true, Failed == [], LoadErrors == [], PltErrors == []
+    ->  (   NC > 0
+        ->  format("run_tests: ~w: PASSED (and ~w units of a base changed by the overlay)~n", [What, NC])
+        ;   format("run_tests: ~w: PASSED~n", [What])
+        ),
+        halt(0)
     ;   length(LoadErrors, NL), length(PltErrors, NP),
-        format("run_tests: ~w: FAILED (tests passed: ~w, policy load errors: ~w, test load errors: ~w)~n",
-               [What, Passed, NL, NP]),
+        format("run_tests: ~w: FAILED (failed units: ~w, policy load errors: ~w, test load errors: ~w)~n",
+               [What, Failed, NL, NP]),
         halt(1)
     ).
 

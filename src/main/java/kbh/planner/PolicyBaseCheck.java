@@ -28,7 +28,8 @@ public final class PolicyBaseCheck {
         Path loader = KbhHome.get().resolve("src/main/prolog/kbh_loader.pl");
         String goal = "use_module('" + quote(loader.toString()) + "'), kbh_load_policy_dir('" + quote(abs.toString())
                 + "', E0), kbh_undefined_calls('" + quote(abs.toString()) + "', U), append(E0, U, E), exclude([M]>>(sub_string(M, _, _, _, \": warning: \"), \\+ sub_string(M, _, _, _, \": error: \")), E, Es),"
-                + " length(Es, N), format('~w~n', [N]), forall(member(X, Es), format('~w~n', [X])), halt";
+                + " length(Es, N), catch(kbh_policy_files('" + quote(abs.toString()) + "', Fs), _, Fs = []), length(Fs, NF),"
+                + " format('~w ~w~n', [N, NF]), forall(member(X, Es), format('~w~n', [X])), halt";
         Process p = new ProcessBuilder("swipl", "-q", "-g", goal, "-t", "halt(1)").redirectErrorStream(true).start();
         String out = new String(p.getInputStream().readAllBytes(), StandardCharsets.UTF_8).strip();
         if (!p.waitFor(60, TimeUnit.SECONDS)) {
@@ -36,7 +37,8 @@ public final class PolicyBaseCheck {
             throw new IllegalStateException("loading " + abs + " took over 60 s");
         }
         String[] lines = out.split("\n");
-        if (p.exitValue() != 0 || !lines[0].strip().equals("0")) {
+        String[] counts = lines[0].strip().split(" ");
+        if (p.exitValue() != 0 || counts.length != 2 || !counts[0].equals("0")) {
             String first = lines.length > 1 ? lines[1] : out;
             throw new IllegalStateException(first + (lines.length > 2 ? " (and " + (lines.length - 2) + " more)" : ""));
         }
@@ -55,11 +57,8 @@ public final class PolicyBaseCheck {
                     + String.join(", ", unrunnable) + " (service/1 names it; add a task_procedure/7 clause or an is_a/2"
                     + " parent in task_procedure_base.P)");
         }
-        long files;
-        try (var s = Files.list(abs)) {
-            files = s.filter(f -> f.toString().endsWith(".P")).count();
-        }
-        return files + " modules load without errors from " + abs;
+        // An overlay's modules are its own and those of its bases that it does not replace.
+        return counts[1] + " modules load without errors from " + abs;
     }
 
     private static List<String> missing(Path loader, Path dir, List<String> required)

@@ -55,7 +55,7 @@ public final class PolicyContract {
      *     for a folder without one (written before settings were folders), judged by its files; or an empty list
      */
     public static List<String> forFolder(java.nio.file.Path dir) {
-        if (java.nio.file.Files.isRegularFile(dir.resolve(SettingFolder.FILE))) {
+        if (PolicyFiles.has(dir, SettingFolder.FILE)) {
             return SettingFolder.read(dir).contract() == SettingFolder.Contract.OBJECTS ? OFFICE : HOSPITAL;
         }
         return byFiles(dir);
@@ -63,10 +63,10 @@ public final class PolicyContract {
 
     /** @return the contract of a folder without kbh_setting.P, judged by the modules it has */
     static List<String> byFiles(java.nio.file.Path dir) {
-        if (java.nio.file.Files.exists(dir.resolve("plan_obj_delivery.P"))) {
+        if (PolicyFiles.has(dir, "plan_obj_delivery.P")) {
             return OFFICE;
         }
-        if (java.nio.file.Files.exists(dir.resolve("sorted_service_request.P"))) {
+        if (PolicyFiles.has(dir, "sorted_service_request.P")) {
             return HOSPITAL;
         }
         return List.of();

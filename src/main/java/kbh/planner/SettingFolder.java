@@ -58,8 +58,8 @@ public record SettingFolder(Path dir, String name, String title, String world, C
      * @throws PolicyLoadException naming the file and what it lacks (exit 2)
      */
     public static SettingFolder read(Path dir) {
-        Path file = dir.resolve(FILE);
-        if (!Files.isRegularFile(file)) {
+        Path file = PolicyFiles.file(dir, FILE); // an overlay's own, else its base's
+        if (file == null) {
             List<String> modules = PolicyContract.byFiles(dir);
             if (modules.isEmpty()) {
                 throw new PolicyLoadException("the Policy-Base folder " + dir + " has no " + FILE + " (which says the"

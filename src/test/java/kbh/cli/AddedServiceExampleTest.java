@@ -14,12 +14,13 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.stream.Stream;
 import kbh.util.KbhHome;
+import kbh.planner.PolicyFiles;
 import org.junit.jupiter.api.Test;
 import picocli.CommandLine;
 
 /**
  * The recipe of src/main/prolog/README.md "Adding a service", as shipped in
- * examples/hospital-linen: a knowledge-base administrator's copy of the
+ * examples/hospital-linen: a knowledge-base administrator's overlay of the
  * hospital Policy-Base with one more service, fetchLinen (is-a deliverObject),
  * works in plan, scenario and console with no rebuild. One Policy-Base per
  * JVM: every test of this class uses the example folder.
@@ -28,18 +29,16 @@ class AddedServiceExampleTest {
     private static final Path EXAMPLE = KbhHome.get().resolve("src/main/prolog/examples/hospital-linen");
 
     @Test
-    void theExampleDiffersFromTheHospitalFolderOnlyInItsTaskProcedureBase() throws IOException {
+    void theExampleIsAnOverlayOfTheHospitalThatReplacesOnlyItsTaskProcedureBase() {
         Path hospital = KbhHome.policyBase("hospital");
-        List<String> differ = new ArrayList<>();
-        try (Stream<Path> files = Files.list(hospital)) {
-            for (Path f : files.filter(p -> p.toString().endsWith(".P")).sorted().toList()) {
-                Path copy = EXAMPLE.resolve(f.getFileName());
-                if (!Files.exists(copy) || !Files.readString(copy).equals(Files.readString(f))) {
-                    differ.add(f.getFileName().toString());
-                }
+        List<String> own = new ArrayList<>();
+        for (Path f : PolicyFiles.modules(EXAMPLE)) {
+            if (!f.getParent().equals(hospital)) {
+                own.add(EXAMPLE.relativize(f).toString());
             }
         }
-        assertEquals(List.of("task_procedure_base.P"), differ, "a stale copy of hospital/ would test nothing");
+        assertEquals(List.of("task_procedure_base.P"), own, "the example's own modules, the rest the hospital's");
+        assertEquals(PolicyFiles.modules(hospital).size(), PolicyFiles.modules(EXAMPLE).size());
     }
 
     @Test

@@ -34,11 +34,10 @@ public final class PolicyBaseCopy {
     public static Path without(String scenario, Path dir, Set<String> leftOut) throws IOException {
         Path kb = dir.resolve(scenario);
         Files.createDirectories(kb);
-        try (var files = Files.list(KbhHome.policyBase(scenario))) {
-            for (Path f : files.filter(f -> f.toString().endsWith(".P")).toList()) {
-                if (!leftOut.contains(f.getFileName().toString())) {
-                    Files.copy(f, kb.resolve(f.getFileName()));
-                }
+        // Every module of the Policy-Base, an overlay's bases' too: the copy stands on its own.
+        for (Path f : kbh.planner.PolicyFiles.modules(KbhHome.policyBase(scenario))) {
+            if (!leftOut.contains(f.getFileName().toString())) {
+                Files.copy(f, kb.resolve(f.getFileName()));
             }
         }
         return kb;

@@ -1,4 +1,4 @@
-% plunit tests for kbh_lists.P
+% plunit tests for lib/kbh_lists.pl
 :- begin_tests(kbh_lists).
 
 test(first_occurrence_kept, L == [lee,ali,kim,park,smith]) :-
