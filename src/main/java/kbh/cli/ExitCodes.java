@@ -6,6 +6,8 @@ public final class ExitCodes {
     public static final int OK = 0;
     /** A request or plan was rejected by the policies, or a goal was not reached. */
     public static final int REJECTED = 1;
+    /** {@code kbh diff}: the two folders plan some cases differently (0: none; like diff(1), 2 when it cannot tell). */
+    public static final int DIFFERENT = 1;
     /** Bad usage or a bad input file (world, policy, facts, scenario). */
     public static final int BAD_INPUT = 2;
     /** The environment is missing something (SWI-Prolog, JPL). */

@@ -14,8 +14,8 @@ import picocli.CommandLine.ScopeType;
 public final class Kbh {
     /** The subcommands, in the order help lists them. */
     private static final java.util.List<Class<?>> SUBCOMMANDS = java.util.List.of(PlanCommand.class,
-            ScenarioCommand.class, ConsoleCommand.class, ServeCommand.class, UsersCommand.class, MemoryCommand.class,
-            GotoCommand.class, WorldCommand.class, BenchCommand.class, DoctorCommand.class,
+            DiffCommand.class, DiffPlannerCommand.class, ScenarioCommand.class, ConsoleCommand.class,
+            ServeCommand.class, UsersCommand.class, MemoryCommand.class, GotoCommand.class, WorldCommand.class, BenchCommand.class, DoctorCommand.class,
             CommandLine.HelpCommand.class);
 
     @Option(names = "--debug", scope = ScopeType.INHERIT, description = "Print stack traces of errors.")
