@@ -18,12 +18,14 @@ import kbh.planner.office.DeliveryObject;
  * union of what the two folders know: someone only one folder knows is refused by the other, a difference.
  */
 final class DiffCases {
-    /** At most this many people (and hospital places) in one set: few, for ties. */
+    /** At most this many people (and hospital places) in one set, and at least two: few, for ties. */
     private static final int FEW = 4;
     /** At most this many requests or objects in one set. */
     private static final int MOST = 8;
     /** Share of requests or objects that repeat an earlier one of the set (under a new id). */
     private static final double REPEAT = 0.2;
+    /** Share of hospital requests from a place to itself (refused: the robot would not move). */
+    private static final double SAME_PLACE = 0.1;
     private static final double CONFIDENTIAL = 0.15;
     private static final double URGENT = 0.35;
     /** The office's own category when neither folder lists object_category/1 (the thesis's first object). */
@@ -62,6 +64,7 @@ final class DiffCases {
     DiffMessages.Case requests(int number) {
         List<String> users = few(known.people());
         List<String> places = few(known.places());
+        // From and To are mostly two places: a set of one place would be all refusals.
         List<ServiceRequest> out = new ArrayList<>();
         int n = 1 + rnd.nextInt(MOST);
         for (int id = 1; id <= n; id++) {
@@ -72,7 +75,9 @@ final class DiffCases {
             }
             String by = pick(users);
             String forWhom = rnd.nextBoolean() ? by : pick(users);
-            out.add(new ServiceRequest(id, pick(known.services()), by, forWhom, pick(places), pick(places)));
+            String from = pick(places);
+            String to = places.size() > 1 && rnd.nextDouble() > SAME_PLACE ? pick(without(places, from)) : from;
+            out.add(new ServiceRequest(id, pick(known.services()), by, forWhom, from, to));
         }
         return new DiffMessages.Case(number, List.copyOf(out), List.of());
     }
@@ -96,14 +101,22 @@ final class DiffCases {
         return new DiffMessages.Case(number, List.of(), List.copyOf(out));
     }
 
-    /** @return 1 to FEW of the items, drawn with repeats (so sometimes fewer), in the order drawn */
+    /**
+     * @return 2 to FEW of the items (all of them when there are fewer), in the order drawn: two at least, so
+     *     that a set has someone to tie with
+     */
     private List<String> few(List<String> items) {
-        LinkedHashSet<String> out = new LinkedHashSet<>();
-        int n = 1 + rnd.nextInt(FEW);
+        List<String> left = new ArrayList<>(items);
+        List<String> out = new ArrayList<>();
+        int n = Math.min(left.size(), 2 + rnd.nextInt(FEW - 1));
         for (int i = 0; i < n; i++) {
-            out.add(pick(items));
+            out.add(left.remove(rnd.nextInt(left.size())));
         }
         return List.copyOf(out);
+    }
+
+    private static List<String> without(List<String> items, String item) {
+        return items.stream().filter(i -> !i.equals(item)).toList();
     }
 
     private <T> T pick(List<T> items) {
