@@ -94,14 +94,19 @@ public final class DiffPlannerCommand implements Callable<Integer> {
                 int colon = r.indexOf(": "); // HospitalPlanner.plan writes "id: reason"
                 refused.put(r.substring(0, colon), r.substring(colon + 2));
             }
-            // Each planned request's From and To ids, by request id: a change of place, not of order.
-            Map<Long, String> places = new java.util.TreeMap<>();
-            for (int i = 0; i < plan.requests().size(); i++) {
-                places.put(plan.requests().get(i), plan.locations().get(2 * i) + "->"
-                        + plan.locations().get(2 * i + 1));
-            }
             List<String> visits = new ArrayList<>();
-            places.forEach((id, leg) -> visits.add(id + ": " + leg));
+            if (plan.locations().size() == 2 * plan.requests().size()) {
+                // Each planned request's From and To ids, by request id: a change of place, not of order.
+                Map<Long, String> places = new java.util.TreeMap<>();
+                for (int i = 0; i < plan.requests().size(); i++) {
+                    places.put(plan.requests().get(i), plan.locations().get(2 * i) + "->"
+                            + plan.locations().get(2 * i + 1));
+                }
+                places.forEach((id, leg) -> visits.add(id + ": " + leg));
+            } else {
+                // A service_plan/1 not of two locations a request: compared as it is.
+                visits.add("locations " + plan.locations());
+            }
             return new DiffMessages.Answer(plan.requests().stream().map(String::valueOf).toList(), refused, visits,
                     planner.explanation().stream().map(ExplanationStep::text).toList(), null);
         }

@@ -38,13 +38,14 @@ final class PlannerChild implements AutoCloseable {
     private final Process process;
     private final BlockingQueue<String> lines = new LinkedBlockingQueue<>();
     private final Deque<String> errTail = new ArrayDeque<>();
+    private final Thread errReader;
 
     private PlannerChild(String label, Path dir, Process process) {
         this.label = label;
         this.dir = dir;
         this.process = process;
         daemon("diff-" + label + "-out", this::readOut);
-        daemon("diff-" + label + "-err", this::readErr);
+        this.errReader = daemon("diff-" + label + "-err", this::readErr);
     }
 
     /**
@@ -65,11 +66,11 @@ final class PlannerChild implements AutoCloseable {
     }
 
     /**
-     * @return the next line the child writes
      * @param within how long to wait for it
-     * @param what what the line answers, for the message when none comes: "case 17"
-     * @throws PolicyLoadException when the child ended because its folder does not load (its own message, naming
-     *     the file and line)
+     * @param what what the line answers, for the message when none comes: "set 17"
+     * @return the next line the child writes
+     * @throws PolicyLoadException when the child ended with an error of its own, as kbh says it: a folder that does
+     *     not load is named with its file and line
      * @throws Failure when the child ended or gave no line in time (it is then stopped)
      */
     String next(Duration within, String what) {
@@ -90,6 +91,11 @@ final class PlannerChild implements AutoCloseable {
             return line;
         }
         int code = exitCode();
+        try {
+            errReader.join(TimeUnit.SECONDS.toMillis(10)); // its last words come after its output ended
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
         List<String> err = errLines();
         // A folder that does not load: the child's own "kbh: ..." line names the file and line, and the indented
         // lines after it the other errors (Kbh.handle); log lines (the loader's style warnings) may come before.
@@ -173,10 +179,11 @@ final class PlannerChild implements AutoCloseable {
         }
     }
 
-    private static void daemon(String name, Runnable r) {
+    private static Thread daemon(String name, Runnable r) {
         Thread t = new Thread(r, name);
         t.setDaemon(true);
         t.start();
+        return t;
     }
 
     /** The diff cannot go on: a child ended, hung or answered nonsense; the message says which and why. */
