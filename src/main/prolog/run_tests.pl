@@ -2,7 +2,7 @@
 %
 %  From the repository root:
 %
-%  swipl src/main/prolog/run_tests.pl            # office/, office-scalable/, hospital/, hospital-scalable/, examples/hospital-linen/, examples/office-learns-absence/, carehome/, loader and lib/ tests
+%  swipl src/main/prolog/run_tests.pl            # office/, office-scalable/, hospital/, hospital-scalable/, examples/hospital-linen/, examples/office-learns-absence/, examples/hospital-senior-nurse/, carehome/, loader and lib/ tests
 %  swipl src/main/prolog/run_tests.pl DIR        # only the .plt files of policy DIR (an overlay's and its bases')
 %
 %  Each policy directory runs in a swipl process of its own (office/ and
@@ -47,9 +47,10 @@ run_all :-
     directory_file_path(Here, 'hospital-scalable', HScalable),
     directory_file_path(Here, 'examples/hospital-linen', Linen),
     directory_file_path(Here, 'examples/office-learns-absence', Learns),
+    directory_file_path(Here, 'examples/hospital-senior-nurse', Senior),
     directory_file_path(Here, 'carehome', Care),
-    maplist(run_child, [Office, Scalable, Hospital, HScalable, Linen, Learns, Care, '--loader', '--lib'], Codes),
-    pairs_keys_values(Pairs, [office, 'office-scalable', hospital, 'hospital-scalable', 'hospital-linen', 'office-learns-absence', carehome, loader, lib], Codes),
+    maplist(run_child, [Office, Scalable, Hospital, HScalable, Linen, Learns, Senior, Care, '--loader', '--lib'], Codes),
+    pairs_keys_values(Pairs, [office, 'office-scalable', hospital, 'hospital-scalable', 'hospital-linen', 'office-learns-absence', 'hospital-senior-nurse', carehome, loader, lib], Codes),
     (   maplist(==(0), Codes)
     ->  format("run_tests: PASSED ~w~n", [Pairs]), halt(0)
     ;   format("run_tests: FAILED ~w~n", [Pairs]), halt(1)
@@ -87,19 +88,32 @@ run_units(Dir, Failed, Changed) :-
     foldl(run_unit(Dir), Units, []-[], Failed-Changed).
 
 run_unit(Dir, Unit, F0-C0, F-C) :-
-    (   run_tests(Unit)
-    ->  F = F0, C = C0
-    ;   plunit:unit_file(Unit, File), file_directory_name(File, Home), Home \== Dir,
-        kbh_replaced_modules(Dir, Home, Replaced),
-        file_base_name(File, B), file_name_extension(Subject, _, B),
-        module_closure(Subject, Uses),
-        ( Uses == [] -> Touched = Replaced ; intersection(Uses, Replaced, Touched) ),
-        Touched \== []
-    ->  format("run_tests: ~w: ~w (~w) fails against this overlay, which replaces ~w: a test of the base's module, not a failure~n",
-               [Dir, Unit, File, Touched]),
-        F = F0, C = [Unit|C0]
-    ;   F = [Unit|F0], C = C0
+    plunit:unit_file(Unit, File), file_directory_name(File, Home),
+    (   Home == Dir
+    ->  ( run_tests(Unit) -> F = F0 ; F = [Unit|F0] ), C = C0
+    ;   % a base's unit: its messages are kept until it is known whether the failure is the overlay's
+        setup_call_cleanup(set_test_options([silent(true)]),
+                           kbh_collect_messages(( run_tests(Unit) -> Passed = true ; Passed = false ), Messages),
+                           set_test_options([silent(false)])),
+        (   Passed == true
+        ->  F = F0, C = C0
+        ;   changed_by_overlay(Dir, Home, File, Touched)
+        ->  format("run_tests: ~w: ~w (~w) fails against this overlay, which replaces ~w: a test of the base's module, not a failure~n",
+                   [Dir, Unit, File, Touched]),
+            F = F0, C = [Unit|C0]
+        ;   forall(member(M, Messages), format(user_error, "~w~n", [M])),
+            F = [Unit|F0], C = C0
+        )
     ).
+
+%  The modules the overlay Dir replaces that the unit's module (named
+%  after its .plt file) uses; all it replaces when no module is so named.
+changed_by_overlay(Dir, Home, File, Touched) :-
+    kbh_replaced_modules(Dir, Home, Replaced),
+    file_base_name(File, B), file_name_extension(Subject, _, B),
+    module_closure(Subject, Uses),
+    ( Uses == [] -> Touched = Replaced ; intersection(Uses, Replaced, Touched) ),
+    Touched \== [].
 
 %  Module and the policy modules it imports from, directly or not.
 module_closure(Module, Closure) :-
