@@ -51,7 +51,7 @@ public final class ConsoleCommands {
     }
 
     /** The longest word taken for a mistyped command (and quoted whole in the answer). */
-    private static final int MAX_TYPO_LENGTH = 32;
+    private static final int MAX_TYPO_LENGTH = kbh.util.Typos.MAX_TYPO_LENGTH;
 
     /** The command names, in the order help lists them. */
     public static final List<String> NAMES = List.copyOf(ALIASES.keySet());
@@ -101,51 +101,6 @@ public final class ConsoleCommands {
 
     /** @return the command name nearest to a mistyped word (edit distance 2 or less), or null */
     static String closest(String word) {
-        return closest(word, NAMES);
-    }
-
-    /** @return the name nearest to a mistyped word (edit distance 2 or less, case ignored), or null */
-    static String closest(String word, java.util.Collection<String> names) {
-        return closest(word, names, 2);
-    }
-
-    /**
-     * @param maxDistance the most edits a typo may have: people's ids are short, and "p99" is no typo of "p01"
-     * @return the name nearest to a mistyped word, case ignored, or null
-     */
-    static String closest(String word, java.util.Collection<String> names, int maxDistance) {
-        if (word.length() > MAX_TYPO_LENGTH) {
-            return null; // a pasted page is no typo, and the distance would cost seconds
-        }
-        String w = word.toLowerCase(Locale.ROOT);
-        String best = null;
-        int bestD = maxDistance + 1;
-        for (String n : names) {
-            int d = distance(w, n.toLowerCase(Locale.ROOT));
-            if (d < bestD) {
-                bestD = d;
-                best = n;
-            }
-        }
-        return best;
-    }
-
-    private static int distance(String a, String b) {
-        int[] prev = new int[b.length() + 1];
-        int[] cur = new int[b.length() + 1];
-        for (int j = 0; j <= b.length(); j++) {
-            prev[j] = j;
-        }
-        for (int i = 1; i <= a.length(); i++) {
-            cur[0] = i;
-            for (int j = 1; j <= b.length(); j++) {
-                int sub = prev[j - 1] + (a.charAt(i - 1) == b.charAt(j - 1) ? 0 : 1);
-                cur[j] = Math.min(sub, Math.min(prev[j] + 1, cur[j - 1] + 1));
-            }
-            int[] t = prev;
-            prev = cur;
-            cur = t;
-        }
-        return prev[b.length()];
+        return kbh.util.Typos.closest(word, NAMES);
     }
 }

@@ -56,24 +56,9 @@ public final class HospitalConsole extends SupervisorConsole {
                     + requestUsage() + "; put a name with spaces in quotes, e.g. \"Female Ward\"");
             return;
         }
-        for (String place : List.of(a.get(2), a.get(3))) {
-            if (world.findPlace(place).isEmpty()) {
-                io.println(unknownPlace(place));
-                return;
-            }
-        }
-        String service = service(a.get(0));
-        String forWhom = userId(a.get(1));
-        String guess = people().containsKey(forWhom) ? null : ConsoleCommands.closest(forWhom, people().keySet(), 1);
-        if (guess != null) {
-            // A typo gets the nearest id; a name nobody is like goes to the Policy-Base, which refuses it with its reason.
-            io.println("nobody is '" + kbh.util.Printable.inLine(a.get(1)) + "'; did you mean " + guess + " ("
-                    + people().get(guess) + ")?");
-            return;
-        }
-        String from = world.findPlace(a.get(2)).map(Place::name).orElse(a.get(2));
-        String to = world.findPlace(a.get(3)).map(Place::name).orElse(a.get(3));
-        submit(new RequestForm(user, service, forWhom, from, to));
+        // The door checks the words (a mistyped service, person or place gets its "did you mean"), for every
+        // front-end alike.
+        submit(new RequestForm(user, service(a.get(0)), userId(a.get(1)), a.get(2), a.get(3)));
     }
 
     @Override
@@ -94,19 +79,6 @@ public final class HospitalConsole extends SupervisorConsole {
                         + " p02 nursesRoom femaleWard"));
         out.addAll(super.helpWords(command));
         return out;
-    }
-
-    /** @return why the word is no place of the world, with the nearest place's name when it looks like a typo */
-    private String unknownPlace(String word) {
-        List<String> names = world.places().stream().map(Place::name).toList();
-        String guess = ConsoleCommands.closest(word, names);
-        if (guess == null) {
-            guess = ConsoleCommands.closest(word, world.places().stream().map(Place::label).toList());
-        }
-        Place p = guess == null ? null : world.findPlace(guess).orElse(null);
-        return "no place '" + kbh.util.Printable.inLine(word) + "' in " + world.source().getFileName()
-                + (p != null ? "; did you mean " + p.name() + " (" + p.label() + ", " + p.id() + ")?"
-                        : "; say places to list them");
     }
 
     @Override

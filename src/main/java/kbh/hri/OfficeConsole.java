@@ -45,13 +45,7 @@ public final class OfficeConsole extends SupervisorConsole {
             io.println("the request has no " + FIELDS.get(a.size()) + ": say " + requestUsage() + ", e.g. " + EXAMPLE);
             return;
         }
-        Person receiver = person(a.get(1));
-        String guess = receiver != null ? null
-                : ConsoleCommands.closest(a.get(1), persons.stream().map(Person::id).toList(), 1);
-        if (guess != null) {
-            io.println("nobody is '" + kbh.util.Printable.inLine(a.get(1)) + "'; did you mean " + guess + "?");
-            return;
-        }
+        Person receiver = person(a.get(1)); // a mistyped id gets its "did you mean" at the door
         String receiverId = receiver == null ? a.get(1) : receiver.id(); // an unknown one is the Policy-Base's to name
         OfficeWords.Parsed p = OfficeWords.item(a.get(0), a.subList(2, a.size()));
         if (p.error() != null) {

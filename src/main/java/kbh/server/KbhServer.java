@@ -239,7 +239,15 @@ public final class KbhServer implements AutoCloseable {
             String field = m.getPath().isEmpty() ? null : m.getPath().get(m.getPath().size() - 1).getFieldName();
             return field == null ? "the body must be a JSON object" : "the field '" + field + "' has the wrong type";
         }
-        return "malformed JSON: " + e.getOriginalMessage();
+        // Jackson's own text names its classes and features: the person gets where and what, in words.
+        com.fasterxml.jackson.core.JsonLocation at = e.getLocation();
+        String where = at == null || at.getLineNr() < 1 ? ""
+                : " at line " + at.getLineNr() + ", column " + at.getColumnNr();
+        if (e instanceof com.fasterxml.jackson.core.io.JsonEOFException) {
+            return "the body is not valid JSON: it ends before its object is closed (a '}' or '\"' is missing)";
+        }
+        return "the body is not valid JSON" + where + ": send one JSON object of the fields, names and texts in"
+                + " double quotes";
     }
 
     private static void error(Context ctx, int status, String message, String rule) {

@@ -34,7 +34,14 @@ final class RequestDesk {
         String service = p.setting.serviceNamed(typed.service());
         if (service == null) {
             return Ack.refused(Ack.Kind.POLICY, "unknown service '" + kbh.util.Printable.inLine(typed.service())
-                    + "': the robot provides " + String.join(", ", p.setting.services()), null, p.inForce);
+                    + "': " + serviceGuess(typed.service()) + "provides "
+                    + String.join(", ", p.setting.services()), null, p.inForce);
+        }
+        String person = personGuess(typed.requestedFor());
+        if (person != null) {
+            // A typo gets the nearest ids; a name nobody is like goes on, and the Policy-Base refuses it with its reason.
+            return Ack.refused(Ack.Kind.POLICY, "nobody is '" + kbh.util.Printable.inLine(typed.requestedFor())
+                    + "'; did you mean " + person + "?", null, p.inForce);
         }
         RequestForm form = new RequestForm(typed.id(), typed.requestedBy(), service, typed.requestedFor(), typed.from(),
                 typed.to(), typed.item());
@@ -80,6 +87,45 @@ final class RequestDesk {
                     form.item());
             return refuse(r, id, e.getMessage());
         }
+    }
+
+    /** @return "did you mean medicine (deliverMedicine)? The robot " for a mistyped service word, else "the robot " */
+    private String serviceGuess(String typed) {
+        java.util.Map<String, String> words = new java.util.LinkedHashMap<>();
+        for (String s : p.setting.services()) {
+            words.put(s, s);
+            String w = p.setting.consoleWord(s);
+            if (w != null) {
+                words.put(w, s);
+            }
+        }
+        String guess = kbh.util.Typos.closest(typed, words.keySet());
+        if (guess == null) {
+            return "the robot ";
+        }
+        String service = words.get(guess);
+        return "did you mean " + guess + (guess.equals(service) ? "" : " (" + service + ")") + "? The robot ";
+    }
+
+    /**
+     * @return "p03 (patient C. Lee, VIP Patient)" for an id one edit from one person's (ids are short), "p01, p02
+     *     or p03" when it is one edit from several, or null when it is a known id or like none
+     */
+    private String personGuess(String typed) {
+        java.util.Map<String, String> people = p.setting.people();
+        if (typed == null || people.containsKey(typed)) {
+            return null;
+        }
+        List<String> near = kbh.util.Typos.nearest(typed, people.keySet(), 1);
+        if (near.isEmpty()) {
+            return null;
+        }
+        if (near.size() == 1) {
+            return near.get(0) + " (" + people.get(near.get(0)) + ")";
+        }
+        List<String> shown = near.subList(0, Math.min(near.size(), 4));
+        return String.join(", ", shown.subList(0, shown.size() - 1)) + " or " + shown.get(shown.size() - 1)
+                + (near.size() > shown.size() ? " (or " + (near.size() - shown.size()) + " more ids as near)" : "");
     }
 
     /** A request with a record is refused on the timeline; one the p.setting could not even read gets no id. */

@@ -29,8 +29,8 @@ final class DoorQuestions {
             + " nursesRoom to femaleWard); cancel it first to ask again";
 
     /** A typo'd service word. */
-    static final String TYPO = "unknown service 'guidPatient': the robot provides guidePatient, deliverMedicine,"
-            + " provideInfo, deliverObject";
+    static final String TYPO = "unknown service 'guidPatient': did you mean guidePatient? The robot provides"
+            + " guidePatient, deliverMedicine, provideInfo, deliverObject";
 
     /** The answers, in the order they are asked. */
     static final List<String> REFUSALS = List.of(GUIDE_FOR_ANOTHER, PATIENT_STARTS, DUPLICATE, TYPO);

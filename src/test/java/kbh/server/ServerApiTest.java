@@ -197,6 +197,32 @@ class ServerApiTest {
         assertEquals(before, server.get("/api/requests", manager).body().size(), "a bad call changed the requests");
     }
 
+    @Test
+    void aTypoGetsItsDidYouMeanAndMalformedJsonASentenceOfItsOwn() throws Exception {
+        TestServer.Reply service = submit(nurse, "medicin", "p02", "nursesRoom", "femaleWard");
+        assertEquals(422, service.status(), service.raw());
+        assertTrue(service.body().get("error").asText().startsWith("unknown service 'medicin': did you mean medicine"
+                + " (deliverMedicine)? The robot provides "), service.raw());
+        TestServer.Reply place = submit(nurse, "deliverMedicine", "p02", "nursesRoom", "femalWard");
+        assertEquals(422, place.status(), place.raw());
+        assertEquals("no place 'femalWard' in hospital.world; did you mean femaleWard (Female Ward, 109)?",
+                place.body().get("error").asText());
+        TestServer.Reply person = submit(nurse, "deliverMedicine", "p0", "nursesRoom", "femaleWard");
+        assertEquals(422, person.status(), person.raw());
+        assertTrue(person.body().get("error").asText().startsWith("nobody is 'p0'; did you mean p01, p02, p03 or"),
+                person.raw());
+        for (String broken : List.of("{\"service\":\"deliverMedicine\",", "{\"service\" \"x\"}", "{'service':1}")) {
+            TestServer.Reply r = server.post("/api/requests", nurse, broken);
+            String error = r.body().get("error").asText();
+            assertEquals(400, r.status(), r.raw());
+            assertTrue(error.startsWith("the body is not valid JSON"), error);
+            // Jackson's own words ("Unexpected character", "marker", "Source: REDACTED") are not the person's.
+            for (String library : List.of("Unexpected", "marker", "Source", "REDACTED", "Jackson", "token")) {
+                assertFalse(error.contains(library), error);
+            }
+        }
+    }
+
     private static void check(List<String> wrong, int status, TestServer.Reply r) {
         if (r.status() != status || r.body() == null || !r.body().hasNonNull("error")
                 || r.body().get("error").asText().isBlank() || r.raw().contains("Exception")) {

@@ -97,22 +97,32 @@ public final class HospitalSetting extends CatalogueSetting {
         if (form.item() != null) {
             return Intake.malformed("a " + name() + " request has no 'item'; it names from and to");
         }
+        for (String typed : List.of(form.from(), form.to())) {
+            if (world.findPlace(typed).isEmpty()) {
+                // The robot could not go there, whatever the Policy-Base says; no request is made of it.
+                return new Intake(null, unknownPlace(typed));
+            }
+        }
         Request r = new Request(id, form.service(), form.requestedBy(), form.requestedFor(), placeName(form.from()),
                 placeName(form.to()), null);
         // One question, its requests with it (the outstanding ones and this one), not a rewrite of the EDB.
         List<ServiceRequest> trial = new ArrayList<>(edb(outstanding));
         trial.add(edb(r));
-        String why = planner.intakeRefusal(trial, id);
-        if (why == null) {
-            for (String place : List.of(r.from(), r.to())) {
-                if (world.findPlace(place).isEmpty()) {
-                    // Known to the Policy-Base, absent from the floor: the robot could not go there.
-                    why = "the world " + world.source().getFileName() + " has no place '" + place
-                            + "', so the robot cannot go there; the world has " + String.join(", ", world.placeNames());
-                }
-            }
+        return new Intake(r, planner.intakeRefusal(trial, id));
+    }
+
+    /** @return why the word is no place of the world, with the nearest place when it looks like a typo */
+    private String unknownPlace(String word) {
+        String guess = kbh.util.Typos.closest(word, world.places().stream().map(Place::name).toList());
+        if (guess == null) {
+            guess = kbh.util.Typos.closest(word, world.places().stream().map(Place::label).toList());
         }
-        return new Intake(r, why);
+        Place p = guess == null ? null : world.findPlace(guess).orElse(null);
+        List<String> names = world.placeNames();
+        return "no place '" + kbh.util.Printable.inLine(word) + "' in " + world.source().getFileName()
+                + (p != null ? "; did you mean " + p.name() + " (" + p.label() + ", " + p.id() + ")?"
+                        : "; its places are " + String.join(", ", names.subList(0, Math.min(8, names.size())))
+                                + (names.size() > 8 ? " and " + (names.size() - 8) + " more" : ""));
     }
 
     @Override

@@ -133,7 +133,8 @@ public final class OfficeSetting extends CatalogueSetting {
                 .orElse(form.item().category());
         String unknown = catalogue.categoryRefusal(category);
         if (unknown != null) {
-            return new Intake(null, unknown);
+            String guess = kbh.util.Typos.closest(category, categories());
+            return new Intake(null, unknown + (guess == null ? "" : " (did you mean " + guess + "?)"));
         }
         Request.Item item = new Request.Item(category, form.item().confidential(), form.item().urgent());
         planner.setObjects(List.of(new DeliveryObject(id, item.category(), form.requestedFor(), item.confidential(),
