@@ -9,9 +9,9 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Properties;
 import java.util.concurrent.Callable;
-import kbh.planner.PolicyBaseCheck;
 import kbh.planner.PrologDiagnostics;
 import kbh.planner.PrologEngine;
+import kbh.planner.check.PolicyBaseChecker;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
@@ -45,7 +45,7 @@ public final class DoctorCommand implements Callable<Integer> {
             List<Path> dirs = kbs.isEmpty()
                     ? kbh.planner.SettingFolder.bundledNames().stream().map(KbhHome::policyBase).toList() : kbs;
             for (Path dir : dirs) {
-                check("Policy-Base " + dir.getFileName(), () -> PolicyBaseCheck.run(dir),
+                check("Policy-Base " + dir.getFileName(), () -> PolicyBaseChecker.doctorLine(dir),
                         "fix the file and line named above, point --kb at a Policy-Base folder, or set KBH_HOME to the KBH project");
             }
         }

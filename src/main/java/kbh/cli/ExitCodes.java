@@ -6,6 +6,8 @@ public final class ExitCodes {
     public static final int OK = 0;
     /** A request or plan was rejected by the policies, or a goal was not reached. */
     public static final int REJECTED = 1;
+    /** kbh check found errors in a Policy-Base folder (what a KBA fixes before the staff meet them). */
+    public static final int CHECK_ERRORS = 1;
     /** Bad usage or a bad input file (world, policy, facts, scenario). */
     public static final int BAD_INPUT = 2;
     /** The environment is missing something (SWI-Prolog, JPL). */

@@ -15,7 +15,7 @@ public final class Kbh {
     /** The subcommands, in the order help lists them. */
     private static final java.util.List<Class<?>> SUBCOMMANDS = java.util.List.of(PlanCommand.class,
             ScenarioCommand.class, ConsoleCommand.class, ServeCommand.class, UsersCommand.class, MemoryCommand.class,
-            GotoCommand.class, WorldCommand.class, BenchCommand.class, DoctorCommand.class,
+            GotoCommand.class, WorldCommand.class, BenchCommand.class, CheckCommand.class, DoctorCommand.class,
             CommandLine.HelpCommand.class);
 
     @Option(names = "--debug", scope = ScopeType.INHERIT, description = "Print stack traces of errors.")
@@ -52,7 +52,7 @@ public final class Kbh {
      * @return the configured command line
      */
     static CommandLine commandLine(String first) {
-        // picocli builds each command's model by reflection when it is added: all eleven cost about 0.4 s of
+        // picocli builds each command's model by reflection when it is added: all twelve cost about 0.4 s of
         // every start (measured with -Xlog:class+load:uptime), so a run builds only the one it runs. Help, a
         // typo (picocli's suggestions) and no subcommand at all still get the full tree.
         boolean one = first != null && SUBCOMMANDS.stream().anyMatch(c -> !c.equals(CommandLine.HelpCommand.class)
