@@ -55,4 +55,30 @@ class DoctorCommandTest {
         assertEquals(3, r.code(), r.out());
         assertTrue(r.out().contains("the Task-Procedure Base has no task procedure for cleanRoom"), r.out());
     }
+
+    @Test
+    void failsOnWhatKbhCheckCallsAnError(@org.junit.jupiter.api.io.TempDir java.nio.file.Path dir)
+            throws java.io.IOException {
+        java.nio.file.Path kb = kbh.testing.PolicyBaseCopy.of("hospital", dir);
+        kbh.testing.PolicyBaseCopy.edit(kb, "task_procedure_base.P", "service(deliverObject).\n",
+                "service(deliverObject).\nsevice(deliverSpecimen).\n");
+        CliRunner r = CliRunner.run("doctor", "--kb", kb.toString());
+        assertEquals(3, r.code(), r.out());
+        assertTrue(r.out().contains("FAIL  Policy-Base hospital"), r.out());
+        assertTrue(r.out().contains("sevice/1 is defined here, but nothing reads it: did you mean service/1?"), r.out());
+    }
+
+    @Test
+    void passesWithTheCountOfKbhChecksWarnings(@org.junit.jupiter.api.io.TempDir java.nio.file.Path dir)
+            throws java.io.IOException {
+        java.nio.file.Path kb = kbh.testing.PolicyBaseCopy.of("hospital", dir);
+        String nurse = "user(n01, 'A. Mim', nurse, 'Senior Nurse', nursesRoom).\n";
+        kbh.testing.PolicyBaseCopy.edit(kb, "user_facts.P", nurse,
+                nurse + "user(s01, 'B. Oak', senior_nurse, 'Senior Nurse', nursesRoom).\n");
+        CliRunner r = CliRunner.run("doctor", "--kb", kb.toString());
+        assertEquals(0, r.code(), r.out());
+        assertTrue(r.out().contains("ok    Policy-Base hospital"), r.out());
+        assertTrue(r.out().contains("16 modules load without errors from " + kb + ", 2 warnings (kbh check --kb " + kb
+                + " lists them)"), r.out());
+    }
 }
