@@ -9,7 +9,7 @@ import org.junit.jupiter.api.Test;
 /** A run builds only the subcommand it runs; help, a typo and no subcommand get the whole tree. */
 class KbhCommandLineTest {
     private static final Set<String> ALL = Set.of("plan", "scenario", "console", "serve", "users", "memory", "goto",
-            "world", "bench", "doctor", "help");
+            "world", "bench", "check", "doctor", "help");
 
     @Test
     void aNamedSubcommandIsTheOnlyOneBuilt() {

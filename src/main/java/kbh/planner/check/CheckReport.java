@@ -8,7 +8,7 @@ import java.util.List;
  *
  * @param folder the folder checked
  * @param modules how many module files it has (an overlay's own and its base's)
- * @param findings in file and line order, the findings without a file first
+ * @param findings in file and line order, the findings without a file last
  */
 public record CheckReport(Path folder, int modules, List<Finding> findings) {
     /** @return the number of errors */

@@ -82,7 +82,10 @@ public final class PolicyBaseChecker {
             findings.add(new Finding(null, 0, Finding.Severity.ERROR, "lacks " + PolicyContract.describe(missing)
                     + ", which KBH calls (planning contract " + contract + "; is it the right folder?)"));
         }
-        findings.sort(Comparator.comparing((Finding f) -> f.file() == null ? "" : f.file().toString())
+        // In file and line order, what is about the folder as a whole last: a missing contract predicate is often
+        // the consequence of a finding in a file (a module's export without clauses, a syntax error).
+        findings.sort(Comparator.comparing((Finding f) -> f.file() == null)
+                .thenComparing(f -> f.file() == null ? "" : f.file().toString())
                 .thenComparingInt(Finding::line));
         return new CheckReport(abs, modules, List.copyOf(findings));
     }
