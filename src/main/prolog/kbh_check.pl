@@ -14,20 +14,22 @@
     contract that no module defines, and "checked: N" (the number of
     module files) last.  The checks, in this order:
 
-      - syntax: every file read again term by term; a clause without its
-        final '.' is named at its own line, not where the reader gave up;
+      - syntax (once loaded: the files are read with their modules'
+        operators): every file read again term by term; a clause without
+        its final '.' is named at its own line, not where the reader gave up;
       - loading (kbh_loader:kbh_load_policy_dir/2) and calls to predicates
         no module defines (kbh_loader:kbh_undefined_calls/2);
       - the contract: what Java calls (the list given);
-      - a predicate nothing reads whose name is one or two edits from a
-        known one ("did you mean service/1?");
+      - a fact nothing reads whose name is one or two edits from a known
+        one ("did you mean service/1?");
       - cycles: is_a/2, and who is served before whom (the priority rule);
       - the catalogue: a service without a task procedure, or one nobody
         may request; a user category without a rank, or one no access rule
         names while they name its neighbours;
-      - termination: every exported predicate, called with fresh
-        variables, under a time limit; one that does not finish is named
-        with the predicate running at the stop, its file and line.
+      - termination: every exported predicate its mode comment lets a
+        caller ask with fresh variables, under a time limit; one that does
+        not finish is named by the rule that loops (the profiler's
+        busiest), at its file and line.
 
     The folder's files come only from kbh_loader:kbh_policy_files/2, so an
     overlay folder is checked with the modules it takes from its base.
@@ -99,6 +101,7 @@ kbh_check_dir(Dir, Contract, Required, Seconds, Findings) :-
 %  A check that a broken folder makes fail or raise an error is left out:
 %  what broke it has been named (an undefined predicate, a syntax error);
 %  when nothing has, the check's own failure is the finding.
+:- meta_predicate guarded(0).
 guarded(Check) :-
     catch(( call(Check) -> true ; E = failed ), E, true),
     (   var(E) -> true
