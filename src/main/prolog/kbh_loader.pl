@@ -331,11 +331,11 @@ kbh_undefined_calls(Dir, Errors) :-
     sort(Ms0, Ms),
     use_module(library(prolog_codewalk)),
     kbh_collect_messages(
-        (   Ms == []
-        ->  true
-        ;   prolog_walk_code([undefined(trace), modules(Ms), on_trace(kbh_loader:undefined_call),
-                              source(false), infer_meta_predicates(false)])
-        ),
+        % one walk per module: prolog_walk_code/1 of 9.0.4 takes module(M), one at a time (an
+        % unknown modules(Ms) option was ignored, and every module of the process was walked)
+        forall(member(M, Ms),
+               prolog_walk_code([undefined(trace), module(M), on_trace(kbh_loader:undefined_call),
+                                 source(false), infer_meta_predicates(false)])),
         Errors).
 
 :- public undefined_call/3.
