@@ -34,7 +34,8 @@
     The folder's files come only from kbh_loader:kbh_policy_files/2, so an
     overlay folder is checked with the modules it takes from its base.
 */
-:- module(kbh_check, [kbh_check_dir/5, kbh_check_print/4]).
+:- module(kbh_check, [kbh_check_dir/5, kbh_check_print/4, kbh_loop_site/3]).
+:- meta_predicate kbh_loop_site(+, 0, -).
 :- use_module(kbh_loader).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
@@ -650,6 +651,17 @@ looping_clause(Goal, Ms, PI, File, Line) :-
     ;   member(Most-PI, Counted), PI = M1:N1/A1, clause_line_of(M1:N1/A1, File, Line)
     ),
     !.
+
+%! kbh_loop_site(+Dir, :Goal, -Text) is semidet.
+%  For a goal of the KB Planner that ran past its time limit at request
+%  time: the rule of the Policy-Base of Dir that loops, found as the
+%  termination check finds it (a moment under the profiler, its changes
+%  undone), as "user_rank/2 (File:Line)".  Fails when it names none.
+kbh_loop_site(Dir, Goal, Text) :-
+    kbh_policy_files(Dir, Files),
+    findall(M, ( member(F, Files), module_property(M, file(F)) ), Ms),
+    looping_clause(Goal, Ms, _:N/A, File, Line),
+    format(string(Text), "~w/~w (~w:~w)", [N, A, File, Line]).
 
 self_calling_clause(M, N, A, File, Line) :-
     functor(H, N, A),

@@ -149,9 +149,38 @@ public final class KBPlanner {
             try {
                 return new Query(parsed(goal).putParams(all)).oneSolution();
             } catch (PrologException e) {
-                throw translate(goal, e);
+                RuntimeException why = translate(goal, e);
+                if (why instanceof PlannerTimeoutException) {
+                    String site = loopSite(goal, args);
+                    if (site != null) {
+                        why = new PlannerTimeoutException(why.getMessage() + "; the rule that keeps running is "
+                                + site + " (kbh check --kb " + policyDir + " checks the folder)");
+                    }
+                }
+                throw why;
             }
         });
+    }
+
+    /**
+     * A goal ran past its time limit: asks kbh_check.pl which rule of the Policy-Base keeps running (the goal runs
+     * again for a moment under SWI-Prolog's profiler, its changes undone), as kbh check names a loop. On the
+     * Prolog thread, on an error path only.
+     *
+     * @return "user_rank/2 (FILE:LINE)", or null when no rule is named (a knowledge base too large, say)
+     */
+    private String loopSite(String goal, Term[] args) {
+        try {
+            Path check = KbhHome.get().resolve("src/main/prolog/kbh_check.pl");
+            new Query("use_module(?)", new Term[] {new Atom(check.toString())}).hasSolution();
+            Term g = org.jpl7.Util.textToTerm("user:(" + goal + ")").putParams(args);
+            Map<String, Term> r = new Query("kbh_check:kbh_loop_site(?, ?, T)",
+                    new Term[] {new Atom(policyDir.toString()), g}).oneSolution();
+            return r == null ? null : Terms.text(r.get("T"));
+        } catch (PrologException | IllegalArgumentException e) {
+            LOG.debug("no loop site for {}", goal, e);
+            return null;
+        }
     }
 
     /**

@@ -46,6 +46,8 @@ class PlannerTimeLimitTest {
         looping.setObjects(List.of(obj(1, "ali", false, true), obj(2, "kim", false, true)));
         PlannerTimeoutException e = assertThrows(PlannerTimeoutException.class, looping::plan);
         assertTrue(e.getMessage().contains("300 ms"), e.getMessage());
+        // Named as kbh check names a loop: the rule, its file and the line of its clause.
+        assertTrue(e.getMessage().contains("the rule that keeps running is rank/2 (" + senior + ":"), e.getMessage());
         assertSame(first, looping.lastGoodPlan());
     }
 }
