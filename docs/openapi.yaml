@@ -526,8 +526,10 @@ paths:
       summary: Add an account
       description: |
         Access policy action manage_users, checked before the body is read.
-        The id is not checked against the Policy-Base: an account it gives no
-        role can be added, but its log-in gets 403.
+        The id must be one the Policy-Base gives a role (access_policy:role/2):
+        an account nobody could log in to is refused with 422, naming the ids
+        it knows. (An account whose person is later removed from the stored
+        facts stays, and its log-in gets 403.)
       requestBody:
         required: true
         content:
@@ -552,6 +554,11 @@ paths:
               schema: {$ref: '#/components/schemas/ErrorView'}
         '413':
           $ref: '#/components/responses/TooLarge'
+        '422':
+          description: The Policy-Base gives the id no role; the sentence names the ids it knows.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/ErrorView'}
 
   /api/users/{id}:
     delete:

@@ -4,7 +4,8 @@
     number of IDB rules of each policy set (13, 36, 49); we count ours from
     the loaded clauses instead of by hand: every predicate reachable from the
     goal through clause bodies, defined in a module loaded from the
-    Policy-Base folder, not dynamic (dynamic ones are the EDB).
+    Policy-Base (an overlay's base folders too), not dynamic (dynamic ones
+    are the EDB).
 */
 :- module(bench_rules,
           [ bench_rule_count/4      % +Dir, :Goal, -Rules, -Preds
@@ -19,8 +20,9 @@
 %  of those predicates as M:Name/Arity.
 bench_rule_count(Dir, Goal, Rules, Preds) :-
     absolute_file_name(Dir, AbsDir, [file_type(directory)]),
+    kbh_loader:kbh_policy_files(AbsDir, Files),
     body_leaves(Goal, user, Leaves),
-    walk(Leaves, AbsDir, [], Seen),
+    walk(Leaves, Files, [], Seen),
     msort(Seen, Preds),
     foldl(add_clauses, Preds, 0, Rules).
 
@@ -30,28 +32,29 @@ add_clauses(M:N/A, R0, R) :-
     R is R0 + C.
 
 walk([], _, Seen, Seen).
-walk([M:G|Gs], Dir, Seen0, Seen) :-
+walk([M:G|Gs], Files, Seen0, Seen) :-
     (   callable(G),
         definition(M:G, DM),
         functor(G, N, A),
         \+ memberchk(DM:N/A, Seen0),
-        policy_module(DM, Dir),
+        policy_module(DM, Files),
         functor(H, N, A),
         \+ predicate_property(DM:H, dynamic),
         predicate_property(DM:H, number_of_clauses(_))
     ->  findall(L, ( clause(DM:H, B), body_leaves(B, DM, Ls), member(L, Ls) ), New),
         append(New, Gs, Todo),
-        walk(Todo, Dir, [DM:N/A|Seen0], Seen)
-    ;   walk(Gs, Dir, Seen0, Seen)
+        walk(Todo, Files, [DM:N/A|Seen0], Seen)
+    ;   walk(Gs, Files, Seen0, Seen)
     ).
 
 definition(M:G, DM) :-
     (   predicate_property(M:G, imported_from(IM)) -> DM = IM ; DM = M ).
 
-policy_module(M, Dir) :-
+%  A module of the Policy-Base: one of its files, an overlay's bases' too
+%  (kbh_loader:kbh_policy_files/2).
+policy_module(M, Files) :-
     module_property(M, file(F)),
-    atom_concat(Dir, '/', Prefix),
-    atom_concat(Prefix, _, F).
+    memberchk(F, Files).
 
 % body_leaves(+Body, +Module, -Goals): the called goals of a clause body.
 body_leaves(V, _, []) :- var(V), !.

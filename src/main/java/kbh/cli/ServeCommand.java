@@ -77,6 +77,27 @@ public final class ServeCommand implements Callable<Integer> {
         stopped.countDown();
     }
 
+    @Option(names = "--facts", paramLabel = "keep|replace|merge", defaultValue = "merge",
+            converter = FactsChoice.class,
+            description = "On a data folder that holds facts already (users, persons, rooms): keep the stored ones,"
+                    + " replace them with the Policy-Base folder's, or merge (the stored ones, and each of the"
+                    + " folder's whose id the store lacks: nothing is lost; default: ${DEFAULT-VALUE}).")
+    FactsAdmin.AtStart factsAtStart;
+
+    /** keep, replace or merge, in any case; anything else is named with the three words. */
+    static final class FactsChoice implements picocli.CommandLine.ITypeConverter<FactsAdmin.AtStart> {
+        @Override
+        public FactsAdmin.AtStart convert(String value) {
+            for (FactsAdmin.AtStart a : FactsAdmin.AtStart.values()) {
+                if (a.name().equalsIgnoreCase(value)) {
+                    return a;
+                }
+            }
+            throw new picocli.CommandLine.TypeConversionException("'" + kbh.util.Printable.inLine(value)
+                    + "' is none of keep, replace, merge");
+        }
+    }
+
     @Option(names = "--retention-days", paramLabel = "DAYS", defaultValue = "" + kbh.memory.MemoryManager.DEFAULT_RETENTION_DAYS,
             description = "Erase remembered experiences older than this on start (default: ${DEFAULT-VALUE}).")
     int retentionDays;
@@ -100,7 +121,7 @@ public final class ServeCommand implements Callable<Integer> {
             FactsAdmin[] facts = new FactsAdmin[1];
             RobotSetup robot = robotOptions.build(kb -> {
                 facts[0] = new FactsAdmin(new StoredFacts(kb), store);
-                factsSaid.addAll(facts[0].applyAtStart());
+                factsSaid.addAll(facts[0].applyAtStart(factsAtStart));
             }, memory);
             String held = store.setting("setting");
             if (held != null && !held.equals(robot.kind())) {
@@ -109,6 +130,10 @@ public final class ServeCommand implements Callable<Integer> {
             }
             store.putSetting("setting", robot.kind());
             AccessPolicy access = new AccessPolicy(robot.kb());
+            // kbh users add asks this list, which the server keeps as the facts change: whom the policy knows.
+            Runnable knownUsers = () -> store.putSetting(Store.KNOWN_USERS, String.join(",", access.users()));
+            knownUsers.run();
+            facts[0].afterChange(knownUsers);
             int run = store.startRun(robot.kind(), robot.world().source().toString());
             Accounts accounts = new Accounts(store, access::role, Duration.ofMinutes(sessionMinutes),
                     Clock.systemUTC());

@@ -130,6 +130,11 @@ public final class UsersCommand implements Callable<Integer> {
                 out.println("kbh: there is a user " + id + " already (kbh users passwd " + id + " sets a new secret)");
                 return ExitCodes.REJECTED;
             }
+            String noRole = kbh.server.UserAdmin.noRole(id, store);
+            if (noRole != null) {
+                out.println("kbh: " + noRole);
+                return ExitCodes.REJECTED;
+            }
             boolean generated = !stdin && System.console() == null;
             String secret = generated ? Secrets.generate() : readSecret(stdin, id);
             if (secret == null) {

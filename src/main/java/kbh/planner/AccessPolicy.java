@@ -1,5 +1,6 @@
 package kbh.planner;
 
+import java.util.List;
 import java.util.Map;
 import org.jpl7.Compound;
 import org.jpl7.Term;
@@ -51,6 +52,12 @@ public final class AccessPolicy {
     public String role(String user) {
         Map<String, Term> r = kb.once("access_policy:role(?, R)", Terms.atom(user));
         return r == null ? null : Terms.text(r.get("R"));
+    }
+
+    /** @return every user id the policy gives a role (role/2), sorted: who could log in */
+    public List<String> users() {
+        Map<String, Term> r = kb.once("findall(U, access_policy:role(U, _), Us0), sort(Us0, Us)");
+        return r == null ? List.of() : Terms.strings(r.get("Us"));
     }
 
     /** @return whether the user may do an action without arguments (brake, start, see_plan, manage_users...) */

@@ -38,25 +38,60 @@ public final class FactsAdmin {
         this.store = store;
     }
 
+    /** What a start does with the data folder's stored facts when the Policy-Base folder has facts of its own. */
+    public enum AtStart {
+        /** The data folder's facts stand; the folder's are not read (its new people cannot log in). */
+        KEEP,
+        /** The folder's facts replace the stored ones (edits made through the API are dropped). */
+        REPLACE,
+        /** The stored facts stand, and each of the folder's facts whose key the store lacks is added: loses nothing. */
+        MERGE
+    }
+
+    /** Called on the planner thread after the facts in force changed (the server records whom the policy knows). */
+    private Runnable afterChange = () -> { };
+
+    /** @param r what to do after each change of the facts in force, on the planner thread */
+    public void afterChange(Runnable r) {
+        this.afterChange = r;
+    }
+
     /**
-     * Imports the stored kinds at the first start, then puts the data folder's facts in place of the
-     * Policy-Base folder's. Call it after the Policy-Base is loaded and before the setting reads its people.
+     * Imports the stored kinds at the first start; at a later one, puts the data folder's facts in place of the
+     * Policy-Base folder's as {@code mode} says. Call it after the Policy-Base is loaded and before the setting
+     * reads its people.
      *
      * @return one line per kind saying where its facts came from
      * @throws StoreException when a stored fact no longer reads (a hand-edited database)
      */
-    public List<String> applyAtStart() {
+    public List<String> applyAtStart(AtStart mode) {
         List<String> said = new ArrayList<>();
         for (StoredFacts.Kind k : facts.kinds()) {
-            if (!store.hasFacts(k.label())) {
-                List<Store.FactRow> rows = new ArrayList<>();
-                for (String text : facts.current(k)) {
-                    rows.add(new Store.FactRow(k.label(), facts.read(k, text).key(), text));
+            List<Store.FactRow> folder = new ArrayList<>();
+            for (String text : facts.current(k)) {
+                folder.add(new Store.FactRow(k.label(), facts.read(k, text).key(), text));
+            }
+            if (!store.hasFacts(k.label()) || mode == AtStart.REPLACE) {
+                boolean first = !store.hasFacts(k.label());
+                for (Store.FactRow f : store.facts(k.label())) {
+                    store.removeFact(k.label(), f.key());
                 }
-                store.importFacts(k.label(), rows);
-                store.putSetting("imported " + k.label(), String.valueOf(rows.size()));
-                said.add(k.label() + ": " + rows.size() + " facts imported from the Policy-Base folder");
+                store.importFacts(k.label(), folder);
+                store.putSetting("imported " + k.label(), String.valueOf(folder.size()));
+                said.add(k.label() + ": " + folder.size() + " facts " + (first ? "imported from" : "replaced by those of")
+                        + " the Policy-Base folder");
                 continue;
+            }
+            List<String> added = new ArrayList<>();
+            if (mode == AtStart.MERGE) {
+                java.util.Set<String> stored = new java.util.HashSet<>();
+                store.facts(k.label()).forEach(f -> stored.add(f.key()));
+                for (Store.FactRow f : folder) {
+                    if (!stored.contains(f.key())) {
+                        store.putFact(k.label(), f.key(), f.text());
+                        added.add(f.key());
+                    }
+                }
             }
             List<String> texts = new ArrayList<>();
             for (Store.FactRow f : store.facts(k.label())) {
@@ -67,7 +102,11 @@ public final class FactsAdmin {
                 }
             }
             facts.replace(k, texts);
-            said.add(k.label() + ": " + texts.size() + " facts from the data folder");
+            said.add(k.label() + ": " + (texts.size() - added.size()) + " facts from the data folder"
+                    + (added.isEmpty() ? "" : ", " + added.size() + " added from the Policy-Base folder ("
+                            + String.join(", ", added.subList(0, Math.min(5, added.size())))
+                            + (added.size() > 5 ? ", ..." : "") + ")")
+                    + " (--facts " + mode.name().toLowerCase(java.util.Locale.ROOT) + ")");
         }
         return said;
     }
@@ -121,7 +160,10 @@ public final class FactsAdmin {
     /** Puts the stored facts of a kind in place of the Policy-Base's, on the planner thread. */
     private void inForce(RobotControlUnit unit, StoredFacts.Kind k) {
         List<String> texts = store.facts(k.label()).stream().map(Store.FactRow::text).toList();
-        unit.changeKnowledge(() -> facts.replace(k, texts), "put the new " + k.label() + " facts in force");
+        unit.changeKnowledge(() -> {
+            facts.replace(k, texts);
+            afterChange.run();
+        }, "put the new " + k.label() + " facts in force");
     }
 
     private StoredFacts.Kind kind(Context ctx) {

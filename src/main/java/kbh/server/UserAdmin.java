@@ -49,6 +49,10 @@ public final class UserAdmin {
             UserBody b = bodies.of(ctx, UserBody.class);
             String id = checkedId(b.user());
             checkSecret(b.secret());
+            String noRole = noRole(id, store);
+            if (noRole != null) {
+                throw new ApiException(422, noRole);
+            }
             if (!store.addUser(id, Secrets.hash(b.secret()))) {
                 throw new ApiException(409, "there is a user " + id + " already");
             }
@@ -105,6 +109,29 @@ public final class UserAdmin {
                     + " not '" + (id == null ? "" : id) + "'";
         }
         return null;
+    }
+
+    /**
+     * @return why an account for the id would be one nobody can log in to (the running server's access policy,
+     *     as it last recorded, gives the id no role), with the ids it knows; null when it has a role or no server
+     *     has recorded them yet
+     */
+    public static String noRole(String id, Store store) {
+        String known = store.setting(Store.KNOWN_USERS);
+        if (known == null || known.isEmpty()) {
+            return null;
+        }
+        java.util.List<String> ids = java.util.List.of(known.split(","));
+        if (ids.contains(id)) {
+            return null;
+        }
+        String guess = kbh.util.Typos.closest(id, ids, 1);
+        return "the Policy-Base the server runs gives " + id + " no role, so " + id + " could not log in"
+                + (guess != null ? " (did you mean " + guess + "?)" : "") + "; it knows "
+                + String.join(", ", ids.subList(0, Math.min(12, ids.size())))
+                + (ids.size() > 12 ? " and " + (ids.size() - 12) + " more" : "")
+                + ". Add the person to its facts first (PUT /api/facts/..., or the Policy-Base folder and kbh serve"
+                + " --facts merge); nothing was changed";
     }
 
     private static void checkSecret(String secret) {

@@ -36,6 +36,21 @@ class UsersCommandTest {
     }
 
     @Test
+    void anIdThePolicyBaseGivesNoRoleIsRefusedWithTheIdsItKnows() throws Exception {
+        Path data = Files.createTempDirectory("kbh-users");
+        try (Store store = Store.open(data)) {
+            // what a running server records of its access policy (ServeCommand, at start and after fact changes)
+            store.putSetting(Store.KNOWN_USERS, "d01,manager,n01,operator,p01");
+        }
+        String said = run(data, "", 1, "add", "zz9", "--stdin");
+        assertTrue(said.contains("the Policy-Base the server runs gives zz9 no role, so zz9 could not log in; it knows"
+                + " d01, manager, n01, operator, p01."), said);
+        assertTrue(run(data, "", 1, "add", "n0l", "--stdin").contains("(did you mean n01?)"));
+        assertTrue(run(data, "nurse-secret-1\n", 0, "add", "n01", "--stdin").contains("added n01"));
+        assertFalse(run(data, "", 0, "list").contains("zz9"), "nothing was added for zz9");
+    }
+
+    @Test
     void addPasswdListRemove() throws Exception {
         Path data = Files.createTempDirectory("kbh-users");
         Store.open(data).close(); // the folder a first kbh serve makes

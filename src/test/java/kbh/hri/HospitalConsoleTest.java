@@ -98,8 +98,9 @@ class HospitalConsoleTest {
                 + " this already"), r.output);
         assertTrue(r.answerTo("shedule").get(0).contains("did you mean schedule?"), r.output);
         assertTrue(r.answerTo("login zz9").get(0).contains("n01 (nurse A. Mim"), r.output);
-        assertTrue(r.answerTo("request guide p03 kitchen vipCabin").get(0).contains("no place 'kitchen' in"
-                + " hospital.world; its places are receptionRoom, nursesRoom, "), r.output);
+        // The Policy-Base's location database says why, as on every front-end (the console once had its own check).
+        assertTrue(r.answerTo("request guide p03 kitchen vipCabin").get(0).contains("unknown location 'kitchen': the"
+                + " location database has no such place"), r.output);
         assertTrue(r.answerTo("request guide p03 doctorsRoom vipCabn").get(0).contains("no place 'vipCabn' in"
                 + " hospital.world; did you mean vipCabin (VIP Cabin, 111)?"), r.output);
         assertTrue(r.answerTo("request guide d01 doctorsRoom vipCabin").get(0).contains("is for a patient"), r.output);
@@ -107,9 +108,9 @@ class HospitalConsoleTest {
         // The request accepted before the bad lines, and the one after them, are both planned.
         String plan = r.answerTo("schedule").get(0);
         assertTrue(plan.contains("request 1 (doctor A. Matin: guidePatient doctorsRoom -> vipCabin)"), plan);
-        // Requests the Policy-Base refused keep their ids on record (status lists them); a place the world does
-        // not have is refused at the door before it becomes a request: so the medicine is request 5.
-        assertTrue(plan.contains("request 5 (doctor A. Matin: deliverMedicine nursesRoom -> femaleWard)"), plan);
+        // Requests the Policy-Base refused keep their ids on record (status lists them: p99, d01, kitchen, VIP Room,
+        // the repeat); a typo the door names (dance, vipCabn) makes no request: so the medicine is request 7.
+        assertTrue(plan.contains("request 7 (doctor A. Matin: deliverMedicine nursesRoom -> femaleWard)"), plan);
         assertTrue(r.answerTo("status").stream().filter(l -> l.endsWith(": outstanding")).count() == 2, r.output);
     }
 

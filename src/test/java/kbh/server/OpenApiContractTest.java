@@ -390,24 +390,28 @@ class OpenApiContractTest {
         assertEquals(400, users("POST", add, add, manager, creds("guest", "short")));
         assertEquals(403, users("POST", add, add, nurse, creds("guest", "whatever-1")));
         assertEquals(413, users("POST", add, add, manager, creds("guest", "x".repeat(20_000))));
-        // an account the Policy-Base gives no role: 403 at log-in; five wrong secrets lock it: 429
-        assertEquals(201, users("POST", add, add, manager, creds("guest", "guest-secret")));
-        assertEquals(403, users("POST", login, login, null, creds("guest", "guest-secret")));
+        // an id the Policy-Base gives no role is no account anybody could log in to: 422
+        assertEquals(422, users("POST", add, add, manager, creds("guest", "guest-secret")));
+        // an account whose person leaves the stored facts: 403 at log-in; five wrong secrets lock it: 429
+        assertEquals(201, users("POST", add, add, manager, creds("p05", "guest-secret")));
+        TestServer.Reply gone = server.delete("/api/facts/user_facts/user/p05", manager);
+        assertEquals(204, gone.status(), gone.raw());
+        assertEquals(403, users("POST", login, login, null, creds("p05", "guest-secret")));
         for (int i = 0; i < 5; i++) {
-            assertEquals(401, users("POST", login, login, null, creds("guest", "guess-" + i)));
+            assertEquals(401, users("POST", login, login, null, creds("p05", "guess-" + i)));
         }
-        assertEquals(429, users("POST", login, login, null, creds("guest", "guest-secret")));
+        assertEquals(429, users("POST", login, login, null, creds("p05", "guest-secret")));
         assertEquals(413, users("POST", login, login, null, creds("x".repeat(20_000), "guest-secret")));
 
         String secret = "/api/users/{id}/secret";
-        assertEquals(403, users("PUT", secret, "/api/users/guest/secret", nurse, "{\"secret\":\"new-secret-1\"}"));
+        assertEquals(403, users("PUT", secret, "/api/users/p05/secret", nurse, "{\"secret\":\"new-secret-1\"}"));
         assertEquals(404, users("PUT", secret, "/api/users/nobody/secret", manager, "{\"secret\":\"new-secret-1\"}"));
-        assertEquals(400, users("PUT", secret, "/api/users/guest/secret", manager, "{\"secret\":\"short\"}"));
-        assertEquals(400, users("PUT", secret, "/api/users/guest/secret", manager, "{\"password\":\"new-secret-1\"}"));
-        assertEquals(413, users("PUT", secret, "/api/users/guest/secret", manager,
+        assertEquals(400, users("PUT", secret, "/api/users/p05/secret", manager, "{\"secret\":\"short\"}"));
+        assertEquals(400, users("PUT", secret, "/api/users/p05/secret", manager, "{\"password\":\"new-secret-1\"}"));
+        assertEquals(413, users("PUT", secret, "/api/users/p05/secret", manager,
                 "{\"secret\":\"" + "x".repeat(20_000) + "\"}"));
-        assertEquals(204, users("PUT", secret, "/api/users/guest/secret", manager, "{\"secret\":\"new-secret-1\"}"));
-        assertEquals(403, users("POST", login, login, null, creds("guest", "new-secret-1")),
+        assertEquals(204, users("PUT", secret, "/api/users/p05/secret", manager, "{\"secret\":\"new-secret-1\"}"));
+        assertEquals(403, users("POST", login, login, null, creds("p05", "new-secret-1")),
                 "a new secret lifts the lock (the account still has no role)");
 
         // one's own secret, without manage_users: 204, and every session of the account ends, this one too
@@ -417,11 +421,11 @@ class OpenApiContractTest {
         record("POST", "/api/login", 200);
 
         String one = "/api/users/{id}";
-        assertEquals(403, users("DELETE", one, "/api/users/guest", nurse, null));
+        assertEquals(403, users("DELETE", one, "/api/users/p05", nurse, null));
         assertEquals(409, users("DELETE", one, "/api/users/manager", manager, null));
         assertEquals(404, users("DELETE", one, "/api/users/nobody", manager, null));
-        assertEquals(204, users("DELETE", one, "/api/users/guest", manager, null));
-        assertEquals(404, users("DELETE", one, "/api/users/guest", manager, null));
+        assertEquals(204, users("DELETE", one, "/api/users/p05", manager, null));
+        assertEquals(404, users("DELETE", one, "/api/users/p05", manager, null));
 
         assertEquals(400, call("GET", "/api/audit", "/api/audit?last=0", manager, null).status());
         TestServer.Reply audit = call("GET", "/api/audit", "/api/audit?last=10000", manager, null);

@@ -62,10 +62,7 @@ class ExecutiveSupervisorTest {
         assertTrue(bad[0].message().contains("service type"), bad[0].message());
         assertEquals("unknown service 'fetchCoffee': the robot provides guidePatient, deliverMedicine, provideInfo,"
                 + " deliverObject", bad[1].message(), "the Policy-Base's sentence, its list from service/1");
-        // A place the world does not have is refused at the door before the Policy-Base is asked: the robot could
-        // not go there, and no request (no id) is made of it.
-        assertTrue(bad[2].message().startsWith("no place 'kitchen' in hospital.world; its places are "),
-                bad[2].message());
+        assertTrue(bad[2].message().contains("unknown location 'kitchen'"), bad[2].message());
         // Asked at the door: the access policy knows nobody x99, and says so before the planner is asked.
         assertTrue(bad[3].message().contains("x99 may not request guidePatient for p02: the Policy-Base gives this"
                 + " user no role"), bad[3].message());

@@ -34,6 +34,9 @@ public final class Store implements AutoCloseable {
         this.db = db;
     }
 
+    /** The setting that lists, comma-separated, the ids the running server's access policy gives a role. */
+    public static final String KNOWN_USERS = "known users";
+
     /**
      * Opens (creating it when new) the data folder's database and migrates its schema.
      *

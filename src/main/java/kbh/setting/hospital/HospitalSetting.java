@@ -98,9 +98,13 @@ public final class HospitalSetting extends CatalogueSetting {
             return Intake.malformed("a " + name() + " request has no 'item'; it names from and to");
         }
         for (String typed : List.of(form.from(), form.to())) {
-            if (world.findPlace(typed).isEmpty()) {
-                // The robot could not go there, whatever the Policy-Base says; no request is made of it.
-                return new Intake(null, unknownPlace(typed));
+            Place meant = world.findPlace(typed).isPresent() ? null : typoOf(typed);
+            if (meant != null) {
+                // A typo, as the console used to catch it: no request is made of it. A word like no place goes on
+                // to the Policy-Base, whose location database says why it is refused.
+                return new Intake(null, "no place '" + kbh.util.Printable.inLine(typed) + "' in "
+                        + world.source().getFileName() + "; did you mean " + meant.name() + " (" + meant.label() + ", "
+                        + meant.id() + ")?");
             }
         }
         Request r = new Request(id, form.service(), form.requestedBy(), form.requestedFor(), placeName(form.from()),
@@ -108,21 +112,26 @@ public final class HospitalSetting extends CatalogueSetting {
         // One question, its requests with it (the outstanding ones and this one), not a rewrite of the EDB.
         List<ServiceRequest> trial = new ArrayList<>(edb(outstanding));
         trial.add(edb(r));
-        return new Intake(r, planner.intakeRefusal(trial, id));
+        String why = planner.intakeRefusal(trial, id);
+        if (why == null) {
+            for (String place : List.of(r.from(), r.to())) {
+                if (world.findPlace(place).isEmpty()) {
+                    // Known to the Policy-Base, absent from the floor: the robot could not go there.
+                    why = "the world " + world.source().getFileName() + " has no place '" + place
+                            + "', so the robot cannot go there; the world has " + String.join(", ", world.placeNames());
+                }
+            }
+        }
+        return new Intake(r, why);
     }
 
-    /** @return why the word is no place of the world, with the nearest place when it looks like a typo */
-    private String unknownPlace(String word) {
+    /** @return the world's place a word not in the world is a typo of (by name, else by label), or null */
+    private Place typoOf(String word) {
         String guess = kbh.util.Typos.closest(word, world.places().stream().map(Place::name).toList());
         if (guess == null) {
             guess = kbh.util.Typos.closest(word, world.places().stream().map(Place::label).toList());
         }
-        Place p = guess == null ? null : world.findPlace(guess).orElse(null);
-        List<String> names = world.placeNames();
-        return "no place '" + kbh.util.Printable.inLine(word) + "' in " + world.source().getFileName()
-                + (p != null ? "; did you mean " + p.name() + " (" + p.label() + ", " + p.id() + ")?"
-                        : "; its places are " + String.join(", ", names.subList(0, Math.min(8, names.size())))
-                                + (names.size() > 8 ? " and " + (names.size() - 8) + " more" : ""));
+        return guess == null ? null : world.findPlace(guess).orElse(null);
     }
 
     @Override
