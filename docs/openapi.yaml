@@ -111,10 +111,14 @@ paths:
     get:
       tags: [session]
       operationId: me
-      summary: Who the token belongs to
+      summary: Who the token belongs to, and what they may do
+      description: |
+        `may` lists what the access policy lets this user do, each asked as the
+        action itself would be asked (the Executive Supervisor's door for the
+        robot commands), so that a panel offers only those actions.
       responses:
         '200':
-          description: The session's user and role.
+          description: The session's user, role and permitted actions.
           content:
             application/json:
               schema: {$ref: '#/components/schemas/Me'}
@@ -722,8 +726,8 @@ paths:
           required: false
           description: |
             1 adds SSE events named `pose` ten times a second (real time): the
-            robot's x, y, yaw_deg, simulated t, the supervisor's state, the
-            target place, the route the current leg follows ([[x, y], ...]) and
+            robot's x, y, yaw_deg (in (-180, 180]), simulated t, the supervisor's
+            state, service_started (as in GET /api/robot), the target place, the route the current leg follows ([[x, y], ...]) and
             the people walking ([[x, y], ...], no names). Other values: none.
           schema: {type: string, enum: ['1']}
         - name: since
@@ -854,10 +858,21 @@ components:
 
     Me:
       type: object
-      required: [user, role]
+      required: [user, role, may]
       properties:
         user: {type: string}
         role: {type: string}
+        may:
+          type: array
+          description: |
+            What the user may do, in this order: request (the Policy-Base
+            offers them a service: GET /api/services lists them), then each
+            robot command the access policy allows (schedule, reschedule, start,
+            stop, brake, release), see_plan, manage_users. Cancelling is decided
+            per request: may_cancel in GET /api/requests.
+          items:
+            type: string
+            enum: [request, schedule, reschedule, start, stop, brake, release, see_plan, manage_users]
 
     NewItem:
       type: object
@@ -961,8 +976,25 @@ components:
 
     Why:
       type: object
-      required: [lines]
+      required: [lines, about]
       properties:
+        lines:
+          type: array
+          items: {type: string}
+        about:
+          type: array
+          description: |
+            For each request of the plan in force that the caller may see, in
+            the plan's order: the lines about it, as the setting picks them (the
+            hospital's steps name their request, the office's lines their
+            receiver). A request no line speaks of has an empty list.
+          items: {$ref: '#/components/schemas/WhyAbout'}
+
+    WhyAbout:
+      type: object
+      required: [request, lines]
+      properties:
+        request: {type: integer, format: int64}
         lines:
           type: array
           items: {type: string}
@@ -977,7 +1009,7 @@ components:
         service_started: {type: boolean}
         x: {type: number}
         y: {type: number}
-        yaw_deg: {type: number}
+        yaw_deg: {type: number, description: 'The heading in degrees, in (-180, 180].'}
         t: {type: number, description: Simulated time in seconds.}
         clock: {type: string, description: The simulated time as a clock.}
         activity: {type: string, description: "What the robot does, said to people; \"serving another person's request\" when the caller may not see the request served (and serving is then absent)."}

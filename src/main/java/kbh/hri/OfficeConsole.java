@@ -93,14 +93,6 @@ public final class OfficeConsole extends SupervisorConsole {
         };
     }
 
-    /** The office's explanation speaks of receivers ("B. Kim first: ..."), not of object numbers. */
-    @Override
-    protected List<String> policyLinesAbout(kbh.supervisor.Request r, List<kbh.planner.ExplanationStep> steps) {
-        Person p = person(r.requestedFor());
-        return p == null ? List.of() : steps.stream().map(kbh.planner.ExplanationStep::text)
-                .filter(l -> l.contains(p.name())).toList();
-    }
-
     private Person person(String key) {
         for (Person p : persons) {
             if (p.id().equalsIgnoreCase(key) || p.name().equalsIgnoreCase(key)) {

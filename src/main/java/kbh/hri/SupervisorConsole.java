@@ -243,15 +243,11 @@ public abstract class SupervisorConsole extends Console {
     }
 
     /**
-     * @return the steps of the Policy-Base's explanation about this request: those it names (explanation/1's
-     *     step(RequestId, Text)); from a Policy-Base whose lines name no request, the lines that mention it
-     *     (the office overrides: by receiver)
+     * @return the steps of the Policy-Base's explanation about this request, as the setting picks them (the web
+     *     panel shows the same lines beside each step of the plan)
      */
-    protected List<String> policyLinesAbout(Request r, List<kbh.planner.ExplanationStep> steps) {
-        if (steps.stream().anyMatch(s -> s.requestId() != 0)) {
-            return steps.stream().filter(s -> s.requestId() == r.id()).map(kbh.planner.ExplanationStep::text).toList();
-        }
-        return WhyLines.about(r.id(), steps.stream().map(kbh.planner.ExplanationStep::text).toList());
+    private List<String> policyLinesAbout(Request r, List<kbh.planner.ExplanationStep> steps) {
+        return es.setting().whyAbout(r, steps);
     }
 
     /** @return one line per request the robot still serves: when it is expected done, and where the estimate comes from */

@@ -9,8 +9,6 @@ final class WhyLines {
 
     /** @return the lines that begin with "request N " or name it as "request N" elsewhere */
     static List<String> about(long id, List<String> lines) {
-        String name = "request " + id;
-        return lines.stream().filter(l -> l.startsWith(name + " ") || l.contains(" " + name + " ")
-                || l.endsWith(" " + name)).toList();
+        return kbh.planner.ExplanationStep.about(id, lines.stream().map(kbh.planner.ExplanationStep::line).toList());
     }
 }

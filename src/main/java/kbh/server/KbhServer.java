@@ -77,10 +77,7 @@ public final class KbhServer implements AutoCloseable {
             unit.logout(session(ctx));
             ctx.status(204);
         });
-        r.get("/api/me", ctx -> {
-            Accounts.Session s = session(ctx);
-            ctx.json(Map.of("user", s.user(), "role", s.role()));
-        });
+        r.get("/api/me", ctx -> ctx.json(unit.me(session(ctx))));
         r.post("/api/requests", ctx -> {
             Accounts.Session s = session(ctx);
             Views.NewRequest n = body(ctx, Views.NewRequest.class);
@@ -92,7 +89,7 @@ public final class KbhServer implements AutoCloseable {
         r.post("/api/requests/{id}/cancel", ctx -> ctx.json(unit.cancel(session(ctx), id(ctx))));
         r.post("/api/requests/{id}/received", ctx -> ctx.json(unit.received(session(ctx), id(ctx))));
         r.get("/api/plan", ctx -> ctx.json(unit.plan(session(ctx))));
-        r.get("/api/why", ctx -> ctx.json(Map.of("lines", unit.why(session(ctx)))));
+        r.get("/api/why", ctx -> ctx.json(unit.why(session(ctx))));
         r.get("/api/robot", ctx -> ctx.json(unit.robot(session(ctx))));
         for (String command : List.of("schedule", "reschedule", "start", "stop", "brake", "release")) {
             r.post("/api/robot/" + command, ctx -> ctx.json(unit.command(session(ctx), command)));

@@ -19,6 +19,7 @@ import kbh.supervisor.CancelResult;
 import kbh.supervisor.ExecutiveSupervisor;
 import kbh.supervisor.Request;
 import kbh.supervisor.RequestForm;
+import kbh.util.Angles;
 import kbh.util.Timeline;
 import kbh.world.Place;
 import kbh.world.WorldModel;
@@ -121,6 +122,32 @@ public final class RobotControlUnit implements AutoCloseable {
         store.audit(s.user(), "login", "allowed", null, "role " + s.role());
         return new Views.LoginReply(s.token(), s.user(), s.role(),
                 java.time.Instant.ofEpochMilli(s.expiresAtMillis()).toString());
+    }
+
+    /** The robot commands a panel may offer, in the order they are listed in GET /api/me's "may". */
+    private static final List<String> COMMANDS = List.of("schedule", "reschedule", "start", "stop", "brake",
+            "release");
+
+    /**
+     * @return the caller and what they may do: a service to request, each robot command the supervisor's door
+     *     lets them give, seeing the plan, managing users (a panel shows only these)
+     */
+    public Views.MeView me(Accounts.Session s) {
+        List<String> may = new ArrayList<>();
+        if (!services(s).isEmpty()) {
+            may.add("request");
+        }
+        for (String command : COMMANDS) {
+            if (es.door().command(s.user(), command) == null) {
+                may.add(command);
+            }
+        }
+        for (String action : List.of("see_plan", "manage_users")) {
+            if (access.decide(s.user(), action).allowed()) {
+                may.add(action);
+            }
+        }
+        return new Views.MeView(s.user(), s.role(), may);
     }
 
     /** Ends a session. */
@@ -232,10 +259,18 @@ public final class RobotControlUnit implements AutoCloseable {
         return new Views.PlanView(p.order(), p.summary(), ahead, p.refusal(), etas);
     }
 
-    /** @return the Policy-Base's explanation of the plan, one line a step */
-    public List<String> why(Accounts.Session s) {
+    /** @return the Policy-Base's explanation of the plan, one line a step, and the lines about each planned request */
+    public Views.WhyView why(Accounts.Session s) {
         check(s, "ask why", access.decide(s.user(), "see_plan"));
-        return await(es.explain(), "explain the plan");
+        List<kbh.planner.ExplanationStep> steps = await(es.explanation(), "explain the plan");
+        List<Views.WhyAbout> about = new ArrayList<>();
+        for (long id : es.currentPlan().order()) {
+            Request r = es.requests().get(id);
+            if (r != null && maySee(s.user(), r.requestedBy(), r.requestedFor())) {
+                about.add(new Views.WhyAbout(id, es.setting().whyAbout(r, steps)));
+            }
+        }
+        return new Views.WhyView(steps.stream().map(kbh.planner.ExplanationStep::text).toList(), about);
     }
 
     /**
@@ -298,7 +333,7 @@ public final class RobotControlUnit implements AutoCloseable {
         Request served = serving == null ? null : es.requests().get(serving.requestId());
         boolean shown = served == null || maySee(s.user(), served.requestedBy(), served.requestedFor());
         return new Views.RobotView(es.state().name(), es.serviceStarted(), round(r.x()), round(r.y()),
-                round(Math.toDegrees(r.yaw())), round(r.time()), Timeline.clock(Math.round(r.time() * 1000)),
+                round(Angles.degrees(r.yaw())), round(r.time()), Timeline.clock(Math.round(r.time() * 1000)),
                 shown ? es.activity() : "serving another person's request",
                 target == null ? null : target.name(), serving == null || !shown ? null : serving.requestId());
     }
@@ -332,8 +367,9 @@ public final class RobotControlUnit implements AutoCloseable {
         m.put("t", round(r.time()));
         m.put("x", round(r.x()));
         m.put("y", round(r.y()));
-        m.put("yaw_deg", round(Math.toDegrees(r.yaw())));
+        m.put("yaw_deg", round(Angles.degrees(r.yaw()))); // the simulator's yaw grows as the robot turns
         m.put("state", es.state().name());
+        m.put("service_started", es.serviceStarted()); // with the state, what a panel's badge says in words
         m.put("target", target == null ? null : target.name());
         m.put("route", es.controller().route().stream().map(p -> List.of(round(p.x()), round(p.y()))).toList());
         m.put("people", es.controller().sim().people().stream().map(p -> List.of(round(p.x()), round(p.y())))

@@ -26,6 +26,28 @@ public final class Views {
             Item item) {
     }
 
+    /**
+     * GET /api/me: who the token belongs to, and what the access policy lets them do, so that a panel offers
+     * only those actions (each asked of the Executive Supervisor's door, as the action itself would be).
+     *
+     * @param may "request" when the Policy-Base offers the user a service, then each robot command the door
+     *     lets through (schedule, reschedule, start, stop, brake, release), "see_plan", "manage_users"
+     */
+    public record MeView(String user, String role, List<String> may) {
+    }
+
+    /**
+     * GET /api/why: the Policy-Base's explanation of the plan, line by line, and the lines about each request of
+     * the plan in force, in the plan's order, as the setting picks them (the hospital's steps name their
+     * request; the office's name the receiver).
+     */
+    public record WhyView(List<String> lines, List<WhyAbout> about) {
+    }
+
+    /** The lines of the explanation about one request of the plan. */
+    public record WhyAbout(long request, List<String> lines) {
+    }
+
     /** A request as the caller may see it. */
     @JsonInclude(JsonInclude.Include.NON_NULL)
     public record RequestView(long id, String service, String requestedBy, String requestedFor, String from,

@@ -123,6 +123,17 @@ public interface Setting {
     List<kbh.planner.ExplanationStep> explain(List<Request> requests);
 
     /**
+     * The sentences of an explanation that are about one request, for a panel that shows each step of the plan
+     * with its why (any thread: it reads the steps and what the setting read at start-up).
+     *
+     * @param steps what {@link #explain} gave
+     * @return the steps that name the request, or the lines that speak of it
+     */
+    default List<String> whyAbout(Request r, List<kbh.planner.ExplanationStep> steps) {
+        return kbh.planner.ExplanationStep.about(r.id(), steps);
+    }
+
+    /**
      * @return the outstanding requests this user may withdraw, by the Policy-Base's cancellation policy, asked
      *     in one question that carries the outstanding requests (linear in them, whatever a panel lists)
      */

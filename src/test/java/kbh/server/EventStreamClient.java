@@ -22,7 +22,12 @@ final class EventStreamClient implements AutoCloseable {
     final CompletableFuture<Void> connected = new CompletableFuture<>();
 
     EventStreamClient(TestServer server, String token) {
-        HttpRequest r = HttpRequest.newBuilder(server.uri("/api/events?token=" + token))
+        this(server, token, false);
+    }
+
+    /** @param poses true to take the robot's pose events too (ten a second), as the web panel's map does */
+    EventStreamClient(TestServer server, String token, boolean poses) {
+        HttpRequest r = HttpRequest.newBuilder(server.uri("/api/events?token=" + token + (poses ? "&pose=1" : "")))
                 .header("Accept", "text/event-stream").build();
         response = HttpClient.newBuilder().connectTimeout(Duration.ofSeconds(5)).build()
                 .sendAsync(r, HttpResponse.BodyHandlers.ofLines());

@@ -150,6 +150,63 @@ class ServerApiTest {
     }
 
     @Test
+    void meSaysWhatTheAccessPolicyLetsEachUserDo() throws Exception {
+        List<String> nurseMay = may(nurse);
+        List<String> patientMay = may(patient);
+        for (String c : List.of("request", "schedule", "start", "stop", "brake", "release", "see_plan")) {
+            assertTrue(nurseMay.contains(c), "a nurse may " + c + ": " + nurseMay);
+        }
+        // access_policy:anyone_may_brake; the other commands and the plan are the ward staff's.
+        assertEquals(List.of("request", "brake"), patientMay);
+        assertFalse(nurseMay.contains("manage_users"), nurseMay.toString());
+        assertTrue(may(manager).contains("manage_users") && !may(manager).contains("request"), may(manager).toString());
+        // What "may" says is what the commands do: a patient's start is refused, as listed.
+        assertEquals(403, server.post("/api/robot/start", patient, null).status());
+    }
+
+    private static List<String> may(String token) throws Exception {
+        TestServer.Reply me = server.get("/api/me", token);
+        assertEquals(200, me.status(), me.raw());
+        List<String> out = new ArrayList<>();
+        me.body().get("may").forEach(a -> out.add(a.asText()));
+        return out;
+    }
+
+    /**
+     * The heading the API gives stays in (-180, 180] while the robot turns round and round: the simulator's yaw
+     * grows without bound (GET /api/robot once said -1334.557). The test drives until the heading, unwrapped
+     * from the poses, has gone past a half turn, so that an unnormalised yaw would have left the range.
+     */
+    @Test
+    void theHeadingIsInRangeWhileTheRobotTurns() throws Exception {
+        long there = submit(nurse, "provideInfo", "p01", "receptionRoom", "supportRoom").body().get("id").asLong();
+        long back = submit(nurse, "provideInfo", "p01", "supportRoom", "drugStore").body().get("id").asLong();
+        List<Double> yaws = new ArrayList<>();
+        try (EventStreamClient map = new EventStreamClient(server, nurse, true).awaitConnected()) {
+            assertEquals(200, server.post("/api/robot/start", nurse, null).status());
+            for (long id : List.of(there, back)) {
+                map.await(e -> {
+                    if (e.has("yaw_deg")) {
+                        yaws.add(e.get("yaw_deg").asDouble());
+                    }
+                    return e.path("request").asLong() == id && e.path("kind").asText().equals("service_completed");
+                }, 180_000);
+            }
+        }
+        yaws.add(server.get("/api/robot", nurse).body().get("yaw_deg").asDouble());
+        List<Double> out = yaws.stream().filter(y -> !(y > -180 && y <= 180)).toList();
+        assertTrue(out.isEmpty(), "headings out of (-180, 180]: " + out);
+        double unwrapped = 0;
+        double widest = 0;
+        for (int i = 1; i < yaws.size(); i++) {
+            unwrapped += Math.IEEEremainder(yaws.get(i) - yaws.get(i - 1), 360);
+            widest = Math.max(widest, Math.abs(yaws.get(0) + unwrapped));
+        }
+        assertTrue(widest > 180, "the robot never turned past a half turn (" + widest + " deg from 0 over "
+                + yaws.size() + " poses): the range was not put to the test");
+    }
+
+    @Test
     void anyoneMayBrakeOnlyTheStaffRelease() throws Exception {
         TestServer.Reply b;
         try (EventStreamClient bedside = new EventStreamClient(server, patient).awaitConnected()) {

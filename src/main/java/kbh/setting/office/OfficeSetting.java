@@ -196,6 +196,14 @@ public final class OfficeSetting extends CatalogueSetting {
         return planner.explain().stream().map(kbh.planner.ExplanationStep::line).toList();
     }
 
+    /** The office's explanation speaks of receivers ("B. Kim first: ..."): a request's lines name its receiver. */
+    @Override
+    public List<String> whyAbout(Request r, List<kbh.planner.ExplanationStep> steps) {
+        Person p = persons.get(r.requestedFor());
+        return p == null ? List.of() : steps.stream().map(kbh.planner.ExplanationStep::text)
+                .filter(l -> l.contains(p.name())).toList();
+    }
+
     @Override
     public java.util.Set<Long> cancellable(String userId, List<Request> outstanding) {
         return planner.mayCancel(userId, edb(outstanding));
