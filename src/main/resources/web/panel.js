@@ -1,18 +1,20 @@
 'use strict';
 // The KBH web HRI panel: plain JavaScript over kbh serve's API (docs/openapi.yaml).
-// Everything shown comes from the server: the services a user may ask for, the people and places,
-// the plan and its why, the refusal sentences. The page decides nothing of its own.
+// Everything shown comes from the server: the services a user may ask for, the actions they may take, the
+// people and places, the plan and its why, the refusal sentences. The page decides nothing of its own.
 
 const $ = (id) => document.getElementById(id);
-const SVG = 'http://www.w3.org/2000/svg';
 const OPEN = new Set(['accepted', 'scheduled', 'in_service']);
-const STATE_WORDS = { IDLE: 'Idle', IN_SERVICE: 'InService', BRAKED: 'Braked' };
+const COMMAND_BUTTONS = ['schedule', 'start', 'stop'];
 
 const session = { token: sessionStorage.getItem('kbh-token'), user: null, role: null, setting: 'hospital',
-  contract: 'requests' };
+  contract: 'requests', may: new Set(), started: false };
 let events = null;
-let trail = [];
 let refreshTimer = null;
+let requestsShown = [];   // the last list of GET /api/requests, for the plan's lines and leaving the page
+let confirming = null;    // the request whose Cancel waits for a Yes or a No
+let rowsDrawn = null;     // what the rows of the requests show now, so that an unchanged list is not redrawn
+let planSpoken = null;    // the plan order last announced ("3,1,2"); null until the first plan after log-in
 
 async function call(method, path, body) {
   const headers = { 'Accept': 'application/json' };
@@ -37,6 +39,7 @@ function sentence(r) {
 // ---- log in and out
 
 async function start() {
+  wireZoom();
   const health = await call('GET', '/api/health');
   if (health.json && health.json.setting) {
     session.setting = health.json.setting;
@@ -44,25 +47,48 @@ async function start() {
     // How the setting's folder names the place (kbh_setting.P's setting_title/1), e.g. "the care home".
     $('setting-name').textContent = '— ' + (health.json.title || session.setting);
   }
-  if (session.token) {
-    const me = await call('GET', '/api/me');
-    if (me.status === 200) return enter(me.json);
-  }
+  if (session.token && await enterAsMe()) return;
   showLogin();
 }
 
+/** @return true when the token is good: the panel of its user is shown */
+async function enterAsMe() {
+  const me = await call('GET', '/api/me');
+  if (me.status !== 200) return false;
+  await enter(me.json);
+  return true;
+}
+
 function showLogin(message) {
+  clearPanel();
   $('panel-view').hidden = true;
   $('login-view').hidden = false;
   $('logout').hidden = true;
+  $('release').hidden = true;
   $('who').textContent = '';
   $('login-error').textContent = message || '';
   $('login-user').focus();
 }
 
+/** Empties what the last user saw, so that the next one to log in never sees it, even for a moment. */
+function clearPanel() {
+  clearInterval(refreshTimer);
+  requestsShown = [];
+  rowsDrawn = null;
+  confirming = null;
+  planSpoken = null;
+  for (const id of ['plan', 'events']) $(id).replaceChildren();
+  $('requests').tBodies[0].replaceChildren();
+  for (const id of ['cmd-said', 'rq-error', 'rq-done', 'plan-said', 'plan-none', 'doing', 'clock']) {
+    $(id).textContent = '';
+  }
+  $('notice').hidden = true;
+}
+
 function expired(json) {
   session.user = null;
   session.token = null;
+  session.may = new Set();
   sessionStorage.removeItem('kbh-token');
   if (events) events.close();
   showLogin((json && json.error) || 'the session has ended: log in again');
@@ -74,15 +100,15 @@ $('login-form').addEventListener('submit', async (e) => {
   if (button.disabled) return;
   button.disabled = true;
   const r = await call('POST', '/api/login', { user: $('login-user').value.trim(), secret: $('login-secret').value });
-  button.disabled = false;
   $('login-secret').value = '';
-  if (r.status !== 200) {
+  if (r.status === 200) {
+    session.token = r.json.token;
+    sessionStorage.setItem('kbh-token', session.token);
+    if (!await enterAsMe()) $('login-error').textContent = 'logged in, but the server does not say who you are';
+  } else {
     $('login-error').textContent = sentence(r);
-    return;
   }
-  session.token = r.json.token;
-  sessionStorage.setItem('kbh-token', session.token);
-  enter(r.json);
+  button.disabled = false;
 });
 
 $('logout').addEventListener('click', async () => {
@@ -93,102 +119,42 @@ $('logout').addEventListener('click', async () => {
 async function enter(me) {
   session.user = me.user;
   session.role = me.role;
+  session.may = new Set(me.may || []);
+  clearPanel(); // a "log in first" or an old refusal no longer applies
+  $('login-error').textContent = '';
   $('who').textContent = me.user + ' (' + me.role + ')';
   $('logout').hidden = false;
   $('login-view').hidden = true;
   $('panel-view').hidden = false;
-  $('hospital-fields').querySelectorAll('label[for=rq-from], #rq-from, label[for=rq-to], #rq-to')
-    .forEach((el) => { el.hidden = session.contract === 'objects'; });
+  offerWhatIsAllowed();
+  $('route-fields').hidden = session.contract === 'objects';
   $('office-fields').hidden = session.contract !== 'objects';
-  $('events').replaceChildren();
   await Promise.all([drawWorld(), fillForm()]);
   follow();
   refresh();
-  clearInterval(refreshTimer);
   refreshTimer = setInterval(refresh, 2000);
 }
 
-// ---- the map
+/** Shows only the controls of the actions the access policy lets this user take (GET /api/me's "may"). */
+function offerWhatIsAllowed() {
+  const may = session.may;
+  $('release').hidden = !may.has('release');
+  COMMAND_BUTTONS.forEach((c) => { $('cmd-' + c).hidden = !may.has(c); });
+  $('commands-card').hidden = !COMMAND_BUTTONS.some((c) => may.has(c));
+  $('request-card').hidden = !may.has('request');
+  $('plan-card').hidden = !may.has('see_plan');
+}
 
-let view = null;
+// ---- the map (map.js draws it)
 
 async function drawWorld() {
   const r = await call('GET', '/api/world');
-  if (r.status !== 200) return;
-  const w = r.json;
-  const [x0, y0, x1, y1] = w.bounds;
-  const m = 1;
-  const labels = 5; // room on the right for the labels of the places at the east wall
-  // World y points up, SVG y down: every y is drawn as -y.
-  $('map').setAttribute('viewBox', [x0 - m, -(y1 + m), x1 - x0 + 2 * m + labels, y1 - y0 + 2 * m].join(' '));
-  const walls = $('walls');
-  walls.replaceChildren();
-  for (const b of w.walls) {
-    const rect = document.createElementNS(SVG, 'rect');
-    rect.setAttribute('x', -b.width / 2);
-    rect.setAttribute('y', -b.height / 2);
-    rect.setAttribute('width', b.width);
-    rect.setAttribute('height', b.height);
-    rect.setAttribute('transform', `translate(${b.cx} ${-b.cy}) rotate(${-b.yaw_deg})`);
-    walls.appendChild(rect);
-  }
-  const places = $('places');
-  places.replaceChildren();
-  const labelled = [];
-  for (const p of w.places) {
-    const g = document.createElementNS(SVG, 'g');
-    g.setAttribute('data-place', p.name);
-    const c = document.createElementNS(SVG, 'circle');
-    c.setAttribute('cx', p.x);
-    c.setAttribute('cy', -p.y);
-    c.setAttribute('r', 0.22);
-    const t = document.createElementNS(SVG, 'text');
-    t.setAttribute('x', p.x + 0.3);
-    t.setAttribute('y', -p.y - 0.25);
-    t.textContent = p.label + (p.id >= 0 ? ' (' + p.id + ')' : '');
-    const title = document.createElementNS(SVG, 'title');
-    title.textContent = p.name;
-    g.append(c, t, title);
-    places.appendChild(g);
-    // A label over another one helps nobody: keep the first, the place still names itself on hover.
-    const box = t.getBBox();
-    if (labelled.some((o) => box.x < o.x + o.width && o.x < box.x + box.width && box.y < o.y + o.height
-        && o.y < box.y + box.height)) {
-      t.remove();
-    } else {
-      labelled.push(box);
-    }
-  }
-  view = w;
-  trail = [];
+  if (r.status === 200) drawFloor(r.json);
 }
 
 function pose(p) {
-  const robot = $('robot');
-  robot.dataset.poses = Number(robot.dataset.poses || 0) + 1; // how often the map moved (the test counts it)
-  robot.setAttribute('transform', `translate(${p.x} ${-p.y}) rotate(${-p.yaw_deg})`);
-  robot.dataset.x = p.x;
-  robot.dataset.y = p.y;
-  const last = trail[trail.length - 1];
-  if (!last || Math.hypot(last[0] - p.x, last[1] - p.y) > 0.05) {
-    trail.push([p.x, p.y]);
-    if (trail.length > 4000) trail.shift();
-    $('trail').setAttribute('points', trail.map(([x, y]) => x + ',' + -y).join(' '));
-  }
-  $('route').setAttribute('points', (p.route.length ? [[p.x, p.y], ...p.route] : [])
-    .map(([x, y]) => x + ',' + -y).join(' '));
-  const people = $('people');
-  people.replaceChildren(...p.people.map(([x, y]) => {
-    const c = document.createElementNS(SVG, 'circle');
-    c.setAttribute('cx', x);
-    c.setAttribute('cy', -y);
-    c.setAttribute('r', 0.25);
-    return c;
-  }));
-  for (const g of $('places').children) {
-    g.firstChild.classList.toggle('target', g.dataset.place === p.target);
-  }
-  showState(p.state);
+  drawPose(p);
+  showState(p.state, p.service_started);
   $('clock').textContent = clock(p.t);
 }
 
@@ -198,9 +164,20 @@ function clock(t) {
   return two(Math.floor(s / 3600)) + ':' + two(Math.floor(s / 60) % 60) + ':' + two(s % 60);
 }
 
-function showState(state) {
+/** @return what the robot does, in words, from the supervisor's state and whether Start Service was given */
+function stateWords(state, started) {
+  if (state === 'BRAKED') return 'Braked';
+  if (state === 'IDLE') return 'Idle';
+  if (state === 'IN_SERVICE') return started ? 'In service' : 'Waiting for Start';
+  return state;
+}
+
+/** @param started whether Start Service was given; undefined when the answer does not say (a command's reply) */
+function showState(state, started) {
+  if (started !== undefined) session.started = started;
   const el = $('state');
-  el.textContent = STATE_WORDS[state] || state;
+  const words = stateWords(state, session.started);
+  if (el.textContent !== words) el.textContent = words; // a live region: speak only when it changes
   el.className = 'state ' + state;
   el.dataset.state = state;
 }
@@ -227,7 +204,7 @@ function follow() {
 }
 
 // A plan event: say which request changed the plan, then why it stands where it does (the Policy-Base's
-// explain_plan line for it, fetched with the new plan), else the plan event's own sentence.
+// lines about it, fetched with the new plan), else the plan event's own sentence.
 let noticeFor = null;
 function notice(e) {
   noticeFor = e.request || null;
@@ -237,8 +214,9 @@ function notice(e) {
 }
 
 function explainNotice(reasons) {
-  if (noticeFor && reasons.has(noticeFor)) {
-    $('notice').textContent = 'The plan changed with request ' + noticeFor + ': ' + reasons.get(noticeFor);
+  const lines = noticeFor && reasons.get(noticeFor);
+  if (lines && lines.length) {
+    $('notice').textContent = 'The plan changed with request ' + noticeFor + ': ' + lines.join(' ');
     noticeFor = null;
   }
 }
@@ -253,44 +231,98 @@ function refreshSoon() {
 
 async function refresh() {
   if (!session.user) return;
-  const [requests, plan, why, robot] = await Promise.all([call('GET', '/api/requests'), call('GET', '/api/plan'),
-    call('GET', '/api/why'), call('GET', '/api/robot')]);
+  const planned = session.may.has('see_plan'); // the plan names every patient: not asked for who may not see it
+  const [requests, plan, why, robot] = await Promise.all([call('GET', '/api/requests'),
+    planned ? call('GET', '/api/plan') : null, planned ? call('GET', '/api/why') : null, call('GET', '/api/robot')]);
+  if (!session.user) return; // logged out while the answers came
   if (requests.status === 200) showRequests(requests.json);
-  showPlan(plan, why);
+  if (plan) showPlan(plan, why);
   if (robot.status === 200) {
-    showState(robot.json.state);
+    showState(robot.json.state, robot.json.service_started);
     $('doing').textContent = robot.json.activity || '';
   }
+  $('plan').dataset.refreshes = Number($('plan').dataset.refreshes || 0) + 1; // tests wait on it, not on a clock
 }
 
 function showRequests(list) {
+  requestsShown = list;
+  if (confirming !== null && !list.some((q) => q.id === confirming && OPEN.has(q.state) && q.may_cancel)) {
+    confirming = null; // served, cancelled elsewhere, or no longer ours to cancel: nothing left to confirm
+  }
+  // Rows drawn anew under a pointer lose its click: draw them only when something in them changed.
+  const drawn = JSON.stringify(list) + '|' + confirming;
+  if (drawn === rowsDrawn) return;
+  rowsDrawn = drawn;
+  const focused = document.activeElement && document.activeElement.dataset.key;
   const body = $('requests').tBodies[0];
-  body.replaceChildren(...list.slice().reverse().map((q) => {
-    const tr = document.createElement('tr');
-    tr.dataset.id = q.id;
-    tr.dataset.state = q.state;
-    const cells = [q.id, q.service, q.requested_by, q.requested_for,
-      q.item ? q.item.category + (q.item.confidential ? ', confidential' : '') + (q.item.urgent ? ', urgent' : '')
-        : q.from + ' → ' + q.to,
-      q.state.replace('_', ' ') + (q.reason ? ' (' + q.reason + ')' : '')];
-    cells.forEach((text, i) => {
-      const td = document.createElement('td');
-      td.textContent = text;
-      if (i === 5) td.className = 'state-' + q.state;
-      tr.appendChild(td);
-    });
+  body.replaceChildren(...list.slice().reverse().map(requestRow));
+  // The rows are drawn anew: keep the keyboard where it was.
+  const again = focused && body.querySelector('[data-key="' + focused + '"]');
+  if (again) again.focus();
+}
+
+function requestRow(q) {
+  const tr = document.createElement('tr');
+  tr.dataset.id = q.id;
+  tr.dataset.state = q.state;
+  const cells = [q.id, q.service, q.requested_by, q.requested_for, itemOrRoute(q),
+    q.state.replace('_', ' ') + (q.reason ? ' (' + q.reason + ')' : '')];
+  cells.forEach((text, i) => {
     const td = document.createElement('td');
-    if (OPEN.has(q.state) && q.may_cancel) { // the server asked the Policy-Base's cancellation policy
-      const b = document.createElement('button');
-      b.type = 'button';
-      b.textContent = 'Cancel';
-      b.setAttribute('aria-label', 'Cancel request ' + q.id);
-      b.addEventListener('click', () => cancel(q.id, b));
-      td.appendChild(b);
-    }
+    td.textContent = text;
+    if (i === 5) td.className = 'state-' + q.state;
     tr.appendChild(td);
-    return tr;
-  }));
+  });
+  const td = document.createElement('td');
+  if (OPEN.has(q.state) && q.may_cancel) { // the server asked the Policy-Base's cancellation policy
+    td.appendChild(confirming === q.id ? cancelQuestion(q.id) : cancelButton(q.id));
+  }
+  tr.appendChild(td);
+  return tr;
+}
+
+function itemOrRoute(q) {
+  return q.item ? q.item.category + (q.item.confidential ? ', confidential' : '') + (q.item.urgent ? ', urgent' : '')
+    : q.from + ' → ' + q.to;
+}
+
+function button(text, key, label, onClick) {
+  const b = document.createElement('button');
+  b.type = 'button';
+  b.textContent = text;
+  b.dataset.key = key;
+  if (label) b.setAttribute('aria-label', label);
+  b.addEventListener('click', onClick);
+  return b;
+}
+
+function cancelButton(id) {
+  return button('Cancel', 'cancel-' + id, 'Cancel request ' + id, () => {
+    confirming = id;
+    showRequests(requestsShown);
+    $('requests').querySelector('[data-key="no-' + id + '"]').focus(); // the safe answer is the one at hand
+  });
+}
+
+/** Cancelling cannot be undone: the row asks first, "Cancel request 3? Yes / No". */
+function cancelQuestion(id) {
+  const span = document.createElement('span');
+  span.className = 'confirm';
+  span.setAttribute('role', 'group');
+  span.setAttribute('aria-label', 'Cancel request ' + id + '?');
+  const ask = document.createElement('span');
+  ask.textContent = 'Cancel request ' + id + '?';
+  const yes = button('Yes', 'yes-' + id, 'Yes, cancel request ' + id, (e) => {
+    confirming = null;
+    cancel(id, e.currentTarget);
+  });
+  const no = button('No', 'no-' + id, 'No, keep request ' + id, () => {
+    confirming = null;
+    showRequests(requestsShown);
+    $('requests').querySelector('[data-key="cancel-' + id + '"]').focus();
+  });
+  span.append(ask, yes, no);
+  return span;
 }
 
 async function cancel(id, button) {
@@ -300,6 +332,13 @@ async function cancel(id, button) {
   refresh();
 }
 
+/** @return the Policy-Base's lines about each planned request, by id (GET /api/why's "about") */
+function reasonsOf(why) {
+  const reasons = new Map();
+  for (const a of (why && why.status === 200 && why.json.about) || []) reasons.set(a.request, a.lines);
+  return reasons;
+}
+
 function showPlan(plan, why) {
   const list = $('plan');
   list.replaceChildren();
@@ -307,57 +346,78 @@ function showPlan(plan, why) {
     $('plan-none').textContent = sentence(plan);
     return;
   }
-  const reasons = new Map();
-  for (const line of (why.status === 200 ? why.json.lines : [])) {
-    const m = /^request (\d+)/.exec(line);
-    if (m) reasons.set(Number(m[1]), line);
-  }
-  $('plan-none').textContent = plan.json.order.length ? '' : 'Nothing is planned.';
+  const order = plan.json.order;
+  const reasons = reasonsOf(why);
+  $('plan-none').textContent = order.length ? '' : 'Nothing is planned.';
   explainNotice(reasons);
-  for (const id of plan.json.order) {
-    const li = document.createElement('li');
-    li.dataset.id = id;
-    li.append('request ' + id);
+  announcePlan(order);
+  for (const id of order) list.appendChild(planStep(id, reasons.get(id) || []));
+}
+
+function planStep(id, lines) {
+  const li = document.createElement('li');
+  li.dataset.id = id;
+  const name = document.createElement('strong');
+  name.textContent = 'request ' + id;
+  li.appendChild(name);
+  const q = requestsShown.find((r) => r.id === id);
+  if (q) {
+    const what = document.createElement('span');
+    what.className = 'what';
+    what.textContent = ' — ' + q.service + ' for ' + q.requested_for + ', ' + itemOrRoute(q);
+    li.appendChild(what);
+  }
+  for (const line of lines) {
     const w = document.createElement('span');
     w.className = 'why';
-    w.textContent = reasons.get(id) || '';
+    w.textContent = line;
     li.appendChild(w);
-    list.appendChild(li);
   }
+  return li;
+}
+
+/** Says the new order in the plan's live region, once per change (not at every refresh, not at log-in). */
+function announcePlan(order) {
+  const key = order.join(',');
+  if (planSpoken === null || planSpoken === key) {
+    planSpoken = key;
+    return;
+  }
+  planSpoken = key;
+  $('plan-said').textContent = order.length
+    ? 'New order: ' + order.map((id) => 'request ' + id).join(', then ') + '.'
+    : 'Nothing is planned now.';
 }
 
 // ---- the request form
 
 async function fillForm() {
+  if (!session.may.has('request')) return;
   const [services, people, places] = await Promise.all([call('GET', '/api/services'), call('GET', '/api/people'),
     call('GET', '/api/places')]);
-  const select = $('rq-service');
-  select.replaceChildren(...(services.status === 200 ? services.json : []).map((s) => {
-    const o = document.createElement('option');
-    o.value = s.service;
-    o.textContent = s.words + ' (' + s.service + ')';
-    return o;
-  }));
+  const offered = services.status === 200 ? services.json : [];
+  $('rq-service').replaceChildren(...offered.map((s) => option(s.service, s.words + ' (' + s.service + ')')));
   // The office's object categories are the Task-Procedure Base's (object_category/1), sent with its service.
-  $('categories-list').replaceChildren(...(services.status === 200 ? services.json : []).flatMap((s) => s.categories || [])
-    .map((c) => {
-      const o = document.createElement('option');
-      o.value = c;
-      return o;
-    }));
-  $('people-list').replaceChildren(...(people.status === 200 ? people.json : []).map((p) => {
-    const o = document.createElement('option');
-    o.value = p.id;
-    o.label = p.description;
-    return o;
-  }));
-  $('places-list').replaceChildren(...(places.status === 200 ? places.json : []).map((p) => {
-    const o = document.createElement('option');
-    o.value = p.name;
-    o.label = p.label;
-    return o;
-  }));
+  $('categories-list').replaceChildren(...offered.flatMap((s) => s.categories || []).map((c) => option(c)));
+  $('people-list').replaceChildren(...(people.status === 200 ? people.json : [])
+    .map((p) => option(p.id, undefined, p.description)));
+  $('places-list').replaceChildren(...(places.status === 200 ? places.json : [])
+    .map((p) => option(p.name, undefined, p.label)));
 }
+
+function option(value, text, label) {
+  const o = document.createElement('option');
+  o.value = value;
+  if (text !== undefined) o.textContent = text;
+  if (label !== undefined) o.label = label;
+  return o;
+}
+
+// A sentence about the last form no longer applies once the form is changed.
+$('request-form').addEventListener('input', () => {
+  $('rq-error').textContent = '';
+  $('rq-done').textContent = '';
+});
 
 let submitting = false;
 $('request-form').addEventListener('submit', async (e) => {
@@ -368,15 +428,7 @@ $('request-form').addEventListener('submit', async (e) => {
   button.disabled = true;
   $('rq-error').textContent = '';
   $('rq-done').textContent = '';
-  const body = { service: $('rq-service').value, for: $('rq-for').value.trim() };
-  if (session.contract === 'objects') {
-    body.item = { category: $('rq-category').value.trim(), confidential: $('rq-confidential').checked,
-      urgent: $('rq-urgent').checked };
-  } else {
-    body.from = $('rq-from').value.trim();
-    body.to = $('rq-to').value.trim();
-  }
-  const r = await call('POST', '/api/requests', body);
+  const r = await call('POST', '/api/requests', requestBody());
   submitting = false;
   button.disabled = false;
   if (r.status === 201) {
@@ -386,6 +438,18 @@ $('request-form').addEventListener('submit', async (e) => {
     $('rq-error').textContent = sentence(r);
   }
 });
+
+function requestBody() {
+  const body = { service: $('rq-service').value, for: $('rq-for').value.trim() };
+  if (session.contract === 'objects') {
+    body.item = { category: $('rq-category').value.trim(), confidential: $('rq-confidential').checked,
+      urgent: $('rq-urgent').checked };
+  } else {
+    body.from = $('rq-from').value.trim();
+    body.to = $('rq-to').value.trim();
+  }
+  return body;
+}
 
 // ---- the Executive Supervisor's buttons and the brake
 
@@ -397,13 +461,12 @@ function say(text, isError) {
 
 async function command(name) {
   if (!session.user) {
-    say('log in first: the robot obeys logged-in users only', true);
     showLogin('log in first: the robot obeys logged-in users only');
     return;
   }
   const r = await call('POST', '/api/robot/' + name);
   if (r.status === 200) {
-    showState(r.json.state);
+    showState(r.json.state, name === 'start' && r.json.done ? true : undefined);
     say(r.json.message, !r.json.done);
   } else {
     say(sentence(r), true);
@@ -413,9 +476,7 @@ async function command(name) {
 
 $('brake').addEventListener('click', () => command('brake'));
 $('release').addEventListener('click', () => command('release'));
-$('cmd-schedule').addEventListener('click', () => command('schedule'));
-$('cmd-start').addEventListener('click', () => command('start'));
-$('cmd-stop').addEventListener('click', () => command('stop'));
+COMMAND_BUTTONS.forEach((c) => $('cmd-' + c).addEventListener('click', () => command(c)));
 
 document.addEventListener('keydown', (e) => {
   const typing = /^(INPUT|SELECT|TEXTAREA)$/.test(document.activeElement.tagName);
@@ -423,6 +484,15 @@ document.addEventListener('keydown', (e) => {
   if (e.key === 'Escape' || (e.key === ' ' && !typing && document.activeElement.tagName !== 'BUTTON')) {
     e.preventDefault();
     command('brake');
+  }
+});
+
+// Leaving the page while requests of this user are still to be served: the browser asks first. The robot goes
+// on serving them, but whoever leaves no longer sees their hand-overs and refusals.
+window.addEventListener('beforeunload', (e) => {
+  if (session.user && requestsShown.some((q) => OPEN.has(q.state) && q.requested_by === session.user)) {
+    e.preventDefault();
+    e.returnValue = '';
   }
 });
 

@@ -4,9 +4,13 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
 import java.time.Duration;
+import java.util.List;
+import java.util.Map;
 import kbh.server.TestServer;
 import org.openqa.selenium.By;
+import org.openqa.selenium.OutputType;
 import org.openqa.selenium.StaleElementReferenceException;
 import org.openqa.selenium.WebDriver;
 import org.openqa.selenium.WebElement;
@@ -35,8 +39,51 @@ final class PanelBrowser implements AutoCloseable {
         ChromeDriverService service = new ChromeDriverService.Builder().usingDriverExecutable(DRIVER.toFile())
                 .usingAnyFreePort().build();
         browser = new ChromeDriver(service, options);
+        viewport(1280, 800);
         wait = new WebDriverWait(browser, Duration.ofSeconds(60));
         wait.ignoring(StaleElementReferenceException.class); // the tables are drawn anew as the robot works
+    }
+
+    /**
+     * Makes the page's viewport exactly this size (a window of 1280x800 gives the page less: the window's own
+     * frame takes some), as a tablet of that size shows it.
+     */
+    void viewport(int width, int height) {
+        ((ChromeDriver) browser).executeCdpCommand("Emulation.setDeviceMetricsOverride", Map.of("width", width,
+                "height", height, "deviceScaleFactor", 1, "mobile", false));
+    }
+
+    /** Saves what the viewport shows from the top of the page as target/NAME, a PNG. */
+    void screenshot(String name) throws java.io.IOException {
+        js("window.scrollTo(0, 0)");
+        Files.copy(((ChromeDriver) browser).getScreenshotAs(OutputType.FILE).toPath(), Path.of("target", name),
+                StandardCopyOption.REPLACE_EXISTING);
+    }
+
+    /** @return the result of a script run in the page */
+    Object js(String script, Object... args) {
+        return ((ChromeDriver) browser).executeScript(script, args);
+    }
+
+    /**
+     * @return the elements of a selector a person can see, as "id" or "tag.class 'text'": by the computed style
+     *     of the element and its ancestors (display, visibility) and its size on the screen, not by an attribute
+     */
+    @SuppressWarnings("unchecked")
+    List<String> visible(String selector) {
+        return (List<String>) js("""
+                const seen = (el) => {
+                  for (let e = el; e; e = e.parentElement) {
+                    const s = getComputedStyle(e);
+                    if (s.display === 'none' || s.visibility === 'hidden' || s.opacity === '0') return false;
+                  }
+                  const r = el.getBoundingClientRect();
+                  return r.width > 0 && r.height > 0;
+                };
+                return [...document.querySelectorAll(arguments[0])].filter(seen).map((el) => el.id
+                  || el.tagName.toLowerCase() + (el.getAttribute('class') ? '.' + el.getAttribute('class') : '') + " '"
+                     + (el.textContent || '').trim().slice(0, 30) + "'");
+                """, selector);
     }
 
     WebElement id(String id) {
