@@ -57,7 +57,7 @@ function drawPlaces(places) {
   for (const p of places) {
     const g = svgEl('g', { 'data-place': p.name });
     const title = svgEl('title');
-    title.textContent = p.label + (p.id >= 0 ? ' (' + p.id + ')' : '');
+    title.textContent = p.label + idWords(p);
     g.append(svgEl('circle', { cx: p.x, cy: -p.y, r: PLACE_R }), title);
     dots.appendChild(g);
     floor.labels.push(makeLabel(p, labels));
@@ -69,7 +69,7 @@ function makeLabel(p, parent) {
   const g = svgEl('g', { class: 'label', 'data-place': p.name });
   const halo = svgEl('rect', { class: 'halo' });
   const text = svgEl('text', { 'font-size': LABEL_PX + 'px' });
-  wrapWords(p.label, p.id >= 0 ? '(' + p.id + ')' : '').forEach((line, i) => {
+  wrapWords(p.label, idWords(p).trim()).forEach((line, i) => {
     const t = svgEl('tspan', { x: 0, dy: i === 0 ? '1em' : '1.2em' });
     t.textContent = line;
     text.appendChild(t);
@@ -83,6 +83,11 @@ function makeLabel(p, parent) {
   halo.setAttribute('width', bb.width + 2 * pad);
   halo.setAttribute('height', bb.height + 2 * pad);
   return { g, x: p.x, y: -p.y, left: bb.x - pad, top: bb.y - pad, w: bb.width + 2 * pad, h: bb.height + 2 * pad };
+}
+
+/** @return " (109)": a place's id, as people find it on the door; nothing when the label says it already */
+function idWords(p) {
+  return p.id >= 0 && !p.label.includes(String(p.id)) ? ' (' + p.id + ')' : '';
 }
 
 /** @return the label's words on short lines, the place's id on the last one when it fits there */

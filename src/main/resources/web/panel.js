@@ -129,6 +129,7 @@ async function enter(me) {
   offerWhatIsAllowed();
   $('route-fields').hidden = session.contract === 'objects';
   $('office-fields').hidden = session.contract !== 'objects';
+  $('col-what').textContent = session.contract === 'objects' ? 'Object' : 'From → To';
   await Promise.all([drawWorld(), fillForm()]);
   follow();
   refresh();

@@ -102,7 +102,7 @@ class OfficeWebPanelTest {
                 ? robot.get("service_started").asBoolean() ? "In service" : "Waiting for Start" : null;
         wait.until(d -> id("state").getText().equals(words));
         assertTrue(browser().findElements(By.cssSelector("#requests tbody tr")).size() >= 3);
-        panel.screenshot("panel-office.png");
+        panel.screenshot("panel-office.png", "plan-card"); // the plan and its why, under the bar that stays on top
     }
 
     private static org.openqa.selenium.WebDriver browser() {

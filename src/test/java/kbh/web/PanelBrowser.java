@@ -55,7 +55,13 @@ final class PanelBrowser implements AutoCloseable {
 
     /** Saves what the viewport shows from the top of the page as target/NAME, a PNG. */
     void screenshot(String name) throws java.io.IOException {
-        js("window.scrollTo(0, 0)");
+        screenshot(name, null);
+    }
+
+    /** Saves what the viewport shows as target/NAME, scrolled until the element's end is in view (null: the top). */
+    void screenshot(String name, String elementId) throws java.io.IOException {
+        js("window.scrollTo(0, 0); if (arguments[0]) document.getElementById(arguments[0]).scrollIntoView({block: 'end'})",
+                elementId);
         Files.copy(((ChromeDriver) browser).getScreenshotAs(OutputType.FILE).toPath(), Path.of("target", name),
                 StandardCopyOption.REPLACE_EXISTING);
     }
