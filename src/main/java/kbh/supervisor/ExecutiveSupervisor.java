@@ -239,8 +239,11 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
         if (setting.plansRounds()) {
             return planning.startRound();
         }
-        core.startService(() -> timeline().add(simMillis(), "start", "Start Service: the robot begins the service loop"));
-        return CompletableFuture.completedFuture(null);
+        return planning.showBeforeStart().thenApply(shown -> {
+            core.startService(() -> timeline().add(simMillis(), "start",
+                    "Start Service: the robot begins the service loop"));
+            return null;
+        });
     }
 
     /** @return true while the robot controller thread steps the world; false once it ended (shut down, or died) */

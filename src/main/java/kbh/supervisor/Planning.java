@@ -129,6 +129,21 @@ final class Planning implements ServiceCoordinator.Plans {
         });
     }
 
+    /**
+     * At Start Service where the robot re-plans at task boundaries: the plan it sets off with, said once more when
+     * it is not the one last shown (requests came or went since schedule), so that what is printed is what is
+     * done and {@code why} can name the change (planner thread, in order with the planner's other lines).
+     */
+    CompletableFuture<Void> showBeforeStart() {
+        return core.onPlannerThread(() -> {
+            if (lastShown != null && inForce.valid() && !inForce.order().isEmpty()
+                    && !inForce.summary().equals(lastShown)) {
+                show(inForce, RESCHEDULED);
+            }
+            return null;
+        });
+    }
+
     void show(ExecutivePlan p, String prefix) {
         if (p.valid()) {
             core.timeline().add(core.simMillis(), "plan", prefix + p.summary());
