@@ -194,12 +194,24 @@ public final class RemoteConsole extends Console {
 
     @Override
     protected void why(Long requestId) {
+        JsonNode why = server.get("/api/why");
         List<String> lines = new ArrayList<>();
-        server.get("/api/why").path("lines").forEach(l -> lines.add(l.asText()));
+        why.path("lines").forEach(l -> lines.add(l.asText()));
         if (lines.isEmpty()) {
             io.println("nothing is planned: no outstanding requests");
         }
-        List<String> shown = requestId == null ? lines : WhyLines.about(requestId, lines);
+        List<String> shown = new ArrayList<>();
+        if (requestId == null) {
+            shown.addAll(lines);
+        } else {
+            // The server's lines about the request, as the setting matches them (the office's name the receiver):
+            // the same lines the local console and the web panel show.
+            for (JsonNode a : why.path("about")) {
+                if (a.path("request").asLong() == requestId) {
+                    a.path("lines").forEach(l -> shown.add(l.asText()));
+                }
+            }
+        }
         if (requestId != null && shown.isEmpty() && !lines.isEmpty()) {
             io.println("the plan's explanation has no line about request " + requestId + "; why shows it all");
         }

@@ -87,4 +87,28 @@ class OfficeServerTest {
             assertTrue(desk.seen().stream().anyMatch(e -> e.get("text").asText().contains("Notes")));
         }
     }
+
+    @Test
+    void theRemoteConsolesWhyOfAnObjectShowsTheLinesAboutItsReceiver() throws Exception {
+        TestServer.Reply r = server.post("/api/requests", secretary, object("Mail", "lee", false));
+        assertEquals(201, r.status(), r.raw());
+        long id = r.body().get("id").asLong();
+        java.util.List<String> expected = new java.util.ArrayList<>();
+        for (JsonNode a : server.get("/api/why", secretary).body().path("about")) {
+            if (a.path("request").asLong() == id) {
+                a.path("lines").forEach(l -> expected.add(l.asText()));
+            }
+        }
+        assertFalse(expected.isEmpty(), "the server names lines about the object");
+        java.io.ByteArrayOutputStream out = new java.io.ByteArrayOutputStream();
+        kbh.cli.ConsoleCommand c = new kbh.cli.ConsoleCommand(new java.io.ByteArrayInputStream(
+                ("login secretary\nsecretary-secret\nwhy " + id + "\nquit\n").getBytes(java.nio.charset.StandardCharsets.UTF_8)),
+                new java.io.PrintStream(out, true, java.nio.charset.StandardCharsets.UTF_8));
+        assertEquals(0, new picocli.CommandLine(c).execute("--connect", "http://127.0.0.1:" + server.port));
+        String said = out.toString(java.nio.charset.StandardCharsets.UTF_8);
+        for (String line : expected) {
+            assertTrue(said.contains("  " + line), "why " + id + " on the remote console misses: " + line + "\n" + said);
+        }
+        assertFalse(said.contains("has no line about request " + id), said);
+    }
 }
