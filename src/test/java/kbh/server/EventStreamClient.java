@@ -20,6 +20,8 @@ final class EventStreamClient implements AutoCloseable {
     private final List<JsonNode> seen = new ArrayList<>();
     private final CompletableFuture<HttpResponse<Stream<String>>> response;
     final CompletableFuture<Void> connected = new CompletableFuture<>();
+    /** Completes when the server ends the stream (or the test closes it). */
+    final CompletableFuture<Void> ended = new CompletableFuture<>();
 
     EventStreamClient(TestServer server, String token) {
         this(server, token, false);
@@ -37,6 +39,8 @@ final class EventStreamClient implements AutoCloseable {
                     resp.body().forEach(this::line);
                 } catch (java.io.UncheckedIOException closed) {
                     // the test closed the stream
+                } finally {
+                    ended.complete(null);
                 }
             }, "sse-test-reader");
             t.setDaemon(true);
