@@ -112,6 +112,37 @@ public final class Store implements AutoCloseable {
         update("UPDATE users SET failed_logins = ?, locked_until = ? WHERE id = ?", failed, lockedUntil, id);
     }
 
+    /**
+     * What claiming a log-in attempt came to.
+     *
+     * @param attempt the attempt's number in a row (1 to the maximum), 0 when the account is locked, -1 when there
+     *     is no such user
+     * @param lockedUntil until when (epoch ms) a locked account stays locked
+     */
+    public record Claim(int attempt, long lockedUntil) {
+    }
+
+    /**
+     * Counts a log-in attempt before its secret is checked, in one statement, so that parallel attempts cannot
+     * all read the same count: the attempt that reaches {@code max} locks the account at once (a right secret
+     * lifts the lock again), and a locked account's attempts are not counted nor checked. A lock that has run
+     * out starts the count again.
+     */
+    public synchronized Claim claimLoginAttempt(String id, long now, int max, long lockMillis) {
+        // SET reads the old row: the count starts again after a lock (locked_until > 0 yet <= now, by the WHERE).
+        List<Integer> n = query("UPDATE users SET"
+                + " failed_logins = (CASE WHEN locked_until > 0 THEN 0 ELSE failed_logins END) + 1,"
+                + " locked_until = CASE WHEN (CASE WHEN locked_until > 0 THEN 0 ELSE failed_logins END) + 1 >= ?"
+                + " THEN ? ELSE 0 END"
+                + " WHERE id = ? AND locked_until <= ? RETURNING failed_logins", rs -> rs.getInt(1), max,
+                now + lockMillis, id, now);
+        if (!n.isEmpty()) {
+            return new Claim(n.get(0), 0);
+        }
+        UserRow row = user(id);
+        return row == null ? new Claim(-1, 0) : new Claim(0, row.lockedUntil());
+    }
+
     /** @return the user, or null */
     public synchronized UserRow user(String id) {
         List<UserRow> r = users("SELECT id, secret_hash, created_at, failed_logins, locked_until FROM users WHERE id = ?",
