@@ -8,6 +8,7 @@ import java.util.concurrent.BlockingQueue;
 import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.LinkedBlockingQueue;
 import java.util.function.BiPredicate;
+import java.util.function.Predicate;
 import kbh.server.auth.Accounts;
 import kbh.util.Timeline;
 
@@ -36,9 +37,17 @@ public final class EventHub implements AutoCloseable {
     }
 
     private static final Numbered STOP = new Numbered(-1, null);
+    /** Asks the sender thread to end the streams whose sessions have ended. */
+    private static final Object CHECK_SESSIONS = new Object();
+    /**
+     * How often the streams' sessions are checked, in real time: a stream ends within this of its session
+     * (log-out, a new secret, a removed account, expiry; also by kbh users on the command line).
+     */
+    static final long SESSION_CHECK_MS = 500;
 
     private final Timeline timeline;
     private final BiPredicate<Accounts.Session, Timeline.Event> mayShow;
+    private final Predicate<Accounts.Session> live;
     private final List<Client> clients = new CopyOnWriteArrayList<>();
     /** Events and joins, in order: a panel joins between two events, so it misses none and gets none twice. */
     private final BlockingQueue<Object> queue = new LinkedBlockingQueue<>();
@@ -47,11 +56,15 @@ public final class EventHub implements AutoCloseable {
     private final Thread sender;
     private final java.util.concurrent.ScheduledExecutorService poses;
 
-    /** @param pose the robot's pose now, as the "pose" event's JSON (called on a timer thread) */
+    /**
+     * @param pose the robot's pose now, as the "pose" event's JSON (called on a timer thread)
+     * @param live whether a session still holds (checked every {@link #SESSION_CHECK_MS})
+     */
     EventHub(Timeline timeline, BiPredicate<Accounts.Session, Timeline.Event> mayShow,
-            java.util.function.Supplier<Map<String, Object>> pose) {
+            java.util.function.Supplier<Map<String, Object>> pose, Predicate<Accounts.Session> live) {
         this.timeline = timeline;
         this.mayShow = mayShow;
+        this.live = live;
         this.poses = java.util.concurrent.Executors.newSingleThreadScheduledExecutor(r -> {
             Thread t = new Thread(r, "event-stream-pose");
             t.setDaemon(true);
@@ -62,6 +75,11 @@ public final class EventHub implements AutoCloseable {
                 queue.add(new Pose(pose.get()));
             }
         }, POSE_EVERY_MS, POSE_EVERY_MS, java.util.concurrent.TimeUnit.MILLISECONDS);
+        poses.scheduleAtFixedRate(() -> {
+            if (!clients.isEmpty()) {
+                queue.add(CHECK_SESSIONS);
+            }
+        }, SESSION_CHECK_MS, SESSION_CHECK_MS, java.util.concurrent.TimeUnit.MILLISECONDS);
         long[] seq = {0};
         timeline.onEvent(e -> queue.add(new Numbered(++seq[0], e)));
         this.sender = new Thread(this::send, "event-stream");
@@ -108,6 +126,10 @@ public final class EventHub implements AutoCloseable {
                     sendPose(p);
                     continue;
                 }
+                if (next == CHECK_SESSIONS) {
+                    endStreamsOfEndedSessions();
+                    continue;
+                }
                 Numbered n = (Numbered) next;
                 sent = n.seq();
                 for (Client c : clients) {
@@ -116,6 +138,21 @@ public final class EventHub implements AutoCloseable {
             }
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
+        }
+    }
+
+    /** Sender thread: a stream whose session has ended says so and closes (a panel's EventSource then gets 401). */
+    private void endStreamsOfEndedSessions() {
+        for (Client c : clients) {
+            if (!live.test(c.session())) {
+                clients.remove(c);
+                try {
+                    c.sse().sendComment("the session has ended: log in again");
+                } catch (RuntimeException e) {
+                    // gone away already
+                }
+                c.sse().close();
+            }
         }
     }
 

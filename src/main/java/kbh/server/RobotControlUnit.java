@@ -43,6 +43,7 @@ public final class RobotControlUnit implements AutoCloseable {
     private final int run;
     private final Journal journal;
     private final EventHub events;
+    private final FailedLoginAudit failedLogins;
 
     /**
      * @param es a supervisor not yet activated
@@ -57,7 +58,9 @@ public final class RobotControlUnit implements AutoCloseable {
         this.accounts = accounts;
         this.run = run;
         this.journal = new Journal(store, run, es);
-        this.events = new EventHub(es.timeline(), this::mayShow, this::pose);
+        this.events = new EventHub(es.timeline(), this::mayShow, this::pose,
+                s -> accounts.session(s.token()) != null);
+        this.failedLogins = new FailedLoginAudit(store, java.time.Clock.systemUTC());
     }
 
     /**
@@ -115,7 +118,7 @@ public final class RobotControlUnit implements AutoCloseable {
         }
         Accounts.Login l = accounts.login(body.user(), body.secret());
         if (l instanceof Accounts.Refused r) {
-            store.audit(body.user(), "login", "refused", null, r.message());
+            failedLogins.refused(body.user(), r.message());
             throw new ApiException(r.status(), r.message());
         }
         Accounts.Session s = ((Accounts.Accepted) l).session();
