@@ -72,7 +72,14 @@ public final class KbhServer implements AutoCloseable {
         r.get("/api/health", ctx -> ctx.json(Map.of("status", "ok", "setting",
                 unit.supervisor().setting().name(), "title", unit.supervisor().setting().title(), "contract",
                 unit.supervisor().setting().contract())));
-        r.post("/api/login", ctx -> ctx.json(unit.login(body(ctx, Views.LoginBody.class))));
+        r.post("/api/login", ctx -> {
+            // A web page may post text/plain to any site without asking; JSON it may not: no cross-site guesses.
+            String type = ctx.contentType();
+            if (type == null || !type.toLowerCase(java.util.Locale.ROOT).startsWith("application/json")) {
+                throw new ApiException(415, "a log-in is JSON: send Content-Type: application/json");
+            }
+            ctx.json(unit.login(body(ctx, Views.LoginBody.class)));
+        });
         r.post("/api/logout", ctx -> {
             unit.logout(session(ctx));
             ctx.status(204);
