@@ -159,7 +159,7 @@ public final class UsersCommand implements Callable<Integer> {
                 return ExitCodes.REJECTED;
             }
             store.audit(null, "remove user", "allowed", null, id + ", by kbh users");
-            out.println("removed " + id + " (a server that runs ends their sessions at their next call)");
+            out.println("removed " + id + " (a server that runs ends their sessions and event streams at once)");
             return ExitCodes.OK;
         }
     }
@@ -184,7 +184,8 @@ public final class UsersCommand implements Callable<Integer> {
             }
             store.setSecret(id, Secrets.hash(secret));
             store.audit(null, "set secret", "allowed", null, id + ", by kbh users");
-            out.println("set a new secret for " + id + (id.equals("manager") ? "" : "; their lock, if any, is lifted"));
+            out.println("set a new secret for " + id + (id.equals("manager") ? "" : "; their lock, if any, is lifted")
+                    + "; a server that runs ends their sessions at once");
             return ExitCodes.OK;
         }
     }

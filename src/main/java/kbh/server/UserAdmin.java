@@ -25,8 +25,12 @@ public final class UserAdmin {
         <T> T of(Context ctx, Class<T> type) throws JsonProcessingException;
     }
 
-    /** POST /api/users and PUT /api/users/{id}/secret. */
+    /** POST /api/users. */
     public record UserBody(String user, String secret) {
+    }
+
+    /** PUT /api/users/{id}/secret: current is one's own secret now, asked when it is one's own account. */
+    public record SecretBody(String user, String secret, String current) {
     }
 
     private final RobotControlUnit unit;
@@ -79,11 +83,14 @@ public final class UserAdmin {
             if (!id.equals(s.user())) {
                 unit.checkManager(s, "set another user's secret");
             }
-            UserBody b = bodies.of(ctx, UserBody.class);
+            SecretBody b = bodies.of(ctx, SecretBody.class);
             if (b.user() != null && !b.user().equals(id)) {
                 throw new ApiException(400, "the body names " + b.user() + " but the address names " + id);
             }
             checkSecret(b.secret());
+            if (id.equals(s.user())) {
+                checkCurrent(s, b.current());
+            }
             if (!store.setSecret(id, Secrets.hash(b.secret()))) {
                 throw new ApiException(404, "there is no user " + id);
             }
@@ -132,6 +139,20 @@ public final class UserAdmin {
                 + (ids.size() > 12 ? " and " + (ids.size() - 12) + " more" : "")
                 + ". Add the person to its facts first (PUT /api/facts/..., or the Policy-Base folder and kbh serve"
                 + " --facts merge); nothing was changed";
+    }
+
+    /** A token alone does not change its account's secret: the person shows they know the current one. */
+    private void checkCurrent(Accounts.Session s, String current) {
+        if (current == null) {
+            throw new ApiException(400, "to set your own secret, give the one you have now as 'current'; nothing"
+                    + " was changed");
+        }
+        Accounts.Refused no = unit.accounts().confirm(s.user(), current);
+        if (no != null) {
+            String why = no.status() == 429 ? no.message() : "the current secret is not right";
+            unit.audit(s.user(), "set secret", "refused", why);
+            throw new ApiException(403, why + "; nothing was changed");
+        }
     }
 
     private static void checkSecret(String secret) {

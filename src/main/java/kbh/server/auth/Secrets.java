@@ -45,6 +45,9 @@ public final class Secrets {
         if (secret.chars().anyMatch(Character::isISOControl)) {
             return "a secret may not contain control characters";
         }
+        if (CommonSecrets.contains(secret)) {
+            return "this secret is one of the most common ones, which are guessed first: choose another";
+        }
         return null;
     }
 
