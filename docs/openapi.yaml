@@ -58,8 +58,19 @@ paths:
         The role comes from the Policy-Base (access_policy:role/2) at each
         log-in. A failed log-in is slowed down (200 ms per failure in a row);
         after 5 failures in a row the account is locked for 5 minutes, and
-        while it is locked even the right secret gets 429. The manager lifts
-        a lock by setting a new secret.
+        while it is locked even the right secret gets 429. Each attempt is
+        counted before its secret is checked, so no more than 5 wrong secrets
+        in a row are ever checked, however many arrive at once. A user id
+        with no account is counted and locked the same way and gets the same
+        answers (401, then 429 with the same sentence), so the answers do not
+        tell which accounts exist. The manager lifts a lock by setting a new
+        secret.
+
+        The body must be sent as `Content-Type: application/json` (else 415),
+        so that a web page of another site, which may post text/plain or a
+        form without asking, cannot post log-ins to lock staff out. At most
+        30 refused log-ins a minute are written to the audit log one by one;
+        the rest are counted in one line.
 
         Known fault: a secret longer than 72 bytes (UTF-8) is not answered
         401 but 500, because bcrypt refuses to check it.
@@ -89,8 +100,15 @@ paths:
               schema: {$ref: '#/components/schemas/ErrorView'}
         '413':
           $ref: '#/components/responses/TooLarge'
+        '415':
+          description: The body is not sent as application/json.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/ErrorView'}
         '429':
-          description: The account is locked after 5 failed log-ins in a row.
+          description: |
+            Log-ins for this user id are locked after 5 failed ones in a row
+            (for 5 minutes); an id with no account answers the same.
           content:
             application/json:
               schema: {$ref: '#/components/schemas/ErrorView'}
@@ -594,8 +612,13 @@ paths:
       summary: Set a secret (one's own, or as the manager anyone's)
       description: |
         manage_users is needed for another user's secret (403 before the body
-        is read). Every session of that user ends, the caller's own too when
-        it is their own secret; the failed log-ins and any lock are cleared.
+        is read). One's own secret needs the one set now as `current` (400
+        without it; 403 when it is wrong, or while log-ins of the account are
+        locked): a token alone does not change its account's secret. A wrong
+        `current` counts as a failed log-in. A secret on the list of common
+        secrets is 400. Every session and event stream of that user ends, the
+        caller's own too when it is their own secret; the failed log-ins and
+        any lock are cleared.
         A `user` field in the body must name the same account as the path
         (else 400).
       parameters:
@@ -723,7 +746,10 @@ paths:
         checked first (401), then the Accept header must name
         text/event-stream (406; a browser's EventSource sends it). These two
         checks run for any method on /api/events; a method other than GET
-        that passes them is 404.
+        that passes them is 404. The stream ends (after the comment `: the
+        session has ended: log in again`) within 0.5 s of its session: a
+        log-out, a new secret, a removed account (also by `kbh users` on the
+        command line) or the token's expiry.
       security:
         - bearerAuth: []
         - tokenQuery: []
@@ -752,7 +778,7 @@ paths:
           schema: {type: integer, format: int64}
       responses:
         '200':
-          description: The stream; it stays open.
+          description: The stream; it stays open while its session holds.
           content:
             text/event-stream:
               schema:
@@ -1126,7 +1152,7 @@ components:
         secret:
           type: string
           minLength: 8
-          description: At least 8 characters, at most 72 bytes in UTF-8, no control characters.
+          description: At least 8 characters, at most 72 bytes in UTF-8, no control characters, not a common secret.
 
     SecretBody:
       type: object
@@ -1137,7 +1163,10 @@ components:
         secret:
           type: string
           minLength: 8
-          description: At least 8 characters, at most 72 bytes in UTF-8, no control characters.
+          description: At least 8 characters, at most 72 bytes in UTF-8, no control characters, not a common secret.
+        current:
+          type: string
+          description: The secret set now; needed (and only read) when it is the caller's own account.
 
     FactBody:
       type: object

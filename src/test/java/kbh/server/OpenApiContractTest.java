@@ -402,6 +402,13 @@ class OpenApiContractTest {
         }
         assertEquals(429, users("POST", login, login, null, creds("p05", "guest-secret")));
         assertEquals(413, users("POST", login, login, null, creds("x".repeat(20_000), "guest-secret")));
+        // a log-in not sent as JSON (a web page of another site may post text/plain without asking): 415
+        TestServer.Reply plain = server.send(HttpRequest.newBuilder(server.uri(login))
+                .header("Content-Type", "text/plain").POST(HttpRequest.BodyPublishers.ofString(creds("n01",
+                        "nurse-secret-1"))).build());
+        record("POST", login, plain.status());
+        assertEquals(415, plain.status(), plain.raw());
+        assertNoProblems(conforms(op("POST", login), plain));
 
         String secret = "/api/users/{id}/secret";
         assertEquals(403, users("PUT", secret, "/api/users/p05/secret", nurse, "{\"secret\":\"new-secret-1\"}"));
@@ -414,8 +421,15 @@ class OpenApiContractTest {
         assertEquals(403, users("POST", login, login, null, creds("p05", "new-secret-1")),
                 "a new secret lifts the lock (the account still has no role)");
 
-        // one's own secret, without manage_users: 204, and every session of the account ends, this one too
-        assertEquals(204, users("PUT", secret, "/api/users/n01/secret", nurse, "{\"secret\":\"nurse-secret-2\"}"));
+        // one's own secret, without manage_users: the current one is asked (400 without, 403 when wrong); then 204,
+        // and every session of the account ends, this one too
+        assertEquals(400, users("PUT", secret, "/api/users/n01/secret", nurse, "{\"secret\":\"nurse-secret-2\"}"));
+        assertEquals(403, users("PUT", secret, "/api/users/n01/secret", nurse,
+                "{\"secret\":\"nurse-secret-2\",\"current\":\"not-the-secret\"}"));
+        assertEquals(400, users("PUT", secret, "/api/users/n01/secret", nurse,
+                "{\"secret\":\"password\",\"current\":\"nurse-secret-1\"}"), "a common secret was accepted");
+        assertEquals(204, users("PUT", secret, "/api/users/n01/secret", nurse,
+                "{\"secret\":\"nurse-secret-2\",\"current\":\"nurse-secret-1\"}"));
         assertEquals(401, call("GET", "/api/me", "/api/me", nurse, null).status());
         nurse = server.login("n01", "nurse-secret-2");
         record("POST", "/api/login", 200);
