@@ -88,6 +88,9 @@ class RestartAfterKillTest {
         if (token != null) {
             b.header("Authorization", "Bearer " + token);
         }
+        if (body != null) {
+            b.header("Content-Type", "application/json"); // a log-in must say it is JSON
+        }
         b.method(method, body == null ? java.net.http.HttpRequest.BodyPublishers.noBody()
                 : java.net.http.HttpRequest.BodyPublishers.ofString(body));
         var resp = java.net.http.HttpClient.newHttpClient().send(b.build(),
