@@ -137,7 +137,8 @@ public final class RobotClient {
                     // closed here, or the server went away: said below
                 }
                 if (!closed[0]) {
-                    ended.accept("the server ended the event stream (it stopped, or the session expired)");
+                    ended.accept("the server ended the event stream (it stopped, or the session ended: it expired,"
+                            + " was logged out elsewhere, or the account got a new secret)");
                 }
             }, "hri-event-stream");
             t.setDaemon(true);
