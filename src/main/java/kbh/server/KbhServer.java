@@ -30,6 +30,8 @@ public final class KbhServer implements AutoCloseable {
     private final UserAdmin users;
     private final FactsAdmin facts;
     private final Javalin app;
+    /** The brake's own path, ahead of everything else (issue 27). */
+    private final BrakeLane brake;
 
     /**
      * @param unit the robot control unit, started
@@ -40,7 +42,11 @@ public final class KbhServer implements AutoCloseable {
         this.unit = unit;
         this.users = users;
         this.facts = facts;
+        this.brake = new BrakeLane(token -> unit.command(unit.session(token), "brake"));
+        FrontDoor front = new FrontDoor(brake);
         this.app = Javalin.create(config -> {
+            // Jetty's own handler first: the brake's lane, bodies read without a thread, a limit on busy handlers.
+            config.jetty.modifyServer(server -> server.setHandler(front));
             config.startup.showJavalinBanner = false;
             config.startup.showOldJavalinVersionWarning = false;
             config.http.maxRequestSize = MAX_BODY;
@@ -91,7 +97,8 @@ public final class KbhServer implements AutoCloseable {
         r.get("/api/plan", ctx -> ctx.json(unit.plan(session(ctx))));
         r.get("/api/why", ctx -> ctx.json(unit.why(session(ctx))));
         r.get("/api/robot", ctx -> ctx.json(unit.robot(session(ctx))));
-        for (String command : List.of("schedule", "reschedule", "start", "stop", "brake", "release")) {
+        // The brake is not among them: the FrontDoor serves it on its own lane before Javalin sees the request.
+        for (String command : List.of("schedule", "reschedule", "start", "stop", "release")) {
             r.post("/api/robot/" + command, ctx -> ctx.json(unit.command(session(ctx), command)));
         }
         r.get("/api/people", ctx -> ctx.json(unit.people(session(ctx))));
@@ -130,7 +137,7 @@ public final class KbhServer implements AutoCloseable {
 
     /** @return every endpoint the server answers, as "GET /api/plan" (what docs/openapi.yaml must list) */
     public List<String> routes() {
-        List<String> out = new java.util.ArrayList<>();
+        List<String> out = new java.util.ArrayList<>(List.of("POST " + BrakeLane.PATH));
         for (io.javalin.router.ParsedEndpoint p : app.unsafe.internalRouter.allHttpHandlers()) {
             String method = p.endpoint.method.name();
             if (p.endpoint.method.isHttpMethod() && !method.equals("HEAD")) {
@@ -148,6 +155,7 @@ public final class KbhServer implements AutoCloseable {
     @Override
     public void close() {
         app.stop();
+        brake.close();
     }
 
     // ---- reading requests

@@ -1,0 +1,88 @@
+package kbh.server;
+
+import java.nio.ByteBuffer;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.RejectedExecutionException;
+import java.util.function.Function;
+import org.eclipse.jetty.http.HttpHeader;
+import org.eclipse.jetty.server.Request;
+import org.eclipse.jetty.server.Response;
+import org.eclipse.jetty.util.Callback;
+
+/**
+ * The emergency brake's own path into the robot control unit: {@code POST /api/robot/brake} is taken by the
+ * {@link FrontDoor} before any other request's body is read or any API handler runs, and carried out on two
+ * threads of its own, so that no slow, busy or flooding client can make it wait for a thread. The answer is
+ * written without blocking: a client that does not read its answer holds none of these threads either.
+ */
+final class BrakeLane implements AutoCloseable {
+    /** The path it serves. */
+    static final String PATH = "/api/robot/brake";
+
+    /** The brake's answer: its status and JSON. */
+    record Answer(int status, Object json) {
+    }
+
+    private final Function<String, Object> brake;
+    private final ExecutorService threads = Executors.newFixedThreadPool(2, r -> {
+        Thread t = new Thread(r, "brake-lane");
+        t.setDaemon(true);
+        t.setPriority(Thread.MAX_PRIORITY);
+        return t;
+    });
+
+    /** @param brake brakes for a bearer token (null when none was sent) and returns the command's reply */
+    BrakeLane(Function<String, Object> brake) {
+        this.brake = brake;
+    }
+
+    /** @return true when the request is the brake's (POST on its path): then it is served here */
+    static boolean isBrake(Request request) {
+        return "POST".equals(request.getMethod()) && PATH.equals(Request.getPathInContext(request));
+    }
+
+    /** Serves the brake on the lane's threads; the caller's thread returns at once. */
+    void serve(Request request, Response response, Callback callback) {
+        String token = bearer(request.getHeaders().get(HttpHeader.AUTHORIZATION));
+        try {
+            threads.execute(() -> write(response, callback, answer(token)));
+        } catch (RejectedExecutionException e) { // the server is closing
+            write(response, callback, new Answer(503, new Views.ErrorView("the server is stopping; the robot stops"
+                    + " with it", null)));
+        }
+    }
+
+    private Answer answer(String token) {
+        try {
+            return new Answer(200, brake.apply(token));
+        } catch (ApiException e) {
+            return new Answer(e.status(), new Views.ErrorView(e.getMessage(), e.rule()));
+        } catch (RuntimeException e) {
+            return new Answer(500, new Views.ErrorView("the brake could not be passed to the robot ("
+                    + e.getClass().getSimpleName() + "); the server's log has the details", null));
+        }
+    }
+
+    static void write(Response response, Callback callback, Answer a) {
+        byte[] body;
+        try {
+            body = ApiJson.MAPPER.writeValueAsBytes(a.json());
+        } catch (com.fasterxml.jackson.core.JsonProcessingException e) {
+            callback.failed(e);
+            return;
+        }
+        response.setStatus(a.status());
+        response.getHeaders().put(HttpHeader.CONTENT_TYPE, "application/json");
+        response.write(true, ByteBuffer.wrap(body), callback);
+    }
+
+    private static String bearer(String h) {
+        return h != null && h.regionMatches(true, 0, "Bearer ", 0, 7) ? h.substring(7).trim() : null;
+    }
+
+    @Override
+    public void close() {
+        threads.shutdown();
+    }
+}
