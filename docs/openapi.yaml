@@ -835,9 +835,10 @@ components:
 
     Health:
       type: object
-      required: [status, setting, title, contract]
+      required: [status, setting, title, contract, replaying]
       properties:
         status: {type: string, enum: [ok]}
+        replaying: {type: integer, minimum: 0, description: 'Requests the last run left outstanding that are still to be planned again after a restart; 0 once the restart is over. The API and the brake answer meanwhile (issue 27).'}
         setting: {type: string, description: 'The setting served, as its folder''s kbh_setting.P names it (hospital, office, ...).'}
         title: {type: string, description: 'How the panels name the place, e.g. "the hospital" (kbh_setting.P).'}
         contract:

@@ -28,6 +28,9 @@ final class Journal {
     static final String SCHEDULED = "scheduled";
     static final String IN_SERVICE = "in_service";
 
+    /** The reason on the state row a request gets when it is handed to the supervisor again after a restart. */
+    static final String REPLAYED = "planned again after the server restarted";
+
     /** Events that say the robot works on the request they name. */
     private static final Set<String> WORK_EVENTS = Set.of("service_started", "leg", "task", "arrived");
 
@@ -38,6 +41,8 @@ final class Journal {
     private final Map<Long, String> states = new ConcurrentHashMap<>();
     /** Requests handed to the supervisor again after a restart: their rows exist already. */
     private final Set<Long> replaying = ConcurrentHashMap.newKeySet();
+    /** Requests of the last run still to hand to the supervisor again (GET /api/health's replaying). */
+    private final java.util.concurrent.atomic.AtomicInteger left = new java.util.concurrent.atomic.AtomicInteger();
     /** Events go to disk off the robot's threads; a request's states never wait for them. */
     private final ExecutorService eventWriter = Executors.newSingleThreadExecutor(r -> {
         Thread t = new Thread(r, "journal-events");
@@ -69,11 +74,15 @@ final class Journal {
         switch (e.status()) {
             case OUTSTANDING -> {
                 if (replaying.remove(r.id())) {
-                    store.updateState(r.id(), ACCEPTED, "planned again after the server restarted", run, sim);
+                    // States only move forwards: a scheduled or in-service request stays so; the restart is
+                    // recorded as its own row (the state it had, this run) and as the timeline's restarted event.
+                    String was = states.getOrDefault(r.id(), ACCEPTED);
+                    store.updateState(r.id(), was, REPLAYED, run, sim);
+                    left.decrementAndGet();
                 } else {
                     store.insertRequest(row(r, ACCEPTED, null), run, sim);
+                    states.put(r.id(), ACCEPTED);
                 }
-                states.put(r.id(), ACCEPTED);
             }
             case COMPLETED, FAILED, CANCELLED -> {
                 String state = e.status().name().toLowerCase(java.util.Locale.ROOT);
@@ -82,6 +91,7 @@ final class Journal {
             }
             case REFUSED -> {
                 if (replaying.remove(r.id())) {
+                    left.decrementAndGet();
                     String why = "after the restart the Policy-Base refused it: " + e.reason();
                     store.updateState(r.id(), "failed", why, run, sim);
                     states.put(r.id(), "failed");
@@ -110,14 +120,28 @@ final class Journal {
         }
     }
 
+    /** @return the ids of the requests the last run left outstanding, by id: what {@link #replay} hands on */
+    List<Long> outstandingAtStart() {
+        List<Long> ids = store.outstanding().stream().map(Store.RequestRow::id).toList();
+        left.set(ids.size());
+        return ids;
+    }
+
+    /** @return how many requests of the last run are still to hand to the supervisor again */
+    int replaying() {
+        return left.get();
+    }
+
     /**
-     * Hands the requests that were outstanding when the server stopped to the new supervisor, in id order.
-     *
-     * @return their ids
+     * Hands the requests that were outstanding when the server stopped to the new supervisor, in id order, one at
+     * a time (the API serves meanwhile; a request posted now gets the next id after the journal's).
      */
-    List<Long> replay() {
-        List<Store.RequestRow> left = store.outstanding();
-        for (Store.RequestRow r : left) {
+    void replay(List<Long> ids) {
+        java.util.Set<Long> wanted = new java.util.HashSet<>(ids);
+        for (Store.RequestRow r : store.outstanding()) {
+            if (!wanted.contains(r.id())) {
+                continue; // posted after this start: not the last run's
+            }
             replaying.add(r.id());
             Request.Item item = r.itemCategory() == null ? null
                     : new Request.Item(r.itemCategory(), Boolean.TRUE.equals(r.itemConfidential()),
@@ -125,13 +149,18 @@ final class Journal {
             // As it was posted: an object's from and to are the setting's to fill in (its start, the receiver's room).
             Ack ack = es.submit(new RequestForm(r.id(), r.requestedBy(), r.service(), r.requestedFor(),
                     item == null ? r.from() : null, item == null ? r.to() : null, item)).join();
+            if (ack.kind() == Ack.Kind.UNAVAILABLE) { // the server stops: what is left stays for the next start
+                replaying.remove(r.id());
+                break;
+            }
             if (replaying.remove(r.id())) { // refused before the intake could record it: say so, or it comes back
+                left.decrementAndGet();
                 store.updateState(r.id(), "failed", "after the restart it could not be taken again: " + ack.message(),
                         run, 0);
                 states.put(r.id(), "failed");
             }
         }
-        return left.stream().map(Store.RequestRow::id).toList();
+        left.set(0);
     }
 
     /** Writes the events still queued. */

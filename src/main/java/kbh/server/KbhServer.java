@@ -77,7 +77,7 @@ public final class KbhServer implements AutoCloseable {
     private void routes(io.javalin.config.RoutesConfig r) {
         r.get("/api/health", ctx -> ctx.json(Map.of("status", "ok", "setting",
                 unit.supervisor().setting().name(), "title", unit.supervisor().setting().title(), "contract",
-                unit.supervisor().setting().contract())));
+                unit.supervisor().setting().contract(), "replaying", unit.replaying())));
         r.post("/api/login", ctx -> ctx.json(unit.login(body(ctx, Views.LoginBody.class))));
         r.post("/api/logout", ctx -> {
             unit.logout(session(ctx));

@@ -163,6 +163,12 @@ class RestartAfterKillTest {
         try (Child second = new Child(data)) {
             assertEquals(null, second.secret, "a second start must not make another manager");
             String nurse = login(second.port, "n01", "nurse-secret-1");
+            // The last run's requests are planned again in the background: wait until health says it is over.
+            long replayEnd = System.currentTimeMillis() + 60_000;
+            while (call(second.port, "GET", "/api/health", null, null).body().get("replaying").asInt() > 0) {
+                assertTrue(System.currentTimeMillis() < replayEnd, "the replay did not end");
+                Thread.sleep(50);
+            }
             Map<Long, String> after = states(second.port, nurse);
             assertEquals(new HashSet<>(ids), after.keySet(), "every accepted request is listed once");
             // The restarted robot serves at once, so the states now may be ahead of the replay; the journal's
