@@ -74,6 +74,25 @@ public final class AccessPolicy {
         return decide(user, new Compound(action, a));
     }
 
+    /**
+     * @return the most requests the user's role may have outstanding at once (access_policy:max_outstanding/2), or
+     *     -1 when the policy sets no limit for it (or a folder's policy has no such facts)
+     */
+    public int maxOutstanding(String user) {
+        Map<String, Term> r = kb.once("current_predicate(access_policy:max_outstanding/2),"
+                + " access_policy:role(?, Role), access_policy:max_outstanding(Role, N), integer(N)", Terms.atom(user));
+        return r == null ? -1 : r.get("N").intValue();
+    }
+
+    /** @return the policy's refusal of a request past the user's limit of n outstanding ones */
+    public Decision overQuota(int n) {
+        Term quota = new Compound("quota", new Term[] {new org.jpl7.Integer(n)});
+        Map<String, Term> r = kb.once("access_policy:refusal_text(max_outstanding, ?, T)", quota);
+        String text = r == null ? "you have " + n + " requests waiting to be served, as many as you may have at once"
+                : Terms.text(r.get("T"));
+        return new Decision(false, "max_outstanding", text);
+    }
+
     private Decision decide(String user, Term action) {
         Map<String, Term> r = kb.once("access_policy:access(?, ?, D, R),"
                 + " ( D == allow -> T = \"\" ; access_policy:refusal_text(R, ?, T) -> true ; T = \"refused\" )",

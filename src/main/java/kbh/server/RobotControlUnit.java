@@ -61,24 +61,42 @@ public final class RobotControlUnit implements AutoCloseable {
     }
 
     /**
-     * Starts the robot: the supervisor's threads, then the requests left outstanding by the last run, planned
-     * again; the service loop starts again if it ran before.
+     * Starts the robot: the supervisor's threads at once (the API and the brake answer from now on), then, on a
+     * thread of its own, the requests left outstanding by the last run, planned again one by one; the service loop
+     * starts again if it ran before. A backlog of hundreds takes tens of seconds to plan again (issue 27, row 12):
+     * nobody waits for it to brake or to post.
      */
     public void start() {
         es.activate();
-        List<Long> again = journal.replay();
+        List<Long> again = journal.outstandingAtStart();
         if (run > 1) {
             es.timeline().add(simMillis(), "restarted", "Server restarted (start " + run + " on this data folder):"
                     + " the robot starts again from its start point, " + es.setting().startPoint().label()
                     + (again.isEmpty() ? "; no request was outstanding"
-                            : "; " + again.size() + " outstanding request(s) planned again: " + ids(again)));
+                            : "; " + again.size() + " outstanding request(s) to plan again: " + ids(again)));
         }
-        if (!again.isEmpty()) {
-            es.schedule().join();
-        }
-        if (!es.plansRounds() && "true".equals(store.setting("service_started"))) {
-            es.startService().join();
-        }
+        Thread replay = new Thread(() -> {
+            try {
+                if (!again.isEmpty()) {
+                    journal.replay(again);
+                    es.schedule().join();
+                }
+                if (!es.plansRounds() && "true".equals(store.setting("service_started"))) {
+                    es.startService().join();
+                }
+            } catch (RuntimeException e) {
+                org.slf4j.LoggerFactory.getLogger(RobotControlUnit.class).error("planning the last run's requests"
+                        + " again stopped: {}; they stay in the journal for the next start",
+                        kbh.util.Failures.describe(e));
+            }
+        }, "journal-replay");
+        replay.setDaemon(true);
+        replay.start();
+    }
+
+    /** @return how many requests of the last run are still to be planned again (0 once the restart is over) */
+    public int replaying() {
+        return journal.replaying();
     }
 
     /** @return the event stream's clients */
@@ -173,6 +191,7 @@ public final class RobotControlUnit implements AutoCloseable {
                 case MALFORMED -> 400;
                 case ACCESS -> 403;
                 case UNAVAILABLE -> 503;
+                case QUOTA -> 429;
                 default -> 422;
             };
             throw refused(s, "request", status, ack.message(), ack.rule());

@@ -21,7 +21,9 @@ public record Ack(boolean accepted, long requestId, String message, ExecutivePla
         /** The Policy-Base refuses the request itself (an unknown person, place, service; a duplicate...). */
         POLICY,
         /** The supervisor could not take it (shut down): nothing was decided about the request. */
-        UNAVAILABLE
+        UNAVAILABLE,
+        /** The acting user has as many requests outstanding as the access policy's max_outstanding/2 lets them. */
+        QUOTA
     }
 
     static Ack accepted(long id, String message, ExecutivePlan plan) {

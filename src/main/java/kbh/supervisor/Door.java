@@ -62,6 +62,22 @@ public final class Door {
                 access.decide(user, "request", service, forWhom));
     }
 
+    /**
+     * @return null when the user may have one more request outstanding (the access policy's max_outstanding/2 for
+     *     their role), else why not
+     */
+    Refusal quota(String user, long outstanding) {
+        if (access == null) {
+            return null;
+        }
+        int max = access.maxOutstanding(user);
+        if (max < 0 || outstanding < max) {
+            return null;
+        }
+        AccessPolicy.Decision d = access.overQuota(max);
+        return new Refusal(user + " may not request more now: " + d.sentence(), d.rule());
+    }
+
     /** @return null when the user may see (and so confirm or ask about) a request by and for these people */
     Refusal see(String user, Request r) {
         if (access == null) {

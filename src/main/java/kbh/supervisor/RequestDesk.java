@@ -49,6 +49,16 @@ final class RequestDesk {
         if (denied != null) {
             return Ack.refused(Ack.Kind.ACCESS, denied.sentence(), denied.rule(), p.inForce);
         }
+        // A form with an id is handed in again after a restart (or is an office case's numbered object, entered by
+        // the operator): it was taken once already, so it does not count against the quota a second time.
+        if (form.id() == 0) {
+            long mine = p.requests.outstanding().stream().filter(r -> r.requestedBy().equals(form.requestedBy()))
+                    .count();
+            Door.Refusal full = p.door.quota(form.requestedBy(), mine);
+            if (full != null) {
+                return Ack.refused(Ack.Kind.QUOTA, full.sentence(), full.rule(), p.inForce);
+            }
+        }
         long id = form.id() > 0 ? form.id() : p.requests.nextId();
         if (p.requests.get(id) != null) {
             return Ack.refused(Ack.Kind.MALFORMED, "request id " + id + " is taken by another request", null, p.inForce);
