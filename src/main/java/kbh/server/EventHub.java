@@ -13,11 +13,14 @@ import kbh.util.Timeline;
 
 /**
  * The event stream: every timeline event, as JSON, to every connected panel
- * whose user may see it (Server-Sent Events). One thread sends, so that the
- * robot's threads, which record the events, never wait for a slow client.
+ * whose user may see it (Server-Sent Events). One thread decides who gets
+ * what and never writes to a socket: each panel has its own bounded queue and
+ * its own writer ({@link Outbox}), so a panel that does not read loses only
+ * its own events, and is told so, while the others get theirs (issue 27, row 3).
  */
 public final class EventHub implements AutoCloseable {
-    private record Client(SseClient sse, Accounts.Session session, boolean poses) {
+    /** A panel: its stream, its user, whether it takes poses, and what is still to be written to it. */
+    private record Client(SseClient sse, Accounts.Session session, boolean poses, Outbox outbox) {
     }
 
     /** The robot's pose, sent as SSE event "pose" to the panels that asked for it (the web panel's map). */
@@ -75,22 +78,35 @@ public final class EventHub implements AutoCloseable {
      */
     void connect(SseClient sse, Accounts.Session session, long since, boolean withPoses) {
         sse.keepAlive();
-        Client c = new Client(sse, session, withPoses);
-        sse.onClose(() -> clients.remove(c));
+        Client c = new Client(sse, session, withPoses, new Outbox(sse, session.user()));
+        sse.onClose(() -> gone(c));
         queue.add(new Join(c, since));
     }
 
-    /** Sender thread: the past events the panel asked for, up to the last one sent, then the panel joins. */
+    private void gone(Client c) {
+        clients.remove(c);
+        c.outbox().close();
+    }
+
+    /**
+     * Sender thread: the past events the panel asked for, up to the last one sent, then the panel joins. The past
+     * is read from the timeline by the panel's own writer, so that a long one does not fill its queue.
+     */
     private void join(Join j) {
-        if (j.since() != 0) {
+        Client c = j.client();
+        long from = j.since() < 0 ? 0 : Math.min(j.since(), sent);
+        long to = j.since() == 0 ? from : sent;
+        c.outbox().start(() -> {
             List<Timeline.Event> past = timeline.events(); // event n is past[n - 1]
-            long from = j.since() < 0 ? 0 : Math.min(j.since(), sent);
-            for (long n = from + 1; n <= Math.min(sent, past.size()); n++) {
-                deliver(j.client(), new Numbered(n, past.get((int) n - 1)));
+            for (long n = from + 1; n <= Math.min(to, past.size()); n++) {
+                Outbox.Frame f = frame(c, new Numbered(n, past.get((int) n - 1)));
+                if (f != null) {
+                    c.outbox().write(f);
+                }
             }
-        }
-        clients.add(j.client());
-        j.client().sse().sendComment("connected as " + j.client().session().user());
+            c.sse().sendComment("connected as " + c.session().user());
+        });
+        clients.add(c);
     }
 
     private void send() {
@@ -126,32 +142,35 @@ public final class EventHub implements AutoCloseable {
         } catch (JsonProcessingException e) {
             return;
         }
+        Outbox.Frame f = new Outbox.Frame("pose", data, null);
         for (Client c : clients) {
             if (c.poses() && !c.sse().terminated()) {
-                try {
-                    c.sse().sendEvent("pose", data);
-                } catch (RuntimeException e) {
-                    clients.remove(c); // gone away
-                }
+                c.outbox().offerPose(f); // a pose missed is replaced by the next one a tenth of a second later
             }
         }
     }
 
     private void deliver(Client c, Numbered n) {
         if (c.sse().terminated()) {
-            clients.remove(c);
+            gone(c);
             return;
         }
+        Outbox.Frame f = frame(c, n);
+        if (f != null) {
+            c.outbox().offer(f);
+        }
+    }
+
+    /** @return the event as the client may see it, or null when it may not (or the decision failed: it loses it) */
+    private Outbox.Frame frame(Client c, Numbered n) {
         try {
             if (mayShow.test(c.session(), n.event())) {
-                c.sse().sendEvent("event", ApiJson.MAPPER.writeValueAsString(n.event()), String.valueOf(n.seq()));
+                return new Outbox.Frame("event", ApiJson.MAPPER.writeValueAsString(n.event()), String.valueOf(n.seq()));
             }
         } catch (JsonProcessingException | RuntimeException e) {
-            // A client gone away, or a decision that failed: that client loses this event, the others do not.
-            if (c.sse().terminated()) {
-                clients.remove(c);
-            }
+            // A decision that failed: that client loses this event, the others do not.
         }
+        return null;
     }
 
     @Override
@@ -159,6 +178,7 @@ public final class EventHub implements AutoCloseable {
         poses.shutdownNow();
         queue.add(STOP);
         for (Client c : clients) {
+            c.outbox().close();
             c.sse().close();
         }
     }

@@ -108,4 +108,52 @@ class SlowClientsTest {
             }
         }
     }
+
+    /** Rounds of brake and release (two public events each) while one panel does not read its stream. */
+    static final int ROUNDS = 1000;
+
+    @Test
+    void aPanelThatDoesNotReadLosesOnlyItsOwnEventsAndIsToldSo() throws Exception {
+        String patient = server.addAndLogin(server.manager(), "p02", "patient-secret-2");
+        try (Socket stalled = new Socket(); EventStreamClient reading = new EventStreamClient(server, nurse)) {
+            stalled.setReceiveBufferSize(1024); // a small window, so that the server's side fills soon
+            stalled.connect(new java.net.InetSocketAddress("127.0.0.1", server.port));
+            stalled.getOutputStream().write(("GET /api/events?token=" + patient + " HTTP/1.1\r\nHost: 127.0.0.1"
+                    + "\r\nAccept: text/event-stream\r\n\r\n").getBytes(StandardCharsets.US_ASCII));
+            reading.awaitConnected();
+            long worst = 0;
+            for (int i = 0; i < ROUNDS; i++) {
+                assertEquals(200, server.post("/api/robot/brake", nurse, null).status());
+                long t0 = System.nanoTime();
+                assertEquals(200, server.post("/api/robot/release", nurse, null).status());
+                reading.await(e -> e.get("kind").asText().equals("released"), 10_000);
+                worst = Math.max(worst, (System.nanoTime() - t0) / 1_000_000);
+            }
+            // Now the stalled panel reads, until it is told it lost events or its stream has nothing more.
+            stalled.setSoTimeout(5_000);
+            InputStream in = stalled.getInputStream();
+            StringBuilder got = new StringBuilder();
+            byte[] buf = new byte[8192];
+            long bytes = 0;
+            int events = 0;
+            try {
+                int n;
+                while (got.indexOf("event: lost") < 0 && (n = in.read(buf)) > 0) {
+                    bytes += n;
+                    got.append(new String(buf, 0, n, StandardCharsets.UTF_8));
+                    if (got.length() > 64_000 && got.indexOf("event: lost") < 0) {
+                        events += got.toString().split("event: event", -1).length - 1;
+                        got.delete(0, got.length() - 1_000);
+                    }
+                }
+            } catch (SocketTimeoutException quiet) {
+                // all it had was read
+            }
+            int at = got.indexOf("event: lost");
+            System.out.println("SlowClientsTest: " + ROUNDS + " brake/release rounds, the reading panel got each"
+                    + " release within " + worst + " ms at worst; the stalled panel read " + bytes + " bytes (" + events + "+ events) before: "
+                    + (at < 0 ? "no lost event" : got.substring(at, Math.min(got.length(), at + 200))));
+            assertTrue(at >= 0, "the stalled panel was not told it lost events");
+        }
+    }
 }
