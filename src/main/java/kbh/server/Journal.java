@@ -43,6 +43,12 @@ final class Journal {
     private final Set<Long> replaying = ConcurrentHashMap.newKeySet();
     /** Requests of the last run still to hand to the supervisor again (GET /api/health's replaying). */
     private final java.util.concurrent.atomic.AtomicInteger left = new java.util.concurrent.atomic.AtomicInteger();
+    /**
+     * The Idempotency-Key of the request a user is posting now (issue 27, row 15), written in the same transaction
+     * as the request: a user's posts are taken one at a time ({@link RobotControlUnit}), so the one request of that
+     * user the intake records meanwhile is this one.
+     */
+    private final Map<String, Store.Idempotency> keys = new ConcurrentHashMap<>();
     /** Events go to disk off the robot's threads; a request's states never wait for them. */
     private final ExecutorService eventWriter = Executors.newSingleThreadExecutor(r -> {
         Thread t = new Thread(r, "journal-events");
@@ -67,6 +73,15 @@ final class Journal {
         return states.get(id);
     }
 
+    /** The user's next request, if accepted, is recorded with this key; {@link #forgetKey} once it is answered. */
+    void expectKey(String user, Store.Idempotency key) {
+        keys.put(user, key);
+    }
+
+    void forgetKey(String user) {
+        keys.remove(user);
+    }
+
     /** Called on the planner thread, under the request manager's lock. */
     private void changed(RequestManager.Entry e) {
         Request r = e.request();
@@ -80,7 +95,7 @@ final class Journal {
                     store.updateState(r.id(), was, REPLAYED, run, sim);
                     left.decrementAndGet();
                 } else {
-                    store.insertRequest(row(r, ACCEPTED, null), run, sim);
+                    store.insertRequest(row(r, ACCEPTED, null), run, sim, keys.get(r.requestedBy()));
                     states.put(r.id(), ACCEPTED);
                 }
             }

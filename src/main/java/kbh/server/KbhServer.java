@@ -89,7 +89,11 @@ public final class KbhServer implements AutoCloseable {
             Views.NewRequest n = body(ctx, Views.NewRequest.class);
             requireField(n.service(), "service");
             requireField(n.requestedFor(), "for");
-            ctx.status(201).json(unit.submit(s, n));
+            RobotControlUnit.Submitted done = unit.submit(s, n, ctx.header("Idempotency-Key"));
+            if (done.again()) {
+                ctx.header("Idempotent-Replayed", "true"); // the request of the earlier post with this key
+            }
+            ctx.status(201).json(done.request());
         });
         r.get("/api/requests", ctx -> ctx.json(unit.requests(session(ctx))));
         r.post("/api/requests/{id}/cancel", ctx -> ctx.json(unit.cancel(session(ctx), id(ctx))));

@@ -176,12 +176,66 @@ public final class RobotControlUnit implements AutoCloseable {
 
     // ---- requests
 
+    /** An answer to POST /api/requests: the request, and whether it was made by an earlier post with the same key. */
+    public record Submitted(Views.RequestView request, boolean again) {
+    }
+
+    /** One lock per user: a user's posts are taken one at a time, so that a key goes with its own request. */
+    private final java.util.concurrent.ConcurrentHashMap<String, Object> posting = new java.util.concurrent.ConcurrentHashMap<>();
+
+    /**
+     * Takes a request once per Idempotency-Key (issue 27, row 15): a retry with the key of a request already
+     * accepted gets that request's 201 again and makes no new one, also after a restart (the key is in the journal,
+     * with the request); the same key with another body is a 422. Without a key, every post is a new request.
+     *
+     * @param key the client's Idempotency-Key header, or null
+     */
+    public Submitted submit(Accounts.Session s, Views.NewRequest n, String key) {
+        Store.Idempotency idem = key == null ? null : new Store.Idempotency(checkedKey(key), fingerprint(n));
+        synchronized (posting.computeIfAbsent(s.user(), u -> new Object())) {
+            if (idem != null) {
+                Store.Keyed earlier = store.byIdempotencyKey(s.user(), idem.key());
+                if (earlier != null) {
+                    if (!earlier.bodyHash().equals(idem.bodyHash())) {
+                        throw new ApiException(422, "the Idempotency-Key '" + idem.key() + "' came with another"
+                                + " request (request " + earlier.id() + "); a new request needs a new key");
+                    }
+                    Store.RequestRow r = store.request(earlier.id());
+                    return new Submitted(view(s, withState(r, Journal.ACCEPTED)), true);
+                }
+                journal.expectKey(s.user(), idem);
+            }
+            try {
+                return new Submitted(submit(s, n), false);
+            } finally {
+                journal.forgetKey(s.user());
+            }
+        }
+    }
+
+    private static String checkedKey(String key) {
+        if (key.isEmpty() || key.length() > 100 || !key.chars().allMatch(c -> c > 0x20 && c < 0x7f)) {
+            throw new ApiException(400, "an Idempotency-Key is 1 to 100 visible ASCII characters, such as a UUID");
+        }
+        return key;
+    }
+
+    /** @return the SHA-256 of the body as the server read it: the same fields and values give the same hash */
+    private static String fingerprint(Views.NewRequest n) {
+        try {
+            byte[] json = ApiJson.MAPPER.writeValueAsBytes(n);
+            return java.util.HexFormat.of().formatHex(java.security.MessageDigest.getInstance("SHA-256").digest(json));
+        } catch (com.fasterxml.jackson.core.JsonProcessingException | java.security.NoSuchAlgorithmException e) {
+            throw new IllegalStateException("cannot hash a request body", e);
+        }
+    }
+
     /**
      * Takes a request through the Executive Supervisor's one door (the access policy for the logged-in user, then
      * the Policy-Base's intake); this layer only maps the door's answer to a status code: 201, or 400 (a form the
      * setting cannot read), 403 (the access policy), 422 (the Policy-Base's refusal).
      */
-    public Views.RequestView submit(Accounts.Session s, Views.NewRequest n) {
+    private Views.RequestView submit(Accounts.Session s, Views.NewRequest n) {
         Request.Item item = n.item() == null ? null : new Request.Item(n.item().category(),
                 Boolean.TRUE.equals(n.item().confidential()), Boolean.TRUE.equals(n.item().urgent()));
         Ack ack = await(es.submit(new RequestForm(0, s.user(), n.service(), n.requestedFor(), n.from(), n.to(),

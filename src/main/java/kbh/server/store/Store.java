@@ -139,13 +139,23 @@ public final class Store implements AutoCloseable {
 
     /** Records an accepted request and its first state, in one transaction. */
     public synchronized void insertRequest(RequestRow r, int run, long simMs) {
+        insertRequest(r, run, simMs, null);
+    }
+
+    /** A client's Idempotency-Key and the hash of the body it came with. */
+    public record Idempotency(String key, String bodyHash) {
+    }
+
+    /** Records an accepted request, with the client's Idempotency-Key (or null), and its first state, in one transaction. */
+    public synchronized void insertRequest(RequestRow r, int run, long simMs, Idempotency key) {
         inTransaction(() -> {
             String at = now();
             update("INSERT INTO requests(id, service, requested_by, requested_for, from_place, to_place, item_category,"
-                    + " item_confidential, item_urgent, state, reason, accepted_at, updated_at)"
-                    + " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)", r.id(), r.service(), r.requestedBy(),
-                    r.requestedFor(), r.from(), r.to(), r.itemCategory(), flag(r.itemConfidential()),
-                    flag(r.itemUrgent()), r.state(), r.reason(), at, at);
+                    + " item_confidential, item_urgent, state, reason, accepted_at, updated_at, idempotency_key,"
+                    + " idempotency_hash) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)", r.id(), r.service(),
+                    r.requestedBy(), r.requestedFor(), r.from(), r.to(), r.itemCategory(), flag(r.itemConfidential()),
+                    flag(r.itemUrgent()), r.state(), r.reason(), at, at, key == null ? null : key.key(),
+                    key == null ? null : key.bodyHash());
             update("INSERT INTO request_states(request_id, state, reason, run, sim_ms, at) VALUES (?, ?, ?, ?, ?, ?)",
                     r.id(), r.state(), r.reason(), run, simMs, at);
         });
@@ -174,15 +184,37 @@ public final class Store implements AutoCloseable {
                 + " WHERE state NOT IN ('completed', 'failed', 'cancelled') ORDER BY id");
     }
 
+    /** A request a user made with an Idempotency-Key: its id and the hash of the body it came with. */
+    public record Keyed(long id, String bodyHash) {
+    }
+
+    /** @return the request the user made with this Idempotency-Key, or null */
+    public synchronized Keyed byIdempotencyKey(String user, String key) {
+        List<Keyed> r = query("SELECT id, idempotency_hash FROM requests WHERE requested_by = ? AND idempotency_key = ?",
+                rs -> new Keyed(rs.getLong(1), rs.getString(2)), user, key);
+        return r.isEmpty() ? null : r.get(0);
+    }
+
+    /** @return the request, or null */
+    public synchronized RequestRow request(long id) {
+        List<RequestRow> r = query("SELECT id, service, requested_by, requested_for, from_place, to_place,"
+                + " item_category, item_confidential, item_urgent, state, reason FROM requests WHERE id = ?",
+                Store::requestRow, id);
+        return r.isEmpty() ? null : r.get(0);
+    }
+
     /** @return the largest request id ever given, or 0 */
     public synchronized long maxRequestId() {
         return query("SELECT COALESCE(MAX(id), 0) FROM requests", rs -> rs.getLong(1)).get(0);
     }
 
     private List<RequestRow> requests(String sql) {
-        return query(sql, rs -> new RequestRow(rs.getLong(1), rs.getString(2), rs.getString(3), rs.getString(4),
-                rs.getString(5), rs.getString(6), rs.getString(7), bool(rs, 8), bool(rs, 9), rs.getString(10),
-                rs.getString(11)));
+        return query(sql, Store::requestRow);
+    }
+
+    private static RequestRow requestRow(ResultSet rs) throws SQLException {
+        return new RequestRow(rs.getLong(1), rs.getString(2), rs.getString(3), rs.getString(4), rs.getString(5),
+                rs.getString(6), rs.getString(7), bool(rs, 8), bool(rs, 9), rs.getString(10), rs.getString(11));
     }
 
     private static Boolean bool(ResultSet rs, int col) throws SQLException {
