@@ -140,6 +140,21 @@ paths:
         patients_ask_for_themselves); then the Policy-Base's intake (422, e.g.
         an unknown place or person). On 201 the request is in the data
         folder's journal.
+
+        A user may have as many requests outstanding at once as the access
+        policy's max_outstanding/2 gives their role (the bundled hospital:
+        a patient 5; staff no limit); one more is 429 with `rule`
+        max_outstanding. With an `Idempotency-Key` the post is made once:
+        a retry with the same key and the same body (also after a restart)
+        gets the 201 of the first again, with the header
+        `Idempotent-Replayed: true`, and makes no new request; the same key
+        with another body is 422. A key whose post was refused is not kept.
+      parameters:
+        - name: Idempotency-Key
+          in: header
+          required: false
+          description: The client's own name for this post, 1 to 100 visible ASCII characters (a UUID); per user.
+          schema: {type: string, minLength: 1, maxLength: 100, pattern: '^[!-~]+$'}
       requestBody:
         required: true
         content:
@@ -167,7 +182,12 @@ paths:
         '413':
           $ref: '#/components/responses/TooLarge'
         '422':
-          description: The Policy-Base refuses the request as invalid (no such service, place or person...).
+          description: The Policy-Base refuses the request as invalid (no such service, place or person...), or the Idempotency-Key came with another body.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/ErrorView'}
+        '429':
+          description: The caller has as many requests outstanding as the access policy's max_outstanding/2 lets their role; `rule` is max_outstanding.
           content:
             application/json:
               schema: {$ref: '#/components/schemas/ErrorView'}
@@ -382,7 +402,9 @@ paths:
       summary: Emergency brake
       description: |
         Any logged-in user (rule anyone_may_brake); when the robot is braked
-        already, `done` is false.
+        already, `done` is false. Served on its own path ahead of every
+        other request (two threads of its own; no body is read), so that
+        slow or busy clients do not delay it.
       responses:
         '200':
           $ref: '#/components/responses/Command'
@@ -724,6 +746,11 @@ paths:
         text/event-stream (406; a browser's EventSource sends it). These two
         checks run for any method on /api/events; a method other than GET
         that passes them is 404.
+
+        Each panel has its own queue of 256 events; a panel that does not
+        read loses the newest events past that (the others do not wait for
+        it), and before the next event it gets `event: lost` with
+        `data: {"lost": N, "message": SENTENCE}`: reload the requests.
       security:
         - bearerAuth: []
         - tokenQuery: []

@@ -66,16 +66,20 @@ final class FrontDoor extends Handler.Wrapper {
         if (length <= 0 && !chunked) {
             return busy.handle(request, response, callback);
         }
-        if (length > KbhServer.MAX_BODY) {
-            refuse(response, callback, 413, "the body is larger than " + KbhServer.MAX_BODY + " bytes");
+        if (length > DISCARD_MAX) {
+            refuse(response, callback, 413, TOO_LARGE);
             return true;
         }
-        readThenHandle(request, response, callback);
+        readThenHandle(request, response, callback, length > KbhServer.MAX_BODY);
         return true;
     }
 
+    /** A body over the limit but not absurd is read and dropped before the 413, so that its client reads the 413. */
+    static final long DISCARD_MAX = 1024 * 1024;
+    private static final String TOO_LARGE = "the body is larger than " + KbhServer.MAX_BODY + " bytes";
+
     /** Reads the whole body without a thread, within the time and the client's share, then hands it on. */
-    private void readThenHandle(Request request, Response response, Callback callback) {
+    private void readThenHandle(Request request, Response response, Callback callback, boolean tooLarge) {
         String client = String.valueOf(Request.getRemoteAddr(request));
         AtomicInteger mine = unfinished.computeIfAbsent(client, k -> new AtomicInteger());
         if (mine.incrementAndGet() > UNFINISHED_PER_CLIENT) {
@@ -92,12 +96,18 @@ final class FrontDoor extends Handler.Wrapper {
                         + " s; send it again whole");
             }
         }, BODY_TIME.toMillis(), TimeUnit.MILLISECONDS);
-        Content.Source.asByteArrayAsync(request, KbhServer.MAX_BODY).whenComplete((body, failure) -> {
+        java.util.concurrent.CompletableFuture<byte[]> read = tooLarge ? dropAll(request)
+                : Content.Source.asByteArrayAsync(request, KbhServer.MAX_BODY);
+        read.whenComplete((body, failure) -> {
             if (!over.compareAndSet(false, true)) {
                 return; // too late: the client was told already
             }
             timer.cancel();
             mine.decrementAndGet();
+            if (tooLarge || failure != null && !(unwrap(failure) instanceof java.io.IOException)) {
+                refuse(response, callback, 413, TOO_LARGE); // a chunked body past the limit fails the read
+                return;
+            }
             if (failure != null) {
                 refuse(response, callback, 400, "the request body could not be read whole; send it again");
                 return;
@@ -111,6 +121,16 @@ final class FrontDoor extends Handler.Wrapper {
                 callback.failed(e);
             }
         });
+    }
+
+    private static java.util.concurrent.CompletableFuture<byte[]> dropAll(Request request) {
+        java.util.concurrent.CompletableFuture<byte[]> done = new java.util.concurrent.CompletableFuture<>();
+        Content.Source.consumeAll(request, Callback.from(() -> done.complete(null), done::completeExceptionally));
+        return done;
+    }
+
+    private static Throwable unwrap(Throwable t) {
+        return t instanceof java.util.concurrent.CompletionException && t.getCause() != null ? t.getCause() : t;
     }
 
     /** One JSON sentence; the connection closes after it, since the rest of its body will not be read. */

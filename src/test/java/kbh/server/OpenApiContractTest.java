@@ -306,9 +306,21 @@ class OpenApiContractTest {
         assertEquals(401, anonymous.status(), anonymous.raw());
         assertNoProblems(conforms(post, anonymous));
 
+        // a patient past access_policy:max_outstanding(patient, N): 429 (distinct requests, or a duplicate is 422)
+        String[] places = {"nursesRoom", "femaleWard", "maleWard", "receptionRoom", "intensiveCareUnit"};
+        TestServer.Reply full = null;
+        int quota = 0;
+        for (int i = 0; i < 20 && (full == null || full.status() != 429); i++) {
+            full = submit(patient, hospital("provideInfo", "p02", places[i % 5], places[(i + 1 + i / 5) % 5]));
+            quota += full.status() == 201 ? 1 : 0;
+        }
+        assertEquals(429, full.status(), full.raw());
+        assertEquals("max_outstanding", full.body().path("rule").asText(), full.raw());
+        assertNoProblems(conforms(post, full));
+
         TestServer.Reply list = call("GET", "/api/requests", "/api/requests", nurse, null);
         assertEquals(200, list.status(), list.raw());
-        assertEquals(before + 1, list.body().size(), "only the 201 made a request: " + list.raw());
+        assertEquals(before + 1 + quota, list.body().size(), "only the 201s made a request: " + list.raw());
         assertNoProblems(conforms(op("GET", "/api/requests"), list));
         JsonNode items = resolve(op("GET", "/api/requests").schema(200).get("items"));
         Set<String> states = new LinkedHashSet<>();
