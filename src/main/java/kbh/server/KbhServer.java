@@ -30,6 +30,8 @@ public final class KbhServer implements AutoCloseable {
     private final UserAdmin users;
     private final FactsAdmin facts;
     private final Javalin app;
+    /** The brake's own path, ahead of everything else (issue 27). */
+    private final BrakeLane brake;
 
     /**
      * @param unit the robot control unit, started
@@ -40,7 +42,11 @@ public final class KbhServer implements AutoCloseable {
         this.unit = unit;
         this.users = users;
         this.facts = facts;
+        this.brake = new BrakeLane(token -> unit.command(unit.session(token), "brake"));
+        FrontDoor front = new FrontDoor(brake);
         this.app = Javalin.create(config -> {
+            // Jetty's own handler first: the brake's lane, bodies read without a thread, a limit on busy handlers.
+            config.jetty.modifyServer(server -> server.setHandler(front));
             config.startup.showJavalinBanner = false;
             config.startup.showOldJavalinVersionWarning = false;
             config.http.maxRequestSize = MAX_BODY;
@@ -71,7 +77,7 @@ public final class KbhServer implements AutoCloseable {
     private void routes(io.javalin.config.RoutesConfig r) {
         r.get("/api/health", ctx -> ctx.json(Map.of("status", "ok", "setting",
                 unit.supervisor().setting().name(), "title", unit.supervisor().setting().title(), "contract",
-                unit.supervisor().setting().contract())));
+                unit.supervisor().setting().contract(), "replaying", unit.replaying())));
         r.post("/api/login", ctx -> {
             // A web page may post text/plain to any site without asking; JSON it may not: no cross-site guesses.
             String type = ctx.contentType();
@@ -90,7 +96,11 @@ public final class KbhServer implements AutoCloseable {
             Views.NewRequest n = body(ctx, Views.NewRequest.class);
             requireField(n.service(), "service");
             requireField(n.requestedFor(), "for");
-            ctx.status(201).json(unit.submit(s, n));
+            RobotControlUnit.Submitted done = unit.submit(s, n, ctx.header("Idempotency-Key"));
+            if (done.again()) {
+                ctx.header("Idempotent-Replayed", "true"); // the request of the earlier post with this key
+            }
+            ctx.status(201).json(done.request());
         });
         r.get("/api/requests", ctx -> ctx.json(unit.requests(session(ctx))));
         r.post("/api/requests/{id}/cancel", ctx -> ctx.json(unit.cancel(session(ctx), id(ctx))));
@@ -98,7 +108,8 @@ public final class KbhServer implements AutoCloseable {
         r.get("/api/plan", ctx -> ctx.json(unit.plan(session(ctx))));
         r.get("/api/why", ctx -> ctx.json(unit.why(session(ctx))));
         r.get("/api/robot", ctx -> ctx.json(unit.robot(session(ctx))));
-        for (String command : List.of("schedule", "reschedule", "start", "stop", "brake", "release")) {
+        // The brake is not among them: the FrontDoor serves it on its own lane before Javalin sees the request.
+        for (String command : List.of("schedule", "reschedule", "start", "stop", "release")) {
             r.post("/api/robot/" + command, ctx -> ctx.json(unit.command(session(ctx), command)));
         }
         r.get("/api/people", ctx -> ctx.json(unit.people(session(ctx))));
@@ -137,7 +148,7 @@ public final class KbhServer implements AutoCloseable {
 
     /** @return every endpoint the server answers, as "GET /api/plan" (what docs/openapi.yaml must list) */
     public List<String> routes() {
-        List<String> out = new java.util.ArrayList<>();
+        List<String> out = new java.util.ArrayList<>(List.of("POST " + BrakeLane.PATH));
         for (io.javalin.router.ParsedEndpoint p : app.unsafe.internalRouter.allHttpHandlers()) {
             String method = p.endpoint.method.name();
             if (p.endpoint.method.isHttpMethod() && !method.equals("HEAD")) {
@@ -155,6 +166,7 @@ public final class KbhServer implements AutoCloseable {
     @Override
     public void close() {
         app.stop();
+        brake.close();
     }
 
     // ---- reading requests

@@ -64,24 +64,42 @@ public final class RobotControlUnit implements AutoCloseable {
     }
 
     /**
-     * Starts the robot: the supervisor's threads, then the requests left outstanding by the last run, planned
-     * again; the service loop starts again if it ran before.
+     * Starts the robot: the supervisor's threads at once (the API and the brake answer from now on), then, on a
+     * thread of its own, the requests left outstanding by the last run, planned again one by one; the service loop
+     * starts again if it ran before. A backlog of hundreds takes tens of seconds to plan again (issue 27, row 12):
+     * nobody waits for it to brake or to post.
      */
     public void start() {
         es.activate();
-        List<Long> again = journal.replay();
+        List<Long> again = journal.outstandingAtStart();
         if (run > 1) {
             es.timeline().add(simMillis(), "restarted", "Server restarted (start " + run + " on this data folder):"
                     + " the robot starts again from its start point, " + es.setting().startPoint().label()
                     + (again.isEmpty() ? "; no request was outstanding"
-                            : "; " + again.size() + " outstanding request(s) planned again: " + ids(again)));
+                            : "; " + again.size() + " outstanding request(s) to plan again: " + ids(again)));
         }
-        if (!again.isEmpty()) {
-            es.schedule().join();
-        }
-        if (!es.plansRounds() && "true".equals(store.setting("service_started"))) {
-            es.startService().join();
-        }
+        Thread replay = new Thread(() -> {
+            try {
+                if (!again.isEmpty()) {
+                    journal.replay(again);
+                    es.schedule().join();
+                }
+                if (!es.plansRounds() && "true".equals(store.setting("service_started"))) {
+                    es.startService().join();
+                }
+            } catch (RuntimeException e) {
+                org.slf4j.LoggerFactory.getLogger(RobotControlUnit.class).error("planning the last run's requests"
+                        + " again stopped: {}; they stay in the journal for the next start",
+                        kbh.util.Failures.describe(e));
+            }
+        }, "journal-replay");
+        replay.setDaemon(true);
+        replay.start();
+    }
+
+    /** @return how many requests of the last run are still to be planned again (0 once the restart is over) */
+    public int replaying() {
+        return journal.replaying();
     }
 
     /** @return the event stream's clients */
@@ -161,12 +179,66 @@ public final class RobotControlUnit implements AutoCloseable {
 
     // ---- requests
 
+    /** An answer to POST /api/requests: the request, and whether it was made by an earlier post with the same key. */
+    public record Submitted(Views.RequestView request, boolean again) {
+    }
+
+    /** One lock per user: a user's posts are taken one at a time, so that a key goes with its own request. */
+    private final java.util.concurrent.ConcurrentHashMap<String, Object> posting = new java.util.concurrent.ConcurrentHashMap<>();
+
+    /**
+     * Takes a request once per Idempotency-Key (issue 27, row 15): a retry with the key of a request already
+     * accepted gets that request's 201 again and makes no new one, also after a restart (the key is in the journal,
+     * with the request); the same key with another body is a 422. Without a key, every post is a new request.
+     *
+     * @param key the client's Idempotency-Key header, or null
+     */
+    public Submitted submit(Accounts.Session s, Views.NewRequest n, String key) {
+        Store.Idempotency idem = key == null ? null : new Store.Idempotency(checkedKey(key), fingerprint(n));
+        synchronized (posting.computeIfAbsent(s.user(), u -> new Object())) {
+            if (idem != null) {
+                Store.Keyed earlier = store.byIdempotencyKey(s.user(), idem.key());
+                if (earlier != null) {
+                    if (!earlier.bodyHash().equals(idem.bodyHash())) {
+                        throw new ApiException(422, "the Idempotency-Key '" + idem.key() + "' came with another"
+                                + " request (request " + earlier.id() + "); a new request needs a new key");
+                    }
+                    Store.RequestRow r = store.request(earlier.id());
+                    return new Submitted(view(s, withState(r, Journal.ACCEPTED)), true);
+                }
+                journal.expectKey(s.user(), idem);
+            }
+            try {
+                return new Submitted(submit(s, n), false);
+            } finally {
+                journal.forgetKey(s.user());
+            }
+        }
+    }
+
+    private static String checkedKey(String key) {
+        if (key.isEmpty() || key.length() > 100 || !key.chars().allMatch(c -> c > 0x20 && c < 0x7f)) {
+            throw new ApiException(400, "an Idempotency-Key is 1 to 100 visible ASCII characters, such as a UUID");
+        }
+        return key;
+    }
+
+    /** @return the SHA-256 of the body as the server read it: the same fields and values give the same hash */
+    private static String fingerprint(Views.NewRequest n) {
+        try {
+            byte[] json = ApiJson.MAPPER.writeValueAsBytes(n);
+            return java.util.HexFormat.of().formatHex(java.security.MessageDigest.getInstance("SHA-256").digest(json));
+        } catch (com.fasterxml.jackson.core.JsonProcessingException | java.security.NoSuchAlgorithmException e) {
+            throw new IllegalStateException("cannot hash a request body", e);
+        }
+    }
+
     /**
      * Takes a request through the Executive Supervisor's one door (the access policy for the logged-in user, then
      * the Policy-Base's intake); this layer only maps the door's answer to a status code: 201, or 400 (a form the
      * setting cannot read), 403 (the access policy), 422 (the Policy-Base's refusal).
      */
-    public Views.RequestView submit(Accounts.Session s, Views.NewRequest n) {
+    private Views.RequestView submit(Accounts.Session s, Views.NewRequest n) {
         Request.Item item = n.item() == null ? null : new Request.Item(n.item().category(),
                 Boolean.TRUE.equals(n.item().confidential()), Boolean.TRUE.equals(n.item().urgent()));
         Ack ack = await(es.submit(new RequestForm(0, s.user(), n.service(), n.requestedFor(), n.from(), n.to(),
@@ -176,6 +248,7 @@ public final class RobotControlUnit implements AutoCloseable {
                 case MALFORMED -> 400;
                 case ACCESS -> 403;
                 case UNAVAILABLE -> 503;
+                case QUOTA -> 429;
                 default -> 422;
             };
             throw refused(s, "request", status, ack.message(), ack.rule());
