@@ -23,7 +23,7 @@ import picocli.CommandLine.Model.CommandSpec;
 
 /** {@code kbh scenario}: runs a whole scenario headless and prints its timeline (Table 5.3.4-1). */
 @Command(name = "scenario", mixinStandardHelpOptions = true,
-        description = "Run a setting's scenario (hospital, office, carehome, or a scenario file) headless on the simulated world and print its timeline.")
+        description = "Run a setting's scenario (a bundled setting's name, or a scenario file) headless on the simulated world and print its timeline.")
 public final class ScenarioCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
