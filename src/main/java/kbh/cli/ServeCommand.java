@@ -48,6 +48,12 @@ public final class ServeCommand implements Callable<Integer> {
             description = "Address to listen on (default: ${DEFAULT-VALUE}, this machine only).")
     String bind;
 
+    @Option(names = "--allow-host", paramLabel = "NAME",
+            description = {"A DNS name of this machine that clients may use (repeat for more). IP addresses and"
+                    + " localhost always work; other names are refused, so that no web page can reach the robot"
+                    + " by renaming its own address (DNS rebinding)."})
+    List<String> allowHosts = new ArrayList<>();
+
     @Option(names = "--session-minutes", paramLabel = "N", defaultValue = "480",
             description = "How long a log-in lasts, in minutes (default: ${DEFAULT-VALUE}, a shift).")
     long sessionMinutes;
@@ -114,6 +120,7 @@ public final class ServeCommand implements Callable<Integer> {
             return bad("--retention-days must be at least 1, not " + retentionDays);
         }
         try (FolderLock lock = FolderLock.take(data); Store store = Store.open(data);
+                kbh.server.store.DatabaseLease lease = kbh.server.store.DatabaseLease.claim(store, lock);
                 kbh.memory.MemoryManager memory = kbh.memory.MemoryManager.open(store.file(), retentionDays,
                         java.time.LocalDate::now)) {
             // The Long-Term Memory is the data folder's own database: the same file, its own connection.
@@ -173,7 +180,7 @@ public final class ServeCommand implements Callable<Integer> {
 
     private KbhServer listen(RobotControlUnit unit, Store store, FactsAdmin facts) {
         try {
-            return new KbhServer(unit, new UserAdmin(unit, store), facts).start(bind, port);
+            return new KbhServer(unit, new UserAdmin(unit, store), facts).allowHosts(allowHosts).start(bind, port);
         } catch (RuntimeException e) {
             String why = rootMessage(e);
             throw new RobotSetup.BadOption("cannot listen on " + bind + ":" + port + " (" + why + "); "

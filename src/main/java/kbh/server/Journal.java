@@ -31,8 +31,11 @@ final class Journal {
     /** Events that say the robot works on the request they name. */
     private static final Set<String> WORK_EVENTS = Set.of("service_started", "leg", "task", "arrived");
 
+    private static final org.slf4j.Logger LOG = org.slf4j.LoggerFactory.getLogger(Journal.class);
     private final Store store;
     private final int run;
+    /** True while writes fail, so that a full disk gives one log line, not one per event. */
+    private volatile boolean failing;
     private final ExecutiveSupervisor es;
     /** The state of every request of this run and of the replayed ones: what GET /api/requests says. */
     private final Map<Long, String> states = new ConcurrentHashMap<>();
@@ -75,10 +78,16 @@ final class Journal {
                 }
                 states.put(r.id(), ACCEPTED);
             }
-            case COMPLETED, FAILED, CANCELLED -> {
+            case CANCELLED -> { // not written, not done: the request manager undoes the cancel, the 503 says why
+                store.updateState(r.id(), "cancelled", e.reason(), run, sim);
+                states.put(r.id(), "cancelled");
+            }
+            case COMPLETED, FAILED -> {
+                // The robot has done it already; a full disk must not stop the robot's thread. Not written, the
+                // request is served again after a restart (at least once, never lost).
                 String state = e.status().name().toLowerCase(java.util.Locale.ROOT);
-                store.updateState(r.id(), state, e.reason(), run, sim);
                 states.put(r.id(), state);
+                tryWrite(() -> store.updateState(r.id(), state, e.reason(), run, sim));
             }
             case REFUSED -> {
                 if (replaying.remove(r.id())) {
@@ -93,7 +102,8 @@ final class Journal {
 
     /** Called under the timeline's lock on the thread that records the event. */
     private void event(Timeline.Event e) {
-        eventWriter.execute(() -> store.appendEvent(run, e.simMillis(), e.kind(), e.requestId(), e.text()));
+        eventWriter.execute(() -> tryWrite(() -> store.appendEvent(run, e.simMillis(), e.kind(), e.requestId(),
+                e.text())));
         if (e.kind().equals("plan") || e.kind().equals("start")) { // a plan shown, or the plan in force set off
             for (long id : es.currentPlan().order()) {
                 advance(id, ACCEPTED, SCHEDULED, e);
@@ -106,7 +116,23 @@ final class Journal {
 
     private void advance(long id, String from, String to, Timeline.Event e) {
         if (states.replace(id, from, to)) {
-            store.updateState(id, to, null, run, e.simMillis());
+            tryWrite(() -> store.updateState(id, to, null, run, e.simMillis())); // derived again after a restart
+        }
+    }
+
+    /**
+     * Writes what the robot has done already and cannot undo (an event, a state it reached): a failed write is
+     * logged once while the store keeps failing (the health check says so), and the robot's threads go on.
+     */
+    private void tryWrite(Runnable write) {
+        try {
+            write.run();
+            failing = false;
+        } catch (kbh.server.store.StoreException x) {
+            if (!failing) {
+                LOG.warn("the journal could not write to the data folder, and goes on in memory: {}", x.getMessage());
+            }
+            failing = true;
         }
     }
 

@@ -11,6 +11,7 @@ import java.nio.charset.StandardCharsets;
 import java.util.List;
 import java.util.Map;
 import kbh.server.auth.Accounts;
+import kbh.server.store.StoreException;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
@@ -30,6 +31,7 @@ public final class KbhServer implements AutoCloseable {
     private final UserAdmin users;
     private final FactsAdmin facts;
     private final Javalin app;
+    private final HttpHardening hardening = new HttpHardening();
 
     /**
      * @param unit the robot control unit, started
@@ -49,9 +51,18 @@ public final class KbhServer implements AutoCloseable {
             config.staticFiles.add("/web", io.javalin.http.staticfiles.Location.CLASSPATH);
             config.routes.exception(ApiException.class, (e, ctx) -> error(ctx, e.status(), e.getMessage(), e.rule()));
             config.routes.exception(JsonProcessingException.class, (e, ctx) -> error(ctx, 400, jsonError(e), null));
-            config.routes.exception(HttpResponseException.class, (e, ctx) -> error(ctx, e.getStatus(),
-                    e.getStatus() == 413 ? "the body is larger than " + MAX_BODY + " bytes" : e.getMessage(), null));
+            config.routes.exception(HttpResponseException.class, (e, ctx) -> javalinError(ctx, e));
+            config.routes.exception(StoreException.class, (e, ctx) -> {
+                LOG.error("{} {}: {}", ctx.method(), ctx.path(), e.getMessage());
+                error(ctx, 503, e.sentence() + "; this call was not carried out, the robot is safe; GET /api/health"
+                        + " says when the data folder takes writes again", null);
+            });
             config.routes.exception(Exception.class, (e, ctx) -> {
+                if (clientGone(e)) { // a body cut off by a client that went away: nobody reads an answer
+                    LOG.debug("{} {}: the client went away ({})", ctx.method(), ctx.path(), e.toString());
+                    error(ctx, 400, "the body ended before its Content-Length", null);
+                    return;
+                }
                 LOG.error("{} {} failed: {}", ctx.method(), ctx.path(), kbh.util.Failures.describe(e));
                 LOG.debug("{} {} failed", ctx.method(), ctx.path(), e);
                 error(ctx, 500, "the server could not do this (" + e.getClass().getSimpleName() + "); the robot is"
@@ -59,19 +70,22 @@ public final class KbhServer implements AutoCloseable {
             });
             config.routes.error(404, ctx -> {
                 if (ctx.result() == null || ctx.result().isEmpty()) {
-                    error(ctx, 404, "no such endpoint: " + ctx.method() + " " + ctx.path()
-                            + " (docs/openapi.yaml lists them)", null);
+                    error(ctx, 404, noEndpoint(ctx), null);
                 }
             });
-            config.routes.error(405, ctx -> error(ctx, 405, ctx.method() + " is not allowed on " + ctx.path(), null));
+            hardening.install(config);
             routes(config.routes);
         });
     }
 
     private void routes(io.javalin.config.RoutesConfig r) {
-        r.get("/api/health", ctx -> ctx.json(Map.of("status", "ok", "setting",
-                unit.supervisor().setting().name(), "title", unit.supervisor().setting().title(), "contract",
-                unit.supervisor().setting().contract())));
+        r.get("/api/health", ctx -> {
+            // "ok" only while the data folder takes writes: a server that cannot commit a request is not well.
+            String store = unit.storeProblem();
+            ctx.status(store == null ? 200 : 503).json(Map.of("status", store == null ? "ok" : "degraded",
+                    "store", store == null ? "ok" : store, "setting", unit.supervisor().setting().name(), "title",
+                    unit.supervisor().setting().title(), "contract", unit.supervisor().setting().contract()));
+        });
         r.post("/api/login", ctx -> ctx.json(unit.login(body(ctx, Views.LoginBody.class))));
         r.post("/api/logout", ctx -> {
             unit.logout(session(ctx));
@@ -122,8 +136,15 @@ public final class KbhServer implements AutoCloseable {
         });
     }
 
+    /** Adds DNS names of this machine that clients may use in their Host header (kbh serve --allow-host). */
+    public KbhServer allowHosts(java.util.Collection<String> names) {
+        names.forEach(hardening::allow);
+        return this;
+    }
+
     /** Starts listening. */
     public KbhServer start(String host, int port) {
+        hardening.allow(host); // the name it was told to listen on is its own
         app.start(host, port);
         return this;
     }
@@ -240,11 +261,46 @@ public final class KbhServer implements AutoCloseable {
         com.fasterxml.jackson.core.JsonLocation at = e.getLocation();
         String where = at == null || at.getLineNr() < 1 ? ""
                 : " at line " + at.getLineNr() + ", column " + at.getColumnNr();
+        if (e instanceof com.fasterxml.jackson.core.JsonParseException p && p.getOriginalMessage() != null
+                && p.getOriginalMessage().startsWith("Duplicate field '")) {
+            String field = p.getOriginalMessage().replaceFirst("^Duplicate field '(.*)'$", "$1");
+            return "the field '" + kbh.util.Printable.inLine(field) + "' is given twice" + where
+                    + ": send each field once";
+        }
         if (e instanceof com.fasterxml.jackson.core.io.JsonEOFException) {
             return "the body is not valid JSON: it ends before its object is closed (a '}' or '\"' is missing)";
         }
         return "the body is not valid JSON" + where + ": send one JSON object of the fields, names and texts in"
                 + " double quotes";
+    }
+
+    /** Javalin's own refusals (no such endpoint, wrong method, too large) in the API's words, not Javalin's. */
+    private static void javalinError(Context ctx, HttpResponseException e) {
+        switch (e.getStatus()) {
+            case 404 -> error(ctx, 404, noEndpoint(ctx), null);
+            case 405 -> {
+                String allowed = e.getDetails().getOrDefault("availableMethods", "").replaceAll("[\\[\\]\\s]", "");
+                ctx.header("Allow", allowed);
+                error(ctx, 405, ctx.method() + " is not allowed on " + ctx.path() + (allowed.isEmpty() ? ""
+                        : "; it takes " + allowed.replace(",", ", ")), null);
+            }
+            default -> error(ctx, e.getStatus(), HttpHardening.sentence(e.getStatus()), null);
+        }
+    }
+
+    private static String noEndpoint(Context ctx) {
+        return "no such endpoint: " + ctx.method() + " " + kbh.util.Printable.inLine(ctx.path())
+                + " (docs/openapi.yaml lists them)";
+    }
+
+    /** @return true when reading the request failed because its client went away mid-body */
+    private static boolean clientGone(Throwable e) {
+        for (Throwable c = e; c != null; c = c.getCause()) {
+            if (c instanceof java.io.IOException && !(c instanceof JsonProcessingException)) {
+                return true;
+            }
+        }
+        return false;
     }
 
     private static void error(Context ctx, int status, String message, String rule) {

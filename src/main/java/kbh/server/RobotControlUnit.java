@@ -10,6 +10,7 @@ import java.util.List;
 import kbh.planner.AccessPolicy;
 import kbh.server.auth.Accounts;
 import kbh.server.store.Store;
+import kbh.server.store.StoreException;
 import kbh.service.ExecutivePlan;
 import kbh.service.Service;
 import kbh.service.Visit;
@@ -34,6 +35,7 @@ import kbh.world.WorldModel;
 public final class RobotControlUnit implements AutoCloseable {
     /** How long a call waits for the supervisor's threads: far above a planning query's limit (2 s). */
     static final Duration ANSWER_TIME = Duration.ofSeconds(30);
+    private static final org.slf4j.Logger LOG = org.slf4j.LoggerFactory.getLogger(RobotControlUnit.class);
 
     private final ExecutiveSupervisor es;
     private final WorldModel world;
@@ -166,8 +168,14 @@ public final class RobotControlUnit implements AutoCloseable {
     public Views.RequestView submit(Accounts.Session s, Views.NewRequest n) {
         Request.Item item = n.item() == null ? null : new Request.Item(n.item().category(),
                 Boolean.TRUE.equals(n.item().confidential()), Boolean.TRUE.equals(n.item().urgent()));
-        Ack ack = await(es.submit(new RequestForm(0, s.user(), n.service(), n.requestedFor(), n.from(), n.to(),
-                item)), "take the request");
+        Ack ack;
+        try {
+            ack = await(es.submit(new RequestForm(0, s.user(), n.service(), n.requestedFor(), n.from(), n.to(),
+                    item)), "take the request");
+        } catch (StoreException e) { // the journal could not commit it: the request manager took it back
+            throw new ApiException(503, e.sentence() + ", so the request was not taken and nothing was planned; send"
+                    + " it again when GET /api/health says the store is ok");
+        }
         if (!ack.accepted()) {
             int status = switch (ack.kind()) {
                 case MALFORMED -> 400;
@@ -290,17 +298,33 @@ public final class RobotControlUnit implements AutoCloseable {
                 yield reply(command, why == null, why == null ? "started" : "not started: " + why);
             }
             case "stop" -> braked(command, allowed(s, command, await(es.stopService(u), command)), "stopped");
-            case "brake" -> braked(command, allowed(s, command, await(es.brake(u, "asked by " + u), command)),
+            case "brake" -> braked(command, allowed(s, command, await(es.brake(u, PANEL), command)),
                     "braked");
             case "release" -> {
-                boolean done = allowed(s, command, await(es.release(u, "asked by " + u), command));
+                boolean done = allowed(s, command, await(es.release(u, PANEL), command));
                 yield reply(command, done, done ? "released" : "the robot is not braked");
             }
             default -> throw new ApiException(404, "no command " + command);
         };
-        store.audit(s.user(), command, "allowed", null, reply.message());
-        return reply;
+        return audited(s, command, reply);
     }
+
+    /**
+     * The command is done (the robot is braked): a full disk that keeps the audit log from recording it must not
+     * turn the answer into a failure, so the reply says both.
+     */
+    private Views.CommandReply audited(Accounts.Session s, String command, Views.CommandReply reply) {
+        try {
+            store.audit(s.user(), command, "allowed", null, reply.message());
+            return reply;
+        } catch (StoreException e) {
+            return new Views.CommandReply(reply.command(), reply.done(), reply.message() + "; the audit log could"
+                    + " not record it: " + e.sentence(), reply.state());
+        }
+    }
+
+    /** Why the robot braked, on the timeline every panel sees: who asked is the audit log's, for the manager. */
+    private static final String PANEL = "asked at an HRI panel";
 
     /** @return the command's own answer, or a 403 with the door's sentence when the access policy refused it */
     private <T> T allowed(Accounts.Session s, String command, kbh.supervisor.Door.Answer<T> a) {
@@ -414,6 +438,11 @@ public final class RobotControlUnit implements AutoCloseable {
         check(s, what, access.decide(s.user(), "manage_users"));
     }
 
+    /** @return null while the data folder takes writes; else why not, in a sentence (GET /api/health) */
+    public String storeProblem() {
+        return store.writeFailure();
+    }
+
     /** Records an action on the audit log. */
     public void audit(String user, String action, String outcome, String detail) {
         store.audit(user, action, outcome, null, detail);
@@ -438,7 +467,13 @@ public final class RobotControlUnit implements AutoCloseable {
                     + ANSWER_TIME.toSeconds() + " s; nothing was changed by this call, the robot is as it was");
         } catch (ExecutionException e) {
             Throwable c = e.getCause() == null ? e : e.getCause();
-            throw new ApiException(503, "the Executive Supervisor could not " + what + ": " + c.getMessage());
+            if (c instanceof StoreException || c instanceof ApiException) {
+                throw (RuntimeException) c;
+            }
+            // A library's words (a NullPointerException's) are the log's, not the person's.
+            LOG.error("the Executive Supervisor could not {}: {}", what, kbh.util.Failures.describe(c));
+            throw new ApiException(503, "the Executive Supervisor could not " + what + " (" + c.getClass()
+                    .getSimpleName() + "); nothing was changed by this call; the server's log has the details");
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
             throw new ApiException(503, "interrupted while the Executive Supervisor worked");

@@ -31,6 +31,10 @@ final class RequestDesk {
         if (missing != null) {
             return Ack.refused(Ack.Kind.MALFORMED, "the request has no '" + missing + "'", null, p.inForce);
         }
+        String unreadable = FormText.problem(typed); // before any of it reaches Prolog
+        if (unreadable != null) {
+            return Ack.refused(Ack.Kind.MALFORMED, unreadable, null, p.inForce);
+        }
         String service = p.setting.serviceNamed(typed.service());
         if (service == null) {
             return Ack.refused(Ack.Kind.POLICY, "unknown service '" + kbh.util.Printable.inLine(typed.service())
@@ -67,7 +71,12 @@ final class RequestDesk {
             List<Request> trial = p.waiting();
             trial.add(r);
             ExecutivePlan plan = p.plan(trial);
-            p.requests.accept(r);
+            try {
+                p.requests.accept(r);
+            } catch (RuntimeException e) {
+                p.services.remove(id); // the journal refused it (a full disk): not taken, not planned
+                throw e;
+            }
             p.memory.recorder().opened(id, r.service(), r.requestedBy(), r.requestedFor(), p.core.simMillis());
             String text = p.setting.receivedText(r);
             if (text != null) {

@@ -28,7 +28,8 @@ public final class RequestManager {
     /**
      * Calls the listener on the planner thread, under this manager's lock, each time a request is accepted,
      * refused or ends (completed, failed, cancelled): a journal that writes it down before the request's
-     * acknowledgement is sent.
+     * acknowledgement is sent. A listener that throws on an acceptance or a cancel undoes it: the exception goes
+     * to whoever asked, and the request is as it was.
      */
     public synchronized void onChange(Consumer<Entry> listener) {
         listeners.add(listener);
@@ -58,7 +59,13 @@ public final class RequestManager {
         }
         entries.put(r.id(), new Entry(r, Status.OUTSTANDING, null));
         nextId = Math.max(nextId, r.id() + 1);
-        changed(r.id());
+        try {
+            changed(r.id());
+        } catch (RuntimeException e) {
+            // The journal could not write it down (a full disk): a request not committed is not accepted.
+            entries.remove(r.id());
+            throw e;
+        }
     }
 
     /** Records a request the policies refused, so it is reported and never planned. */
@@ -97,7 +104,12 @@ public final class RequestManager {
             return false;
         }
         entries.put(id, new Entry(e.request(), Status.CANCELLED, "cancelled by " + by));
-        changed(id);
+        try {
+            changed(id);
+        } catch (RuntimeException x) {
+            entries.put(id, e); // not written down, not done: the request is served as before
+            throw x;
+        }
         return true;
     }
 

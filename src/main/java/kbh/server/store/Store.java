@@ -28,6 +28,8 @@ public final class Store implements AutoCloseable {
 
     private final Path file;
     private final Connection db;
+    /** Why the last write failed, until a write is committed again (read by the health check on other threads). */
+    private volatile String writeFailure;
 
     private Store(Path file, Connection db) {
         this.file = file;
@@ -43,16 +45,24 @@ public final class Store implements AutoCloseable {
      * @throws StoreException naming the folder when it cannot be made, read or migrated
      */
     public static Store open(Path dataDir) {
+        Path file = dataDir.resolve(FILE).toAbsolutePath();
+        boolean made;
         try {
-            Files.createDirectories(dataDir);
+            DataFolder.make(dataDir);
+            refuseEmpty(file);
+            made = !Files.exists(file);
+            DataFolder.makeOwnerOnly(file); // before SQLite opens it: its -wal and -shm take this file's mode
+            DataFolder.narrowDatabase(file);
         } catch (IOException e) {
             throw new StoreException("cannot make the data folder " + dataDir + " (" + kbh.util.TextFiles.why(e) + ")");
         }
-        Path file = dataDir.resolve(FILE).toAbsolutePath();
         String url = "jdbc:sqlite:" + file;
         try {
             Flyway.configure().dataSource(url, null, null).locations("classpath:db/migration").load().migrate();
         } catch (FlywayException e) {
+            if (made) {
+                forgetEmpty(file); // a file this start made and could not fill is no database to refuse next time
+            }
             throw new StoreException("cannot bring the database " + file + " up to date: " + firstLine(e));
         }
         try {
@@ -67,6 +77,29 @@ public final class Store implements AutoCloseable {
             return new Store(file, c);
         } catch (SQLException e) {
             throw new StoreException("cannot open the database " + file + ": " + e.getMessage());
+        }
+    }
+
+    /**
+     * A database file of 0 bytes is not a new folder: SQLite would take it for one, and the server would make a new
+     * manager and number requests from 1 beside a -wal that may hold them all. A KBH database is never empty (the
+     * file this method makes is migrated at once), so it was cut or replaced: the person decides.
+     */
+    private static void refuseEmpty(Path file) throws IOException {
+        if (Files.exists(file) && Files.size(file) == 0) {
+            throw new StoreException("the database " + file + " is empty (0 bytes), so it was cut or replaced: restore"
+                    + " it, with its -wal if there is one, from a copy of the whole data folder, or remove it to start"
+                    + " a new data folder with a new manager");
+        }
+    }
+
+    private static void forgetEmpty(Path file) {
+        try {
+            if (Files.size(file) == 0) {
+                Files.delete(file);
+            }
+        } catch (IOException e) {
+            // the next start says the file is empty, and what to do
         }
     }
 
@@ -285,6 +318,21 @@ public final class Store implements AutoCloseable {
                 key, value);
     }
 
+    /**
+     * Reads a setting and stores what the change makes of it (null removes it), in one transaction: of two
+     * servers that swap at once, the second's write is refused by SQLite and it fails.
+     */
+    public synchronized void swapSetting(String key, java.util.function.UnaryOperator<String> change) {
+        inTransaction(() -> {
+            String next = change.apply(setting(key));
+            if (next == null) {
+                update("DELETE FROM settings WHERE key = ?", key);
+            } else {
+                putSetting(key, next);
+            }
+        });
+    }
+
     @Override
     public synchronized void close() {
         try {
@@ -308,15 +356,19 @@ public final class Store implements AutoCloseable {
             }
             return out;
         } catch (SQLException e) {
-            throw new StoreException("the database " + file + " could not be read: " + e.getMessage());
+            throw failed("read", e);
         }
     }
 
     private int update(String sql, Object... args) {
         try (PreparedStatement ps = prepare(sql, args)) {
-            return ps.executeUpdate();
+            int n = ps.executeUpdate();
+            if (db.getAutoCommit()) {
+                writeFailure = null; // committed: the disk takes writes again
+            }
+            return n;
         } catch (SQLException e) {
-            throw new StoreException("the database " + file + " could not be written: " + e.getMessage());
+            throw failed("written", e);
         }
     }
 
@@ -334,15 +386,42 @@ public final class Store implements AutoCloseable {
             try {
                 work.run();
                 db.commit();
-            } catch (RuntimeException e) {
+                writeFailure = null;
+            } catch (RuntimeException | SQLException e) {
+                // A COMMIT refused for a full disk leaves the transaction open: it must not commit later by surprise.
                 db.rollback();
                 throw e;
             } finally {
                 db.setAutoCommit(true);
             }
         } catch (SQLException e) {
-            throw new StoreException("the database " + file + " could not be written: " + e.getMessage());
+            throw failed("written", e);
         }
+    }
+
+    /**
+     * A failed read or write: the log gets SQLite's words and the file; the person gets a sentence that names
+     * neither (the database's path and SQLite's codes are the server's business), and the health check the same.
+     */
+    private StoreException failed(String how, SQLException e) {
+        String why = switch (e instanceof org.sqlite.SQLiteException x ? x.getResultCode().code & 0xff : -1) {
+            case 13 -> "the disk is full"; // SQLITE_FULL
+            case 8 -> "its files are read-only"; // SQLITE_READONLY
+            case 5, 6 -> "another program holds it locked"; // SQLITE_BUSY, SQLITE_LOCKED
+            case 10 -> "the disk reported an input/output error"; // SQLITE_IOERR
+            case 11, 26 -> "the database is damaged"; // SQLITE_CORRUPT, SQLITE_NOTADB
+            default -> "the database reported an error";
+        };
+        String sentence = "the server's data folder could not be " + how + " (" + why + ")";
+        if (how.equals("written")) {
+            writeFailure = sentence;
+        }
+        return new StoreException("the database " + file + " could not be " + how + ": " + e.getMessage(), sentence);
+    }
+
+    /** @return null while the last write was committed; else why it was not, in a sentence for the health check */
+    public String writeFailure() {
+        return writeFailure;
     }
 
     private static String now() {
