@@ -383,19 +383,34 @@ public final class Store implements AutoCloseable {
     private void inTransaction(Runnable work) {
         try {
             db.setAutoCommit(false);
-            try {
-                work.run();
-                db.commit();
-                writeFailure = null;
-            } catch (RuntimeException | SQLException e) {
-                // A COMMIT refused for a full disk leaves the transaction open: it must not commit later by surprise.
-                db.rollback();
-                throw e;
-            } finally {
-                db.setAutoCommit(true);
-            }
         } catch (SQLException e) {
             throw failed("written", e);
+        }
+        try {
+            work.run();
+            db.commit();
+            writeFailure = null;
+        } catch (SQLException e) {
+            // A COMMIT refused for a full disk may leave the transaction open: it must not commit later by surprise.
+            rollbackQuietly();
+            throw failed("written", e);
+        } catch (RuntimeException e) {
+            rollbackQuietly();
+            throw e;
+        } finally {
+            try {
+                db.setAutoCommit(true);
+            } catch (SQLException e) {
+                // nothing left to commit: SQLite ended the failed transaction itself
+            }
+        }
+    }
+
+    private void rollbackQuietly() {
+        try {
+            db.rollback();
+        } catch (SQLException e) {
+            // SQLite rolled back itself (SQLITE_FULL does): the failure that matters is the one thrown
         }
     }
 
@@ -404,7 +419,7 @@ public final class Store implements AutoCloseable {
      * neither (the database's path and SQLite's codes are the server's business), and the health check the same.
      */
     private StoreException failed(String how, SQLException e) {
-        String why = switch (e instanceof org.sqlite.SQLiteException x ? x.getResultCode().code & 0xff : -1) {
+        String why = switch (e.getErrorCode() & 0xff) { // sqlite-jdbc's vendor code is SQLite's (extended) result code
             case 13 -> "the disk is full"; // SQLITE_FULL
             case 8 -> "its files are read-only"; // SQLITE_READONLY
             case 5, 6 -> "another program holds it locked"; // SQLITE_BUSY, SQLITE_LOCKED
