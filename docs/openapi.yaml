@@ -44,10 +44,18 @@ paths:
       security: []
       responses:
         '200':
-          description: The server runs.
+          description: The server runs and its data folder takes writes.
           content:
             application/json:
               schema: {$ref: '#/components/schemas/Health'}
+        '503':
+          description: |
+            The server runs but its data folder does not take writes (a full
+            disk, read-only files): no request is taken until it does; the
+            brake still works. The sentence says why.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/ErrorView'}
 
   /api/login:
     post:
@@ -835,9 +843,10 @@ components:
 
     Health:
       type: object
-      required: [status, setting, title, contract]
+      required: [status, store, setting, title, contract]
       properties:
         status: {type: string, enum: [ok]}
+        store: {type: string, enum: [ok], description: 'The data folder takes writes (when it does not, the answer is a 503 that says why).'}
         setting: {type: string, description: 'The setting served, as its folder''s kbh_setting.P names it (hospital, office, ...).'}
         title: {type: string, description: 'How the panels name the place, e.g. "the hospital" (kbh_setting.P).'}
         contract:

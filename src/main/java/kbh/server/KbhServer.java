@@ -82,8 +82,11 @@ public final class KbhServer implements AutoCloseable {
         r.get("/api/health", ctx -> {
             // "ok" only while the data folder takes writes: a server that cannot commit a request is not well.
             String store = unit.storeProblem();
-            ctx.status(store == null ? 200 : 503).json(Map.of("status", store == null ? "ok" : "degraded",
-                    "store", store == null ? "ok" : store, "setting", unit.supervisor().setting().name(), "title",
+            if (store != null) {
+                throw new ApiException(503, store + ": no request is taken until it takes writes again; the brake"
+                        + " still works");
+            }
+            ctx.json(Map.of("status", "ok", "store", "ok", "setting", unit.supervisor().setting().name(), "title",
                     unit.supervisor().setting().title(), "contract", unit.supervisor().setting().contract()));
         });
         r.post("/api/login", ctx -> ctx.json(unit.login(body(ctx, Views.LoginBody.class))));

@@ -57,6 +57,9 @@ class OpenApiContractTest {
     private static String patient;
     /** Every status the server gave, by "METHOD /template". */
     private static final Map<String, Set<Integer>> SEEN = new TreeMap<>();
+    /** Statuses this test cannot bring about, and the test that does (it fills a real disk). */
+    private static final Map<String, Set<Integer>> SEEN_ELSEWHERE = Map.of(
+            "GET /api/health", Set.of(503)); // StoreUnderAttackTest.onAFullDiskNoRequestIsTakenTheBrakeWorksAndHealthSaysSo
 
     @BeforeAll
     static void start() throws Exception {
@@ -130,7 +133,7 @@ class OpenApiContractTest {
 
     @Test
     @Order(2)
-    void aMethodThePathDoesNotDocumentIsNoEndpoint() throws Exception {
+    void aMethodThePathDoesNotDocumentIsNotAllowed() throws Exception {
         List<String> wrong = new ArrayList<>();
         for (Map.Entry<String, JsonNode> path : fields(doc.get("paths"))) {
             for (String m : METHODS) {
@@ -138,7 +141,9 @@ class OpenApiContractTest {
                     // Accept: text/event-stream passes the check that /api/events makes of every method
                     TestServer.Reply r = send(m.toUpperCase(), concrete(path.getKey()), manager, "{}",
                             "text/event-stream");
-                    if (r.status() != 404 || r.body() == null || r.body().path("error").asText().isBlank()) {
+                    // 405, not 404: the path is there, the method is not (issue 27)
+                    if (r.status() != 405 || r.body() == null
+                            || !r.body().path("error").asText().contains(" is not allowed on ")) {
                         wrong.add(m.toUpperCase() + " " + path.getKey() + " is not documented but gave " + r.status()
                                 + " " + r.raw());
                     }
@@ -561,6 +566,7 @@ class OpenApiContractTest {
             for (Op op : operations()) {
                 Set<Integer> left = new TreeSet<>(op.codes());
                 left.removeAll(SEEN.getOrDefault(op.key(), Set.of()));
+                left.removeAll(SEEN_ELSEWHERE.getOrDefault(op.key(), Set.of()));
                 if (!left.isEmpty()) {
                     never.add(op.key() + " never gave " + left);
                 }

@@ -72,8 +72,8 @@ class StoreUnderAttackTest {
 
             TestServer.Reply health = server.get("/api/health", null);
             assertEquals(503, health.status(), health.raw());
-            assertEquals("degraded", health.body().get("status").asText());
-            assertTrue(health.body().get("store").asText().contains("the disk is full"), health.raw());
+            assertEquals("the server's data folder could not be written (the disk is full): no request is taken until"
+                    + " it takes writes again; the brake still works", health.body().get("error").asText());
 
             TestServer.Reply brake = server.post("/api/robot/brake", nurse, null);
             assertEquals(200, brake.status(), brake.raw());
