@@ -42,6 +42,16 @@ class StoreHardeningTest {
     }
 
     @Test
+    void aCleanCloseLeavesTheWholeDatabaseInOneFile() throws Exception {
+        Path data = Files.createTempDirectory("kbh-clean-close");
+        try (Store store = Store.open(data)) {
+            store.audit("n01", "login", "allowed", null, "a write that goes to the -wal first");
+            assertTrue(Files.exists(data.resolve("kbh.sqlite-wal")));
+        }
+        assertTrue(Files.notExists(data.resolve("kbh.sqlite-wal")), "docs/server.md: a clean stop leaves one file");
+    }
+
+    @Test
     void anEmptyDatabaseFileIsRefusedNotTakenForANewFolder() throws Exception {
         Path data = Files.createTempDirectory("kbh-empty");
         Files.createFile(data.resolve("kbh.sqlite"));
