@@ -44,10 +44,18 @@ paths:
       security: []
       responses:
         '200':
-          description: The server runs.
+          description: The server runs and its data folder takes writes.
           content:
             application/json:
               schema: {$ref: '#/components/schemas/Health'}
+        '503':
+          description: |
+            The server runs but its data folder does not take writes (a full
+            disk, read-only files): no request is taken until it does; the
+            brake still works. The sentence says why.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/ErrorView'}
 
   /api/login:
     post:
@@ -888,10 +896,11 @@ components:
 
     Health:
       type: object
-      required: [status, setting, title, contract, replaying]
+      required: [status, store, setting, title, contract, replaying]
       properties:
         status: {type: string, enum: [ok]}
-        replaying: {type: integer, minimum: 0, description: 'Requests the last run left outstanding that are still to be planned again after a restart; 0 once the restart is over. The API and the brake answer meanwhile (issue 27).'}
+        store: {type: string, enum: [ok], description: 'The data folder takes writes (when it does not, the answer is a 503 that says why).'}
+        replaying: {type: integer, minimum: 0, description: 'Requests the last run left outstanding that are still to be planned again after a restart; 0 once the restart is over. The API and the brake answer meanwhile.'}
         setting: {type: string, description: 'The setting served, as its folder''s kbh_setting.P names it (hospital, office, ...).'}
         title: {type: string, description: 'How the panels name the place, e.g. "the hospital" (kbh_setting.P).'}
         contract:
