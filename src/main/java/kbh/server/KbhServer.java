@@ -126,10 +126,12 @@ public final class KbhServer implements AutoCloseable {
         r.get("/api/plan", ctx -> ctx.json(unit.plan(session(ctx))));
         r.get("/api/why", ctx -> ctx.json(unit.why(session(ctx))));
         r.get("/api/robot", ctx -> ctx.json(unit.robot(session(ctx))));
-        // The brake is not among them: the FrontDoor serves it on its own lane before Javalin sees the request.
         for (String command : List.of("schedule", "reschedule", "start", "stop", "release")) {
             r.post("/api/robot/" + command, ctx -> ctx.json(unit.command(session(ctx), command)));
         }
+        // The FrontDoor serves the brake on its own lane before Javalin sees the request; this route is there so
+        // that another method on the brake's path is a 405 naming POST, as on every other path.
+        r.post(BrakeLane.PATH, ctx -> ctx.json(unit.command(session(ctx), "brake")));
         r.get("/api/people", ctx -> ctx.json(unit.people(session(ctx))));
         r.get("/api/places", ctx -> {
             session(ctx);
@@ -173,7 +175,7 @@ public final class KbhServer implements AutoCloseable {
 
     /** @return every endpoint the server answers, as "GET /api/plan" (what docs/openapi.yaml must list) */
     public List<String> routes() {
-        List<String> out = new java.util.ArrayList<>(List.of("POST " + BrakeLane.PATH));
+        List<String> out = new java.util.ArrayList<>();
         for (io.javalin.router.ParsedEndpoint p : app.unsafe.internalRouter.allHttpHandlers()) {
             String method = p.endpoint.method.name();
             if (p.endpoint.method.isHttpMethod() && !method.equals("HEAD")) {

@@ -134,7 +134,7 @@ class HttpHardeningTest {
             }
         }
         HttpResponse<String> login = server.http().send(HttpRequest.newBuilder(server.uri("/api/login"))
-                .POST(HttpRequest.BodyPublishers.ofString("{\"user\":\"n01\",\"secret\":\"nurse-secret-1\"}")).build(),
+                .header("Content-Type", "application/json").POST(HttpRequest.BodyPublishers.ofString("{\"user\":\"n01\",\"secret\":\"nurse-secret-1\"}")).build(),
                 HttpResponse.BodyHandlers.ofString());
         assertEquals(200, login.statusCode());
         assertEquals("no-store", login.headers().firstValue("Cache-Control").orElse(""), "the token is not cached");

@@ -163,7 +163,7 @@ public final class Store implements AutoCloseable {
      */
     public synchronized Claim claimLoginAttempt(String id, long now, int max, long lockMillis) {
         // SET reads the old row: the count starts again after a lock (locked_until > 0 yet <= now, by the WHERE).
-        List<Integer> n = query("UPDATE users SET"
+        List<Integer> n = returning("UPDATE users SET"
                 + " failed_logins = (CASE WHEN locked_until > 0 THEN 0 ELSE failed_logins END) + 1,"
                 + " locked_until = CASE WHEN (CASE WHEN locked_until > 0 THEN 0 ELSE failed_logins END) + 1 >= ?"
                 + " THEN ? ELSE 0 END"
@@ -420,6 +420,22 @@ public final class Store implements AutoCloseable {
             return out;
         } catch (SQLException e) {
             throw failed("read", e);
+        }
+    }
+
+    /** A write that answers rows (UPDATE ... RETURNING): it fails, and clears a failure, as a write does. */
+    private <T> List<T> returning(String sql, Row<T> row, Object... args) {
+        try (PreparedStatement ps = prepare(sql, args); ResultSet rs = ps.executeQuery()) {
+            List<T> out = new ArrayList<>();
+            while (rs.next()) {
+                out.add(row.read(rs));
+            }
+            if (db.getAutoCommit()) {
+                writeFailure = null;
+            }
+            return out;
+        } catch (SQLException e) {
+            throw failed("written", e);
         }
     }
 
