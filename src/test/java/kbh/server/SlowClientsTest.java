@@ -22,7 +22,7 @@ import org.junit.jupiter.api.Test;
  */
 class SlowClientsTest {
     /** Slow-body connections held open at once: more than Jetty has threads (250 by default). */
-    static final int SLOW = 400;
+    static final int SLOW = 500;
 
     private static TestServer server;
     private static String nurse;
@@ -113,13 +113,19 @@ class SlowClientsTest {
     static final int ROUNDS = 1000;
 
     @Test
-    void aPanelThatDoesNotReadLosesOnlyItsOwnEventsAndIsToldSo() throws Exception {
-        String patient = server.addAndLogin(server.manager(), "p02", "patient-secret-2");
-        try (Socket stalled = new Socket(); EventStreamClient reading = new EventStreamClient(server, nurse)) {
-            stalled.setReceiveBufferSize(1024); // a small window, so that the server's side fills soon
-            stalled.connect(new java.net.InetSocketAddress("127.0.0.1", server.port));
-            stalled.getOutputStream().write(("GET /api/events?token=" + patient + " HTTP/1.1\r\nHost: 127.0.0.1"
-                    + "\r\nAccept: text/event-stream\r\n\r\n").getBytes(StandardCharsets.US_ASCII));
+    void threePanelsThatDoNotReadLoseOnlyTheirOwnEventsAndAreToldSo() throws Exception {
+        String manager = server.manager();
+        List<Socket> stalled = new ArrayList<>();
+        try (EventStreamClient reading = new EventStreamClient(server, nurse)) {
+            for (String p : List.of("p02", "p03", "p04")) {
+                String patient = server.addAndLogin(manager, p, "patient-secret-" + p);
+                Socket s = new Socket();
+                stalled.add(s);
+                s.setReceiveBufferSize(1024); // a small window, so that the server's side fills soon
+                s.connect(new java.net.InetSocketAddress("127.0.0.1", server.port));
+                s.getOutputStream().write(("GET /api/events?token=" + patient + " HTTP/1.1\r\nHost: 127.0.0.1"
+                        + "\r\nAccept: text/event-stream\r\n\r\n").getBytes(StandardCharsets.US_ASCII));
+            }
             reading.awaitConnected();
             long worst = 0;
             for (int i = 0; i < ROUNDS; i++) {
@@ -129,31 +135,39 @@ class SlowClientsTest {
                 reading.await(e -> e.get("kind").asText().equals("released"), 10_000);
                 worst = Math.max(worst, (System.nanoTime() - t0) / 1_000_000);
             }
-            // Now the stalled panel reads, until it is told it lost events or its stream has nothing more.
-            stalled.setSoTimeout(5_000);
-            InputStream in = stalled.getInputStream();
-            StringBuilder got = new StringBuilder();
-            byte[] buf = new byte[8192];
-            long bytes = 0;
-            int events = 0;
-            try {
-                int n;
-                while (got.indexOf("event: lost") < 0 && (n = in.read(buf)) > 0) {
-                    bytes += n;
-                    got.append(new String(buf, 0, n, StandardCharsets.UTF_8));
-                    if (got.length() > 64_000 && got.indexOf("event: lost") < 0) {
-                        events += got.toString().split("event: event", -1).length - 1;
-                        got.delete(0, got.length() - 1_000);
-                    }
-                }
-            } catch (SocketTimeoutException quiet) {
-                // all it had was read
+            System.out.println("SlowClientsTest: " + ROUNDS + " brake/release rounds with " + stalled.size()
+                    + " panels not reading, the reading panel got each release within " + worst + " ms at worst");
+            // Now each stalled panel reads, until it is told it lost events or its stream has nothing more.
+            for (Socket s : stalled) {
+                String told = readUntilLost(s);
+                System.out.println("SlowClientsTest: a stalled panel was told: " + told);
+                assertTrue(told != null, "a stalled panel was not told it lost events");
             }
-            int at = got.indexOf("event: lost");
-            System.out.println("SlowClientsTest: " + ROUNDS + " brake/release rounds, the reading panel got each"
-                    + " release within " + worst + " ms at worst; the stalled panel read " + bytes + " bytes (" + events + "+ events) before: "
-                    + (at < 0 ? "no lost event" : got.substring(at, Math.min(got.length(), at + 200))));
-            assertTrue(at >= 0, "the stalled panel was not told it lost events");
+        } finally {
+            for (Socket s : stalled) {
+                s.close();
+            }
         }
+    }
+
+    /** @return the "event: lost" the socket's stream holds (read until it), or null when it holds none */
+    private static String readUntilLost(Socket stalled) throws IOException {
+        stalled.setSoTimeout(5_000);
+        InputStream in = stalled.getInputStream();
+        StringBuilder got = new StringBuilder();
+        byte[] buf = new byte[8192];
+        try {
+            int n;
+            while (got.indexOf("event: lost") < 0 && (n = in.read(buf)) > 0) {
+                got.append(new String(buf, 0, n, StandardCharsets.UTF_8));
+                if (got.length() > 64_000 && got.indexOf("event: lost") < 0) {
+                    got.delete(0, got.length() - 1_000);
+                }
+            }
+        } catch (SocketTimeoutException quiet) {
+            // all it had was read
+        }
+        int at = got.indexOf("event: lost");
+        return at < 0 ? null : got.substring(at, Math.min(got.length(), at + 200)).replace("\n", " | ");
     }
 }
