@@ -35,12 +35,7 @@ class CareHomeWebPanelTest {
 
     @AfterAll
     static void stop() throws Exception {
-        if (panel != null) {
-            panel.close();
-        }
-        if (server != null) {
-            server.close();
-        }
+        PanelBrowser.closeBoth(panel, server);
     }
 
     private static WebElement id(String id) {

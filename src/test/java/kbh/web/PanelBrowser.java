@@ -112,6 +112,16 @@ final class PanelBrowser implements AutoCloseable {
         e.sendKeys(value);
     }
 
+    /** Closes a test class's browser, then its server: either may be null when the class did not get that far. */
+    static void closeBoth(PanelBrowser panel, TestServer server) throws Exception {
+        if (panel != null) {
+            panel.close();
+        }
+        if (server != null) {
+            server.close();
+        }
+    }
+
     @Override
     public void close() {
         browser.quit();
