@@ -6,6 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import java.nio.file.Files;
+import java.util.List;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
@@ -110,5 +111,17 @@ class OfficeServerTest {
             assertTrue(said.contains("  " + line), "why " + id + " on the remote console misses: " + line + "\n" + said);
         }
         assertFalse(said.contains("has no line about request " + id), said);
+    }
+
+    @Test
+    void aCharacterPrologCannotCarryIsRefusedAtTheDoorWithASentence() throws Exception {
+        // Before, the office answered a 503 with a NullPointerException's text for an emoji receiver.
+        for (String body : List.of(object("Mail", "\uD83D\uDE00", false), object("Ma\uD83D\uDE00il", "kim", false))) {
+            TestServer.Reply r = server.post("/api/requests", secretary, body);
+            assertEquals(400, r.status(), r.raw());
+            String error = r.body().get("error").asText();
+            assertTrue(error.startsWith("the field '") && error.contains("a character beyond U+FFFF"), error);
+            assertFalse(r.raw().contains("Exception"), r.raw());
+        }
     }
 }
