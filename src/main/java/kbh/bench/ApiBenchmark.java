@@ -83,7 +83,7 @@ public final class ApiBenchmark {
 
     /** Both runs. */
     public record Result(Throughput throughput, Latency latency, double wallSeconds) {
-        /** @return what went wrong (non-201s, missed events, a run cut short), or an empty list */
+        /** @return what went wrong (non-201s, missed events), or an empty list; a time limit reached is a note */
         public List<String> problems() {
             List<String> p = new ArrayList<>();
             if (throughput.accepted() < throughput.attempted()) {
@@ -98,9 +98,6 @@ public final class ApiBenchmark {
                 p.add(throughput.planAfter() + " requests were accepted but the plan in force holds "
                         + throughput.planned());
             }
-            if (throughput.stoppedAtTimeLimit()) {
-                p.add("the throughput run stopped posting at its time limit");
-            }
             if (latency.missed() > 0) {
                 p.add(latency.missed() + " of the latency run's accepted requests got no plan event within "
                         + EVENT_SECONDS + " s");
@@ -110,6 +107,15 @@ public final class ApiBenchmark {
             }
             return p;
         }
+    }
+
+    /**
+     * @return what the reader should know of a run that is still a result: the throughput run reached
+     *     --max-seconds before its clients posted all they were to post (a limit reached is a figure, not a failure)
+     */
+    public static List<String> notes(Result r) {
+        return r.throughput().stoppedAtTimeLimit() ? List.of("the throughput run stopped posting at its time limit"
+                + " (--max-seconds): the figures are of what it posted until then") : List.of();
     }
 
     /** The benchmark could not run or was cut short; the message says why, with the server's stderr. */

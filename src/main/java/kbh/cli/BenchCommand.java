@@ -265,6 +265,7 @@ public final class BenchCommand {
             Path csv = ApiReport.writeCsv(out, settings, r);
             stdout.println("wrote " + csv.toAbsolutePath().normalize());
             stdout.flush();
+            ApiBenchmark.notes(r).forEach(n -> stdout.println("note: " + n));
             List<String> problems = r.problems();
             problems.forEach(p -> stderr.println("kbh: bench api: " + p));
             stderr.flush();
