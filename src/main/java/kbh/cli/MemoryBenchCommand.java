@@ -112,9 +112,12 @@ public final class MemoryBenchCommand implements Callable<Integer> {
             MemoryFacts facts = new MemoryFacts(kb);
             Sampler.Timing withPush = sampler.measure(() -> {
                 long t0 = System.nanoTime();
-                MemoryBenchmark.recallOnce(memory, "nursesRoom", "femaleWard");
+                // beforePlanning reads the three aggregates itself: recalled once, as the planner thread does, not
+                // again beside it (the figure once counted them twice). A fresh teach always replaces the facts:
+                // the cost after a new experience.
                 memory.teach(facts);
-                memory.beforePlanning(); // a fresh teach always replaces the facts: the cost after a new experience
+                memory.beforePlanning();
+                memory.stm().legDuration("nursesRoom", "femaleWard"); // and the one learned leg of an ETA
                 return System.nanoTime() - t0;
             });
             pw.printf(Locale.ROOT, "recall before planning, %,d experiences stored: median %.2f ms, p95 %.2f ms (%d runs)"
