@@ -83,6 +83,31 @@ final class Planning implements ServiceCoordinator.Plans {
         this.abortLeg = abort;
     }
 
+    /** The visit the robot is driving to now (a snapshot the robot controller thread publishes), or null. */
+    private volatile java.util.function.Supplier<Visit> visitUnderWay = () -> null;
+
+    /** Sets where the robot's leg under way is read from. */
+    void onVisitUnderWay(java.util.function.Supplier<Visit> visit) {
+        this.visitUnderWay = visit;
+    }
+
+    /**
+     * @return the plan's summary, and when the robot is on a leg for another request than the plan's first, that
+     *     it drives that leg to its end first (the robot re-plans at task boundaries, "complete next
+     *     localization", section 5.3.4): what is printed is what it does
+     */
+    String summaryFromHere() {
+        Visit v = visitUnderWay.get();
+        String summary = inForce.summary();
+        if (v == null || v.tasks().isEmpty() || inForce.order().isEmpty()
+                || v.tasks().stream().anyMatch(t -> t.requestId() == inForce.order().get(0))) {
+            return summary;
+        }
+        List<String> ids = v.tasks().stream().map(t -> "request " + t.requestId()).distinct().toList();
+        return summary + "; first the leg under way, to " + v.place() + " for " + String.join(" and ", ids)
+                + ", is driven to its end";
+    }
+
     ExecutivePlan inForce() {
         return inForce;
     }

@@ -95,7 +95,7 @@ final class RequestDesk {
             p.inForce = plan;
             p.publish();
             if (p.core.serviceStarted() && !p.setting.plansRounds()) {
-                p.core.timeline().add(p.core.simMillis(), "plan", Planning.RESCHEDULED + p.inForce.summary(), id);
+                p.core.timeline().add(p.core.simMillis(), "plan", Planning.RESCHEDULED + p.summaryFromHere(), id);
                 p.lastShown = p.inForce.summary();
             }
             return Ack.accepted(id, "request " + id + " accepted", p.inForce);

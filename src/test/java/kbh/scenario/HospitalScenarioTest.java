@@ -49,6 +49,10 @@ class HospitalScenarioTest {
         int doctorArrives = indexOf(ev, "request", 3);
         assertTrue(ev.get(doctorArrives).text().contains("doctor A. Matin"), ev.get(doctorArrives).text());
         int revised = indexOf(ev, "plan", "Service rescheduled: request 3");
+        // What is printed is what is done: the robot is on its leg to the Female Ward for request 2, which it drives
+        // to its end (and so finishes request 2) before it follows the new order.
+        assertTrue(ev.get(revised).text().endsWith("; first the leg under way, to femaleWard for request 2, is driven"
+                + " to its end"), ev.get(revised).text());
         int s1Done = indexOf(ev, "service_completed", 2);
         int s2Started = indexOf(ev, "service_started", 3);
         int s2Done = indexOf(ev, "service_completed", 3);
