@@ -21,6 +21,7 @@
           [ kbh_load_policy_dir/2,      % +Dir, -Errors
             kbh_policy_files/2,         % +Dir, -AbsFiles
             kbh_policy_chain/3,         % +Dir, -Chain, -Errors
+            kbh_chain_files/3,          % +Chain, +Extension, -AbsFiles
             kbh_policy_file/3,          % +Dir, +FileName, -AbsFile
             kbh_replaced_modules/3,     % +Dir, +BaseDir, -Modules
             kbh_collect_messages/2,     % :Goal, -Errors
@@ -222,7 +223,12 @@ chain_or_throw(Dir, Chain) :-
     kbh_policy_chain(Dir, Chain, Errors),
     (   Errors = [E|_] -> throw(error(domain_error(policy_folder, Dir), context(_, E))) ; true ).
 
-%  The files of extension Ext along a chain, the nearest folder's winning.
+%! kbh_chain_files(+Chain, +Ext, -AbsFiles) is det.
+%  The files of extension Ext ('P', plt) along a chain of folders, sorted
+%  by name, the nearest folder's winning where two have one of a name.
+kbh_chain_files(Chain, Ext, Files) :-
+    chain_files(Chain, Ext, Files).
+
 chain_files(Chain, Ext, Files) :-
     findall(Name-File,
             ( nth1(I, Chain, D), directory_files(D, Entries), member(Name, Entries),

@@ -70,11 +70,7 @@ run_dir(Dir0) :-
     report(Dir, "policy load", LoadErrors),
     % an overlay's own tests, and its bases' tests that it does not replace
     kbh_policy_chain(Dir, Chain, _),
-    findall(Name-F, ( nth1(I, Chain, D), directory_files(D, Es), member(Name, Es),
-                      file_name_extension(_, plt, Name),
-                      \+ ( nth1(J, Chain, Near), J < I, directory_file_path(Near, Name, F0), exists_file(F0) ),
-                      directory_file_path(D, Name, F) ), Pairs0),
-    msort(Pairs0, Pairs), pairs_values(Pairs, Files),
+    kbh_chain_files(Chain, plt, Files),
     load_plts(Dir, Files, PltErrors),
     run_units(Dir, Failed, Changed),
     run_and_exit(Dir, LoadErrors, PltErrors, Files, Failed, Changed).

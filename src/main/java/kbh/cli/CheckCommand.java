@@ -41,6 +41,10 @@ public final class CheckCommand implements Callable<Integer> {
     @Override
     public Integer call() throws InterruptedException {
         PrintWriter out = spec.commandLine().getOut();
+        String bad = kbh.planner.KBPlanner.timeLimitProblem("--time-limit", timeLimitMs);
+        if (bad != null) {
+            throw new picocli.CommandLine.ParameterException(spec.commandLine(), bad);
+        }
         List<Path> dirs = kbs.isEmpty() ? bundled() : kbs;
         for (Path dir : dirs) {
             if (!Files.isDirectory(dir)) {

@@ -90,7 +90,7 @@ public final class DiffCommand implements Callable<Integer> {
                 : cases < MIN_CASES || cases > MAX_CASES ? "--cases must be from " + MIN_CASES + " to " + MAX_CASES
                         + ", not " + cases
                 : show < 0 ? "--show must be 0 or more, not " + show
-                : timeLimitMs < 1 ? "--time-limit must be at least 1 ms, not " + timeLimitMs : null;
+                : kbh.planner.KBPlanner.timeLimitProblem("--time-limit", timeLimitMs);
         if (bad != null) {
             throw new CommandLine.ParameterException(spec.commandLine(), bad);
         }

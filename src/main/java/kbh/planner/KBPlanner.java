@@ -51,12 +51,24 @@ public final class KBPlanner {
     private final java.util.concurrent.atomic.LongAdder goals = new java.util.concurrent.atomic.LongAdder();
     private final java.util.concurrent.atomic.LongAdder factsWritten = new java.util.concurrent.atomic.LongAdder();
 
+    /** The longest time limit a query may have: a limit past it would let a looping policy hold the robot. */
+    public static final Duration MAX_TIME_LIMIT = Duration.ofHours(1);
+
+    /**
+     * @param option how the person gave it ("--time-limit")
+     * @return why a time limit in milliseconds cannot be one (not from 1 ms to an hour), or null
+     */
+    public static String timeLimitProblem(String option, long ms) {
+        return ms >= 1 && ms <= MAX_TIME_LIMIT.toMillis() ? null
+                : option + " must be from 1 to " + MAX_TIME_LIMIT.toMillis() + " ms (an hour), not " + ms;
+    }
+
     public KBPlanner(Path policyDir, Duration timeLimit) {
         this.policyDir = policyDir.toAbsolutePath().normalize();
         this.timeLimit = timeLimit;
-        if (timeLimit.isNegative() || timeLimit.isZero()) {
-            throw new IllegalArgumentException("the planner's time limit must be positive, not " + timeLimit.toMillis()
-                    + " ms");
+        String bad = timeLimitProblem("the planner's time limit", timeLimit.toMillis());
+        if (bad != null) {
+            throw new IllegalArgumentException(bad);
         }
         if (!Files.isDirectory(this.policyDir)) {
             throw new PolicyLoadException("policy folder not found: " + this.policyDir
