@@ -119,7 +119,7 @@ class DiffCommandTest {
             {"--cases", "0", "--cases must be from 1 to 100000, not 0"},
             {"--cases", "100001", "--cases must be from 1 to 100000, not 100001"},
             {"--show", "-1", "--show must be 0 or more, not -1"},
-            {"--time-limit", "0", "--time-limit must be at least 1 ms, not 0"},
+            {"--time-limit", "0", "--time-limit must be from 1 to 3600000 ms (an hour), not 0"},
             {"--seed", "1.5", "Invalid value for option '--seed': '1.5' is not a long"}}) {
             CliRunner r = CliRunner.run("diff", "--kb", h.toString(), "--kb", h.toString(), bad[0], bad[1]);
             assertEquals(ExitCodes.BAD_INPUT, r.code(), bad[0]);
