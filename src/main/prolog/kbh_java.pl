@@ -120,12 +120,8 @@ kbh_replace_facts(Module, Name/Arity, Facts) :-
 %   the facts it had before, whatever Goal does (succeeds, fails, raises,
 %   or is stopped at its time limit): the facts of one question travel
 %   with the question, and the EDB is not left as the last question had it.
-kbh_with_facts(Module, Name/Arity, Facts, Goal) :-
-    functor(Head, Name, Arity),
-    findall(Head, Module:Head, Before),
-    setup_call_cleanup(kbh_replace_facts(Module, Name/Arity, Facts),
-                       once(Goal),
-                       kbh_replace_facts(Module, Name/Arity, Before)).
+kbh_with_facts(Module, NameArity, Facts, Goal) :-
+    kbh_edb:with_facts(Module:NameArity, Facts, Goal).
 
 %!  kbh_facts_text(+Module, +NameArity, -Texts:list(string)) is det.
 %
@@ -215,6 +211,7 @@ kbh_reload_dir(Dir, Errors) :-
 %   about 50 ms after its limit (when its query started while the watchdog
 %   was sleeping), never before.  For one Prolog thread, as the KB Planner
 %   runs every query on one thread (PrologEngine).
+:- use_module(lib/kbh_edb).
 :- meta_predicate kbh_call_with_time_limit(+, 0).
 :- meta_predicate kbh_with_facts(+, +, +, 0).
 

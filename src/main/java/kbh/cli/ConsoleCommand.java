@@ -15,8 +15,6 @@ import kbh.hri.RemoteConsole;
 import kbh.hri.remote.RemoteException;
 import kbh.hri.remote.RobotClient;
 import kbh.hri.TerminalConsoleIo;
-import kbh.setting.hospital.HospitalSetting;
-import kbh.setting.office.OfficeSetting;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
@@ -67,10 +65,10 @@ public final class ConsoleCommand implements Callable<Integer> {
                 return ExceptionExitCodes.INSTANCE.getExitCode(e);
             }
             try (ConsoleIo io = openIo()) {
-                // The form follows the folder's planning contract: objects for a receiver, or requests from and to.
-                Console console = robot.setting().contract().equals("objects")
-                        ? new OfficeConsole(io, robot.supervisor(), (OfficeSetting) robot.setting())
-                        : new HospitalConsole(io, robot.supervisor(), (HospitalSetting) robot.setting(), robot.world());
+                // The form follows the setting contract's form_fields/1: an object for a receiver, or from and to.
+                Console console = robot.setting().formFields().contains("item")
+                        ? new OfficeConsole(io, robot.supervisor(), robot.setting())
+                        : new HospitalConsole(io, robot.supervisor(), robot.setting(), robot.world());
                 console.run();
             }
             return ExitCodes.OK;

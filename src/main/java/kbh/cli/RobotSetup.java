@@ -7,11 +7,7 @@ import java.util.Locale;
 import kbh.planner.SettingFolder;
 import kbh.controller.Controller;
 import kbh.planner.KBPlanner;
-import kbh.planner.hospital.HospitalPlanner;
-import kbh.planner.office.OfficePlanner;
-import kbh.setting.CatalogueSetting;
-import kbh.setting.hospital.HospitalSetting;
-import kbh.setting.office.OfficeSetting;
+import kbh.setting.PolicySetting;
 import kbh.sim.SimWorld;
 import kbh.supervisor.ExecutiveSupervisor;
 import kbh.util.KbhHome;
@@ -27,7 +23,7 @@ import kbh.world.WorldModel;
  * @param setting the setting's plug-in
  * @param supervisor a supervisor, not yet activated
  */
-record RobotSetup(WorldModel world, String kind, KBPlanner kb, CatalogueSetting setting,
+record RobotSetup(WorldModel world, String kind, KBPlanner kb, PolicySetting setting,
         ExecutiveSupervisor supervisor) {
 
     /** A person's mistake in the options, said in one line. */
@@ -116,9 +112,8 @@ record RobotSetup(WorldModel world, String kind, KBPlanner kb, CatalogueSetting 
         beforeSetting.accept(kb);
         Controller controller = new Controller(new SimWorld(model));
         controller.setRealTimeFactor(speed);
-        // The folder's planning contract chooses the mechanism; its name is the folder's, never Java's.
-        CatalogueSetting setting = folder.contract() == SettingFolder.Contract.OBJECTS
-                ? new OfficeSetting(new OfficePlanner(kb), model) : new HospitalSetting(new HospitalPlanner(kb), model);
+        // One setting class over the folder's setting contract: its name is the folder's, never Java's.
+        PolicySetting setting = new PolicySetting(kb, model);
         String scenario = setting.name();
         if (memory == null) {
             return new RobotSetup(model, scenario, kb, setting, new ExecutiveSupervisor(setting, controller,

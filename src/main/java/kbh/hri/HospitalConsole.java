@@ -3,7 +3,7 @@ package kbh.hri;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
-import kbh.setting.hospital.HospitalSetting;
+import kbh.setting.PolicySetting;
 import kbh.supervisor.ExecutiveSupervisor;
 import kbh.supervisor.RequestForm;
 import kbh.world.Place;
@@ -18,12 +18,12 @@ import kbh.world.WorldModel;
 public final class HospitalConsole extends SupervisorConsole {
     private static final List<String> FIELDS = List.of("SERVICE", "FOR", "FROM", "TO");
 
-    private final HospitalSetting setting;
+    private final PolicySetting setting;
     /** The Task-Procedure Base's console words (medicine to deliverMedicine, ...). */
     private final Map<String, String> words;
 
     /** @param es a supervisor of the hospital setting, not yet activated */
-    public HospitalConsole(ConsoleIo io, ExecutiveSupervisor es, HospitalSetting setting, WorldModel world) {
+    public HospitalConsole(ConsoleIo io, ExecutiveSupervisor es, PolicySetting setting, WorldModel world) {
         super(io, es, world);
         this.setting = setting;
         this.words = setting.consoleWords();
@@ -106,7 +106,7 @@ public final class HospitalConsole extends SupervisorConsole {
 
     /** @return the user id of an id or a name, or the text as typed (the Policy-Base names it unknown) */
     private String userId(String key) {
-        return setting.users().values().stream().filter(u -> u.id().equalsIgnoreCase(key)
-                || u.name().equalsIgnoreCase(key)).map(u -> u.id()).findFirst().orElse(key);
+        String id = setting.personId(key);
+        return id == null ? key : id;
     }
 }

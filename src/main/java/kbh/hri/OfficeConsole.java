@@ -1,8 +1,7 @@
 package kbh.hri;
 
 import java.util.List;
-import kbh.planner.office.Person;
-import kbh.setting.office.OfficeSetting;
+import kbh.setting.PolicySetting;
 import kbh.supervisor.ExecutiveSupervisor;
 import kbh.supervisor.RequestForm;
 
@@ -17,14 +16,17 @@ public final class OfficeConsole extends SupervisorConsole {
     private static final List<String> FIELDS = List.of("CATEGORY", "RECEIVER");
     private static final String EXAMPLE = OfficeWords.EXAMPLE;
 
-    private final List<Person> persons;
+    /** The receivers' ids: the people of the setting but who enter requests at the desk. */
+    private final List<String> receivers;
+    private final PolicySetting setting;
     /** The office's one service, deliverObject, read from the Task-Procedure Base before the threads start. */
     private final String service;
 
     /** @param es a supervisor of the office setting, not yet activated */
-    public OfficeConsole(ConsoleIo io, ExecutiveSupervisor es, OfficeSetting setting) {
+    public OfficeConsole(ConsoleIo io, ExecutiveSupervisor es, PolicySetting setting) {
         super(io, es, es.controller().sim().model());
-        this.persons = setting.persons();
+        this.setting = setting;
+        this.receivers = setting.people().keySet().stream().filter(id -> !setting.requesters().contains(id)).toList();
         this.service = setting.services().get(0);
     }
 
@@ -45,8 +47,8 @@ public final class OfficeConsole extends SupervisorConsole {
             io.println("the request has no " + FIELDS.get(a.size()) + ": say " + requestUsage() + ", e.g. " + EXAMPLE);
             return;
         }
-        Person receiver = person(a.get(1)); // a mistyped id gets its "did you mean" at the door
-        String receiverId = receiver == null ? a.get(1) : receiver.id(); // an unknown one is the Policy-Base's to name
+        String known = setting.personId(a.get(1)); // a mistyped id gets its "did you mean" at the door
+        String receiverId = known == null ? a.get(1) : known; // an unknown one is the Policy-Base's to name
         OfficeWords.Parsed p = OfficeWords.item(a.get(0), a.subList(2, a.size()));
         if (p.error() != null) {
             io.println(p.error());
@@ -66,7 +68,7 @@ public final class OfficeConsole extends SupervisorConsole {
             return super.helpWords(command);
         }
         return List.of("CATEGORY: " + String.join(", ", es.setting().categories()),
-                "RECEIVER: a person's id, e.g. " + persons.stream().map(Person::id).limit(5).toList() + " (people lists them)",
+                "RECEIVER: a person's id, e.g. " + receivers.stream().limit(5).toList() + " (people lists them)",
                 "then any of " + String.join(", ", OfficeWords.ATTRIBUTES) + ", e.g. " + EXAMPLE);
     }
 
@@ -82,17 +84,8 @@ public final class OfficeConsole extends SupervisorConsole {
         }
         return switch (argIndex) {
             case 0 -> es.setting().categories();
-            case 1 -> persons.stream().map(Person::id).toList();
+            case 1 -> receivers;
             default -> OfficeWords.ATTRIBUTES;
         };
-    }
-
-    private Person person(String key) {
-        for (Person p : persons) {
-            if (p.id().equalsIgnoreCase(key) || p.name().equalsIgnoreCase(key)) {
-                return p;
-            }
-        }
-        return null;
     }
 }

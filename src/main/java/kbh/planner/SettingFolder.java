@@ -23,10 +23,8 @@ import org.jpl7.Term;
  * @param title e.g. "the hospital", as the HRI panels name the place
  * @param world the world's file name under the project's worlds/ folder
  * @param contract which modules KBH asks to plan
- * @param outcomeWords the KBA's own words for what happens on arrival, each naming one of KBH's (outcome_means/2)
  */
-public record SettingFolder(Path dir, String name, String title, String world, Contract contract,
-        Map<String, String> outcomeWords) {
+public record SettingFolder(Path dir, String name, String title, String world, Contract contract) {
     /** The planning contracts KBH knows: the Java mechanism a folder's modules plug into. */
     public enum Contract {
         /** People's requests from one place to another, re-planned at every task boundary (the hospital's modules). */
@@ -68,16 +66,13 @@ public record SettingFolder(Path dir, String name, String title, String world, C
             }
             Contract c = modules == PolicyContract.OFFICE ? Contract.OBJECTS : Contract.REQUESTS;
             String name = dir.getFileName() == null ? "setting" : dir.getFileName().toString();
-            return new SettingFolder(dir, name, name, null, c, Map.of());
+            return new SettingFolder(dir, name, name, null, c);
         }
         Map<String, String> facts = new LinkedHashMap<>();
-        Map<String, String> outcomes = new LinkedHashMap<>();
         try {
             for (Term t : KBPlanner.readFactsFile(file)) {
                 if (t.isCompound() && t.arity() == 1) {
                     facts.putIfAbsent(t.name(), Terms.text(t.arg(1)));
-                } else if (t.isCompound() && t.arity() == 2 && t.name().equals("outcome_means")) {
-                    outcomes.putIfAbsent(Terms.text(t.arg(1)), Terms.text(t.arg(2)));
                 }
             }
         } catch (FactsFileException e) {
@@ -96,8 +91,7 @@ public record SettingFolder(Path dir, String name, String title, String world, C
         Contract c = Stream.of(Contract.values()).filter(x -> x.word().equals(contract)).findFirst()
                 .orElseThrow(() -> new PolicyLoadException(file + ": planning_contract(" + contract + ") is none of"
                         + " requests, objects", List.of()));
-        return new SettingFolder(dir, facts.get("setting"), facts.get("setting_title"), facts.get("setting_world"), c,
-                Map.copyOf(outcomes));
+        return new SettingFolder(dir, facts.get("setting"), facts.get("setting_title"), facts.get("setting_world"), c);
     }
 
     /** @return the bundled settings: the folders of src/main/prolog/ that have a kbh_setting.P, by name */

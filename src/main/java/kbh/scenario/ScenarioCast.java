@@ -9,8 +9,7 @@ import kbh.planner.hospital.HospitalPlanner;
 import kbh.planner.office.DeliveryObject;
 import kbh.planner.office.OfficePlanner;
 import kbh.planner.office.Person;
-import kbh.setting.hospital.HospitalSetting;
-import kbh.setting.office.OfficeSetting;
+import kbh.setting.PolicySetting;
 import kbh.supervisor.Request;
 import kbh.supervisor.RequestForm;
 import kbh.supervisor.Setting;
@@ -34,13 +33,13 @@ record ScenarioCast(Setting setting, Attendance attendance, SecretaryDesk desk) 
         SecretaryDesk desk;
         if (script.contract() == kbh.planner.SettingFolder.Contract.OBJECTS) {
             OfficePlanner planner = officePlanner(script, kb);
-            OfficeSetting office = new OfficeSetting(planner, world);
+            PolicySetting office = new PolicySetting(kb, world);
             setting = office;
             attendance = Attendance.office(planner);
             desk = new SecretaryDesk(objects(script, office));
         } else {
             HospitalPlanner planner = new HospitalPlanner(kb);
-            setting = new HospitalSetting(planner, world);
+            setting = new PolicySetting(kb, world);
             attendance = Attendance.hospital(planner, setting::describeUser);
             hospitalAttendance(script, planner, attendance);
             desk = new SecretaryDesk(List.of());
@@ -113,7 +112,7 @@ record ScenarioCast(Setting setting, Attendance attendance, SecretaryDesk desk) 
     }
 
     /** @return the secretary's objects (the objects file at 00:00:00, then the object lines) as request forms */
-    private static List<SecretaryDesk.Entered> objects(ScenarioScript script, OfficeSetting office) {
+    private static List<SecretaryDesk.Entered> objects(ScenarioScript script, PolicySetting office) {
         List<SecretaryDesk.Entered> objects = new ArrayList<>();
         if (script.objects() != null) {
             for (DeliveryObject o : DeliveryObject.read(script.objects())) {
@@ -139,7 +138,7 @@ record ScenarioCast(Setting setting, Attendance attendance, SecretaryDesk desk) 
         return objects;
     }
 
-    private static SecretaryDesk.Entered entered(long millis, DeliveryObject o, OfficeSetting office) {
+    private static SecretaryDesk.Entered entered(long millis, DeliveryObject o, PolicySetting office) {
         String secretary = office.requesters().isEmpty() ? "secretary" : office.requesters().get(0);
         return new SecretaryDesk.Entered(millis, new RequestForm(o.id(), secretary, office.services().get(0),
                 o.receiver(), null, null, new Request.Item(o.category(), o.confidential(), o.urgent())));

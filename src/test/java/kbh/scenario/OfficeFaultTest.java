@@ -25,7 +25,7 @@ class OfficeFaultTest {
         ScenarioResult r = ScenarioRunner.run(script, new KBPlanner(kb, KBPlanner.DEFAULT_TIME_LIMIT),
                 KbhHome.worlds().resolve("office.world"));
         assertTrue(r.refused(), "the run reports a fault");
-        assertTrue(String.join("\n", r.report()).contains("the plan needs room '8412'"), String.join("\n", r.report()));
+        assertTrue(String.join("\n", r.report()).contains("the plan needs place '8412'"), String.join("\n", r.report()));
         assertTrue(r.trajectory().stream().allMatch(p -> Math.hypot(p.x() + 3.3, p.y()) < 0.01), "the robot did not move");
     }
 }

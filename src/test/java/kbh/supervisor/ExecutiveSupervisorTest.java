@@ -14,7 +14,7 @@ import java.util.concurrent.ConcurrentLinkedQueue;
 import kbh.controller.Controller;
 import kbh.planner.KBPlanner;
 import kbh.planner.hospital.HospitalPlanner;
-import kbh.setting.hospital.HospitalSetting;
+import kbh.setting.PolicySetting;
 import kbh.sim.SimWorld;
 import kbh.testing.SimSteps;
 import kbh.util.KbhHome;
@@ -37,7 +37,7 @@ class ExecutiveSupervisorTest {
                 KBPlanner.DEFAULT_TIME_LIMIT));
         WorldModel world = WorldModel.load(KbhHome.worlds().resolve("hospital.world"));
         controller = new Controller(new SimWorld(world, false));
-        es = new ExecutiveSupervisor(new HospitalSetting(planner, world), controller, new Timeline());
+        es = new ExecutiveSupervisor(new PolicySetting(planner.kb(), world), controller, new Timeline());
         es.activate();
     }
 

@@ -11,7 +11,7 @@ import kbh.controller.Controller;
 import kbh.planner.KBPlanner;
 import kbh.planner.office.OfficePlanner;
 import kbh.service.ExecutivePlan;
-import kbh.setting.office.OfficeSetting;
+import kbh.setting.PolicySetting;
 import kbh.sim.SimWorld;
 import kbh.testing.SimSteps;
 import kbh.util.KbhHome;
@@ -35,7 +35,7 @@ class OfficeRoundTest {
                 KBPlanner.DEFAULT_TIME_LIMIT));
         WorldModel world = WorldModel.load(KbhHome.worlds().resolve("office.world"));
         controller = new Controller(new SimWorld(world, false));
-        es = new ExecutiveSupervisor(new OfficeSetting(planner, world), controller, timeline);
+        es = new ExecutiveSupervisor(new PolicySetting(planner.kb(), world), controller, timeline);
         es.activate();
     }
 

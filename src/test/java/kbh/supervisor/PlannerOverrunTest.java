@@ -13,7 +13,7 @@ import kbh.util.KbhHome;
 import kbh.controller.Controller;
 import kbh.planner.KBPlanner;
 import kbh.planner.hospital.HospitalPlanner;
-import kbh.setting.hospital.HospitalSetting;
+import kbh.setting.PolicySetting;
 import kbh.util.Timeline;
 import kbh.sim.SimWorld;
 import kbh.testing.PolicyBaseCopy;
@@ -40,7 +40,7 @@ class PlannerOverrunTest {
         HospitalPlanner planner = new HospitalPlanner(new KBPlanner(kb, Duration.ofMillis(300)));
         WorldModel world = WorldModel.load(KbhHome.worlds().resolve("hospital.world"));
         Controller controller = new Controller(new SimWorld(world, false));
-        ExecutiveSupervisor es = new ExecutiveSupervisor(new HospitalSetting(planner, world), controller,
+        ExecutiveSupervisor es = new ExecutiveSupervisor(new PolicySetting(planner.kb(), world), controller,
                 new Timeline());
         es.activate();
         try {

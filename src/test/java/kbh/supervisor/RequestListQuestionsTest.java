@@ -7,8 +7,7 @@ import java.util.List;
 import java.util.Set;
 import kbh.controller.Controller;
 import kbh.planner.KBPlanner;
-import kbh.planner.hospital.HospitalPlanner;
-import kbh.setting.hospital.HospitalSetting;
+import kbh.setting.PolicySetting;
 import kbh.sim.SimWorld;
 import kbh.util.KbhHome;
 import kbh.util.Timeline;
@@ -31,7 +30,7 @@ class RequestListQuestionsTest {
     private static long[] cost(int n) {
         KBPlanner kb = new KBPlanner(KbhHome.policyBase("hospital-scalable"), KBPlanner.DEFAULT_TIME_LIMIT);
         WorldModel world = WorldModel.load(KbhHome.worlds().resolve("hospital.world"));
-        ExecutiveSupervisor es = new ExecutiveSupervisor(new HospitalSetting(new HospitalPlanner(kb), world),
+        ExecutiveSupervisor es = new ExecutiveSupervisor(new PolicySetting(kb, world),
                 new Controller(new SimWorld(world, false)), new Timeline());
         es.activate();
         try {

@@ -93,7 +93,7 @@ public final class HospitalPlanner {
         Map<String, Term> r = kb.once("explain_plan:explanation(S)");
         List<kbh.planner.ExplanationStep> out = new ArrayList<>();
         for (Term t : r == null ? List.<Term>of() : Terms.list(r.get("S"))) {
-            out.add(new kbh.planner.ExplanationStep(t.arg(1).longValue(), Terms.text(t.arg(2))));
+            out.add(kbh.planner.ExplanationStep.of(t.arg(1).longValue(), Terms.text(t.arg(2))));
         }
         return out;
     }

@@ -1,13 +1,14 @@
-package kbh.setting.hospital;
+package kbh.setting;
 
 import kbh.world.Place;
 import kbh.world.RobotStart;
 import kbh.world.WorldModel;
 
 /**
- * Where the hospital robot starts and returns: the Policy-Base names the
- * start location (robot_start_location/1, e.g. nursesRoom) and the world puts
- * the robot in front of it (thesis 5.3.4: "it returns to the start location
+ * Where the robot starts and returns when the setting contract's start_point/2
+ * says in_front_of: the Policy-Base names the start location (the hospital's
+ * robot_start_location/1, e.g. nursesRoom) and the world puts the robot in
+ * front of it (thesis 5.3.4: "it returns to the start location
  * i.e., in front of Nurses Room"), so the start point is the robot's start
  * pose, labelled after that location.
  */
@@ -21,20 +22,11 @@ final class StartPoint {
     }
 
     /**
-     * @param name the Policy-Base's start location, or null
-     * @throws IllegalArgumentException when the Policy-Base names no start location, or one the world lacks
+     * @param named the Policy-Base's start location, a place of the world
+     * @return the robot's start pose, labelled "in front of" the place, when the world puts the robot there; else
+     *     the place itself
      */
-    static Place resolve(String name, WorldModel world) {
-        Place named = name == null ? null : world.findPlace(name).orElse(null);
-        if (name == null) {
-            throw new IllegalArgumentException("the Policy-Base names no start location: service_execution_policy.P"
-                    + " needs a fact robot_start_location(Place), Place a place of the world "
-                    + world.source().getFileName());
-        }
-        if (named == null) {
-            throw new IllegalArgumentException("the Policy-Base's robot_start_location (" + name
-                    + ") is not a place of the world " + world.source().getFileName());
-        }
+    static Place inFrontOf(Place named, WorldModel world) {
         RobotStart robot = world.robot();
         double dx = robot.x() - named.x();
         double dy = robot.y() - named.y();

@@ -1,4 +1,4 @@
-package kbh.setting.hospital;
+package kbh.setting;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
@@ -9,7 +9,6 @@ import java.nio.file.Path;
 import java.util.List;
 import kbh.planner.KBPlanner;
 import kbh.planner.PolicyException;
-import kbh.planner.hospital.HospitalPlanner;
 import kbh.service.DeliverObject;
 import kbh.service.Service;
 import kbh.supervisor.Request;
@@ -24,7 +23,7 @@ import org.junit.jupiter.api.io.TempDir;
  * Services a knowledge-base administrator writes into the Task-Procedure Base:
  * the setting makes them from Prolog alone, and a broken one is named, not run.
  */
-class HospitalSettingTest {
+class PolicySettingTest {
     @Test
     void servicesComeFromTheTaskProcedureBaseAndABrokenOneIsNamed(@TempDir Path dir) throws Exception {
         Path kb = PolicyBaseCopy.of("hospital", dir);
@@ -33,8 +32,8 @@ class HospitalSettingTest {
                 + "object_carried(fetchBlood, 'blood sample').\nservice(sing).\nrequested_for(sing, patient).\n"
                 + "service(tour).\nrequested_for(tour, patient).\ntask_procedure(tour, _, _, For, From, To,"
                 + " [task(From, \"meet\"), task(reception, \"wave\"), task(To, \"leave\")]) :- atom(For).\n");
-        HospitalSetting setting = new HospitalSetting(new HospitalPlanner(new KBPlanner(kb,
-                KBPlanner.DEFAULT_TIME_LIMIT)), WorldModel.load(KbhHome.worlds().resolve("hospital.world")));
+        PolicySetting setting = new PolicySetting(new KBPlanner(kb,
+                KBPlanner.DEFAULT_TIME_LIMIT), WorldModel.load(KbhHome.worlds().resolve("hospital.world")));
         assertEquals(List.of("guidePatient", "deliverMedicine", "provideInfo", "deliverObject", "fetchBlood", "sing",
                 "tour"), setting.services(), "the catalogue's order, read from Prolog");
 
@@ -44,11 +43,11 @@ class HospitalSettingTest {
         assertEquals("diagnosticLab", blood.tasks().get(1).place());
 
         // The Policy-Base refuses both at intake (invalid_request/2), so plan, scenario and console agree.
-        HospitalSetting.Intake sing = setting.intake(new RequestForm("n01", "sing", "p02", "femaleWard", "maleWard"), 5,
+        PolicySetting.Intake sing = setting.intake(new RequestForm("n01", "sing", "p02", "femaleWard", "maleWard"), 5,
                 List.of());
         assertEquals("the Task-Procedure Base has no task procedure for sing nor for a service it is-a (add a"
                 + " task_procedure/7 clause, or an is_a/2 parent, in task_procedure_base.P)", sing.refusal());
-        HospitalSetting.Intake tour = setting.intake(new RequestForm("n01", "tour", "p02", "femaleWard", "maleWard"), 6,
+        PolicySetting.Intake tour = setting.intake(new RequestForm("n01", "tour", "p02", "femaleWard", "maleWard"), 6,
                 List.of());
         assertEquals("the task procedure of tour has 3 task(s), but service_plan/1 plans two locations (From, To)"
                 + " per request", tour.refusal());
