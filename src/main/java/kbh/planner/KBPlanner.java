@@ -232,6 +232,14 @@ public final class KBPlanner {
         return goals.sum();
     }
 
+    /**
+     * @return the logical inferences SWI-Prolog counted so far (statistics/2): the Prolog work of the questions
+     *     asked, to count, not to time
+     */
+    public long inferences() {
+        return once("statistics(inferences, I)").get("I").longValue();
+    }
+
     /** @return how many EDB facts {@link #replaceFacts} wrote so far: the work of the scratch-pad EDB */
     public long factsWritten() {
         return factsWritten.sum();

@@ -39,6 +39,17 @@ public final class PolicyContract {
             "task_procedure_base:service_words/2", "task_procedure_base:console_word/2",
             "task_procedure_base:service_tasks/6", "task_procedure_base:replanning/1");
 
+    /**
+     * The one setting contract every folder exports (module setting_contract, src/main/prolog/README.md, "The
+     * setting contract"): the questions the Executive Supervisor's one setting class asks, whatever the setting.
+     */
+    public static final List<String> SETTING = List.of("setting_contract:start_point/2",
+            "setting_contract:form_fields/1", "setting_contract:timeline/1", "setting_contract:retry_limit/1",
+            "setting_contract:people/1", "setting_contract:requesters/1", "setting_contract:intake/3",
+            "setting_contract:request_tasks/2", "setting_contract:request_label/2", "setting_contract:plan/3",
+            "setting_contract:explanation/2", "setting_contract:may_cancel/3", "setting_contract:arrival/9",
+            "setting_contract:handover_wait/3", "setting_contract:cancellation/3");
+
     private PolicyContract() {
     }
 

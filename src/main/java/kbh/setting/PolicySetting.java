@@ -78,6 +78,8 @@ public final class PolicySetting implements Setting {
         this.kb = kb;
         this.world = world;
         this.folder = SettingFolder.read(kb.policyDir());
+        kbh.planner.PolicyContract.check(kb, kbh.planner.PolicyContract.forFolder(kb.policyDir()));
+        kbh.planner.PolicyContract.check(kb, kbh.planner.PolicyContract.SETTING);
         this.catalogue = new TaskProcedureBase(kb);
         this.access = AccessPolicy.ifPresent(kb);
         this.plansRounds = catalogue.replanning().equals("round");

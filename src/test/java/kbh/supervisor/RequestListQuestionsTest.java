@@ -26,7 +26,10 @@ class RequestListQuestionsTest {
             "vipCabin");
     private static final List<String> SERVICES = List.of("guidePatient", "provideInfo", "deliverMedicine");
 
-    /** @return goals asked and facts written by one cancellable-by question with n requests outstanding */
+    /**
+     * @return goals asked, facts written through the Java side and Prolog inferences of two cancellable-by
+     *     questions with n requests outstanding
+     */
     private static long[] cost(int n) {
         KBPlanner kb = new KBPlanner(KbhHome.policyBase("hospital-scalable"), KBPlanner.DEFAULT_TIME_LIMIT);
         WorldModel world = WorldModel.load(KbhHome.worlds().resolve("hospital.world"));
@@ -44,10 +47,12 @@ class RequestListQuestionsTest {
             }
             long goals = kb.goalsAsked();
             long facts = kb.factsWritten();
+            long inferences = kb.inferences();
             Set<Long> mine = es.cancellableBy("n01").join();
             assertEquals(n, mine.size(), "a nurse may withdraw every request (service_execution_policy:may_cancel/2)");
             assertEquals(Set.of(), es.cancellableBy("p01").join(), "a patient may withdraw none of the staff's");
-            return new long[] {kb.goalsAsked() - goals, kb.factsWritten() - facts};
+            long work = kb.inferences() - inferences;
+            return new long[] {kb.goalsAsked() - goals - 2, kb.factsWritten() - facts, work};
         } finally {
             es.shutdown();
         }
@@ -57,10 +62,13 @@ class RequestListQuestionsTest {
     void askingWhichRequestsAUserMayCancelIsLinearInTheRequests() {
         long[] small = cost(100);
         long[] large = cost(400);
-        // two questions each, the nurse's and the patient's: one goal each, with the requests as its facts
+        // two questions each, the nurse's and the patient's: one goal each, the requests as its argument
         assertEquals(small[0], large[0], "goals asked: " + small[0] + " for 100 requests, " + large[0] + " for 400");
         assertEquals(2, small[0], "goals for two questions");
-        assertEquals(2 * 100, small[1], "facts written for 100 requests");
-        assertEquals(2 * 400, large[1], "facts written for 400 requests");
+        assertEquals(0, small[1], "no EDB written from Java: the requests travel with the question");
+        // Four times the requests, about four times the Prolog work (quadratic would be sixteen times).
+        double ratio = (double) large[2] / small[2];
+        assertTrue(ratio > 3 && ratio < 6, "inferences " + small[2] + " for 100 requests, " + large[2] + " for 400 ("
+                + ratio + "x)");
     }
 }

@@ -56,6 +56,9 @@ public final class PolicyBaseChecker {
             if (required.isEmpty()) {
                 findings.add(new Finding(null, 0, Finding.Severity.ERROR, "holds neither an office Policy-Base"
                         + " (plan_obj_delivery.P) nor a hospital one (sorted_service_request.P), and no " + SettingFolder.FILE));
+            } else {
+                required = new ArrayList<>(required);
+                required.addAll(PolicyContract.SETTING);
             }
         } catch (PolicyLoadException e) {
             findings.add(new Finding(abs.resolve(SettingFolder.FILE), 0, Finding.Severity.ERROR, e.getMessage()));
