@@ -12,9 +12,9 @@ import kbh.planner.AccessPolicy;
 import kbh.planner.ExplanationStep;
 import kbh.planner.KBPlanner;
 import kbh.planner.PolicyException;
+import kbh.planner.SettingContract;
 import kbh.planner.SettingFolder;
 import kbh.planner.TaskProcedureBase;
-import kbh.planner.Terms;
 import kbh.service.ChangeLocation;
 import kbh.service.ExecutivePlan;
 import kbh.service.OutcomeWords;
@@ -30,21 +30,17 @@ import kbh.supervisor.RequestManager;
 import kbh.supervisor.Setting;
 import kbh.world.Place;
 import kbh.world.WorldModel;
-import org.jpl7.Atom;
-import org.jpl7.Term;
 
 /**
  * Every setting, as a plug-in of the Executive Supervisor: one class over the one Prolog contract that each
  * Policy-Base folder exports (module {@code setting_contract}: src/main/prolog/README.md, "The setting contract").
- * The hospital, the office and the care home are folders, not classes. Every question carries its requests as
+ * Every setting is a folder, not a class. Every question carries its requests as
  * arguments, so no question depends on what an earlier one left in the EDB. What stays here is mechanism: the
  * world (which places the robot can reach, typos of their names), the services' Java objects, the timeline's
  * words for what was done.
  */
 public final class PolicySetting implements Setting {
-    private static final String C = "setting_contract:";
-
-    private final KBPlanner kb;
+    private final SettingContract contract;
     private final WorldModel world;
     private final SettingFolder folder;
     private final TaskProcedureBase catalogue;
@@ -75,25 +71,23 @@ public final class PolicySetting implements Setting {
      * @throws IllegalArgumentException when the Policy-Base's start point is not a place of the world
      */
     public PolicySetting(KBPlanner kb, WorldModel world) {
-        this.kb = kb;
         this.world = world;
         this.folder = SettingFolder.read(kb.policyDir());
-        kbh.planner.PolicyContract.check(kb, kbh.planner.PolicyContract.forFolder(kb.policyDir()));
-        kbh.planner.PolicyContract.check(kb, kbh.planner.PolicyContract.SETTING);
+        this.contract = new SettingContract(kb);
         this.catalogue = new TaskProcedureBase(kb);
         this.access = AccessPolicy.ifPresent(kb);
         this.plansRounds = catalogue.replanning().equals("round");
         this.outcomes = new OutcomeWords(plansRounds);
-        this.formFields = Terms.strings(ask("form_fields(F)").get("F"));
-        this.requesters = Terms.strings(ask("requesters(R)").get("R"));
-        this.retryLimit = readRetryLimit();
+        this.formFields = contract.formFields();
+        this.requesters = contract.requesters();
+        this.retryLimit = contract.retryLimit();
         this.services = catalogue.services();
         services.forEach(s -> serviceWords.put(s, catalogue.words(s)));
         this.consoleWords = catalogue.consoleWords();
         this.categories = catalogue.categories();
         this.start = readStart();
         reloadPeople();
-        this.words = TimelineWords.of(Terms.text(ask("timeline(T)").get("T")), new TimelineWords.Names() {
+        this.words = TimelineWords.of(contract.timeline(), new TimelineWords.Names() {
             @Override
             public String describeUser(String userId) {
                 return PolicySetting.this.describeUser(userId);
@@ -111,35 +105,17 @@ public final class PolicySetting implements Setting {
         });
     }
 
-    private Map<String, Term> ask(String goal, Term... args) {
-        Map<String, Term> r = kb.once(C + goal, args);
-        if (r == null) {
-            throw new PolicyException("setting_contract:" + goal.replaceAll("\\(.*", "") + " has no answer for "
-                    + folder.dir() + " (src/main/prolog/README.md, \"The setting contract\")");
-        }
-        return r;
-    }
-
-    private int readRetryLimit() {
-        Term n = ask("retry_limit(N)").get("N");
-        if (!n.isInteger() || n.longValue() < 1 || n.longValue() > 1000) {
-            throw new PolicyException("setting_contract:retry_limit/1 gave " + n + "; it must be a whole number of"
-                    + " attempts from 1 to 1000");
-        }
-        return n.intValue();
-    }
-
     /** Refused now, not when the robot would set off: the robot must be able to come back. */
     private Place readStart() {
-        Map<String, Term> r = ask("start_point(P, W)");
-        Term where = r.get("W");
-        if (where.hasFunctor("problem", 1)) {
-            throw new IllegalArgumentException(Terms.text(where.arg(1)) + " " + world.source().getFileName());
+        SettingContract.Start s;
+        try {
+            s = contract.start();
+        } catch (PolicyException e) {
+            throw new IllegalArgumentException(e.getMessage() + " " + world.source().getFileName());
         }
-        String name = Terms.text(r.get("P"));
-        Place named = world.findPlace(name).orElseThrow(() -> new IllegalArgumentException("the Policy-Base's start"
-                + " point (" + name + ") is not a place of the world " + world.source().getFileName()));
-        return where.isAtom() && where.name().equals("in_front_of") ? StartPoint.inFrontOf(named, world) : named;
+        Place named = world.findPlace(s.place()).orElseThrow(() -> new IllegalArgumentException("the Policy-Base's"
+                + " start point (" + s.place() + ") is not a place of the world " + world.source().getFileName()));
+        return s.inFrontOf() ? StartPoint.inFrontOf(named, world) : named;
     }
 
     @Override
@@ -147,11 +123,10 @@ public final class PolicySetting implements Setting {
         Map<String, String> names = new LinkedHashMap<>();
         Map<String, String> shorts = new LinkedHashMap<>();
         Map<String, String> longs = new LinkedHashMap<>();
-        for (Term p : Terms.list(ask("people(P)").get("P"))) {
-            String id = Terms.text(p.arg(1));
-            names.put(id, Terms.text(p.arg(2)));
-            shorts.put(id, Terms.text(p.arg(3)));
-            longs.put(id, Terms.text(p.arg(4)));
+        for (SettingContract.Person p : contract.people()) {
+            names.put(p.id(), p.name());
+            shorts.put(p.id(), p.shortText());
+            longs.put(p.id(), p.longText());
         }
         people = new People(Map.copyOf(names), Map.copyOf(shorts), java.util.Collections.unmodifiableMap(longs));
     }
@@ -290,21 +265,21 @@ public final class PolicySetting implements Setting {
             from = placeName(from);
             to = placeName(to);
         }
-        Term answer = ask("intake(?, ?, A)", RequestTerms.form(form, id, from, to), RequestTerms.list(outstanding))
-                .get("A");
-        if (answer.hasFunctor("malformed", 1)) {
-            return Intake.malformed(Terms.text(answer.arg(1)));
+        SettingContract.Intake answer = contract.intake(new SettingContract.Req(id, form.service(),
+                form.requestedBy(), form.requestedFor(), from, to, item(form.item())), reqs(outstanding));
+        if (answer.malformed()) {
+            return Intake.malformed(answer.refusal());
         }
-        if (answer.hasFunctor("refused", 2)) {
-            Request asked = new Request(id, form.service(), form.requestedBy(), form.requestedFor(), from, to,
-                    form.item());
-            return new Intake(asked, Terms.text(answer.arg(1)) + guess(answer.arg(2)));
+        if (answer.refusal() != null) {
+            String near = answer.guessTyped() == null ? null
+                    : kbh.util.Typos.closest(answer.guessTyped(), answer.guessKnown());
+            // A typo (one edit from a known word) gets no request, as a mistyped place does; any other refusal
+            // is the record of a request the Policy-Base refused.
+            Request asked = near == null ? new Request(id, form.service(), form.requestedBy(), form.requestedFor(),
+                    from, to, form.item()) : null;
+            return new Intake(asked, answer.refusal() + (near == null ? "" : " (did you mean " + near + "?)"));
         }
-        if (!answer.hasFunctor("accepted", 1)) {
-            throw new PolicyException("setting_contract:intake/3 answered " + answer + "; it must be accepted(Request),"
-                    + " refused(Text, Guess) or malformed(Text)");
-        }
-        Request r = RequestTerms.request(answer.arg(1));
+        Request r = request(answer.accepted());
         String why = null;
         if (places) {
             for (String place : List.of(r.from(), r.to())) {
@@ -316,15 +291,6 @@ public final class PolicySetting implements Setting {
             }
         }
         return new Intake(r, why);
-    }
-
-    /** @return " (did you mean Mail?)" for a guess(Typed, Known) one edit from a known word, else "" */
-    private static String guess(Term g) {
-        if (!g.hasFunctor("guess", 2)) {
-            return "";
-        }
-        String near = kbh.util.Typos.closest(Terms.text(g.arg(1)), Terms.strings(g.arg(2)));
-        return near == null ? "" : " (did you mean " + near + "?)";
     }
 
     /** @return the world's place a word not in the world is a typo of (by name, else by label), or null */
@@ -347,16 +313,12 @@ public final class PolicySetting implements Setting {
 
     @Override
     public Service service(Request r) {
-        Term request = RequestTerms.of(r);
-        Term answer = ask("request_tasks(?, A)", request).get("A");
-        if (answer.hasFunctor("problem", 1)) {
-            throw new PolicyException(Terms.text(answer.arg(1)));
-        }
+        SettingContract.Req request = req(r);
         List<ChangeLocation> tasks = new ArrayList<>();
-        for (Term t : Terms.list(answer.arg(1))) {
-            tasks.add(new ChangeLocation(Terms.text(t.arg(1)), Terms.text(t.arg(2)), RequestTerms.text(t.arg(4))));
+        for (SettingContract.Task t : contract.tasks(request)) {
+            tasks.add(new ChangeLocation(t.place(), t.purpose(), t.handOverWith()));
         }
-        String label = RequestTerms.text(ask("request_label(?, L)", request).get("L"));
+        String label = contract.label(request);
         if (label != null) {
             labels.put(r.id(), label);
         }
@@ -369,41 +331,35 @@ public final class PolicySetting implements Setting {
         if (requests.isEmpty()) {
             return ExecutivePlan.EMPTY;
         }
-        List<Term> done = new ArrayList<>();
+        Map<Long, Integer> done = new LinkedHashMap<>();
         for (Request r : requests) {
             int n = services.apply(r.id()).tasksDone();
             if (n > 0) {
-                done.add(new org.jpl7.Compound("done", new Term[] {Terms.integer(r.id()), Terms.integer(n)}));
+                done.put(r.id(), n);
             }
         }
-        Term answer = ask("plan(?, ?, A)", RequestTerms.list(requests),
-                org.jpl7.Util.termArrayToList(done.toArray(Term[]::new))).get("A");
+        SettingContract.Plan p = contract.plan(reqs(requests), done);
         List<Long> ids = requests.stream().map(Request::id).toList();
-        if (answer.hasFunctor("problem", 1)) {
-            throw new PolicyException(Terms.text(answer.arg(1)));
+        if (p.refusal() != null) {
+            return new ExecutivePlan(ids, List.of(), p.refusal(), "refused: " + p.refusal());
         }
-        if (answer.hasFunctor("refused", 1)) {
-            String why = Terms.text(answer.arg(1));
-            return new ExecutivePlan(ids, List.of(), why, "refused: " + why);
-        }
-        List<Long> order = Terms.list(answer.arg(1)).stream().map(Term::longValue).toList();
         List<Visit> visits = new ArrayList<>();
-        for (Term v : Terms.list(answer.arg(2))) {
+        for (SettingContract.PlanVisit v : p.visits()) {
             List<TaskRef> refs = new ArrayList<>();
-            for (Term t : Terms.list(v.arg(2))) {
-                refs.add(new TaskRef(t.arg(1).longValue(), t.arg(2).intValue(), 1));
+            for (long[] t : v.tasks()) {
+                refs.add(new TaskRef(t[0], (int) t[1], 1));
             }
-            long placeId = v.arg(1).arg(1).longValue();
             TaskRef first = refs.get(0);
-            Optional<String> place = placeOf(placeId, services.apply(first.requestId()).tasks().get(first.task()).place());
+            Optional<String> place = placeOf(v.placeId(), services.apply(first.requestId()).tasks().get(first.task())
+                    .place());
             if (place.isEmpty()) {
-                String why = "the plan needs place '" + placeId + "', which the world " + world.source().getFileName()
-                        + " does not have; the robot did not move";
+                String why = "the plan needs place '" + v.placeId() + "', which the world "
+                        + world.source().getFileName() + " does not have; the robot did not move";
                 return new ExecutivePlan(ids, List.of(), why, "refused: " + why);
             }
             visits.add(new Visit(place.get(), refs, false));
         }
-        return new ExecutivePlan(order, visits, null, Terms.text(answer.arg(3)));
+        return new ExecutivePlan(p.order(), visits, null, p.summary());
     }
 
     /**
@@ -420,17 +376,12 @@ public final class PolicySetting implements Setting {
 
     @Override
     public List<ExplanationStep> explain(List<Request> requests) {
-        List<ExplanationStep> out = new ArrayList<>();
-        for (Term s : Terms.list(ask("explanation(?, S)", RequestTerms.list(requests)).get("S"))) {
-            out.add(new ExplanationStep(Terms.list(s.arg(1)).stream().map(Term::longValue).toList(),
-                    Terms.text(s.arg(2))));
-        }
-        return out;
+        return contract.explanation(reqs(requests));
     }
 
     @Override
     public Set<Long> cancellable(String userId, List<Request> outstanding) {
-        return Terms.longs(ask("may_cancel(?, ?, Ids)", new Atom(userId), RequestTerms.list(outstanding)).get("Ids"));
+        return contract.mayCancel(userId, reqs(outstanding));
     }
 
     @Override
@@ -438,53 +389,44 @@ public final class PolicySetting implements Setting {
         if (!s.isHandOver(task.task())) {
             return -1;
         }
-        Map<String, Term> a = kb.once(C + "handover_wait(?, ?, W)", RequestTerms.of(r), Terms.integer(task.task() + 1L));
-        if (a == null) {
-            return -1;
-        }
-        Term w = a.get("W");
-        if (!(w.isInteger() || w.isFloat()) || !(w.doubleValue() > 0) || Double.isInfinite(w.doubleValue())) {
-            throw new PolicyException("handover_wait/3 gave " + w + " seconds for task " + (task.task() + 1) + " of "
-                    + r.service() + "; it must be a number above 0");
-        }
-        return w.doubleValue();
+        return contract.handOverWait(req(r), task.task() + 1);
     }
 
     @Override
     public List<BreakOffStep> cancellationProcedure(Service s, Request r) {
-        List<BreakOffStep> out = new ArrayList<>();
-        for (Term t : Terms.list(ask("cancellation(?, ?, S)", RequestTerms.of(r), Terms.integer(s.tasksDone()))
-                .get("S"))) {
-            if (!t.hasFunctor("step", 3)) {
-                throw new PolicyException("the cancellation procedure gave " + t + "; each step must be"
-                        + " step(Place, Purpose, Outcome)");
-            }
-            out.add(new BreakOffStep(Terms.text(t.arg(1)), Terms.text(t.arg(2)), Terms.text(t.arg(3))));
-        }
-        return out;
+        return contract.cancellation(req(r), s.tasksDone()).stream()
+                .map(step -> new BreakOffStep(step.place(), step.purpose(), step.outcome())).toList();
     }
 
     @Override
     public TaskResult arrived(TaskRef task, Visit visit, Service s, Request r, TaskOutcome how, List<Request> round) {
         ChangeLocation t = s.tasks().get(task.task());
-        Term way = !how.arrived() ? new org.jpl7.Compound("failed", new Term[] {new Atom(how.detail() == null ? "" : how.detail(), "string")})
-                : new Atom(how.unconfirmed(r.id()) ? "unconfirmed" : "arrived");
-        Term a = ask("arrival(?, ?, ?, ?, ?, ?, ?, ?, A)", RequestTerms.of(r), Terms.integer(task.task() + 1L),
-                Terms.integer(task.attempt()), new Atom(visit.place()), new Atom(t.purpose(), "string"),
-                new Atom(String.valueOf(s.isHandOver(task.task()))), way, RequestTerms.list(round)).get("A");
-        if (a.hasFunctor("problem", 1)) {
-            throw new PolicyException(Terms.text(a.arg(1)));
-        }
-        if (!a.hasFunctor("result", 5)) {
-            throw new PolicyException("setting_contract:arrival/9 answered " + a + "; it must be result(Mechanism,"
-                    + " Said, Asked, Event, Reason) or problem(Text)");
-        }
-        TaskResult.Outcome o = outcomes.of(Terms.text(a.arg(1)), Terms.text(a.arg(2)), Terms.text(a.arg(3)));
-        Term e = a.arg(4);
-        TaskResult.Event event = e.hasFunctor("event", 2) ? new TaskResult.Event(Terms.text(e.arg(1)),
-                Terms.text(e.arg(2))) : null;
-        String reason = o == TaskResult.Outcome.DONE ? null : RequestTerms.text(a.arg(5));
-        return TaskResult.of(task, o, event, reason);
+        SettingContract.How way = !how.arrived() ? SettingContract.How.FAILED
+                : how.unconfirmed(r.id()) ? SettingContract.How.UNCONFIRMED : SettingContract.How.ARRIVED;
+        SettingContract.Arrival a = contract.arrival(req(r), task.task() + 1, task.attempt(), visit.place(),
+                t.purpose(), s.isHandOver(task.task()), way, how.detail(), reqs(round));
+        TaskResult.Outcome o = outcomes.of(a.mechanism(), a.said(), a.asked());
+        TaskResult.Event event = a.eventKind() == null ? null : new TaskResult.Event(a.eventKind(), a.eventText());
+        return TaskResult.of(task, o, event, o == TaskResult.Outcome.DONE ? null : a.reason());
+    }
+
+    private static SettingContract.Req req(Request r) {
+        return new SettingContract.Req(r.id(), r.service(), r.requestedBy(), r.requestedFor(), r.from(), r.to(),
+                item(r.item()));
+    }
+
+    private static List<SettingContract.Req> reqs(List<Request> rs) {
+        return rs.stream().map(PolicySetting::req).toList();
+    }
+
+    private static SettingContract.Item item(Request.Item i) {
+        return i == null ? null : new SettingContract.Item(i.category(), i.confidential(), i.urgent());
+    }
+
+    private static Request request(SettingContract.Req r) {
+        Request.Item item = r.item() == null ? null
+                : new Request.Item(r.item().category(), r.item().confidential(), r.item().urgent());
+        return new Request(r.id(), r.service(), r.by(), r.forWhom(), r.from(), r.to(), item);
     }
 
     // ---- words

@@ -49,11 +49,7 @@ final class Arrivals {
             // The tasks stay undone and in the plan: after a release the robot tries them again.
             p.core.fault("the KB Planner failed on arrival: " + e.getMessage() + " (release the brake to go on)");
         }
-        if (!p.setting.plansRounds()) {
-            p.replanNow("visit to " + visit.place());
-        } else {
-            p.publish();
-        }
+        p.replanning.afterArrival(p, visit);
         return out;
     }
 

@@ -136,11 +136,11 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
 
     /** IDLE to IN_SERVICE: starts the four threads. */
     public void activate() {
-        if (setting.plansRounds()) {
+        if (planning.replanning.startsAtActivation()) {
             core.startService(); // the robot waits at its start for a round
         }
-        core.activate(loop, "Executive Supervisor in service"
-                + (setting.plansRounds() ? " at " + setting.startPoint().name() : "") + "; simulator initialized");
+        core.activate(loop, "Executive Supervisor in service" + planning.replanning.activation(setting)
+                + "; simulator initialized");
     }
 
     /** @return the setting this supervisor serves */
@@ -237,14 +237,7 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
      * @return completes with null when started, or with why nothing started
      */
     public CompletableFuture<String> startService() {
-        if (setting.plansRounds()) {
-            return planning.startRound();
-        }
-        return planning.showBeforeStart().thenApply(shown -> {
-            core.startService(() -> timeline().add(simMillis(), "start",
-                    "Start Service: the robot begins the service loop"));
-            return null;
-        });
+        return planning.replanning.start(planning, core);
     }
 
     /** @return true while the robot controller thread steps the world; false once it ended (shut down, or died) */
@@ -259,7 +252,7 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
 
     /** @return true when the setting plans rounds (the office) */
     public boolean plansRounds() {
-        return setting.plansRounds();
+        return planning.replanning.rounds();
     }
 
     /** @return true from the start of a round until the robot is back at its start point (the office) */

@@ -33,6 +33,8 @@ final class Planning implements ServiceCoordinator.Plans {
 
     final SupervisorCore core;
     final Setting setting;
+    /** How the robot re-plans: at task boundaries or in rounds, chosen once from the setting. */
+    final Replanning replanning;
     /** The one door every front-end's request passes: the access policy, asked with the acting user. */
     final Door door;
     final RequestManager requests;
@@ -64,6 +66,7 @@ final class Planning implements ServiceCoordinator.Plans {
     Planning(SupervisorCore core, Setting setting, RequestManager requests, kbh.memory.MemoryManager memory) {
         this.core = core;
         this.setting = setting;
+        this.replanning = Replanning.of(setting);
         this.door = new Door(setting.accessPolicy());
         this.requests = requests;
         this.memory = memory;
@@ -361,7 +364,7 @@ final class Planning implements ServiceCoordinator.Plans {
      */
     void publish() {
         List<Visit> out = new ArrayList<>();
-        for (Visit v : setting.plansRounds() ? round.visits() : inForce.visits()) {
+        for (Visit v : replanning.worked(this)) {
             List<TaskRef> left = v.tasks().stream().filter(this::toDo).toList();
             if (!left.isEmpty()) {
                 out.add(left.size() == v.tasks().size() ? v : new Visit(v.place(), left, v.again()));

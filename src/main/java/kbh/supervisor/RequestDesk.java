@@ -94,7 +94,7 @@ final class RequestDesk {
             }
             p.inForce = plan;
             p.publish();
-            if (p.core.serviceStarted() && !p.setting.plansRounds()) {
+            if (p.core.serviceStarted() && p.replanning.acceptanceChangesTheDrive()) {
                 p.core.timeline().add(p.core.simMillis(), "plan", Planning.RESCHEDULED + p.summaryFromHere(), id);
                 p.lastShown = p.inForce.summary();
             }

@@ -28,10 +28,10 @@ class DoctorCommandTest {
     void namesWhatAPolicyBaseLacks(@org.junit.jupiter.api.io.TempDir java.nio.file.Path dir) throws java.io.IOException {
         java.nio.file.Path kb = kbh.testing.PolicyBaseCopy.without("office", dir,
                 java.util.Set.of("delivery_execution_policy.P", "explain_plan.P", "task_procedure_base.P",
-                        "access_policy.P")); // access_policy imports from delivery_execution_policy
+                        "access_policy.P", "setting_contract.P")); // both import from delivery_execution_policy
         CliRunner r = CliRunner.run("doctor", "--kb", kb.toString());
         assertEquals(3, r.code(), r.out());
-        assertTrue(r.out().contains("lacks 19 predicates (delivery_execution_policy:delivery_visits/1"), r.out());
+        assertTrue(r.out().contains("lacks 34 predicates (delivery_execution_policy:delivery_visits/1"), r.out());
     }
 
     @Test
@@ -78,7 +78,7 @@ class DoctorCommandTest {
         CliRunner r = CliRunner.run("doctor", "--kb", kb.toString());
         assertEquals(0, r.code(), r.out());
         assertTrue(r.out().contains("ok    Policy-Base hospital"), r.out());
-        assertTrue(r.out().contains("15 modules load without errors from " + kb + ", 2 warnings (kbh check --kb " + kb
+        assertTrue(r.out().contains("16 modules load without errors from " + kb + ", 2 warnings (kbh check --kb " + kb
                 + " lists them)"), r.out());
     }
 }

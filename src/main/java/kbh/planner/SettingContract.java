@@ -1,0 +1,338 @@
+package kbh.planner;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import org.jpl7.Atom;
+import org.jpl7.Compound;
+import org.jpl7.Term;
+
+/**
+ * The one contract every Policy-Base folder exports, module {@code setting_contract}
+ * (src/main/prolog/README.md, "The setting contract"), as typed questions. Every question that is about requests
+ * carries them as arguments: nothing is left in the EDB between two questions, so each costs what its own requests
+ * cost. The answers are plain records; no JPL term leaves the KB Planner.
+ */
+public final class SettingContract {
+    private static final String C = "setting_contract:";
+    private static final Atom NONE = new Atom("none");
+
+    private final KBPlanner kb;
+
+    /**
+     * @param kb a loaded Policy-Base
+     * @throws PolicyLoadException when the folder lacks a predicate of its planning contract or of this one
+     */
+    public SettingContract(KBPlanner kb) {
+        this.kb = kb;
+        PolicyContract.check(kb, PolicyContract.forFolder(kb.policyDir()));
+        PolicyContract.check(kb, PolicyContract.SETTING);
+    }
+
+    /** @return the loaded Policy-Base */
+    public KBPlanner kb() {
+        return kb;
+    }
+
+    // ---- the records of the contract
+
+    /** An object carried, as the contract's item(Category, Confidential, Urgent). */
+    public record Item(String category, boolean confidential, boolean urgent) {
+    }
+
+    /** A request as the contract's request(Id, Service, By, For, From, To, Item); from, to, item may be null. */
+    public record Req(long id, String service, String by, String forWhom, String from, String to, Item item) {
+    }
+
+    /** Where the robot starts: a place's name, and whether it stands in front of it (else at it). */
+    public record Start(String place, boolean inFrontOf) {
+    }
+
+    /** Someone who may use the HRI Panel. */
+    public record Person(String id, String name, String shortText, String longText) {
+    }
+
+    /**
+     * What intake made of a form: the request (accepted), or a refusal; a malformed form has a field the setting
+     * does not take or lacks one.
+     *
+     * @param guessTyped for a refusal the door may answer with "did you mean": the word typed, else null
+     * @param guessKnown the words it may have meant
+     */
+    public record Intake(Req accepted, String refusal, boolean malformed, String guessTyped, List<String> guessKnown) {
+    }
+
+    /** A task of a request: its place, what the robot does there, its kind (or null), with whom things change hands. */
+    public record Task(String place, String purpose, String kind, String handOverWith) {
+    }
+
+    /** A visit of a plan: the place's location id, and the tasks done there as (request id, task index). */
+    public record PlanVisit(long placeId, List<long[]> tasks) {
+    }
+
+    /** A plan: the requests in order, the visits, the plan in the timeline's words; or the Policy-Base's refusal. */
+    public record Plan(List<Long> order, List<PlanVisit> visits, String summary, String refusal) {
+    }
+
+    /**
+     * What became of a task on arrival.
+     *
+     * @param mechanism done, give_up, retry_later or abort_round (lib/kbh_outcomes.pl)
+     * @param said the policy's word
+     * @param asked the predicate that said it, for messages
+     * @param eventKind the timeline's kind, or null for no line
+     * @param reason why the task failed, or null
+     */
+    public record Arrival(String mechanism, String said, String asked, String eventKind, String eventText,
+            String reason) {
+    }
+
+    /** How the robot got to a task's place. */
+    public enum How {
+        ARRIVED, UNCONFIRMED, FAILED
+    }
+
+    // ---- what is read once
+
+    /** @return where the robot starts and returns */
+    public Start start() {
+        Map<String, Term> r = ask("start_point(P, W)");
+        Term where = r.get("W");
+        if (where.hasFunctor("problem", 1)) {
+            throw new PolicyException(Terms.text(where.arg(1)));
+        }
+        return new Start(Terms.text(r.get("P")), where.isAtom() && where.name().equals("in_front_of"));
+    }
+
+    /** @return what a request names besides its service and whom it is for: [from, to], or [item] */
+    public List<String> formFields() {
+        return Terms.strings(ask("form_fields(F)").get("F"));
+    }
+
+    /** @return services or rounds: what the timeline says */
+    public String timeline() {
+        return Terms.text(ask("timeline(T)").get("T"));
+    }
+
+    /** @return how many times one task is tried at most, from 1 to 1000 */
+    public int retryLimit() {
+        Term n = ask("retry_limit(N)").get("N");
+        if (!n.isInteger() || n.longValue() < 1 || n.longValue() > 1000) {
+            throw new PolicyException("setting_contract:retry_limit/1 gave " + n + "; it must be a whole number of"
+                    + " attempts from 1 to 1000");
+        }
+        return n.intValue();
+    }
+
+    /** @return who enters requests for others at a desk */
+    public List<String> requesters() {
+        return Terms.strings(ask("requesters(R)").get("R"));
+    }
+
+    /** @return everyone who may use the HRI Panel, in the contract's order */
+    public List<Person> people() {
+        List<Person> out = new ArrayList<>();
+        for (Term p : Terms.list(ask("people(P)").get("P"))) {
+            out.add(new Person(Terms.text(p.arg(1)), Terms.text(p.arg(2)), Terms.text(p.arg(3)), Terms.text(p.arg(4))));
+        }
+        return out;
+    }
+
+    // ---- questions with their requests
+
+    /**
+     * @param form the form as a request (id given; fields not given null)
+     * @param outstanding the requests taken in before
+     */
+    public Intake intake(Req form, List<Req> outstanding) {
+        Term t = term(form);
+        Term f = new Compound("form", args(t));
+        Term a = ask("intake(?, ?, A)", f, list(outstanding)).get("A");
+        if (a.hasFunctor("malformed", 1)) {
+            return new Intake(null, Terms.text(a.arg(1)), true, null, List.of());
+        }
+        if (a.hasFunctor("refused", 2)) {
+            Term g = a.arg(2);
+            boolean guess = g.hasFunctor("guess", 2);
+            return new Intake(null, Terms.text(a.arg(1)), false, guess ? Terms.text(g.arg(1)) : null,
+                    guess ? Terms.strings(g.arg(2)) : List.of());
+        }
+        if (!a.hasFunctor("accepted", 1)) {
+            throw new PolicyException("setting_contract:intake/3 answered " + a + "; it must be accepted(Request),"
+                    + " refused(Text, Guess) or malformed(Text)");
+        }
+        return new Intake(req(a.arg(1)), null, false, null, List.of());
+    }
+
+    /** @return the tasks of a request, each with whom things change hands there */
+    public List<Task> tasks(Req r) {
+        Term a = ask("request_tasks(?, A)", term(r)).get("A");
+        if (a.hasFunctor("problem", 1)) {
+            throw new PolicyException(Terms.text(a.arg(1)));
+        }
+        List<Task> out = new ArrayList<>();
+        for (Term t : Terms.list(a.arg(1))) {
+            out.add(new Task(Terms.text(t.arg(1)), Terms.text(t.arg(2)), text(t.arg(3)), text(t.arg(4))));
+        }
+        return out;
+    }
+
+    /** @return what the reports call a request besides its service (the office's object kind), or null */
+    public String label(Req r) {
+        return text(ask("request_label(?, L)", term(r)).get("L"));
+    }
+
+    /**
+     * @param done for requests under way, how many of their tasks are done
+     * @return the plan of the requests, or the Policy-Base's refusal of it
+     */
+    public Plan plan(List<Req> requests, Map<Long, Integer> done) {
+        List<Term> d = new ArrayList<>();
+        done.forEach((id, n) -> d.add(new Compound("done", new Term[] {Terms.integer(id), Terms.integer(n)})));
+        Term a = ask("plan(?, ?, A)", list(requests), org.jpl7.Util.termArrayToList(d.toArray(Term[]::new))).get("A");
+        if (a.hasFunctor("problem", 1)) {
+            throw new PolicyException(Terms.text(a.arg(1)));
+        }
+        if (a.hasFunctor("refused", 1)) {
+            return new Plan(List.of(), List.of(), null, Terms.text(a.arg(1)));
+        }
+        List<PlanVisit> visits = new ArrayList<>();
+        for (Term v : Terms.list(a.arg(2))) {
+            List<long[]> tasks = new ArrayList<>();
+            for (Term t : Terms.list(v.arg(2))) {
+                tasks.add(new long[] {t.arg(1).longValue(), t.arg(2).longValue()});
+            }
+            visits.add(new PlanVisit(v.arg(1).arg(1).longValue(), tasks));
+        }
+        return new Plan(Terms.list(a.arg(1)).stream().map(Term::longValue).toList(), visits, Terms.text(a.arg(3)),
+                null);
+    }
+
+    /** @return the Policy-Base's explanation of the plan of the requests, each step with the requests it is about */
+    public List<ExplanationStep> explanation(List<Req> requests) {
+        List<ExplanationStep> out = new ArrayList<>();
+        for (Term s : Terms.list(ask("explanation(?, S)", list(requests)).get("S"))) {
+            out.add(new ExplanationStep(Terms.list(s.arg(1)).stream().map(Term::longValue).toList(),
+                    Terms.text(s.arg(2))));
+        }
+        return out;
+    }
+
+    /** @return which of the requests the user may withdraw, in one question */
+    public Set<Long> mayCancel(String user, List<Req> requests) {
+        return Terms.longs(ask("may_cancel(?, ?, Ids)", new Atom(user), list(requests)).get("Ids"));
+    }
+
+    /**
+     * @param taskNo the task's number, from 1
+     * @param detail for a task the robot could not reach, what happened
+     * @param round the requests of the round under way (none outside rounds)
+     */
+    public Arrival arrival(Req r, int taskNo, int attempt, String at, String purpose, boolean handOver, How how,
+            String detail, List<Req> round) {
+        Term way = how == How.FAILED ? new Compound("failed", new Term[] {string(detail == null ? "" : detail)})
+                : new Atom(how == How.UNCONFIRMED ? "unconfirmed" : "arrived");
+        Term a = ask("arrival(?, ?, ?, ?, ?, ?, ?, ?, A)", term(r), Terms.integer(taskNo), Terms.integer(attempt),
+                new Atom(at), string(purpose), new Atom(String.valueOf(handOver)), way, list(round)).get("A");
+        if (a.hasFunctor("problem", 1)) {
+            throw new PolicyException(Terms.text(a.arg(1)));
+        }
+        if (!a.hasFunctor("result", 5)) {
+            throw new PolicyException("setting_contract:arrival/9 answered " + a + "; it must be result(Mechanism,"
+                    + " Said, Asked, Event, Reason) or problem(Text)");
+        }
+        Term e = a.arg(4);
+        boolean event = e.hasFunctor("event", 2);
+        return new Arrival(Terms.text(a.arg(1)), Terms.text(a.arg(2)), Terms.text(a.arg(3)),
+                event ? Terms.text(e.arg(1)) : null, event ? Terms.text(e.arg(2)) : null, text(a.arg(5)));
+    }
+
+    /** @return the seconds the robot waits at a hand-over task for its confirmation, or -1 for no wait */
+    public double handOverWait(Req r, int taskNo) {
+        Map<String, Term> a = kb.once(C + "handover_wait(?, ?, W)", term(r), Terms.integer(taskNo));
+        if (a == null) {
+            return -1;
+        }
+        Term w = a.get("W");
+        if (!(w.isInteger() || w.isFloat()) || !(w.doubleValue() > 0) || Double.isInfinite(w.doubleValue())) {
+            throw new PolicyException("handover_wait/3 gave " + w + " seconds for task " + taskNo + " of "
+                    + r.service() + "; it must be a number above 0");
+        }
+        return w.doubleValue();
+    }
+
+    /** @return what the robot does with what it carries for a request broken off after these tasks */
+    public List<HandOverPolicy.Step> cancellation(Req r, int tasksDone) {
+        List<HandOverPolicy.Step> out = new ArrayList<>();
+        for (Term t : Terms.list(ask("cancellation(?, ?, S)", term(r), Terms.integer(tasksDone)).get("S"))) {
+            if (!t.hasFunctor("step", 3)) {
+                throw new PolicyException("the cancellation procedure gave " + t + "; each step must be"
+                        + " step(Place, Purpose, Outcome)");
+            }
+            out.add(new HandOverPolicy.Step(Terms.text(t.arg(1)), Terms.text(t.arg(2)), Terms.text(t.arg(3))));
+        }
+        return out;
+    }
+
+    // ---- terms
+
+    private Map<String, Term> ask(String goal, Term... args) {
+        Map<String, Term> r = kb.once(C + goal, args);
+        if (r == null) {
+            throw new PolicyException("setting_contract:" + goal.replaceAll("\\(.*", "") + " has no answer for "
+                    + kb.policyDir() + " (src/main/prolog/README.md, \"The setting contract\")");
+        }
+        return r;
+    }
+
+    private static Term term(Req r) {
+        return new Compound("request", args(r));
+    }
+
+    private static Term[] args(Req r) {
+        return new Term[] {Terms.integer(r.id()), atom(r.service()), atom(r.by()), atom(r.forWhom()), atom(r.from()),
+            atom(r.to()), item(r.item())};
+    }
+
+    /** The arguments of a request term, for a form of the same fields. */
+    private static Term[] args(Term request) {
+        Term[] out = new Term[7];
+        for (int i = 0; i < 7; i++) {
+            out[i] = request.arg(i + 1);
+        }
+        return out;
+    }
+
+    private static Term list(List<Req> rs) {
+        return org.jpl7.Util.termArrayToList(rs.stream().map(SettingContract::term).toArray(Term[]::new));
+    }
+
+    private static Req req(Term t) {
+        Term item = t.arg(7);
+        Item it = item.hasFunctor("item", 3) ? new Item(Terms.text(item.arg(1)), item.arg(2).name().equals("true"),
+                item.arg(3).name().equals("true")) : null;
+        return new Req(t.arg(1).longValue(), Terms.text(t.arg(2)), Terms.text(t.arg(3)), text(t.arg(4)),
+                text(t.arg(5)), text(t.arg(6)), it);
+    }
+
+    private static String text(Term t) {
+        return t.isAtom() && t.name().equals("none") ? null : Terms.text(t);
+    }
+
+    private static Term atom(String s) {
+        return s == null || s.isBlank() ? NONE : new Atom(s);
+    }
+
+    private static Term string(String s) {
+        return new Atom(s, "string");
+    }
+
+    private static Term item(Item i) {
+        if (i == null) {
+            return NONE;
+        }
+        return new Compound("item", new Term[] {new Atom(i.category() == null ? "" : i.category()),
+            new Atom(String.valueOf(i.confidential())), new Atom(String.valueOf(i.urgent()))});
+    }
+}
