@@ -2,7 +2,7 @@
 %
 %  From the repository root:
 %
-%  swipl src/main/prolog/run_tests.pl            # office/, office-scalable/, hospital/, hospital-scalable/, examples/hospital-linen/, examples/office-learns-absence/, examples/hospital-senior-nurse/, carehome/, loader and lib/ tests
+%  swipl src/main/prolog/run_tests.pl            # office/, office-scalable/, hospital/, hospital-scalable/, examples/hospital-linen/, examples/office-learns-absence/, examples/hospital-senior-nurse/, examples/hospital-emergency/, carehome/, loader and lib/ tests
 %  swipl src/main/prolog/run_tests.pl DIR        # only the .plt files of policy DIR (an overlay's and its bases')
 %
 %  Each policy directory runs in a swipl process of its own (office/ and
@@ -48,9 +48,10 @@ run_all :-
     directory_file_path(Here, 'examples/hospital-linen', Linen),
     directory_file_path(Here, 'examples/office-learns-absence', Learns),
     directory_file_path(Here, 'examples/hospital-senior-nurse', Senior),
+    directory_file_path(Here, 'examples/hospital-emergency', Emergency),
     directory_file_path(Here, 'carehome', Care),
-    maplist(run_child, [Office, Scalable, Hospital, HScalable, Linen, Learns, Senior, Care, '--loader', '--lib'], Codes),
-    pairs_keys_values(Pairs, [office, 'office-scalable', hospital, 'hospital-scalable', 'hospital-linen', 'office-learns-absence', 'hospital-senior-nurse', carehome, loader, lib], Codes),
+    maplist(run_child, [Office, Scalable, Hospital, HScalable, Linen, Learns, Senior, Emergency, Care, '--loader', '--lib'], Codes),
+    pairs_keys_values(Pairs, [office, 'office-scalable', hospital, 'hospital-scalable', 'hospital-linen', 'office-learns-absence', 'hospital-senior-nurse', 'hospital-emergency', carehome, loader, lib], Codes),
     (   maplist(==(0), Codes)
     ->  format("run_tests: PASSED ~w~n", [Pairs]), halt(0)
     ;   format("run_tests: FAILED ~w~n", [Pairs]), halt(1)

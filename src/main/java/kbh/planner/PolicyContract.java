@@ -48,7 +48,8 @@ public final class PolicyContract {
             "setting_contract:people/1", "setting_contract:requesters/1", "setting_contract:intake/3",
             "setting_contract:request_tasks/2", "setting_contract:request_label/2", "setting_contract:plan/3",
             "setting_contract:explanation/2", "setting_contract:may_cancel/3", "setting_contract:arrival/9",
-            "setting_contract:handover_wait/3", "setting_contract:cancellation/3");
+            "setting_contract:handover_wait/3", "setting_contract:cancellation/3",
+            "setting_contract:preempts_leg/3");
 
     private PolicyContract() {
     }

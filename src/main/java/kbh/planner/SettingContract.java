@@ -248,6 +248,11 @@ public final class SettingContract {
                 event ? Terms.text(e.arg(1)) : null, event ? Terms.text(e.arg(2)) : null, text(a.arg(5)));
     }
 
+    /** @return whether the new request may stop the leg the robot drives for the current one (preempts_leg/3) */
+    public boolean preemptsLeg(Req next, Req current, List<Req> outstanding) {
+        return kb.holds(C + "preempts_leg(?, ?, ?)", term(next), term(current), list(outstanding));
+    }
+
     /** @return the seconds the robot waits at a hand-over task for its confirmation, or -1 for no wait */
     public double handOverWait(Req r, int taskNo) {
         Map<String, Term> a = kb.once(C + "handover_wait(?, ?, W)", term(r), Terms.integer(taskNo));

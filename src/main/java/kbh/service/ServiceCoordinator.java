@@ -41,6 +41,9 @@ public final class ServiceCoordinator {
 
         /** @return true when the timeline reports each service's start, interruption and end (the hospital) */
         boolean reportsEachService();
+
+        /** @return true while the request is outstanding (not completed, failed or cancelled) */
+        boolean isOutstanding(long requestId);
     }
 
     private final Plans plans;
@@ -92,8 +95,10 @@ public final class ServiceCoordinator {
             experiences.leg(visit.tasks().stream().map(TaskRef::requestId).distinct().toList(), how.leg());
         }
         if (how.aborted()) {
-            // Called off, not failed: a cancel already took the request out, a shut-down leaves it outstanding.
-            current = null;
+            // Called off, not failed: a cancel already took the request out, a shut-down leaves it outstanding, and
+            // a request the Policy-Base lets preempt the leg (preempts_leg/3) turns the robot: the service stays
+            // current, so the next one it serves is said to interrupt it.
+            current = plans.isOutstanding(s.requestId()) ? s : null;
             return true;
         }
         // A service goes on only when its task here was done and was not its last: one withdrawn while the robot

@@ -399,6 +399,11 @@ public final class PolicySetting implements Setting {
     }
 
     @Override
+    public boolean preemptsLeg(Request next, Request current, List<Request> outstanding) {
+        return contract.preemptsLeg(req(next), req(current), reqs(outstanding));
+    }
+
+    @Override
     public TaskResult arrived(TaskRef task, Visit visit, Service s, Request r, TaskOutcome how, List<Request> round) {
         ChangeLocation t = s.tasks().get(task.task());
         SettingContract.How way = !how.arrived() ? SettingContract.How.FAILED

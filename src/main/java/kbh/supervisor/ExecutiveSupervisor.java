@@ -65,6 +65,7 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
         this.planning = new Planning(core, setting, requests, memory);
         this.loop = new ServiceLoop(core, setting, planning);
         planning.onAbortLeg(loop::abortIfNobodyLeft);
+        planning.onInterruptLeg(loop::interruptDriving);
         planning.onVisitUnderWay(loop::visitUnderWay);
         core.onBrake(why -> memory.recorder().braked(why, core.simMillis()));
     }

@@ -86,6 +86,38 @@ final class Planning implements ServiceCoordinator.Plans {
         this.abortLeg = abort;
     }
 
+    /** What stops the leg under way whatever it serves (true when the robot was driving one). */
+    private volatile java.util.function.BooleanSupplier interruptLeg = () -> false;
+
+    /** Sets what stops the leg under way for a request that preempts it. */
+    void onInterruptLeg(java.util.function.BooleanSupplier interrupt) {
+        this.interruptLeg = interrupt;
+    }
+
+    /**
+     * A request just accepted heads the plan in force while the robot drives a leg for another one: when the
+     * Policy-Base lets it preempt that leg (preempts_leg/3), the leg stops and the robot turns to the new first
+     * visit; the timeline says so, naming whom the leg was for (planner thread).
+     *
+     * @return true when the robot turns
+     */
+    boolean preemptLegFor(long id) {
+        Visit v = visitUnderWay.get();
+        if (v == null || v.tasks().isEmpty() || inForce.order().isEmpty() || inForce.order().get(0) != id
+                || v.tasks().stream().anyMatch(t -> t.requestId() == id)) {
+            return false;
+        }
+        Request current = requests.get(v.tasks().get(0).requestId());
+        if (current == null || !setting.preemptsLeg(requests.get(id), current, requests.outstanding())
+                || !interruptLeg.getAsBoolean()) {
+            return false;
+        }
+        core.timeline().add(core.simMillis(), "preempted", "Leg to " + v.place() + " for request " + current.id()
+                + " stopped: request " + id + " preempts it (the leg policy and preempts/2); the robot turns", id);
+        memory.recorder().replanned("request " + id + " preempted the leg to " + v.place(), core.simMillis());
+        return true;
+    }
+
     /** The visit the robot is driving to now (a snapshot the robot controller thread publishes), or null. */
     private volatile java.util.function.Supplier<Visit> visitUnderWay = () -> null;
 
@@ -304,7 +336,8 @@ final class Planning implements ServiceCoordinator.Plans {
     }
 
     /** @return true while the request is to be served (any thread: the request records are thread-safe) */
-    boolean isOutstanding(long requestId) {
+    @Override
+    public boolean isOutstanding(long requestId) {
         return requests.isOutstanding(requestId);
     }
 

@@ -95,7 +95,9 @@ final class RequestDesk {
             p.inForce = plan;
             p.publish();
             if (p.core.serviceStarted() && p.replanning.acceptanceChangesTheDrive()) {
-                p.core.timeline().add(p.core.simMillis(), "plan", Planning.RESCHEDULED + p.summaryFromHere(), id);
+                // What is printed is what is done: either the robot turns now, or it drives the leg under way first.
+                String summary = p.preemptLegFor(id) ? p.inForce.summary() : p.summaryFromHere();
+                p.core.timeline().add(p.core.simMillis(), "plan", Planning.RESCHEDULED + summary, id);
                 p.lastShown = p.inForce.summary();
             }
             return Ack.accepted(id, "request " + id + " accepted", p.inForce);

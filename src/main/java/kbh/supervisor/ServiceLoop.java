@@ -153,6 +153,19 @@ final class ServiceLoop implements TaskExecutor {
     }
 
     /**
+     * Stops the leg under way, whatever it serves: a request the Policy-Base lets preempt it came first.
+     *
+     * @return true when a leg was stopped
+     */
+    synchronized boolean interruptDriving() {
+        if (drivingFor.isEmpty()) {
+            return false;
+        }
+        controller.abort();
+        return true;
+    }
+
+    /**
      * The leg about to begin serves these requests: a cancel from now on stops it (abortIfNobodyLeft).
      *
      * @return false when none of them is outstanding any more: the leg is not driven

@@ -145,6 +145,16 @@ public interface Setting {
     }
 
     /**
+     * Whether a request just accepted may stop the leg the robot drives for another one, so that the robot turns
+     * to serve it first (the setting contract's preempts_leg/3: the leg policy, and preempts/2); planner thread.
+     *
+     * @return false where legs are driven to their end (the thesis's re-planning at task boundaries)
+     */
+    default boolean preemptsLeg(Request next, Request current, List<Request> outstanding) {
+        return false;
+    }
+
+    /**
      * Decides what became of one task of a visit: the execution-time policies (hand-over, failure actions).
      *
      * @param visit the visit the robot made (its place is where the robot is)

@@ -32,8 +32,8 @@ class CheckCommandTest {
     void everyBundledFolderPassesWithNoFinding() {
         CliRunner r = CliRunner.run("check");
         assertEquals(ExitCodes.OK, r.code(), r.out() + r.err());
-        // the settings, the scalable overlays and the three examples
-        assertTrue(r.out().contains("8 folders: 0 errors, 0 warnings"), r.out());
+        // the settings, the scalable overlays and the four examples
+        assertTrue(r.out().contains("9 folders: 0 errors, 0 warnings"), r.out());
         assertFalse(r.out().contains(": error: ") || r.out().contains(": warning: "), r.out());
     }
 
@@ -47,7 +47,7 @@ class CheckCommandTest {
         assertEquals(ExitCodes.CHECK_ERRORS, r.code(), r.out() + r.err());
         assertTrue(r.out().contains(file + ":" + lineOf(file, "sevice(") + ": error: sevice/1 is defined here, but"
                 + " nothing reads it: did you mean service/1?"), r.out());
-        assertTrue(r.out().contains(kb + ": 1 error, 0 warnings (16 modules)"), r.out());
+        assertTrue(r.out().contains(kb + ": 1 error, 0 warnings (17 modules)"), r.out());
     }
 
     @Test

@@ -31,7 +31,7 @@ class DoctorCommandTest {
                         "access_policy.P", "setting_contract.P")); // both import from delivery_execution_policy
         CliRunner r = CliRunner.run("doctor", "--kb", kb.toString());
         assertEquals(3, r.code(), r.out());
-        assertTrue(r.out().contains("lacks 34 predicates (delivery_execution_policy:delivery_visits/1"), r.out());
+        assertTrue(r.out().contains("lacks 35 predicates (delivery_execution_policy:delivery_visits/1"), r.out());
     }
 
     @Test
@@ -78,7 +78,7 @@ class DoctorCommandTest {
         CliRunner r = CliRunner.run("doctor", "--kb", kb.toString());
         assertEquals(0, r.code(), r.out());
         assertTrue(r.out().contains("ok    Policy-Base hospital"), r.out());
-        assertTrue(r.out().contains("16 modules load without errors from " + kb + ", 2 warnings (kbh check --kb " + kb
+        assertTrue(r.out().contains("17 modules load without errors from " + kb + ", 2 warnings (kbh check --kb " + kb
                 + " lists them)"), r.out());
     }
 }

@@ -1,0 +1,67 @@
+package kbh.scenario;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.List;
+import kbh.planner.KBPlanner;
+import kbh.util.KbhHome;
+import kbh.util.Timeline;
+import org.junit.jupiter.api.Test;
+
+/**
+ * A KBA's variant of the thesis's hospital (examples/hospital-emergency: one clause of leg_policy.P) lets a doctor's
+ * request stop the leg under way: the robot turns to the Doctors Room before it reaches the Female Ward, the
+ * interrupted service is told by whom, and every request is still served. (HospitalScenarioTest shows the bundled
+ * hospital driving the same leg to its end, Table 5.3.4-1.)
+ */
+class LegPreemptionTest {
+    private static ScenarioResult run() throws InterruptedException {
+        KBPlanner kb = new KBPlanner(KbhHome.get().resolve("src/main/prolog/examples/hospital-emergency"),
+                KBPlanner.DEFAULT_TIME_LIMIT);
+        ScenarioScript script = ScenarioScript.read(KbhHome.worlds().resolve("scenarios/hospital-emergency.scenario"));
+        return ScenarioRunner.run(script, kb, KbhHome.worlds().resolve("hospital.world"));
+    }
+
+    private static int first(List<Timeline.Event> ev, String kind, String part) {
+        for (int i = 0; i < ev.size(); i++) {
+            if (ev.get(i).kind().equals(kind) && ev.get(i).text().contains(part)) {
+                return i;
+            }
+        }
+        throw new AssertionError("no " + kind + " event containing '" + part + "' in " + ev);
+    }
+
+    @Test
+    void aDoctorsRequestTurnsTheRobotMidLegAndEveryRequestIsStillServed() throws InterruptedException {
+        ScenarioResult r = run();
+        List<Timeline.Event> ev = r.events();
+        String table = ScenarioText.table(r);
+        assertTrue(r.completed(), table);
+
+        int doctor = first(ev, "request", "Service request 3 of doctor A. Matin");
+        int stopped = first(ev, "preempted", "Leg to femaleWard for request 2 stopped: request 3 preempts it");
+        int rescheduled = first(ev, "plan", "Service rescheduled: request 3");
+        assertTrue(doctor < stopped && stopped < rescheduled, table);
+        assertTrue(!ev.get(rescheduled).text().contains("driven to its end"), "the robot turns now: " + table);
+        assertEquals(ev.get(doctor).simMillis(), ev.get(stopped).simMillis(), "stopped when the request came");
+
+        // The next leg goes to the Doctors Room; the medicine reaches the Female Ward only after the doctor's task.
+        int nextLeg = -1;
+        for (int i = stopped; i < ev.size() && nextLeg < 0; i++) {
+            nextLeg = ev.get(i).kind().equals("leg") ? i : -1;
+        }
+        assertTrue(nextLeg > 0 && ev.get(nextLeg).text().contains("Doctors Room"), table);
+        int interrupted = first(ev, "service_interrupted", "interrupted by the higher-priority request 3");
+        int metAtDoctors = first(ev, "task", "meet p03");
+        int medicineHanded = first(ev, "task", "hand the medicine to p02");
+        assertTrue(interrupted < metAtDoctors && metAtDoctors < medicineHanded, table);
+        for (String line : r.report()) {
+            assertTrue(line.endsWith("completed"), line);
+        }
+
+        ScenarioResult again = run();
+        assertEquals(ev.stream().map(e -> e.simMillis() + " " + e.text()).toList(),
+                again.events().stream().map(e -> e.simMillis() + " " + e.text()).toList(), "same scenario, same timeline");
+    }
+}
