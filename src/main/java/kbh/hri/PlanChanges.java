@@ -20,12 +20,12 @@ final class PlanChanges {
     /** @param now the order of the plan in force once the event has happened */
     synchronized void event(Timeline.Event e, List<Long> now) {
         switch (e.kind()) {
-            case "request", "cancelled" -> {
+            case REQUEST, CANCELLED -> {
                 lastCause = e;
                 // An arrival is on the timeline before its plan takes force: this is the order it changes.
                 orderBeforeCause = List.copyOf(now);
             }
-            case "plan" -> {
+            case PLAN -> {
                 List<Long> before = lastCause != null ? orderBeforeCause : order;
                 // A first plan is no change: only a plan that replaces one is worth a line of why.
                 if (!before.isEmpty() && !now.equals(before)) {
@@ -46,7 +46,7 @@ final class PlanChanges {
     private String describe(Timeline.Event plan, List<Long> before, List<Long> after) {
         Timeline.Event cause = lastCause;
         String head = "the plan last changed at " + plan.clock() + ": ";
-        if (cause != null && cause.kind().equals("request") && after.contains(cause.requestId())
+        if (cause != null && cause.kind() == kbh.util.EventKind.REQUEST && after.contains(cause.requestId())
                 && !before.contains(cause.requestId())) {
             long id = cause.requestId();
             List<Long> overtaken = new ArrayList<>();
@@ -59,7 +59,7 @@ final class PlanChanges {
                     ? "last, after every request before it" : "before " + ids(overtaken))
                     + " (its line below says why)";
         }
-        if (cause != null && cause.kind().equals("cancelled")) {
+        if (cause != null && cause.kind() == kbh.util.EventKind.CANCELLED) {
             return head + "request " + cause.requestId() + " was cancelled; the order is now " + ids(after);
         }
         return head + "the order went from " + (before.isEmpty() ? "nothing" : ids(before)) + " to "

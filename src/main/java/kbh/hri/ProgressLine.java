@@ -24,15 +24,15 @@ public final class ProgressLine {
     /** The robot's pose at the latest event that begins a leg. */
     private RobotState legStart;
     /** Events after which the robot sets off: a new target, or (hospital) the way back to the start. */
-    private static final java.util.Set<String> LEG_EVENTS = java.util.Set.of("leg", "service_completed",
-            "service_failed", "cancelled");
+    private static final java.util.Set<kbh.util.EventKind> LEG_EVENTS = java.util.Set.of(kbh.util.EventKind.LEG,
+            kbh.util.EventKind.SERVICE_COMPLETED, kbh.util.EventKind.SERVICE_FAILED, kbh.util.EventKind.CANCELLED);
 
     public ProgressLine(Controller controller) {
         this.planner = new PathPlanner(controller.planner().grid());
     }
 
     /** Notes where the robot stands when an event that begins a leg happens (on the thread that adds it). */
-    public synchronized void eventAt(String kind, RobotState robot) {
+    public synchronized void eventAt(kbh.util.EventKind kind, RobotState robot) {
         if (LEG_EVENTS.contains(kind)) {
             legStart = robot;
         }

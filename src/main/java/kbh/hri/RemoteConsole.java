@@ -23,8 +23,6 @@ import kbh.world.Place;
 public final class RemoteConsole extends Console {
     private static final Set<String> OPEN = Set.of("accepted", "scheduled", "in_service");
     /** The events that end a request (its row then says completed, failed or cancelled). */
-    private static final Set<String> FINAL_EVENTS = Set.of("service_completed", "service_failed", "cancelled",
-            "refused");
     private static final long STREAM_LAG_MS = 5_000;
     private final Set<Long> endsShown = new java.util.HashSet<>();
     private static final long POLL_MS = 100;
@@ -89,9 +87,20 @@ public final class RemoteConsole extends Console {
         for (JsonNode p : server.get("/api/people")) {
             people.put(p.get("id").asText(), p.get("description").asText());
         }
-        stream = server.events(e -> printStreamed(new Timeline.Event(Math.round(e.path("t").asDouble() * 1000),
-                e.path("kind").asText(), e.path("text").asText(), e.path("request").asLong())),
-                why -> io.event("(" + why + "; log in again to follow the robot)"));
+        stream = server.events(e -> streamed(e), why -> io.event("(" + why + "; log in again to follow the robot)"));
+    }
+
+    /** One event of the server's stream; a kind this console does not know (a newer server's) is shown as text. */
+    private void streamed(JsonNode e) {
+        kbh.util.EventKind kind;
+        try {
+            kind = kbh.util.EventKind.of(e.path("kind").asText());
+        } catch (IllegalArgumentException unknown) {
+            io.event("[" + e.path("clock").asText() + "] " + e.path("text").asText());
+            return;
+        }
+        printStreamed(new Timeline.Event(Math.round(e.path("t").asDouble() * 1000), kind, e.path("text").asText(),
+                e.path("request").asLong()));
     }
 
     @Override
@@ -263,10 +272,10 @@ public final class RemoteConsole extends Console {
     private void printStreamed(Timeline.Event e) {
         // A request refused at intake is answered to whoever asked, in the door's sentence (the reply of POST
         // /api/requests): said once, not again when its event comes down the stream.
-        if (!(e.kind().equals("refused") && e.text().startsWith("Request " + e.requestId() + " refused: "))) {
+        if (!(e.kind() == kbh.util.EventKind.REFUSED && e.text().startsWith("Request " + e.requestId() + " refused: "))) {
             printEvent(e);
         }
-        if (FINAL_EVENTS.contains(e.kind()) && e.requestId() != 0) {
+        if (e.kind().endsTheRequest() && e.requestId() != 0) {
             synchronized (endsShown) {
                 endsShown.add(e.requestId());
                 endsShown.notifyAll();

@@ -42,7 +42,7 @@ public abstract class SupervisorConsole extends Console {
         this.es = es;
         this.progress = new ProgressLine(es.controller());
         es.timeline().onEvent(e -> {
-            if (e.kind().equals("leg") || e.kind().equals("start")) {
+            if (e.kind() == kbh.util.EventKind.LEG || e.kind() == kbh.util.EventKind.START) {
                 idleAtStart = false;
             }
             progress.eventAt(e.kind(), es.robot());

@@ -38,6 +38,31 @@ public final class AccessPolicy {
             throw new PolicyLoadException("the Policy-Base in " + kb.policyDir() + " has no access_policy.P (module"
                     + " access_policy with access/4): kbh serve needs it to decide who may do what", java.util.List.of());
         }
+        checkPublicEvents();
+    }
+
+    /**
+     * Every kind public_event/1 names must be a kind of the timeline's events: a misspelt or renamed kind would
+     * silently change who sees what, so it is a load error naming its clause.
+     */
+    private void checkPublicEvents() {
+        if (!kb.holds("current_predicate(access_policy:public_event/1)")) {
+            return;
+        }
+        Map<String, Term> r = kb.once("findall(K-F-L, ( clause(access_policy:public_event(K), true, Ref),"
+                + " ( clause_property(Ref, file(F)) -> true ; F = unknown ), ( clause_property(Ref, line_count(L)) -> true"
+                + " ; L = 0 ) ), Ks)");
+        for (Term t : Terms.list(r.get("Ks"))) {
+            Term kind = t.arg(1).arg(1);
+            String word = kind.isAtom() ? kind.name() : kind.toString();
+            try {
+                kbh.util.EventKind.of(word);
+            } catch (IllegalArgumentException e) {
+                String where = Terms.text(t.arg(1).arg(2)) + ":" + Terms.text(t.arg(2));
+                throw new PolicyLoadException(where + ": public_event(" + word + ") names " + e.getMessage()
+                        .replaceFirst("^no event kind '[^']*'", "no kind of the timeline's events"), List.of());
+            }
+        }
     }
 
     /**

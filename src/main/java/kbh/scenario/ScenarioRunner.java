@@ -73,7 +73,7 @@ public final class ScenarioRunner {
         boolean[] timedOut = {false};
         boolean[] faulted = {false};
         timeline.onEvent(e -> {
-            if (e.kind().equals("fault")) {
+            if (e.kind() == kbh.util.EventKind.FAULT) {
                 faulted[0] = true;
             }
         });
@@ -84,7 +84,7 @@ public final class ScenarioRunner {
         controller.addStepObserver(s -> {
             if (finished.getCount() > 0 && faulted[0] && !hri.releaseAhead()) {
                 // Nobody at a scripted panel will release the brake: end the run now, not at its time limit.
-                timeline.add(Math.round(s.time() * 1000), "time_limit", "Scenario stopped: the robot is braked by a"
+                timeline.add(Math.round(s.time() * 1000), kbh.util.EventKind.TIME_LIMIT, "Scenario stopped: the robot is braked by a"
                         + " fault and the scenario releases no brake");
                 es.haltSimulation();
                 finished.countDown();
@@ -92,7 +92,7 @@ public final class ScenarioRunner {
                     && es.state() == SupervisorState.BRAKED) {
                 // A scripted stop or brake that nothing releases: the run is over where the robot stands.
                 stopped[0] = true;
-                timeline.add(Math.round(s.time() * 1000), "stopped", "Scenario ended: the robot stands braked and"
+                timeline.add(Math.round(s.time() * 1000), kbh.util.EventKind.STOPPED, "Scenario ended: the robot stands braked and"
                         + " the scenario releases no brake; what is left stays on record");
                 es.haltSimulation();
                 finished.countDown();
@@ -100,13 +100,13 @@ public final class ScenarioRunner {
                 // Every action is played and none started the robot (the door refused the start): nothing more
                 // can happen, so the run ends here rather than at its time limit.
                 stopped[0] = true;
-                timeline.add(Math.round(s.time() * 1000), "stopped", "Scenario ended: every action is played and"
+                timeline.add(Math.round(s.time() * 1000), kbh.util.EventKind.STOPPED, "Scenario ended: every action is played and"
                         + " none started the robot; what is left stays on record");
                 es.haltSimulation();
                 finished.countDown();
             } else if (finished.getCount() > 0 && s.time() * 1000 >= script.timeLimitMillis()) {
                 timedOut[0] = true;
-                timeline.add(Math.round(s.time() * 1000), "time_limit", "Scenario time limit reached; stopping");
+                timeline.add(Math.round(s.time() * 1000), kbh.util.EventKind.TIME_LIMIT, "Scenario time limit reached; stopping");
                 es.haltSimulation();
                 finished.countDown();
             }
@@ -128,7 +128,7 @@ public final class ScenarioRunner {
                 break;
             }
             if (System.nanoTime() > guard) {
-                timeline.add(Math.round(sim.time() * 1000), "time_limit", "Wall-clock guard of 30 min reached");
+                timeline.add(Math.round(sim.time() * 1000), kbh.util.EventKind.TIME_LIMIT, "Wall-clock guard of 30 min reached");
                 break;
             }
         }

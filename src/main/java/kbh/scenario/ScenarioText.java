@@ -14,8 +14,9 @@ import kbh.world.WorldRenderer;
 /** Writes a scenario's result for people (the form of Table 5.3.4-1), as JSON lines, or as a map. */
 public final class ScenarioText {
     /** Events marked on the map: where services start and end. */
-    private static final Set<String> MARKED = Set.of("service_started", "service_completed", "service_failed",
-            "back_at_start", "braked", "delivered", "not_delivered");
+    private static final Set<kbh.util.EventKind> MARKED = Set.of(kbh.util.EventKind.SERVICE_STARTED,
+            kbh.util.EventKind.SERVICE_COMPLETED, kbh.util.EventKind.SERVICE_FAILED, kbh.util.EventKind.BACK_AT_START,
+            kbh.util.EventKind.BRAKED, kbh.util.EventKind.DELIVERED, kbh.util.EventKind.NOT_DELIVERED);
 
     /**
      * The last JSON line of a run: the final report, whether the run finished, where the robot stands, and its

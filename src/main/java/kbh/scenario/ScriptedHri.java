@@ -82,12 +82,12 @@ final class ScriptedHri implements StepObserver {
             case "reschedule" -> allowed(supervisor.reschedule(actor).join(), a, now);
             case "start" -> start(a, now);
             // The console's why, on the timeline: the Policy-Base's explanation of the plan in force.
-            case "why" -> supervisor.explain().join().forEach(line -> timeline.add(now, "why", "Why: " + line));
+            case "why" -> supervisor.explain().join().forEach(line -> timeline.add(now, kbh.util.EventKind.WHY, "Why: " + line));
             case "brake" -> {
                 Boolean done = allowed(supervisor.brake(actor, w.isEmpty() ? "stop requested" : String.join(" ", w))
                         .join(), a, now);
                 if (Boolean.FALSE.equals(done)) {
-                    timeline.add(now, "refused", "Brake refused (" + a.where() + "): the supervisor is "
+                    timeline.add(now, kbh.util.EventKind.REFUSED, "Brake refused (" + a.where() + "): the supervisor is "
                             + supervisor.state() + ", not IN_SERVICE");
                 }
             }
@@ -95,14 +95,14 @@ final class ScriptedHri implements StepObserver {
                 Boolean done = allowed(supervisor.release(actor, w.isEmpty() ? "released" : String.join(" ", w))
                         .join(), a, now);
                 if (Boolean.FALSE.equals(done)) {
-                    timeline.add(now, "refused", "Release refused (" + a.where() + "): the robot is not braked");
+                    timeline.add(now, kbh.util.EventKind.REFUSED, "Release refused (" + a.where() + "): the robot is not braked");
                 }
             }
             case "stop" -> {
                 // The thesis's Stop Service, as the console's stop: the robot halts where it is until released.
                 Boolean done = allowed(supervisor.stopService(actor).join(), a, now);
                 if (Boolean.FALSE.equals(done)) {
-                    timeline.add(now, "refused", "Stop refused (" + a.where() + "): the supervisor is "
+                    timeline.add(now, kbh.util.EventKind.REFUSED, "Stop refused (" + a.where() + "): the supervisor is "
                             + supervisor.state() + ", not IN_SERVICE");
                 }
             }
@@ -110,14 +110,14 @@ final class ScriptedHri implements StepObserver {
             case "arrive", "leave" -> {
                 boolean present = a.verb().equals("arrive");
                 supervisor.changeKnowledge(attendance.change(w.get(0), present)).join();
-                timeline.add(now, "attendance", attendance.text(w.get(0), present));
+                timeline.add(now, kbh.util.EventKind.ATTENDANCE, attendance.text(w.get(0), present));
             }
             case "received" -> {
                 long id = parseId(w.get(0), a);
                 HandOverResult done = allowed(supervisor.confirmHandOver(kbh.supervisor.Door.OPERATOR, id,
                         "the scenario"), a, now);
                 if (done != null && done != HandOverResult.CONFIRMED) {
-                    timeline.add(now, "refused", "Received refused (" + a.where() + "): the robot is not waiting at a"
+                    timeline.add(now, kbh.util.EventKind.REFUSED, "Received refused (" + a.where() + "): the robot is not waiting at a"
                             + " hand-over of request " + id + (supervisor.confirmsHandOvers() ? ""
                             : " (the scenario has no 'handovers confirmed' line)"), id);
                 }
@@ -142,7 +142,7 @@ final class ScriptedHri implements StepObserver {
             return answer.value();
         }
         String verb = Character.toUpperCase(a.verb().charAt(0)) + a.verb().substring(1);
-        timeline.add(now, "refused", verb + " refused (" + a.where() + "): " + answer.refusal().sentence());
+        timeline.add(now, kbh.util.EventKind.REFUSED, verb + " refused (" + a.where() + "): " + answer.refusal().sentence());
         refusedAtTheHriPanel.add(a.verb() + " of " + a.where() + ": refused (" + answer.refusal().sentence() + ")");
         return null;
     }
@@ -164,23 +164,23 @@ final class ScriptedHri implements StepObserver {
                 Ack ack = supervisor.submit(f).join();
                 if (!ack.accepted()) {
                     String what = "object " + f.id() + " (" + f.item().category() + " for " + f.requestedFor() + ")";
-                    timeline.add(now, "refused", "Refused " + what + ": " + ack.message(), f.id());
+                    timeline.add(now, kbh.util.EventKind.REFUSED, "Refused " + what + ": " + ack.message(), f.id());
                     refusedAtTheHriPanel.add(what + ": refused (" + ack.message() + ")");
                     refused.add(what);
                 }
             }
-            timeline.add(now, "request", "The secretary requests the delivery of " + sent.size() + " object(s)");
+            timeline.add(now, kbh.util.EventKind.REQUEST, "The secretary requests the delivery of " + sent.size() + " object(s)");
             if (!refused.isEmpty()) {
                 // As kbh plan office: a request with an object the Policy-Base refuses is refused as a whole.
                 refusal = "the request holds " + String.join(", ", refused) + ", which the Policy-Base refuses;"
                         + " the robot did not move";
-                timeline.add(now, "refused", ExecutiveSupervisor.REFUSED_BEFORE_MOVING + refusal);
+                timeline.add(now, kbh.util.EventKind.REFUSED, ExecutiveSupervisor.REFUSED_BEFORE_MOVING + refusal);
                 return;
             }
         }
         if (supervisor.plansRounds() && supervisor.roundUnderWay()) {
             // The office robot plans at its start point only: what was sent waits there for the next start.
-            timeline.add(now, "refused", "Start refused (" + a.where() + "): the robot is out on a round; what"
+            timeline.add(now, kbh.util.EventKind.REFUSED, "Start refused (" + a.where() + "): the robot is out on a round; what"
                     + " waits goes out with the next start");
             return;
         }
@@ -194,7 +194,7 @@ final class ScriptedHri implements StepObserver {
         String why = supervisor.startService().join();
         if (why != null) {
             refusal = why;
-            timeline.add(now, "refused", "Start refused (" + a.where() + "): " + why);
+            timeline.add(now, kbh.util.EventKind.REFUSED, "Start refused (" + a.where() + "): " + why);
         }
     }
 
@@ -205,10 +205,10 @@ final class ScriptedHri implements StepObserver {
         if (desk.holds(id, now)) {
             if (user == null) {
                 desk.takeBack(id, now);
-                timeline.add(now, "cancelled", "Object " + id + " taken back from the secretary's desk before it"
+                timeline.add(now, kbh.util.EventKind.CANCELLED, "Object " + id + " taken back from the secretary's desk before it"
                         + " went out", id);
             } else {
-                timeline.add(now, "refused", "Cancel refused (" + a.where() + "): object " + id + " is still on the"
+                timeline.add(now, kbh.util.EventKind.REFUSED, "Cancel refused (" + a.where() + "): object " + id + " is still on the"
                         + " secretary's desk, not a request; 'cancel " + id + "' takes it back", id);
             }
             return;
@@ -216,7 +216,7 @@ final class ScriptedHri implements StepObserver {
         CancelResult r = user == null ? supervisor.cancelAsOperator(id, "the scenario").join()
                 : supervisor.cancel(id, user).join();
         if (r != CancelResult.CANCELLED) {
-            timeline.add(now, "refused", "Cancel refused (" + a.where() + "): " + switch (r) {
+            timeline.add(now, kbh.util.EventKind.REFUSED, "Cancel refused (" + a.where() + "): " + switch (r) {
                 case UNKNOWN -> "there is no request " + id;
                 case NOT_ALLOWED -> "the Policy-Base's may_cancel/2 does not let " + supervisor.describeUser(user)
                         + " (" + user + ") withdraw request " + id;
@@ -228,7 +228,7 @@ final class ScriptedHri implements StepObserver {
     private void submit(RequestForm form, ScenarioAction a, long now) {
         Ack ack = supervisor.submit(form).join();
         if (!ack.accepted() && ack.requestId() == 0) {
-            timeline.add(now, "refused", "Request refused (" + a.where() + "): " + ack.message());
+            timeline.add(now, kbh.util.EventKind.REFUSED, "Request refused (" + a.where() + "): " + ack.message());
             refusedAtTheHriPanel.add("request of " + a.where() + " (" + String.join(" ", a.args()) + "): refused ("
                     + ack.message() + ")");
         }

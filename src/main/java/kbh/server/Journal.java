@@ -32,7 +32,6 @@ final class Journal {
     static final String REPLAYED = "planned again after the server restarted";
 
     /** Events that say the robot works on the request they name. */
-    private static final Set<String> WORK_EVENTS = Set.of("service_started", "leg", "task", "arrived");
 
     private static final org.slf4j.Logger LOG = org.slf4j.LoggerFactory.getLogger(Journal.class);
     private final Store store;
@@ -127,13 +126,13 @@ final class Journal {
 
     /** Called under the timeline's lock on the thread that records the event. */
     private void event(Timeline.Event e) {
-        eventWriter.execute(() -> tryWrite(() -> store.appendEvent(run, e.simMillis(), e.kind(), e.requestId(),
+        eventWriter.execute(() -> tryWrite(() -> store.appendEvent(run, e.simMillis(), e.kind().word(), e.requestId(),
                 e.text())));
-        if (e.kind().equals("plan") || e.kind().equals("start")) { // a plan shown, or the plan in force set off
+        if (e.kind() == kbh.util.EventKind.PLAN || e.kind() == kbh.util.EventKind.START) { // a plan shown, or the plan in force set off
             for (long id : es.currentPlan().order()) {
                 advance(id, ACCEPTED, SCHEDULED, e);
             }
-        } else if (e.requestId() != 0 && WORK_EVENTS.contains(e.kind())) {
+        } else if (e.requestId() != 0 && e.kind().work()) {
             advance(e.requestId(), SCHEDULED, IN_SERVICE, e);
             advance(e.requestId(), ACCEPTED, IN_SERVICE, e);
         }

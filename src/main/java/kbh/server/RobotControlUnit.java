@@ -75,7 +75,7 @@ public final class RobotControlUnit implements AutoCloseable {
         es.activate();
         List<Long> again = journal.outstandingAtStart();
         if (run > 1) {
-            es.timeline().add(simMillis(), "restarted", "Server restarted (start " + run + " on this data folder):"
+            es.timeline().add(simMillis(), kbh.util.EventKind.RESTARTED, "Server restarted (start " + run + " on this data folder):"
                     + " the robot starts again from its start point, " + es.setting().startPoint().label()
                     + (again.isEmpty() ? "; no request was outstanding"
                             : "; " + again.size() + " outstanding request(s) to plan again: " + ids(again)));
@@ -576,7 +576,7 @@ public final class RobotControlUnit implements AutoCloseable {
     /** An event goes to a panel whose user may see the request it names, or, naming none, its kind. */
     private boolean mayShow(Accounts.Session s, Timeline.Event e) {
         if (e.requestId() == 0) {
-            return access.decide(s.user(), "see_event", e.kind()).allowed();
+            return access.decide(s.user(), "see_event", e.kind().word()).allowed();
         }
         Request r = es.requests().get(e.requestId());
         if (r == null || !maySee(s.user(), r.requestedBy(), r.requestedFor())) {

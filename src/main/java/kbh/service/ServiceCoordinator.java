@@ -151,9 +151,9 @@ public final class ServiceCoordinator {
             return;
         }
         if (r.outcome() == TaskResult.Outcome.FAILED) {
-            timeline.add(now, "service_failed", "Service #" + number(id) + " failed: " + r.reason(), id);
+            timeline.add(now, kbh.util.EventKind.SERVICE_FAILED, "Service #" + number(id) + " failed: " + r.reason(), id);
         } else if (r.serviceFinished()) {
-            timeline.add(now, "service_completed", "Service #" + number(id) + " completed", id);
+            timeline.add(now, kbh.util.EventKind.SERVICE_COMPLETED, "Service #" + number(id) + " completed", id);
         }
     }
 
@@ -182,17 +182,17 @@ public final class ServiceCoordinator {
         }
         long now = simMillis.getAsLong();
         if (interrupts) {
-            timeline.add(now, "service_interrupted", "Service #" + number(before.requestId())
+            timeline.add(now, kbh.util.EventKind.SERVICE_INTERRUPTED, "Service #" + number(before.requestId())
                     + " interrupted by the higher-priority request " + s.requestId() + "; it resumes later",
                     before.requestId());
         }
         if (!serviceNumbers.containsKey(s.requestId())) {
             serviceNumbers.put(s.requestId(), serviceNumbers.size() + 1);
-            timeline.add(now, "service_started", "Execution of " + plans.describeUser(s.requestedBy()) + "'s request "
+            timeline.add(now, kbh.util.EventKind.SERVICE_STARTED, "Execution of " + plans.describeUser(s.requestedBy()) + "'s request "
                     + s.requestId() + " (service #" + number(s.requestId()) + ", " + s.displayName() + ") started",
                     s.requestId());
         } else if (resumes) {
-            timeline.add(now, "service_resumed", "Service #" + number(s.requestId()) + " resumed", s.requestId());
+            timeline.add(now, kbh.util.EventKind.SERVICE_RESUMED, "Service #" + number(s.requestId()) + " resumed", s.requestId());
         }
     }
 

@@ -25,7 +25,7 @@ public record TaskResult(TaskRef ref, Outcome outcome, Event event, String reaso
     }
 
     /** A line of the timeline: its kind and its sentence. */
-    public record Event(String kind, String text) {
+    public record Event(kbh.util.EventKind kind, String text) {
     }
 
     /** @return a result not yet told whether the service is finished (the supervisor knows that) */

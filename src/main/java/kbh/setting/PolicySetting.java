@@ -411,8 +411,18 @@ public final class PolicySetting implements Setting {
         SettingContract.Arrival a = contract.arrival(req(r), task.task() + 1, task.attempt(), visit.place(),
                 t.purpose(), s.isHandOver(task.task()), way, how.detail(), reqs(round));
         TaskResult.Outcome o = outcomes.of(a.mechanism(), a.said(), a.asked());
-        TaskResult.Event event = a.eventKind() == null ? null : new TaskResult.Event(a.eventKind(), a.eventText());
+        TaskResult.Event event = a.eventKind() == null ? null : new TaskResult.Event(eventKind(a), a.eventText());
         return TaskResult.of(task, o, event, o == TaskResult.Outcome.DONE ? null : a.reason());
+    }
+
+    /** @return the timeline's kind the contract named, which must be one of KBH's */
+    private static kbh.util.EventKind eventKind(SettingContract.Arrival a) {
+        try {
+            return kbh.util.EventKind.of(a.eventKind());
+        } catch (IllegalArgumentException e) {
+            throw new PolicyException("setting_contract:arrival/9 answered an event of kind '" + a.eventKind()
+                    + "': " + e.getMessage());
+        }
     }
 
     private static SettingContract.Req req(Request r) {

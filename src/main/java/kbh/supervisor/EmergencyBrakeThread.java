@@ -59,14 +59,14 @@ final class EmergencyBrakeThread extends InboxThread<EmergencyBrakeThread.Comman
             behaviors.emergencyStop();
             boolean moved = states.brakeIfInService();
             if (moved) {
-                timeline.add(simMillis.getAsLong(), "braked", "Emergency brake: " + c.reason());
+                timeline.add(simMillis.getAsLong(), kbh.util.EventKind.BRAKED, "Emergency brake: " + c.reason());
             }
             c.done().complete(moved);
         } else {
             boolean moved = states.resumeIfBraked();
             if (moved) {
                 behaviors.release();
-                timeline.add(simMillis.getAsLong(), "released", "Brake released: " + c.reason());
+                timeline.add(simMillis.getAsLong(), kbh.util.EventKind.RELEASED, "Brake released: " + c.reason());
             }
             c.done().complete(moved);
         }

@@ -112,7 +112,7 @@ final class Planning implements ServiceCoordinator.Plans {
                 || !interruptLeg.getAsBoolean()) {
             return false;
         }
-        core.timeline().add(core.simMillis(), "preempted", "Leg to " + v.place() + " for request " + current.id()
+        core.timeline().add(core.simMillis(), kbh.util.EventKind.PREEMPTED, "Leg to " + v.place() + " for request " + current.id()
                 + " stopped: request " + id + " preempts it (the leg policy and preempts/2); the robot turns", id);
         memory.recorder().replanned("request " + id + " preempted the leg to " + v.place(), core.simMillis());
         return true;
@@ -206,9 +206,9 @@ final class Planning implements ServiceCoordinator.Plans {
 
     void show(ExecutivePlan p, String prefix) {
         if (p.valid()) {
-            core.timeline().add(core.simMillis(), "plan", prefix + p.summary());
+            core.timeline().add(core.simMillis(), kbh.util.EventKind.PLAN, prefix + p.summary());
         } else {
-            core.timeline().add(core.simMillis(), "refused", REFUSED_BEFORE_MOVING + p.refusal());
+            core.timeline().add(core.simMillis(), kbh.util.EventKind.REFUSED, REFUSED_BEFORE_MOVING + p.refusal());
         }
         lastShown = p.summary();
     }
@@ -384,7 +384,7 @@ final class Planning implements ServiceCoordinator.Plans {
             inForce = plan(waiting());
         } catch (PlannerTimeoutException | PolicyException e) {
             failed = e.getMessage();
-            core.timeline().add(core.simMillis(), "planner_error", "Re-planning (" + why
+            core.timeline().add(core.simMillis(), kbh.util.EventKind.PLANNER_ERROR, "Re-planning (" + why
                     + ") failed, the last good plan stays: " + failed);
         }
         publish();
@@ -449,7 +449,7 @@ final class Planning implements ServiceCoordinator.Plans {
             show(inForce, GENERATED); // the requests changed since the last schedule: the route driven is shown
         }
         round.begin(inForce.order(), inForce.visits());
-        core.timeline().add(core.simMillis(), "start", "Start Service: the robot sets off with "
+        core.timeline().add(core.simMillis(), kbh.util.EventKind.START, "Start Service: the robot sets off with "
                 + round.requests().size() + " request(s)");
         // The tasks at the start point (taking the objects) are done where the robot stands.
         List<String> done = new ArrayList<>();
@@ -461,7 +461,7 @@ final class Planning implements ServiceCoordinator.Plans {
             }
         }
         if (!done.isEmpty()) {
-            core.timeline().add(core.simMillis(), "task", "At " + setting.startPoint().name() + ": "
+            core.timeline().add(core.simMillis(), kbh.util.EventKind.TASK, "At " + setting.startPoint().name() + ": "
                     + String.join("; ", done));
         }
         replanNow("start"); // what waits now is what was entered after the round was planned: nothing, so far

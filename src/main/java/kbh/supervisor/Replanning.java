@@ -71,7 +71,7 @@ abstract class Replanning {
         @Override
         CompletableFuture<String> start(Planning planning, SupervisorCore core) {
             return planning.showBeforeStart().thenApply(shown -> {
-                core.startService(() -> core.timeline().add(core.simMillis(), "start",
+                core.startService(() -> core.timeline().add(core.simMillis(), kbh.util.EventKind.START,
                         "Start Service: the robot begins the service loop"));
                 return null;
             });

@@ -90,14 +90,14 @@ final class RequestDesk {
             p.memory.recorder().opened(id, r.service(), r.requestedBy(), r.requestedFor(), p.core.simMillis());
             String text = p.setting.receivedText(r);
             if (text != null) {
-                p.core.timeline().add(p.core.simMillis(), "request", text, id);
+                p.core.timeline().add(p.core.simMillis(), kbh.util.EventKind.REQUEST, text, id);
             }
             p.inForce = plan;
             p.publish();
             if (p.core.serviceStarted() && p.replanning.acceptanceChangesTheDrive()) {
                 // What is printed is what is done: either the robot turns now, or it drives the leg under way first.
                 String summary = p.preemptLegFor(id) ? p.inForce.summary() : p.summaryFromHere();
-                p.core.timeline().add(p.core.simMillis(), "plan", Planning.RESCHEDULED + summary, id);
+                p.core.timeline().add(p.core.simMillis(), kbh.util.EventKind.PLAN, Planning.RESCHEDULED + summary, id);
                 p.lastShown = p.inForce.summary();
             }
             return Ack.accepted(id, "request " + id + " accepted", p.inForce);
@@ -155,7 +155,7 @@ final class RequestDesk {
             return Ack.refused(0, why, p.inForce);
         }
         p.requests.refuse(r, why);
-        p.core.timeline().add(p.core.simMillis(), "refused", "Request " + id + " refused: " + why, id);
+        p.core.timeline().add(p.core.simMillis(), kbh.util.EventKind.REFUSED, "Request " + id + " refused: " + why, id);
         return Ack.refused(id, why, p.inForce);
     }
 
@@ -175,7 +175,7 @@ final class RequestDesk {
         p.memory.recorder().cancelled(id, by, p.core.simMillis());
         boolean aboard = p.round.withdraw(id);
         // What is printed is what is done: the object does not vanish from the robot's tray.
-        p.core.timeline().add(p.core.simMillis(), "cancelled", "Request " + id + " cancelled by " + by + (aboard
+        p.core.timeline().add(p.core.simMillis(), kbh.util.EventKind.CANCELLED, "Request " + id + " cancelled by " + by + (aboard
                 ? "; its object stays on board and goes back to " + p.setting.startPoint().name() + " with the robot"
                 : ""), id);
         p.breakOff(id); // queued before the leg under way is stopped, so the robot drives it next

@@ -119,7 +119,7 @@ final class ServiceLoop implements TaskExecutor {
     /** Someone confirms that the hand-over of a request took place (any thread). */
     HandOverResult confirm(long requestId, String by) {
         boolean confirmed = handOvers.confirm(requestId, () -> core.timeline().add(core.simMillis(),
-                "handover_confirmed", "Hand-over of request " + requestId + " confirmed by " + by, requestId));
+                kbh.util.EventKind.HANDOVER_CONFIRMED, "Hand-over of request " + requestId + " confirmed by " + by, requestId));
         return confirmed ? HandOverResult.CONFIRMED : HandOverResult.NOT_AWAITED;
     }
 
@@ -200,7 +200,7 @@ final class ServiceLoop implements TaskExecutor {
         activity = "returning to the start point, " + start.label();
         String setOff = setting.returningText(start);
         if (setOff != null) {
-            core.timeline().add(core.simMillis(), "leg", setOff);
+            core.timeline().add(core.simMillis(), kbh.util.EventKind.LEG, setOff);
         }
         target = start;
         NavResult r = drive("return to the start point", start);
@@ -208,10 +208,10 @@ final class ServiceLoop implements TaskExecutor {
         if (r.arrived()) {
             atStart = true;
             int[] counts = planning.roundEnded().join();
-            core.timeline().add(core.simMillis(), "back_at_start", setting.backAtStartText(start,
+            core.timeline().add(core.simMillis(), kbh.util.EventKind.BACK_AT_START, setting.backAtStartText(start,
                     r.localizationError(), counts[0], counts[1], counts[2]));
         } else if (!core.halting()) {
-            core.timeline().add(core.simMillis(), "nav_failed", "Could not return to " + start.name() + ": "
+            core.timeline().add(core.simMillis(), kbh.util.EventKind.NAV_FAILED, "Could not return to " + start.name() + ": "
                     + r.reason());
             core.fault("the robot cannot reach its start point: " + r.reason());
         }
@@ -253,7 +253,7 @@ final class ServiceLoop implements TaskExecutor {
         leg++;
         visitUnderWay = visit;
         activity = "going to " + place.label() + " to " + purposes;
-        core.timeline().add(core.simMillis(), "leg", setting.legText(leg, place, visit.again(), purposes), requestId);
+        core.timeline().add(core.simMillis(), kbh.util.EventKind.LEG, setting.legText(leg, place, visit.again(), purposes), requestId);
         target = place;
         String from = lastPlace;
         double planned = plannedMetres(place);
@@ -269,13 +269,13 @@ final class ServiceLoop implements TaskExecutor {
         if (r.arrived()) {
             String text = setting.arrivedText(place, r.localizationError());
             if (text != null) {
-                core.timeline().add(core.simMillis(), "arrived", text, requestId);
+                core.timeline().add(core.simMillis(), kbh.util.EventKind.ARRIVED, text, requestId);
             }
             TaskOutcome there = new TaskOutcome(true, false, String.format(Locale.ROOT,
                     "arrived and localized %.2f m from %s", r.localizationError(), visit.place()), driven);
             return confirmHandOvers ? awaitConfirmations(visit, place, there) : there;
         }
-        core.timeline().add(core.simMillis(), "nav_failed", "Could not reach " + place.label() + ": " + r.reason(),
+        core.timeline().add(core.simMillis(), kbh.util.EventKind.NAV_FAILED, "Could not reach " + place.label() + ": " + r.reason(),
                 requestId);
         return TaskOutcome.failed(r.outcome().name().toLowerCase(Locale.ROOT) + " on the way to " + visit.place()
                 + ": " + r.reason(), driven);
@@ -297,7 +297,7 @@ final class ServiceLoop implements TaskExecutor {
         for (var w : waits.entrySet()) {
             handOvers.open(w.getKey());
             longest = Math.max(longest, w.getValue());
-            core.timeline().add(core.simMillis(), "handover_wait", String.format(Locale.ROOT,
+            core.timeline().add(core.simMillis(), kbh.util.EventKind.HANDOVER_WAIT, String.format(Locale.ROOT,
                     "At %s: waiting up to %.0f s for the hand-over of request %d to be confirmed (received %d)",
                     visit.place(), w.getValue(), w.getKey(), w.getKey()), w.getKey());
         }
@@ -310,7 +310,7 @@ final class ServiceLoop implements TaskExecutor {
             long id = w.getKey();
             if (!handOvers.confirmed(id) && planning.isOutstanding(id) && !core.halting()) {
                 unconfirmed.add(id);
-                core.timeline().add(core.simMillis(), "handover_timeout", String.format(Locale.ROOT,
+                core.timeline().add(core.simMillis(), kbh.util.EventKind.HANDOVER_TIMEOUT, String.format(Locale.ROOT,
                         "No confirmation of the hand-over of request %d within %.0f s", id, w.getValue()), id);
             }
         }
@@ -327,18 +327,18 @@ final class ServiceLoop implements TaskExecutor {
             return;
         }
         Setting.BreakOffStep step = b.step();
-        core.timeline().add(core.simMillis(), "cancellation_procedure", "Cancellation procedure of request "
+        core.timeline().add(core.simMillis(), kbh.util.EventKind.CANCELLATION_PROCEDURE, "Cancellation procedure of request "
                 + b.requestId() + ": " + step.purpose(), b.requestId());
         Optional<Place> found = world.findPlace(step.place());
         if (found.isEmpty()) {
-            core.timeline().add(core.simMillis(), "nav_failed", "Could not " + step.purpose() + ": the world has no"
+            core.timeline().add(core.simMillis(), kbh.util.EventKind.NAV_FAILED, "Could not " + step.purpose() + ": the world has no"
                     + " place named " + step.place(), b.requestId());
             return;
         }
         Place place = found.get();
         leg++;
         activity = "going to " + place.label() + " to " + step.purpose();
-        core.timeline().add(core.simMillis(), "leg", setting.legText(leg, place, false, step.purpose()), b.requestId());
+        core.timeline().add(core.simMillis(), kbh.util.EventKind.LEG, setting.legText(leg, place, false, step.purpose()), b.requestId());
         target = place;
         String from = lastPlace;
         double planned = plannedMetres(place);
@@ -348,10 +348,10 @@ final class ServiceLoop implements TaskExecutor {
                 planned, r.pathLength(), Math.round(r.startTime() * 1000), Math.round(r.endTime() * 1000),
                 r.outcome().name().toLowerCase(Locale.ROOT)));
         if (r.arrived()) {
-            core.timeline().add(core.simMillis(), "cancellation_done", "At " + place.name() + ": " + step.outcome()
+            core.timeline().add(core.simMillis(), kbh.util.EventKind.CANCELLATION_DONE, "At " + place.name() + ": " + step.outcome()
                     + " (request " + b.requestId() + ")", b.requestId());
         } else if (!core.halting()) {
-            core.timeline().add(core.simMillis(), "nav_failed", "Could not reach " + place.label() + " to "
+            core.timeline().add(core.simMillis(), kbh.util.EventKind.NAV_FAILED, "Could not reach " + place.label() + " to "
                     + step.purpose() + ": " + r.reason(), b.requestId());
         }
     }

@@ -43,7 +43,7 @@ final class SupervisorCore {
     void activate(ServiceLoop loop, String announcement) {
         states.activate();
         // Recorded before the controller thread starts stepping, so it always reads 00:00:00.
-        timeline.add(simMillis(), "activated", announcement);
+        timeline.add(simMillis(), kbh.util.EventKind.ACTIVATED, announcement);
         controllerThread = new RobotControllerThread(this, loop, controller);
         plannerThread.start();
         hriThread.start();
@@ -159,7 +159,7 @@ final class SupervisorCore {
     void fault(String why) {
         brakeThread.haltNow();
         states.brakeIfInService();
-        timeline.add(simMillis(), "fault", "Robot braked: " + why);
+        timeline.add(simMillis(), kbh.util.EventKind.FAULT, "Robot braked: " + why);
         brakeListener.accept("fault: " + why);
     }
 
@@ -182,7 +182,7 @@ final class SupervisorCore {
         hriThread.shutdown();
         plannerThread.shutdown();
         brakeThread.shutdown();
-        timeline.add(simMillis(), "shutdown", "Executive Supervisor shut down (through BRAKED to IDLE)");
+        timeline.add(simMillis(), kbh.util.EventKind.SHUTDOWN, "Executive Supervisor shut down (through BRAKED to IDLE)");
     }
 
     long simMillis() {

@@ -20,12 +20,12 @@ public final class Timeline {
      * {@code request} when it is about none.
      *
      * @param simMillis simulated time in milliseconds
-     * @param kind a short machine-readable kind, e.g. "plan", "service_started"
+     * @param kind what happened, e.g. plan, service_started (one of {@link EventKind})
      * @param text the sentence shown to people
      * @param requestId the request the event is about, or 0 when it is about none
      */
     @JsonPropertyOrder({"t", "clock", "kind", "request", "text"})
-    public record Event(@JsonIgnore long simMillis, String kind, String text,
+    public record Event(@JsonIgnore long simMillis, EventKind kind, String text,
             @JsonProperty("request") @JsonInclude(JsonInclude.Include.NON_DEFAULT) long requestId) {
         /** @return the simulated time in seconds */
         @JsonProperty("t")
@@ -49,12 +49,12 @@ public final class Timeline {
     }
 
     /** Records an event about no request in particular. */
-    public Event add(long simMillis, String kind, String text) {
+    public Event add(long simMillis, EventKind kind, String text) {
         return add(simMillis, kind, text, 0);
     }
 
     /** Records an event about one request. */
-    public synchronized Event add(long simMillis, String kind, String text, long requestId) {
+    public synchronized Event add(long simMillis, EventKind kind, String text, long requestId) {
         Event e = new Event(simMillis, kind, text, requestId);
         events.add(e);
         for (Consumer<Event> l : listeners) {

@@ -29,7 +29,7 @@ class BrakeIsNeverHeldTest {
                 + "at 8 release\n");
         ScenarioResult r = ScenarioRunner.run(ScenarioScript.read(file), new KBPlanner(kb,
                 KBPlanner.DEFAULT_TIME_LIMIT), world);
-        Timeline.Event braked = r.events().stream().filter(e -> e.kind().equals("braked")).findFirst()
+        Timeline.Event braked = r.events().stream().filter(e -> e.kind().word().equals("braked")).findFirst()
                 .orElseThrow(() -> new AssertionError(ScenarioText.table(r)));
         assertEquals(5_000, braked.simMillis());
         assertTrue(braked.text().contains("by hand"), braked.text());

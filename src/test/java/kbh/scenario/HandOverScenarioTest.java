@@ -55,12 +55,12 @@ class HandOverScenarioTest {
     }
 
     private static Timeline.Event first(ScenarioResult r, String kind) {
-        return r.events().stream().filter(e -> e.kind().equals(kind)).findFirst()
+        return r.events().stream().filter(e -> e.kind().word().equals(kind)).findFirst()
                 .orElseThrow(() -> new AssertionError("no " + kind + " event in\n" + ScenarioText.table(r)));
     }
 
     private static List<Timeline.Event> all(ScenarioResult r, String kind) {
-        return r.events().stream().filter(e -> e.kind().equals(kind)).toList();
+        return r.events().stream().filter(e -> e.kind().word().equals(kind)).toList();
     }
 
     /** @return the nearest the robot came to the place between two simulated times (the path is sampled each 0.5 s) */
@@ -86,7 +86,7 @@ class HandOverScenarioTest {
         assertEquals(List.of(60_000L, 110_000L), confirmed.stream().map(Timeline.Event::simMillis).toList(),
                 ScenarioText.table(r));
         // The robot stood at the Nurses Room until the nurse confirmed, and set off to the ward at that moment.
-        Timeline.Event toWard = r.events().stream().filter(e -> e.kind().equals("leg")
+        Timeline.Event toWard = r.events().stream().filter(e -> e.kind().word().equals("leg")
                 && e.text().contains("hand the medicine")).findFirst().orElseThrow();
         assertEquals(60_000L, toWard.simMillis());
         assertTrue(nearest(r, "nursesRoom", 51_000, 59_000) < 0.3, "the robot stood at the Nurses Room while it waited");
@@ -179,7 +179,7 @@ class HandOverScenarioTest {
         assertTrue(nearest(r, "vipCabin", cancelled.simMillis(), safe.simMillis()) > 1.0,
                 "the guidance stopped: the robot did not go on to the VIP Cabin");
         // Then the patient's provideInfo is served as before.
-        Timeline.Event next = r.events().stream().filter(e -> e.kind().equals("service_started")
+        Timeline.Event next = r.events().stream().filter(e -> e.kind().word().equals("service_started")
                 && e.requestId() == 1).findFirst().orElseThrow();
         assertTrue(next.simMillis() >= safe.simMillis());
         assertTrue(r.report().stream().anyMatch(l -> l.startsWith("request 3") && l.contains("cancelled")));

@@ -38,7 +38,7 @@ class HospitalScenarioLanguageTest {
     }
 
     private static Timeline.Event event(ScenarioResult r, String kind, String words) {
-        return r.events().stream().filter(e -> e.kind().equals(kind) && e.text().contains(words)).findFirst()
+        return r.events().stream().filter(e -> e.kind().word().equals(kind) && e.text().contains(words)).findFirst()
                 .orElseThrow(() -> new AssertionError("no " + kind + " event with '" + words + "' in\n" + text(r)));
     }
 
@@ -74,7 +74,7 @@ class HospitalScenarioLanguageTest {
         ScenarioResult r = run(KbhHome.worlds().resolve("scenarios/hospital-attendance.scenario"));
         assertEquals(110_000, event(r, "braked", "Stop Service by the operator").simMillis());
         assertEquals(110_000, event(r, "stopped", "releases no brake").simMillis());
-        assertTrue(r.events().stream().noneMatch(e -> e.kind().equals("back_at_start")), text(r));
+        assertTrue(r.events().stream().noneMatch(e -> e.kind().word().equals("back_at_start")), text(r));
         double fromStart = Math.hypot(r.finalPose().x() + 10.05, r.finalPose().y());
         assertTrue(fromStart > 1, "the robot stopped in the corridor, " + fromStart + " m from the Nurses Room");
     }

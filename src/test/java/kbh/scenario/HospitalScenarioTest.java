@@ -20,7 +20,7 @@ class HospitalScenarioTest {
 
     private static int indexOf(List<Timeline.Event> events, String kind, String textPart) {
         for (int i = 0; i < events.size(); i++) {
-            if (events.get(i).kind().equals(kind) && events.get(i).text().contains(textPart)) {
+            if (events.get(i).kind().word().equals(kind) && events.get(i).text().contains(textPart)) {
                 return i;
             }
         }
@@ -29,7 +29,7 @@ class HospitalScenarioTest {
 
     private static int indexOf(List<Timeline.Event> events, String kind, long requestId) {
         for (int i = 0; i < events.size(); i++) {
-            if (events.get(i).kind().equals(kind) && events.get(i).requestId() == requestId) {
+            if (events.get(i).kind().word().equals(kind) && events.get(i).requestId() == requestId) {
                 return i;
             }
         }

@@ -37,13 +37,13 @@ class JsonOutputFuzzTest {
             .enable(DeserializationFeature.FAIL_ON_TRAILING_TOKENS);
 
     @Property(tries = 300)
-    void anEventIsOneJsonLineWithItsText(@ForAll long simMillis, @ForAll("texts") String kind,
+    void anEventIsOneJsonLineWithItsText(@ForAll long simMillis, @ForAll kbh.util.EventKind kind,
             @ForAll("texts") String text, @ForAll long requestId) throws IOException {
         Timeline.Event e = new Timeline.Event(simMillis, kind, text, requestId);
         JsonNode n = line(JsonOutput.line(e));
         assertEquals(simMillis / 1000.0, n.get("t").doubleValue());
         assertEquals(e.clock(), n.get("clock").textValue());
-        assertEquals(kind, n.get("kind").textValue());
+        assertEquals(kind.word(), n.get("kind").textValue());
         assertEquals(text, n.get("text").textValue());
         if (requestId == 0) {
             assertFalse(n.has("request"), n.toString());
@@ -90,7 +90,8 @@ class JsonOutputFuzzTest {
             @ForAll boolean completed) throws IOException {
         List<Timeline.Event> events = new ArrayList<>();
         for (int i = 0; i < texts.size(); i++) {
-            events.add(new Timeline.Event(i * 1_500L, "kind" + i, texts.get(i), i));
+            events.add(new Timeline.Event(i * 1_500L, kbh.util.EventKind.values()[i % kbh.util.EventKind.values().length],
+                    texts.get(i), i));
         }
         ScenarioResult r = new ScenarioResult("title", events, report, List.of(), null,
                 new RobotState(-3.25, 1e-9, Math.PI, 0, 0, 12.5), completed, false);

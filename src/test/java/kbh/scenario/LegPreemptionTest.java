@@ -25,7 +25,7 @@ class LegPreemptionTest {
 
     private static int first(List<Timeline.Event> ev, String kind, String part) {
         for (int i = 0; i < ev.size(); i++) {
-            if (ev.get(i).kind().equals(kind) && ev.get(i).text().contains(part)) {
+            if (ev.get(i).kind().word().equals(kind) && ev.get(i).text().contains(part)) {
                 return i;
             }
         }
@@ -49,7 +49,7 @@ class LegPreemptionTest {
         // The next leg goes to the Doctors Room; the medicine reaches the Female Ward only after the doctor's task.
         int nextLeg = -1;
         for (int i = stopped; i < ev.size() && nextLeg < 0; i++) {
-            nextLeg = ev.get(i).kind().equals("leg") ? i : -1;
+            nextLeg = ev.get(i).kind().word().equals("leg") ? i : -1;
         }
         assertTrue(nextLeg > 0 && ev.get(nextLeg).text().contains("Doctors Room"), table);
         int interrupted = first(ev, "service_interrupted", "interrupted by the higher-priority request 3");

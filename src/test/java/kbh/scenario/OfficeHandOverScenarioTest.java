@@ -29,11 +29,11 @@ class OfficeHandOverScenarioTest {
         ScenarioResult r = ScenarioRunner.run(ScenarioScript.read(Files.writeString(dir.resolve("t.scenario"), text)),
                 new KBPlanner(KbhHome.policyBase("office"), KBPlanner.DEFAULT_TIME_LIMIT),
                 KbhHome.worlds().resolve("office.world"));
-        assertTrue(r.events().stream().anyMatch(e -> e.kind().equals("delivered") && e.requestId() == 2),
+        assertTrue(r.events().stream().anyMatch(e -> e.kind().word().equals("delivered") && e.requestId() == 2),
                 ScenarioText.table(r));
-        assertTrue(r.events().stream().anyMatch(e -> e.kind().equals("delivered") && e.requestId() == 3),
+        assertTrue(r.events().stream().anyMatch(e -> e.kind().word().equals("delivered") && e.requestId() == 3),
                 ScenarioText.table(r));
-        Timeline.Event kim = r.events().stream().filter(e -> e.kind().equals("not_delivered") && e.requestId() == 1)
+        Timeline.Event kim = r.events().stream().filter(e -> e.kind().word().equals("not_delivered") && e.requestId() == 1)
                 .findFirst().orElseThrow(() -> new AssertionError(ScenarioText.table(r)));
         assertTrue(kim.text().contains("kim did not confirm the hand-over in time; policy says retry_after_remaining"),
                 kim.text());

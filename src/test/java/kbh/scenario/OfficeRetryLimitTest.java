@@ -32,7 +32,7 @@ class OfficeRetryLimitTest {
                 KBPlanner.DEFAULT_TIME_LIMIT), world);
         String report = String.join("\n", r.report());
         assertTrue(report.contains("given up after 3 attempts, the Policy-Base's retry_limit/1"), report);
-        long tries = r.events().stream().filter(e -> e.kind().equals("leg") && e.text().contains("8408")).count();
+        long tries = r.events().stream().filter(e -> e.kind().word().equals("leg") && e.text().contains("8408")).count();
         assertEquals(3, tries, String.join("\n", r.events().stream().map(e -> e.clock() + " " + e.text()).toList()));
     }
 }

@@ -41,7 +41,7 @@ class OfficeScenarioLanguageTest {
     private static int at(ScenarioResult r, String kind, String words) {
         List<Timeline.Event> events = r.events();
         for (int i = 0; i < events.size(); i++) {
-            if (events.get(i).kind().equals(kind) && events.get(i).text().contains(words)) {
+            if (events.get(i).kind().word().equals(kind) && events.get(i).text().contains(words)) {
                 return i;
             }
         }
@@ -98,12 +98,12 @@ class OfficeScenarioLanguageTest {
         assertEquals(30_000, millis(r, "cancelled", "Request 2 cancelled by the scenario"));
         assertEquals(45_000, millis(r, "refused", "the robot is out on a round"));
         long firstBack = millis(r, "back_at_start", "1 delivered");
-        long secondRound = r.events().stream().filter(e -> e.kind().equals("start")).skip(1).findFirst()
+        long secondRound = r.events().stream().filter(e -> e.kind().word().equals("start")).skip(1).findFirst()
                 .orElseThrow(() -> new AssertionError("one round only:\n" + text(r))).simMillis();
         assertEquals(180_000, secondRound);
         assertTrue(firstBack < secondRound && secondRound < millis(r, "delivered", "object 3 (Notes, urgent) to ali"),
                 text(r));
-        assertFalse(r.events().stream().anyMatch(e -> e.kind().equals("arrived") && e.text().contains("8410")),
+        assertFalse(r.events().stream().anyMatch(e -> e.kind().word().equals("arrived") && e.text().contains("8410")),
                 "the withdrawn report's room is not visited:\n" + text(r));
         assertEquals(List.of("object 1 (Mail for kim, regular): delivered",
                 "object 2 (Report for park, regular): cancelled (cancelled by the scenario)",

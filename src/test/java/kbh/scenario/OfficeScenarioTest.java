@@ -22,7 +22,7 @@ class OfficeScenarioTest {
     private static List<String> deliveredTo(ScenarioResult r) {
         List<String> out = new ArrayList<>();
         for (Timeline.Event e : r.events()) {
-            if (e.kind().equals("delivered")) {
+            if (e.kind().word().equals("delivered")) {
                 out.add(e.text().substring(e.text().lastIndexOf(' ') + 1));
             }
         }
@@ -32,7 +32,7 @@ class OfficeScenarioTest {
     private static List<String> roomsVisited(ScenarioResult r) {
         List<String> out = new ArrayList<>();
         for (Timeline.Event e : r.events()) {
-            if (e.kind().equals("arrived")) {
+            if (e.kind().word().equals("arrived")) {
                 out.add(e.text().replaceAll("Arrived at Room (\\d+).*", "$1"));
             }
         }
@@ -42,7 +42,7 @@ class OfficeScenarioTest {
     /** @return the last event of the round: the Executive Supervisor's shut-down follows it */
     private static Timeline.Event lastBeforeShutdown(ScenarioResult r) {
         List<Timeline.Event> events = r.events();
-        assertEquals("shutdown", events.get(events.size() - 1).kind());
+        assertEquals("shutdown", events.get(events.size() - 1).kind().word());
         return events.get(events.size() - 2);
     }
 
@@ -51,9 +51,9 @@ class OfficeScenarioTest {
         List<Timeline.Event> first = run("office-case3").events();
         List<Timeline.Event> second = run("office-case3").events();
         assertEquals(first, second);
-        assertEquals("activated", first.get(0).kind());
+        assertEquals("activated", first.get(0).kind().word());
         assertEquals(0, first.get(0).simMillis());
-        assertEquals("shutdown", first.get(first.size() - 1).kind());
+        assertEquals("shutdown", first.get(first.size() - 1).kind().word());
     }
 
     @Test
@@ -76,7 +76,7 @@ class OfficeScenarioTest {
         ScenarioResult r = run("office-case2");
         assertEquals(List.of("8406", "8408", "8410"), roomsVisited(r));
         assertEquals(List.of("ali", "lee", "kim", "park", "smith"), deliveredTo(r));
-        assertEquals("back_at_start", lastBeforeShutdown(r).kind());
+        assertEquals("back_at_start", lastBeforeShutdown(r).kind().word());
     }
 
     @Test
@@ -93,7 +93,7 @@ class OfficeScenarioTest {
         ScenarioResult r = run("office-absent-confidential");
         assertEquals(List.of("8408"), roomsVisited(r));
         assertTrue(deliveredTo(r).isEmpty());
-        assertEquals("back_at_start", lastBeforeShutdown(r).kind());
+        assertEquals("back_at_start", lastBeforeShutdown(r).kind().word());
         assertEquals(6, r.report().stream().filter(l -> l.contains("re-scheduled")).count(), String.join("\n", r.report()));
         assertFalse(r.refused());
     }

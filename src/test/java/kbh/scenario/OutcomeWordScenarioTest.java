@@ -29,7 +29,7 @@ class OutcomeWordScenarioTest {
                 + "at 00:00:37 schedule\nat 00:00:40 start\nat 00:01:00 received 1\n");
         ScenarioResult r = ScenarioRunner.run(ScenarioScript.read(file), new KBPlanner(kb,
                 KBPlanner.DEFAULT_TIME_LIMIT), world);
-        Timeline.Event failed = r.events().stream().filter(e -> e.kind().equals("handover_failed")).findFirst()
+        Timeline.Event failed = r.events().stream().filter(e -> e.kind().word().equals("handover_failed")).findFirst()
                 .orElseThrow(() -> new AssertionError(ScenarioText.table(r)));
         assertTrue(failed.text().contains("policy says leave_it_at_the_bedside"), failed.text());
         assertTrue(r.report().get(0).endsWith("completed"), "carry_on: the task counts as done\n"

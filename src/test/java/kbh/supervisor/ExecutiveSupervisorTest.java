@@ -88,7 +88,7 @@ class ExecutiveSupervisorTest {
                 () -> es.requests().outstanding().isEmpty());
         List<String> driven = new ArrayList<>();
         for (Timeline.Event e : es.timeline().events()) {
-            if (e.kind().equals("leg")) {
+            if (e.kind().word().equals("leg")) {
                 driven.add(e.text().replaceAll("Target location #\\d+ is (.*) \\((\\d+)\\):.*", "$2"));
             }
         }
@@ -139,7 +139,7 @@ class ExecutiveSupervisorTest {
         assertEquals(RequestManager.Status.COMPLETED, statusOf(medicine.requestId()));
         List<String> tasksDone = new ArrayList<>();
         for (Timeline.Event e : es.timeline().events()) {
-            if (e.kind().equals("task")) {
+            if (e.kind().word().equals("task")) {
                 tasksDone.add(e.requestId() + " " + e.text());
             }
         }
@@ -177,7 +177,7 @@ class ExecutiveSupervisorTest {
                 () -> es.requests().outstanding().isEmpty());
         Map<Long, Integer> starts = new HashMap<>();
         for (Timeline.Event e : es.timeline().events()) {
-            if (e.kind().equals("service_started")) {
+            if (e.kind().word().equals("service_started")) {
                 starts.merge(e.requestId(), 1, Integer::sum);
             }
         }

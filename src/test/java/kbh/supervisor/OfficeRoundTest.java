@@ -64,7 +64,7 @@ class OfficeRoundTest {
                 () -> es.visitsAhead().isEmpty() && es.roundRequests().isEmpty());
         List<String> driven = new ArrayList<>();
         for (Timeline.Event e : timeline.events()) {
-            if (e.kind().equals("leg") && e.text().startsWith("Going to Room ")) {
+            if (e.kind().word().equals("leg") && e.text().startsWith("Going to Room ")) {
                 driven.add(e.text().substring("Going to Room ".length()));
             }
         }
@@ -90,7 +90,7 @@ class OfficeRoundTest {
         SimSteps.within(controller, 200_000, "the round ends", () -> es.roundRequests().isEmpty());
         List<String> arrived = new ArrayList<>();
         for (Timeline.Event e : timeline.events()) {
-            if (e.kind().equals("arrived")) {
+            if (e.kind().word().equals("arrived")) {
                 arrived.add(e.text());
             }
         }
@@ -111,7 +111,7 @@ class OfficeRoundTest {
         SimSteps.within(controller, 200_000, "the round ends", () -> !es.requests().isOutstanding(mail.requestId())
                 && es.visitsAhead().isEmpty());
         assertEquals(RequestManager.Status.COMPLETED, es.requests().all().get(0).status());
-        long legs = timeline.events().stream().filter(e -> e.kind().equals("leg")
+        long legs = timeline.events().stream().filter(e -> e.kind().word().equals("leg")
                 && e.text().equals("Going to Room 8408")).count();
         assertEquals(1, legs, "one leg to 8408, driven once: " + timeline.events());
     }
@@ -153,7 +153,7 @@ class OfficeRoundTest {
         SimSteps.within(controller, 20_000, "the robot drives on after release", () -> es.robot().v() > 0.1);
         SimSteps.within(controller, 200_000, "the round ends", () -> es.roundRequests().isEmpty());
         assertEquals("object 1 (Mail for kim, urgent): delivered", es.setting().reportLine(es.requests().all().get(0)));
-        List<String> kinds = timeline.events().stream().map(Timeline.Event::kind).toList();
+        List<String> kinds = timeline.events().stream().map(e -> e.kind().word()).toList();
         assertTrue(SimSteps.indexOf(kinds, "braked") < SimSteps.indexOf(kinds, "released"), kinds.toString());
         assertTrue(SimSteps.indexOf(kinds, "released") < SimSteps.indexOf(kinds, "delivered"), kinds.toString());
     }
@@ -200,7 +200,7 @@ class OfficeRoundTest {
         assertEquals(SupervisorState.IDLE, es.state());
         assertTrue(controller.isEmergencyStopped(), "the robot was braked before the system went off");
         List<Timeline.Event> events = timeline.events();
-        assertEquals("shutdown", events.get(events.size() - 1).kind());
+        assertEquals("shutdown", events.get(events.size() - 1).kind().word());
         assertTrue(events.get(events.size() - 1).text().contains("through BRAKED to IDLE"));
         Ack after = object("Mail", "kim", false, false);
         assertFalse(after.accepted(), "a request after shut-down is answered, not taken");

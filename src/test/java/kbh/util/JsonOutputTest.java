@@ -13,7 +13,7 @@ class JsonOutputTest {
     @Test
     void anEventWithQuotesAndControlCharactersReadsBackAsItWasWritten() throws Exception {
         String text = "Dr. \"Who\" said \\ at C:\\ward\n\ttab, NUL \u0000, ESC \u001b[31m red, LS \u2028, é 病";
-        String line = JsonOutput.line(new Timeline.Event(83_125, "request", text, 7));
+        String line = JsonOutput.line(new Timeline.Event(83_125, EventKind.REQUEST, text, 7));
 
         assertFalse(line.contains("\n"), "one line: " + line);
         assertFalse(line.contains("\u001b"), "no raw escape reaches a terminal: " + line);
@@ -27,7 +27,7 @@ class JsonOutputTest {
 
     @Test
     void anEventAboutNoRequestHasNoRequestField() throws Exception {
-        String line = JsonOutput.line(new Timeline.Event(35_000, "activated", "in service", 0));
+        String line = JsonOutput.line(new Timeline.Event(35_000, EventKind.ACTIVATED, "in service", 0));
         assertEquals("{\"t\":35.0,\"clock\":\"00:00:35\",\"kind\":\"activated\",\"text\":\"in service\"}", line);
     }
 
