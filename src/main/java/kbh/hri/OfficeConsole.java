@@ -24,7 +24,7 @@ public final class OfficeConsole extends SupervisorConsole {
 
     /** @param es a supervisor of the office setting, not yet activated */
     public OfficeConsole(ConsoleIo io, ExecutiveSupervisor es, PolicySetting setting) {
-        super(io, es, es.controller().sim().model());
+        super(io, es, es.world());
         this.setting = setting;
         this.receivers = setting.people().keySet().stream().filter(id -> !setting.requesters().contains(id)).toList();
         this.service = setting.services().get(0);

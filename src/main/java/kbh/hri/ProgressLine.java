@@ -3,7 +3,6 @@ package kbh.hri;
 import java.util.List;
 import java.util.Locale;
 import java.util.Optional;
-import kbh.controller.Controller;
 import kbh.controller.PathPlanner;
 import kbh.sim.RobotState;
 import kbh.world.Place;
@@ -27,8 +26,8 @@ public final class ProgressLine {
     private static final java.util.Set<kbh.util.EventKind> LEG_EVENTS = java.util.Set.of(kbh.util.EventKind.LEG,
             kbh.util.EventKind.SERVICE_COMPLETED, kbh.util.EventKind.SERVICE_FAILED, kbh.util.EventKind.CANCELLED);
 
-    public ProgressLine(Controller controller) {
-        this.planner = new PathPlanner(controller.planner().grid());
+    public ProgressLine(kbh.controller.OccupancyGrid grid) {
+        this.planner = new PathPlanner(grid);
     }
 
     /** Notes where the robot stands when an event that begins a leg happens (on the thread that adds it). */

@@ -40,7 +40,7 @@ public abstract class SupervisorConsole extends Console {
     protected SupervisorConsole(ConsoleIo io, ExecutiveSupervisor es, WorldModel world) {
         super(io, world);
         this.es = es;
-        this.progress = new ProgressLine(es.controller());
+        this.progress = new ProgressLine(es.grid());
         es.timeline().onEvent(e -> {
             if (e.kind() == kbh.util.EventKind.LEG || e.kind() == kbh.util.EventKind.START) {
                 idleAtStart = false;

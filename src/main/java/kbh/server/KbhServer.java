@@ -111,9 +111,8 @@ public final class KbhServer implements AutoCloseable {
         r.get("/api/me", ctx -> ctx.json(unit.me(session(ctx))));
         r.post("/api/requests", ctx -> {
             Accounts.Session s = session(ctx);
+            // No check of its own: the one door says what a form lacks, as it does for every front-end.
             Views.NewRequest n = body(ctx, Views.NewRequest.class);
-            requireField(n.service(), "service");
-            requireField(n.requestedFor(), "for");
             RobotControlUnit.Submitted done = unit.submit(s, n, ctx.header("Idempotency-Key"));
             if (done.again()) {
                 ctx.header("Idempotent-Replayed", "true"); // the request of the earlier post with this key
@@ -222,12 +221,6 @@ public final class KbhServer implements AutoCloseable {
             throw new ApiException(400, "the body is null: send a JSON object");
         }
         return value;
-    }
-
-    private static void requireField(String value, String name) {
-        if (value == null || value.isBlank()) {
-            throw new ApiException(400, "the request has no '" + name + "'");
-        }
     }
 
     private static long id(Context ctx) {

@@ -471,8 +471,8 @@ public final class RobotControlUnit implements AutoCloseable {
         m.put("state", es.state().name());
         m.put("service_started", es.serviceStarted()); // with the state, what a panel's badge says in words
         m.put("target", target == null ? null : target.name());
-        m.put("route", es.controller().route().stream().map(p -> List.of(round(p.x()), round(p.y()))).toList());
-        m.put("people", es.controller().sim().people().stream().map(p -> List.of(round(p.x()), round(p.y())))
+        m.put("route", es.route().stream().map(p -> List.of(round(p.x()), round(p.y()))).toList());
+        m.put("people", es.people().stream().map(p -> List.of(round(p.x()), round(p.y())))
                 .toList()); // positions only: a map names nobody
         return m;
     }

@@ -365,9 +365,24 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
         return loop.target();
     }
 
-    /** @return the Controller, for read-only use such as planning a path to show progress */
-    public Controller controller() {
-        return core.controller();
+    /** @return the path the robot still follows, as it is now (a copy) */
+    public List<kbh.world.Point2> route() {
+        return List.copyOf(core.controller().route());
+    }
+
+    /** @return where the people of the world are now (a copy) */
+    public List<kbh.sim.PersonState> people() {
+        return List.copyOf(core.controller().sim().people());
+    }
+
+    /** @return the world the robot runs in (immutable) */
+    public kbh.world.WorldModel world() {
+        return core.controller().sim().model();
+    }
+
+    /** @return the Controller's occupancy grid (read-only), for a panel that plans a path of its own */
+    public kbh.controller.OccupancyGrid grid() {
+        return core.controller().planner().grid();
     }
 
     /** @return the service being carried out, or null */
