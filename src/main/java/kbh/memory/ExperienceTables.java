@@ -9,8 +9,33 @@ import java.time.LocalDate;
 import java.util.ArrayList;
 import java.util.List;
 
-/** The SQL of the Long-Term Memory: writing, reading and erasing experiences (callers hold the memory's lock). */
+/**
+ * The SQL of the Long-Term Memory: writing, reading and erasing experiences (callers hold the memory's lock).
+ * Recall reads kept aggregates (V5__memory_totals.sql), updated in the transaction that archives an experience and
+ * rebuilt in the one that erases experiences: a few rows a route, receiver and hour, whatever is stored.
+ */
 final class ExperienceTables {
+    /** How many of each receiver's last hand-over attempts are kept for recall (as V5__memory_totals.sql says). */
+    static final int KEPT_RECENT = 10;
+
+    /** The recent hand-overs' order: the latest first. */
+    private static final String LATEST_FIRST = "shift DESC, sim_ms DESC, experience_id DESC, seq DESC";
+
+    /** The kept aggregates, made anew from the experiences (the same statements as V5__memory_totals.sql). */
+    private static final String[] REBUILD_TOTALS = {
+        "DELETE FROM leg_totals",
+        "INSERT INTO leg_totals SELECT from_place, to_place, SUM(sim_end_ms - sim_start_ms), COUNT(*)"
+            + " FROM experience_legs WHERE outcome = 'arrived' AND counted = 1 AND from_place IS NOT NULL"
+            + " GROUP BY from_place, to_place",
+        "DELETE FROM absence_totals",
+        "INSERT INTO absence_totals SELECT receiver, hour_of_day, SUM(1 - present), COUNT(*) FROM experience_hand_overs"
+            + " GROUP BY receiver, hour_of_day",
+        "DELETE FROM recent_hand_overs",
+        "INSERT INTO recent_hand_overs SELECT receiver, shift, sim_ms, experience_id, seq, present FROM (SELECT"
+            + " h.receiver, e.shift, h.sim_ms, h.experience_id, h.seq, h.present, ROW_NUMBER() OVER (PARTITION BY"
+            + " h.receiver ORDER BY e.shift DESC, h.sim_ms DESC, e.id DESC, h.seq DESC) AS ago FROM"
+            + " experience_hand_overs h JOIN experiences e ON e.id = h.experience_id) WHERE ago <= " + KEPT_RECENT,
+    };
     private static final String[] CHILDREN = {"experience_legs", "experience_hand_overs", "experience_brakes",
         "experience_cancellations", "experience_replans"};
 
@@ -45,11 +70,24 @@ final class ExperienceTables {
                 update("INSERT INTO experience_legs VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)", id, ++seq, l.from(), l.to(),
                         Double.isNaN(l.plannedMetres()) ? null : l.plannedMetres(), l.drivenMetres(), l.simStartMs(),
                         l.simEndMs(), l.outcome(), copy ? 0 : 1);
+                if (!copy && l.from() != null && l.outcome().equals("arrived")) {
+                    update("INSERT INTO leg_totals VALUES (?, ?, ?, 1) ON CONFLICT(from_place, to_place) DO UPDATE"
+                            + " SET total_ms = total_ms + excluded.total_ms, legs = legs + 1", l.from(), l.to(),
+                            l.simEndMs() - l.simStartMs());
+                }
             }
             seq = 0;
             for (Experience.HandOver h : e.handOvers()) {
                 update("INSERT INTO experience_hand_overs VALUES (?, ?, ?, ?, ?, ?)", id, ++seq, h.receiver(),
                         h.present() ? 1 : 0, h.simMs(), h.hourOfDay());
+                update("INSERT INTO absence_totals VALUES (?, ?, ?, 1) ON CONFLICT(receiver, hour_of_day) DO UPDATE"
+                        + " SET absent = absent + excluded.absent, attempts = attempts + 1", h.receiver(),
+                        h.hourOfDay(), h.present() ? 0 : 1);
+                update("INSERT INTO recent_hand_overs VALUES (?, ?, ?, ?, ?, ?)", h.receiver(), e.shift(), h.simMs(), id,
+                        seq, h.present() ? 1 : 0);
+                update("DELETE FROM recent_hand_overs WHERE receiver = ? AND rowid NOT IN (SELECT rowid FROM"
+                        + " recent_hand_overs WHERE receiver = ? ORDER BY " + LATEST_FIRST + " LIMIT " + KEPT_RECENT + ")",
+                        h.receiver(), h.receiver());
             }
             notes("experience_brakes", id, e.brakes());
             notes("experience_cancellations", id, e.cancellations());
@@ -80,28 +118,30 @@ final class ExperienceTables {
      * one (shift, start, from, to), and its copies were stored with counted = 0.
      */
     List<Recall.LegDuration> legDurations(String from, String to) {
-        String where = from == null ? "" : " AND from_place = ? AND to_place = ?";
+        String where = from == null ? "" : " WHERE from_place = ? AND to_place = ?";
         Object[] args = from == null ? new Object[0] : new Object[] {from, to};
         return LongTermMemory.rows(db, rs -> new Recall.LegDuration(rs.getString(1), rs.getString(2),
                 rs.getDouble(3) / 1000.0, rs.getInt(4)),
-                "SELECT from_place, to_place, AVG(sim_end_ms - sim_start_ms), COUNT(*) FROM experience_legs"
-                + " WHERE outcome = 'arrived' AND counted = 1 AND from_place IS NOT NULL" + where
-                + " GROUP BY from_place, to_place ORDER BY from_place, to_place", args);
+                "SELECT from_place, to_place, total_ms * 1.0 / legs, legs FROM leg_totals" + where
+                + " ORDER BY from_place, to_place", args);
     }
 
     List<Recall.AbsenceRate> absenceRates() {
         return LongTermMemory.rows(db, rs -> new Recall.AbsenceRate(rs.getString(1), rs.getInt(2),
                 rs.getDouble(3), rs.getInt(4)),
-                "SELECT receiver, hour_of_day, AVG(1 - present), COUNT(*) FROM experience_hand_overs"
-                + " GROUP BY receiver, hour_of_day ORDER BY receiver, hour_of_day");
+                "SELECT receiver, hour_of_day, absent * 1.0 / attempts, attempts FROM absence_totals"
+                + " ORDER BY receiver, hour_of_day");
     }
 
+    /** Each receiver's last attempts: from the kept ones, or, for more than are kept, from every hand-over. */
     List<Recall.RecentHandOver> recentHandOvers(int perPerson) {
+        String from = perPerson <= KEPT_RECENT ? "recent_hand_overs"
+                : "(SELECT h.receiver, e.shift, h.sim_ms, h.experience_id, h.seq, h.present FROM experience_hand_overs h"
+                + " JOIN experiences e ON e.id = h.experience_id)";
         return LongTermMemory.rows(db, rs -> new Recall.RecentHandOver(rs.getString(1), rs.getInt(2),
                 rs.getInt(3) == 1),
-                "SELECT receiver, ago, present FROM (SELECT h.receiver, h.present, ROW_NUMBER() OVER (PARTITION BY"
-                + " h.receiver ORDER BY e.shift DESC, h.sim_ms DESC, e.id DESC, h.seq DESC) AS ago"
-                + " FROM experience_hand_overs h JOIN experiences e ON e.id = h.experience_id) WHERE ago <= ?"
+                "SELECT receiver, ago, present FROM (SELECT receiver, present, ROW_NUMBER() OVER (PARTITION BY"
+                + " receiver ORDER BY " + LATEST_FIRST + ") AS ago FROM " + from + ") WHERE ago <= ?"
                 + " ORDER BY receiver, ago", perPerson);
     }
 
@@ -195,6 +235,9 @@ final class ExperienceTables {
                     + " ON el.id = experience_legs.experience_id WHERE eo.shift = el.shift AND o.counted = 1"
                     + " AND o.sim_start_ms = experience_legs.sim_start_ms AND o.to_place = experience_legs.to_place"
                     + " AND o.from_place IS experience_legs.from_place)");
+            for (String sql : REBUILD_TOTALS) {
+                update(sql);
+            }
             db.commit();
             return n;
         } catch (SQLException e) {

@@ -55,22 +55,20 @@ public final class LongTermMemory implements AutoCloseable {
 
     /**
      * @return an empty memory that lives only as long as this process (a headless run without --memory): only the
-     *     memory's own tables, made from V3__memory.sql directly (Flyway's start-up cost a headless run about 1.5 s)
+     *     memory's own tables, made from V3__memory.sql and V5__memory_totals.sql directly (Flyway's start-up cost a
+     *     headless run about 1.5 s)
      */
     public static LongTermMemory inMemory() {
         String url = "jdbc:sqlite:file:kbh-memory-" + VOLATILE.incrementAndGet() + "?mode=memory&cache=shared";
-        try (java.io.InputStream in = LongTermMemory.class.getResourceAsStream(SCHEMA)) {
-            if (in == null) {
-                throw new MemoryException("KBH's memory schema " + SCHEMA + " is missing from the jar");
-            }
-            String sql = new String(in.readAllBytes(), java.nio.charset.StandardCharsets.UTF_8)
-                    .replaceAll("--[^\n]*", "");
+        try {
             Connection c = DriverManager.getConnection(url); // held open: the database lives while it does
             try (Statement s = c.createStatement()) {
                 s.execute("PRAGMA foreign_keys=ON");
-                for (String statement : sql.split(";")) {
-                    if (!statement.isBlank()) {
-                        s.execute(statement);
+                for (String schema : SCHEMAS) {
+                    for (String statement : schemaSql(schema).split(";")) {
+                        if (!statement.isBlank()) {
+                            s.execute(statement);
+                        }
                     }
                 }
             }
@@ -80,7 +78,17 @@ public final class LongTermMemory implements AutoCloseable {
         }
     }
 
-    private static final String SCHEMA = "/db/migration/V3__memory.sql";
+    /** The migrations that make the memory's own tables, in order. */
+    private static final String[] SCHEMAS = {"/db/migration/V3__memory.sql", "/db/migration/V5__memory_totals.sql"};
+
+    private static String schemaSql(String schema) throws java.io.IOException {
+        try (java.io.InputStream in = LongTermMemory.class.getResourceAsStream(schema)) {
+            if (in == null) {
+                throw new MemoryException("KBH's memory schema " + schema + " is missing from the jar");
+            }
+            return new String(in.readAllBytes(), java.nio.charset.StandardCharsets.UTF_8).replaceAll("--[^\n]*", "");
+        }
+    }
 
     private static void migrate(String url, String what) {
         try {

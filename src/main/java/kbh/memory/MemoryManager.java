@@ -14,7 +14,7 @@ import kbh.planner.MemoryFacts;
  */
 public final class MemoryManager implements AutoCloseable {
     /** How many of a receiver's last hand-over attempts the Policy-Base sees. */
-    public static final int RECENT_HAND_OVERS = 10;
+    public static final int RECENT_HAND_OVERS = ExperienceTables.KEPT_RECENT;
     /** The default retention limit, in days. */
     public static final int DEFAULT_RETENTION_DAYS = 90;
 
