@@ -25,7 +25,9 @@ import kbh.bench.ApiBurst.Call;
  * latency, and how both change as the plan grows (every accepted request is planned together with all outstanding
  * ones, on the one planner thread);</li>
  * <li>latency: in a second fresh server with the service started, one request at a time, from before its POST to
- * its "plan" event ("Service rescheduled: ...") on the event stream ({@link ApiPlanEvents}).</li>
+ * its "plan" event ("Service rescheduled: ...") on the event stream ({@link ApiPlanEvents});</li>
+ * <li>queue: in a third, one client fills the queue one request at a time, each POST timed to its 201 by how many
+ * were outstanding, and the request list is read with the queue full ({@link ApiQueue}).</li>
  * </ol>
  * Every wait is bounded; the child servers are stopped at the end, also on failure. {@link ApiReport} prints the
  * result.
@@ -45,9 +47,14 @@ public final class ApiBenchmark {
      * @param latencySamples requests timed from POST to their plan event
      * @param latencyWarmup requests posted on the event stream first, not timed
      * @param phaseSeconds the throughput run's measured part stops posting after this long
+     * @param queueSize how full the queue run fills the queue (its POSTs are timed at 10, 100 and this many)
      */
     public record Settings(int clients, int requestsPerClient, int warmup, int latencySamples, int latencyWarmup,
-            double phaseSeconds) {
+            double phaseSeconds, int queueSize) {
+        /** @return the queue sizes the queue run times, ascending */
+        int[] queueSizes() {
+            return java.util.stream.IntStream.of(10, 100, queueSize).filter(n -> n <= queueSize).distinct().toArray();
+        }
     }
 
     /**
@@ -81,8 +88,8 @@ public final class ApiBenchmark {
             double minMs, double maxMs, double postMedianMs, List<String> errors) {
     }
 
-    /** Both runs. */
-    public record Result(Throughput throughput, Latency latency, double wallSeconds) {
+    /** The three runs. */
+    public record Result(Throughput throughput, Latency latency, ApiQueue.Result queue, double wallSeconds) {
         /** @return what went wrong (non-201s, missed events), or an empty list; a time limit reached is a note */
         public List<String> problems() {
             List<String> p = new ArrayList<>();
@@ -165,7 +172,11 @@ public final class ApiBenchmark {
             try (ServeProcess s = start("latency")) {
                 l = latency(s);
             }
-            Result r = new Result(t, l, (System.nanoTime() - t0) / 1e9);
+            ApiQueue.Result q;
+            try (ServeProcess s = start("queue")) {
+                q = queue(s);
+            }
+            Result r = new Result(t, l, q, (System.nanoTime() - t0) / 1e9);
             stopAll();
             // only after a run that went well: a failed one keeps the data folders and stderr files to look at
             servers.forEach(ServeProcess::delete);
@@ -240,6 +251,17 @@ public final class ApiBenchmark {
                 t.statuses(), t.errors(), t.wallSeconds(), t.acceptedPerSecond(), t.firstTenthPerSecond(),
                 t.lastTenthPerSecond(), t.deciles(), t.p50Ms(), t.p95Ms(), t.maxMs(), t.firstTenthP50Ms(),
                 t.lastTenthP50Ms(), t.stoppedAtTimeLimit(), (int) ids, planned);
+    }
+
+    // ---- the queue run
+
+    private ApiQueue.Result queue(ServeProcess s) throws IOException, InterruptedException {
+        String manager = api.login(s, "manager", s.managerSecret());
+        String token = api.login(s, STAFF[0], api.addStaff(s, manager, STAFF[0]));
+        progress.printf(Locale.ROOT, "bench api: one client fills the queue to %d requests, one at a time%n",
+                settings.queueSize());
+        progress.flush();
+        return ApiQueue.run(api, s, token, settings.queueSizes());
     }
 
     // ---- the latency run

@@ -46,7 +46,17 @@ public final class ApiReport {
         row(b, "latency: POST to plan event, min", l.minMs(), "ms");
         row(b, "latency: POST to plan event, max", l.maxMs(), "ms");
         row(b, "latency: POST to its 201, median", l.postMedianMs(), "ms");
-        row(b, "total wall time (both servers, start to stop)", r.wallSeconds(), "s");
+        for (ApiQueue.Point p : r.queue().points()) {
+            row(b, String.format(Locale.ROOT, "queue: POST to 201 at %,d outstanding, p50", p.outstanding()), p.p50Ms(),
+                    "ms");
+            row(b, String.format(Locale.ROOT, "queue: POST to 201 at %,d outstanding, p95", p.outstanding()), p.p95Ms(),
+                    "ms");
+        }
+        row(b, String.format(Locale.ROOT, "queue: GET /api/requests with %,d listed, median", r.queue().listed()),
+                r.queue().listMedianMs(), "ms");
+        row(b, String.format(Locale.ROOT, "queue: GET /api/requests with %,d listed, p95", r.queue().listed()),
+                r.queue().listP95Ms(), "ms");
+        row(b, "total wall time (three servers, start to stop)", r.wallSeconds(), "s");
         StringBuilder d = new StringBuilder("accepted per second by tenth of the run:");
         for (double x : t.deciles()) {
             d.append(String.format(Locale.ROOT, " %.1f", x));
@@ -104,6 +114,13 @@ public final class ApiReport {
         csv(lines, "plan_event_latency_min", l.minMs(), "ms");
         csv(lines, "plan_event_latency_max", l.maxMs(), "ms");
         csv(lines, "post_response_median", l.postMedianMs(), "ms");
+        for (ApiQueue.Point p : r.queue().points()) {
+            csv(lines, "queue_post_p50_at_" + p.outstanding(), p.p50Ms(), "ms");
+            csv(lines, "queue_post_p95_at_" + p.outstanding(), p.p95Ms(), "ms");
+        }
+        csv(lines, "queue_list_requests", r.queue().listed(), "count");
+        csv(lines, "queue_list_median", r.queue().listMedianMs(), "ms");
+        csv(lines, "queue_list_p95", r.queue().listP95Ms(), "ms");
         csv(lines, "total_wall", r.wallSeconds(), "s");
         Files.createDirectories(out);
         Path f = out.resolve("api.csv");

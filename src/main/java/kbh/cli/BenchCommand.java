@@ -233,6 +233,9 @@ public final class BenchCommand {
         @Option(names = "--latency-samples", paramLabel = "K", defaultValue = "30",
                 description = "Single requests timed to their plan event, 1 to 1000 (default: ${DEFAULT-VALUE}).")
         int latencySamples;
+        @Option(names = "--queue", paramLabel = "N", defaultValue = "1000",
+                description = "How full the queue run fills the queue, 10 to 2000 (default: ${DEFAULT-VALUE}).")
+        int queue;
         @Option(names = "--max-seconds", paramLabel = "S", defaultValue = "90",
                 description = "The throughput run stops posting after this long, 1 to 3600 (default: ${DEFAULT-VALUE}).")
         int maxSeconds;
@@ -246,13 +249,14 @@ public final class BenchCommand {
             bad = bad != null ? bad : range("--warmup", warmup, 0, 10_000);
             bad = bad != null ? bad : range("--latency-samples", latencySamples, 1, 1000);
             bad = bad != null ? bad : range("--max-seconds", maxSeconds, 1, 3600);
+            bad = bad != null ? bad : range("--queue", queue, 10, 2000);
             if (bad != null) {
                 stderr.println("kbh: " + bad);
                 stderr.flush();
                 return ExitCodes.BAD_INPUT;
             }
             ApiBenchmark.Settings settings = new ApiBenchmark.Settings(clients, requests, warmup, latencySamples,
-                    Math.min(5, latencySamples), maxSeconds);
+                    Math.min(5, latencySamples), maxSeconds, queue);
             ApiBenchmark.Result r;
             try {
                 r = new ApiBenchmark(settings, stderr).run();

@@ -118,6 +118,24 @@ public final class AccessPolicy {
         return new Decision(false, "max_outstanding", text);
     }
 
+    /**
+     * Which of many requests a user may see, in one question (a panel's list of N requests costs one goal, not N).
+     *
+     * @param byFor each request's requester and whom it is for
+     * @return for each, in order, whether access/4 allows see(By, For)
+     */
+    public List<Boolean> maySee(String user, List<String[]> byFor) {
+        Term pairs = org.jpl7.Util.termArrayToList(byFor.stream().map(p -> (Term) new Compound("see",
+                new Term[] {Terms.atom(p[0]), Terms.atom(p[1])})).toArray(Term[]::new));
+        Map<String, Term> r = kb.once("findall(A, ( member(S, ?), ( access_policy:access(?, S, allow, _) -> A = 1"
+                + " ; A = 0 ) ), As)", pairs, Terms.atom(user));
+        List<Boolean> out = new java.util.ArrayList<>();
+        for (Term a : Terms.list(r.get("As"))) {
+            out.add(a.intValue() == 1);
+        }
+        return out;
+    }
+
     private Decision decide(String user, Term action) {
         Map<String, Term> r = kb.once("access_policy:access(?, ?, D, R),"
                 + " ( D == allow -> T = \"\" ; access_policy:refusal_text(R, ?, T) -> true ; T = \"refused\" )",

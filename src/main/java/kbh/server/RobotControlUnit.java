@@ -272,8 +272,13 @@ public final class RobotControlUnit implements AutoCloseable {
         java.util.Set<Long> cancellable = await(es.cancellableBy(s.user()), "ask the cancellation policy");
         java.util.Map<Long, kbh.memory.Eta> etas = es.etas();
         List<Views.RequestView> out = new ArrayList<>();
-        for (Store.RequestRow r : store.requests()) {
-            if (maySee(s.user(), r.requestedBy(), r.requestedFor())) {
+        List<Store.RequestRow> rows = store.requests();
+        // Who may see which: one question of the access policy for the whole list.
+        List<Boolean> visible = access.maySee(s.user(), rows.stream().map(r -> new String[] {r.requestedBy(),
+                r.requestedFor()}).toList());
+        for (int i = 0; i < rows.size(); i++) {
+            Store.RequestRow r = rows.get(i);
+            if (visible.get(i)) {
                 String live = journal.state(r.id());
                 Views.RequestView v = view(s, live == null ? r : withState(r, live));
                 out.add(OPEN_STATES.contains(v.state()) ? withMayCancel(v, cancellable.contains(v.id()),

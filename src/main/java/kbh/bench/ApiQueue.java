@@ -1,0 +1,76 @@
+package kbh.bench;
+
+import java.io.IOException;
+import java.net.http.HttpResponse;
+import java.util.ArrayList;
+import java.util.List;
+
+/**
+ * The queue run of {@code kbh bench api}: one client posts requests one at a time into a fresh server until the
+ * queue holds as many as asked, and each POST is timed to its 201 by how many requests were outstanding when it was
+ * posted; then the request list a panel reads ({@code GET /api/requests}) is timed with the queue full. What a user
+ * waits for as the queue grows, not how fast many clients fill it (the throughput run).
+ */
+final class ApiQueue {
+    /** Requests timed at each queue size: those posted while 10 to 29 (100 to 119, ...) were outstanding. */
+    static final int SAMPLES = 20;
+    /** Times GET /api/requests is asked with the queue full. */
+    static final int LIST_READS = 10;
+
+    /** POSTs to their 201 posted while this many requests were outstanding (or up to SAMPLES more). */
+    record Point(int outstanding, int samples, double p50Ms, double p95Ms) {
+    }
+
+    /**
+     * @param points POST-to-201 at each queue size asked
+     * @param listMedianMs GET /api/requests with the queue full
+     * @param listed requests the list held
+     */
+    record Result(List<Point> points, double listMedianMs, double listP95Ms, int listed) {
+    }
+
+    private ApiQueue() {
+    }
+
+    /**
+     * @param sizes the queue sizes to time, ascending (e.g. 10, 100, 1000); the last is how full the queue gets
+     */
+    static Result run(ApiCalls api, ServeProcess s, String token, int[] sizes) throws IOException,
+            InterruptedException {
+        List<List<Double>> at = new ArrayList<>();
+        for (int ignored : sizes) {
+            at.add(new ArrayList<>());
+        }
+        int last = sizes[sizes.length - 1];
+        for (int outstanding = 0; outstanding < last + SAMPLES; outstanding++) {
+            long t0 = System.nanoTime();
+            HttpResponse<String> r = api.request(s, token, outstanding);
+            double ms = (System.nanoTime() - t0) / 1e6;
+            if (r.statusCode() != 201) {
+                throw s.failure("the queue run's request " + (outstanding + 1) + " got " + r.statusCode() + " "
+                        + r.body());
+            }
+            for (int k = 0; k < sizes.length; k++) {
+                if (outstanding >= sizes[k] && outstanding < sizes[k] + SAMPLES) {
+                    at.get(k).add(ms);
+                }
+            }
+        }
+        List<Point> points = new ArrayList<>();
+        for (int k = 0; k < sizes.length; k++) {
+            Sampler.Timing t = ApiBenchmark.timing(at.get(k));
+            points.add(new Point(sizes[k], at.get(k).size(), t.medianMs(), t.p95Ms()));
+        }
+        List<Double> reads = new ArrayList<>();
+        int listed = -1;
+        for (int i = 0; i < LIST_READS; i++) {
+            long t0 = System.nanoTime();
+            HttpResponse<String> r = api.get(s, "/api/requests", token);
+            reads.add((System.nanoTime() - t0) / 1e6);
+            s.expect(r, 200, "GET /api/requests");
+            listed = api.parse(r.body()).size();
+        }
+        Sampler.Timing list = ApiBenchmark.timing(reads);
+        return new Result(points, list.medianMs(), list.p95Ms(), listed);
+    }
+}
