@@ -88,6 +88,16 @@ public final class SettingContract {
             String reason) {
     }
 
+    /**
+     * One step of a cancellation procedure: go to a place, then say what became of the person or the goods.
+     *
+     * @param place a location name
+     * @param purpose said when the robot sets off, e.g. "take p03 to nursesRoom, where a nurse looks after them"
+     * @param outcome said on arrival, e.g. "p03 is left in the care of the nurses in nursesRoom"
+     */
+    public record Step(String place, String purpose, String outcome) {
+    }
+
     /** How the robot got to a task's place. */
     public enum How {
         ARRIVED, UNCONFIRMED, FAILED
@@ -268,14 +278,14 @@ public final class SettingContract {
     }
 
     /** @return what the robot does with what it carries for a request broken off after these tasks */
-    public List<HandOverPolicy.Step> cancellation(Req r, int tasksDone) {
-        List<HandOverPolicy.Step> out = new ArrayList<>();
+    public List<Step> cancellation(Req r, int tasksDone) {
+        List<Step> out = new ArrayList<>();
         for (Term t : Terms.list(ask("cancellation(?, ?, S)", term(r), Terms.integer(tasksDone)).get("S"))) {
             if (!t.hasFunctor("step", 3)) {
                 throw new PolicyException("the cancellation procedure gave " + t + "; each step must be"
                         + " step(Place, Purpose, Outcome)");
             }
-            out.add(new HandOverPolicy.Step(Terms.text(t.arg(1)), Terms.text(t.arg(2)), Terms.text(t.arg(3))));
+            out.add(new Step(Terms.text(t.arg(1)), Terms.text(t.arg(2)), Terms.text(t.arg(3))));
         }
         return out;
     }

@@ -1,6 +1,5 @@
 package kbh.planner;
 
-import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
@@ -14,10 +13,6 @@ import org.jpl7.Term;
  * list of services: a knowledge-base administrator adds one in Prolog.
  */
 public final class TaskProcedureBase {
-    /** One task of a service's procedure: go to a place and do something there. */
-    public record Step(String place, String purpose) {
-    }
-
     private final KBPlanner kb;
 
     /** @param kb a loaded Policy-Base folder that has a task_procedure_base module */
@@ -28,11 +23,6 @@ public final class TaskProcedureBase {
     /** @return the services the robot provides, in the catalogue's order */
     public List<String> services() {
         return Terms.strings(kb.once("findall(S, task_procedure_base:service(S), L)").get("L"));
-    }
-
-    /** @return true when the catalogue has this service */
-    public boolean has(String service) {
-        return kb.holds("task_procedure_base:service(?)", Terms.atom(service));
     }
 
     /** @return the service and its is-a ancestors, nearest first (deliverMedicine, deliverObject) */
@@ -65,53 +55,8 @@ public final class TaskProcedureBase {
         return Terms.strings(kb.once("findall(C, task_procedure_base:object_category(C), L)").get("L"));
     }
 
-    /** @return why the desk does not take an object of this category (category_refusal/2), or null when it does */
-    public String categoryRefusal(String category) {
-        if (!kb.holds("current_predicate(task_procedure_base:category_refusal/2)")) {
-            return null;
-        }
-        Map<String, Term> r = kb.once("task_procedure_base:category_refusal(?, T)", Terms.atom(category));
-        return r == null ? null : Terms.text(r.get("T"));
-    }
-
-    /**
-     * @param index the task's place in the procedure, from 0
-     * @return what the task does (take, hand, meet, ...: service_task_kind/3), or null when the Task-Procedure
-     *     Base gives it no kind (or is an older copy without task kinds)
-     */
-    public String taskKind(String service, int index) {
-        if (!kb.holds("current_predicate(task_procedure_base:service_task_kind/3)")) {
-            return null;
-        }
-        Map<String, Term> r = kb.once("task_procedure_base:service_task_kind(?, ?, K)", Terms.atom(service),
-                Terms.integer(index + 1L));
-        return r == null ? null : Terms.text(r.get("K"));
-    }
-
     /** @return how the robot re-plans: "task_boundary" (hospital) or "round" (office) */
     public String replanning() {
         return Terms.text(kb.once("task_procedure_base:replanning(M)").get("M"));
-    }
-
-    /** @return the task procedure of one request of a service, in order */
-    public List<Step> tasks(String service, String by, String forWhom, String from, String to) {
-        // A service with no procedure along its is-a chain raises existence_error(task_procedure, S): say it plainly.
-        Map<String, Term> r = kb.once("catch(task_procedure_base:service_tasks(?, ?, ?, ?, ?, Tasks),"
-                + " error(existence_error(task_procedure, _), _), fail)", Terms.atom(service), Terms.atom(by),
-                Terms.atom(forWhom), Terms.atom(from), Terms.atom(to));
-        if (r == null) {
-            throw new PolicyException("the Task-Procedure Base has no task procedure for " + service + " nor for a"
-                    + " service it is-a (add a task_procedure/7 clause, or an is_a/2 parent, in task_procedure_base.P)");
-        }
-        return steps(r.get("Tasks"));
-    }
-
-    /** @return task(Place, Purpose) terms of a Prolog list as steps */
-    static List<Step> steps(Term list) {
-        List<Step> out = new ArrayList<>();
-        for (Term t : Terms.list(list)) {
-            out.add(new Step(Terms.text(t.arg(1)), Terms.text(t.arg(2))));
-        }
-        return out;
     }
 }

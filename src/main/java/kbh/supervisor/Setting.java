@@ -66,15 +66,11 @@ public interface Setting {
     List<String> categories();
 
     /**
-     * @return how many times one task of a round is tried at most, whatever the failure action says (the office's
-     *     retry_limit/1), read at start-up
+     * @return how many times one task of a round is tried at most, whatever the failure action says (the setting
+     *     contract's retry_limit/1: the office's retry_limit/1, else 10, so that a policy cannot loop), read at
+     *     start-up
      */
-    default int retryLimit() {
-        return DEFAULT_RETRY_LIMIT;
-    }
-
-    /** Attempts of one task when the Policy-Base says none: a policy must not loop. */
-    int DEFAULT_RETRY_LIMIT = 10;
+    int retryLimit();
 
     /** @return the Policy-Base's access policy, or null when the folder has none */
     kbh.planner.AccessPolicy accessPolicy();
@@ -150,9 +146,7 @@ public interface Setting {
      *
      * @return false where legs are driven to their end (the thesis's re-planning at task boundaries)
      */
-    default boolean preemptsLeg(Request next, Request current, List<Request> outstanding) {
-        return false;
-    }
+    boolean preemptsLeg(Request next, Request current, List<Request> outstanding);
 
     /**
      * Decides what became of one task of a visit: the execution-time policies (hand-over, failure actions).
@@ -168,9 +162,7 @@ public interface Setting {
      *
      * @return simulated seconds, or -1 when the task is no hand-over (or the Policy-Base says nothing)
      */
-    default double handOverWait(TaskRef task, Service s, Request r) {
-        return -1;
-    }
+    double handOverWait(TaskRef task, Service s, Request r);
 
     /**
      * What the robot does with what it carries for a request that ended before its service was done (cancelled,
@@ -178,9 +170,7 @@ public interface Setting {
      *
      * @return the steps, in order; none when it carries nothing for the request
      */
-    default List<BreakOffStep> cancellationProcedure(Service s, Request r) {
-        return List.of();
-    }
+    List<BreakOffStep> cancellationProcedure(Service s, Request r);
 
     /**
      * One step of a cancellation procedure.

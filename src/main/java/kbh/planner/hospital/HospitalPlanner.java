@@ -18,7 +18,6 @@ import org.jpl7.Term;
 public final class HospitalPlanner {
     private final KBPlanner kb;
     private final TaskProcedureBase tasks;
-    private final kbh.planner.HandOverPolicy handOvers;
     private List<ServiceRequest> requests = List.of();
     private ServicePlan lastGoodPlan;
 
@@ -30,56 +29,11 @@ public final class HospitalPlanner {
         this.kb = kb;
         kbh.planner.PolicyContract.check(kb, kbh.planner.PolicyContract.HOSPITAL);
         this.tasks = new TaskProcedureBase(kb);
-        this.handOvers = new kbh.planner.HandOverPolicy(kb);
-    }
-
-    /** @return the Policy-Base's hand-over and cancellation knowledge (handover_policy.P) */
-    public kbh.planner.HandOverPolicy handOvers() {
-        return handOvers;
     }
 
     /** @return the Task-Procedure Base beside this Policy-Base: the catalogue of services */
     public TaskProcedureBase taskProcedures() {
         return tasks;
-    }
-
-    /** @return the Policy-Base's robot_start_location, e.g. nursesRoom, or null when it names none */
-    public String startLocation() {
-        Map<String, Term> r = kb.once("service_execution_policy:robot_start_location(S)");
-        return r == null ? null : Terms.text(r.get("S"));
-    }
-
-    /**
-     * @return the requests among these that a user may withdraw (service_execution_policy:may_cancel/2), asked
-     *     in one goal with the requests as its facts: a panel's list of N requests costs one question, not N
-     */
-    public java.util.Set<Long> mayCancel(String userId, List<ServiceRequest> requests) {
-        Map<String, Term> r = kb.onceWith("service_request_facts", "service_request", 6,
-                requests.stream().map(Facts::of).toList(),
-                "findall(I, ( member(I, ?), service_execution_policy:may_cancel(?, I) ), L)",
-                Terms.integers(requests.stream().map(ServiceRequest::id).toList()), Terms.atom(userId));
-        return Terms.longs(r.get("L"));
-    }
-
-    /**
-     * The door's question about a new request, in one goal with the requests as its facts: why the Policy-Base
-     * refuses it (invalid_request/2's first reason, else duplicate_request/2), or null when it takes it.
-     *
-     * @param requests the outstanding requests and the new one
-     */
-    public String intakeRefusal(List<ServiceRequest> requests, long requestId) {
-        Map<String, Term> r = kb.onceWith("service_request_facts", "service_request", 6,
-                requests.stream().map(Facts::of).toList(),
-                "( sorted_service_request:invalid_request(?, W), sorted_service_request:reason_text(W, T) -> true"
-                        + " ; current_predicate(service_execution_policy:duplicate_request/2),"
-                        + " service_execution_policy:duplicate_request(?, E),"
-                        + " service_execution_policy:duplicate_text(?, E, T) -> true ; T = none )",
-                Terms.integer(requestId), Terms.integer(requestId), Terms.integer(requestId));
-        if (r == null) {
-            return null;
-        }
-        Term t = r.get("T");
-        return t.isAtom() && t.name().equals("none") ? null : Terms.text(t);
     }
 
     /**
@@ -154,34 +108,6 @@ public final class HospitalPlanner {
             return List.of();
         }
         return Terms.strings(kb.once("findall(U, attendance:absent(U), L)").get("L"));
-    }
-
-    /**
-     * @param task 1 (the request's From) or 2 (its To)
-     * @return the absent person the robot must find at this task of a request (attendance:missing_at_task/5),
-     *     or null when the task can be done (or the Policy-Base keeps no attendance)
-     */
-    public String missingAtTask(String service, int task, String by, String requestedFor) {
-        if (!keepsAttendance()) {
-            return null;
-        }
-        Map<String, Term> r = kb.once("attendance:missing_at_task(?, ?, ?, ?, P)", Terms.atom(service),
-                Terms.integer(task), Terms.atom(by), Terms.atom(requestedFor));
-        return r == null ? null : Terms.text(r.get("P"));
-    }
-
-    /**
-     * @param task the task's number, from 1
-     * @return whom the robot must find at this task of a request (attendance:met_at_task/5), or null when the
-     *     Policy-Base names nobody (or keeps no attendance)
-     */
-    public String metAtTask(String service, int task, String by, String requestedFor) {
-        if (!keepsAttendance()) {
-            return null;
-        }
-        Map<String, Term> r = kb.once("attendance:met_at_task(?, ?, ?, ?, P)", Terms.atom(service),
-                Terms.integer(task), Terms.atom(by), Terms.atom(requestedFor));
-        return r == null ? null : Terms.text(r.get("P"));
     }
 
     /** @return the users the Policy-Base knows */

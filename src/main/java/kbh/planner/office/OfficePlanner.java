@@ -20,7 +20,6 @@ import org.jpl7.Term;
 public final class OfficePlanner {
     private final KBPlanner kb;
     private final TaskProcedureBase tasks;
-    private final kbh.planner.HandOverPolicy handOvers;
     private List<DeliveryObject> objects = List.of();
     private DeliveryPlan lastGoodPlan;
 
@@ -32,23 +31,11 @@ public final class OfficePlanner {
         this.kb = kb;
         kbh.planner.PolicyContract.check(kb, kbh.planner.PolicyContract.OFFICE);
         this.tasks = new TaskProcedureBase(kb);
-        this.handOvers = new kbh.planner.HandOverPolicy(kb);
-    }
-
-    /** @return how long a hand-over waits for the receiver's confirmation (handover_policy.P, a port addition) */
-    public kbh.planner.HandOverPolicy handOvers() {
-        return handOvers;
     }
 
     /** @return the Task-Procedure Base beside this Policy-Base: the catalogue of services */
     public TaskProcedureBase taskProcedures() {
         return tasks;
-    }
-
-    /** @return the Policy-Base's service_start_point, e.g. secretaryDesk, or null when it names none */
-    public String startPoint() {
-        Map<String, Term> r = kb.once("delivery_execution_policy:service_start_point(S)");
-        return r == null ? null : Terms.text(r.get("S"));
     }
 
     /**
@@ -85,74 +72,6 @@ public final class OfficePlanner {
             ids.add(t.longValue());
         }
         return ids;
-    }
-
-    /** @return the two tasks of delivering one object of the EDB: take it at the start point, hand it over */
-    public List<TaskProcedureBase.Step> objectTasks(long objectId) {
-        Map<String, Term> r = kb.once("task_procedure_base:object_tasks(?, T)", Terms.integer(objectId));
-        if (r == null) {
-            throw new kbh.planner.PolicyException("the Task-Procedure Base has no tasks for object " + objectId
-                    + " (object_tasks/2 failed: is its receiver in the person database?)");
-        }
-        List<TaskProcedureBase.Step> out = new ArrayList<>();
-        for (Term t : Terms.list(r.get("T"))) {
-            out.add(new TaskProcedureBase.Step(Terms.text(t.arg(1)), Terms.text(t.arg(2))));
-        }
-        return out;
-    }
-
-    /** @return who may enter delivery requests, e.g. the secretary (delivery_execution_policy:requester/1) */
-    public List<String> requesters() {
-        return Terms.strings(kb.once("findall(U, delivery_execution_policy:requester(U), L)").get("L"));
-    }
-
-    /** @return whether a user may request deliveries (delivery_execution_policy:may_request/1) */
-    public boolean mayRequest(String user) {
-        return kb.holds("delivery_execution_policy:may_request(?)", Terms.atom(user));
-    }
-
-    /**
-     * @return the objects among these that a user may withdraw (delivery_execution_policy:may_cancel/2), in one
-     *     goal with the objects as its facts
-     */
-    public java.util.Set<Long> mayCancel(String user, List<DeliveryObject> objects) {
-        Map<String, Term> r = kb.onceWith("object_facts", "object", 5, objects.stream().map(Facts::of).toList(),
-                "findall(I, ( member(I, ?), delivery_execution_policy:may_cancel(?, I) ), L)",
-                Terms.integers(objects.stream().map(DeliveryObject::id).toList()), Terms.atom(user));
-        return Terms.longs(r.get("L"));
-    }
-
-    /**
-     * @return how many times one object's task is tried on a round at most (delivery_execution_policy:retry_limit/1),
-     *     or the default when the Policy-Base does not say
-     */
-    public int retryLimit(int byDefault) {
-        if (!kb.holds("current_predicate(delivery_execution_policy:retry_limit/1)")) {
-            return byDefault;
-        }
-        Map<String, Term> r = kb.once("delivery_execution_policy:retry_limit(N), integer(N), N >= 1");
-        if (r == null) {
-            throw new kbh.planner.PolicyException("delivery_execution_policy:retry_limit/1 must give a whole number of"
-                    + " attempts from 1");
-        }
-        return r.get("N").intValue();
-    }
-
-    /** @return whether the person can take an object now (delivery_execution_policy:can_receive/1) */
-    public boolean canReceive(String person) {
-        return kb.holds("delivery_execution_policy:can_receive(?)", Terms.atom(person));
-    }
-
-    /** @return confidential, urgent or regular, as the policy sees an object of the EDB */
-    public String objectKind(long objectId) {
-        Map<String, Term> r = kb.once("delivery_execution_policy:object_kind(?, K)", Terms.integer(objectId));
-        return r == null ? "regular" : Terms.text(r.get("K"));
-    }
-
-    /** @return what to do when a delivery of this kind failed at this attempt (failure_action/3) */
-    public String failureAction(String kind, int attempt) {
-        return Terms.text(kb.once("delivery_execution_policy:failure_action(?, ?, A)", Terms.atom(kind),
-                Terms.integer(attempt)).get("A"));
     }
 
     /** @return the Policy-Base's explanation of the plan of the EDB's objects, one line per step */
