@@ -220,7 +220,7 @@ public abstract class SupervisorConsole extends Console {
             io.println("there is no request " + id + "; status lists them");
             return;
         }
-        io.println("  " + es.setting().reportLine(withProgress(e, es.currentService(),
+        io.println("  " + es.setting().words().report(withProgress(e, es.currentService(),
                 es.plansRounds() ? es.roundRequests() : List.of())));
         if (e.status() != RequestManager.Status.OUTSTANDING) {
             return; // done, failed, refused or cancelled: the line above says why, the plan no longer holds it
@@ -278,7 +278,7 @@ public abstract class SupervisorConsole extends Console {
         }
         Service serving = es.currentService();
         for (RequestManager.Entry e : es.requests().all()) {
-            out.add("  " + es.setting().reportLine(withProgress(e, serving, round)));
+            out.add("  " + es.setting().words().report(withProgress(e, serving, round)));
         }
         return out;
     }

@@ -139,7 +139,7 @@ public final class ScenarioRunner {
             report.add("refused: " + hri.refusal());
         }
         for (RequestManager.Entry e : es.requests().all()) {
-            report.add(setting.reportLine(e));
+            report.add(setting.words().report(e));
         }
         report.addAll(hri.refusedAtTheHriPanel());
         String title = script.kind() + " scenario " + script.file().getFileName() + " on " + worldFile.getFileName()

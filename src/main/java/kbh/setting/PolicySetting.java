@@ -28,6 +28,7 @@ import kbh.supervisor.Request;
 import kbh.supervisor.RequestForm;
 import kbh.supervisor.RequestManager;
 import kbh.supervisor.Setting;
+import kbh.supervisor.TimelineWords;
 import kbh.world.Place;
 import kbh.world.WorldModel;
 
@@ -87,7 +88,7 @@ public final class PolicySetting implements Setting {
         this.categories = catalogue.categories();
         this.start = readStart();
         reloadPeople();
-        this.words = TimelineWords.of(contract.timeline(), new TimelineWords.Names() {
+        this.words = Timelines.of(contract.timeline(), new Timelines.Names() {
             @Override
             public String describeUser(String userId) {
                 return PolicySetting.this.describeUser(userId);
@@ -161,11 +162,6 @@ public final class PolicySetting implements Setting {
     @Override
     public boolean plansRounds() {
         return plansRounds;
-    }
-
-    @Override
-    public boolean reportsEachService() {
-        return words.eachService();
     }
 
     @Override
@@ -447,33 +443,8 @@ public final class PolicySetting implements Setting {
     // ---- words
 
     @Override
-    public String receivedText(Request r) {
-        return words.received(r);
-    }
-
-    @Override
-    public String legText(int leg, Place place, boolean again, String purposes) {
-        return words.leg(leg, place, again, purposes);
-    }
-
-    @Override
-    public String arrivedText(Place place, double localizationError) {
-        return words.arrived(place, localizationError);
-    }
-
-    @Override
-    public String returningText(Place start) {
-        return words.returning(start);
-    }
-
-    @Override
-    public String backAtStartText(Place start, double localizationError, int done, int rescheduled, int broughtBack) {
-        return words.backAtStart(start, localizationError, done, rescheduled, broughtBack);
-    }
-
-    @Override
-    public String reportLine(RequestManager.Entry e) {
-        return words.report(e);
+    public TimelineWords words() {
+        return words;
     }
 
     @Override

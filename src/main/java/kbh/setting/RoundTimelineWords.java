@@ -3,13 +3,14 @@ package kbh.setting;
 import java.util.Locale;
 import kbh.supervisor.Request;
 import kbh.supervisor.RequestManager;
+import kbh.supervisor.TimelineWords;
 import kbh.world.Place;
 
 /** A timeline of rounds: where the robot goes, what it delivered, what it brings back (the office's 5.2.4). */
 final class RoundTimelineWords implements TimelineWords {
-    private final Names names;
+    private final Timelines.Names names;
 
-    RoundTimelineWords(Names names) {
+    RoundTimelineWords(Timelines.Names names) {
         this.names = names;
     }
 

@@ -3,13 +3,14 @@ package kbh.setting;
 import java.util.Locale;
 import kbh.supervisor.Request;
 import kbh.supervisor.RequestManager;
+import kbh.supervisor.TimelineWords;
 import kbh.world.Place;
 
 /** A timeline of services, each with its start and end (the hospital's Table 5.3.4-1). */
 final class ServiceTimelineWords implements TimelineWords {
-    private final Names names;
+    private final Timelines.Names names;
 
-    ServiceTimelineWords(Names names) {
+    ServiceTimelineWords(Timelines.Names names) {
         this.names = names;
     }
 

@@ -371,7 +371,7 @@ final class Planning implements ServiceCoordinator.Plans {
 
     @Override
     public boolean reportsEachService() {
-        return setting.reportsEachService();
+        return setting.words().eachService();
     }
 
     // ---- planner thread

@@ -88,7 +88,7 @@ final class RequestDesk {
                 throw e;
             }
             p.memory.recorder().opened(id, r.service(), r.requestedBy(), r.requestedFor(), p.core.simMillis());
-            String text = p.setting.receivedText(r);
+            String text = p.setting.words().received(r);
             if (text != null) {
                 p.core.timeline().add(p.core.simMillis(), kbh.util.EventKind.REQUEST, text, id);
             }

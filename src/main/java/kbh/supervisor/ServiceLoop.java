@@ -198,7 +198,7 @@ final class ServiceLoop implements TaskExecutor {
         }
         Place start = setting.startPoint();
         activity = "returning to the start point, " + start.label();
-        String setOff = setting.returningText(start);
+        String setOff = setting.words().returning(start);
         if (setOff != null) {
             core.timeline().add(core.simMillis(), kbh.util.EventKind.LEG, setOff);
         }
@@ -208,7 +208,7 @@ final class ServiceLoop implements TaskExecutor {
         if (r.arrived()) {
             atStart = true;
             int[] counts = planning.roundEnded().join();
-            core.timeline().add(core.simMillis(), kbh.util.EventKind.BACK_AT_START, setting.backAtStartText(start,
+            core.timeline().add(core.simMillis(), kbh.util.EventKind.BACK_AT_START, setting.words().backAtStart(start,
                     r.localizationError(), counts[0], counts[1], counts[2]));
         } else if (!core.halting()) {
             core.timeline().add(core.simMillis(), kbh.util.EventKind.NAV_FAILED, "Could not return to " + start.name() + ": "
@@ -253,7 +253,7 @@ final class ServiceLoop implements TaskExecutor {
         leg++;
         visitUnderWay = visit;
         activity = "going to " + place.label() + " to " + purposes;
-        core.timeline().add(core.simMillis(), kbh.util.EventKind.LEG, setting.legText(leg, place, visit.again(), purposes), requestId);
+        core.timeline().add(core.simMillis(), kbh.util.EventKind.LEG, setting.words().leg(leg, place, visit.again(), purposes), requestId);
         target = place;
         String from = lastPlace;
         double planned = plannedMetres(place);
@@ -267,7 +267,7 @@ final class ServiceLoop implements TaskExecutor {
             return new TaskOutcome(false, true, "called off on the way to " + visit.place(), driven);
         }
         if (r.arrived()) {
-            String text = setting.arrivedText(place, r.localizationError());
+            String text = setting.words().arrived(place, r.localizationError());
             if (text != null) {
                 core.timeline().add(core.simMillis(), kbh.util.EventKind.ARRIVED, text, requestId);
             }
@@ -338,7 +338,7 @@ final class ServiceLoop implements TaskExecutor {
         Place place = found.get();
         leg++;
         activity = "going to " + place.label() + " to " + step.purpose();
-        core.timeline().add(core.simMillis(), kbh.util.EventKind.LEG, setting.legText(leg, place, false, step.purpose()), b.requestId());
+        core.timeline().add(core.simMillis(), kbh.util.EventKind.LEG, setting.words().leg(leg, place, false, step.purpose()), b.requestId());
         target = place;
         String from = lastPlace;
         double planned = plannedMetres(place);

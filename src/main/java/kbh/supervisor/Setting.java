@@ -38,9 +38,6 @@ public interface Setting {
      */
     boolean plansRounds();
 
-    /** @return true when the timeline reports each service's start and end (the hospital's Table 5.3.4-1) */
-    boolean reportsEachService();
-
     /** @return "nurse A. Mim" for a user id, or the id */
     String describeUser(String userId);
 
@@ -184,21 +181,6 @@ public interface Setting {
 
     // ---- words
 
-    /** @return the timeline's line when a request was accepted, or null for none */
-    String receivedText(Request r);
-
-    /** @return the timeline's line for a leg: e.g. "Target location #3 is Doctors Room (102): meet p03" */
-    String legText(int leg, Place place, boolean again, String purposes);
-
-    /** @return the timeline's line on arriving, or null for none */
-    String arrivedText(Place place, double localizationError);
-
-    /** @return the timeline's line when the robot sets off home, or null for none */
-    String returningText(Place start);
-
-    /** @return the timeline's line when the robot is back at its start */
-    String backAtStartText(Place start, double localizationError, int done, int rescheduled, int broughtBack);
-
-    /** @return one line of the final report on a request */
-    String reportLine(RequestManager.Entry e);
+    /** @return how the timeline says what the robot does, in the style the setting's contract names */
+    TimelineWords words();
 }

@@ -152,7 +152,7 @@ class OfficeRoundTest {
         assertEquals(SupervisorState.IN_SERVICE, es.state());
         SimSteps.within(controller, 20_000, "the robot drives on after release", () -> es.robot().v() > 0.1);
         SimSteps.within(controller, 200_000, "the round ends", () -> es.roundRequests().isEmpty());
-        assertEquals("object 1 (Mail for kim, urgent): delivered", es.setting().reportLine(es.requests().all().get(0)));
+        assertEquals("object 1 (Mail for kim, urgent): delivered", es.setting().words().report(es.requests().all().get(0)));
         List<String> kinds = timeline.events().stream().map(e -> e.kind().word()).toList();
         assertTrue(SimSteps.indexOf(kinds, "braked") < SimSteps.indexOf(kinds, "released"), kinds.toString());
         assertTrue(SimSteps.indexOf(kinds, "released") < SimSteps.indexOf(kinds, "delivered"), kinds.toString());
