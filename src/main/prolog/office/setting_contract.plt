@@ -41,6 +41,12 @@ test(an_unreachable_room_follows_the_failure_action, [true((M == abort_round, su
 test(label_is_the_kind, K == confidential) :-
     r(1, R1), setting_contract:request_label(R1, K).
 
+test(an_object_taken_rides_back_with_the_round, A == with_the_round) :-
+    r(1, R1), setting_contract:cancellation(R1, 1, A).
+
+test(nothing_taken_nothing_to_do, A == []) :-
+    r(1, R1), setting_contract:cancellation(R1, 0, A).
+
 test(retry_limit_from_the_policy, N == 10) :-
     setting_contract:retry_limit(N).
 

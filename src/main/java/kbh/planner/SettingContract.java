@@ -277,17 +277,34 @@ public final class SettingContract {
         return w.doubleValue();
     }
 
-    /** @return what the robot does with what it carries for a request broken off after these tasks */
-    public List<Step> cancellation(Req r, int tasksDone) {
+    /**
+     * What the robot does with what it carries for a request broken off after these tasks.
+     *
+     * @param steps places to drive to before the next visit, and what becomes of the goods there
+     * @param withTheRound true when what is on board rides back to the start with the round instead
+     */
+    public record Cancellation(List<Step> steps, boolean withTheRound) {
+    }
+
+    /** @return the cancellation procedure of a request broken off after these tasks */
+    public Cancellation cancellation(Req r, int tasksDone) {
+        Term a = ask("cancellation(?, ?, S)", term(r), Terms.integer(tasksDone)).get("S");
+        if (a.isAtom() && a.name().equals("with_the_round")) {
+            return new Cancellation(List.of(), true);
+        }
+        if (!a.isListNil() && !a.isListPair()) {
+            throw new PolicyException("the cancellation procedure gave " + a + "; it must be a list of"
+                    + " step(Place, Purpose, Outcome) or with_the_round");
+        }
         List<Step> out = new ArrayList<>();
-        for (Term t : Terms.list(ask("cancellation(?, ?, S)", term(r), Terms.integer(tasksDone)).get("S"))) {
+        for (Term t : Terms.list(a)) {
             if (!t.hasFunctor("step", 3)) {
                 throw new PolicyException("the cancellation procedure gave " + t + "; each step must be"
                         + " step(Place, Purpose, Outcome)");
             }
             out.add(new Step(Terms.text(t.arg(1)), Terms.text(t.arg(2)), Terms.text(t.arg(3))));
         }
-        return out;
+        return new Cancellation(out, false);
     }
 
     // ---- terms

@@ -389,9 +389,10 @@ public final class PolicySetting implements Setting {
     }
 
     @Override
-    public List<BreakOffStep> cancellationProcedure(Service s, Request r) {
-        return contract.cancellation(req(r), s.tasksDone()).stream()
-                .map(step -> new BreakOffStep(step.place(), step.purpose(), step.outcome())).toList();
+    public Cancellation cancellationProcedure(Service s, Request r) {
+        SettingContract.Cancellation c = contract.cancellation(req(r), s.tasksDone());
+        return new Cancellation(c.steps().stream().map(step -> new BreakOffStep(step.place(), step.purpose(),
+                step.outcome())).toList(), c.withTheRound());
     }
 
     @Override

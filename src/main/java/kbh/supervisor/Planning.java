@@ -287,18 +287,23 @@ final class Planning implements ServiceCoordinator.Plans {
 
     /**
      * A request ended before its service was done (cancelled, or failed): the setting's cancellation procedure
-     * says what the robot does with what it carries for it; the robot drives it before its next visit, and the
-     * timeline says so then, after the lines of the request's end (planner thread).
+     * says what the robot does with what it carries for it: steps the robot drives before its next visit (the
+     * timeline says so then, after the lines of the request's end), or that it rides back with the round
+     * (planner thread).
+     *
+     * @return true when what is on board for it rides back to the start with the round
      */
-    void breakOff(long requestId) {
+    boolean breakOff(long requestId) {
         Service s = services.get(requestId);
         Request r = requests.get(requestId);
         if (s == null || r == null || s.notStarted() || s.isFinished()) {
-            return; // nothing was taken on board for it, or everything was handed over
+            return false; // nothing was taken on board for it, or everything was handed over
         }
-        for (Setting.BreakOffStep step : setting.cancellationProcedure(s, r)) {
+        Setting.Cancellation c = setting.cancellationProcedure(s, r);
+        for (Setting.BreakOffStep step : c.steps()) {
             breakOffs.add(new BreakOff(requestId, step));
         }
+        return c.withTheRound();
     }
 
     /** @return the next step of a cancellation procedure to drive, or null (robot controller thread) */

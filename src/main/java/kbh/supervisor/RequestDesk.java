@@ -174,11 +174,16 @@ final class RequestDesk {
         p.requests.cancel(id, by);
         p.memory.recorder().cancelled(id, by, p.core.simMillis());
         boolean aboard = p.round.withdraw(id);
+        // The cancellation procedure is queued before the leg under way is stopped, so the robot drives it next; an
+        // object on board that the policy has ride back with the round is counted for the report at the start.
+        boolean ridesBack = p.breakOff(id) && aboard;
+        if (ridesBack) {
+            p.round.bringBack();
+        }
         // What is printed is what is done: the object does not vanish from the robot's tray.
-        p.core.timeline().add(p.core.simMillis(), kbh.util.EventKind.CANCELLED, "Request " + id + " cancelled by " + by + (aboard
-                ? "; its object stays on board and goes back to " + p.setting.startPoint().name() + " with the robot"
-                : ""), id);
-        p.breakOff(id); // queued before the leg under way is stopped, so the robot drives it next
+        p.core.timeline().add(p.core.simMillis(), kbh.util.EventKind.CANCELLED, "Request " + id + " cancelled by " + by
+                + (ridesBack ? "; its object stays on board and goes back to " + p.setting.startPoint().name()
+                + " with the robot (the cancellation procedure)" : ""), id);
         p.replanNow("cancel");
         p.abortLeg.getAsBoolean(); // the leg under way stops when nobody is served any more where the robot is going
         return CancelResult.CANCELLED;

@@ -91,14 +91,15 @@ final class Round {
     /**
      * A cancelled request leaves the round; its tasks are skipped where they stand in a visit.
      *
-     * @return true when its object is on board (the round is away): it comes back to the start with the robot
+     * @return true when its object is on board (the round is away)
      */
     boolean withdraw(long id) {
-        boolean aboard = requests.remove(id) && away;
-        if (aboard) {
-            broughtBack++;
-        }
-        return aboard;
+        return requests.remove(id) && away;
+    }
+
+    /** An object withdrawn on board rides back to the start with the robot, as the cancellation procedure says. */
+    void bringBack() {
+        broughtBack++;
     }
 
     /** The robot is back at its start: the round is over. @return {completed, re-scheduled, brought back} */

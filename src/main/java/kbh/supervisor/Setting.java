@@ -167,7 +167,18 @@ public interface Setting {
      *
      * @return the steps, in order; none when it carries nothing for the request
      */
-    List<BreakOffStep> cancellationProcedure(Service s, Request r);
+    Cancellation cancellationProcedure(Service s, Request r);
+
+    /**
+     * The Policy-Base's cancellation procedure of a request broken off.
+     *
+     * @param steps where the robot takes the person or the goods before its next visit, in order
+     * @param withTheRound true when what is on board rides back to the start with the round instead
+     */
+    record Cancellation(List<BreakOffStep> steps, boolean withTheRound) {
+        /** Nothing to do: nothing was taken on board. */
+        public static final Cancellation NONE = new Cancellation(List.of(), false);
+    }
 
     /**
      * One step of a cancellation procedure.
