@@ -9,6 +9,9 @@
     one hand-over, the hand.
 */
 :- module(kbh_tasks, [request_task_list/6]).
+%  A hand-over wait that is no positive number is the KBA's slip, not "no
+%  hand-over": request_task_list/6 then throws kbh_problem(Text), which the
+%  setting contract answers as problem(Text).
 :- use_module(library(lists)).
 :- meta_predicate request_task_list(+, +, +, +, 2, -).
 
@@ -42,5 +45,11 @@ task_kind(_, _, none).
 hand_over(_, none) :- !, fail.
 hand_over(S, K) :-
     current_predicate(handover_policy:handover_wait/3), !,
-    handover_policy:handover_wait(S, K, W), number(W), W > 0, !.
+    handover_policy:handover_wait(S, K, W), !,
+    (   number(W), W > 0
+    ->  true
+    ;   format(string(T), "handover_wait/3 gave ~q seconds for the ~w task of ~w; it must be a number above 0",
+               [W, K, S]),
+        throw(kbh_problem(T))
+    ).
 hand_over(_, hand).

@@ -127,8 +127,9 @@ public final class AccessPolicy {
     public List<Boolean> maySee(String user, List<String[]> byFor) {
         Term pairs = org.jpl7.Util.termArrayToList(byFor.stream().map(p -> (Term) new Compound("see",
                 new Term[] {Terms.atom(p[0]), Terms.atom(p[1])})).toArray(Term[]::new));
-        Map<String, Term> r = kb.once("findall(A, ( member(S, ?), ( access_policy:access(?, S, allow, _) -> A = 1"
-                + " ; A = 0 ) ), As)", pairs, Terms.atom(user));
+        // The first rule that applies decides (access/4's first answer), a deny rule before an allow one included.
+        Map<String, Term> r = kb.once("findall(A, ( member(S, ?), ( access_policy:access(?, S, D, _), D == allow"
+                + " -> A = 1 ; A = 0 ) ), As)", pairs, Terms.atom(user));
         List<Boolean> out = new java.util.ArrayList<>();
         for (Term a : Terms.list(r.get("As"))) {
             out.add(a.intValue() == 1);

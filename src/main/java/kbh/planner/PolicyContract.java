@@ -49,7 +49,7 @@ public final class PolicyContract {
             "setting_contract:request_tasks/2", "setting_contract:request_label/2", "setting_contract:plan/3",
             "setting_contract:explanation/2", "setting_contract:may_cancel/3", "setting_contract:arrival/9",
             "setting_contract:handover_wait/3", "setting_contract:cancellation/3",
-            "setting_contract:preempts_leg/3");
+            "setting_contract:preempts_leg/3", "setting_contract:clear_requests/0");
 
     private PolicyContract() {
     }

@@ -28,6 +28,8 @@ public final class SettingContract {
         this.kb = kb;
         PolicyContract.check(kb, PolicyContract.forFolder(kb.policyDir()));
         PolicyContract.check(kb, PolicyContract.SETTING);
+        // The folder's sample requests are nobody's: a policy asked outside a question's own requests sees none.
+        ask("clear_requests");
     }
 
     /** @return the loaded Policy-Base */
@@ -207,16 +209,30 @@ public final class SettingContract {
         if (a.hasFunctor("refused", 1)) {
             return new Plan(List.of(), List.of(), null, Terms.text(a.arg(1)));
         }
-        List<PlanVisit> visits = new ArrayList<>();
-        for (Term v : Terms.list(a.arg(2))) {
-            List<long[]> tasks = new ArrayList<>();
-            for (Term t : Terms.list(v.arg(2))) {
-                tasks.add(new long[] {t.arg(1).longValue(), t.arg(2).longValue()});
-            }
-            visits.add(new PlanVisit(v.arg(1).arg(1).longValue(), tasks));
+        if (!a.hasFunctor("plan", 3)) {
+            throw new PolicyException("setting_contract:plan/3 answered " + a + "; it must be plan(Order, Visits,"
+                    + " Summary), refused(Text) or problem(Text)");
         }
-        return new Plan(Terms.list(a.arg(1)).stream().map(Term::longValue).toList(), visits, Terms.text(a.arg(3)),
-                null);
+        try {
+            List<PlanVisit> visits = new ArrayList<>();
+            for (Term v : Terms.list(a.arg(2))) {
+                List<long[]> tasks = new ArrayList<>();
+                for (Term t : Terms.list(v.arg(2))) {
+                    tasks.add(new long[] {t.arg(1).longValue(), t.arg(2).longValue()});
+                }
+                if (!v.hasFunctor("visit", 2) || !v.arg(1).hasFunctor("place_id", 1) || tasks.isEmpty()) {
+                    throw new PolicyException("setting_contract:plan/3 gave the visit " + v + "; each must be"
+                            + " visit(place_id(Id), [task(RequestId, TaskIndex), ...]) with at least one task");
+                }
+                visits.add(new PlanVisit(v.arg(1).arg(1).longValue(), tasks));
+            }
+            return new Plan(Terms.list(a.arg(1)).stream().map(Term::longValue).toList(), visits,
+                    Terms.text(a.arg(3)), null);
+        } catch (org.jpl7.JPLException e) {
+            // a term of another type where a number or a list belongs (JPL's "not an integer", ...)
+            throw new PolicyException("setting_contract:plan/3 answered " + a + ", which is not a plan: "
+                    + e.getMessage());
+        }
     }
 
     /** @return the Policy-Base's explanation of the plan of the requests, each step with the requests it is about */

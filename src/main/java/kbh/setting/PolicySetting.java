@@ -336,6 +336,7 @@ public final class PolicySetting implements Setting {
         }
         SettingContract.Plan p = contract.plan(reqs(requests), done);
         List<Long> ids = requests.stream().map(Request::id).toList();
+        java.util.Set<Long> planned = new java.util.HashSet<>(ids);
         if (p.refusal() != null) {
             return new ExecutivePlan(ids, List.of(), p.refusal(), "refused: " + p.refusal());
         }
@@ -343,6 +344,11 @@ public final class PolicySetting implements Setting {
         for (SettingContract.PlanVisit v : p.visits()) {
             List<TaskRef> refs = new ArrayList<>();
             for (long[] t : v.tasks()) {
+                Service s = planned.contains(t[0]) ? services.apply(t[0]) : null;
+                if (s == null || t[1] < 0 || t[1] >= s.tasks().size()) {
+                    throw new PolicyException("setting_contract:plan/3 gave task " + t[1] + " of request " + t[0]
+                            + ", which the requests planned do not have");
+                }
                 refs.add(new TaskRef(t[0], (int) t[1], 1));
             }
             TaskRef first = refs.get(0);
@@ -363,7 +369,8 @@ public final class PolicySetting implements Setting {
      *     share an id, as an alias does), or none when the world has no place of that id
      */
     private Optional<String> placeOf(long locationId, String taskPlace) {
-        Optional<Place> named = world.findPlace(taskPlace).filter(p -> p.id() == locationId);
+        // A place of the world without an id (id -1) is the task's place by its name alone.
+        Optional<Place> named = world.findPlace(taskPlace).filter(p -> p.id() == locationId || p.id() < 0);
         if (named.isPresent()) {
             return Optional.of(named.get().name());
         }

@@ -86,11 +86,11 @@ final class Planning implements ServiceCoordinator.Plans {
         this.abortLeg = abort;
     }
 
-    /** What stops the leg under way whatever it serves (true when the robot was driving one). */
-    private volatile java.util.function.BooleanSupplier interruptLeg = () -> false;
+    /** What stops the leg under way when it serves these requests (true when it did). */
+    private volatile java.util.function.Predicate<java.util.Set<Long>> interruptLeg = serving -> false;
 
     /** Sets what stops the leg under way for a request that preempts it. */
-    void onInterruptLeg(java.util.function.BooleanSupplier interrupt) {
+    void onInterruptLeg(java.util.function.Predicate<java.util.Set<Long>> interrupt) {
         this.interruptLeg = interrupt;
     }
 
@@ -108,8 +108,10 @@ final class Planning implements ServiceCoordinator.Plans {
             return false;
         }
         Request current = requests.get(v.tasks().get(0).requestId());
+        java.util.Set<Long> serving = new java.util.HashSet<>();
+        v.tasks().forEach(t -> serving.add(t.requestId()));
         if (current == null || !setting.preemptsLeg(requests.get(id), current, requests.outstanding())
-                || !interruptLeg.getAsBoolean()) {
+                || !interruptLeg.test(serving)) {
             return false;
         }
         core.timeline().add(core.simMillis(), kbh.util.EventKind.PREEMPTED, "Leg to " + v.place() + " for request " + current.id()

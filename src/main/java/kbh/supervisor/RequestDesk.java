@@ -96,7 +96,7 @@ final class RequestDesk {
             p.publish();
             if (p.core.serviceStarted() && p.replanning.acceptanceChangesTheDrive()) {
                 // What is printed is what is done: either the robot turns now, or it drives the leg under way first.
-                String summary = p.preemptLegFor(id) ? p.inForce.summary() : p.summaryFromHere();
+                String summary = preempts(id) ? p.inForce.summary() : p.summaryFromHere();
                 p.core.timeline().add(p.core.simMillis(), kbh.util.EventKind.PLAN, Planning.RESCHEDULED + summary, id);
                 p.lastShown = p.inForce.summary();
             }
@@ -107,6 +107,21 @@ final class RequestDesk {
             Request r = new Request(id, form.service(), form.requestedBy(), form.requestedFor(), form.from(), form.to(),
                     form.item());
             return refuse(r, id, e.getMessage());
+        }
+    }
+
+    /**
+     * @return whether the request just accepted turns the robot mid-leg; a policy that fails to answer turns it not
+     *     (the request stays accepted, and the timeline says why)
+     */
+    private boolean preempts(long id) {
+        try {
+            return p.preemptLegFor(id);
+        } catch (PlannerTimeoutException | PolicyException e) {
+            p.core.timeline().add(p.core.simMillis(), kbh.util.EventKind.PLANNER_ERROR, "The leg policy did not answer"
+                    + " whether request " + id + " may stop the leg under way (" + e.getMessage() + "); the leg is"
+                    + " driven to its end", id);
+            return false;
         }
     }
 

@@ -153,12 +153,13 @@ final class ServiceLoop implements TaskExecutor {
     }
 
     /**
-     * Stops the leg under way, whatever it serves: a request the Policy-Base lets preempt it came first.
+     * Stops the leg under way when it still serves these requests: a request the Policy-Base lets preempt it came
+     * first (the leg that was asked about may have ended meanwhile, and the next begun).
      *
      * @return true when a leg was stopped
      */
-    synchronized boolean interruptDriving() {
-        if (drivingFor.isEmpty()) {
+    synchronized boolean interruptDriving(java.util.Set<Long> serving) {
+        if (drivingFor.isEmpty() || !drivingFor.equals(serving)) {
             return false;
         }
         controller.abort();

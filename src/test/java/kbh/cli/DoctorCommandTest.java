@@ -31,7 +31,7 @@ class DoctorCommandTest {
                         "access_policy.P", "setting_contract.P")); // both import from delivery_execution_policy
         CliRunner r = CliRunner.run("doctor", "--kb", kb.toString());
         assertEquals(3, r.code(), r.out());
-        assertTrue(r.out().contains("lacks 35 predicates (delivery_execution_policy:delivery_visits/1"), r.out());
+        assertTrue(r.out().contains("lacks 36 predicates (delivery_execution_policy:delivery_visits/1"), r.out());
     }
 
     @Test
