@@ -18,7 +18,8 @@ class HospitalScenarioTest {
         return ScenarioRunner.run(script, kb, KbhHome.worlds().resolve("hospital.world"));
     }
 
-    private static int indexOf(List<Timeline.Event> events, String kind, String textPart) {
+    /** @return the index of the first event of this kind whose text holds the part (the tests of this package use it) */
+    static int indexOf(List<Timeline.Event> events, String kind, String textPart) {
         for (int i = 0; i < events.size(); i++) {
             if (events.get(i).kind().word().equals(kind) && events.get(i).text().contains(textPart)) {
                 return i;

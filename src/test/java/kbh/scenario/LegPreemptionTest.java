@@ -23,15 +23,6 @@ class LegPreemptionTest {
         return ScenarioRunner.run(script, kb, KbhHome.worlds().resolve("hospital.world"));
     }
 
-    private static int first(List<Timeline.Event> ev, String kind, String part) {
-        for (int i = 0; i < ev.size(); i++) {
-            if (ev.get(i).kind().word().equals(kind) && ev.get(i).text().contains(part)) {
-                return i;
-            }
-        }
-        throw new AssertionError("no " + kind + " event containing '" + part + "' in " + ev);
-    }
-
     @Test
     void aDoctorsRequestTurnsTheRobotMidLegAndEveryRequestIsStillServed() throws InterruptedException {
         ScenarioResult r = run();
@@ -39,9 +30,9 @@ class LegPreemptionTest {
         String table = ScenarioText.table(r);
         assertTrue(r.completed(), table);
 
-        int doctor = first(ev, "request", "Service request 3 of doctor A. Matin");
-        int stopped = first(ev, "preempted", "Leg to femaleWard for request 2 stopped: request 3 preempts it");
-        int rescheduled = first(ev, "plan", "Service rescheduled: request 3");
+        int doctor = HospitalScenarioTest.indexOf(ev, "request", "Service request 3 of doctor A. Matin");
+        int stopped = HospitalScenarioTest.indexOf(ev, "preempted", "Leg to femaleWard for request 2 stopped: request 3 preempts it");
+        int rescheduled = HospitalScenarioTest.indexOf(ev, "plan", "Service rescheduled: request 3");
         assertTrue(doctor < stopped && stopped < rescheduled, table);
         assertTrue(!ev.get(rescheduled).text().contains("driven to its end"), "the robot turns now: " + table);
         assertEquals(ev.get(doctor).simMillis(), ev.get(stopped).simMillis(), "stopped when the request came");
@@ -52,9 +43,9 @@ class LegPreemptionTest {
             nextLeg = ev.get(i).kind().word().equals("leg") ? i : -1;
         }
         assertTrue(nextLeg > 0 && ev.get(nextLeg).text().contains("Doctors Room"), table);
-        int interrupted = first(ev, "service_interrupted", "interrupted by the higher-priority request 3");
-        int metAtDoctors = first(ev, "task", "meet p03");
-        int medicineHanded = first(ev, "task", "hand the medicine to p02");
+        int interrupted = HospitalScenarioTest.indexOf(ev, "service_interrupted", "interrupted by the higher-priority request 3");
+        int metAtDoctors = HospitalScenarioTest.indexOf(ev, "task", "meet p03");
+        int medicineHanded = HospitalScenarioTest.indexOf(ev, "task", "hand the medicine to p02");
         assertTrue(interrupted < metAtDoctors && metAtDoctors < medicineHanded, table);
         for (String line : r.report()) {
             assertTrue(line.endsWith("completed"), line);
