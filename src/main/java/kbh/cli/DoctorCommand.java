@@ -25,7 +25,7 @@ public final class DoctorCommand implements Callable<Integer> {
     CommandSpec spec;
 
     @Option(names = "--kb", paramLabel = "DIR",
-            description = "Policy-Base folder to check (repeatable; default: the bundled office and hospital ones).")
+            description = "Policy-Base folder to check (repeatable; default: every bundled setting).")
     List<Path> kbs = new ArrayList<>();
 
     private PrintWriter out;
