@@ -520,6 +520,21 @@ paths:
         '401':
           $ref: '#/components/responses/Unauthorized'
 
+  /api/form:
+    get:
+      tags: [world]
+      operationId: form
+      summary: The request form of the setting (its setting contract's form/1)
+      description: Any logged-in user. The same for everyone; which services a user may name is GET /api/services.
+      responses:
+        '200':
+          description: The form.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/FormView'}
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+
   /api/audit:
     get:
       tags: [users]
@@ -1152,10 +1167,54 @@ components:
         service: {type: string}
         words: {type: string}
         console_word: {type: string, description: 'The short word people type for the service (console_word/2 of the Task-Procedure Base); a request may name it in place of the service.'}
-        categories:
+
+    FormView:
+      type: object
+      description: |
+        The request form as the setting contract's form/1 lays it out
+        (src/main/prolog/README.md, "The setting contract"): the fields in
+        the order a console line gives them, the flags that may follow, the
+        slots the form fills itself. The web panel and the remote console
+        draw their forms from it.
+      required: [usage, fields, flags, plain, fixed, requesters]
+      properties:
+        usage: {type: string, description: 'How a console line is typed, e.g. "request SERVICE FOR FROM TO".'}
+        fields:
           type: array
-          items: {type: string}
-          description: The categories of object a request of this service may name (the office's object_category/1 of the Task-Procedure Base); absent where there are none.
+          items:
+            type: object
+            required: [slot, word, values, choices, help]
+            properties:
+              slot: {type: string, enum: [service, for, from, to, category], description: 'The request body field it fills (category fills item.category).'}
+              word: {type: string, description: 'How a console names it, e.g. SERVICE or RECEIVER.'}
+              values:
+                type: string
+                enum: [services, people, receivers, places, choices]
+                description: 'Where its words come from: GET /api/services, GET /api/people (receivers: but the requesters), GET /api/places, or the choices listed.'
+              choices: {type: array, items: {type: string}, description: 'The allowed words, for values choices (the office categories); empty otherwise.'}
+              help: {type: string, description: 'What it is, in the Policy-Base''s words.'}
+        flags:
+          type: array
+          items:
+            type: object
+            required: [slot, help]
+            properties:
+              slot: {type: string, enum: [confidential, urgent], description: 'The item field it sets.'}
+              help: {type: string}
+        plain:
+          type: array
+          description: Words that may follow the fields and set nothing (the office's regular); the web panel shows none.
+          items:
+            type: object
+            required: [word, help]
+            properties:
+              word: {type: string}
+              help: {type: string}
+        fixed:
+          type: object
+          additionalProperties: {type: string}
+          description: 'Slots the form fills itself, e.g. {"service": "deliverObject"} at the office''s desk.'
+        requesters: {type: array, items: {type: string}, description: 'Who enters requests for others at a desk (the office''s secretary).'}
 
     AuditView:
       type: object

@@ -8,7 +8,7 @@ const OPEN = new Set(['accepted', 'scheduled', 'in_service']);
 const COMMAND_BUTTONS = ['schedule', 'start', 'stop'];
 
 const session = { token: sessionStorage.getItem('kbh-token'), user: null, role: null, setting: 'hospital',
-  contract: 'requests', may: new Set(), started: false };
+  form: null, may: new Set(), started: false };
 let events = null;
 let refreshTimer = null;
 let requestsShown = [];   // the last list of GET /api/requests, for the plan's lines and leaving the page
@@ -43,7 +43,6 @@ async function start() {
   const health = await call('GET', '/api/health');
   if (health.json && health.json.setting) {
     session.setting = health.json.setting;
-    session.contract = health.json.contract || 'requests';
     // How the setting's folder names the place (kbh_setting.P's setting_title/1), e.g. "the care home".
     $('setting-name').textContent = '— ' + (health.json.title || session.setting);
   }
@@ -127,9 +126,9 @@ async function enter(me) {
   $('login-view').hidden = true;
   $('panel-view').hidden = false;
   offerWhatIsAllowed();
-  $('route-fields').hidden = session.contract === 'objects';
-  $('office-fields').hidden = session.contract !== 'objects';
-  $('col-what').textContent = session.contract === 'objects' ? 'Object' : 'From → To';
+  const form = await call('GET', '/api/form');
+  session.form = form.status === 200 ? form.json : { fields: [], flags: [], fixed: {}, requesters: [] };
+  $('col-what').textContent = hasSlot('category') ? 'Object' : 'From → To';
   await Promise.all([drawWorld(), fillForm()]);
   follow();
   refresh();
@@ -392,15 +391,62 @@ function announcePlan(order) {
 
 // ---- the request form
 
+function hasSlot(slot) {
+  return session.form.fields.some((f) => f.slot === slot);
+}
+
+/** The request form, field by field as the setting contract's form/1 lays it out (GET /api/form). */
+function drawForm() {
+  const parts = [];
+  for (const f of session.form.fields) {
+    const label = document.createElement('label');
+    label.htmlFor = 'rq-' + f.slot;
+    label.textContent = f.word.charAt(0) + f.word.slice(1).toLowerCase();
+    let input;
+    if (f.values === 'services') {
+      input = document.createElement('select');
+    } else {
+      input = document.createElement('input');
+      input.setAttribute('list', f.values === 'places' ? 'places-list'
+        : f.values === 'choices' ? 'choices-' + f.slot : 'people-list');
+      input.autocomplete = 'off';
+    }
+    input.id = 'rq-' + f.slot;
+    input.name = f.slot;
+    input.title = f.help;
+    parts.push(label, input);
+    if (f.values === 'choices') {
+      const list = document.createElement('datalist');
+      list.id = 'choices-' + f.slot;
+      list.replaceChildren(...f.choices.map((c) => option(c)));
+      parts.push(list);
+    }
+  }
+  for (const f of session.form.flags) {
+    const label = document.createElement('label');
+    const box = document.createElement('input');
+    box.type = 'checkbox';
+    box.id = 'rq-' + f.slot;
+    box.title = f.help;
+    label.append(box, ' ' + f.slot);
+    parts.push(label);
+  }
+  $('form-fields').replaceChildren(...parts);
+}
+
 async function fillForm() {
   if (!session.may.has('request')) return;
+  drawForm();
   const [services, people, places] = await Promise.all([call('GET', '/api/services'), call('GET', '/api/people'),
     call('GET', '/api/places')]);
   const offered = services.status === 200 ? services.json : [];
-  $('rq-service').replaceChildren(...offered.map((s) => option(s.service, s.words + ' (' + s.service + ')')));
-  // The office's object categories are the Task-Procedure Base's (object_category/1), sent with its service.
-  $('categories-list').replaceChildren(...offered.flatMap((s) => s.categories || []).map((c) => option(c)));
+  if ($('rq-service')) {
+    $('rq-service').replaceChildren(...offered.map((s) => option(s.service, s.words + ' (' + s.service + ')')));
+  }
+  // The receivers of a desk's form are the people but who enter requests there (the office's secretary).
+  const receivers = session.form.fields.some((f) => f.values === 'receivers');
   $('people-list').replaceChildren(...(people.status === 200 ? people.json : [])
+    .filter((p) => !receivers || !session.form.requesters.includes(p.id))
     .map((p) => option(p.id, undefined, p.description)));
   $('places-list').replaceChildren(...(places.status === 200 ? places.json : [])
     .map((p) => option(p.name, undefined, p.label)));
@@ -441,13 +487,13 @@ $('request-form').addEventListener('submit', async (e) => {
 });
 
 function requestBody() {
-  const body = { service: $('rq-service').value, for: $('rq-for').value.trim() };
-  if (session.contract === 'objects') {
-    body.item = { category: $('rq-category').value.trim(), confidential: $('rq-confidential').checked,
-      urgent: $('rq-urgent').checked };
-  } else {
-    body.from = $('rq-from').value.trim();
-    body.to = $('rq-to').value.trim();
+  const body = { ...session.form.fixed };
+  for (const f of session.form.fields) {
+    if (f.slot !== 'category') body[f.slot] = $('rq-' + f.slot).value.trim();
+  }
+  if (hasSlot('category')) {
+    body.item = { category: $('rq-category').value.trim() };
+    for (const f of session.form.flags) body.item[f.slot] = $('rq-' + f.slot).checked;
   }
   return body;
 }

@@ -8,10 +8,9 @@ import java.util.List;
 import java.util.concurrent.Callable;
 import kbh.hri.Console;
 import kbh.hri.ConsoleIo;
-import kbh.hri.HospitalConsole;
-import kbh.hri.OfficeConsole;
 import kbh.hri.PlainConsoleIo;
 import kbh.hri.RemoteConsole;
+import kbh.hri.SupervisorConsole;
 import kbh.hri.remote.RemoteException;
 import kbh.hri.remote.RobotClient;
 import kbh.hri.TerminalConsoleIo;
@@ -65,11 +64,8 @@ public final class ConsoleCommand implements Callable<Integer> {
                 return ExceptionExitCodes.INSTANCE.getExitCode(e);
             }
             try (ConsoleIo io = openIo()) {
-                // The form follows the setting contract's form_fields/1: an object for a receiver, or from and to.
-                Console console = robot.setting().formFields().contains("item")
-                        ? new OfficeConsole(io, robot.supervisor(), robot.setting())
-                        : new HospitalConsole(io, robot.supervisor(), robot.setting(), robot.world());
-                console.run();
+                // One console for every setting: its request form is the setting contract's form/1.
+                new SupervisorConsole(io, robot.supervisor()).run();
             }
             return ExitCodes.OK;
         }

@@ -39,7 +39,14 @@ public abstract class Console {
     protected abstract Map<String, String> people();
 
     /** @return e.g. "request SERVICE PATIENT FROM TO" */
-    protected abstract String requestUsage();
+    /** @return the setting's request form, or null while it is not known (a remote console before log-in) */
+    protected abstract RequestLine requestLine();
+
+    /** @return how a request is typed, e.g. "request SERVICE FOR FROM TO" */
+    protected final String requestUsage() {
+        RequestLine line = requestLine();
+        return line == null ? "request ..." : line.usage();
+    }
 
     protected abstract void request(List<String> args);
 
@@ -90,9 +97,6 @@ public abstract class Console {
 
     /** @return simulated seconds since the simulation began */
     protected abstract double simSeconds();
-
-    /** @return completions for an argument of a scenario command */
-    protected abstract List<String> candidates(String command, int argIndex);
 
     /** @return one line naming what is left undone when the console closes, or null */
     protected abstract String leftUndone();
@@ -312,9 +316,15 @@ public abstract class Console {
         return true;
     }
 
-    /** @return examples of how places are written in this world, for help */
-    protected String placesExample() {
-        return "femaleWard, 109, \"Female Ward\"";
+    /** @return how one place of this world may be written, for help: femaleWard, 109, "Female Ward" */
+    private String placesExample() {
+        Place p = placeList().stream().filter(q -> q.id() >= 0).findFirst()
+                .orElse(placeList().isEmpty() ? null : placeList().get(0));
+        if (p == null) {
+            return "by name";
+        }
+        String id = String.valueOf(p.id());
+        return p.name() + (p.id() < 0 || id.equals(p.name()) ? "" : ", " + id) + ", \"" + p.label() + "\"";
     }
 
 
@@ -338,7 +348,12 @@ public abstract class Console {
         return switch (command) {
             case "login" -> List.of("people: " + String.join(", ", people().keySet().stream().limit(12).toList())
                     + (people().size() > 12 ? ", ... (say people)" : ""));
-            case "request", "places" -> List.of("places: " + placesExample() + " (say places for all)");
+            case "request" -> {
+                List<String> lines = new ArrayList<>(requestLine() == null ? List.of() : requestLine().help(user));
+                lines.add("places: " + placesExample() + " (say places for all)");
+                yield lines;
+            }
+            case "places" -> List.of("places: " + placesExample() + " (say places for all)");
             default -> List.of();
         };
     }
@@ -373,7 +388,8 @@ public abstract class Console {
         if (command.equals("login") && argIndex == 0) {
             return new ArrayList<>(people().keySet());
         }
-        return candidates(command, argIndex);
+        RequestLine line = requestLine();
+        return command.equals("request") && line != null ? line.candidates(argIndex) : List.of();
     }
 
     private void tick() {

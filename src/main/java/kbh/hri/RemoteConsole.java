@@ -12,6 +12,7 @@ import kbh.hri.remote.RemoteException;
 import kbh.hri.remote.RobotClient;
 import kbh.supervisor.EmergencyBrake;
 import kbh.util.Timeline;
+import kbh.planner.FormLayout;
 import kbh.world.Place;
 
 /**
@@ -29,18 +30,25 @@ public final class RemoteConsole extends Console {
 
     private final RobotClient server;
     private String setting = "hospital";
-    /** True when the server's setting plans objects from a desk (its folder's planning contract): the office's form. */
-    private boolean objects;
     private List<Place> places = List.of();
-    /** Service names and words the logged-in user may request (from the Policy-Base, through the server). */
+    /**
+     * The services the logged-in user may request, by the word people type (the console word, else the name), from
+     * the Policy-Base through the server.
+     */
     private final Map<String, String> services = new LinkedHashMap<>();
-    /** The Task-Procedure Base's console words (guide to guidePatient, ...), through the server. */
-    private final Map<String, String> consoleWords = new LinkedHashMap<>();
-    /** The categories of object a request may name (the Task-Procedure Base's, through the server). */
-    private List<String> categories = List.of();
     private Map<String, String> people = new LinkedHashMap<>();
+    /** Who enters requests for others at a desk (the office's secretary), through the server. */
+    private List<String> requesters = List.of();
+    /** The server's request form (its setting contract's form/1), read at log-in; null before. */
+    private RequestLine line;
     private AutoCloseable stream;
     private volatile JsonNode robot;
+
+    /** GET /api/form: the server's request form, and who enters requests for others. */
+    @com.fasterxml.jackson.annotation.JsonIgnoreProperties(ignoreUnknown = true)
+    private record ServedForm(List<FormLayout.Field> fields, List<FormLayout.Flag> flags, List<FormLayout.Plain> plain,
+            Map<String, String> fixed, List<String> requesters) {
+    }
 
     public RemoteConsole(ConsoleIo io, RobotClient server) {
         super(io, null);
@@ -51,7 +59,6 @@ public final class RemoteConsole extends Console {
     protected String banner() {
         JsonNode h = server.get("/api/health");
         setting = h.path("setting").asText("hospital");
-        objects = h.path("contract").asText("requests").equals("objects");
         return "Connected to the KBH " + setting + " robot at " + server.base() + " (kbh serve). Log in with login"
                 + " USER; the secret is asked next.";
     }
@@ -74,19 +81,35 @@ public final class RemoteConsole extends Console {
                     p.get("x").asDouble(), p.get("y").asDouble(), 0));
         }
         services.clear();
-        consoleWords.clear();
-        categories = new ArrayList<>();
-        server.get("/api/services").forEach(s -> {
-            services.put(s.get("service").asText(), s.get("words").asText());
-            if (s.hasNonNull("console_word")) {
-                consoleWords.put(s.get("console_word").asText(), s.get("service").asText());
-            }
-            s.path("categories").forEach(c -> categories.add(c.asText()));
-        });
+        server.get("/api/services").forEach(s -> services.put(s.path("console_word").asText(s.get("service").asText()),
+                s.get("service").asText()));
         people = new LinkedHashMap<>();
         for (JsonNode p : server.get("/api/people")) {
             people.put(p.get("id").asText(), p.get("description").asText());
         }
+        ServedForm form = server.get("/api/form", ServedForm.class);
+        requesters = form.requesters();
+        line = new RequestLine(new FormLayout(form.fields(), form.flags(), form.plain(), form.fixed()), new RequestLine.Words() {
+                    @Override
+                    public Map<String, String> services() {
+                        return services;
+                    }
+
+                    @Override
+                    public List<String> people() {
+                        return new ArrayList<>(people.keySet());
+                    }
+
+                    @Override
+                    public List<String> receivers() {
+                        return people().stream().filter(id -> !requesters.contains(id)).toList();
+                    }
+
+                    @Override
+                    public List<String> places() {
+                        return places.stream().map(Place::name).toList();
+                    }
+                });
         stream = server.events(e -> streamed(e), why -> io.event("(" + why + "; log in again to follow the robot)"));
     }
 
@@ -114,41 +137,40 @@ public final class RemoteConsole extends Console {
     }
 
     @Override
-    protected String requestUsage() {
-        return objects ? OfficeWords.USAGE : "request SERVICE FOR FROM TO";
+    protected RequestLine requestLine() {
+        return line;
     }
 
     @Override
     protected void request(List<String> a) {
+        if (line == null) {
+            io.println("log in first: the server's form comes with the log-in");
+            return;
+        }
+        RequestLine.Read read = line.read(a, user);
+        if (read.error() != null) {
+            io.println(read.error());
+            return;
+        }
+        // The words as typed: the server's door reads them, as it reads every front-end's.
+        RequestLine.Filled f = read.filled();
         ObjectNode body = RobotClient.object();
-        if (objects) {
-            if (a.size() < 2) {
-                io.println("say " + OfficeWords.USAGE + ", e.g. " + OfficeWords.EXAMPLE);
-                return;
+        f.slots().forEach((slot, word) -> {
+            if (!slot.equals("category")) {
+                body.put(slot, word);
             }
-            OfficeWords.Parsed p = OfficeWords.item(a.get(0), a.subList(2, a.size()));
-            if (p.error() != null) {
-                io.println(p.error());
-                return;
-            }
-            body.put("service", services.keySet().stream().findFirst().orElse("deliverObject")).put("for", a.get(1));
-            body.putObject("item").put("category", p.item().category()).put("confidential", p.item().confidential())
-                    .put("urgent", p.item().urgent());
-        } else {
-            if (a.size() != 4) {
-                List<String> offered = new ArrayList<>();
-                services.keySet().forEach(id -> offered.add(consoleWords.entrySet().stream()
-                        .filter(e -> e.getValue().equals(id)).map(e -> e.getKey() + " (" + id + ")").findFirst()
-                        .orElse(id)));
-                io.println("say request SERVICE FOR FROM TO; the services you may ask for: " + String.join(", ", offered));
-                return;
-            }
-            // The word as typed: the server's door reads it as a service or its console word (console_word/2).
-            body.put("service", a.get(0)).put("for", a.get(1)).put("from", a.get(2)).put("to", a.get(3));
+        });
+        if (f.slots().containsKey("category")) {
+            body.putObject("item").put("category", f.slots().get("category"))
+                    .put("confidential", f.flag("confidential")).put("urgent", f.flag("urgent"));
         }
         JsonNode r = server.post("/api/requests", body);
-        io.println("request " + r.get("id").asText() + " accepted: " + r.get("service").asText() + " for "
-                + r.get("requested_for").asText());
+        JsonNode item = r.path("item");
+        io.println("request " + r.get("id").asText() + " accepted: " + RequestLine.accepted(new kbh.supervisor.Request(
+                r.get("id").asLong(), r.get("service").asText(), r.path("requested_by").asText(),
+                r.get("requested_for").asText(), r.path("from").asText(null), r.path("to").asText(null),
+                item.isObject() ? new kbh.supervisor.Request.Item(item.path("category").asText(),
+                        item.path("confidential").asBoolean(), item.path("urgent").asBoolean()) : null)));
     }
 
     @Override
@@ -352,30 +374,6 @@ public final class RemoteConsole extends Console {
     protected double simSeconds() {
         JsonNode r = robot;
         return r == null ? 0 : r.path("t").asDouble();
-    }
-
-    @Override
-    protected List<String> candidates(String command, int argIndex) {
-        if (!command.equals("request")) {
-            return List.of();
-        }
-        if (objects) {
-            return switch (argIndex) {
-                case 0 -> categories;
-                case 1 -> new ArrayList<>(people.keySet());
-                default -> OfficeWords.ATTRIBUTES;
-            };
-        }
-        return switch (argIndex) {
-            case 0 -> {
-                List<String> words = new ArrayList<>(consoleWords.keySet());
-                words.addAll(services.keySet());
-                yield words;
-            }
-            case 1 -> new ArrayList<>(people.keySet());
-            case 2, 3 -> places.stream().map(Place::name).toList();
-            default -> List.of();
-        };
     }
 
     @Override

@@ -21,13 +21,16 @@ import kbh.supervisor.SupervisorState;
 import kbh.world.WorldModel;
 
 /**
- * The HRI Panel's commands over the one Executive Supervisor API, the same
- * in every setting: schedule, start, cancel, why, status, wait. The hospital
- * and office consoles add only the words of their setting (how a request is
- * typed).
+ * The HRI Panel of sections 5.2.4 and 5.3.4 over the one Executive Supervisor
+ * API, the same in every setting: login, request, schedule, start, cancel,
+ * why, status, wait; the robot runs while people type. How a request is
+ * typed is the setting's form (the setting contract's form/1), and every
+ * check of a request is the door's.
  */
-public abstract class SupervisorConsole extends Console {
-    protected final ExecutiveSupervisor es;
+public final class SupervisorConsole extends Console {
+    private final ExecutiveSupervisor es;
+    /** The setting's form, read once. */
+    private final RequestLine line;
     /** How often a wait looks again. */
     private static final long POLL_MS = 5;
 
@@ -37,9 +40,36 @@ public abstract class SupervisorConsole extends Console {
     private volatile boolean idleAtStart = true;
 
     /** @param es a supervisor not yet activated */
-    protected SupervisorConsole(ConsoleIo io, ExecutiveSupervisor es, WorldModel world) {
-        super(io, world);
+    public SupervisorConsole(ConsoleIo io, ExecutiveSupervisor es) {
+        super(io, es.world());
         this.es = es;
+        this.line = new RequestLine(es.setting().form(), new RequestLine.Words() {
+            @Override
+            public Map<String, String> services() {
+                Map<String, String> words = new java.util.LinkedHashMap<>();
+                for (String s : es.door().offered(user, es.setting().services())) {
+                    String w = es.setting().consoleWord(s);
+                    words.put(w == null ? s : w, s);
+                }
+                return words;
+            }
+
+            @Override
+            public List<String> people() {
+                return new ArrayList<>(es.setting().people().keySet());
+            }
+
+            @Override
+            public List<String> receivers() {
+                List<String> requesters = es.setting().requesters();
+                return people().stream().filter(id -> !requesters.contains(id)).toList();
+            }
+
+            @Override
+            public List<String> places() {
+                return world.places().stream().map(Place::name).toList();
+            }
+        });
         this.progress = new ProgressLine(es.grid());
         es.timeline().onEvent(e -> {
             if (e.kind() == kbh.util.EventKind.LEG || e.kind() == kbh.util.EventKind.START) {
@@ -57,12 +87,39 @@ public abstract class SupervisorConsole extends Console {
         return es.setting().people();
     }
 
+    @Override
+    protected String banner() {
+        return "Welcome to Knowledge-Based Human-Centered Robot (KBH) services at " + es.setting().title() + " ("
+                + world.source().getFileName() + ").";
+    }
+
+    @Override
+    protected RequestLine requestLine() {
+        return line;
+    }
+
+    @Override
+    protected void request(List<String> a) {
+        RequestLine.Read read = line.read(a, user);
+        if (read.error() != null) {
+            io.println(read.error());
+            return;
+        }
+        // The words as typed: the door reads a service's word, a person's name and a place's number, and gives a
+        // mistyped one its "did you mean", for every front-end alike.
+        RequestLine.Filled f = read.filled();
+        Map<String, String> slot = f.slots();
+        Request.Item item = slot.containsKey("category")
+                ? new Request.Item(slot.get("category"), f.flag("confidential"), f.flag("urgent")) : null;
+        submit(new RequestForm(0, user, slot.get("service"), slot.get("for"), slot.get("from"), slot.get("to"), item));
+    }
+
     /** Hands a filled-in form to the supervisor and says what became of it. */
-    protected void submit(RequestForm form) {
+    private void submit(RequestForm form) {
         Ack ack = es.submit(form).join();
         if (ack.accepted()) {
             // Said as the supervisor took it (the door may have read "mail" as the catalogue's Mail).
-            io.println("request " + ack.requestId() + " accepted: " + accepted(es.requests().get(ack.requestId()))
+            io.println("request " + ack.requestId() + " accepted: " + RequestLine.accepted(es.requests().get(ack.requestId()))
                     + (es.plansRounds()
                     ? "; say schedule to see the plan, start to send the robot out"
                     : es.serviceStarted() ? "" : "; say schedule to see the plan, start to begin"));
@@ -70,9 +127,6 @@ public abstract class SupervisorConsole extends Console {
             io.println("request refused: " + ack.message()); // the timeline says the others
         }
     }
-
-    /** @return an accepted request as the person reads it, e.g. "guidePatient for p03 from doctorsRoom to vipCabin" */
-    protected abstract String accepted(Request r);
 
     @Override
     protected void schedule() {

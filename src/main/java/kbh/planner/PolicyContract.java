@@ -44,7 +44,7 @@ public final class PolicyContract {
      * setting contract"): the questions the Executive Supervisor's one setting class asks, whatever the setting.
      */
     public static final List<String> SETTING = List.of("setting_contract:start_point/2",
-            "setting_contract:form_fields/1", "setting_contract:timeline/1", "setting_contract:retry_limit/1",
+            "setting_contract:form/1", "setting_contract:timeline/1", "setting_contract:retry_limit/1",
             "setting_contract:people/1", "setting_contract:requesters/1", "setting_contract:intake/3",
             "setting_contract:request_tasks/2", "setting_contract:request_label/2", "setting_contract:plan/3",
             "setting_contract:explanation/2", "setting_contract:may_cancel/3", "setting_contract:arrival/9",

@@ -117,9 +117,9 @@ public final class SettingContract {
         return new Start(Terms.text(r.get("P")), where.isAtom() && where.name().equals("in_front_of"));
     }
 
-    /** @return what a request names besides its service and whom it is for: [from, to], or [item] */
-    public List<String> formFields() {
-        return Terms.strings(ask("form_fields(F)").get("F"));
+    /** @return the request form, as every front-end draws it */
+    public FormLayout form() {
+        return FormLayout.of(ask("form(F)").get("F"));
     }
 
     /** @return services or rounds: what the timeline says */

@@ -137,6 +137,10 @@ public final class KbhServer implements AutoCloseable {
             ctx.json(unit.places());
         });
         r.get("/api/services", ctx -> ctx.json(unit.services(session(ctx))));
+        r.get("/api/form", ctx -> {
+            session(ctx);
+            ctx.json(unit.form());
+        });
         r.get("/api/world", ctx -> {
             session(ctx);
             ctx.json(unit.world());

@@ -491,15 +491,17 @@ public final class RobotControlUnit implements AutoCloseable {
     /** @return the services the caller may request for themselves or others, from the Policy-Base */
     public List<Views.ServiceView> services(Accounts.Session s) {
         List<Views.ServiceView> out = new ArrayList<>();
-        for (String service : es.setting().services()) {
-            if (access.decide(s.user(), "request", service, s.user()).allowed()
-                    || access.decide(s.user(), "request", service, "").allowed()) {
-                // The office's object categories are the Task-Procedure Base's: the web form and remote console offer them.
-                out.add(new Views.ServiceView(service, es.setting().serviceWords(service),
-                        es.setting().consoleWord(service), es.setting().categories()));
-            }
+        for (String service : es.door().offered(s.user(), es.setting().services())) {
+            out.add(new Views.ServiceView(service, es.setting().serviceWords(service),
+                    es.setting().consoleWord(service)));
         }
         return out;
+    }
+
+    /** @return the request form, as the setting contract lays it out, with who enters requests for others */
+    public Views.FormView form() {
+        kbh.planner.FormLayout f = es.setting().form();
+        return new Views.FormView(f.usage(), f.fields(), f.flags(), f.plain(), f.fixed(), es.setting().requesters());
     }
 
     /** @return the last lines of the audit log, for who manages users */

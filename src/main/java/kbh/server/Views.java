@@ -103,8 +103,18 @@ public final class Views {
 
     /** A service the caller may request. */
     @JsonInclude(JsonInclude.Include.NON_EMPTY)
-    public record ServiceView(String service, String words, @JsonProperty("console_word") String consoleWord,
-            List<String> categories) {
+    public record ServiceView(String service, String words, @JsonProperty("console_word") String consoleWord) {
+    }
+
+    /**
+     * The request form (the setting contract's form/1): every front-end draws its fields from it.
+     *
+     * @param requesters who enters requests for others at a desk (the office's secretary): the form's receivers
+     *     are the people but these
+     */
+    public record FormView(String usage, List<kbh.planner.FormLayout.Field> fields,
+            List<kbh.planner.FormLayout.Flag> flags, List<kbh.planner.FormLayout.Plain> plain,
+            java.util.Map<String, String> fixed, List<String> requesters) {
     }
 
     /** One line of the audit log. */

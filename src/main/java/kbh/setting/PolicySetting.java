@@ -10,6 +10,7 @@ import java.util.Set;
 import java.util.function.LongFunction;
 import kbh.planner.AccessPolicy;
 import kbh.planner.ExplanationStep;
+import kbh.planner.FormLayout;
 import kbh.planner.KBPlanner;
 import kbh.planner.PolicyException;
 import kbh.planner.SettingContract;
@@ -50,13 +51,12 @@ public final class PolicySetting implements Setting {
     private final boolean plansRounds;
     private final OutcomeWords outcomes;
     private final TimelineWords words;
-    private final List<String> formFields;
+    private final FormLayout form;
     private final List<String> requesters;
     private final int retryLimit;
     private final List<String> services;
     private final Map<String, String> serviceWords = new LinkedHashMap<>();
     private final Map<String, String> consoleWords;
-    private final List<String> categories;
     /** The people as last read (replaced whole when the knowledge changes, so any thread may read them). */
     private volatile People people = new People(Map.of(), Map.of(), Map.of());
     /** Each accepted request's label as request_label/2 said it, for reports made off the planner thread. */
@@ -79,13 +79,12 @@ public final class PolicySetting implements Setting {
         this.access = AccessPolicy.ifPresent(kb);
         this.plansRounds = catalogue.replanning().equals("round");
         this.outcomes = new OutcomeWords(plansRounds);
-        this.formFields = contract.formFields();
+        this.form = contract.form();
         this.requesters = contract.requesters();
         this.retryLimit = contract.retryLimit();
         this.services = catalogue.services();
         services.forEach(s -> serviceWords.put(s, catalogue.words(s)));
         this.consoleWords = catalogue.consoleWords();
-        this.categories = catalogue.categories();
         this.start = readStart();
         reloadPeople();
         this.words = Timelines.of(contract.timeline(), new Timelines.Names() {
@@ -149,9 +148,9 @@ public final class PolicySetting implements Setting {
         return folder.contract().word();
     }
 
-    /** @return what a request names besides its service and whom it is for: [from, to], or [item] */
-    public List<String> formFields() {
-        return formFields;
+    @Override
+    public FormLayout form() {
+        return form;
     }
 
     @Override
@@ -179,7 +178,7 @@ public final class PolicySetting implements Setting {
         return people.longs();
     }
 
-    /** @return the id of a person typed by id or by name, any case, or null when nobody is so called */
+    @Override
     public String personId(String key) {
         for (Map.Entry<String, String> e : people.names().entrySet()) {
             if (e.getKey().equalsIgnoreCase(key) || e.getValue().equalsIgnoreCase(key)) {
@@ -189,7 +188,7 @@ public final class PolicySetting implements Setting {
         return null;
     }
 
-    /** @return who enters requests for others at a desk (the office's secretary), as read at start-up */
+    @Override
     public List<String> requesters() {
         return requesters;
     }
@@ -231,11 +230,6 @@ public final class PolicySetting implements Setting {
     }
 
     @Override
-    public List<String> categories() {
-        return categories;
-    }
-
-    @Override
     public AccessPolicy accessPolicy() {
         return access;
     }
@@ -244,7 +238,7 @@ public final class PolicySetting implements Setting {
 
     @Override
     public Intake intake(RequestForm form, long id, List<Request> outstanding) {
-        boolean places = formFields.contains("from") && !blank(form.from()) && !blank(form.to()) && form.item() == null;
+        boolean places = this.form.field("from") != null && !blank(form.from()) && !blank(form.to()) && form.item() == null;
         String from = form.from();
         String to = form.to();
         if (places) {

@@ -53,6 +53,18 @@ public final class Door {
         return refusal(user + " may not " + command, access.decide(user, command));
     }
 
+    /**
+     * @return the services the user may request, for themselves or for others, in the order given: what every
+     *     front-end offers them (a front-end with nobody logged in offers every service)
+     */
+    public java.util.List<String> offered(String user, java.util.List<String> services) {
+        if (access == null || user == null) {
+            return services;
+        }
+        return services.stream().filter(s -> access.decide(user, "request", s, user).allowed()
+                || access.decide(user, "request", s, "").allowed()).toList();
+    }
+
     /** @return null when the user may request the service for the person, else why not */
     Refusal request(String user, String service, String forWhom) {
         if (access == null) {

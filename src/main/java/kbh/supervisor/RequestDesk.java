@@ -41,14 +41,17 @@ final class RequestDesk {
                     + "': " + serviceGuess(typed.service()) + "provides "
                     + String.join(", ", p.setting.services()), null, p.inForce);
         }
-        String person = personGuess(typed.requestedFor());
+        // A person may be named by id or by name, in any case, at every front-end.
+        String named = p.setting.personId(typed.requestedFor());
+        String forId = named != null ? named : typed.requestedFor();
+        String person = personGuess(forId);
         if (person != null) {
             // A typo gets the nearest ids; a name nobody is like goes on, and the Policy-Base refuses it with its reason.
             return Ack.refused(Ack.Kind.POLICY, "nobody is '" + kbh.util.Printable.inLine(typed.requestedFor())
                     + "'; did you mean " + person + "?", null, p.inForce);
         }
-        RequestForm form = new RequestForm(typed.id(), typed.requestedBy(), service, typed.requestedFor(), typed.from(),
-                typed.to(), typed.item());
+        RequestForm form = new RequestForm(typed.id(), typed.requestedBy(), service, forId, typed.from(), typed.to(),
+                typed.item());
         Door.Refusal denied = p.door.request(form.requestedBy(), service, form.requestedFor());
         if (denied != null) {
             return Ack.refused(Ack.Kind.ACCESS, denied.sentence(), denied.rule(), p.inForce);

@@ -44,6 +44,15 @@ public interface Setting {
     /** @return the people who may use the HRI Panel: id to a description */
     Map<String, String> people();
 
+    /** @return the id of a person typed by id or by name, any case, or null when nobody is so called */
+    String personId(String key);
+
+    /** @return who enters requests for others at a desk (the office's secretary), as read at start-up */
+    List<String> requesters();
+
+    /** @return the request form (the setting contract's form/1), as read at start-up: every front-end draws it */
+    kbh.planner.FormLayout form();
+
     /** Reads the people again from the Policy-Base, after its user or person facts changed (planner thread). */
     void reloadPeople();
 
@@ -58,9 +67,6 @@ public interface Setting {
 
     /** @return the short word people type for a service (console_word/2), or null when it has none */
     String consoleWord(String service);
-
-    /** @return the categories of object a request may name (the office's object_category/1), or none */
-    List<String> categories();
 
     /**
      * @return how many times one task of a round is tried at most, whatever the failure action says (the setting

@@ -127,10 +127,14 @@ class CareHomeFolderTest {
             assertTrue(again.raw().contains("asks for this already"), again.raw());
             TestServer.Reply services = server.get("/api/services", carer);
             assertEquals("meal", services.body().get(0).get("console_word").asText(), services.raw());
-            String out = ConsoleRun.run("login r03\nresident-secret-3\nrequest meal\n"
+            String out = ConsoleRun.run("login r03\nresident-secret-3\nrequest meal\nhelp request\n"
                     + "request escort r03 room3 lounge\nrequest meal r02 kitchen room2\nstart\nquit\nquit\n",
                     "--connect", "http://127.0.0.1:" + server.port).output;
-            assertTrue(out.contains("the services you may ask for: meal (deliverMeal), escort (escortResident)"), out);
+            // The form is the folder's (the hospital contract's form/1, inherited); the services are the resident's.
+            assertTrue(out.contains("the request has no FOR: say request SERVICE FOR FROM TO, e.g. request meal r03 "),
+                    out);
+            assertTrue(out.contains("SERVICE: what the robot is to do, by its word or its name: meal (deliverMeal),"
+                    + " escort (escortResident)\n"), out);
             assertTrue(out.contains("accepted: escortResident for r03"), out);
             assertTrue(out.contains("r03 may not request deliverMeal for r02: a resident may request services only"
                     + " for themselves"), out);

@@ -115,6 +115,42 @@ class OneDoorHospitalTest {
         }
     }
 
+    /** Lines typed at both consoles, read by the one form (the setting contract's form/1) and the one door. */
+    private static final List<String> FORM_LINES = List.of("request medicine p02",
+            "request medicine p02 nursesRoom femaleWard now", "request medicine \"B. Park\" nursesRoom femaleWard",
+            "help request");
+
+    @Test
+    void bothConsolesReadARequestLineByTheOneFormAndSayTheSame(@TempDir Path data) throws Exception {
+        String typed = "login n01\n" + String.join("\n", FORM_LINES) + "\nquit\nquit\n";
+        ConsoleRun local = ConsoleRun.run(typed, "--world", "hospital");
+        ConsoleRun remote;
+        try (TestServer server = new TestServer(data, "--speed", "20")) {
+            server.addAndLogin(server.manager(), "n01", "nurse-secret-1");
+            remote = ConsoleRun.run(typed.replace("login n01\n", "login n01\nnurse-secret-1\n"), "--connect",
+                    "http://127.0.0.1:" + server.port);
+        }
+        for (String line : FORM_LINES) {
+            assertEquals(said(local, line), said(remote, line), line + "\nlocal:\n" + local.output + "\nremote:\n"
+                    + remote.output);
+        }
+        assertEquals(List.of("the request has no FROM: say request SERVICE FOR FROM TO, e.g. request guide n01"
+                + " receptionRoom nursesRoom"), said(local, FORM_LINES.get(0)));
+        assertEquals(List.of("the request has 5 fields, not 4 ('now' is extra): say request SERVICE FOR FROM TO; put"
+                + " a name with spaces in quotes"), said(local, FORM_LINES.get(1)));
+        // A person by name is the door's to read, at every front-end.
+        assertTrue(said(local, FORM_LINES.get(2)).get(0).startsWith("request 1 accepted: deliverMedicine for p02"),
+                local.output);
+        assertTrue(said(local, "help request").contains("  FOR: the person served, by id (people lists them)"),
+                local.output);
+    }
+
+    /** @return the console's answer to a typed line, without the robot's events (they come when they come) */
+    private static List<String> said(ConsoleRun run, String typed) {
+        return run.answerTo(typed).stream().filter(l -> !l.startsWith("[")).map(l -> l.replaceFirst(";.*start to"
+                + " begin$", "")).toList();
+    }
+
     @Test
     void theDocumentedConsoleWordWorksOnTheRemoteConsole(@TempDir Path data) throws Exception {
         try (TestServer server = new TestServer(data, "--speed", "20")) {

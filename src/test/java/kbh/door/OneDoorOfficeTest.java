@@ -77,10 +77,12 @@ class OneDoorOfficeTest {
             shown.add(DoorQuestions.refused(object(server, kim, "Mail", "ali"), 403));
             shown.add(DoorQuestions.refused(server.post("/api/robot/start", kim, null), 403));
             assertAnswered(String.join("\n", shown), true);
-            // The web form's categories are the Task-Procedure Base's.
-            TestServer.Reply services = server.get("/api/services", secretary);
+            // The web form's categories are the Task-Procedure Base's, in the form the setting contract lays out.
+            TestServer.Reply form = server.get("/api/form", secretary);
+            assertEquals("request CATEGORY RECEIVER [confidential] [urgent] [regular]", form.body().get("usage").asText());
             assertEquals("[\"Mail\",\"Fax\",\"Notes\",\"Report\",\"Parcel\",\"CD\"]",
-                    services.body().get(0).get("categories").toString(), services.raw());
+                    form.body().get("fields").get(0).get("choices").toString(), form.raw());
+            assertEquals("deliverObject", form.body().get("fixed").get("service").asText(), form.raw());
         }
     }
 

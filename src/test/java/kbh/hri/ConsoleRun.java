@@ -32,7 +32,7 @@ public final class ConsoleRun {
     }
 
     /** @return the lines printed after the command line "kbh> typed" and before the next prompt */
-    List<String> answerTo(String typed) {
+    public List<String> answerTo(String typed) {
         int i = lines.indexOf("kbh> " + typed);
         if (i < 0) {
             throw new AssertionError("never typed '" + typed + "' in:\n" + output);

@@ -218,7 +218,7 @@ class OpenApiContractTest {
             }
         }
         assertTrue(wrong.isEmpty(), String.join("\n", wrong));
-        assertEquals(13 * 3, checked, "the plain GETs of the document");
+        assertEquals(14 * 3, checked, "the plain GETs of the document");
     }
 
     // ---- (c) the fixed contract

@@ -13,7 +13,6 @@ import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.openqa.selenium.By;
 import org.openqa.selenium.WebElement;
-import org.openqa.selenium.support.ui.Select;
 import org.openqa.selenium.support.ui.WebDriverWait;
 
 /**
@@ -46,7 +45,6 @@ class OfficeWebPanelTest {
     /** Fills the office form and sends it; waits for the server's "accepted". */
     private static void deliver(String category, String receiver, boolean confidential, boolean urgent) {
         String last = id("rq-done").getText();
-        new Select(id("rq-service")).selectByValue("deliverObject");
         panel.fill("rq-for", receiver);
         panel.fill("rq-category", category);
         for (var box : List.of(List.of("rq-confidential", confidential), List.of("rq-urgent", urgent))) {
@@ -64,9 +62,10 @@ class OfficeWebPanelTest {
         wait.until(d -> id("setting-name").getText().contains("office"));
         assertEquals(List.of(), panel.visible("label[for=rq-from], #rq-from, label[for=rq-to], #rq-to"),
                 "the office form shows the hospital's From and To");
-        assertEquals(List.of("rq-category", "rq-confidential", "rq-urgent"),
-                panel.visible("#rq-category, #rq-confidential, #rq-urgent"));
-        wait.until(d -> !new Select(id("rq-service")).getOptions().isEmpty());
+        // The office's form/1: the object's category, its receiver, then the flags; the service is the desk's one.
+        wait.until(d -> !panel.visible("#rq-category").isEmpty());
+        assertEquals(List.of("rq-category", "rq-for", "rq-confidential", "rq-urgent"),
+                panel.visible("#rq-service, #rq-category, #rq-for, #rq-confidential, #rq-urgent"));
 
         deliver("Mail", "kim", false, false);
         deliver("Fax", "lee", false, true);

@@ -69,6 +69,17 @@ public final class RobotClient {
         return send(request(path).GET().build());
     }
 
+    /** @return the server's answer to a GET, read as the type; a server whose answer does not fit is named */
+    public <T> T get(String path, Class<T> type) {
+        JsonNode body = get(path);
+        try {
+            return JSON.treeToValue(body, type);
+        } catch (IOException | IllegalArgumentException e) {
+            throw new RemoteException(0, "the server at " + base + " answered " + path + " in a form this console does"
+                    + " not read: is it another version of kbh?");
+        }
+    }
+
     public JsonNode post(String path, JsonNode body) {
         return send(request(path).header("Content-Type", "application/json")
                 .POST(body == null ? HttpRequest.BodyPublishers.noBody()
