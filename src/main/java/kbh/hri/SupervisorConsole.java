@@ -276,7 +276,7 @@ public final class SupervisorConsole extends Console {
         }
         io.println("  " + es.setting().words().report(withProgress(e, es.currentService(),
                 es.plansRounds() ? es.roundRequests() : List.of())));
-        if (e.status() != RequestManager.Status.OUTSTANDING) {
+        if (!e.status().outstanding()) {
             return; // done, failed, refused or cancelled: the line above says why, the plan no longer holds it
         }
         String place = RunOrder.of(ahead, es.visitUnderWay(), planOrder()).placeOf(id);
@@ -341,7 +341,7 @@ public final class SupervisorConsole extends Console {
     private RequestManager.Entry withProgress(RequestManager.Entry e, Service serving, List<Long> round) {
         long id = e.request().id();
         Service s = es.service(id);
-        if (e.status() != RequestManager.Status.OUTSTANDING || s == null) {
+        if (!e.status().outstanding() || s == null) {
             return e;
         }
         String note = null;

@@ -27,11 +27,10 @@ final class Journal {
     static final String ACCEPTED = "accepted";
     static final String SCHEDULED = "scheduled";
     static final String IN_SERVICE = "in_service";
+    private static final List<String> STATES = List.of(ACCEPTED, SCHEDULED, IN_SERVICE);
 
     /** The reason on the state row a request gets when it is handed to the supervisor again after a restart. */
     static final String REPLAYED = "planned again after the server restarted";
-
-    /** Events that say the robot works on the request they name. */
 
     private static final org.slf4j.Logger LOG = org.slf4j.LoggerFactory.getLogger(Journal.class);
     private final Store store;
@@ -66,7 +65,7 @@ final class Journal {
             states.put(r.id(), r.state());
         }
         es.numberRequestsFrom(store.maxRequestId() + 1);
-        es.requests().onChange(this::changed);
+        es.onRequestChange(this::changed);
         es.timeline().onEvent(this::event);
     }
 
@@ -89,7 +88,7 @@ final class Journal {
         Request r = e.request();
         long sim = Math.round(es.robot().time() * 1000);
         switch (e.status()) {
-            case OUTSTANDING -> {
+            case ACCEPTED -> {
                 if (replaying.remove(r.id())) {
                     // States only move forwards: a scheduled or in-service request stays so; the restart is
                     // recorded as its own row (the state it had, this run) and as the timeline's restarted event.
@@ -101,6 +100,7 @@ final class Journal {
                     states.put(r.id(), ACCEPTED);
                 }
             }
+            case SCHEDULED, IN_SERVICE -> advance(r.id(), e.status().word(), sim);
             case CANCELLED -> { // not written, not done: the request manager undoes the cancel, the 503 says why
                 store.updateState(r.id(), "cancelled", e.reason(), run, sim);
                 states.put(r.id(), "cancelled");
@@ -128,19 +128,17 @@ final class Journal {
     private void event(Timeline.Event e) {
         eventWriter.execute(() -> tryWrite(() -> store.appendEvent(run, e.simMillis(), e.kind().word(), e.requestId(),
                 e.text())));
-        if (e.kind() == kbh.util.EventKind.PLAN || e.kind() == kbh.util.EventKind.START) { // a plan shown, or the plan in force set off
-            for (long id : es.currentPlan().order()) {
-                advance(id, ACCEPTED, SCHEDULED, e);
-            }
-        } else if (e.requestId() != 0 && e.kind().work()) {
-            advance(e.requestId(), SCHEDULED, IN_SERVICE, e);
-            advance(e.requestId(), ACCEPTED, IN_SERVICE, e);
-        }
     }
 
-    private void advance(long id, String from, String to, Timeline.Event e) {
-        if (states.replace(id, from, to)) {
-            tryWrite(() -> store.updateState(id, to, null, run, e.simMillis())); // derived again after a restart
+    /**
+     * Records that a request is scheduled or in service. States only move forwards: a request replayed after a
+     * restart was scheduled or in service in the run before, and stays so when its new run schedules it again.
+     */
+    private void advance(long id, String to, long sim) {
+        String was = states.get(id);
+        if (was != null && STATES.indexOf(was) < STATES.indexOf(to)) {
+            states.put(id, to);
+            tryWrite(() -> store.updateState(id, to, null, run, sim));
         }
     }
 

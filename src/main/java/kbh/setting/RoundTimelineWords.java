@@ -55,8 +55,8 @@ final class RoundTimelineWords implements TimelineWords {
         return head + switch (e.status()) {
             case COMPLETED -> "delivered" + (e.reason() == null ? "" : " " + e.reason());
             case FAILED -> "NOT delivered, " + e.reason();
-            case OUTSTANDING -> e.reason() == null ? "waiting for a round" : e.reason();
-            default -> e.status().name().toLowerCase(Locale.ROOT) + (e.reason() == null ? "" : " (" + e.reason() + ")");
+            case ACCEPTED, SCHEDULED, IN_SERVICE -> e.reason() == null ? "waiting for a round" : e.reason();
+            default -> e.status().word() + (e.reason() == null ? "" : " (" + e.reason() + ")");
         };
     }
 }

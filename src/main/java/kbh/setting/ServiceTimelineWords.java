@@ -51,6 +51,6 @@ final class ServiceTimelineWords implements TimelineWords {
         Request r = e.request();
         return "request " + r.id() + " (" + names.describeUser(r.requestedBy()) + ": " + r.service() + " for "
                 + r.requestedFor() + ", " + r.from() + " -> " + r.to() + "): "
-                + e.status().name().toLowerCase(Locale.ROOT) + (e.reason() == null ? "" : " (" + e.reason() + ")");
+                + e.status().word().replace('_', ' ') + (e.reason() == null ? "" : " (" + e.reason() + ")");
     }
 }

@@ -68,6 +68,16 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
         planning.onInterruptLeg(loop::interruptDriving);
         planning.onVisitUnderWay(loop::visitUnderWay);
         core.onBrake(why -> memory.recorder().braked(why, core.simMillis()));
+        // The request lifecycle's two middle steps, from the events that say them: a plan shown or set off
+        // schedules its requests, and work for a request (its service started, a leg, a task, an arrival) puts it
+        // in service. Every transition then goes to the request manager's listeners, typed.
+        timeline.onEvent(e -> {
+            if (e.kind() == kbh.util.EventKind.PLAN || e.kind() == kbh.util.EventKind.START) {
+                requests.scheduled(planning.inForce().order());
+            } else if (e.requestId() != 0 && e.kind().work()) {
+                requests.inService(e.requestId());
+            }
+        });
     }
 
     /** @return the Memory Manager */
@@ -159,9 +169,18 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
         return core.timeline();
     }
 
-    /** @return the service request manager (thread-safe; read it, the supervisor writes it) */
-    public RequestManager requests() {
-        return requests;
+    /** @return every request and its state, as they are now: a snapshot, not the supervisor's own manager */
+    public RequestManager.View requests() {
+        return requests.view();
+    }
+
+    /**
+     * Calls the listener each time a request is accepted, refused or changes state (on the thread that changes it,
+     * under the request manager's lock): a journal that writes it down. A listener that throws on an acceptance or
+     * a cancel undoes it: the exception goes to whoever asked, and the request is as it was.
+     */
+    public void onRequestChange(java.util.function.Consumer<RequestManager.Entry> listener) {
+        requests.onChange(listener);
     }
 
     /** Request Service: a person's request goes to the HRI panel thread, then to the planner at once. */

@@ -8,17 +8,67 @@ import java.util.function.Consumer;
 
 /**
  * The Executive Supervisor's service request manager: every request it
- * accepted, and what became of it. A request is outstanding until it is
- * completed, failed with a reason, or cancelled; outstanding requests are
- * exactly the dynamic EDB the planner plans. Thread-safe: anyone reads it, only
- * the supervisor's planner thread writes it (the writers are package-private).
+ * accepted, and what became of it, as one lifecycle with the states a client
+ * sees (accepted, scheduled, in service, then completed, failed or cancelled;
+ * or refused), one method per transition. A request is outstanding until it
+ * ends; outstanding requests are exactly the dynamic EDB the planner plans.
+ * Thread-safe: anyone reads it, only the supervisor writes it (the writers
+ * are package-private); every transition goes to the listeners (the server's
+ * journal records them, and derives nothing).
  */
 public final class RequestManager {
-    /** What became of a request. */
-    public enum Status { OUTSTANDING, COMPLETED, FAILED, CANCELLED, REFUSED }
+    /** The state of a request: three while it is outstanding, four once it has ended. */
+    public enum Status {
+        /** Taken by the door, not yet in a plan that was shown or set off. */
+        ACCEPTED,
+        /** In a plan that was shown (Schedule) or set off (Start). */
+        SCHEDULED,
+        /** The robot works on it: its service started, a leg or a task for it. */
+        IN_SERVICE,
+        COMPLETED, FAILED, CANCELLED, REFUSED;
+
+        /** @return true while the request is still to be served */
+        public boolean outstanding() {
+            return this == ACCEPTED || this == SCHEDULED || this == IN_SERVICE;
+        }
+
+        /** @return the word a client reads: accepted, scheduled, in_service, completed, ... */
+        public String word() {
+            return name().toLowerCase(java.util.Locale.ROOT);
+        }
+    }
 
     /** A request with its status and, when it ended without service, why. */
     public record Entry(Request request, Status status, String reason) {
+    }
+
+    /** A snapshot of every request and its state, in arrival order: what the supervisor hands out. */
+    public record View(List<Entry> all) {
+        public View {
+            all = List.copyOf(all);
+        }
+
+        /** @return the outstanding requests, in arrival order */
+        public List<Request> outstanding() {
+            return all.stream().filter(e -> e.status().outstanding()).map(Entry::request).toList();
+        }
+
+        /** @return the request with this id, or null */
+        public Request get(long id) {
+            Entry e = entry(id);
+            return e == null ? null : e.request();
+        }
+
+        /** @return the request with this id and its state, or null */
+        public Entry entry(long id) {
+            return all.stream().filter(e -> e.request().id() == id).findFirst().orElse(null);
+        }
+
+        /** @return true when the request is still to be served */
+        public boolean isOutstanding(long id) {
+            Entry e = entry(id);
+            return e != null && e.status().outstanding();
+        }
     }
 
     private final Map<Long, Entry> entries = new LinkedHashMap<>();
@@ -31,7 +81,7 @@ public final class RequestManager {
      * acknowledgement is sent. A listener that throws on an acceptance or a cancel undoes it: the exception goes
      * to whoever asked, and the request is as it was.
      */
-    public synchronized void onChange(Consumer<Entry> listener) {
+    synchronized void onChange(Consumer<Entry> listener) {
         listeners.add(listener);
     }
 
@@ -57,7 +107,7 @@ public final class RequestManager {
         if (entries.containsKey(r.id())) {
             throw new IllegalArgumentException("request " + r.id() + " was already accepted");
         }
-        entries.put(r.id(), new Entry(r, Status.OUTSTANDING, null));
+        entries.put(r.id(), new Entry(r, Status.ACCEPTED, null));
         nextId = Math.max(nextId, r.id() + 1);
         try {
             changed(r.id());
@@ -78,8 +128,30 @@ public final class RequestManager {
     /** Notes on an outstanding request what happened to it (re-scheduled for the next round, and why). */
     synchronized void note(long id, String reason) {
         Entry e = entries.get(id);
-        if (e != null && e.status() == Status.OUTSTANDING) {
-            entries.put(id, new Entry(e.request(), Status.OUTSTANDING, reason));
+        if (e != null && e.status().outstanding()) {
+            entries.put(id, new Entry(e.request(), e.status(), reason));
+        }
+    }
+
+    /** The accepted requests of a plan that was shown or set off are scheduled from now on. */
+    synchronized void scheduled(java.util.Collection<Long> ids) {
+        for (long id : ids) {
+            advance(id, Status.ACCEPTED, Status.SCHEDULED);
+        }
+    }
+
+    /** The robot works on the request (its service started, a leg or a task for it): it is in service. */
+    synchronized void inService(long id) {
+        advance(id, Status.ACCEPTED, Status.IN_SERVICE);
+        advance(id, Status.SCHEDULED, Status.IN_SERVICE);
+    }
+
+    /** States only move forwards: a request in service that is planned again stays in service. */
+    private void advance(long id, Status from, Status to) {
+        Entry e = entries.get(id);
+        if (e != null && e.status() == from) {
+            entries.put(id, new Entry(e.request(), to, e.reason()));
+            changed(id);
         }
     }
 
@@ -100,7 +172,7 @@ public final class RequestManager {
      */
     synchronized boolean cancel(long id, String by) {
         Entry e = entries.get(id);
-        if (e == null || e.status() != Status.OUTSTANDING) {
+        if (e == null || !e.status().outstanding()) {
             return false;
         }
         entries.put(id, new Entry(e.request(), Status.CANCELLED, "cancelled by " + by));
@@ -115,7 +187,7 @@ public final class RequestManager {
 
     private void end(long id, Status status, String reason) {
         Entry e = entries.get(id);
-        if (e == null || e.status() != Status.OUTSTANDING) {
+        if (e == null || !e.status().outstanding()) {
             throw new IllegalStateException("request " + id + " is not outstanding, cannot mark it " + status);
         }
         entries.put(id, new Entry(e.request(), status, reason));
@@ -125,14 +197,14 @@ public final class RequestManager {
     /** @return true when the request is still to be served */
     public synchronized boolean isOutstanding(long id) {
         Entry e = entries.get(id);
-        return e != null && e.status() == Status.OUTSTANDING;
+        return e != null && e.status().outstanding();
     }
 
     /** @return the outstanding requests, in arrival order */
     public synchronized List<Request> outstanding() {
         List<Request> out = new ArrayList<>();
         for (Entry e : entries.values()) {
-            if (e.status() == Status.OUTSTANDING) {
+            if (e.status().outstanding()) {
                 out.add(e.request());
             }
         }
@@ -143,6 +215,11 @@ public final class RequestManager {
     public synchronized Request get(long id) {
         Entry e = entries.get(id);
         return e == null ? null : e.request();
+    }
+
+    /** @return a snapshot of every request and its state */
+    public synchronized View view() {
+        return new View(new ArrayList<>(entries.values()));
     }
 
     /** @return every request ever seen, in arrival order */

@@ -111,7 +111,8 @@ class HospitalConsoleTest {
         // Requests the Policy-Base refused keep their ids on record (status lists them: p99, d01, kitchen, VIP Room,
         // the repeat); a typo the door names (dance, vipCabn) makes no request: so the medicine is request 7.
         assertTrue(plan.contains("request 7 (doctor A. Matin: deliverMedicine nursesRoom -> femaleWard)"), plan);
-        assertTrue(r.answerTo("status").stream().filter(l -> l.endsWith(": outstanding")).count() == 2, r.output);
+        // The console says the state the API says: shown in a plan, a request is scheduled.
+        assertTrue(r.answerTo("status").stream().filter(l -> l.endsWith(": scheduled")).count() == 2, r.output);
     }
 
     @Test

@@ -96,6 +96,28 @@ class ExecutiveSupervisorTest {
     }
 
     @Test
+    void eachRequestGoesThroughOneLifecycleOnceAndItsListenersHearEveryStep() {
+        Map<Long, List<RequestManager.Status>> heard = new HashMap<>();
+        es.onRequestChange(e -> heard.computeIfAbsent(e.request().id(), id -> new ArrayList<>()).add(e.status()));
+        Ack a = es.submit(new RequestForm("n01", "deliverMedicine", "p02", "nursesRoom", "femaleWard")).join();
+        Ack b = es.submit(new RequestForm("d01", "guidePatient", "p03", "doctorsRoom", "vipCabin")).join();
+        assertEquals(RequestManager.Status.ACCEPTED, es.requests().entry(a.requestId()).status());
+        es.schedule().join();
+        assertEquals(RequestManager.Status.SCHEDULED, es.requests().entry(a.requestId()).status(), "a plan was shown");
+        RequestManager.View before = es.requests();
+        es.startService().join();
+        SimSteps.within(controller, 200_000, "the doctor's request is in service",
+                () -> es.requests().entry(b.requestId()).status() == RequestManager.Status.IN_SERVICE);
+        assertEquals(RequestManager.Status.SCHEDULED, es.requests().entry(a.requestId()).status(), "served second");
+        assertEquals(RequestManager.Status.SCHEDULED, before.entry(b.requestId()).status(), "a view is a snapshot");
+        SimSteps.within(controller, 200_000, "both requests served", () -> es.requests().outstanding().isEmpty());
+        List<RequestManager.Status> lifecycle = List.of(RequestManager.Status.ACCEPTED,
+                RequestManager.Status.SCHEDULED, RequestManager.Status.IN_SERVICE, RequestManager.Status.COMPLETED);
+        assertEquals(lifecycle, heard.get(a.requestId()));
+        assertEquals(lifecycle, heard.get(b.requestId()));
+    }
+
+    @Test
     void brakeHaltsTheRobotAndReleaseResumes() {
         es.submit(new RequestForm("d01", "guidePatient", "p03", "doctorsRoom", "vipCabin")).join();
         // Started on the robot controller thread, between two steps: the leg cannot end before the test looks.
