@@ -12,8 +12,9 @@ import kbh.world.Point2;
 /**
  * The thesis's Controller layer: moves the robot to a place (global A* path, local
  * go-to-waypoint control with a laser obstacle stop), localizes it on arrival, detects stalls
- * and unreachable goals, and honours the emergency brake. {@link #goTo} blocks and steps the
- * {@link SimWorld} on the calling thread (the robot controller thread); {@link #emergencyStop},
+ * and unreachable goals, and honours the emergency brake. A {@link Leg} is ticked one physics step at a
+ * time by whoever owns the robot controller thread; {@link #goTo} ticks one to its end, stepping the
+ * {@link SimWorld} on the calling thread; {@link #emergencyStop},
  * {@link #release} and {@link #abort} may be called from any thread.
  */
 public final class Controller {
@@ -96,13 +97,31 @@ public final class Controller {
         return goTo(x, y, String.format(Locale.ROOT, "(%.2f, %.2f)", x, y));
     }
 
-    /** Drives to (x, y), blocking until arrived, blocked, unreachable or aborted. */
+    /** Drives to (x, y), blocking until arrived, blocked, unreachable or aborted: the leg ticked to its end. */
     public NavResult goTo(double x, double y, String goalName) {
-        try {
-            return new Leg(this, x, y, goalName).run();
-        } finally {
-            route = NO_ROUTE;
+        Leg leg = leg(x, y, goalName);
+        NavResult r = leg.begin();
+        while (r == null) {
+            r = leg.tick();
+            if (r == null) {
+                leg.step();
+            }
         }
+        return r;
+    }
+
+    /** @return a leg to the place, not begun: whoever owns the robot controller thread ticks it */
+    public Leg leg(Place target) {
+        return leg(target.x(), target.y(), target.describe());
+    }
+
+    private Leg leg(double x, double y, String goalName) {
+        return new Leg(this, x, y, goalName);
+    }
+
+    /** The leg under way has ended: no route is shown. */
+    void clearRoute() {
+        route = NO_ROUTE;
     }
 
     /**

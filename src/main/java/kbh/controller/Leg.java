@@ -9,8 +9,13 @@ import kbh.sim.RobotState;
 import kbh.sim.SimWorld;
 import kbh.world.Point2;
 
-/** One navigation leg of the Controller: its state lives here so the Controller itself stays reusable. */
-final class Leg {
+/**
+ * One navigation leg of the Controller, ticked: {@link #begin} plans it, each {@link #tick} decides the drive of one
+ * physics step (or says the leg has ended), {@link #step} takes that step. Its state lives here so the Controller
+ * itself stays reusable; whoever owns the robot controller thread ticks it (the Service Coordinator's drive
+ * command, or {@link Controller#goTo}).
+ */
+public final class Leg {
     private static final double ARRIVE_TOLERANCE = 0.08;
     private static final double WAYPOINT_TOLERANCE = 0.35;
     private static final double TURN_IN_PLACE = Math.toRadians(35);
@@ -32,6 +37,8 @@ final class Leg {
     private static final double BACKUP_TIME = 1.0;
     private static final double BACKUP_SPEED = -0.25;
     private static final int TRAJECTORY_EVERY = 5;
+    /** Steps at most that the robot takes to come to rest on arrival. */
+    private static final int SETTLE_STEPS = 40;
 
     private final Controller controller;
     private final SimWorld sim;
@@ -65,6 +72,8 @@ final class Leg {
     private final GiveWay giveWay = new GiveWay();
     /** Whether the last drive step waited for someone in the lane ahead. */
     private boolean heldByObstacle;
+    /** Steps taken to come to rest at the goal, or -1 while the robot is still on its way. */
+    private int settling = -1;
 
     Leg(Controller controller, double gx, double gy, String goalName) {
         this.controller = controller;
@@ -77,7 +86,12 @@ final class Leg {
         this.goalName = goalName;
     }
 
-    NavResult run() {
+    /**
+     * Plans the leg's path from where the robot stands.
+     *
+     * @return UNREACHABLE when the map has no path, else null: tick the leg from now on
+     */
+    public NavResult begin() {
         sim.resetClosestApproach();
         RobotState s = sim.robotState();
         lastX = s.x();
@@ -90,70 +104,89 @@ final class Leg {
             return result(NavOutcome.UNREACHABLE, "no path to " + goalName + " on the map");
         }
         setWaypoints(path.get());
-        while (true) {
-            if (controller.takeAbort()) {
+        return null;
+    }
+
+    /**
+     * Decides the drive of the next physics step: one tick of the leg.
+     *
+     * @return the leg's result when it has ended (arrived, blocked, aborted), with no step to take; else null, and
+     *     the caller steps the world once ({@link #step})
+     */
+    public NavResult tick() {
+        if (settling >= 0) {
+            // Come to rest where we are: the robot localizes itself, nothing is snapped.
+            if (settling < SETTLE_STEPS && (Math.abs(sim.robotState().v()) > 1e-3
+                    || Math.abs(sim.robotState().w()) > 1e-3)) {
+                settling++;
                 sim.command(0, 0);
-                return result(NavOutcome.ABORTED, "aborted on the way to " + goalName);
+                return null;
             }
-            if (sim.isEmergencyStopped()) {
-                // Braked: time passes and people walk, but stall clocks stand still.
-                sim.command(0, 0);
-                step();
-                continue;
-            }
-            if (activeTime > Controller.LEG_TIME_LIMIT) {
-                sim.command(0, 0);
-                return result(NavOutcome.BLOCKED, String.format(Locale.ROOT,
-                        "time limit of %.0f s reached on the way to %s", Controller.LEG_TIME_LIMIT, goalName));
-            }
-            s = sim.robotState();
-            if (backingUp > 0) {
-                sim.command(BACKUP_SPEED, 0);
-                backingUp -= SimWorld.DT;
-                if (backingUp <= 0 && !replan(s)) {
-                    return result(NavOutcome.BLOCKED, "stalled and found no path from here to " + goalName);
-                }
-            } else if (giveWay.waiting()) {
-                obstacleAhead(s); // looks at the newest scan: has the person gone by?
-                sim.command(0, giveWay.faceTurnRate(s, SimWorld.MAX_TURN_RATE / 2));
-                if (giveWay.mayGo(unmapped, SimWorld.DT) && !replan(s)) {
-                    return result(NavOutcome.BLOCKED, "gave way to a person and found no path from there to " + goalName);
-                }
-            } else if (!giveWay.movingAside()
-                    && (Math.hypot(gx - s.x(), gy - s.y()) < ARRIVE_TOLERANCE || passedGoal(s))) {
-                return arrive();
-            } else {
-                drive(s);
-                if (giveWay.movingAside()) {
-                    giveWay.reachedRefuge(s, SimWorld.DT);
-                } else if (giveWay.heldTooLong(s, heldByObstacle, SimWorld.DT)) {
-                    if (giveWay.exhausted()) {
-                        sim.command(0, 0);
-                        return result(NavOutcome.BLOCKED, String.format(Locale.ROOT,
-                                "someone stays in the way: the robot gave way %d times and an obstacle still kept it"
-                                        + " waiting for %.0f s, on the way to %s", GiveWay.MAX_TIMES, GiveWay.AFTER,
-                                goalName));
-                    }
-                    giveWay.start(planner, s, blocker, List.copyOf(unmapped)).ifPresent(p -> {
-                        setWaypoints(p);
-                        next = 0;
-                    });
-                }
-                String stall = stallReason(s);
-                if (stall != null) {
-                    recoveries++;
-                    if (recoveries > MAX_RECOVERIES) {
-                        sim.command(0, 0);
-                        return result(NavOutcome.BLOCKED, stall + " " + MAX_RECOVERIES
-                                + " recoveries failed on the way to " + goalName);
-                    }
-                    backingUp = BACKUP_TIME;
-                    sim.command(BACKUP_SPEED, 0);
-                }
-            }
-            activeTime += SimWorld.DT;
-            step();
+            sim.command(0, 0);
+            return arrived();
         }
+        if (controller.takeAbort()) {
+            sim.command(0, 0);
+            return result(NavOutcome.ABORTED, "aborted on the way to " + goalName);
+        }
+        if (sim.isEmergencyStopped()) {
+            // Braked: time passes and people walk, but stall clocks stand still.
+            sim.command(0, 0);
+            return null;
+        }
+        if (activeTime > Controller.LEG_TIME_LIMIT) {
+            sim.command(0, 0);
+            return result(NavOutcome.BLOCKED, String.format(Locale.ROOT,
+                    "time limit of %.0f s reached on the way to %s", Controller.LEG_TIME_LIMIT, goalName));
+        }
+        RobotState s = sim.robotState();
+        if (backingUp > 0) {
+            sim.command(BACKUP_SPEED, 0);
+            backingUp -= SimWorld.DT;
+            if (backingUp <= 0 && !replan(s)) {
+                return result(NavOutcome.BLOCKED, "stalled and found no path from here to " + goalName);
+            }
+        } else if (giveWay.waiting()) {
+            obstacleAhead(s); // looks at the newest scan: has the person gone by?
+            sim.command(0, giveWay.faceTurnRate(s, SimWorld.MAX_TURN_RATE / 2));
+            if (giveWay.mayGo(unmapped, SimWorld.DT) && !replan(s)) {
+                return result(NavOutcome.BLOCKED, "gave way to a person and found no path from there to " + goalName);
+            }
+        } else if (!giveWay.movingAside()
+                && (Math.hypot(gx - s.x(), gy - s.y()) < ARRIVE_TOLERANCE || passedGoal(s))) {
+            settling = 0;
+            return tick();
+        } else {
+            drive(s);
+            if (giveWay.movingAside()) {
+                giveWay.reachedRefuge(s, SimWorld.DT);
+            } else if (giveWay.heldTooLong(s, heldByObstacle, SimWorld.DT)) {
+                if (giveWay.exhausted()) {
+                    sim.command(0, 0);
+                    return result(NavOutcome.BLOCKED, String.format(Locale.ROOT,
+                            "someone stays in the way: the robot gave way %d times and an obstacle still kept it"
+                                    + " waiting for %.0f s, on the way to %s", GiveWay.MAX_TIMES, GiveWay.AFTER,
+                            goalName));
+                }
+                giveWay.start(planner, s, blocker, List.copyOf(unmapped)).ifPresent(p -> {
+                    setWaypoints(p);
+                    next = 0;
+                });
+            }
+            String stall = stallReason(s);
+            if (stall != null) {
+                recoveries++;
+                if (recoveries > MAX_RECOVERIES) {
+                    sim.command(0, 0);
+                    return result(NavOutcome.BLOCKED, stall + " " + MAX_RECOVERIES
+                            + " recoveries failed on the way to " + goalName);
+                }
+                backingUp = BACKUP_TIME;
+                sim.command(BACKUP_SPEED, 0);
+            }
+        }
+        activeTime += SimWorld.DT;
+        return null;
     }
 
     /** The goal lies behind the robot and close: it drove over it. */
@@ -163,13 +196,7 @@ final class Leg {
                 && Math.abs(headingError(s, gx, gy)) > Math.PI / 2;
     }
 
-    private NavResult arrive() {
-        // Come to rest where we are: the robot localizes itself, nothing is snapped.
-        for (int i = 0; i < 40 && (Math.abs(sim.robotState().v()) > 1e-3 || Math.abs(sim.robotState().w()) > 1e-3); i++) {
-            sim.command(0, 0);
-            step();
-        }
-        sim.command(0, 0);
+    private NavResult arrived() {
         RobotState f = sim.robotState();
         double err = Math.hypot(gx - f.x(), gy - f.y());
         String gaveWay = giveWay.times() == 0 ? ""
@@ -327,7 +354,8 @@ final class Leg {
         controller.showRoute(path);
     }
 
-    private void step() {
+    /** Steps the world once with the drive this tick decided, and follows the robot's path. */
+    public void step() {
         controller.stepOnce(pacer);
         RobotState s = sim.robotState();
         driven += Math.hypot(s.x() - lastX, s.y() - lastY);
@@ -339,6 +367,7 @@ final class Leg {
     }
 
     private NavResult result(NavOutcome outcome, String reason) {
+        controller.clearRoute();
         RobotState f = sim.robotState();
         trajectory.add(new Point2(f.x(), f.y()));
         return new NavResult(outcome, startTime, sim.time(), driven, sim.closestApproach(), f,
