@@ -167,27 +167,23 @@ public final class Controller {
         }
     }
 
+    /** @return a pacer for a run of steps (a stand at a place): it keeps them at the real-time factor */
+    public Pacer pacer() {
+        return new Pacer();
+    }
+
     /**
-     * Stands still, stepping the world, until {@code done} holds, for at most {@code seconds} of simulated time
-     * (e.g. waiting for a person to confirm a hand-over); an {@link #abort()} ends the wait too.
+     * Stands still for one physics step (waiting at a place), unless a leg's abort is pending.
      *
-     * @param done asked before each step, on this thread (the step observers may have made it true)
-     * @return true when {@code done} held; false when the time ran out or the wait was aborted
+     * @return false, without a step, when an {@link #abort()} came: the stand is called off
      */
-    public boolean idleUntil(double seconds, java.util.function.BooleanSupplier done) {
-        long steps = Math.round(seconds / SimWorld.DT);
-        Pacer pacer = new Pacer();
-        for (long i = 0; i < steps; i++) {
-            if (done.getAsBoolean()) {
-                return true;
-            }
-            if (takeAbort()) {
-                return false;
-            }
-            sim.command(0, 0);
-            stepOnce(pacer);
+    public boolean standStep(Pacer pacer) {
+        if (takeAbort()) {
+            return false;
         }
-        return done.getAsBoolean();
+        sim.command(0, 0);
+        stepOnce(pacer);
+        return true;
     }
 
     /** Steps the world once and tells the observers; called by the leg under way too. */
@@ -200,7 +196,7 @@ public final class Controller {
     }
 
     /** Sleeps so that simulated time runs at the chosen real-time factor. */
-    final class Pacer {
+    public final class Pacer {
         private final long wallStart = System.nanoTime();
         private final double simStart = sim.time();
 

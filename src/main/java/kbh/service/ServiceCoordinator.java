@@ -32,9 +32,10 @@ public final class ServiceCoordinator {
          * Applies the execution-time policies to the visit's tasks, updates the requests and the plan.
          *
          * @param how how the change of location ended (arrived, or why not)
+         * @param robot who picks up the planner thread's answer, on a later tick
          * @return what became of each task, in the visit's order
          */
-        List<TaskResult> arrived(Visit visit, TaskOutcome how);
+        List<TaskResult> arrived(Visit visit, TaskOutcome how, TaskExecutor robot);
 
         /** @return a person's role and name for messages, e.g. "nurse A. Mim" */
         String describeUser(String userId);
@@ -104,7 +105,7 @@ public final class ServiceCoordinator {
         // A service goes on only when its task here was done and was not its last: one withdrawn while the robot
         // stood here (waiting at a hand-over) has no result, and is not "interrupted" by the next service.
         boolean goesOn = false;
-        for (TaskResult r : plans.arrived(visit, how)) {
+        for (TaskResult r : plans.arrived(visit, how, executor)) {
             remember(r, how);
             record(r);
             if (r.ref().requestId() == s.requestId()) {

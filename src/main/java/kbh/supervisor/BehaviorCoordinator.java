@@ -1,49 +1,88 @@
 package kbh.supervisor;
 
-import java.util.function.Supplier;
+import java.util.EnumMap;
+import java.util.Map;
 import kbh.controller.Controller;
+import kbh.service.Command;
 
 /**
- * The Executive Supervisor's Behavior Coordinator (section 4.1): the one
- * arbiter of the robot's actuator, the drive base. A behaviour (change
- * location, return to start) must hold the base to move it, and only one
- * holds it at a time; the emergency stop overrides whoever holds it.
+ * The Executive Supervisor's Behavior Coordinator (section 4.1): the one arbiter of the robot's resources. A
+ * command runs only while it holds what it requires (the drive base), one at a time, ticked on the robot controller
+ * thread until it ends; a request the Policy-Base lets come first interrupts the holder, which is told by whom. The
+ * emergency stop overrides whoever holds the base.
  */
 final class BehaviorCoordinator {
     private final Controller controller;
-    private String holder;
+    private final Map<Command.Resource, Command> holders = new EnumMap<>(Command.Resource.class);
+    /** Who interrupted the command that holds the drive base, set on any thread, taken by the next tick. */
+    private String interruptedBy;
 
     BehaviorCoordinator(Controller controller) {
         this.controller = controller;
     }
 
     /**
-     * Runs a driving behaviour while it holds the base.
+     * Runs a command to its end on this thread (the robot controller thread), holding what it requires.
      *
-     * @param behaviour what drives, said to people ("change location to Female Ward")
-     * @param drive the behaviour itself, e.g. a Controller.goTo
-     * @throws IllegalStateException when another behaviour holds the base: a wiring bug
+     * @throws IllegalStateException when another command holds a resource it requires: a wiring bug
      */
-    <T> T drive(String behaviour, Supplier<T> drive) {
-        synchronized (this) {
-            if (holder != null) {
-                throw new IllegalStateException("the drive base is held by '" + holder + "'; '" + behaviour
-                        + "' must wait for it");
-            }
-            holder = behaviour;
-        }
+    void run(Command c) {
+        take(c);
+        boolean interrupted = false;
+        String by = null;
         try {
-            return drive.get();
-        } finally {
-            synchronized (this) {
-                holder = null;
+            c.initialize();
+            while (c.execute() != Command.Tick.DONE) {
+                // A command that waits for an answer takes no step: the loop looks again soon, and meanwhile
+                // brakes and interruptions still reach it.
             }
+        } finally {
+            if (c.requirements().contains(Command.Resource.DRIVE_BASE)) {
+                synchronized (this) {
+                    by = interruptedBy;
+                    interrupted = by != null;
+                    interruptedBy = null;
+                }
+            }
+            give(c);
+            c.end(interrupted, by);
         }
     }
 
-    /** @return the behaviour holding the base, or null */
+    private synchronized void take(Command c) {
+        for (Command.Resource r : c.requirements()) {
+            Command holder = holders.get(r);
+            if (holder != null) {
+                throw new IllegalStateException("the " + r + " is held by '" + holder.name() + "'; '" + c.name()
+                        + "' must wait for it");
+            }
+        }
+        c.requirements().forEach(r -> holders.put(r, c));
+    }
+
+    private synchronized void give(Command c) {
+        c.requirements().forEach(r -> holders.remove(r, c));
+    }
+
+    /**
+     * Interrupts the command that holds the drive base (any thread): it ends at its next tick and learns by whom.
+     * Asked as a leg is about to begin, the interruption is for that leg, which then ends at its first tick.
+     */
+    synchronized void interrupt(String by) {
+        interruptedBy = by;
+        controller.abort();
+    }
+
+    /** Forgets an interruption that came as the leg it was for had ended: it is not for the next one. */
+    synchronized void forgetInterruption() {
+        interruptedBy = null;
+        controller.clearAbort();
+    }
+
+    /** @return what holds the drive base now, said to people, or null */
     synchronized String holder() {
-        return holder;
+        Command c = holders.get(Command.Resource.DRIVE_BASE);
+        return c == null ? null : c.name();
     }
 
     /** Emergency stop: overrides the holder; the drive is zero from the next physics step. */

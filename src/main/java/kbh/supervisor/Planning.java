@@ -255,19 +255,19 @@ final class Planning implements ServiceCoordinator.Plans {
      * Ends a round that is away with nothing left to do while the robot stands at its start (every request was
      * withdrawn before it set off). Decided on the planner thread, so a round just started is not ended.
      */
-    void endRoundIfNothingLeft() {
-        core.onPlannerThread(() -> {
+    CompletableFuture<Void> endRoundIfNothingLeft() {
+        return core.onPlannerThread(() -> {
             if (round.isAway() && executing.isEmpty()) {
                 round.end();
                 publish();
             }
-            return null;
-        }).exceptionally(e -> null).join();
+            return (Void) null;
+        }).exceptionally(e -> null);
     }
 
-    /** Waits until the planner thread has done what was posted before (a cancel's re-planning, say). */
-    void settle() {
-        core.onPlannerThread(() -> null).exceptionally(e -> null).join();
+    /** @return answered once the planner thread has done what was posted before (a cancel's re-planning, say) */
+    CompletableFuture<Void> settle() {
+        return core.onPlannerThread(() -> (Void) null).exceptionally(e -> null);
     }
 
     /** Called when the robot is back at its start: the round is over. @return {done, re-scheduled} */
@@ -318,9 +318,9 @@ final class Planning implements ServiceCoordinator.Plans {
      *     seconds, by request id, in the visit's order); only the tasks still to do, only those the Policy-Base
      *     calls hand-overs
      */
-    java.util.Map<Long, Double> handOverWaits(Visit visit) {
+    java.util.Map<Long, Double> handOverWaits(Visit visit, kbh.service.TaskExecutor robot) {
         try {
-            return core.onPlannerThread(() -> {
+            return robot.answer("the hand-over waits", core.onPlannerThread(() -> {
                 java.util.Map<Long, Double> out = new java.util.LinkedHashMap<>();
                 for (TaskRef t : visit.tasks()) {
                     if (toDo(t)) {
@@ -331,7 +331,7 @@ final class Planning implements ServiceCoordinator.Plans {
                     }
                 }
                 return out;
-            }).join();
+            }));
         } catch (java.util.concurrent.CompletionException e) {
             if (e.getCause() instanceof PlannerTimeoutException || e.getCause() instanceof PolicyException) {
                 // The tasks stay undone: after a release the robot makes the visit again.
@@ -362,9 +362,9 @@ final class Planning implements ServiceCoordinator.Plans {
     }
 
     @Override
-    public List<TaskResult> arrived(Visit visit, TaskOutcome how) {
+    public List<TaskResult> arrived(Visit visit, TaskOutcome how, kbh.service.TaskExecutor robot) {
         try {
-            return core.onPlannerThread(() -> arrivals.arrive(visit, how)).join();
+            return robot.answer("the arrival's outcome", core.onPlannerThread(() -> arrivals.arrive(visit, how)));
         } catch (java.util.concurrent.CompletionException e) {
             // The planner shut down first: the visit's tasks stay undone and on record.
             return List.of();

@@ -100,7 +100,8 @@ final class ServiceLoop implements TaskExecutor {
             return true;
         }
         if (planning.roundAway()) {
-            planning.endRoundIfNothingLeft(); // every request of the round was withdrawn before the robot set off
+            // Every request of the round was withdrawn before the robot set off.
+            answer("the end of a round with nothing left", planning.endRoundIfNothingLeft());
         }
         activity = "at the start point, " + setting.startPoint().label() + ", waiting for requests";
         return false;
@@ -146,7 +147,7 @@ final class ServiceLoop implements TaskExecutor {
      */
     synchronized boolean abortIfNobodyLeft() {
         if (!drivingFor.isEmpty() && drivingFor.stream().noneMatch(planning::isOutstanding)) {
-            controller.abort();
+            core.behaviors().interrupt("a cancel: nobody the leg serves is outstanding");
             return true;
         }
         return false;
@@ -162,7 +163,7 @@ final class ServiceLoop implements TaskExecutor {
         if (drivingFor.isEmpty() || !drivingFor.equals(serving)) {
             return false;
         }
-        controller.abort();
+        core.behaviors().interrupt("a request the leg policy lets preempt the leg");
         return true;
     }
 
@@ -181,16 +182,29 @@ final class ServiceLoop implements TaskExecutor {
 
     private NavResult drive(String behaviour, Place place) {
         underWay = new LegUnderWay(lastPlace, place.name(), core.simMillis());
-        NavResult r = core.drive(behaviour, () -> controller.goTo(place));
+        DriveCommand leg = new DriveCommand(controller, behaviour, place);
+        core.behaviors().run(leg);
+        NavResult r = leg.result();
         underWay = null;
         lastPlace = r.arrived() ? place.name() : null;
         synchronized (this) {
             drivingFor = java.util.Set.of();
             if (!core.halting()) {
-                controller.clearAbort(); // a cancel that came as the leg ended is not for the next leg
+                core.behaviors().forgetInterruption(); // a cancel that came as the leg ended is not for the next leg
             }
         }
         return r;
+    }
+
+    /**
+     * @return the planner thread's answer to a question, picked up on a later tick of this thread (no join)
+     * @throws java.util.concurrent.CompletionException when the planner thread failed to answer
+     */
+    @Override
+    public <T> T answer(String what, java.util.concurrent.CompletableFuture<T> question) {
+        AnswerCommand<T> a = new AnswerCommand<>(what, question);
+        core.behaviors().run(a);
+        return a.answer();
     }
 
     private void returnToStart() {
@@ -208,7 +222,7 @@ final class ServiceLoop implements TaskExecutor {
         target = null;
         if (r.arrived()) {
             atStart = true;
-            int[] counts = planning.roundEnded().join();
+            int[] counts = answer("the round's end", planning.roundEnded());
             core.timeline().add(core.simMillis(), kbh.util.EventKind.BACK_AT_START, setting.words().backAtStart(start,
                     r.localizationError(), counts[0], counts[1], counts[2]));
         } else if (!core.halting()) {
@@ -248,7 +262,7 @@ final class ServiceLoop implements TaskExecutor {
         visit.tasks().forEach(t -> serving.add(t.requestId()));
         if (core.halting() || !setOff(serving)) {
             // Everyone the leg was for was cancelled as it was about to begin: wait for the plan without them.
-            planning.settle();
+            answer("the plan without the cancelled requests", planning.settle());
             return new TaskOutcome(false, true, "called off before the leg to " + visit.place());
         }
         leg++;
@@ -289,7 +303,7 @@ final class ServiceLoop implements TaskExecutor {
      * @return the outcome, naming the requests whose hand-over nobody confirmed in time
      */
     private TaskOutcome awaitConfirmations(Visit visit, Place place, TaskOutcome there) {
-        java.util.Map<Long, Double> waits = planning.handOverWaits(visit);
+        java.util.Map<Long, Double> waits = planning.handOverWaits(visit, this);
         if (waits.isEmpty() || core.halting()) {
             return there;
         }
@@ -304,8 +318,9 @@ final class ServiceLoop implements TaskExecutor {
         }
         activity = "waiting at " + place.label() + " for a hand-over to be confirmed (received "
                 + waits.keySet().stream().map(String::valueOf).collect(java.util.stream.Collectors.joining(", ")) + ")";
-        controller.idleUntil(longest, () -> waits.entrySet().stream().allMatch(w -> handOvers.confirmed(w.getKey())
-                || !planning.isOutstanding(w.getKey()) || controller.sim().time() - start >= w.getValue()));
+        core.behaviors().run(new StandCommand(controller, "wait at " + place.label() + " for a hand-over", longest,
+                () -> waits.entrySet().stream().allMatch(w -> handOvers.confirmed(w.getKey())
+                        || !planning.isOutstanding(w.getKey()) || controller.sim().time() - start >= w.getValue())));
         java.util.Set<Long> unconfirmed = new java.util.LinkedHashSet<>();
         for (var w : waits.entrySet()) {
             long id = w.getKey();

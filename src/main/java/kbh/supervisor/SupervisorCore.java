@@ -73,9 +73,9 @@ final class SupervisorCore {
         return hriThread.submit(intake, ifShutDown);
     }
 
-    /** Runs a driving behaviour while it holds the drive base (Behavior Coordinator). */
-    NavResult drive(String behaviour, Supplier<NavResult> drive) {
-        return behaviors.drive(behaviour, drive);
+    /** @return the Behavior Coordinator: the one arbiter of the robot's resources */
+    BehaviorCoordinator behaviors() {
+        return behaviors;
     }
 
     /** @return the behaviour that holds the drive base now, or null */
