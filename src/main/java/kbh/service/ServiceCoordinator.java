@@ -62,7 +62,8 @@ public final class ServiceCoordinator {
      * @param executor carries out the changes of location
      * @param timeline where service events are recorded
      * @param simMillis the simulated clock
-     * @param experiences where each leg, hand-over and service end is written for the Memory Manager
+     * @param experiences where each hand-over and service end is written for the Memory Manager (the legs are the
+     *     executor's)
      */
     public ServiceCoordinator(Plans plans, TaskExecutor executor, Timeline timeline, LongSupplier simMillis,
             ExperienceRecorder experiences) {
@@ -91,10 +92,7 @@ public final class ServiceCoordinator {
         }
         Service s = plans.service(visit.tasks().get(0).requestId());
         switchTo(s);
-        TaskOutcome how = executor.changeLocation(visit, purposes(visit));
-        if (how.leg() != null) {
-            experiences.leg(visit.tasks().stream().map(TaskRef::requestId).distinct().toList(), how.leg());
-        }
+        TaskOutcome how = executor.changeLocation(visit, purposes(visit)); // which records the leg driven
         if (how.aborted()) {
             // Called off, not failed: a cancel already took the request out, a shut-down leaves it outstanding, and
             // a request the Policy-Base lets preempt the leg (preempts_leg/3) turns the robot: the service stays

@@ -6,28 +6,21 @@ package kbh.service;
  * @param arrived true when the robot reached the place and localized
  * @param aborted true when the task was called off (a cancel or a shut-down), not failed
  * @param detail what happened, said to people (e.g. "arrived, 0.12 m from the place" or "blocked: ...")
- * @param leg the leg driven, for the Memory Manager's experience; null when the robot did not set off
  * @param unconfirmed the requests whose hand-over there nobody confirmed in the time the Policy-Base gives
  */
-public record TaskOutcome(boolean arrived, boolean aborted, String detail, kbh.memory.Experience.Leg leg,
-        java.util.Set<Long> unconfirmed) {
+public record TaskOutcome(boolean arrived, boolean aborted, String detail, java.util.Set<Long> unconfirmed) {
     public TaskOutcome {
         unconfirmed = java.util.Set.copyOf(unconfirmed);
     }
 
     /** An outcome with every hand-over confirmed (or none asked for). */
-    public TaskOutcome(boolean arrived, boolean aborted, String detail, kbh.memory.Experience.Leg leg) {
-        this(arrived, aborted, detail, leg, java.util.Set.of());
-    }
-
-    /** An outcome without a leg driven. */
     public TaskOutcome(boolean arrived, boolean aborted, String detail) {
-        this(arrived, aborted, detail, null);
+        this(arrived, aborted, detail, java.util.Set.of());
     }
 
     /** @return this outcome, with these requests' hand-overs not confirmed in time */
     public TaskOutcome withUnconfirmed(java.util.Set<Long> ids) {
-        return new TaskOutcome(arrived, aborted, detail, leg, ids);
+        return new TaskOutcome(arrived, aborted, detail, ids);
     }
 
     /** @return true when the robot got there but nobody confirmed this request's hand-over in time */
@@ -38,10 +31,5 @@ public record TaskOutcome(boolean arrived, boolean aborted, String detail, kbh.m
     /** @return an outcome that is neither arrived nor aborted: the task failed */
     public static TaskOutcome failed(String detail) {
         return new TaskOutcome(false, false, detail);
-    }
-
-    /** @return a failed outcome after a leg was driven */
-    public static TaskOutcome failed(String detail, kbh.memory.Experience.Leg leg) {
-        return new TaskOutcome(false, false, detail, leg);
     }
 }

@@ -250,9 +250,32 @@ final class ServiceLoop implements TaskExecutor {
         return metres;
     }
 
+    /**
+     * The one leg sequence of every change of location (a visit, a step of a cancellation procedure): said on the
+     * timeline, driven as a command, and recorded for the Memory Manager, the one place a leg is recorded.
+     *
+     * @param serving the requests the leg is for (the first is named on the timeline)
+     */
+    private NavResult driveLeg(Place place, String behaviour, String purposes, boolean again,
+            java.util.List<Long> serving) {
+        long requestId = serving.get(0);
+        leg++;
+        activity = "going to " + place.label() + " to " + purposes;
+        core.timeline().add(core.simMillis(), kbh.util.EventKind.LEG, setting.words().leg(leg, place, again, purposes),
+                requestId);
+        target = place;
+        String from = lastPlace;
+        double planned = plannedMetres(place);
+        NavResult r = drive(behaviour, place);
+        target = null;
+        planning.memory.recorder().leg(serving, new Experience.Leg(from, place.name(), planned, r.pathLength(),
+                Math.round(r.startTime() * 1000), Math.round(r.endTime() * 1000),
+                r.outcome().name().toLowerCase(Locale.ROOT)));
+        return r;
+    }
+
     @Override
     public TaskOutcome changeLocation(Visit visit, String purposes) {
-        long requestId = visit.tasks().get(0).requestId();
         Optional<Place> found = world.findPlace(visit.place());
         if (found.isEmpty()) {
             return TaskOutcome.failed("the world has no place named " + visit.place());
@@ -265,21 +288,18 @@ final class ServiceLoop implements TaskExecutor {
             answer("the plan without the cancelled requests", planning.settle());
             return new TaskOutcome(false, true, "called off before the leg to " + visit.place());
         }
-        leg++;
         visitUnderWay = visit;
-        activity = "going to " + place.label() + " to " + purposes;
-        core.timeline().add(core.simMillis(), kbh.util.EventKind.LEG, setting.words().leg(leg, place, visit.again(), purposes), requestId);
-        target = place;
-        String from = lastPlace;
-        double planned = plannedMetres(place);
-        NavResult r = drive("change location to " + place.label(), place);
-        target = null;
-        Experience.Leg driven = new Experience.Leg(from, place.name(), planned, r.pathLength(),
-                Math.round(r.startTime() * 1000), Math.round(r.endTime() * 1000),
-                r.outcome().name().toLowerCase(Locale.ROOT));
+        NavResult r = driveLeg(place, "change location to " + place.label(), purposes, visit.again(),
+                visit.tasks().stream().map(kbh.service.TaskRef::requestId).distinct().toList());
+        return outcome(visit, place, r);
+    }
+
+    /** @return how the change of location ended, said on the timeline; at the place, after any hand-over wait */
+    private TaskOutcome outcome(Visit visit, Place place, NavResult r) {
+        long requestId = visit.tasks().get(0).requestId();
         if (r.outcome() == NavOutcome.ABORTED) {
             activity = "stopped on the way to " + place.label() + ": the leg was called off";
-            return new TaskOutcome(false, true, "called off on the way to " + visit.place(), driven);
+            return new TaskOutcome(false, true, "called off on the way to " + visit.place());
         }
         if (r.arrived()) {
             String text = setting.words().arrived(place, r.localizationError());
@@ -287,13 +307,13 @@ final class ServiceLoop implements TaskExecutor {
                 core.timeline().add(core.simMillis(), kbh.util.EventKind.ARRIVED, text, requestId);
             }
             TaskOutcome there = new TaskOutcome(true, false, String.format(Locale.ROOT,
-                    "arrived and localized %.2f m from %s", r.localizationError(), visit.place()), driven);
+                    "arrived and localized %.2f m from %s", r.localizationError(), visit.place()));
             return confirmHandOvers ? awaitConfirmations(visit, place, there) : there;
         }
-        core.timeline().add(core.simMillis(), kbh.util.EventKind.NAV_FAILED, "Could not reach " + place.label() + ": " + r.reason(),
-                requestId);
+        core.timeline().add(core.simMillis(), kbh.util.EventKind.NAV_FAILED, "Could not reach " + place.label() + ": "
+                + r.reason(), requestId);
         return TaskOutcome.failed(r.outcome().name().toLowerCase(Locale.ROOT) + " on the way to " + visit.place()
-                + ": " + r.reason(), driven);
+                + ": " + r.reason());
     }
 
     /**
@@ -352,17 +372,8 @@ final class ServiceLoop implements TaskExecutor {
             return;
         }
         Place place = found.get();
-        leg++;
-        activity = "going to " + place.label() + " to " + step.purpose();
-        core.timeline().add(core.simMillis(), kbh.util.EventKind.LEG, setting.words().leg(leg, place, false, step.purpose()), b.requestId());
-        target = place;
-        String from = lastPlace;
-        double planned = plannedMetres(place);
-        NavResult r = drive("cancellation procedure to " + place.label(), place);
-        target = null;
-        planning.memory.recorder().leg(java.util.List.of(b.requestId()), new Experience.Leg(from, place.name(),
-                planned, r.pathLength(), Math.round(r.startTime() * 1000), Math.round(r.endTime() * 1000),
-                r.outcome().name().toLowerCase(Locale.ROOT)));
+        NavResult r = driveLeg(place, "cancellation procedure to " + place.label(), step.purpose(), false,
+                java.util.List.of(b.requestId()));
         if (r.arrived()) {
             core.timeline().add(core.simMillis(), kbh.util.EventKind.CANCELLATION_DONE, "At " + place.name() + ": " + step.outcome()
                     + " (request " + b.requestId() + ")", b.requestId());
