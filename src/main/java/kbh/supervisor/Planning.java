@@ -86,11 +86,11 @@ final class Planning implements ServiceCoordinator.Plans {
         this.abortLeg = abort;
     }
 
-    /** What stops the leg under way when it serves these requests (true when it did). */
-    private volatile java.util.function.Predicate<java.util.Set<Long>> interruptLeg = serving -> false;
+    /** What stops the leg under way when it serves these requests, saying by whom (true when it did). */
+    private volatile java.util.function.BiPredicate<java.util.Set<Long>, String> interruptLeg = (serving, by) -> false;
 
     /** Sets what stops the leg under way for a request that preempts it. */
-    void onInterruptLeg(java.util.function.Predicate<java.util.Set<Long>> interrupt) {
+    void onInterruptLeg(java.util.function.BiPredicate<java.util.Set<Long>, String> interrupt) {
         this.interruptLeg = interrupt;
     }
 
@@ -111,7 +111,7 @@ final class Planning implements ServiceCoordinator.Plans {
         java.util.Set<Long> serving = new java.util.HashSet<>();
         v.tasks().forEach(t -> serving.add(t.requestId()));
         if (current == null || !setting.preemptsLeg(requests.get(id), current, requests.outstanding())
-                || !interruptLeg.test(serving)) {
+                || !interruptLeg.test(serving, "request " + id)) {
             return false;
         }
         core.timeline().add(core.simMillis(), kbh.util.EventKind.PREEMPTED, "Leg to " + v.place() + " for request " + current.id()

@@ -42,6 +42,8 @@ final class ServiceLoop implements TaskExecutor {
     /** Whether the robot waits at a hand-over for a confirmation (set before activation); else it drives on. */
     private volatile boolean confirmHandOvers;
     private final HandOvers handOvers = new HandOvers();
+    /** Who interrupted the last leg before it ended (a cancel, a request that preempts it), or null. */
+    private String stoppedBy;
 
     ServiceLoop(SupervisorCore core, Setting setting, Planning planning) {
         this.core = core;
@@ -155,15 +157,15 @@ final class ServiceLoop implements TaskExecutor {
 
     /**
      * Stops the leg under way when it still serves these requests: a request the Policy-Base lets preempt it came
-     * first (the leg that was asked about may have ended meanwhile, and the next begun).
+     * first (the leg that was asked about may have ended meanwhile, and the next begun). The leg learns by whom.
      *
      * @return true when a leg was stopped
      */
-    synchronized boolean interruptDriving(java.util.Set<Long> serving) {
+    synchronized boolean interruptDriving(java.util.Set<Long> serving, String by) {
         if (drivingFor.isEmpty() || !drivingFor.equals(serving)) {
             return false;
         }
-        core.behaviors().interrupt("a request the leg policy lets preempt the leg");
+        core.behaviors().interrupt(by);
         return true;
     }
 
@@ -185,6 +187,7 @@ final class ServiceLoop implements TaskExecutor {
         DriveCommand leg = new DriveCommand(controller, behaviour, place);
         core.behaviors().run(leg);
         NavResult r = leg.result();
+        stoppedBy = leg.stoppedBy();
         underWay = null;
         lastPlace = r.arrived() ? place.name() : null;
         synchronized (this) {
@@ -298,8 +301,10 @@ final class ServiceLoop implements TaskExecutor {
     private TaskOutcome outcome(Visit visit, Place place, NavResult r) {
         long requestId = visit.tasks().get(0).requestId();
         if (r.outcome() == NavOutcome.ABORTED) {
-            activity = "stopped on the way to " + place.label() + ": the leg was called off";
-            return new TaskOutcome(false, true, "called off on the way to " + visit.place());
+            activity = "stopped on the way to " + place.label() + ": " + (stoppedBy == null ? "the leg was called off"
+                    : "interrupted by " + stoppedBy);
+            return new TaskOutcome(false, true, "called off on the way to " + visit.place()
+                    + (stoppedBy == null ? "" : " (interrupted by " + stoppedBy + ")"));
         }
         if (r.arrived()) {
             String text = setting.words().arrived(place, r.localizationError());
