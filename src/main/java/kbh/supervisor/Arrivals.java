@@ -35,21 +35,21 @@ final class Arrivals {
                 if (!p.toDo(t)) {
                     continue; // cancelled while the robot drove, or done already (a stale plan)
                 }
-                Service s = p.services.get(t.requestId());
-                TaskResult r = p.setting.arrived(t, visit, s, p.requests.get(t.requestId()), how, roundNow);
+                Service s = p.services().get(t.requestId());
+                TaskResult r = p.setting().arrived(t, visit, s, p.requests().get(t.requestId()), how, roundNow);
                 out.add(apply(r, s, visit));
                 aborted = r.outcome() == TaskResult.Outcome.ABORT_ROUND;
             }
             // Only now does the visit leave the round: had a policy failed above, it would be made again.
-            p.round.visited(visit);
+            p.round().visited(visit);
             if (aborted) {
                 rescheduleRound(out.get(out.size() - 1).reason());
             }
         } catch (PlannerTimeoutException | PolicyException e) {
             // The tasks stay undone and in the plan: after a release the robot tries them again.
-            p.core.fault("the KB Planner failed on arrival: " + e.getMessage() + " (release the brake to go on)");
+            p.core().fault("the KB Planner failed on arrival: " + e.getMessage() + " (release the brake to go on)");
         }
-        p.replanning.afterArrival(p, visit);
+        p.replanning().afterArrival(p, visit);
         return out;
     }
 
@@ -59,17 +59,17 @@ final class Arrivals {
             case DONE -> {
                 s.taskDone();
                 if (s.isFinished()) {
-                    p.requests.complete(id, r.ref().attempt() > 1 ? "on attempt " + r.ref().attempt() : null);
-                    p.round.completed();
+                    p.requests().complete(id, r.ref().attempt() > 1 ? "on attempt " + r.ref().attempt() : null);
+                    p.round().completed();
                 }
             }
             case FAILED -> {
-                p.requests.fail(id, r.reason());
+                p.requests().fail(id, r.reason());
                 p.breakOff(id);
             }
             case RETRY_LATER -> {
-                if (!p.round.retryLater(visit, r.ref(), p.setting.retryLimit())) {
-                    p.requests.fail(id, r.reason() + " (given up after " + p.setting.retryLimit() + " attempts, the"
+                if (!p.round().retryLater(visit, r.ref(), p.setting().retryLimit())) {
+                    p.requests().fail(id, r.reason() + " (given up after " + p.setting().retryLimit() + " attempts, the"
                             + " Policy-Base's retry_limit/1, though failure_action/3 asked for another)");
                 }
             }
@@ -83,8 +83,8 @@ final class Arrivals {
 
     /** abort_and_return: what is left of the round waits for the next one; the robot goes home. */
     private void rescheduleRound(String why) {
-        p.round.callOff(p.requests, why);
-        p.memory.recorder().replanned("abort and return: " + why, p.core.simMillis());
-        p.inForce = p.plan(p.waiting());
+        p.round().callOff(p.requests(), why);
+        p.memory().recorder().replanned("abort and return: " + why, p.core().simMillis());
+        p.putInForce(p.plan(p.waiting()));
     }
 }

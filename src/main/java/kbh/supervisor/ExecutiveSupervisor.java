@@ -141,16 +141,16 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
      */
     public Door.Answer<HandOverResult> confirmHandOver(String actingUser, long requestId, String by) {
         Request r = requests.get(requestId);
-        Door.Refusal no = r == null ? null : planning.door.see(actingUser, r);
+        Door.Refusal no = r == null ? null : planning.door().see(actingUser, r);
         return no != null ? new Door.Answer<>(null, no) : new Door.Answer<>(loop.confirm(requestId, by), null);
     }
 
     /** IDLE to IN_SERVICE: starts the four threads. */
     public void activate() {
-        if (planning.replanning.startsAtActivation()) {
+        if (planning.replanning().startsAtActivation()) {
             core.startService(); // the robot waits at its start for a round
         }
-        core.activate(loop, "Executive Supervisor in service" + planning.replanning.activation(setting)
+        core.activate(loop, "Executive Supervisor in service" + planning.replanning().activation(setting)
                 + "; simulator initialized");
     }
 
@@ -191,7 +191,7 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
 
     /** @return the one door every front-end's request and robot command passes, with the acting user */
     public Door door() {
-        return planning.door;
+        return planning.door();
     }
 
     /** Schedule Service by a user, if the access policy lets them (the door). */
@@ -233,7 +233,7 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
     /** A robot command through the door: the access policy first, the command only when it allows. */
     private <T> CompletableFuture<Door.Answer<T>> through(String user, String command,
             java.util.function.Supplier<CompletableFuture<T>> action) {
-        Door.Refusal no = planning.door.command(user, command);
+        Door.Refusal no = planning.door().command(user, command);
         if (no != null) {
             return CompletableFuture.completedFuture(new Door.Answer<>(null, no));
         }
@@ -257,7 +257,7 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
      * @return completes with null when started, or with why nothing started
      */
     public CompletableFuture<String> startService() {
-        return planning.replanning.start(planning, core);
+        return planning.replanning().start(planning, core);
     }
 
     /** @return true while the robot controller thread steps the world; false once it ended (shut down, or died) */
@@ -272,7 +272,7 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
 
     /** @return true when the setting plans rounds (the office) */
     public boolean plansRounds() {
-        return planning.replanning.rounds();
+        return planning.replanning().rounds();
     }
 
     /** @return true from the start of a round until the robot is back at its start point (the office) */

@@ -29,27 +29,27 @@ final class Planning implements ServiceCoordinator.Plans {
     static final String RESCHEDULED = "Service rescheduled: ";
     static final String REFUSED_BEFORE_MOVING = ExecutiveSupervisor.REFUSED_BEFORE_MOVING;
     /** The plan last shown on the timeline (planner thread): a round that sets off on another one shows it. */
-    String lastShown;
+    private String lastShown;
 
-    final SupervisorCore core;
-    final Setting setting;
+    private final SupervisorCore core;
+    private final Setting setting;
     /** How the robot re-plans: at task boundaries or in rounds, chosen once from the setting. */
-    final Replanning replanning;
+    private final Replanning replanning;
     /** The one door every front-end's request passes: the access policy, asked with the acting user. */
-    final Door door;
-    final RequestManager requests;
+    private final Door door;
+    private final RequestManager requests;
     /** The Memory Manager: experiences are reported to it, and it is asked before each planning call. */
-    final kbh.memory.MemoryManager memory;
-    final Map<Long, Service> services = new ConcurrentHashMap<>();
+    private final kbh.memory.MemoryManager memory;
+    private final Map<Long, Service> services = new ConcurrentHashMap<>();
     /** The plan of the requests not out on a round (the hospital: every outstanding request). */
-    volatile ExecutivePlan inForce = ExecutivePlan.EMPTY;
+    private volatile ExecutivePlan inForce = ExecutivePlan.EMPTY;
     /** What the robot works through: the round's remaining visits, or the visits of the plan in force. */
     private volatile List<Visit> executing = List.of();
     /** Whether a round is away from the start point (published with the visits). */
     private volatile boolean roundAway;
     /** Planner thread only: the round under way, where the setting plans rounds. */
-    final Round round = new Round();
-    volatile java.util.function.BooleanSupplier abortLeg = () -> false;
+    private final Round round = new Round();
+    private volatile java.util.function.BooleanSupplier abortLeg = () -> false;
     /**
      * The cancellation procedures still to be driven, oldest first: written on the planner thread when a request
      * ends early, taken by the robot controller thread before its next visit.
@@ -70,6 +70,62 @@ final class Planning implements ServiceCoordinator.Plans {
         this.door = new Door(setting.accessPolicy());
         this.requests = requests;
         this.memory = memory;
+    }
+
+    // ---- what the planner thread's two helpers (the request desk, the arrivals) read and set
+
+    SupervisorCore core() {
+        return core;
+    }
+
+    Setting setting() {
+        return setting;
+    }
+
+    Replanning replanning() {
+        return replanning;
+    }
+
+    Door door() {
+        return door;
+    }
+
+    RequestManager requests() {
+        return requests;
+    }
+
+    kbh.memory.MemoryManager memory() {
+        return memory;
+    }
+
+    /** @return the Java service objects of the accepted requests, by request id */
+    Map<Long, Service> services() {
+        return services;
+    }
+
+    /** @return the round under way, where the setting plans rounds (planner thread) */
+    Round round() {
+        return round;
+    }
+
+    /** Makes a plan the one in force (planner thread). */
+    void putInForce(ExecutivePlan plan) {
+        inForce = plan;
+    }
+
+    /** @return the plan last shown on the timeline (planner thread) */
+    String lastShown() {
+        return lastShown;
+    }
+
+    /** Notes the plan just shown on the timeline (planner thread). */
+    void shown(String summary) {
+        lastShown = summary;
+    }
+
+    /** Stops the leg under way when nobody it serves is outstanding any more (planner thread). */
+    boolean abortLegIfNobodyLeft() {
+        return abortLeg.getAsBoolean();
     }
 
     /**

@@ -55,7 +55,7 @@ abstract class Replanning {
 
         @Override
         List<Visit> worked(Planning p) {
-            return p.inForce.visits();
+            return p.inForce().visits();
         }
 
         @Override
@@ -97,7 +97,7 @@ abstract class Replanning {
 
         @Override
         List<Visit> worked(Planning p) {
-            return p.round.visits();
+            return p.round().visits();
         }
 
         @Override

@@ -29,84 +29,84 @@ final class RequestDesk {
     Ack accept(RequestForm typed) {
         String missing = typed.missingField();
         if (missing != null) {
-            return Ack.refused(Ack.Kind.MALFORMED, "the request has no '" + missing + "'", null, p.inForce);
+            return Ack.refused(Ack.Kind.MALFORMED, "the request has no '" + missing + "'", null, p.inForce());
         }
         String unreadable = FormText.problem(typed); // before any of it reaches Prolog
         if (unreadable != null) {
-            return Ack.refused(Ack.Kind.MALFORMED, unreadable, null, p.inForce);
+            return Ack.refused(Ack.Kind.MALFORMED, unreadable, null, p.inForce());
         }
-        String service = p.setting.serviceNamed(typed.service());
+        String service = p.setting().serviceNamed(typed.service());
         if (service == null) {
             return Ack.refused(Ack.Kind.POLICY, "unknown service '" + kbh.util.Printable.inLine(typed.service())
                     + "': " + serviceGuess(typed.service()) + "provides "
-                    + String.join(", ", p.setting.services()), null, p.inForce);
+                    + String.join(", ", p.setting().services()), null, p.inForce());
         }
         // A person may be named by id or by name, in any case, at every front-end.
-        String named = p.setting.personId(typed.requestedFor());
+        String named = p.setting().personId(typed.requestedFor());
         String forId = named != null ? named : typed.requestedFor();
         String person = personGuess(forId);
         if (person != null) {
             // A typo gets the nearest ids; a name nobody is like goes on, and the Policy-Base refuses it with its reason.
             return Ack.refused(Ack.Kind.POLICY, "nobody is '" + kbh.util.Printable.inLine(typed.requestedFor())
-                    + "'; did you mean " + person + "?", null, p.inForce);
+                    + "'; did you mean " + person + "?", null, p.inForce());
         }
         RequestForm form = new RequestForm(typed.id(), typed.requestedBy(), service, forId, typed.from(), typed.to(),
                 typed.item());
-        Door.Refusal denied = p.door.request(form.requestedBy(), service, form.requestedFor());
+        Door.Refusal denied = p.door().request(form.requestedBy(), service, form.requestedFor());
         if (denied != null) {
-            return Ack.refused(Ack.Kind.ACCESS, denied.sentence(), denied.rule(), p.inForce);
+            return Ack.refused(Ack.Kind.ACCESS, denied.sentence(), denied.rule(), p.inForce());
         }
         // A form with an id is handed in again after a restart (or is an office case's numbered object, entered by
         // the operator): it was taken once already, so it does not count against the quota a second time.
         if (form.id() == 0) {
-            long mine = p.requests.outstanding().stream().filter(r -> r.requestedBy().equals(form.requestedBy()))
+            long mine = p.requests().outstanding().stream().filter(r -> r.requestedBy().equals(form.requestedBy()))
                     .count();
-            Door.Refusal full = p.door.quota(form.requestedBy(), mine);
+            Door.Refusal full = p.door().quota(form.requestedBy(), mine);
             if (full != null) {
-                return Ack.refused(Ack.Kind.QUOTA, full.sentence(), full.rule(), p.inForce);
+                return Ack.refused(Ack.Kind.QUOTA, full.sentence(), full.rule(), p.inForce());
             }
         }
-        long id = form.id() > 0 ? form.id() : p.requests.nextId();
-        if (p.requests.get(id) != null) {
-            return Ack.refused(Ack.Kind.MALFORMED, "request id " + id + " is taken by another request", null, p.inForce);
+        long id = form.id() > 0 ? form.id() : p.requests().nextId();
+        if (p.requests().get(id) != null) {
+            return Ack.refused(Ack.Kind.MALFORMED, "request id " + id + " is taken by another request", null, p.inForce());
         }
         try {
-            Setting.Intake in = p.setting.intake(form, id, p.requests.outstanding());
+            Setting.Intake in = p.setting().intake(form, id, p.requests().outstanding());
             if (in.malformed()) {
-                return Ack.refused(Ack.Kind.MALFORMED, in.refusal(), null, p.inForce);
+                return Ack.refused(Ack.Kind.MALFORMED, in.refusal(), null, p.inForce());
             }
             if (in.refusal() != null) {
                 return refuse(in.request(), id, in.refusal());
             }
             Request r = in.request();
-            p.services.put(id, p.setting.service(r));
+            p.services().put(id, p.setting().service(r));
             // Planned before it is accepted: a request the planner cannot plan is refused, the plan in force stays.
             List<Request> trial = p.waiting();
             trial.add(r);
             ExecutivePlan plan = p.plan(trial);
             try {
-                p.requests.accept(r);
+                p.requests().accept(r);
             } catch (RuntimeException e) {
-                p.services.remove(id); // the journal refused it (a full disk): not taken, not planned
+                p.services().remove(id); // the journal refused it (a full disk): not taken, not planned
                 throw e;
             }
-            p.memory.recorder().opened(id, r.service(), r.requestedBy(), r.requestedFor(), p.core.simMillis());
-            String text = p.setting.words().received(r);
+            p.memory().recorder().opened(id, r.service(), r.requestedBy(), r.requestedFor(), p.core().simMillis());
+            String text = p.setting().words().received(r);
             if (text != null) {
-                p.core.timeline().add(p.core.simMillis(), kbh.util.EventKind.REQUEST, text, id);
+                p.core().timeline().add(p.core().simMillis(), kbh.util.EventKind.REQUEST, text, id);
             }
-            p.inForce = plan;
+            p.putInForce(plan);
             p.publish();
-            if (p.core.serviceStarted() && p.replanning.acceptanceChangesTheDrive()) {
+            if (p.core().serviceStarted() && p.replanning().acceptanceChangesTheDrive()) {
                 // What is printed is what is done: either the robot turns now, or it drives the leg under way first.
-                String summary = preempts(id) ? p.inForce.summary() : p.summaryFromHere();
-                p.core.timeline().add(p.core.simMillis(), kbh.util.EventKind.PLAN, Planning.RESCHEDULED + summary, id);
-                p.lastShown = p.inForce.summary();
+                String summary = preempts(id) ? p.inForce().summary() : p.summaryFromHere();
+                p.core().timeline().add(p.core().simMillis(), kbh.util.EventKind.PLAN, Planning.RESCHEDULED + summary, id);
+                p.shown(p.inForce().summary());
             }
-            return Ack.accepted(id, "request " + id + " accepted", p.inForce);
+            return Ack.accepted(id, "request " + id + " accepted", p.inForce());
         } catch (PlannerTimeoutException | PolicyException e) {
             // The new request is not accepted; the plan in force stays.
-            p.services.remove(id);
+            p.services().remove(id);
             Request r = new Request(id, form.service(), form.requestedBy(), form.requestedFor(), form.from(), form.to(),
                     form.item());
             return refuse(r, id, e.getMessage());
@@ -121,7 +121,7 @@ final class RequestDesk {
         try {
             return p.preemptLegFor(id);
         } catch (PlannerTimeoutException | PolicyException e) {
-            p.core.timeline().add(p.core.simMillis(), kbh.util.EventKind.PLANNER_ERROR, "The leg policy did not answer"
+            p.core().timeline().add(p.core().simMillis(), kbh.util.EventKind.PLANNER_ERROR, "The leg policy did not answer"
                     + " whether request " + id + " may stop the leg under way (" + e.getMessage() + "); the leg is"
                     + " driven to its end", id);
             return false;
@@ -131,9 +131,9 @@ final class RequestDesk {
     /** @return "did you mean medicine (deliverMedicine)? The robot " for a mistyped service word, else "the robot " */
     private String serviceGuess(String typed) {
         java.util.Map<String, String> words = new java.util.LinkedHashMap<>();
-        for (String s : p.setting.services()) {
+        for (String s : p.setting().services()) {
             words.put(s, s);
-            String w = p.setting.consoleWord(s);
+            String w = p.setting().consoleWord(s);
             if (w != null) {
                 words.put(w, s);
             }
@@ -151,7 +151,7 @@ final class RequestDesk {
      *     or p03" when it is one edit from several, or null when it is a known id or like none
      */
     private String personGuess(String typed) {
-        java.util.Map<String, String> people = p.setting.people();
+        java.util.Map<String, String> people = p.setting().people();
         if (typed == null || people.containsKey(typed)) {
             return null;
         }
@@ -167,43 +167,43 @@ final class RequestDesk {
                 + (near.size() > shown.size() ? " (or " + (near.size() - shown.size()) + " more ids as near)" : "");
     }
 
-    /** A request with a record is refused on the timeline; one the p.setting could not even read gets no id. */
+    /** A request with a record is refused on the timeline; one the p.setting() could not even read gets no id. */
     private Ack refuse(Request r, long id, String why) {
         if (r == null) {
-            return Ack.refused(0, why, p.inForce);
+            return Ack.refused(0, why, p.inForce());
         }
-        p.requests.refuse(r, why);
-        p.core.timeline().add(p.core.simMillis(), kbh.util.EventKind.REFUSED, "Request " + id + " refused: " + why, id);
-        return Ack.refused(id, why, p.inForce);
+        p.requests().refuse(r, why);
+        p.core().timeline().add(p.core().simMillis(), kbh.util.EventKind.REFUSED, "Request " + id + " refused: " + why, id);
+        return Ack.refused(id, why, p.inForce());
     }
 
     /** @return what the cancel did (planner thread) */
     CancelResult cancel(long id, String by, boolean checkPolicy) {
-        Request r = p.requests.get(id);
+        Request r = p.requests().get(id);
         if (r == null) {
             return CancelResult.UNKNOWN;
         }
-        if (!p.requests.isOutstanding(id)) {
+        if (!p.requests().isOutstanding(id)) {
             return CancelResult.NOT_OUTSTANDING;
         }
-        if (checkPolicy && !p.setting.mayCancel(by, r, p.requests.outstanding())) {
+        if (checkPolicy && !p.setting().mayCancel(by, r, p.requests().outstanding())) {
             return CancelResult.NOT_ALLOWED;
         }
-        p.requests.cancel(id, by);
-        p.memory.recorder().cancelled(id, by, p.core.simMillis());
-        boolean aboard = p.round.withdraw(id);
+        p.requests().cancel(id, by);
+        p.memory().recorder().cancelled(id, by, p.core().simMillis());
+        boolean aboard = p.round().withdraw(id);
         // The cancellation procedure is queued before the leg under way is stopped, so the robot drives it next; an
         // object on board that the policy has ride back with the round is counted for the report at the start.
         boolean ridesBack = p.breakOff(id) && aboard;
         if (ridesBack) {
-            p.round.bringBack();
+            p.round().bringBack();
         }
         // What is printed is what is done: the object does not vanish from the robot's tray.
-        p.core.timeline().add(p.core.simMillis(), kbh.util.EventKind.CANCELLED, "Request " + id + " cancelled by " + by
-                + (ridesBack ? "; its object stays on board and goes back to " + p.setting.startPoint().name()
+        p.core().timeline().add(p.core().simMillis(), kbh.util.EventKind.CANCELLED, "Request " + id + " cancelled by " + by
+                + (ridesBack ? "; its object stays on board and goes back to " + p.setting().startPoint().name()
                 + " with the robot (the cancellation procedure)" : ""), id);
         p.replanNow("cancel");
-        p.abortLeg.getAsBoolean(); // the leg under way stops when nobody is served any more where the robot is going
+        p.abortLegIfNobodyLeft(); // the leg under way stops when nobody is served any more where the robot is going
         return CancelResult.CANCELLED;
     }
 }

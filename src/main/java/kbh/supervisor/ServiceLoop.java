@@ -52,7 +52,7 @@ final class ServiceLoop implements TaskExecutor {
         this.controller = core.controller();
         this.world = controller.sim().model();
         this.coordinator = new ServiceCoordinator(planning, this, core.timeline(), core::simMillis,
-                planning.memory.recorder());
+                planning.memory().recorder());
         this.lastPlace = setting.startPoint().name();
     }
 
@@ -271,7 +271,7 @@ final class ServiceLoop implements TaskExecutor {
         double planned = plannedMetres(place);
         NavResult r = drive(behaviour, place);
         target = null;
-        planning.memory.recorder().leg(serving, new Experience.Leg(from, place.name(), planned, r.pathLength(),
+        planning.memory().recorder().leg(serving, new Experience.Leg(from, place.name(), planned, r.pathLength(),
                 Math.round(r.startTime() * 1000), Math.round(r.endTime() * 1000),
                 r.outcome().name().toLowerCase(Locale.ROOT)));
         return r;
