@@ -1,16 +1,12 @@
 package kbh.supervisor;
 
-import java.util.Set;
 import kbh.controller.Controller;
 import kbh.controller.Leg;
 import kbh.controller.NavResult;
-import kbh.service.Command;
 import kbh.world.Place;
 
 /** One leg to a place, ticked: the Controller's leg, one physics step a tick, holding the drive base. */
-final class DriveCommand implements Command {
-    private final Controller controller;
-    private final String name;
+final class DriveCommand extends DriveBaseCommand {
     private final Place place;
     private Leg leg;
     private NavResult result;
@@ -18,19 +14,8 @@ final class DriveCommand implements Command {
 
     /** @param name what drives, said to people ("change location to Female Ward") */
     DriveCommand(Controller controller, String name, Place place) {
-        this.controller = controller;
-        this.name = name;
+        super(controller, name);
         this.place = place;
-    }
-
-    @Override
-    public String name() {
-        return name;
-    }
-
-    @Override
-    public Set<Resource> requirements() {
-        return Set.of(Resource.DRIVE_BASE);
     }
 
     @Override

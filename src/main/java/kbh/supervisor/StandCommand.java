@@ -1,18 +1,14 @@
 package kbh.supervisor;
 
-import java.util.Set;
 import java.util.function.BooleanSupplier;
 import kbh.controller.Controller;
-import kbh.service.Command;
 import kbh.sim.SimWorld;
 
 /**
  * Standing at a place, ticked: until a condition holds (every hand-over confirmed), for at most some simulated
  * seconds, or until the stand is called off; the world goes on stepping meanwhile.
  */
-final class StandCommand implements Command {
-    private final Controller controller;
-    private final String name;
+final class StandCommand extends DriveBaseCommand {
     private final long steps;
     private final BooleanSupplier done;
     private Controller.Pacer pacer;
@@ -20,20 +16,9 @@ final class StandCommand implements Command {
 
     /** @param done asked before each step (the step observers may have made it true) */
     StandCommand(Controller controller, String name, double seconds, BooleanSupplier done) {
-        this.controller = controller;
-        this.name = name;
+        super(controller, name);
         this.steps = Math.round(seconds / SimWorld.DT);
         this.done = done;
-    }
-
-    @Override
-    public String name() {
-        return name;
-    }
-
-    @Override
-    public Set<Resource> requirements() {
-        return Set.of(Resource.DRIVE_BASE);
     }
 
     @Override
