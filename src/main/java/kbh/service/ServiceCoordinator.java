@@ -32,10 +32,10 @@ public final class ServiceCoordinator {
          * Applies the execution-time policies to the visit's tasks, updates the requests and the plan.
          *
          * @param how how the change of location ended (arrived, or why not)
-         * @param robot who picks up the planner thread's answer, on a later tick
-         * @return what became of each task, in the visit's order
+         * @return what became of each task, in the visit's order, answered on the planner thread (the robot
+         *     controller thread picks the answer up on a later tick)
          */
-        List<TaskResult> arrived(Visit visit, TaskOutcome how, TaskExecutor robot);
+        java.util.concurrent.CompletableFuture<List<TaskResult>> arrived(Visit visit, TaskOutcome how);
 
         /** @return a person's role and name for messages, e.g. "nurse A. Mim" */
         String describeUser(String userId);
@@ -48,7 +48,6 @@ public final class ServiceCoordinator {
     }
 
     private final Plans plans;
-    private final TaskExecutor executor;
     private final Timeline timeline;
     private final LongSupplier simMillis;
     private final ExperienceRecorder experiences;
@@ -59,16 +58,13 @@ public final class ServiceCoordinator {
 
     /**
      * @param plans the plan in force and the services
-     * @param executor carries out the changes of location
      * @param timeline where service events are recorded
      * @param simMillis the simulated clock
      * @param experiences where each hand-over and service end is written for the Memory Manager (the legs are the
      *     executor's)
      */
-    public ServiceCoordinator(Plans plans, TaskExecutor executor, Timeline timeline, LongSupplier simMillis,
-            ExperienceRecorder experiences) {
+    public ServiceCoordinator(Plans plans, Timeline timeline, LongSupplier simMillis, ExperienceRecorder experiences) {
         this.plans = plans;
-        this.executor = executor;
         this.timeline = timeline;
         this.simMillis = simMillis;
         this.experiences = experiences;
@@ -80,39 +76,51 @@ public final class ServiceCoordinator {
     }
 
     /**
-     * Carries out the next visit of the plan.
+     * Begins the next visit of the plan: its service becomes the current one (the timeline says when it starts,
+     * resumes, or interrupts another).
      *
-     * @return false when the plan holds nothing to do
+     * @return the visit, or null when the plan holds nothing to do
      */
-    public boolean runNextTask() {
+    public Visit beginNextVisit() {
         Visit visit = plans.nextVisit();
         if (visit == null) {
             current = null;
-            return false;
+            return null;
         }
+        switchTo(plans.service(visit.tasks().get(0).requestId()));
+        return visit;
+    }
+
+    /**
+     * The change of location was called off, not failed: a cancel already took the request out, a shut-down leaves
+     * it outstanding, and a request the Policy-Base lets preempt the leg (preempts_leg/3) turns the robot: the
+     * service stays current, so the next one it serves is said to interrupt it.
+     */
+    public void calledOff(Visit visit) {
         Service s = plans.service(visit.tasks().get(0).requestId());
-        switchTo(s);
-        TaskOutcome how = executor.changeLocation(visit, purposes(visit)); // which records the leg driven
-        if (how.aborted()) {
-            // Called off, not failed: a cancel already took the request out, a shut-down leaves it outstanding, and
-            // a request the Policy-Base lets preempt the leg (preempts_leg/3) turns the robot: the service stays
-            // current, so the next one it serves is said to interrupt it.
-            current = plans.isOutstanding(s.requestId()) ? s : null;
-            return true;
-        }
+        current = s != null && plans.isOutstanding(s.requestId()) ? s : null;
+    }
+
+    /**
+     * The Policy-Base's outcome of each task of the visit came: each is remembered and said.
+     *
+     * @param how how the change of location ended
+     * @param results what became of each task, in the visit's order
+     */
+    public void arrived(Visit visit, TaskOutcome how, List<TaskResult> results) {
+        Service s = plans.service(visit.tasks().get(0).requestId());
         // A service goes on only when its task here was done and was not its last: one withdrawn while the robot
         // stood here (waiting at a hand-over) has no result, and is not "interrupted" by the next service.
         boolean goesOn = false;
-        for (TaskResult r : plans.arrived(visit, how, executor)) {
+        for (TaskResult r : results) {
             remember(r, how);
             record(r);
-            if (r.ref().requestId() == s.requestId()) {
+            if (s != null && r.ref().requestId() == s.requestId()) {
                 goesOn = r.outcome() == TaskResult.Outcome.DONE && !r.serviceFinished();
             }
         }
         // A service that goes on stays current, so that a plan change before its next task interrupts it.
         current = goesOn ? s : null;
-        return true;
     }
 
     /**
@@ -156,7 +164,8 @@ public final class ServiceCoordinator {
         }
     }
 
-    private String purposes(Visit v) {
+    /** @return what the robot does at the visit's place, said to people */
+    public String purposes(Visit v) {
         List<String> out = new ArrayList<>();
         for (TaskRef t : v.tasks()) {
             out.add(plans.service(t.requestId()).tasks().get(t.task()).purpose());

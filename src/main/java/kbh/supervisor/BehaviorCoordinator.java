@@ -14,6 +14,8 @@ import kbh.service.Command;
 final class BehaviorCoordinator {
     private final Controller controller;
     private final Map<Command.Resource, Command> holders = new EnumMap<>(Command.Resource.class);
+    /** The command being ticked, or null; robot controller thread. */
+    private Command running;
     /** Who interrupted the command that holds the drive base, set on any thread, taken by the next tick. */
     private String interruptedBy;
 
@@ -27,26 +29,64 @@ final class BehaviorCoordinator {
      * @throws IllegalStateException when another command holds a resource it requires: a wiring bug
      */
     void run(Command c) {
+        start(c);
+        while (tick() != Command.Tick.DONE) {
+            // A command that waits for an answer takes no step: the loop looks again soon, and meanwhile brakes
+            // and interruptions still reach it.
+        }
+    }
+
+    /**
+     * Starts a command, holding what it requires; {@link #tick} then runs it (robot controller thread).
+     *
+     * @throws IllegalStateException when a command runs already, or another holds a resource it requires
+     */
+    void start(Command c) {
+        if (running != null) {
+            throw new IllegalStateException("'" + running.name() + "' runs; '" + c.name() + "' must wait for it");
+        }
         take(c);
-        boolean interrupted = false;
-        String by = null;
+        running = c;
         try {
             c.initialize();
-            while (c.execute() != Command.Tick.DONE) {
-                // A command that waits for an answer takes no step: the loop looks again soon, and meanwhile
-                // brakes and interruptions still reach it.
-            }
-        } finally {
-            if (c.requirements().contains(Command.Resource.DRIVE_BASE)) {
-                synchronized (this) {
-                    by = interruptedBy;
-                    interrupted = by != null;
-                    interruptedBy = null;
-                }
-            }
-            give(c);
-            c.end(interrupted, by);
+        } catch (RuntimeException | Error e) {
+            finish(c);
+            throw e;
         }
+    }
+
+    /** @return what one tick of the running command did; DONE once it has ended (it is then told how) */
+    Command.Tick tick() {
+        Command c = running;
+        if (c == null) {
+            return Command.Tick.DONE;
+        }
+        Command.Tick t;
+        try {
+            t = c.execute();
+        } catch (RuntimeException | Error e) {
+            finish(c);
+            throw e;
+        }
+        if (t == Command.Tick.DONE) {
+            finish(c);
+        }
+        return t;
+    }
+
+    private void finish(Command c) {
+        boolean interrupted = false;
+        String by = null;
+        if (c.requirements().contains(Command.Resource.DRIVE_BASE)) {
+            synchronized (this) {
+                by = interruptedBy;
+                interrupted = by != null;
+                interruptedBy = null;
+            }
+        }
+        running = null;
+        give(c);
+        c.end(interrupted, by);
     }
 
     private synchronized void take(Command c) {

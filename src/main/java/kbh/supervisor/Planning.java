@@ -374,28 +374,32 @@ final class Planning implements ServiceCoordinator.Plans {
      *     seconds, by request id, in the visit's order); only the tasks still to do, only those the Policy-Base
      *     calls hand-overs
      */
-    java.util.Map<Long, Double> handOverWaits(Visit visit, kbh.service.TaskExecutor robot) {
-        try {
-            return robot.answer("the hand-over waits", core.onPlannerThread(() -> {
-                java.util.Map<Long, Double> out = new java.util.LinkedHashMap<>();
-                for (TaskRef t : visit.tasks()) {
-                    if (toDo(t)) {
-                        double w = setting.handOverWait(t, services.get(t.requestId()), requests.get(t.requestId()));
-                        if (w > 0) {
-                            out.put(t.requestId(), w);
-                        }
+    CompletableFuture<java.util.Map<Long, Double>> handOverWaits(Visit visit) {
+        return core.onPlannerThread(() -> {
+            java.util.Map<Long, Double> out = new java.util.LinkedHashMap<>();
+            for (TaskRef t : visit.tasks()) {
+                if (toDo(t)) {
+                    double w = setting.handOverWait(t, services.get(t.requestId()), requests.get(t.requestId()));
+                    if (w > 0) {
+                        out.put(t.requestId(), w);
                     }
                 }
-                return out;
-            }));
-        } catch (java.util.concurrent.CompletionException e) {
-            if (e.getCause() instanceof PlannerTimeoutException || e.getCause() instanceof PolicyException) {
-                // The tasks stay undone: after a release the robot makes the visit again.
-                core.fault("the KB Planner failed on a hand-over: " + e.getCause().getMessage()
-                        + " (release the brake to go on)");
             }
-            return java.util.Map.of(); // or the planner shut down first
+            return out;
+        });
+    }
+
+    /**
+     * @return no hand-over waits, after the planner failed to say them: a KB Planner that failed brakes the robot
+     *     (the tasks stay undone: after a release the robot makes the visit again); one that shut down first does not
+     *     (robot controller thread)
+     */
+    java.util.Map<Long, Double> noHandOverWaits(Throwable failed) {
+        Throwable e = failed instanceof java.util.concurrent.CompletionException ? failed.getCause() : failed;
+        if (e instanceof PlannerTimeoutException || e instanceof PolicyException) {
+            core.fault("the KB Planner failed on a hand-over: " + e.getMessage() + " (release the brake to go on)");
         }
+        return java.util.Map.of();
     }
 
     /** @return true while the request is to be served (any thread: the request records are thread-safe) */
@@ -418,13 +422,9 @@ final class Planning implements ServiceCoordinator.Plans {
     }
 
     @Override
-    public List<TaskResult> arrived(Visit visit, TaskOutcome how, kbh.service.TaskExecutor robot) {
-        try {
-            return robot.answer("the arrival's outcome", core.onPlannerThread(() -> arrivals.arrive(visit, how)));
-        } catch (java.util.concurrent.CompletionException e) {
-            // The planner shut down first: the visit's tasks stay undone and on record.
-            return List.of();
-        }
+    public CompletableFuture<List<TaskResult>> arrived(Visit visit, TaskOutcome how) {
+        // The planner shut down first: the visit's tasks stay undone and on record.
+        return core.onPlannerThread(() -> arrivals.arrive(visit, how)).exceptionally(e -> List.of());
     }
 
     @Override

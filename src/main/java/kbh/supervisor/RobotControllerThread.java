@@ -8,8 +8,9 @@ import org.slf4j.LoggerFactory;
 /**
  * The robot controller thread of Fig. 5.3.3-2: the only thread that steps
  * the simulated world. While the supervisor is in service and the service
- * was started it runs the scenario's service loop; otherwise, and whenever
- * the loop has nothing to do, it lets simulated time pass.
+ * was started it ticks the service loop's work (a visit, a cancellation
+ * procedure's step, the return), each tick one physics step or none; otherwise,
+ * and whenever the loop has nothing to do, it lets simulated time pass.
  */
 final class RobotControllerThread extends Thread {
     private static final Logger LOG = LoggerFactory.getLogger(RobotControllerThread.class);
@@ -44,11 +45,15 @@ final class RobotControllerThread extends Thread {
     public void run() {
         try {
             while (!stopping) {
+                if (loop.busy()) {
+                    loop.tick(); // a piece of work begun goes on to its end, braked or not
+                    continue;
+                }
                 if (!core.serviceStarted() || core.state() != SupervisorState.IN_SERVICE) {
                     controller.idle(SimWorld.DT);
                     continue;
                 }
-                if (loop.runNext()) {
+                if (loop.tick()) {
                     continue;
                 }
                 core.idleAtStart();

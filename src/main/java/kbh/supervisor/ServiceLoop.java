@@ -7,20 +7,23 @@ import kbh.controller.NavOutcome;
 import kbh.controller.NavResult;
 import kbh.memory.Experience;
 import kbh.service.ServiceCoordinator;
-import kbh.service.TaskExecutor;
+import kbh.service.Command;
 import kbh.service.TaskOutcome;
 import kbh.service.Visit;
 import kbh.world.Place;
 import kbh.world.WorldModel;
 
 /**
- * What the robot controller thread runs in every setting: the Service
- * Coordinator's loop visit by visit, each change of location through the
- * Behavior Coordinator and the Controller, and the return to the start point
- * when the plan is done. Called only on the robot controller thread, but for
- * {@link #abortIfNobodyLeft}, which a cancel calls from the planner thread.
+ * What the robot controller thread runs in every setting, one tick at a
+ * time: the Service Coordinator's loop visit by visit, each visit, each step
+ * of a cancellation procedure and the return to the start point a command
+ * ({@link VisitCommand}, {@link BreakOffCommand}, {@link ReturnCommand}) whose
+ * parts (a leg, a wait at a place, a question to the planner thread) go
+ * through the Behavior Coordinator. Called only on the robot controller
+ * thread, but for {@link #abortIfNobodyLeft} and {@link #interruptDriving},
+ * which the planner thread calls.
  */
-final class ServiceLoop implements TaskExecutor {
+final class ServiceLoop {
     private final SupervisorCore core;
     private final Setting setting;
     private final Planning planning;
@@ -42,8 +45,8 @@ final class ServiceLoop implements TaskExecutor {
     /** Whether the robot waits at a hand-over for a confirmation (set before activation); else it drives on. */
     private volatile boolean confirmHandOvers;
     private final HandOvers handOvers = new HandOvers();
-    /** Who interrupted the last leg before it ended (a cancel, a request that preempts it), or null. */
-    private String stoppedBy;
+    /** The piece of work under way (a visit, a step of a cancellation procedure, the return), or null. */
+    private Command work;
 
     ServiceLoop(SupervisorCore core, Setting setting, Planning planning) {
         this.core = core;
@@ -51,7 +54,7 @@ final class ServiceLoop implements TaskExecutor {
         this.planning = planning;
         this.controller = core.controller();
         this.world = controller.sim().model();
-        this.coordinator = new ServiceCoordinator(planning, this, core.timeline(), core::simMillis,
+        this.coordinator = new ServiceCoordinator(planning, core.timeline(), core::simMillis,
                 planning.memory().recorder());
         this.lastPlace = setting.startPoint().name();
     }
@@ -76,37 +79,55 @@ final class ServiceLoop implements TaskExecutor {
     }
 
     /**
-     * Carries out the next piece of work, stepping the world through the Controller.
+     * One tick of the robot's work: the piece under way, or the next one begun (with no physics step between two
+     * pieces, as the thesis's loop goes from one visit to the next).
      *
      * @return false when there is nothing to do and the robot waits at its start
      */
-    boolean runNext() {
+    boolean tick() {
+        if (work == null) {
+            work = next();
+            if (work == null) {
+                return false;
+            }
+        }
+        if (work.execute() == Command.Tick.DONE) {
+            // A question of its own (a round to end at the start) leaves the robot waiting there this very tick.
+            boolean atStartNow = work instanceof Question<?> q && q.alone;
+            work = null;
+            return !atStartNow;
+        }
+        return true;
+    }
+
+    /** @return true while a piece of work is under way: it is ticked to its end, whatever the state */
+    boolean busy() {
+        return work != null;
+    }
+
+    /** @return the next piece of work, or null when the robot waits at its start */
+    private Command next() {
         Planning.BreakOff breakOff = planning.nextBreakOff();
         if (breakOff != null) {
             atStart = false;
-            runBreakOff(breakOff);
-            return true;
+            return new BreakOffCommand(breakOff);
         }
-        boolean ran;
-        try {
-            ran = coordinator.runNextTask();
-        } finally {
-            visitUnderWay = null;
-        }
-        if (ran) {
+        Visit visit = coordinator.beginNextVisit();
+        if (visit != null) {
             atStart = false;
-            return true;
+            return new VisitCommand(visit);
         }
         if (!atStart) {
-            returnToStart();
-            return true;
+            return new ReturnCommand();
         }
         if (planning.roundAway()) {
             // Every request of the round was withdrawn before the robot set off.
-            answer("the end of a round with nothing left", planning.endRoundIfNothingLeft());
+            return new Question<>("the end of a round with nothing left", planning.endRoundIfNothingLeft(), v -> {
+                activity = "at the start point, " + setting.startPoint().label() + ", waiting for requests";
+            }, true);
         }
         activity = "at the start point, " + setting.startPoint().label() + ", waiting for requests";
-        return false;
+        return null;
     }
 
     /** From now on the robot waits at each hand-over for a confirmation, as long as the Policy-Base gives. */
@@ -182,59 +203,6 @@ final class ServiceLoop implements TaskExecutor {
         return true;
     }
 
-    private NavResult drive(String behaviour, Place place) {
-        underWay = new LegUnderWay(lastPlace, place.name(), core.simMillis());
-        DriveCommand leg = new DriveCommand(controller, behaviour, place);
-        core.behaviors().run(leg);
-        NavResult r = leg.result();
-        stoppedBy = leg.stoppedBy();
-        underWay = null;
-        lastPlace = r.arrived() ? place.name() : null;
-        synchronized (this) {
-            drivingFor = java.util.Set.of();
-            if (!core.halting()) {
-                core.behaviors().forgetInterruption(); // a cancel that came as the leg ended is not for the next leg
-            }
-        }
-        return r;
-    }
-
-    /**
-     * @return the planner thread's answer to a question, picked up on a later tick of this thread (no join)
-     * @throws java.util.concurrent.CompletionException when the planner thread failed to answer
-     */
-    @Override
-    public <T> T answer(String what, java.util.concurrent.CompletableFuture<T> question) {
-        AnswerCommand<T> a = new AnswerCommand<>(what, question);
-        core.behaviors().run(a);
-        return a.answer();
-    }
-
-    private void returnToStart() {
-        if (core.halting()) {
-            return;
-        }
-        Place start = setting.startPoint();
-        activity = "returning to the start point, " + start.label();
-        String setOff = setting.words().returning(start);
-        if (setOff != null) {
-            core.timeline().add(core.simMillis(), kbh.util.EventKind.LEG, setOff);
-        }
-        target = start;
-        NavResult r = drive("return to the start point", start);
-        target = null;
-        if (r.arrived()) {
-            atStart = true;
-            int[] counts = answer("the round's end", planning.roundEnded());
-            core.timeline().add(core.simMillis(), kbh.util.EventKind.BACK_AT_START, setting.words().backAtStart(start,
-                    r.localizationError(), counts[0], counts[1], counts[2]));
-        } else if (!core.halting()) {
-            core.timeline().add(core.simMillis(), kbh.util.EventKind.NAV_FAILED, "Could not return to " + start.name() + ": "
-                    + r.reason());
-            core.fault("the robot cannot reach its start point: " + r.reason());
-        }
-    }
-
     /** @return the length of the path the Controller plans from here to the place, or NaN when it finds none */
     private double plannedMetres(Place place) {
         var path = controller.plan(place.x(), place.y());
@@ -253,52 +221,339 @@ final class ServiceLoop implements TaskExecutor {
         return metres;
     }
 
+    // ---- the parts of a piece of work, each ticked through the Behavior Coordinator
+
+    /** A part of a piece of work: ticked until it is done. */
+    private interface Part {
+        Command.Tick tick();
+    }
+
+    /** A command run as a part, through the arbiter: started at its first tick. */
+    private final class Run implements Part {
+        private final Command command;
+        private boolean started;
+
+        Run(Command command) {
+            this.command = command;
+        }
+
+        @Override
+        public Command.Tick tick() {
+            if (!started) {
+                started = true;
+                core.behaviors().start(command);
+            }
+            return core.behaviors().tick();
+        }
+    }
+
+    /** A leg to a place: driven as a command, with what the robot knows about where it is kept up to date. */
+    private final class Drive implements Part {
+        private final Place place;
+        private final Run run;
+        private final DriveCommand leg;
+        private boolean begun;
+        NavResult result;
+        String stoppedBy;
+
+        Drive(String behaviour, Place place) {
+            this.place = place;
+            this.leg = new DriveCommand(controller, behaviour, place);
+            this.run = new Run(leg);
+        }
+
+        @Override
+        public Command.Tick tick() {
+            if (!begun) {
+                begun = true;
+                underWay = new LegUnderWay(lastPlace, place.name(), core.simMillis());
+            }
+            Command.Tick t = run.tick();
+            if (t != Command.Tick.DONE) {
+                return t;
+            }
+            result = leg.result();
+            stoppedBy = leg.stoppedBy();
+            underWay = null;
+            lastPlace = result.arrived() ? place.name() : null;
+            synchronized (ServiceLoop.this) {
+                drivingFor = java.util.Set.of();
+                if (!core.halting()) {
+                    core.behaviors().forgetInterruption(); // a cancel that came as the leg ended is not for the next
+                }
+            }
+            return t;
+        }
+    }
+
     /**
      * The one leg sequence of every change of location (a visit, a step of a cancellation procedure): said on the
      * timeline, driven as a command, and recorded for the Memory Manager, the one place a leg is recorded.
-     *
-     * @param serving the requests the leg is for (the first is named on the timeline)
      */
-    private NavResult driveLeg(Place place, String behaviour, String purposes, boolean again,
-            java.util.List<Long> serving) {
-        long requestId = serving.get(0);
-        leg++;
-        activity = "going to " + place.label() + " to " + purposes;
-        core.timeline().add(core.simMillis(), kbh.util.EventKind.LEG, setting.words().leg(leg, place, again, purposes),
-                requestId);
-        target = place;
-        String from = lastPlace;
-        double planned = plannedMetres(place);
-        NavResult r = drive(behaviour, place);
-        target = null;
-        planning.memory().recorder().leg(serving, new Experience.Leg(from, place.name(), planned, r.pathLength(),
-                Math.round(r.startTime() * 1000), Math.round(r.endTime() * 1000),
-                r.outcome().name().toLowerCase(Locale.ROOT)));
-        return r;
+    private final class LegTo implements Part {
+        private final Place place;
+        private final String purposes;
+        private final boolean again;
+        private final java.util.List<Long> serving;
+        private final Drive drive;
+        private String from;
+        private double planned;
+        private boolean said;
+
+        /** @param serving the requests the leg is for (the first is named on the timeline) */
+        LegTo(Place place, String behaviour, String purposes, boolean again, java.util.List<Long> serving) {
+            this.place = place;
+            this.purposes = purposes;
+            this.again = again;
+            this.serving = serving;
+            this.drive = new Drive(behaviour, place);
+        }
+
+        @Override
+        public Command.Tick tick() {
+            if (!said) {
+                said = true;
+                leg++;
+                activity = "going to " + place.label() + " to " + purposes;
+                core.timeline().add(core.simMillis(), kbh.util.EventKind.LEG, setting.words().leg(leg, place, again,
+                        purposes), serving.get(0));
+                target = place;
+                from = lastPlace;
+                planned = plannedMetres(place);
+            }
+            Command.Tick t = drive.tick();
+            if (t == Command.Tick.DONE) {
+                target = null;
+                NavResult r = drive.result;
+                planning.memory().recorder().leg(serving, new Experience.Leg(from, place.name(), planned,
+                        r.pathLength(), Math.round(r.startTime() * 1000), Math.round(r.endTime() * 1000),
+                        r.outcome().name().toLowerCase(Locale.ROOT)));
+            }
+            return t;
+        }
     }
 
-    @Override
-    public TaskOutcome changeLocation(Visit visit, String purposes) {
-        Optional<Place> found = world.findPlace(visit.place());
-        if (found.isEmpty()) {
-            return TaskOutcome.failed("the world has no place named " + visit.place());
+    /** A question to the planner thread, its answer picked up on a later tick, and what is done with it. */
+    private final class Question<T> implements Part, Command {
+        private final AnswerCommand<T> asked;
+        private final Run run;
+        private final java.util.function.Consumer<T> then;
+        private final java.util.function.Function<Throwable, T> otherwise;
+        private final boolean alone;
+
+        /** @param alone true when the question is a piece of work of its own, not a part of one */
+        Question(String what, java.util.concurrent.CompletableFuture<T> question, java.util.function.Consumer<T> then,
+                boolean alone) {
+            this(what, question, then, null, alone);
         }
-        Place place = found.get();
-        java.util.Set<Long> serving = new java.util.HashSet<>();
-        visit.tasks().forEach(t -> serving.add(t.requestId()));
-        if (core.halting() || !setOff(serving)) {
-            // Everyone the leg was for was cancelled as it was about to begin: wait for the plan without them.
-            answer("the plan without the cancelled requests", planning.settle());
-            return new TaskOutcome(false, true, "called off before the leg to " + visit.place());
+
+        /** @param otherwise the answer in place of a failure to answer; null lets the failure end the thread */
+        Question(String what, java.util.concurrent.CompletableFuture<T> question, java.util.function.Consumer<T> then,
+                java.util.function.Function<Throwable, T> otherwise, boolean alone) {
+            this.asked = new AnswerCommand<>(what, question);
+            this.run = new Run(asked);
+            this.then = then;
+            this.otherwise = otherwise;
+            this.alone = alone;
         }
-        visitUnderWay = visit;
-        NavResult r = driveLeg(place, "change location to " + place.label(), purposes, visit.again(),
-                visit.tasks().stream().map(kbh.service.TaskRef::requestId).distinct().toList());
-        return outcome(visit, place, r);
+
+        @Override
+        public Command.Tick tick() {
+            Command.Tick t = run.tick();
+            if (t == Command.Tick.DONE) {
+                T answer;
+                try {
+                    answer = asked.answer();
+                } catch (java.util.concurrent.CompletionException e) {
+                    if (otherwise == null) {
+                        throw e;
+                    }
+                    answer = otherwise.apply(e);
+                }
+                then.accept(answer);
+            }
+            return t;
+        }
+
+        @Override
+        public String name() {
+            return asked.name();
+        }
+
+        @Override
+        public java.util.Set<Resource> requirements() {
+            return java.util.Set.of();
+        }
+
+        @Override
+        public Command.Tick execute() {
+            return tick();
+        }
     }
 
-    /** @return how the change of location ended, said on the timeline; at the place, after any hand-over wait */
-    private TaskOutcome outcome(Visit visit, Place place, NavResult r) {
+    /** A piece of work made of parts, one after another; a part that ends lets the next begin in the same tick. */
+    private abstract class Pieces implements Command {
+        private Part part;
+
+        /** @return the next part, or null when the piece is done (what happens between parts is done here) */
+        abstract Part nextPart();
+
+        @Override
+        public java.util.Set<Resource> requirements() {
+            return java.util.Set.of(); // its parts hold the drive base while they need it
+        }
+
+        @Override
+        public Command.Tick execute() {
+            while (true) {
+                if (part == null) {
+                    part = nextPart();
+                    if (part == null) {
+                        return Command.Tick.DONE;
+                    }
+                }
+                Command.Tick t = part.tick();
+                if (t != Command.Tick.DONE) {
+                    return t;
+                }
+                part = null;
+            }
+        }
+    }
+
+    /** One visit of the plan: the leg there, the hand-overs' confirmations, the Policy-Base's outcome of each task. */
+    private final class VisitCommand extends Pieces {
+        private final Visit visit;
+        private int step;
+        private Place place;
+        private LegTo legTo;
+        private TaskOutcome how;
+        private java.util.Map<Long, Double> waits;
+        private double waitStart;
+
+        VisitCommand(Visit visit) {
+            this.visit = visit;
+        }
+
+        @Override
+        public String name() {
+            return "visit " + visit.place();
+        }
+
+        @Override
+        Part nextPart() {
+            switch (step++) {
+                case 0 -> {
+                    Optional<Place> found = world.findPlace(visit.place());
+                    if (found.isEmpty()) {
+                        return finish(TaskOutcome.failed("the world has no place named " + visit.place()));
+                    }
+                    place = found.get();
+                    java.util.Set<Long> serving = new java.util.HashSet<>();
+                    visit.tasks().forEach(t -> serving.add(t.requestId()));
+                    if (core.halting() || !setOff(serving)) {
+                        // Everyone the leg was for was cancelled as it was about to begin: wait for the plan without
+                        // them.
+                        step = 9;
+                        return new Question<>("the plan without the cancelled requests", planning.settle(),
+                                v -> how = new TaskOutcome(false, true, "called off before the leg to " + visit.place()),
+                                false);
+                    }
+                    visitUnderWay = visit;
+                    legTo = new LegTo(place, "change location to " + place.label(),
+                            coordinator.purposes(visit), visit.again(),
+                            visit.tasks().stream().map(kbh.service.TaskRef::requestId).distinct().toList());
+                    return legTo;
+                }
+                case 1 -> {
+                    how = outcome(visit, place, legTo.drive.result, legTo.drive.stoppedBy);
+                    if (!how.arrived() || !confirmHandOvers) {
+                        step = 9;
+                        return nextPart();
+                    }
+                    return new Question<>("the hand-over waits", planning.handOverWaits(visit), w -> waits = w,
+                            planning::noHandOverWaits, false);
+                }
+                case 2 -> {
+                    if (waits == null || waits.isEmpty() || core.halting()) {
+                        step = 9;
+                        return nextPart();
+                    }
+                    return stand();
+                }
+                case 3 -> {
+                    how = confirmations(how);
+                    step = 9;
+                    return nextPart();
+                }
+                case 9 -> {
+                    if (how.aborted()) {
+                        coordinator.calledOff(visit);
+                        return finish(null);
+                    }
+                    return new Question<>("the arrival's outcome", planning.arrived(visit, how),
+                            results -> coordinator.arrived(visit, how, results), false);
+                }
+                default -> {
+                    return finish(null);
+                }
+            }
+        }
+
+        /** @return no further part: the visit is over (with an outcome when it ended before its leg) */
+        private Part finish(TaskOutcome early) {
+            if (early != null) {
+                how = early;
+                step = 9;
+                return nextPart();
+            }
+            step = 10;
+            visitUnderWay = null;
+            return null;
+        }
+
+        /**
+         * Stands at the place until every hand-over of the visit is confirmed (received ID), or the time the
+         * Policy-Base gives it has run out, or its request was withdrawn; the world goes on stepping meanwhile.
+         */
+        private Part stand() {
+            waitStart = controller.sim().time();
+            double longest = 0;
+            for (var w : waits.entrySet()) {
+                handOvers.open(w.getKey());
+                longest = Math.max(longest, w.getValue());
+                core.timeline().add(core.simMillis(), kbh.util.EventKind.HANDOVER_WAIT, String.format(Locale.ROOT,
+                        "At %s: waiting up to %.0f s for the hand-over of request %d to be confirmed (received %d)",
+                        visit.place(), w.getValue(), w.getKey(), w.getKey()), w.getKey());
+            }
+            activity = "waiting at " + place.label() + " for a hand-over to be confirmed (received "
+                    + waits.keySet().stream().map(String::valueOf).collect(java.util.stream.Collectors.joining(", "))
+                    + ")";
+            return new Run(new StandCommand(controller, "wait at " + place.label() + " for a hand-over", longest,
+                    () -> waits.entrySet().stream().allMatch(w -> handOvers.confirmed(w.getKey())
+                            || !planning.isOutstanding(w.getKey())
+                            || controller.sim().time() - waitStart >= w.getValue())));
+        }
+
+        /** @return the outcome, naming the requests whose hand-over nobody confirmed in time */
+        private TaskOutcome confirmations(TaskOutcome there) {
+            java.util.Set<Long> unconfirmed = new java.util.LinkedHashSet<>();
+            for (var w : waits.entrySet()) {
+                long id = w.getKey();
+                if (!handOvers.confirmed(id) && planning.isOutstanding(id) && !core.halting()) {
+                    unconfirmed.add(id);
+                    core.timeline().add(core.simMillis(), kbh.util.EventKind.HANDOVER_TIMEOUT, String.format(
+                            Locale.ROOT, "No confirmation of the hand-over of request %d within %.0f s", id,
+                            w.getValue()), id);
+                }
+            }
+            handOvers.closeAll();
+            return there.withUnconfirmed(unconfirmed);
+        }
+    }
+
+    /** @return how the change of location ended, said on the timeline */
+    private TaskOutcome outcome(Visit visit, Place place, NavResult r, String stoppedBy) {
         long requestId = visit.tasks().get(0).requestId();
         if (r.outcome() == NavOutcome.ABORTED) {
             activity = "stopped on the way to " + place.label() + ": " + (stoppedBy == null ? "the leg was called off"
@@ -311,9 +566,8 @@ final class ServiceLoop implements TaskExecutor {
             if (text != null) {
                 core.timeline().add(core.simMillis(), kbh.util.EventKind.ARRIVED, text, requestId);
             }
-            TaskOutcome there = new TaskOutcome(true, false, String.format(Locale.ROOT,
-                    "arrived and localized %.2f m from %s", r.localizationError(), visit.place()));
-            return confirmHandOvers ? awaitConfirmations(visit, place, there) : there;
+            return new TaskOutcome(true, false, String.format(Locale.ROOT, "arrived and localized %.2f m from %s",
+                    r.localizationError(), visit.place()));
         }
         core.timeline().add(core.simMillis(), kbh.util.EventKind.NAV_FAILED, "Could not reach " + place.label() + ": "
                 + r.reason(), requestId);
@@ -322,69 +576,107 @@ final class ServiceLoop implements TaskExecutor {
     }
 
     /**
-     * Stands at the place until every hand-over of the visit is confirmed (received ID), or the time the
-     * Policy-Base gives it has run out, or its request was withdrawn; the world goes on stepping meanwhile.
-     *
-     * @return the outcome, naming the requests whose hand-over nobody confirmed in time
-     */
-    private TaskOutcome awaitConfirmations(Visit visit, Place place, TaskOutcome there) {
-        java.util.Map<Long, Double> waits = planning.handOverWaits(visit, this);
-        if (waits.isEmpty() || core.halting()) {
-            return there;
-        }
-        double start = controller.sim().time();
-        double longest = 0;
-        for (var w : waits.entrySet()) {
-            handOvers.open(w.getKey());
-            longest = Math.max(longest, w.getValue());
-            core.timeline().add(core.simMillis(), kbh.util.EventKind.HANDOVER_WAIT, String.format(Locale.ROOT,
-                    "At %s: waiting up to %.0f s for the hand-over of request %d to be confirmed (received %d)",
-                    visit.place(), w.getValue(), w.getKey(), w.getKey()), w.getKey());
-        }
-        activity = "waiting at " + place.label() + " for a hand-over to be confirmed (received "
-                + waits.keySet().stream().map(String::valueOf).collect(java.util.stream.Collectors.joining(", ")) + ")";
-        core.behaviors().run(new StandCommand(controller, "wait at " + place.label() + " for a hand-over", longest,
-                () -> waits.entrySet().stream().allMatch(w -> handOvers.confirmed(w.getKey())
-                        || !planning.isOutstanding(w.getKey()) || controller.sim().time() - start >= w.getValue())));
-        java.util.Set<Long> unconfirmed = new java.util.LinkedHashSet<>();
-        for (var w : waits.entrySet()) {
-            long id = w.getKey();
-            if (!handOvers.confirmed(id) && planning.isOutstanding(id) && !core.halting()) {
-                unconfirmed.add(id);
-                core.timeline().add(core.simMillis(), kbh.util.EventKind.HANDOVER_TIMEOUT, String.format(Locale.ROOT,
-                        "No confirmation of the hand-over of request %d within %.0f s", id, w.getValue()), id);
-            }
-        }
-        handOvers.closeAll();
-        return there.withUnconfirmed(unconfirmed);
-    }
-
-    /**
      * One step of a request's cancellation procedure: the robot takes the person or the goods it carries for a
      * request that ended early where the Policy-Base says, and the timeline says what became of them.
      */
-    private void runBreakOff(Planning.BreakOff b) {
-        if (core.halting()) {
-            return;
+    private final class BreakOffCommand extends Pieces {
+        private final Planning.BreakOff b;
+        private boolean driven;
+        private LegTo legTo;
+
+        BreakOffCommand(Planning.BreakOff b) {
+            this.b = b;
         }
-        Setting.BreakOffStep step = b.step();
-        core.timeline().add(core.simMillis(), kbh.util.EventKind.CANCELLATION_PROCEDURE, "Cancellation procedure of request "
-                + b.requestId() + ": " + step.purpose(), b.requestId());
-        Optional<Place> found = world.findPlace(step.place());
-        if (found.isEmpty()) {
-            core.timeline().add(core.simMillis(), kbh.util.EventKind.NAV_FAILED, "Could not " + step.purpose() + ": the world has no"
-                    + " place named " + step.place(), b.requestId());
-            return;
+
+        @Override
+        public String name() {
+            return "cancellation procedure of request " + b.requestId();
         }
-        Place place = found.get();
-        NavResult r = driveLeg(place, "cancellation procedure to " + place.label(), step.purpose(), false,
-                java.util.List.of(b.requestId()));
-        if (r.arrived()) {
-            core.timeline().add(core.simMillis(), kbh.util.EventKind.CANCELLATION_DONE, "At " + place.name() + ": " + step.outcome()
-                    + " (request " + b.requestId() + ")", b.requestId());
-        } else if (!core.halting()) {
-            core.timeline().add(core.simMillis(), kbh.util.EventKind.NAV_FAILED, "Could not reach " + place.label() + " to "
-                    + step.purpose() + ": " + r.reason(), b.requestId());
+
+        @Override
+        Part nextPart() {
+            if (legTo != null) {
+                said(legTo.drive.result);
+                return null;
+            }
+            if (driven || core.halting()) {
+                return null;
+            }
+            driven = true;
+            Setting.BreakOffStep step = b.step();
+            core.timeline().add(core.simMillis(), kbh.util.EventKind.CANCELLATION_PROCEDURE, "Cancellation procedure"
+                    + " of request " + b.requestId() + ": " + step.purpose(), b.requestId());
+            Optional<Place> found = world.findPlace(step.place());
+            if (found.isEmpty()) {
+                core.timeline().add(core.simMillis(), kbh.util.EventKind.NAV_FAILED, "Could not " + step.purpose()
+                        + ": the world has no place named " + step.place(), b.requestId());
+                return null;
+            }
+            Place place = found.get();
+            legTo = new LegTo(place, "cancellation procedure to " + place.label(), step.purpose(), false,
+                    java.util.List.of(b.requestId()));
+            return legTo;
+        }
+
+        private void said(NavResult r) {
+            Setting.BreakOffStep step = b.step();
+            if (r.arrived()) {
+                core.timeline().add(core.simMillis(), kbh.util.EventKind.CANCELLATION_DONE, "At " + legTo.place.name()
+                        + ": " + step.outcome() + " (request " + b.requestId() + ")", b.requestId());
+            } else if (!core.halting()) {
+                core.timeline().add(core.simMillis(), kbh.util.EventKind.NAV_FAILED, "Could not reach "
+                        + legTo.place.label() + " to " + step.purpose() + ": " + r.reason(), b.requestId());
+            }
+        }
+    }
+
+    /** The return to the start point when the plan is done, and the end of the round there. */
+    private final class ReturnCommand extends Pieces {
+        private final Place start = setting.startPoint();
+        private int step;
+        private Drive drive;
+
+        @Override
+        public String name() {
+            return "return to the start point";
+        }
+
+        @Override
+        Part nextPart() {
+            switch (step++) {
+                case 0 -> {
+                    if (core.halting()) {
+                        return null;
+                    }
+                    activity = "returning to the start point, " + start.label();
+                    String setOff = setting.words().returning(start);
+                    if (setOff != null) {
+                        core.timeline().add(core.simMillis(), kbh.util.EventKind.LEG, setOff);
+                    }
+                    target = start;
+                    drive = new Drive("return to the start point", start);
+                    return drive;
+                }
+                case 1 -> {
+                    target = null;
+                    NavResult r = drive.result;
+                    if (r.arrived()) {
+                        atStart = true;
+                        return new Question<>("the round's end", planning.roundEnded(), counts -> core.timeline().add(
+                                core.simMillis(), kbh.util.EventKind.BACK_AT_START, setting.words().backAtStart(start,
+                                        r.localizationError(), counts[0], counts[1], counts[2])), false);
+                    }
+                    if (!core.halting()) {
+                        core.timeline().add(core.simMillis(), kbh.util.EventKind.NAV_FAILED, "Could not return to "
+                                + start.name() + ": " + r.reason());
+                        core.fault("the robot cannot reach its start point: " + r.reason());
+                    }
+                    return null;
+                }
+                default -> {
+                    return null;
+                }
+            }
         }
     }
 }

@@ -54,20 +54,14 @@ class ArchitectureTest {
                 .because("every Prolog question is a typed method of kbh.planner").check(MAIN);
     }
 
-    /** The classes whose code runs on the robot controller thread, the one thread that steps the world. */
-    private static final String[] ROBOT_THREAD = {"kbh.supervisor.RobotControllerThread", "kbh.supervisor.ServiceLoop",
-        "kbh.supervisor.BehaviorCoordinator", "kbh.supervisor.DriveCommand", "kbh.supervisor.StandCommand",
-        "kbh.supervisor.AnswerCommand", "kbh.supervisor.Planning", "kbh.supervisor.Arrivals",
-        "kbh.service.ServiceCoordinator", "kbh.controller.Controller", "kbh.controller.Leg"};
+    /** The classes whose code runs on the robot controller thread, the one that steps the world (nested ones too). */
+    private static final String ROBOT_THREAD = "kbh\\.(supervisor\\.(RobotControllerThread|ServiceLoop|BehaviorCoordinator"
+            + "|DriveBaseCommand|DriveCommand|StandCommand|AnswerCommand|Planning|Arrivals)|service\\.ServiceCoordinator"
+            + "|controller\\.(Controller|Leg))(\\$.*)?";
 
     @Test
     void theRobotControllerThreadJoinsNoOtherThread() {
-        noClasses().that().haveFullyQualifiedName(ROBOT_THREAD[0])
-                .or().haveFullyQualifiedName(ROBOT_THREAD[1]).or().haveFullyQualifiedName(ROBOT_THREAD[2])
-                .or().haveFullyQualifiedName(ROBOT_THREAD[3]).or().haveFullyQualifiedName(ROBOT_THREAD[4])
-                .or().haveFullyQualifiedName(ROBOT_THREAD[5]).or().haveFullyQualifiedName(ROBOT_THREAD[6])
-                .or().haveFullyQualifiedName(ROBOT_THREAD[7]).or().haveFullyQualifiedName(ROBOT_THREAD[8])
-                .or().haveFullyQualifiedName(ROBOT_THREAD[9]).or().haveFullyQualifiedName(ROBOT_THREAD[10])
+        noClasses().that().haveNameMatching(ROBOT_THREAD)
                 .should().callMethod(Thread.class, "join")
                 .orShould().callMethod(java.util.concurrent.CompletableFuture.class, "join")
                 .orShould().callMethod(java.util.concurrent.CompletableFuture.class, "get")

@@ -94,7 +94,7 @@ class BehaviorCoordinatorTest {
         StandCommand outer = new StandCommand(controller, "wait at Nurses Room", 1, () -> false);
         IllegalStateException e = assertThrows(IllegalStateException.class,
                 () -> arbiter.run(before(outer, 1, () -> arbiter.run(inner)))); // a wiring bug: the base is held
-        assertTrue(e.getMessage().contains("held by 'wait at Nurses Room'"), e.getMessage());
+        assertTrue(e.getMessage().contains("'wait at Nurses Room' runs"), e.getMessage());
         assertNull(arbiter.holder());
     }
 
