@@ -7,7 +7,6 @@ import java.util.Map;
 import kbh.service.ExecutivePlan;
 import kbh.sim.RobotState;
 import kbh.world.Place;
-import kbh.service.Service;
 import kbh.service.Visit;
 import kbh.supervisor.Ack;
 import kbh.supervisor.CancelResult;
@@ -17,6 +16,7 @@ import kbh.supervisor.ExecutiveSupervisor;
 import kbh.supervisor.Request;
 import kbh.supervisor.RequestForm;
 import kbh.supervisor.RequestManager;
+import kbh.supervisor.ServiceProgress;
 import kbh.supervisor.SupervisorState;
 import kbh.world.WorldModel;
 
@@ -274,7 +274,7 @@ public final class SupervisorConsole extends Console {
             io.println("there is no request " + id + "; status lists them");
             return;
         }
-        io.println("  " + es.setting().words().report(withProgress(e, es.currentService(),
+        io.println("  " + es.setting().words().report(withProgress(e, es.servingRequest(),
                 es.plansRounds() ? es.roundRequests() : List.of())));
         if (!e.status().outstanding()) {
             return; // done, failed, refused or cancelled: the line above says why, the plan no longer holds it
@@ -330,7 +330,7 @@ public final class SupervisorConsole extends Console {
             out.add("  plan in force" + (es.plansRounds() ? " for the next round" : " (the Policy-Base's order)")
                     + ": " + es.currentPlan().summary());
         }
-        Service serving = es.currentService();
+        Long serving = es.servingRequest();
         for (RequestManager.Entry e : es.requests().all()) {
             out.add("  " + es.setting().words().report(withProgress(e, serving, round)));
         }
@@ -338,17 +338,17 @@ public final class SupervisorConsole extends Console {
     }
 
     /** @return the entry, its reason saying where an outstanding request stands now */
-    private RequestManager.Entry withProgress(RequestManager.Entry e, Service serving, List<Long> round) {
+    private RequestManager.Entry withProgress(RequestManager.Entry e, Long serving, List<Long> round) {
         long id = e.request().id();
-        Service s = es.service(id);
+        ServiceProgress s = es.progress(id);
         if (!e.status().outstanding() || s == null) {
             return e;
         }
         String note = null;
-        if (serving != null && serving.requestId() == id) {
-            note = "being served, " + s.tasksDone() + " of " + s.tasks().size() + " tasks done";
+        if (serving != null && serving == id) {
+            note = "being served, " + s.tasksDone() + " of " + s.tasks() + " tasks done";
         } else if (es.interruptedBy(id) != null) {
-            note = s.tasksDone() + " of " + s.tasks().size() + " tasks done; interrupted by " + es.interruptedBy(id)
+            note = s.tasksDone() + " of " + s.tasks() + " tasks done; interrupted by " + es.interruptedBy(id)
                     + ", it resumes later";
         } else if (round.contains(id)) {
             note = "on the round under way";

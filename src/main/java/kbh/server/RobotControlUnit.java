@@ -12,7 +12,6 @@ import kbh.server.auth.Accounts;
 import kbh.server.store.Store;
 import kbh.server.store.StoreException;
 import kbh.service.ExecutivePlan;
-import kbh.service.Service;
 import kbh.service.Visit;
 import kbh.sim.RobotState;
 import kbh.supervisor.Ack;
@@ -434,13 +433,13 @@ public final class RobotControlUnit implements AutoCloseable {
     public Views.RobotView robot(Accounts.Session s) {
         RobotState r = es.robot();
         Place target = es.currentTarget();
-        Service serving = es.currentService();
-        Request served = serving == null ? null : es.requests().get(serving.requestId());
+        Long serving = es.servingRequest();
+        Request served = serving == null ? null : es.requests().get(serving);
         boolean shown = served == null || maySee(s.user(), served.requestedBy(), served.requestedFor());
         return new Views.RobotView(es.state().name(), es.serviceStarted(), round(r.x()), round(r.y()),
                 round(Angles.degrees(r.yaw())), round(r.time()), Timeline.clock(Math.round(r.time() * 1000)),
                 shown ? es.activity() : "serving another person's request",
-                target == null ? null : target.name(), serving == null || !shown ? null : serving.requestId());
+                target == null ? null : target.name(), serving == null || !shown ? null : serving);
     }
 
     /** @return the people the caller may see (a patient: only themselves) */

@@ -404,9 +404,10 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
         return core.controller().planner().grid();
     }
 
-    /** @return the service being carried out, or null */
-    public Service currentService() {
-        return loop.coordinator().current();
+    /** @return the request whose service is being carried out, or null */
+    public Long servingRequest() {
+        Service s = loop.coordinator().current();
+        return s == null ? null : s.requestId();
     }
 
     /** @return who took the robot from this request's unfinished service, or null */
@@ -414,9 +415,10 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
         return loop.coordinator().interruptedBy(requestId);
     }
 
-    /** @return the service of an accepted request, with its progress, or null */
-    public Service service(long requestId) {
-        return planning.service(requestId);
+    /** @return how far an accepted request's service has got, or null */
+    public ServiceProgress progress(long requestId) {
+        Service s = planning.service(requestId);
+        return s == null ? null : new ServiceProgress(requestId, s.tasksDone(), s.tasks().size());
     }
 
     /** @return "nurse A. Mim" for a user id, or the id */

@@ -148,7 +148,7 @@ class ExecutiveSupervisorTest {
         CancelResult[] cancel = new CancelResult[1];
         SimSteps.within(controller, 20_000, "driving for the doctor's request, then cancelled",
                 () -> es.startService().join(), () -> {
-            if (es.currentService() == null || es.currentService().requestId() != guide.requestId()
+            if (es.servingRequest() == null || es.servingRequest() != guide.requestId()
                     || es.robot().v() < 0.3) {
                 return false;
             }
