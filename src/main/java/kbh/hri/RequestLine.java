@@ -166,14 +166,13 @@ final class RequestLine {
                         : " (" + String.join(" or ", flagSlots()) + " may be followed by yes or no)") + ", e.g. "
                         + example(user));
             }
-            if (!flagSlots().contains(flag)) {
-                continue; // a plain word: it says the object is neither
-            }
             Boolean answer = i + 1 < rest.size() ? yesNo(rest.get(i + 1)) : null;
             if (answer != null) {
                 i++;
             }
-            flags.put(flag, answer == null || answer);
+            if (flagSlots().contains(flag)) {
+                flags.put(flag, answer == null || answer);
+            } // a plain word says the object is neither, with or without a yes
         }
         return new Read(new Filled(slots, flags), null);
     }

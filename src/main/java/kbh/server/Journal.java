@@ -83,7 +83,10 @@ final class Journal {
         keys.remove(user);
     }
 
-    /** Called on the planner thread, under the request manager's lock. */
+    /**
+     * Called under the request manager's lock, on the thread that changes the request: the planner thread, or the
+     * robot controller thread when its work puts a request in service.
+     */
     private void changed(RequestManager.Entry e) {
         Request r = e.request();
         long sim = Math.round(es.robot().time() * 1000);
@@ -136,7 +139,7 @@ final class Journal {
      */
     private void advance(long id, String to, long sim) {
         String was = states.get(id);
-        if (was != null && STATES.indexOf(was) < STATES.indexOf(to)) {
+        if (was != null && STATES.contains(was) && STATES.indexOf(was) < STATES.indexOf(to)) {
             states.put(id, to);
             tryWrite(() -> store.updateState(id, to, null, run, sim));
         }

@@ -24,19 +24,6 @@ final class BehaviorCoordinator {
     }
 
     /**
-     * Runs a command to its end on this thread (the robot controller thread), holding what it requires.
-     *
-     * @throws IllegalStateException when another command holds a resource it requires: a wiring bug
-     */
-    void run(Command c) {
-        start(c);
-        while (tick() != Command.Tick.DONE) {
-            // A command that waits for an answer takes no step: the loop looks again soon, and meanwhile brakes
-            // and interruptions still reach it.
-        }
-    }
-
-    /**
      * Starts a command, holding what it requires; {@link #tick} then runs it (robot controller thread).
      *
      * @throws IllegalStateException when a command runs already, or another holds a resource it requires

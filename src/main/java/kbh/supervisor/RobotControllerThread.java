@@ -19,6 +19,8 @@ final class RobotControllerThread extends Thread {
     private final ServiceLoop loop;
     private final Controller controller;
     private volatile boolean stopping;
+    /** How long a piece of work under way at the stop may take to end, nanoseconds of wall-clock time. */
+    private static final long FINISH_NANOS = 10_000_000_000L;
 
     RobotControllerThread(SupervisorCore core, ServiceLoop loop, Controller controller) {
         super("robot-controller");
@@ -41,12 +43,29 @@ final class RobotControllerThread extends Thread {
         }
     }
 
+    /**
+     * The piece of work under way when the thread was told to stop is ticked to its end, as the blocking loop did:
+     * the abort ends its leg or its wait at the next tick, and what it did is recorded and said (an aborted leg's
+     * record, the outcome of an arrival the planner thread already applied). Bounded, for a question nobody answers.
+     */
+    private void finishWork() {
+        long until = System.nanoTime() + FINISH_NANOS;
+        while (loop.busy() && System.nanoTime() < until) {
+            loop.tick();
+        }
+    }
+
     @Override
     public void run() {
         try {
             while (!stopping) {
                 if (loop.busy()) {
-                    loop.tick(); // a piece of work begun goes on to its end, braked or not
+                    // A piece of work begun goes on to its end, braked or not; one that leaves the robot waiting at
+                    // its start lets this tick pass there.
+                    if (!loop.tick()) {
+                        core.idleAtStart();
+                        controller.idle(SimWorld.DT);
+                    }
                     continue;
                 }
                 if (!core.serviceStarted() || core.state() != SupervisorState.IN_SERVICE) {
@@ -61,6 +80,7 @@ final class RobotControllerThread extends Thread {
                     controller.idle(SimWorld.DT);
                 }
             }
+            finishWork();
         } catch (RuntimeException | Error e) {
             // The thread that steps the world ends here: brake, and say why, so nobody waits on a silent robot.
             LOG.debug("robot controller thread failed", e);

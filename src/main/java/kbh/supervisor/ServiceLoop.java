@@ -288,7 +288,7 @@ final class ServiceLoop {
 
     /**
      * The one leg sequence of every change of location (a visit, a step of a cancellation procedure): said on the
-     * timeline, driven as a command, and recorded for the Memory Manager, the one place a leg is recorded.
+     * timeline and driven as a command; {@link #record} is the one place a leg is recorded for the Memory Manager.
      */
     private final class LegTo implements Part {
         private final Place place;
@@ -324,12 +324,16 @@ final class ServiceLoop {
             Command.Tick t = drive.tick();
             if (t == Command.Tick.DONE) {
                 target = null;
-                NavResult r = drive.result;
-                planning.memory().recorder().leg(serving, new Experience.Leg(from, place.name(), planned,
-                        r.pathLength(), Math.round(r.startTime() * 1000), Math.round(r.endTime() * 1000),
-                        r.outcome().name().toLowerCase(Locale.ROOT)));
             }
             return t;
+        }
+
+        /** Records the leg driven for the Memory Manager: a visit's once its hand-overs were waited for. */
+        void record() {
+            NavResult r = drive.result;
+            planning.memory().recorder().leg(serving, new Experience.Leg(from, place.name(), planned,
+                    r.pathLength(), Math.round(r.startTime() * 1000), Math.round(r.endTime() * 1000),
+                    r.outcome().name().toLowerCase(Locale.ROOT)));
         }
     }
 
@@ -487,6 +491,9 @@ final class ServiceLoop {
                     return nextPart();
                 }
                 case 9 -> {
+                    if (legTo != null) {
+                        legTo.record();
+                    }
                     if (how.aborted()) {
                         coordinator.calledOff(visit);
                         return finish(null);
@@ -596,6 +603,7 @@ final class ServiceLoop {
         @Override
         Part nextPart() {
             if (legTo != null) {
+                legTo.record();
                 said(legTo.drive.result);
                 return null;
             }

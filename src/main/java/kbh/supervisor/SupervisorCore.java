@@ -4,7 +4,6 @@ import kbh.util.Timeline;
 import java.util.concurrent.CompletableFuture;
 import java.util.function.Supplier;
 import kbh.controller.Controller;
-import kbh.controller.NavResult;
 
 /**
  * The machinery of the Executive Supervisor (Fig. 5.3.3-2, 5.3.3-3): the

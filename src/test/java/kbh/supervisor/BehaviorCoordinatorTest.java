@@ -25,6 +25,14 @@ class BehaviorCoordinatorTest {
     private final Controller controller = new Controller(new SimWorld(world, false));
     private final BehaviorCoordinator arbiter = new BehaviorCoordinator(controller);
 
+    /** Ticks a command to its end through the arbiter, as the robot controller thread does. */
+    private void run(Command c) {
+        arbiter.start(c);
+        while (arbiter.tick() != Command.Tick.DONE) {
+            // a command waiting for an answer takes no step; look again
+        }
+    }
+
     private Place place(String name) {
         return world.findPlace(name).orElseThrow();
     }
@@ -33,7 +41,7 @@ class BehaviorCoordinatorTest {
     void aLegIsTickedToItsPlaceOneStepATick() {
         double t0 = controller.sim().time();
         DriveCommand leg = new DriveCommand(controller, "change location to Doctors Room", place("doctorsRoom"));
-        arbiter.run(leg);
+        run(leg);
         assertEquals(NavOutcome.ARRIVED, leg.result().outcome(), leg.result().reason());
         assertNull(leg.stoppedBy());
         assertTrue(controller.sim().time() > t0 + 5, "the world stepped while the leg was ticked");
@@ -79,7 +87,7 @@ class BehaviorCoordinatorTest {
     void anInterruptedLegEndsAtItsNextTickAndLearnsByWhom() {
         List<String> heldBy = new ArrayList<>();
         DriveCommand leg = new DriveCommand(controller, "change location to VIP Cabin", place("vipCabin"));
-        arbiter.run(before(leg, 50, () -> {
+        run(before(leg, 50, () -> {
             heldBy.add(arbiter.holder());
             arbiter.interrupt("request 3"); // as the planner thread does when request 3 preempts the leg
         }));
@@ -93,7 +101,7 @@ class BehaviorCoordinatorTest {
         StandCommand inner = new StandCommand(controller, "wait at Female Ward", 1, () -> false);
         StandCommand outer = new StandCommand(controller, "wait at Nurses Room", 1, () -> false);
         IllegalStateException e = assertThrows(IllegalStateException.class,
-                () -> arbiter.run(before(outer, 1, () -> arbiter.run(inner)))); // a wiring bug: the base is held
+                () -> run(before(outer, 1, () -> run(inner)))); // a wiring bug: the base is held
         assertTrue(e.getMessage().contains("'wait at Nurses Room' runs"), e.getMessage());
         assertNull(arbiter.holder());
     }
@@ -104,7 +112,7 @@ class BehaviorCoordinatorTest {
         double t0 = controller.sim().time();
         AnswerCommand<String> a = new AnswerCommand<>("the arrival's outcome", question);
         // Answered on another thread once the first tick has found no answer.
-        arbiter.run(before(a, 2, () -> new Thread(() -> question.complete("the Policy-Base's answer")).start()));
+        run(before(a, 2, () -> new Thread(() -> question.complete("the Policy-Base's answer")).start()));
         assertEquals("the Policy-Base's answer", a.answer());
         assertEquals(t0, controller.sim().time(), "no simulated time passes while the robot waits for an answer");
     }

@@ -132,6 +132,20 @@ class ExecutiveSupervisorTest {
     }
 
     @Test
+    void aShutDownMidLegEndsTheLegAndItIsRemembered() {
+        Ack guide = es.submit(new RequestForm("d01", "guidePatient", "p03", "doctorsRoom", "vipCabin")).join();
+        // Braked between two steps on the robot controller thread: it stands mid-leg when the shut-down comes.
+        SimSteps.within(controller, 20_000, "the robot drives for the doctor's request, and brakes",
+                () -> es.startService().join(), () -> es.robot().v() > 0.3 && es.brake("test").join());
+        es.shutdown();
+        assertEquals(null, es.baseHolder(), "nothing holds the drive base once the supervisor is shut down");
+        List<kbh.memory.Experience.Leg> legs = es.memory().stm().experiences().stream()
+                .filter(x -> x.requestId() == guide.requestId()).flatMap(x -> x.legs().stream()).toList();
+        assertEquals(1, legs.size(), "the leg the shut-down aborted is on record: " + legs);
+        assertEquals("aborted", legs.get(0).outcome());
+    }
+
+    @Test
     void aUserMayWithdrawOnlyWhatTheCancellationPolicyLets() {
         Ack nurse = es.submit(new RequestForm("n01", "deliverMedicine", "p02", "nursesRoom", "femaleWard")).join();
         assertEquals(CancelResult.NOT_ALLOWED, es.cancel(nurse.requestId(), "p03").join(), "another patient may not");
