@@ -7,7 +7,7 @@ const $ = (id) => document.getElementById(id);
 const OPEN = new Set(['accepted', 'scheduled', 'in_service']);
 const COMMAND_BUTTONS = ['schedule', 'start', 'stop'];
 
-const session = { token: sessionStorage.getItem('kbh-token'), user: null, role: null, setting: 'hospital',
+const session = { token: sessionStorage.getItem('kbh-token'), user: null, role: null, setting: null,
   form: null, may: new Set(), started: false };
 let events = null;
 let refreshTimer = null;

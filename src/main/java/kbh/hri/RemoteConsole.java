@@ -29,7 +29,6 @@ public final class RemoteConsole extends Console {
     private static final long POLL_MS = 100;
 
     private final RobotClient server;
-    private String setting = "hospital";
     private List<Place> places = List.of();
     /**
      * The services the logged-in user may request, by the word people type (the console word, else the name), from
@@ -58,8 +57,9 @@ public final class RemoteConsole extends Console {
     @Override
     protected String banner() {
         JsonNode h = server.get("/api/health");
-        setting = h.path("setting").asText("hospital");
-        return "Connected to the KBH " + setting + " robot at " + server.base() + " (kbh serve). Log in with login"
+        // The server's setting by its folder's name; a server that does not say is "the KBH robot".
+        String setting = h.path("setting").asText("");
+        return "Connected to the KBH " + (setting.isEmpty() ? "" : setting + " ") + "robot at " + server.base() + " (kbh serve). Log in with login"
                 + " USER; the secret is asked next.";
     }
 
