@@ -8,25 +8,33 @@ import java.util.List;
 /**
  * The queue run of {@code kbh bench api}: one client posts requests one at a time into a fresh server until the
  * queue holds as many as asked, and each POST is timed to its 201 by how many requests were outstanding when it was
- * posted; then the request list a panel reads ({@code GET /api/requests}) is timed with the queue full. What a user
+ * posted; then what a panel reads ({@code GET /api/requests}, {@code /api/plan}, {@code /api/why}) is timed with the
+ * queue full. What a user
  * waits for as the queue grows, not how fast many clients fill it (the throughput run).
  */
 final class ApiQueue {
     /** Requests timed at each queue size: those posted while 10 to 29 (100 to 119, ...) were outstanding. */
     static final int SAMPLES = 20;
-    /** Times GET /api/requests is asked with the queue full. */
+    /** Times each read (GET /api/requests, /api/plan, /api/why) is asked with the queue full. */
     static final int LIST_READS = 10;
 
     /** POSTs to their 201 posted while this many requests were outstanding (or up to SAMPLES more). */
     record Point(int outstanding, int samples, double p50Ms, double p95Ms) {
     }
 
+    /** One of a panel's reads, timed with the queue full. */
+    record Read(String path, double medianMs, double p95Ms) {
+    }
+
+    /** The reads timed with the queue full, in this order. */
+    static final List<String> READS = List.of("/api/requests", "/api/plan", "/api/why");
+
     /**
      * @param points POST-to-201 at each queue size asked
-     * @param listMedianMs GET /api/requests with the queue full
+     * @param reads each of {@link #READS} with the queue full
      * @param listed requests the list held
      */
-    record Result(List<Point> points, double listMedianMs, double listP95Ms, int listed) {
+    record Result(List<Point> points, List<Read> reads, int listed) {
     }
 
     private ApiQueue() {
@@ -61,16 +69,22 @@ final class ApiQueue {
             Sampler.Timing t = ApiBenchmark.timing(at.get(k));
             points.add(new Point(sizes[k], at.get(k).size(), t.medianMs(), t.p95Ms()));
         }
-        List<Double> reads = new ArrayList<>();
+        List<Read> reads = new ArrayList<>();
         int listed = -1;
-        for (int i = 0; i < LIST_READS; i++) {
-            long t0 = System.nanoTime();
-            HttpResponse<String> r = api.get(s, "/api/requests", token);
-            reads.add((System.nanoTime() - t0) / 1e6);
-            s.expect(r, 200, "GET /api/requests");
-            listed = api.parse(r.body()).size();
+        for (String path : READS) {
+            List<Double> ms = new ArrayList<>();
+            for (int i = 0; i < LIST_READS; i++) {
+                long t0 = System.nanoTime();
+                HttpResponse<String> r = api.get(s, path, token);
+                ms.add((System.nanoTime() - t0) / 1e6);
+                s.expect(r, 200, "GET " + path);
+                if (path.equals("/api/requests")) {
+                    listed = api.parse(r.body()).size();
+                }
+            }
+            Sampler.Timing t = ApiBenchmark.timing(ms);
+            reads.add(new Read(path, t.medianMs(), t.p95Ms()));
         }
-        Sampler.Timing list = ApiBenchmark.timing(reads);
-        return new Result(points, list.medianMs(), list.p95Ms(), listed);
+        return new Result(points, reads, listed);
     }
 }

@@ -52,10 +52,12 @@ public final class ApiReport {
             row(b, String.format(Locale.ROOT, "queue: POST to 201 at %,d outstanding, p95", p.outstanding()), p.p95Ms(),
                     "ms");
         }
-        row(b, String.format(Locale.ROOT, "queue: GET /api/requests with %,d listed, median", r.queue().listed()),
-                r.queue().listMedianMs(), "ms");
-        row(b, String.format(Locale.ROOT, "queue: GET /api/requests with %,d listed, p95", r.queue().listed()),
-                r.queue().listP95Ms(), "ms");
+        for (ApiQueue.Read read : r.queue().reads()) {
+            row(b, String.format(Locale.ROOT, "queue: GET %s with %,d outstanding, median", read.path(),
+                    r.queue().listed()), read.medianMs(), "ms");
+            row(b, String.format(Locale.ROOT, "queue: GET %s with %,d outstanding, p95", read.path(),
+                    r.queue().listed()), read.p95Ms(), "ms");
+        }
         row(b, "total wall time (three servers, start to stop)", r.wallSeconds(), "s");
         StringBuilder d = new StringBuilder("accepted per second by tenth of the run:");
         for (double x : t.deciles()) {
@@ -119,8 +121,11 @@ public final class ApiReport {
             csv(lines, "queue_post_p95_at_" + p.outstanding(), p.p95Ms(), "ms");
         }
         csv(lines, "queue_list_requests", r.queue().listed(), "count");
-        csv(lines, "queue_list_median", r.queue().listMedianMs(), "ms");
-        csv(lines, "queue_list_p95", r.queue().listP95Ms(), "ms");
+        for (ApiQueue.Read read : r.queue().reads()) {
+            String key = read.path().equals("/api/requests") ? "list" : read.path().substring("/api/".length());
+            csv(lines, "queue_" + key + "_median", read.medianMs(), "ms");
+            csv(lines, "queue_" + key + "_p95", read.p95Ms(), "ms");
+        }
         csv(lines, "total_wall", r.wallSeconds(), "s");
         Files.createDirectories(out);
         Path f = out.resolve("api.csv");

@@ -50,6 +50,11 @@ public final class EtaEstimator {
      */
     public Map<Long, Eta> estimate(Position at, List<Stop> stops) {
         Map<Long, Eta> out = new LinkedHashMap<>();
+        // Every learned leg in one question of the memory, not one a stop: a panel asks for 2,000 stops.
+        Map<String, Recall.LegDuration> learnedLegs = new java.util.HashMap<>();
+        for (Recall.LegDuration d : stm.legDurations()) {
+            learnedLegs.put(d.from() + '\n' + d.to(), d);
+        }
         double t = at.simMs();
         String from = at.from();
         int legs = 0;
@@ -59,7 +64,7 @@ public final class EtaEstimator {
             Stop s = stops.get(i);
             // Every visit is a leg, even to the place the robot is named after (the hospital robot starts in
             // front of the Nurses Room, and that first leg takes it ten seconds).
-            Recall.LegDuration d = from == null ? null : stm.legDuration(from, s.place());
+            Recall.LegDuration d = from == null ? null : learnedLegs.get(from + '\n' + s.place());
                 double seconds = d != null ? d.meanSeconds() : straightLine(from, s.place());
                 if (i == 0 && at.legStartMs() >= 0) {
                     seconds = Math.max(0, seconds - (at.simMs() - at.legStartMs()) / 1000.0); // part of it is driven

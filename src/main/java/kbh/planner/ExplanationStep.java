@@ -31,9 +31,28 @@ public record ExplanationStep(List<Long> requestIds, String text) {
      *     or as words of their own)
      */
     public static List<String> about(long requestId, List<ExplanationStep> steps) {
+        return index(steps).apply(requestId);
+    }
+
+    /**
+     * @return the sentences about each request, looked up by id: the steps indexed once by the requests they name
+     *     (a panel asks about every planned request, and scanning every step for each was quadratic), or, from a
+     *     Policy-Base that gives lines only, the lines that speak of "request N"
+     */
+    public static java.util.function.LongFunction<List<String>> index(List<ExplanationStep> steps) {
         if (steps.stream().anyMatch(s -> !s.requestIds().isEmpty())) {
-            return steps.stream().filter(s -> s.requestIds().contains(requestId)).map(ExplanationStep::text).toList();
+            java.util.Map<Long, List<String>> byId = new java.util.HashMap<>();
+            for (ExplanationStep s : steps) {
+                for (long id : new java.util.LinkedHashSet<>(s.requestIds())) {
+                    byId.computeIfAbsent(id, k -> new java.util.ArrayList<>()).add(s.text());
+                }
+            }
+            return id -> List.copyOf(byId.getOrDefault(id, List.of()));
         }
+        return id -> lines(id, steps);
+    }
+
+    private static List<String> lines(long requestId, List<ExplanationStep> steps) {
         String name = "request " + requestId;
         return steps.stream().map(ExplanationStep::text).filter(l -> l.startsWith(name + " ")
                 || l.contains(" " + name + " ") || l.endsWith(" " + name)).toList();

@@ -19,6 +19,7 @@ import kbh.supervisor.CancelResult;
 import kbh.supervisor.ExecutiveSupervisor;
 import kbh.supervisor.Request;
 import kbh.supervisor.RequestForm;
+import kbh.supervisor.RequestManager;
 import kbh.util.Angles;
 import kbh.util.Timeline;
 import kbh.world.Place;
@@ -351,11 +352,17 @@ public final class RobotControlUnit implements AutoCloseable {
     public Views.WhyView why(Accounts.Session s) {
         check(s, "ask why", access.decide(s.user(), "see_plan"));
         List<kbh.planner.ExplanationStep> steps = await(es.explanation(), "explain the plan");
+        java.util.function.LongFunction<List<String>> lines = kbh.planner.ExplanationStep.index(steps);
+        RequestManager.View all = es.requests();
+        List<Request> planned = es.currentPlan().order().stream().map(all::get).filter(java.util.Objects::nonNull)
+                .toList();
+        // Who may see which: one question of the access policy for every planned request.
+        List<Boolean> visible = access.maySee(s.user(), planned.stream().map(r -> new String[] {r.requestedBy(),
+                r.requestedFor()}).toList());
         List<Views.WhyAbout> about = new ArrayList<>();
-        for (long id : es.currentPlan().order()) {
-            Request r = es.requests().get(id);
-            if (r != null && maySee(s.user(), r.requestedBy(), r.requestedFor())) {
-                about.add(new Views.WhyAbout(id, es.setting().whyAbout(r, steps)));
+        for (int i = 0; i < planned.size(); i++) {
+            if (visible.get(i)) {
+                about.add(new Views.WhyAbout(planned.get(i).id(), lines.apply(planned.get(i).id())));
             }
         }
         return new Views.WhyView(steps.stream().map(kbh.planner.ExplanationStep::text).toList(), about);

@@ -274,20 +274,42 @@ final class Planning implements ServiceCoordinator.Plans {
     CompletableFuture<List<kbh.planner.ExplanationStep>> explain() {
         return core.onPlannerThread(() -> {
             memory.beforePlanning();
-            if (round.requests().isEmpty()) {
-                return setting.explain(requests.outstanding());
+            Explained asked = new Explained(inForce, requests.outstanding().stream().map(Request::id).toList(),
+                    List.copyOf(round.requests()), memory.stm().version(), null);
+            if (explained != null && explained.sameQuestion(asked)) {
+                return explained.steps(); // the same plan of the same requests, with the same memory: the same answer
             }
             List<kbh.planner.ExplanationStep> lines = new ArrayList<>();
-            int waiting = waiting().size();
-            if (waiting > 0) {
-                // Two plans stand: say which one this is.
-                lines.add(kbh.planner.ExplanationStep.line("The round under way (" + waiting + " request(s) wait for"
-                        + " the next round; schedule plans them):"));
+            if (round.requests().isEmpty()) {
+                lines.addAll(setting.explain(requests.outstanding()));
+            } else {
+                int waiting = waiting().size();
+                if (waiting > 0) {
+                    // Two plans stand: say which one this is.
+                    lines.add(kbh.planner.ExplanationStep.line("The round under way (" + waiting + " request(s) wait"
+                            + " for the next round; schedule plans them):"));
+                }
+                lines.addAll(setting.explain(roundList()));
             }
-            lines.addAll(setting.explain(roundList()));
-            return lines;
+            List<kbh.planner.ExplanationStep> steps = List.copyOf(lines);
+            explained = new Explained(asked.plan(), asked.outstanding(), asked.round(), asked.memory(), steps);
+            return steps;
         });
     }
+
+    /**
+     * The last explanation given and what it was of (planner thread): a panel asks why every few seconds, and the
+     * Policy-Base's answer is the same while the plan in force, the requests, the round and the memory are.
+     */
+    private record Explained(ExecutivePlan plan, List<Long> outstanding, List<Long> round, int memory,
+            List<kbh.planner.ExplanationStep> steps) {
+        boolean sameQuestion(Explained other) {
+            return plan == other.plan && outstanding.equals(other.outstanding) && round.equals(other.round)
+                    && memory == other.memory;
+        }
+    }
+
+    private Explained explained;
 
     CompletableFuture<CancelResult> cancel(long id, String by, boolean checkPolicy) {
         return core.onPlannerThread(() -> desk.cancel(id, by, checkPolicy));

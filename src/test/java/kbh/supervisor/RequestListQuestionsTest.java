@@ -59,6 +59,31 @@ class RequestListQuestionsTest {
     }
 
     @Test
+    void aPanelThatAsksWhyAgainOfTheSamePlanAsksThePolicyBaseOnce() {
+        KBPlanner kb = new KBPlanner(KbhHome.policyBase("hospital-scalable"), KBPlanner.DEFAULT_TIME_LIMIT);
+        WorldModel world = WorldModel.load(KbhHome.worlds().resolve("hospital.world"));
+        ExecutiveSupervisor es = new ExecutiveSupervisor(new PolicySetting(kb, world),
+                new Controller(new SimWorld(world, false)), new Timeline());
+        es.activate();
+        try {
+            assertTrue(es.submit(new RequestForm("n01", "deliverMedicine", "p02", "nursesRoom", "femaleWard")).join()
+                    .accepted());
+            List<kbh.planner.ExplanationStep> first = es.explanation().join();
+            long goals = kb.goalsAsked();
+            assertEquals(first, es.explanation().join(), "the same plan, the same answer");
+            assertEquals(goals, kb.goalsAsked(), "asked again of the same plan, the Policy-Base is not asked");
+            assertTrue(es.submit(new RequestForm("d01", "guidePatient", "p03", "doctorsRoom", "vipCabin")).join()
+                    .accepted());
+            long before = kb.goalsAsked();
+            List<kbh.planner.ExplanationStep> second = es.explanation().join();
+            assertTrue(kb.goalsAsked() > before, "a new plan is explained anew");
+            assertTrue(second.stream().anyMatch(x -> x.requestIds().contains(2L)), "the doctor's request: " + second);
+        } finally {
+            es.shutdown();
+        }
+    }
+
+    @Test
     void askingWhichRequestsAUserMayCancelIsLinearInTheRequests() {
         long[] small = cost(100);
         long[] large = cost(400);
