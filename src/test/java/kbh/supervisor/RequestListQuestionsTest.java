@@ -26,16 +26,22 @@ class RequestListQuestionsTest {
             "vipCabin");
     private static final List<String> SERVICES = List.of("guidePatient", "provideInfo", "deliverMedicine");
 
+    /** @return a supervisor of the hospital world on the Policy-Base, activated */
+    private static ExecutiveSupervisor supervisor(KBPlanner kb) {
+        WorldModel world = WorldModel.load(KbhHome.worlds().resolve("hospital.world"));
+        ExecutiveSupervisor es = new ExecutiveSupervisor(new PolicySetting(kb, world),
+                new Controller(new SimWorld(world, false)), new Timeline());
+        es.activate();
+        return es;
+    }
+
     /**
      * @return goals asked, facts written through the Java side and Prolog inferences of two cancellable-by
      *     questions with n requests outstanding
      */
     private static long[] cost(int n) {
         KBPlanner kb = new KBPlanner(KbhHome.policyBase("hospital-scalable"), KBPlanner.DEFAULT_TIME_LIMIT);
-        WorldModel world = WorldModel.load(KbhHome.worlds().resolve("hospital.world"));
-        ExecutiveSupervisor es = new ExecutiveSupervisor(new PolicySetting(kb, world),
-                new Controller(new SimWorld(world, false)), new Timeline());
-        es.activate();
+        ExecutiveSupervisor es = supervisor(kb);
         try {
             for (int i = 0; i < n; i++) {
                 // distinct requests (no duplicates): by, for, service, from, to in a mixed radix of i
@@ -61,10 +67,7 @@ class RequestListQuestionsTest {
     @Test
     void aPanelThatAsksWhyAgainOfTheSamePlanAsksThePolicyBaseOnce() {
         KBPlanner kb = new KBPlanner(KbhHome.policyBase("hospital-scalable"), KBPlanner.DEFAULT_TIME_LIMIT);
-        WorldModel world = WorldModel.load(KbhHome.worlds().resolve("hospital.world"));
-        ExecutiveSupervisor es = new ExecutiveSupervisor(new PolicySetting(kb, world),
-                new Controller(new SimWorld(world, false)), new Timeline());
-        es.activate();
+        ExecutiveSupervisor es = supervisor(kb);
         try {
             assertTrue(es.submit(new RequestForm("n01", "deliverMedicine", "p02", "nursesRoom", "femaleWard")).join()
                     .accepted());
