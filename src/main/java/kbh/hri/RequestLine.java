@@ -102,8 +102,7 @@ final class RequestLine {
         form.plain().forEach(p -> after.add(p.word() + " (" + p.help() + ")"));
         if (!after.isEmpty()) {
             out.add("then any of " + String.join(", ", after)
-                    + (form.flags().isEmpty() ? "" : "; " + String.join(" or ", flagSlots()) + " may be followed by"
-                    + " yes or no"));
+                    + (form.flags().isEmpty() ? "" : "; " + either(flagSlots()) + " may be followed by yes or no"));
         }
         out.add("e.g. " + example(user));
         return out;
@@ -162,9 +161,8 @@ final class RequestLine {
             String flag = named(rest.get(i));
             if (flag == null) {
                 return error("unknown word '" + rest.get(i) + "' after the " + fields.get(fields.size() - 1).word()
-                        + ": say " + String.join(" or ", trailing()) + (form.flags().isEmpty() ? ""
-                        : " (" + String.join(" or ", flagSlots()) + " may be followed by yes or no)") + ", e.g. "
-                        + example(user));
+                        + ": say " + either(trailing()) + (form.flags().isEmpty() ? ""
+                        : " (" + either(flagSlots()) + " may be followed by yes or no)") + ", e.g. " + example(user));
             }
             Boolean answer = i + 1 < rest.size() ? yesNo(rest.get(i + 1)) : null;
             if (answer != null) {
@@ -203,6 +201,14 @@ final class RequestLine {
             case "no", "n", "0", "false" -> Boolean.FALSE;
             default -> null;
         };
+    }
+
+    /** @return "a, b or c" */
+    private static String either(List<String> words) {
+        if (words.size() < 2) {
+            return String.join("", words);
+        }
+        return String.join(", ", words.subList(0, words.size() - 1)) + " or " + words.get(words.size() - 1);
     }
 
     private static String quoted(String word) {
