@@ -219,6 +219,7 @@ final class Planning implements ServiceCoordinator.Plans {
         return core.onPlannerThread(() -> {
             change.run();
             setting.reloadPeople();
+            explained = null; // the Policy-Base's knowledge changed: the next why asks it again
             return null;
         });
     }

@@ -75,6 +75,10 @@ class RequestListQuestionsTest {
             long goals = kb.goalsAsked();
             assertEquals(first, es.explanation().join(), "the same plan, the same answer");
             assertEquals(goals, kb.goalsAsked(), "asked again of the same plan, the Policy-Base is not asked");
+            es.changeKnowledge(() -> { }).join(); // as a KBA's edit of the facts does
+            long edited = kb.goalsAsked();
+            es.explanation().join();
+            assertTrue(kb.goalsAsked() > edited, "after the knowledge changed, the Policy-Base is asked again");
             assertTrue(es.submit(new RequestForm("d01", "guidePatient", "p03", "doctorsRoom", "vipCabin")).join()
                     .accepted());
             long before = kb.goalsAsked();
