@@ -911,7 +911,7 @@ components:
 
     Health:
       type: object
-      required: [status, store, setting, title, contract, replaying]
+      required: [status, store, setting, title, contract, replanning, replaying]
       properties:
         status: {type: string, enum: [ok]}
         store: {type: string, enum: [ok], description: 'The data folder takes writes (when it does not, the answer is a 503 that says why).'}
@@ -922,6 +922,10 @@ components:
           type: string
           enum: [requests, objects]
           description: 'The planning contract of the setting''s Policy-Base: requests name from and to; objects name an item for a receiver (kbh_setting.P).'
+        replanning:
+          type: string
+          enum: [round, task_boundary]
+          description: 'When the robot takes a new plan (the Task-Procedure Base''s replanning/1): round, when it sets off from its start (the office); task_boundary, at the end of the task under way (the hospital).'
 
 
     LoginBody:

@@ -36,6 +36,8 @@ public final class RemoteConsole extends Console {
      */
     private final Map<String, String> services = new LinkedHashMap<>();
     private Map<String, String> people = new LinkedHashMap<>();
+    /** Whether the server's robot takes a new plan only as it sets off on a round (GET /api/health's replanning). */
+    private boolean rounds;
     /** Who enters requests for others at a desk (the office's secretary), through the server. */
     private List<String> requesters = List.of();
     /** The server's request form (its setting contract's form/1), read at log-in; null before. */
@@ -59,6 +61,7 @@ public final class RemoteConsole extends Console {
         JsonNode h = server.get("/api/health");
         // The server's setting by its folder's name; a server that does not say is "the KBH robot".
         String setting = h.path("setting").asText("");
+        rounds = h.path("replanning").asText("").equals("round");
         return "Connected to the KBH " + (setting.isEmpty() ? "" : setting + " ") + "robot at " + server.base() + " (kbh serve). Log in with login"
                 + " USER; the secret is asked next.";
     }
@@ -170,7 +173,8 @@ public final class RemoteConsole extends Console {
                 r.get("id").asLong(), r.get("service").asText(), r.path("requested_by").asText(),
                 r.get("requested_for").asText(), r.path("from").asText(null), r.path("to").asText(null),
                 item.isObject() ? new kbh.supervisor.Request.Item(item.path("category").asText(),
-                        item.path("confidential").asBoolean(), item.path("urgent").asBoolean()) : null)));
+                        item.path("confidential").asBoolean(), item.path("urgent").asBoolean()) : null))
+                + RequestLine.next(rounds, server.get("/api/robot").path("service_started").asBoolean()));
     }
 
     @Override

@@ -195,6 +195,19 @@ final class RequestLine {
                 + "confidential, " + (item.urgent() ? "" : "not ") + "urgent";
     }
 
+    /**
+     * @param rounds whether the setting plans rounds (its robot goes out when started, and comes back)
+     * @param started whether the service was started already
+     * @return what a person says next after a request was accepted, at every console: "" when the robot serves
+     *     it without being told
+     */
+    static String next(boolean rounds, boolean started) {
+        if (rounds) {
+            return "; say schedule to see the plan, start to send the robot out";
+        }
+        return started ? "" : "; say schedule to see the plan, start to begin";
+    }
+
     private static Boolean yesNo(String w) {
         return switch (w.toLowerCase(Locale.ROOT)) {
             case "yes", "y", "1", "true" -> Boolean.TRUE;

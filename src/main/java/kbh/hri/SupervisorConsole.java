@@ -120,9 +120,7 @@ public final class SupervisorConsole extends Console {
         if (ack.accepted()) {
             // Said as the supervisor took it (the door may have read "mail" as the catalogue's Mail).
             io.println("request " + ack.requestId() + " accepted: " + RequestLine.accepted(es.requests().get(ack.requestId()))
-                    + (es.plansRounds()
-                    ? "; say schedule to see the plan, start to send the robot out"
-                    : es.serviceStarted() ? "" : "; say schedule to see the plan, start to begin"));
+                    + RequestLine.next(es.plansRounds(), es.serviceStarted()));
         } else if (ack.requestId() == 0) {
             io.println("request refused: " + ack.message()); // the timeline says the others
         }

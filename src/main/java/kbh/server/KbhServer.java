@@ -94,6 +94,7 @@ public final class KbhServer implements AutoCloseable {
             }
             ctx.json(Map.of("status", "ok", "store", "ok", "setting", unit.supervisor().setting().name(), "title",
                     unit.supervisor().setting().title(), "contract", unit.supervisor().setting().contract(),
+                    "replanning", unit.supervisor().plansRounds() ? "round" : "task_boundary",
                     "replaying", unit.replaying()));
         });
         r.post("/api/login", ctx -> {

@@ -147,8 +147,7 @@ class OneDoorHospitalTest {
 
     /** @return the console's answer to a typed line, without the robot's events (they come when they come) */
     private static List<String> said(ConsoleRun run, String typed) {
-        return run.answerTo(typed).stream().filter(l -> !l.startsWith("[")).map(l -> l.replaceFirst(";.*start to"
-                + " begin$", "")).toList();
+        return run.answerTo(typed).stream().filter(l -> !l.startsWith("[")).toList();
     }
 
     @Test
