@@ -92,8 +92,8 @@ final class ServiceLoop {
             }
         }
         if (work.execute() == Command.Tick.DONE) {
-            // A question of its own (a round to end at the start) leaves the robot waiting there this very tick.
-            boolean atStartNow = work instanceof Question<?> q && q.alone;
+            // A round ended at the start leaves the robot waiting there this very tick.
+            boolean atStartNow = work instanceof EndRoundCommand;
             work = null;
             return !atStartNow;
         }
@@ -122,9 +122,7 @@ final class ServiceLoop {
         }
         if (planning.roundAway()) {
             // Every request of the round was withdrawn before the robot set off.
-            return new Question<>("the end of a round with nothing left", planning.endRoundIfNothingLeft(), v -> {
-                activity = "at the start point, " + setting.startPoint().label() + ", waiting for requests";
-            }, true);
+            return new EndRoundCommand();
         }
         activity = "at the start point, " + setting.startPoint().label() + ", waiting for requests";
         return null;
@@ -338,27 +336,23 @@ final class ServiceLoop {
     }
 
     /** A question to the planner thread, its answer picked up on a later tick, and what is done with it. */
-    private final class Question<T> implements Part, Command {
+    private final class Question<T> implements Part {
         private final AnswerCommand<T> asked;
         private final Run run;
         private final java.util.function.Consumer<T> then;
         private final java.util.function.Function<Throwable, T> otherwise;
-        private final boolean alone;
 
-        /** @param alone true when the question is a piece of work of its own, not a part of one */
-        Question(String what, java.util.concurrent.CompletableFuture<T> question, java.util.function.Consumer<T> then,
-                boolean alone) {
-            this(what, question, then, null, alone);
+        Question(String what, java.util.concurrent.CompletableFuture<T> question, java.util.function.Consumer<T> then) {
+            this(what, question, then, null);
         }
 
         /** @param otherwise the answer in place of a failure to answer; null lets the failure end the thread */
         Question(String what, java.util.concurrent.CompletableFuture<T> question, java.util.function.Consumer<T> then,
-                java.util.function.Function<Throwable, T> otherwise, boolean alone) {
+                java.util.function.Function<Throwable, T> otherwise) {
             this.asked = new AnswerCommand<>(what, question);
             this.run = new Run(asked);
             this.then = then;
             this.otherwise = otherwise;
-            this.alone = alone;
         }
 
         @Override
@@ -378,20 +372,28 @@ final class ServiceLoop {
             }
             return t;
         }
+    }
+
+    /**
+     * At the start with a round away and nothing left of it (every request was withdrawn before the robot set off):
+     * the round is ended on the planner thread, and the robot goes on waiting there.
+     */
+    private final class EndRoundCommand extends Pieces {
+        private boolean asked;
 
         @Override
         public String name() {
-            return asked.name();
+            return "the end of a round with nothing left";
         }
 
         @Override
-        public java.util.Set<Resource> requirements() {
-            return java.util.Set.of();
-        }
-
-        @Override
-        public Command.Tick execute() {
-            return tick();
+        Part nextPart() {
+            if (asked) {
+                return null;
+            }
+            asked = true;
+            return new Question<>(name(), planning.endRoundIfNothingLeft(), v -> activity = "at the start point, "
+                    + setting.startPoint().label() + ", waiting for requests");
         }
     }
 
@@ -425,10 +427,25 @@ final class ServiceLoop {
         }
     }
 
+    /** Where a visit stands: each phase's part ends before the next phase begins. */
+    private enum Phase {
+        /** The leg there is to be driven, or called off. */
+        SET_OFF,
+        /** The leg has ended: the hand-over waits are asked, when the robot waits for confirmations. */
+        LEG_DRIVEN,
+        /** The waits are known: the robot stands for them. */
+        WAITS_KNOWN,
+        /** The stand has ended: who confirmed nothing is said. */
+        STOOD,
+        /** The Policy-Base's outcome of each task is asked. */
+        OUTCOME,
+        OVER
+    }
+
     /** One visit of the plan: the leg there, the hand-overs' confirmations, the Policy-Base's outcome of each task. */
     private final class VisitCommand extends Pieces {
         private final Visit visit;
-        private int step;
+        private Phase phase = Phase.SET_OFF;
         private Place place;
         private LegTo legTo;
         private TaskOutcome how;
@@ -446,77 +463,83 @@ final class ServiceLoop {
 
         @Override
         Part nextPart() {
-            switch (step++) {
-                case 0 -> {
-                    Optional<Place> found = world.findPlace(visit.place());
-                    if (found.isEmpty()) {
-                        return finish(TaskOutcome.failed("the world has no place named " + visit.place()));
-                    }
-                    place = found.get();
-                    java.util.Set<Long> serving = new java.util.HashSet<>();
-                    visit.tasks().forEach(t -> serving.add(t.requestId()));
-                    if (core.halting() || !setOff(serving)) {
-                        // Everyone the leg was for was cancelled as it was about to begin: wait for the plan without
-                        // them.
-                        step = 9;
-                        return new Question<>("the plan without the cancelled requests", planning.settle(),
-                                v -> how = new TaskOutcome(false, true, "called off before the leg to " + visit.place()),
-                                false);
-                    }
-                    visitUnderWay = visit;
-                    legTo = new LegTo(place, "change location to " + place.label(),
-                            coordinator.purposes(visit), visit.again(),
-                            visit.tasks().stream().map(kbh.service.TaskRef::requestId).distinct().toList());
-                    return legTo;
-                }
-                case 1 -> {
-                    how = outcome(visit, place, legTo.drive.result, legTo.drive.stoppedBy);
-                    if (!how.arrived() || !confirmHandOvers) {
-                        step = 9;
-                        return nextPart();
-                    }
-                    return new Question<>("the hand-over waits", planning.handOverWaits(visit), w -> waits = w,
-                            planning::noHandOverWaits, false);
-                }
-                case 2 -> {
-                    if (waits == null || waits.isEmpty() || core.halting()) {
-                        step = 9;
-                        return nextPart();
-                    }
-                    return stand();
-                }
-                case 3 -> {
+            return switch (phase) {
+                case SET_OFF -> legThere();
+                case LEG_DRIVEN -> legDriven();
+                case WAITS_KNOWN -> waitsKnown();
+                case STOOD -> {
                     how = confirmations(how);
-                    step = 9;
-                    return nextPart();
+                    yield then(Phase.OUTCOME);
                 }
-                case 9 -> {
-                    if (legTo != null) {
-                        legTo.record();
-                    }
-                    if (how.aborted()) {
-                        coordinator.calledOff(visit);
-                        return finish(null);
-                    }
-                    return new Question<>("the arrival's outcome", planning.arrived(visit, how),
-                            results -> coordinator.arrived(visit, how, results), false);
+                case OUTCOME -> outcomeAsked();
+                case OVER -> {
+                    visitUnderWay = null;
+                    yield null;
                 }
-                default -> {
-                    return finish(null);
-                }
-            }
+            };
         }
 
-        /** @return no further part: the visit is over (with an outcome when it ended before its leg) */
-        private Part finish(TaskOutcome early) {
-            if (early != null) {
-                how = early;
-                step = 9;
-                return nextPart();
+        /** @return the next phase's part, begun in the same tick */
+        private Part then(Phase next) {
+            phase = next;
+            return nextPart();
+        }
+
+        /** @return the leg to the place, or what replaces it when it cannot be driven */
+        private Part legThere() {
+            Optional<Place> found = world.findPlace(visit.place());
+            if (found.isEmpty()) {
+                how = TaskOutcome.failed("the world has no place named " + visit.place());
+                return then(Phase.OUTCOME);
             }
-            step = 10;
-            visitUnderWay = null;
-            return null;
+            place = found.get();
+            java.util.Set<Long> serving = new java.util.HashSet<>();
+            visit.tasks().forEach(t -> serving.add(t.requestId()));
+            phase = Phase.OUTCOME;
+            if (core.halting() || !ServiceLoop.this.setOff(serving)) {
+                // Everyone the leg was for was cancelled as it was about to begin: wait for the plan without them.
+                return new Question<>("the plan without the cancelled requests", planning.settle(),
+                        v -> how = new TaskOutcome(false, true, "called off before the leg to " + visit.place()));
+            }
+            visitUnderWay = visit;
+            legTo = new LegTo(place, "change location to " + place.label(), coordinator.purposes(visit),
+                    visit.again(), visit.tasks().stream().map(kbh.service.TaskRef::requestId).distinct().toList());
+            phase = Phase.LEG_DRIVEN;
+            return legTo;
+        }
+
+        /** @return the question of the hand-over waits, when the robot got there and waits for confirmations */
+        private Part legDriven() {
+            how = outcome(visit, place, legTo.drive.result, legTo.drive.stoppedBy);
+            if (!how.arrived() || !confirmHandOvers) {
+                return then(Phase.OUTCOME);
+            }
+            phase = Phase.WAITS_KNOWN;
+            return new Question<>("the hand-over waits", planning.handOverWaits(visit), w -> waits = w,
+                    planning::noHandOverWaits);
+        }
+
+        /** @return the stand at the place, when the Policy-Base gives any hand-over a wait */
+        private Part waitsKnown() {
+            if (waits == null || waits.isEmpty() || core.halting()) {
+                return then(Phase.OUTCOME);
+            }
+            phase = Phase.STOOD;
+            return stand();
+        }
+
+        /** @return the question of the Policy-Base's outcome of each task, unless the visit was called off */
+        private Part outcomeAsked() {
+            if (legTo != null) {
+                legTo.record();
+            }
+            if (how.aborted()) {
+                coordinator.calledOff(visit);
+                return then(Phase.OVER);
+            }
+            phase = Phase.OVER;
+            return new Question<>("the arrival's outcome", planning.arrived(visit, how),
+                    results -> coordinator.arrived(visit, how, results));
         }
 
         /**
@@ -672,7 +695,7 @@ final class ServiceLoop {
                         atStart = true;
                         return new Question<>("the round's end", planning.roundEnded(), counts -> core.timeline().add(
                                 core.simMillis(), kbh.util.EventKind.BACK_AT_START, setting.words().backAtStart(start,
-                                        r.localizationError(), counts[0], counts[1], counts[2])), false);
+                                        r.localizationError(), counts[0], counts[1], counts[2])));
                     }
                     if (!core.halting()) {
                         core.timeline().add(core.simMillis(), kbh.util.EventKind.NAV_FAILED, "Could not return to "
