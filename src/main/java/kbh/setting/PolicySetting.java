@@ -224,11 +224,6 @@ public final class PolicySetting implements Setting {
                 .findFirst().orElse(null);
     }
 
-    /** @return the console's words for services (medicine to deliverMedicine, ...), from the Task-Procedure Base */
-    public Map<String, String> consoleWords() {
-        return consoleWords;
-    }
-
     @Override
     public AccessPolicy accessPolicy() {
         return access;
