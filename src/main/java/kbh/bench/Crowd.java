@@ -46,7 +46,6 @@ final class Crowd {
             people.add(new PersonSpec("walker" + (i + 1), 0.4 + rnd.nextDouble() * 0.8, route, true,
                     rnd.nextDouble() * 60, 0.25));
         }
-        return new WorldModel(world.source(), world.walls(), world.places(), world.robot(), people,
-                world.ignoredSettings());
+        return world.withPeople(people);
     }
 }

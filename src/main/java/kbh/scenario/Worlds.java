@@ -16,6 +16,6 @@ final class Worlds {
         }
         List<PersonSpec> people = new ArrayList<>(w.people());
         people.addAll(walkers);
-        return new WorldModel(w.source(), w.walls(), w.places(), w.robot(), people, w.ignoredSettings());
+        return w.withPeople(people);
     }
 }

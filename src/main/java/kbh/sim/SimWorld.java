@@ -1,10 +1,7 @@
 package kbh.sim;
 
 import java.util.ArrayList;
-import java.util.Collections;
 import java.util.List;
-import kbh.world.Box;
-import kbh.world.PersonSpec;
 import kbh.world.RobotStart;
 import kbh.world.WorldModel;
 import org.jbox2d.collision.AABB;
@@ -12,21 +9,21 @@ import org.jbox2d.collision.Distance;
 import org.jbox2d.collision.DistanceInput;
 import org.jbox2d.collision.DistanceOutput;
 import org.jbox2d.collision.shapes.CircleShape;
-import org.jbox2d.collision.shapes.PolygonShape;
 import org.jbox2d.common.Vec2;
 import org.jbox2d.dynamics.Body;
 import org.jbox2d.dynamics.BodyDef;
 import org.jbox2d.dynamics.BodyType;
 import org.jbox2d.dynamics.Fixture;
 import org.jbox2d.dynamics.FixtureDef;
-import org.jbox2d.dynamics.World;
 import org.jbox2d.dynamics.contacts.ContactEdge;
 
 /**
- * The simulator that replaces the thesis's Player/Stage: a top-down JBox2D world with static
- * walls, a differential-drive robot, a 180-beam laser and walking people, on its own fixed-step
- * clock. Not thread-safe: exactly one thread calls {@link #step()}; other threads may call
- * {@link #command}, {@link #setEmergencyStop} and read the immutable snapshots.
+ * The simulator that replaces the thesis's Player/Stage, as one robot drives it: a top-down JBox2D world
+ * ({@link SimFloor}) with static walls, walking people and this differential-drive robot with its 180-beam laser,
+ * on the floor's fixed-step clock. A fleet's robots share one floor, each with a SimWorld of its own
+ * ({@link SimFloor#fleet}); every other robot is a body on its laser. Not thread-safe: exactly one thread per
+ * robot calls {@link #step()}; other threads may call {@link #command}, {@link #setEmergencyStop} and read the
+ * immutable snapshots.
  */
 public final class SimWorld {
     /** Steps per simulated second; the clock counts steps so that times are exact. */
@@ -50,51 +47,40 @@ public final class SimWorld {
     private record Command(double v, double w) {
     }
 
-    private final WorldModel model;
-    private final World world = new World(new Vec2(0, 0));
+    private final SimFloor floor;
+    private final RobotStart start;
     private final Body robot;
     private final Fixture robotFixture;
-    private final List<Walker> walkers = new ArrayList<>();
     private volatile Command command = new Command(0, 0);
     private volatile boolean emergencyStop;
-    private boolean laserEnabled;
-    private long steps;
     private double v;
     private double w;
     private volatile RobotState state;
     private volatile LaserScan scan;
-    private volatile List<PersonState> peopleStates = List.of();
     private volatile boolean contact;
     private double closestWall = Double.POSITIVE_INFINITY;
     private double closestPerson = Double.POSITIVE_INFINITY;
     private final NearestHit nearestHit = new NearestHit();
 
-    /** Builds the world with the laser on. */
+    /** Builds the world of one robot (the model's first) with the laser on. */
     public SimWorld(WorldModel model) {
         this(model, true);
     }
 
     public SimWorld(WorldModel model, boolean laserEnabled) {
-        this.model = model;
-        this.laserEnabled = laserEnabled;
-        // Fixed creation order (file order) keeps runs bit-for-bit repeatable.
-        Body walls = world.createBody(new BodyDef());
-        for (Box b : model.walls()) {
-            PolygonShape s = new PolygonShape();
-            s.setAsBox((float) (b.width() / 2), (float) (b.height() / 2),
-                    new Vec2((float) b.cx(), (float) b.cy()), (float) b.yaw());
-            FixtureDef fd = new FixtureDef();
-            fd.shape = s;
-            fd.friction = 0f;
-            walls.createFixture(fd);
-        }
-        RobotStart start = model.robot();
+        this(new SimFloor(model, laserEnabled, List.of(model.robot())), 0);
+    }
+
+    /** The robot of a floor's fleet, made in file order: it makes its body and registers with the floor. */
+    SimWorld(SimFloor floor, int index) {
+        this.floor = floor;
+        this.start = floor.starts().get(index);
         BodyDef bd = new BodyDef();
         bd.type = BodyType.DYNAMIC;
         bd.position.set((float) start.x(), (float) start.y());
         bd.angle = (float) start.yaw();
         bd.allowSleep = false;
-        robot = world.createBody(bd);
+        robot = floor.world().createBody(bd);
         CircleShape c = new CircleShape();
         c.m_radius = (float) ROBOT_RADIUS;
         FixtureDef fd = new FixtureDef();
@@ -102,17 +88,21 @@ public final class SimWorld {
         fd.density = 117f; // about Stage's 23 kg pioneer
         fd.friction = 0f;
         robotFixture = robot.createFixture(fd);
-        for (PersonSpec p : model.people()) {
-            walkers.add(new Walker(world, p));
-        }
-        publish();
-        if (laserEnabled) {
-            scan();
-        }
+        floor.register(this);
+    }
+
+    /** @return the floor this robot drives on, with the other robots of its fleet */
+    public SimFloor floor() {
+        return floor;
+    }
+
+    /** @return the robot's name and start pose in the world file */
+    public RobotStart start() {
+        return start;
     }
 
     public WorldModel model() {
-        return model;
+        return floor.model();
     }
 
     /**
@@ -133,11 +123,19 @@ public final class SimWorld {
     }
 
     public void setLaserEnabled(boolean on) {
-        laserEnabled = on;
+        floor.setLaserEnabled(on);
     }
 
-    /** Advances the world by {@link #DT}. Only one thread may call this. */
+    /**
+     * Advances the world by {@link #DT}: at once for a lone robot; for a fleet's, once every robot of the floor has
+     * asked for the step (each robot's thread waits for the others), so all robots share one clock.
+     */
     public void step() {
+        floor.step(this);
+    }
+
+    /** Sets the body's velocity for the step to come from the command (the floor's stepping thread). */
+    void drive() {
         Command cmd = command;
         double yaw = robot.getAngle();
         if (emergencyStop) {
@@ -160,13 +158,15 @@ public final class SimWorld {
         }
         robot.setLinearVelocity(new Vec2((float) (dx / DT), (float) (dy / DT)));
         robot.setAngularVelocity((float) w);
-        double t = (steps + 1) * DT;
-        Vec2 rp = robot.getPosition();
-        for (Walker p : walkers) {
-            p.prepare(t - DT, DT, rp.x, rp.y);
-        }
-        world.step((float) DT, 8, 3);
-        steps++;
+    }
+
+    /** @return where the robot's body is now (the floor's stepping thread) */
+    Vec2 position() {
+        return robot.getPosition();
+    }
+
+    /** After the physics step: contact, pose, and at the laser's rate the scan and clearance (stepping thread). */
+    void sense(long steps, boolean laserEnabled) {
         contact = touching();
         publish();
         if (steps % LASER_EVERY == 0) {
@@ -177,14 +177,21 @@ public final class SimWorld {
         }
     }
 
+    /** The first pose and scan, before any step. */
+    void senseAtStart(boolean laserEnabled) {
+        publish();
+        if (laserEnabled) {
+            scan();
+        }
+    }
+
     /** @return simulated seconds since the start, exact multiples of {@link #DT} */
     public double time() {
-        // Dividing the step count (not summing DT) keeps 3674 steps at exactly 183.7 s.
-        return steps / (double) STEPS_PER_SECOND;
+        return floor.time();
     }
 
     public long steps() {
-        return steps;
+        return floor.steps();
     }
 
     public RobotState robotState() {
@@ -197,10 +204,10 @@ public final class SimWorld {
     }
 
     public List<PersonState> people() {
-        return peopleStates;
+        return floor.people();
     }
 
-    /** @return whether the robot touches a wall or a person after the last step (for stall detection) */
+    /** @return whether the robot touches a wall, a person or another robot after the last step (stall detection) */
     public boolean inContact() {
         return contact;
     }
@@ -231,11 +238,6 @@ public final class SimWorld {
         double yaw = robot.getAngle();
         double forward = lv.x * Math.cos(yaw) + lv.y * Math.sin(yaw);
         state = new RobotState(p.x, p.y, yaw, forward, robot.getAngularVelocity(), time());
-        if (!walkers.isEmpty()) {
-            List<PersonState> ps = new ArrayList<>(walkers.size());
-            walkers.forEach(wk -> ps.add(wk.snapshot()));
-            peopleStates = Collections.unmodifiableList(ps);
-        }
     }
 
     private boolean touching() {
@@ -258,7 +260,7 @@ public final class SimWorld {
             double a = yaw - LASER_FOV / 2 + i * step;
             to.set((float) (p.x + LASER_RANGE * Math.cos(a)), (float) (p.y + LASER_RANGE * Math.sin(a)));
             nearestHit.fraction = 1f;
-            world.raycast(nearestHit, from, to);
+            floor.world().raycast(nearestHit, from, to);
             ranges[i] = nearestHit.fraction * LASER_RANGE;
         }
         scan = new LaserScan(time(), p.x, p.y, yaw, -LASER_FOV / 2, step, LASER_RANGE, ranges);
@@ -287,7 +289,7 @@ public final class SimWorld {
         float r = (float) CLEARANCE_SEARCH;
         AABB box = new AABB(new Vec2(p.x - r, p.y - r), new Vec2(p.x + r, p.y + r));
         List<Fixture> near = new ArrayList<>();
-        world.queryAABB(f -> {
+        floor.world().queryAABB(f -> {
             if (f != robotFixture) {
                 near.add(f);
             }
@@ -302,7 +304,8 @@ public final class SimWorld {
             Distance.SimplexCache cache = new Distance.SimplexCache();
             distance.distance(distOut, cache, distIn);
             double d = distOut.distance;
-            if (f.getBody().getType() == BodyType.KINEMATIC) {
+            // A walker or another robot of the fleet is someone to keep clear of; the walls are static.
+            if (f.getBody().getType() != BodyType.STATIC) {
                 closestPerson = Math.min(closestPerson, d);
             } else {
                 closestWall = Math.min(closestWall, d);

@@ -85,6 +85,9 @@ final class RobotControllerThread extends Thread {
             // The thread that steps the world ends here: brake, and say why, so nobody waits on a silent robot.
             LOG.debug("robot controller thread failed", e);
             core.fault("the robot controller failed: " + kbh.util.Failures.describe(e));
+        } finally {
+            // A fleet's other robots step on without this one: nobody waits for a thread that ended.
+            controller.sim().floor().leave(controller.sim());
         }
     }
 }

@@ -28,7 +28,7 @@ final class WorldLoader {
     private final java.util.Map<String, String> placeWhere = new java.util.HashMap<>();
     private final List<PersonSpec> people = new ArrayList<>();
     private final Set<String> ignored = new TreeSet<>();
-    private RobotStart robot;
+    private final List<RobotStart> robots = new ArrayList<>();
     private Path file;
 
     private WorldLoader() {
@@ -42,7 +42,7 @@ final class WorldLoader {
         for (WorldEntity e : parsed.entities()) {
             l.entity(e, 0, 0, 0);
         }
-        if (l.robot == null) {
+        if (l.robots.isEmpty()) {
             throw new WorldFileException(parsed.file().getFileName() + ":1",
                     "no robot: add a pioneer2dx or position entity with a pose");
         }
@@ -58,7 +58,7 @@ final class WorldLoader {
                     others == 0 ? "" : (shown.isEmpty() ? "" : ", and ") + others + " that are not setting names"
                             + " (is an include a world file?)");
         }
-        return new WorldModel(parsed.file(), l.walls, l.places, l.robot, l.people, l.ignored);
+        return new WorldModel(parsed.file(), l.walls, l.places, l.robots, l.people, l.ignored);
     }
 
     /** @param px, py, pyaw the parent's pose: Stage child poses are relative to their parent */
@@ -135,7 +135,7 @@ final class WorldLoader {
 
     /** The whole world must fit the Controller's map: refused before a grid of billions of cells is made. */
     private void checkSpan() {
-        double[] b = new WorldModel(file, walls, places, robot, people, ignored).bounds();
+        double[] b = new WorldModel(file, walls, places, robots, people, ignored).bounds();
         double wide = Math.max(b[2] - b[0], b[3] - b[1]);
         if (!(wide <= MAX_SPAN)) {
             throw new WorldFileException(file.getFileName() + ":1", String.format(java.util.Locale.ROOT,
@@ -196,16 +196,17 @@ final class WorldLoader {
     }
 
     private void robot(WorldEntity e, double px, double py, double pyaw) {
-        if (robot != null) {
-            ignored.add("second robot " + e.name());
-            return;
+        // A second robot makes a fleet (kbh scenario on a fleet world); each needs a name of its own.
+        if (robots.stream().anyMatch(r -> r.name().equals(e.name()))) {
+            throw new WorldFileException(e.where(), "a second robot named '" + e.name() + "': give each robot of a"
+                    + " fleet its own name");
         }
         ignoreOthers(e, ROBOT_KEYS);
         // The sick laser is what SimWorld simulates; sonars, blocks and the rest are not.
         e.children().stream().filter(c -> !c.isA("sicklaser") && !c.isA("laser")).forEach(c -> ignored.add(c.type()));
         double[] p = pose(e, px, py, pyaw);
         double[] size = e.get("size").map(v -> v.asTuple(2)).orElse(new double[] {PIONEER_LENGTH, PIONEER_WIDTH});
-        robot = new RobotStart(e.name(), p[0], p[1], p[2], size[0], size[1]);
+        robots.add(new RobotStart(e.name(), p[0], p[1], p[2], size[0], size[1]));
     }
 
     private void wall(WorldEntity e, double px, double py, double pyaw) {

@@ -17,16 +17,25 @@ public final class WorldModel {
     private final Path source;
     private final List<Box> walls;
     private final List<Place> places;
-    private final RobotStart robot;
+    private final List<RobotStart> robots;
     private final List<PersonSpec> people;
     private final SortedSet<String> ignoredSettings;
 
     public WorldModel(Path source, List<Box> walls, List<Place> places, RobotStart robot,
                       List<PersonSpec> people, Set<String> ignoredSettings) {
+        this(source, walls, places, List.of(robot), people, ignoredSettings);
+    }
+
+    /** @param robots every robot of the world, in file order: the first is {@link #robot()}, a fleet has more */
+    public WorldModel(Path source, List<Box> walls, List<Place> places, List<RobotStart> robots,
+                      List<PersonSpec> people, Set<String> ignoredSettings) {
+        if (robots.isEmpty()) {
+            throw new IllegalArgumentException("a world has at least one robot");
+        }
         this.source = source;
         this.walls = List.copyOf(walls);
         this.places = List.copyOf(places);
-        this.robot = robot;
+        this.robots = List.copyOf(robots);
         this.people = List.copyOf(people);
         this.ignoredSettings = java.util.Collections.unmodifiableSortedSet(new TreeSet<>(ignoredSettings));
     }
@@ -38,8 +47,19 @@ public final class WorldModel {
 
     /** @return the same world with the robot starting elsewhere (e.g. {@code kbh goto --from}) */
     public WorldModel withRobotStart(double x, double y, double yaw) {
+        RobotStart robot = robot();
         RobotStart r = new RobotStart(robot.name(), x, y, yaw, robot.length(), robot.width());
         return new WorldModel(source, walls, places, r, people, ignoredSettings);
+    }
+
+    /** @return the same world as one robot of its fleet sees it: that robot is its {@link #robot()}, the only one */
+    public WorldModel asSeenBy(RobotStart robot) {
+        return new WorldModel(source, walls, places, robot, people, ignoredSettings);
+    }
+
+    /** @return the same world with other people walking in it */
+    public WorldModel withPeople(List<PersonSpec> others) {
+        return new WorldModel(source, walls, places, robots, others, ignoredSettings);
     }
 
     public Path source() {
@@ -55,8 +75,14 @@ public final class WorldModel {
         return places;
     }
 
+    /** @return the robot, or the first of a fleet */
     public RobotStart robot() {
-        return robot;
+        return robots.get(0);
+    }
+
+    /** @return every robot, in file order (one, unless the world holds a fleet) */
+    public List<RobotStart> robots() {
+        return robots;
     }
 
     public List<PersonSpec> people() {
@@ -115,7 +141,9 @@ public final class WorldModel {
             }
         }
         places.forEach(p -> grow(b, p.x(), p.y()));
-        grow(b, robot.x(), robot.y());
+        for (RobotStart robot : robots) {
+            grow(b, robot.x(), robot.y());
+        }
         people.forEach(p -> p.route().forEach(pt -> grow(b, pt[0], pt[1])));
         return b;
     }
