@@ -79,7 +79,9 @@ public final class ScenarioCommand implements Callable<Integer> {
         long wallStart = System.nanoTime();
         ScenarioResult result;
         try (kbh.memory.MemoryManager memory = memoryOptions.open()) {
-            result = ScenarioRunner.run(script, kb, world, memory, traceMillis);
+            boolean fleet = kbh.world.WorldModel.load(world).robots().size() > 1;
+            result = fleet ? kbh.scenario.FleetScenarioRunner.run(script, kb, world, memory)
+                    : ScenarioRunner.run(script, kb, world, memory, traceMillis);
         }
         double wallSeconds = (System.nanoTime() - wallStart) / 1e9;
         out.print(json ? ScenarioText.jsonLines(result) : ScenarioText.table(result));
@@ -107,6 +109,10 @@ public final class ScenarioCommand implements Callable<Integer> {
      */
     private Path bundled() {
         String kind = which == null ? SettingFolder.DEFAULT : which;
+        Path named = KbhHome.worlds().resolve("scenarios/" + kind + ".scenario");
+        if (!SettingFolder.bundledNames().contains(kind) && kind.matches("[A-Za-z0-9-]+") && Files.isRegularFile(named)) {
+            return named; // a bundled scenario of its own name (hospital-fleet), not a setting's
+        }
         if (!SettingFolder.bundledNames().contains(kind)) {
             throw new IllegalArgumentException("unknown scenario '" + kind + "': say one of "
                     + String.join(", ", SettingFolder.bundledNames()) + ", or give --scenario FILE");

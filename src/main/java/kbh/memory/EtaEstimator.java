@@ -84,6 +84,21 @@ public final class EtaEstimator {
         return out;
     }
 
+    /** The learned legs, read once per estimator when a leg's time is asked alone. */
+    private Map<String, Recall.LegDuration> learned;
+
+    /** @return how long the leg takes: the mean of its learned durations, else the straight line, seconds */
+    public double legSeconds(String from, String to) {
+        if (learned == null) {
+            learned = new java.util.HashMap<>();
+            for (Recall.LegDuration d : stm.legDurations()) {
+                learned.put(d.from() + '\n' + d.to(), d);
+            }
+        }
+        Recall.LegDuration d = learned.get(from + '\n' + to);
+        return d != null ? d.meanSeconds() : straightLine(from, to);
+    }
+
     /** @return the straight-line estimate of a leg's duration, seconds (0 when a place is unknown) */
     public double straightLine(String from, String to) {
         Place a = from == null ? null : places.apply(from);

@@ -334,7 +334,8 @@ public final class SettingContract {
         return r;
     }
 
-    private static Term term(Req r) {
+    /** @return the request term every contract question takes: request(Id, Service, By, For, From, To, Item) */
+    static Term term(Req r) {
         return new Compound("request", args(r));
     }
 

@@ -19,9 +19,18 @@ import kbh.world.WorldModel;
  * @param completed true when everything ended before the time limit
  * @param refused true when the request was refused before the robot moved, or the run stopped on a fault
  * @param poses the robot's pose at the run's trace interval ({@code --trace-every}), for {@code --json}
+ * @param robots the names of a fleet's robots (the report says where each stands; finalPose is the first's), or
+ *     empty for one robot
  */
 public record ScenarioResult(String title, List<Timeline.Event> events, List<String> report, List<Point2> trajectory,
-        WorldModel world, RobotState finalPose, boolean completed, boolean refused, List<PoseTrace.Pose> poses) {
+        WorldModel world, RobotState finalPose, boolean completed, boolean refused, List<PoseTrace.Pose> poses,
+        List<String> robots) {
+    /** A lone robot's result. */
+    public ScenarioResult(String title, List<Timeline.Event> events, List<String> report, List<Point2> trajectory,
+            WorldModel world, RobotState finalPose, boolean completed, boolean refused, List<PoseTrace.Pose> poses) {
+        this(title, events, report, trajectory, world, finalPose, completed, refused, poses, List.of());
+    }
+
     /** A result without a pose trace. */
     public ScenarioResult(String title, List<Timeline.Event> events, List<String> report, List<Point2> trajectory,
             WorldModel world, RobotState finalPose, boolean completed, boolean refused) {

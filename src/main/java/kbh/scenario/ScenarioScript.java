@@ -25,7 +25,7 @@ public final class ScenarioScript {
     private static final Map<String, Integer> ARITY = Map.ofEntries(Map.entry("request", 5), Map.entry("object", 5),
             Map.entry("schedule", 0), Map.entry("reschedule", 0), Map.entry("start", 0), Map.entry("brake", -1),
             Map.entry("release", -1), Map.entry("cancel", -2), Map.entry("why", 0), Map.entry("arrive", 1),
-            Map.entry("leave", 1), Map.entry("stop", 0), Map.entry("received", 1));
+            Map.entry("leave", 1), Map.entry("stop", 0), Map.entry("received", 1), Map.entry("fault", -1));
     /**
      * The actions of each planning contract (the setting folder's kbh_setting.P says which): a setting of objects
      * (the office) has objects and rounds, a setting of requests (the hospital) requests and schedules.
@@ -34,7 +34,7 @@ public final class ScenarioScript {
             SettingFolder.Contract.OBJECTS, List.of("object", "start", "why", "brake", "release", "cancel", "stop",
                     "arrive", "leave", "received"),
             SettingFolder.Contract.REQUESTS, List.of("request", "schedule", "reschedule", "start", "brake", "release",
-                    "cancel", "stop", "why", "arrive", "leave", "received"));
+                    "cancel", "stop", "why", "arrive", "leave", "received", "fault"));
 
     private final Path file;
     private String kind;

@@ -42,7 +42,9 @@ public final class ScenarioText {
         for (String line : r.report()) {
             b.append("  ").append(line).append('\n');
         }
-        b.append(String.format("  robot at (%.2f, %.2f), simulated time %s%s%n", r.finalPose().x(), r.finalPose().y(),
+        String where = r.robots().isEmpty() ? String.format("robot at (%.2f, %.2f)", r.finalPose().x(),
+                r.finalPose().y()) : r.robots().size() + " robots (each above)";
+        b.append(String.format("  %s, simulated time %s%s%n", where,
                 Timeline.clock(Math.round(r.finalPose().time() * 1000)),
                 r.completed() ? "" : r.refused() ? " -- the run stopped on a fault (see above)"
                         : " -- the scenario did NOT finish before its time limit"));

@@ -107,6 +107,8 @@ final class ScriptedHri implements StepObserver {
                 }
             }
             case "cancel" -> cancel(a, now);
+            // A fault from the script: the robot halts and brakes, as a failing drive would make it.
+            case "fault" -> supervisor.fault(w.isEmpty() ? "a scripted fault" : String.join(" ", w));
             case "arrive", "leave" -> {
                 boolean present = a.verb().equals("arrive");
                 supervisor.changeKnowledge(attendance.change(w.get(0), present)).join();

@@ -26,7 +26,7 @@ public record Ack(boolean accepted, long requestId, String message, ExecutivePla
         QUOTA
     }
 
-    static Ack accepted(long id, String message, ExecutivePlan plan) {
+    public static Ack accepted(long id, String message, ExecutivePlan plan) {
         return new Ack(true, id, message, plan, Kind.ACCEPTED, null);
     }
 

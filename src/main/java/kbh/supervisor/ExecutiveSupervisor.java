@@ -46,22 +46,31 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
      * @param timeline where events are recorded
      */
     public ExecutiveSupervisor(Setting setting, Controller controller, Timeline timeline) {
-        this(setting, controller, timeline, MemoryManager.empty(), true);
+        this(setting, controller, timeline, MemoryManager.empty(), true, null);
     }
 
     /**
      * @param memory the Memory Manager the experiences go to and recall comes from (the caller closes it)
      */
     public ExecutiveSupervisor(Setting setting, Controller controller, Timeline timeline, MemoryManager memory) {
-        this(setting, controller, timeline, memory, false);
+        this(setting, controller, timeline, memory, false, null);
+    }
+
+    /**
+     * One robot of a fleet: its planner calls go to the fleet's planner lane, one at a time with the other
+     * robots' and the fleet's own.
+     */
+    public ExecutiveSupervisor(Setting setting, Controller controller, Timeline timeline, MemoryManager memory,
+            PlannerLane lane) {
+        this(setting, controller, timeline, memory, false, lane);
     }
 
     private ExecutiveSupervisor(Setting setting, Controller controller, Timeline timeline, MemoryManager memory,
-            boolean ownsMemory) {
+            boolean ownsMemory, PlannerLane lane) {
         this.setting = setting;
         this.memory = memory;
         this.ownsMemory = ownsMemory;
-        this.core = new SupervisorCore(controller, timeline);
+        this.core = new SupervisorCore(controller, timeline, lane);
         this.planning = new Planning(core, setting, requests, memory);
         this.loop = new ServiceLoop(core, setting, planning);
         planning.onAbortLeg(loop::abortIfNobodyLeft);
@@ -98,6 +107,26 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
             stops.add(new EtaEstimator.Stop(v.place(), v.tasks().stream().map(t -> t.requestId()).distinct().toList()));
         }
         return eta.estimate(loop.position(), stops);
+    }
+
+    /**
+     * Where and when the robot will have served every request it holds: the last visit ahead and its estimated
+     * arrival, seconds from now; where it stands when it holds none (a fleet's policy weighs robots by it).
+     *
+     * @param place a place of the world, or null when the robot has stood at none yet
+     * @param seconds from now
+     */
+    public record FreeAt(String place, double seconds) {
+    }
+
+    /** @return where and when the robot is free: see {@link FreeAt} */
+    public FreeAt freeAt() {
+        List<Visit> ahead = visitsAhead();
+        if (ahead.isEmpty()) {
+            return new FreeAt(loop.position().from(), 0);
+        }
+        long last = etas().values().stream().mapToLong(Eta::simMs).max().orElse(core.simMillis());
+        return new FreeAt(ahead.get(ahead.size() - 1).place(), Math.max(0, last - core.simMillis()) / 1000.0);
     }
 
     /**
@@ -424,6 +453,11 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
     /** @return "nurse A. Mim" for a user id, or the id */
     public String describeUser(String id) {
         return setting.describeUser(id);
+    }
+
+    /** A fault (a fleet's scripted one, a robot's hardware): the robot halts and brakes until released. */
+    public void fault(String why) {
+        core.fault(why);
     }
 
     /** Shuts down through BRAKED to IDLE and stops the threads; outstanding requests stay on record. */

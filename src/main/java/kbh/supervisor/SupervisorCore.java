@@ -17,7 +17,9 @@ final class SupervisorCore {
     private final Timeline timeline;
     private final Controller controller;
     private final BehaviorCoordinator behaviors;
-    private final PlannerThread plannerThread = new PlannerThread();
+    private final PlannerThread plannerThread;
+    /** Whether the planner thread is this supervisor's own (it starts and ends it) or a fleet's lane. */
+    private final PlannerLane sharedLane;
     private final HriPanelThread hriThread = new HriPanelThread();
     private final EmergencyBrakeThread brakeThread;
     private volatile RobotControllerThread controllerThread;
@@ -27,6 +29,13 @@ final class SupervisorCore {
     private volatile java.util.function.Consumer<String> brakeListener = why -> { };
 
     SupervisorCore(Controller controller, Timeline timeline) {
+        this(controller, timeline, null);
+    }
+
+    /** @param lane the fleet's planner thread this supervisor shares, or null for one of its own */
+    SupervisorCore(Controller controller, Timeline timeline, PlannerLane lane) {
+        this.sharedLane = lane;
+        this.plannerThread = lane == null ? new PlannerThread() : lane.thread();
         this.controller = controller;
         this.timeline = timeline;
         this.behaviors = new BehaviorCoordinator(controller);
@@ -44,7 +53,11 @@ final class SupervisorCore {
         // Recorded before the controller thread starts stepping, so it always reads 00:00:00.
         timeline.add(simMillis(), kbh.util.EventKind.ACTIVATED, announcement);
         controllerThread = new RobotControllerThread(this, loop, controller);
-        plannerThread.start();
+        if (sharedLane == null) {
+            plannerThread.start();
+        } else {
+            sharedLane.start();
+        }
         hriThread.start();
         brakeThread.start();
         controllerThread.start();
@@ -179,7 +192,9 @@ final class SupervisorCore {
             }
         }
         hriThread.shutdown();
-        plannerThread.shutdown();
+        if (sharedLane == null) {
+            plannerThread.shutdown();
+        }
         brakeThread.shutdown();
         timeline.add(simMillis(), kbh.util.EventKind.SHUTDOWN, "Executive Supervisor shut down (through BRAKED to IDLE)");
     }

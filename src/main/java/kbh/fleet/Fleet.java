@@ -1,0 +1,258 @@
+package kbh.fleet;
+
+import java.util.ArrayList;
+import java.util.HashSet;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import java.util.concurrent.ConcurrentHashMap;
+import kbh.memory.EtaEstimator;
+import kbh.planner.FleetPolicy;
+import kbh.planner.SettingContract;
+import kbh.sim.SimWorld;
+import kbh.supervisor.Ack;
+import kbh.supervisor.ExecutiveSupervisor;
+import kbh.supervisor.PlannerLane;
+import kbh.supervisor.Request;
+import kbh.supervisor.RequestForm;
+import kbh.supervisor.RequestManager;
+import kbh.util.EventKind;
+import kbh.util.Timeline;
+import kbh.world.Place;
+import kbh.world.WorldModel;
+
+/**
+ * A fleet: several robots on one floor, each with its own Executive Supervisor and Controller, under one
+ * Policy-Base. A request goes to the robot the fleet policy names (fleet_policy.P); that robot plans what it holds
+ * by the setting's policies. When a robot stops (a brake, a fault) what it has not begun goes to the others, and so
+ * does the request under way where the policy says; when it is released it takes requests again.
+ *
+ * <p>Every method runs on the floor's stepping thread, while every robot's thread waits for the step (a scripted
+ * panel's line, {@link #settle()}), so the same scenario decides the same way in every run.
+ */
+public final class Fleet {
+    /** One robot of the fleet: its name in the world file, its supervisor, its body on the floor. */
+    public record Member(String name, ExecutiveSupervisor supervisor, SimWorld sim) {
+    }
+
+    private final List<Member> robots;
+    private final PlannerLane lane;
+    private final FleetPolicy policy;
+    private final Timeline timeline;
+    private final WorldModel world;
+    /** Which robot holds each request the fleet took, in the order they were taken. */
+    private final Map<Long, String> holder = new LinkedHashMap<>();
+    /** Requests no robot may take now, with the policy's sentence. */
+    private final Map<Long, Request> waiting = new LinkedHashMap<>();
+    private final Map<Long, String> decisions = new LinkedHashMap<>();
+    /** Robots that are stopped, and why; changes heard from their timelines, applied at the next settle. */
+    private final Map<String, String> stopped = new LinkedHashMap<>();
+    private final Map<String, String> heardStopped = new ConcurrentHashMap<>();
+    private final Set<String> heardReleased = ConcurrentHashMap.newKeySet();
+    private long nextId = 1;
+
+    /**
+     * @param robots the robots, in the world file's order, their supervisors not yet activated
+     * @param lane the planner lane their supervisors share; the fleet asks its policy there too
+     * @param timeline where the fleet's own decisions are recorded
+     */
+    public Fleet(List<Member> robots, PlannerLane lane, FleetPolicy policy, Timeline timeline) {
+        this.robots = List.copyOf(robots);
+        this.lane = lane;
+        this.policy = policy;
+        this.timeline = timeline;
+        this.world = robots.get(0).sim().model();
+        for (Member m : this.robots) {
+            m.supervisor().timeline().onEvent(e -> {
+                if (e.kind() == EventKind.FAULT) {
+                    heardStopped.put(m.name(), "a fault: " + e.text().replaceFirst("^Robot braked: ", ""));
+                } else if (e.kind() == EventKind.BRAKED) {
+                    heardStopped.put(m.name(), "braked: " + e.text().replaceFirst("^Emergency brake: ", ""));
+                } else if (e.kind() == EventKind.RELEASED) {
+                    heardReleased.add(m.name());
+                }
+            });
+        }
+    }
+
+    public List<Member> robots() {
+        return robots;
+    }
+
+    /** @return the robot of this name, or null */
+    public Member robot(String name) {
+        return robots.stream().filter(m -> m.name().equals(name)).findFirst().orElse(null);
+    }
+
+    /** @return which robot holds each request taken (null for one that waits), in the order taken */
+    public Map<Long, String> holders() {
+        return java.util.Collections.unmodifiableMap(holder);
+    }
+
+    /** @return the policy's last sentence for each request: who holds it and why */
+    public Map<Long, String> decisions() {
+        return java.util.Collections.unmodifiableMap(decisions);
+    }
+
+    /** @return the requests that wait for a robot that may take them */
+    public List<Request> waiting() {
+        return List.copyOf(waiting.values());
+    }
+
+    /**
+     * A person's request: the fleet policy names the robot, whose door then takes it as a lone robot's would
+     * (the access policy, the setting's intake) and plans it.
+     *
+     * @return the door's answer; a request no robot may take now is accepted and waits
+     */
+    public Ack submit(RequestForm typed) {
+        long id = nextId++;
+        RequestForm form = new RequestForm(id, typed.requestedBy(), typed.service(), typed.requestedFor(),
+                typed.from(), typed.to(), typed.item());
+        String service = robots.get(0).supervisor().setting().serviceNamed(typed.service());
+        Request r = new Request(id, service == null ? typed.service() : service, form.requestedBy(),
+                form.requestedFor(), form.from(), form.to(), form.item());
+        return place(r, decide(List.of(r)).get(0));
+    }
+
+    /**
+     * Applies the robots' stops and releases heard since the last step. What a stopped robot holds and another
+     * may take goes to that robot; what no other may take stays with it until it is released. Requests that wait
+     * for a robot are decided again whenever a robot stops or is released.
+     */
+    public void settle() {
+        boolean changed = false;
+        Map<Long, String> heldBy = new LinkedHashMap<>();
+        List<Request> again = new ArrayList<>();
+        for (Member m : robots) {
+            String why = heardStopped.remove(m.name());
+            if (why != null && !stopped.containsKey(m.name())) {
+                stopped.put(m.name(), why);
+                changed = true;
+                for (Request r : movable(m)) {
+                    heldBy.put(r.id(), m.name());
+                    again.add(r);
+                }
+            }
+            if (heardReleased.remove(m.name()) && heardStopped.get(m.name()) == null) {
+                changed |= stopped.remove(m.name()) != null;
+            }
+        }
+        again.addAll(waiting.values());
+        if (!changed || again.isEmpty()) {
+            return;
+        }
+        Map<Long, Request> byId = new LinkedHashMap<>();
+        again.forEach(r -> byId.put(r.id(), r));
+        for (FleetPolicy.Decision d : decide(List.copyOf(byId.values()))) {
+            Request r = byId.get(d.requestId());
+            String from = heldBy.get(r.id());
+            if (from == null) {
+                waiting.remove(r.id());
+                place(r, d);
+            } else if (d.robot() == null) {
+                record(r.id(), EventKind.HANDED_ON, "Fleet: request " + r.id() + " stays with " + from + " until it"
+                        + " is released; " + d.words(), d.words());
+            } else {
+                robot(from).supervisor().cancelAsOperator(r.id(), "the fleet, which hands it to " + d.robot()).join();
+                place(r, d);
+            }
+        }
+    }
+
+    /** What a stopped robot may give away: every request it has not begun, and the one under way if the policy says. */
+    private List<Request> movable(Member m) {
+        List<Request> out = new ArrayList<>();
+        RequestManager.View held = m.supervisor().requests();
+        for (Request r : held.outstanding()) {
+            boolean underWay = held.entry(r.id()).status() == RequestManager.Status.IN_SERVICE;
+            if (!underWay || lane.ask(() -> policy.handsOnWhenStopped(r.service())).join()) {
+                out.add(r);
+            }
+        }
+        return out;
+    }
+
+    private void record(long id, EventKind kind, String text, String words) {
+        decisions.put(id, words);
+        timeline.add(Math.round(robots.get(0).sim().time() * 1000), kind, text, id);
+    }
+
+    /** The request goes where the decision says: to a robot's door, or to wait for one. */
+    private Ack place(Request r, FleetPolicy.Decision d) {
+        boolean first = holder.get(r.id()) == null; // a new request, or one that waited for a robot
+        record(r.id(), first ? EventKind.ASSIGNED : EventKind.HANDED_ON, "Fleet: " + d.words(), d.words());
+        if (d.robot() == null) {
+            holder.put(r.id(), null);
+            waiting.put(r.id(), r);
+            return Ack.accepted(r.id(), "request " + r.id() + " accepted; it waits for a robot", null);
+        }
+        holder.put(r.id(), d.robot());
+        Ack ack = robot(d.robot()).supervisor().submit(form(r)).join();
+        if (!ack.accepted() && !first) {
+            // Its door refused what another robot's took: said, and kept on record as that robot's refusal.
+            timeline.add(Math.round(robots.get(0).sim().time() * 1000), EventKind.REFUSED, "Fleet: " + d.robot()
+                    + " refused request " + r.id() + ": " + ack.message(), r.id());
+        }
+        return ack;
+    }
+
+    private static RequestForm form(Request r) {
+        return new RequestForm(r.id(), r.requestedBy(), r.service(), r.requestedFor(), r.from(), r.to(), r.item());
+    }
+
+    /** Asks the fleet policy, on the planner lane, about these requests with the robots as they are now. */
+    private List<FleetPolicy.Decision> decide(List<Request> requests) {
+        List<FleetPolicy.Robot> bots = new ArrayList<>();
+        Set<String> places = new HashSet<>();
+        for (Member m : robots) {
+            ExecutiveSupervisor.FreeAt free = m.supervisor().freeAt();
+            String at = free.place() != null ? free.place() : nearestPlace(m);
+            places.add(at);
+            bots.add(new FleetPolicy.Robot(m.name(), stopped.get(m.name()), at, free.seconds()));
+        }
+        for (Request r : requests) {
+            places.add(r.from());
+            places.add(r.to());
+        }
+        List<FleetPolicy.Travel> travel = travel(places);
+        List<SettingContract.Req> reqs = requests.stream().map(r -> new SettingContract.Req(r.id(), r.service(),
+                r.requestedBy(), r.requestedFor(), r.from(), r.to(), null)).toList();
+        return lane.ask(() -> policy.assign(reqs, bots, travel)).join();
+    }
+
+    /** Every leg between the places, learned where the fleet's memory drove it, else the straight line. */
+    private List<FleetPolicy.Travel> travel(Set<String> names) {
+        ExecutiveSupervisor first = robots.get(0).supervisor();
+        EtaEstimator eta = new EtaEstimator(first.memory().stm(), n -> world.findPlace(n).orElse(null),
+                SimWorld.MAX_SPEED);
+        List<String> known = names.stream().filter(n -> n != null && world.findPlace(n).isPresent()).sorted().toList();
+        List<FleetPolicy.Travel> out = new ArrayList<>();
+        for (String a : known) {
+            for (String b : known) {
+                if (!a.equals(b)) {
+                    out.add(new FleetPolicy.Travel(a, b, eta.legSeconds(a, b)));
+                }
+            }
+        }
+        return out;
+    }
+
+    private String nearestPlace(Member m) {
+        var s = m.sim().robotState();
+        Place best = null;
+        for (Place p : world.places()) {
+            if (best == null || Math.hypot(p.x() - s.x(), p.y() - s.y()) < Math.hypot(best.x() - s.x(), best.y() - s.y())) {
+                best = p;
+            }
+        }
+        return best.name();
+    }
+
+    /** @return the request's entry at the robot that holds it, or null while it waits */
+    public RequestManager.Entry entry(long id) {
+        String name = holder.get(id);
+        return name == null ? null : robot(name).supervisor().requests().entry(id);
+    }
+}

@@ -1,0 +1,100 @@
+package kbh.scenario;
+
+import java.util.ArrayDeque;
+import java.util.ArrayList;
+import java.util.Deque;
+import java.util.List;
+import kbh.fleet.Fleet;
+import kbh.supervisor.Ack;
+import kbh.supervisor.Door;
+import kbh.supervisor.RequestForm;
+import kbh.util.EventKind;
+import kbh.util.Timeline;
+
+/**
+ * The scripted HRI panel of a fleet's scenario: each line is played after the physics step of its time, while
+ * every robot's thread waits for the next step. A request goes to the fleet; start and schedule reach every
+ * robot; brake, release and fault take a robot's name first (brake and release without one act on all).
+ */
+final class FleetHri {
+    private static final List<String> VERBS = List.of("request", "schedule", "start", "brake", "release", "fault");
+
+    private final Deque<ScenarioAction> pending;
+    private final Fleet fleet;
+    private final Timeline timeline;
+    private final List<String> refused = new ArrayList<>();
+
+    /** @throws ScenarioFileException naming the line of a verb a fleet does not play, or of an unknown robot */
+    FleetHri(List<ScenarioAction> actions, Fleet fleet, Timeline timeline) {
+        for (ScenarioAction a : actions) {
+            if (!VERBS.contains(a.verb())) {
+                throw new ScenarioFileException(a.where() + ": a fleet's scenario plays " + String.join(", ", VERBS)
+                        + "; '" + a.verb() + "' is for one robot");
+            }
+            if (a.verb().equals("fault") && (a.args().isEmpty() || fleet.robot(a.args().get(0)) == null)) {
+                throw new ScenarioFileException(a.where() + ": fault names a robot of the fleet first ("
+                        + String.join(", ", fleet.robots().stream().map(Fleet.Member::name).toList()) + ")");
+            }
+        }
+        this.pending = new ArrayDeque<>(actions);
+        this.fleet = fleet;
+        this.timeline = timeline;
+    }
+
+    boolean done() {
+        return pending.isEmpty();
+    }
+
+    /** @return whether a release of this robot (or of all) is still to come */
+    boolean releaseAhead(String robot) {
+        return pending.stream().anyMatch(a -> a.verb().equals("release")
+                && (a.args().isEmpty() || fleet.robot(a.args().get(0)) == null || a.args().get(0).equals(robot)));
+    }
+
+    List<String> refused() {
+        return List.copyOf(refused);
+    }
+
+    void afterStep(long now) {
+        while (!pending.isEmpty() && pending.peek().millis() <= now) {
+            play(pending.poll(), now);
+        }
+    }
+
+    private void play(ScenarioAction a, long now) {
+        List<String> w = a.args();
+        switch (a.verb()) {
+            case "request" -> {
+                Ack ack = fleet.submit(new RequestForm(w.get(0), w.get(1), w.get(2), w.get(3), w.get(4)));
+                if (!ack.accepted()) {
+                    timeline.add(now, EventKind.REFUSED, "Request refused (" + a.where() + "): " + ack.message(),
+                            ack.requestId());
+                    refused.add("request of " + a.where() + " (" + String.join(" ", w) + "): refused (" + ack.message()
+                            + ")");
+                }
+            }
+            case "schedule" -> fleet.robots().forEach(m -> m.supervisor().schedule().join());
+            case "start" -> fleet.robots().forEach(m -> m.supervisor().startService(Door.OPERATOR).join());
+            case "fault" -> fleet.robot(w.get(0)).supervisor().fault(reason(w.subList(1, w.size()), "a scripted fault"));
+            case "brake" -> robots(w).forEach(m -> m.supervisor().brake(Door.OPERATOR, reason(rest(w), "stop requested"))
+                    .join());
+            case "release" -> robots(w).forEach(m -> m.supervisor().release(Door.OPERATOR, reason(rest(w), "released"))
+                    .join());
+            default -> throw new IllegalStateException("unplayed verb " + a.verb());
+        }
+    }
+
+    /** The robot a line names first, or every robot. */
+    private List<Fleet.Member> robots(List<String> w) {
+        Fleet.Member m = w.isEmpty() ? null : fleet.robot(w.get(0));
+        return m == null ? fleet.robots() : List.of(m);
+    }
+
+    private List<String> rest(List<String> w) {
+        return !w.isEmpty() && fleet.robot(w.get(0)) != null ? w.subList(1, w.size()) : w;
+    }
+
+    private static String reason(List<String> words, String otherwise) {
+        return words.isEmpty() ? otherwise : String.join(" ", words);
+    }
+}

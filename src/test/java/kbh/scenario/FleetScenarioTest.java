@@ -1,0 +1,131 @@
+package kbh.scenario;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Map;
+import java.util.TreeMap;
+import kbh.memory.MemoryManager;
+import kbh.planner.KBPlanner;
+import kbh.util.KbhHome;
+import kbh.util.Timeline;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/**
+ * The hospital with a fleet of two robots (hospital-fleet.scenario): the fleet policy names the robot of each
+ * request, a robot that faults hands on what another may take, and the run is the same every time.
+ */
+class FleetScenarioTest {
+    private static final KBPlanner KB = new KBPlanner(KbhHome.policyBase("hospital"), KBPlanner.DEFAULT_TIME_LIMIT);
+
+    private static ScenarioResult run(Path scenario) throws InterruptedException {
+        ScenarioScript script = ScenarioScript.read(scenario);
+        try (MemoryManager memory = MemoryManager.empty()) {
+            return FleetScenarioRunner.run(script, KB, KbhHome.worlds().resolve("hospital-fleet.world"), memory);
+        }
+    }
+
+    private static ScenarioResult bundled() throws InterruptedException {
+        return run(KbhHome.worlds().resolve("scenarios/hospital-fleet.scenario"));
+    }
+
+    /** @return for each request, the robot that served it to its end (from "rN: Service #k completed" and its start) */
+    private static Map<Long, String> servedBy(List<Timeline.Event> events) {
+        Map<Long, String> out = new TreeMap<>();
+        for (Timeline.Event e : events) {
+            if (e.kind().word().equals("service_completed")) {
+                // a completion names the service, not the request: the request is the one its robot started last
+                String robot = e.text().substring(0, e.text().indexOf(':'));
+                long id = lastStarted(events, robot, events.indexOf(e));
+                assertEquals(null, out.put(id, robot), "request " + id + " completed twice: " + events);
+            }
+        }
+        return out;
+    }
+
+    private static long lastStarted(List<Timeline.Event> events, String robot, int before) {
+        for (int i = before; i >= 0; i--) {
+            Timeline.Event e = events.get(i);
+            if (e.text().startsWith(robot + ": ") && (e.kind().word().equals("service_started")
+                    || e.kind().word().equals("service_resumed")) && e.requestId() != 0) {
+                return e.requestId();
+            }
+        }
+        throw new AssertionError("no service started on " + robot + " before event " + before);
+    }
+
+    @Test
+    void eachRequestGoesToTheRobotThePolicyNamesAndIsServedOnceAndTheRunRepeats() throws InterruptedException {
+        ScenarioResult first = bundled();
+        String table = ScenarioText.table(first);
+        assertTrue(first.completed(), table);
+        assertEquals(List.of("r1", "r2"), first.robots());
+        // Medicine travels in r1's locked drawer: every medicine request went to r1, and the policy says why.
+        for (Timeline.Event e : first.events()) {
+            if (e.kind().word().equals("assigned") && e.text().contains("request 2 ")) {
+                assertEquals("Fleet: request 2 went to r1: r2 has no locked drawer; r1 reaches the start in about 67 s",
+                        e.text());
+            }
+        }
+        long completed = first.report().stream().filter(l -> l.endsWith(": completed")).count();
+        assertEquals(7, completed, table);
+        Map<Long, String> served = servedBy(first.events());
+        assertEquals(7, served.size(), table);
+        assertEquals("r1", served.get(2L));
+        assertEquals("r1", served.get(7L));
+        assertTrue(served.containsValue("r2"), "both robots serve: " + served);
+        // The same scenario, the same timeline.
+        assertEquals(first.events(), bundled().events());
+    }
+
+    @Test
+    void aRobotThatFaultsHandsOnWhatTheOtherMayTakeAndKeepsItsLockedMedicine() throws InterruptedException {
+        ScenarioResult r = bundled();
+        String table = ScenarioText.table(r);
+        Map<Long, String> served = servedBy(r.events());
+        // At 00:02:30 r1 faults holding request 4 (medicine, under way: it stays in the drawer), 6 and 1 (not begun).
+        assertTrue(table.contains("00:02:30    Fleet: request 6 went to r2: r1 is stopped (a fault: drive motor"
+                + " overheated)"), table);
+        assertTrue(table.contains("00:02:30    r1: Request 6 cancelled by the fleet, which hands it to r2"), table);
+        assertTrue(table.contains("00:02:30    Fleet: request 4 stays with r1 until it is released; no robot may take"
+                + " request 4 now: r1 is stopped (a fault: drive motor overheated); r2 has no locked drawer"), table);
+        assertEquals("r2", served.get(6L));
+        assertEquals("r2", served.get(1L));
+        assertEquals("r1", served.get(4L), "the medicine under way is served by r1 after its release");
+        assertTrue(r.report().contains("r2: request 6 (nurse A. Mim: guidePatient for p01, maleWard -> diagnosticLab):"
+                + " completed"), r.report().toString());
+    }
+
+    @Test
+    void aRequestNoRobotMayTakeWaitsAndGoesOutWhenTheRobotIsReleased(@TempDir Path dir) throws Exception {
+        Path s = dir.resolve("waits.scenario");
+        Files.writeString(s, "scenario hospital\nworld " + KbhHome.worlds().resolve("hospital-fleet.world") + "\n"
+                + "at 00:00:05 start\n"
+                + "at 00:00:10 brake r1 checking the drawer\n"
+                + "at 00:00:20 request n01 deliverMedicine p02 nursesRoom femaleWard\n"
+                + "at 00:00:30 release r1 drawer checked\n");
+        ScenarioResult r = run(s);
+        String table = ScenarioText.table(r);
+        assertTrue(table.contains("00:00:20    Fleet: no robot may take request 1 now: r1 is stopped (braked: checking"
+                + " the drawer); r2 has no locked drawer"), table);
+        assertTrue(table.contains("00:00:30    Fleet: request 1 went to r1: r2 has no locked drawer"), table);
+        assertEquals("r1", servedBy(r.events()).get(1L), table);
+    }
+
+    @Test
+    void aFleetScenarioNamesTheRobotOfAFaultAndPlaysOnlyWhatAFleetDoes(@TempDir Path dir) throws Exception {
+        Path s = dir.resolve("bad.scenario");
+        Files.writeString(s, "scenario hospital\nat 00:00:01 start\nat 00:00:05 fault r9 smoke\n");
+        ScenarioFileException e = assertThrows(ScenarioFileException.class, () -> run(s));
+        assertTrue(e.getMessage().endsWith(":3: fault names a robot of the fleet first (r1, r2)"), e.getMessage());
+        Files.writeString(s, "scenario hospital\nat 00:00:01 start\nat 00:00:05 why\n");
+        e = assertThrows(ScenarioFileException.class, () -> run(s));
+        assertTrue(e.getMessage().contains("a fleet's scenario plays request, schedule, start, brake, release, fault;"
+                + " 'why' is for one robot"), e.getMessage());
+    }
+}
