@@ -34,7 +34,8 @@ public final class ScenarioCommand implements Callable<Integer> {
 
     @Parameters(index = "0", arity = "0..1", paramLabel = "SETTING",
             description = "The bundled setting whose scenario to run: a folder of src/main/prolog/ with a"
-                + " kbh_setting.P (hospital, office, ...; default: hospital; not needed with --scenario).")
+                + " kbh_setting.P (hospital, office, ...; default: hospital; not needed with --scenario), or a"
+                + " bundled scenario of worlds/scenarios/ by its name (hospital-fleet).")
     String which;
 
     @Option(names = "--case", paramLabel = "CASE", description = "Office: the thesis's case 1a, 1b, 2 or 3 (default 3).")

@@ -24,6 +24,7 @@ class ArchitectureTest {
         {"Server", "kbh.server.."},
         {"HRI and scenarios", "kbh.hri..", "kbh.scenario.."},
         {"Benchmarks", "kbh.bench.."},
+        {"Fleet", "kbh.fleet.."},
         {"Settings", "kbh.setting.."},
         {"Executive Supervisor", "kbh.supervisor.."},
         {"Service Coordinator", "kbh.service.."},
