@@ -113,7 +113,20 @@ public final class Fleet {
         String service = robots.get(0).supervisor().setting().serviceNamed(typed.service());
         Request r = new Request(id, service == null ? typed.service() : service, form.requestedBy(),
                 form.requestedFor(), form.from(), form.to(), form.item());
-        return place(r, decide(List.of(r)).get(0));
+        List<FleetPolicy.Decision> d;
+        try {
+            d = decide(List.of(r));
+        } catch (java.util.concurrent.CompletionException e) {
+            // A fleet policy that fails to answer refuses the request with its reason; no robot moves for it.
+            String why = "the fleet policy did not answer: " + kbh.util.Failures.describe(e.getCause());
+            timeline.add(now(), EventKind.PLANNER_ERROR, "Fleet: request " + id + " refused: " + why, id);
+            return Ack.refused(Ack.Kind.POLICY, why, null, null);
+        }
+        return place(r, d.get(0));
+    }
+
+    private long now() {
+        return Math.round(robots.get(0).sim().time() * 1000);
     }
 
     /**
@@ -145,7 +158,16 @@ public final class Fleet {
         }
         Map<Long, Request> byId = new LinkedHashMap<>();
         again.forEach(r -> byId.put(r.id(), r));
-        for (FleetPolicy.Decision d : decide(List.copyOf(byId.values()))) {
+        List<FleetPolicy.Decision> decided;
+        try {
+            decided = decide(List.copyOf(byId.values()));
+        } catch (java.util.concurrent.CompletionException e) {
+            // Nothing moves: each request stays with the robot that holds it, or waits, and the timeline says why.
+            timeline.add(now(), EventKind.PLANNER_ERROR, "Fleet: the fleet policy did not answer ("
+                    + kbh.util.Failures.describe(e.getCause()) + "); every request stays where it is");
+            return;
+        }
+        for (FleetPolicy.Decision d : decided) {
             Request r = byId.get(d.requestId());
             String from = heldBy.get(r.id());
             if (from == null) {
@@ -176,7 +198,7 @@ public final class Fleet {
 
     private void record(long id, EventKind kind, String text, String words) {
         decisions.put(id, words);
-        timeline.add(Math.round(robots.get(0).sim().time() * 1000), kind, text, id);
+        timeline.add(now(), kind, text, id);
     }
 
     /** The request goes where the decision says: to a robot's door, or to wait for one. */
@@ -192,7 +214,7 @@ public final class Fleet {
         Ack ack = robot(d.robot()).supervisor().submit(form(r)).join();
         if (!ack.accepted() && !first) {
             // Its door refused what another robot's took: said, and kept on record as that robot's refusal.
-            timeline.add(Math.round(robots.get(0).sim().time() * 1000), EventKind.REFUSED, "Fleet: " + d.robot()
+            timeline.add(now(), EventKind.REFUSED, "Fleet: " + d.robot()
                     + " refused request " + r.id() + ": " + ack.message(), r.id());
         }
         return ack;

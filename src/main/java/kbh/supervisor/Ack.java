@@ -34,7 +34,7 @@ public record Ack(boolean accepted, long requestId, String message, ExecutivePla
         return new Ack(false, id, why, plan, Kind.POLICY, null);
     }
 
-    static Ack refused(Kind kind, String why, String rule, ExecutivePlan plan) {
+    public static Ack refused(Kind kind, String why, String rule, ExecutivePlan plan) {
         return new Ack(false, 0, why, plan, kind, rule);
     }
 }
