@@ -47,7 +47,7 @@ class CheckCommandTest {
         assertEquals(ExitCodes.CHECK_ERRORS, r.code(), r.out() + r.err());
         assertTrue(r.out().contains(file + ":" + lineOf(file, "sevice(") + ": error: sevice/1 is defined here, but"
                 + " nothing reads it: did you mean service/1?"), r.out());
-        assertTrue(r.out().contains(kb + ": 1 error, 0 warnings (17 modules)"), r.out());
+        assertTrue(r.out().contains(kb + ": 1 error, 0 warnings (18 modules)"), r.out());
     }
 
     @Test

@@ -78,7 +78,7 @@ class DoctorCommandTest {
         CliRunner r = CliRunner.run("doctor", "--kb", kb.toString());
         assertEquals(0, r.code(), r.out());
         assertTrue(r.out().contains("ok    Policy-Base hospital"), r.out());
-        assertTrue(r.out().contains("17 modules load without errors from " + kb + ", 2 warnings (kbh check --kb " + kb
+        assertTrue(r.out().contains("18 modules load without errors from " + kb + ", 2 warnings (kbh check --kb " + kb
                 + " lists them)"), r.out());
     }
 }
