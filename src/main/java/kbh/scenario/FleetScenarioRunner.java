@@ -54,6 +54,7 @@ public final class FleetScenarioRunner {
         for (SimWorld sim : sims) {
             // Each robot's setting sees the world with itself as the robot: it returns to its own start.
             ScenarioCast cast = ScenarioCast.of(script, kb, world.asSeenBy(sim.start()));
+            startsAtTheStartPoint(sim, cast.setting(), worldFile);
             ExecutiveSupervisor es = new ExecutiveSupervisor(cast.setting(), new Controller(sim), new Timeline(),
                     memory, lane);
             es.confirmHandOvers(script.handOversConfirmed());
@@ -109,12 +110,27 @@ public final class FleetScenarioRunner {
                 refused, List.of(), members.stream().map(Fleet.Member::name).toList());
     }
 
-    /** Every robot idles at its start, or stands stopped with no release to come. */
+    /**
+     * A fleet's robot returns to its own start pose, which must stand in front of the Policy-Base's start location
+     * (the hospital's robot_start_location/1): else it would take the location itself for its start, and all the
+     * fleet's robots would return into one room.
+     */
+    private static void startsAtTheStartPoint(SimWorld sim, kbh.supervisor.Setting setting, Path worldFile) {
+        kbh.world.Place start = setting.startPoint();
+        if (Math.hypot(start.x() - sim.start().x(), start.y() - sim.start().y()) > 1e-6) {
+            throw new ScenarioFileException(worldFile.getFileName() + ": robot " + sim.start().name() + " starts at ("
+                    + sim.start().x() + ", " + sim.start().y() + "), not in front of " + start.name() + ", the"
+                    + " Policy-Base's start point: every robot of a fleet starts in front of it");
+        }
+    }
+
+    /** Every robot idles at its start with nothing to serve, or stands stopped with no release to come. */
     private static boolean everyRobotDone(List<Fleet.Member> members, FleetHri hri, AtomicLongArray idleAt, long step) {
         for (int i = 0; i < members.size(); i++) {
             Fleet.Member m = members.get(i);
             boolean stoppedForGood = m.supervisor().state() == SupervisorState.BRAKED && !hri.releaseAhead(m.name());
-            boolean idle = idleAt.get(i) >= step - 1 && m.supervisor().serviceStarted();
+            boolean idle = idleAt.get(i) >= step - 1 && m.supervisor().serviceStarted()
+                    && m.supervisor().requests().outstanding().isEmpty();
             if (!stoppedForGood && !idle) {
                 return false;
             }

@@ -34,29 +34,17 @@ class FleetScenarioTest {
         return run(KbhHome.worlds().resolve("scenarios/hospital-fleet.scenario"));
     }
 
-    /** @return for each request, the robot that served it to its end (from "rN: Service #k completed" and its start) */
+    /** @return for each request, the robot that completed it (each at most once) */
     private static Map<Long, String> servedBy(List<Timeline.Event> events) {
         Map<Long, String> out = new TreeMap<>();
         for (Timeline.Event e : events) {
             if (e.kind().word().equals("service_completed")) {
-                // a completion names the service, not the request: the request is the one its robot started last
                 String robot = e.text().substring(0, e.text().indexOf(':'));
-                long id = lastStarted(events, robot, events.indexOf(e));
-                assertEquals(null, out.put(id, robot), "request " + id + " completed twice: " + events);
+                assertEquals(null, out.put(e.requestId(), robot), "request " + e.requestId() + " completed twice: "
+                        + events);
             }
         }
         return out;
-    }
-
-    private static long lastStarted(List<Timeline.Event> events, String robot, int before) {
-        for (int i = before; i >= 0; i--) {
-            Timeline.Event e = events.get(i);
-            if (e.text().startsWith(robot + ": ") && (e.kind().word().equals("service_started")
-                    || e.kind().word().equals("service_resumed")) && e.requestId() != 0) {
-                return e.requestId();
-            }
-        }
-        throw new AssertionError("no service started on " + robot + " before event " + before);
     }
 
     @Test
@@ -115,6 +103,33 @@ class FleetScenarioTest {
                 + " the drawer); r2 has no locked drawer"), table);
         assertTrue(table.contains("00:00:30    Fleet: request 1 went to r1: r2 has no locked drawer"), table);
         assertEquals("r1", servedBy(r.events()).get(1L), table);
+    }
+
+    /**
+     * Two requests to opposite ends of the hall, the second at every offset over a minute (every 7 s): where the
+     * policy gives one to each robot (offsets up to 35 s) the robots meet head-on in the 2.5 m hall, and where it
+     * gives both to r1 (which ends the first where the second begins) one robot drives. Each time both requests
+     * are completed and every robot that served is back at its start: no standoff holds a robot.
+     */
+    @Test
+    void robotsDrivingHeadOnPassEachOtherAtEveryOffset(@TempDir Path dir) throws Exception {
+        for (int offset = 0; offset <= 63; offset += 7) {
+            Path s = dir.resolve("head-on-" + offset + ".scenario");
+            Files.writeString(s, "scenario hospital\ntime-limit 00:15:00\nat 00:00:01 start\n"
+                    + "at 00:00:02 request d01 guidePatient p03 westCorridorLeft eastCorridorRight\n"
+                    + "at " + kbh.util.Timeline.clock(2000 + offset * 1000L)
+                    + " request d01 guidePatient p01 eastCorridorRight westCorridorLeft\n");
+            ScenarioResult r = run(s);
+            String table = ScenarioText.table(r);
+            assertTrue(r.completed(), "offset " + offset + " s: " + table);
+            Map<Long, String> served = servedBy(r.events());
+            assertEquals(List.of(1L, 2L), List.copyOf(served.keySet()), "offset " + offset + " s: " + table);
+            assertEquals(served.values().stream().distinct().count(), r.events().stream()
+                    .filter(e -> e.kind().word().equals("back_at_start")).count(), "offset " + offset + " s: " + table);
+            if (offset <= 35) {
+                assertEquals(2, served.values().stream().distinct().count(), "offset " + offset + " s: " + table);
+            }
+        }
     }
 
     @Test
