@@ -10,7 +10,7 @@ travel([travel(nursesRoom, femaleWard, 20), travel(westCorridorRight, femaleWard
         travel(westCorridorRight, doctorsRoom, 12), travel(femaleWard, doctorsRoom, 9),
         travel(doctorsRoom, vipCabin, 40), travel(maleWard, doctorsRoom, 15)]).
 
-both_ready([robot(r1, ready, nursesRoom, 0), robot(r2, ready, westCorridorRight, 0)]).
+both_ready([robot(r1, ready, at(nursesRoom, 0), []), robot(r2, ready, at(westCorridorRight, 0), [])]).
 
 test(decided_in_the_settings_priority_order, Order == [3, 2, 1]) :-
     reqs(Rs), both_ready(Bs), travel(T),
@@ -36,7 +36,7 @@ test(what_a_robot_was_given_counts, R-Reach == r1-20) :-
 test(no_robot_may_take_locked_medicine_when_r1_is_stopped,
      W == "no robot may take request 2 now: r1 is stopped (a fault); r2 has no locked drawer") :-
     reqs(Rs), travel(T),
-    fleet_policy:assignment(Rs, [robot(r1, stopped("a fault"), nursesRoom, 0), robot(r2, ready, westCorridorRight, 0)], T, Ds),
+    fleet_policy:assignment(Rs, [robot(r1, stopped("a fault"), at(nursesRoom, 0), []), robot(r2, ready, at(westCorridorRight, 0), [])], T, Ds),
     memberchk(decide(2, none, _, P), Ds),
     fleet_policy:decision_words(decide(2, none, 0, P), W).
 
@@ -52,5 +52,34 @@ test(medicine_under_way_stays, [true(What == stay)]) :-
 
 test(a_guided_patient_is_handed_on, [true(What == hand_on)]) :-
     fleet_policy:under_way_when_stopped(guidePatient, What).
+
+test(a_doctor_goes_to_the_robot_that_serves_it_first, R-Reach == r2-22) :-
+    % r1 holds a doctor's request to 200 s: the new doctor's waits behind it (same rank, first come). r2 holds
+    % patients' requests to 300 s, which the doctor's goes before: r2 starts on it at 10 s, 12 s away. By all
+    % each holds, r1 (209 s) would win over r2 (309 s).
+    travel(T),
+    fleet_policy:assignment([request(9, guidePatient, d01, p03, doctorsRoom, vipCabin, none)],
+        [robot(r1, ready, at(nursesRoom, 0), [held(5, d01, femaleWard, 200)]),
+         robot(r2, ready, at(westCorridorRight, 10), [held(6, p02, maleWard, 120), held(7, p04, femaleWard, 300)])],
+        T, Ds),
+    Ds = [decide(9, R, Reach, _)].
+
+test(a_regular_patient_waits_behind_what_a_robot_holds, R-Reach == r2-69) :-
+    % a regular patient's request: r1 is free after its two regular patients' at 200 s (+ 9 s); r2 after its
+    % doctor's at 60 s (+ 9 s).
+    travel(T),
+    fleet_policy:assignment([request(9, guidePatient, p05, p03, doctorsRoom, vipCabin, none)],
+        [robot(r1, ready, at(nursesRoom, 0), [held(5, p02, maleWard, 120), held(6, p04, femaleWard, 200)]),
+         robot(r2, ready, at(westCorridorRight, 10), [held(7, d01, femaleWard, 60)])], T, Ds),
+    Ds = [decide(9, R, Reach, _)].
+
+test(a_doctor_jumps_a_robots_queue_of_patients, R-Reach == r1-14) :-
+    % r1 holds only patients' requests: it serves the doctor first, from where its work starts (14 s away).
+    travel(T),
+    fleet_policy:assignment([request(9, guidePatient, d01, p03, doctorsRoom, vipCabin, none)],
+        [robot(r1, ready, at(nursesRoom, 0), [held(5, p02, maleWard, 120), held(6, p04, femaleWard, 200)]),
+         robot(r2, ready, at(westCorridorRight, 10), [held(7, d01, femaleWard, 60), held(8, n01, maleWard, 100)])],
+        T, Ds),
+    Ds = [decide(9, R, Reach, _)].
 
 :- end_tests(fleet_policy).

@@ -39,6 +39,9 @@ public final class Fleet {
     private final List<Member> robots;
     private final PlannerLane lane;
     private final FleetPolicy policy;
+    private final Assigner rule;
+    /** Wall-clock time of each decision, nanoseconds (the fleet benchmark's decision time). */
+    private final List<Long> decisionNanos = new ArrayList<>();
     private final Timeline timeline;
     private final WorldModel world;
     /** Which robot holds each request the fleet took, in the order they were taken. */
@@ -55,12 +58,15 @@ public final class Fleet {
     /**
      * @param robots the robots, in the world file's order, their supervisors not yet activated
      * @param lane the planner lane their supervisors share; the fleet asks its policy there too
+     * @param policy the Policy-Base's fleet policy: what becomes of a stopped robot's request under way
+     * @param rule who names the robot of each request: the policy's, or a benchmark's baseline
      * @param timeline where the fleet's own decisions are recorded
      */
-    public Fleet(List<Member> robots, PlannerLane lane, FleetPolicy policy, Timeline timeline) {
+    public Fleet(List<Member> robots, PlannerLane lane, FleetPolicy policy, Assigner rule, Timeline timeline) {
         this.robots = List.copyOf(robots);
         this.lane = lane;
         this.policy = policy;
+        this.rule = rule;
         this.timeline = timeline;
         this.world = robots.get(0).sim().model();
         for (Member m : this.robots) {
@@ -93,6 +99,11 @@ public final class Fleet {
     /** @return the policy's last sentence for each request: who holds it and why */
     public Map<Long, String> decisions() {
         return java.util.Collections.unmodifiableMap(decisions);
+    }
+
+    /** @return how long each decision took, wall-clock nanoseconds, in the order made */
+    public List<Long> decisionNanos() {
+        return List.copyOf(decisionNanos);
     }
 
     /** @return the requests that wait for a robot that may take them */
@@ -224,15 +235,16 @@ public final class Fleet {
         return new RequestForm(r.id(), r.requestedBy(), r.service(), r.requestedFor(), r.from(), r.to(), r.item());
     }
 
-    /** Asks the fleet policy, on the planner lane, about these requests with the robots as they are now. */
+    /** Asks the rule, on the planner lane, about these requests with the robots as they are now. */
     private List<FleetPolicy.Decision> decide(List<Request> requests) {
+        long t0 = System.nanoTime();
         List<FleetPolicy.Robot> bots = new ArrayList<>();
         Set<String> places = new HashSet<>();
         for (Member m : robots) {
-            ExecutiveSupervisor.FreeAt free = m.supervisor().freeAt();
-            String at = free.place() != null ? free.place() : nearestPlace(m);
-            places.add(at);
-            bots.add(new FleetPolicy.Robot(m.name(), stopped.get(m.name()), at, free.seconds()));
+            FleetPolicy.Robot bot = weigh(m);
+            places.add(bot.startPlace());
+            bot.held().forEach(h -> places.add(h.endPlace()));
+            bots.add(bot);
         }
         for (Request r : requests) {
             places.add(r.from());
@@ -241,7 +253,31 @@ public final class Fleet {
         List<FleetPolicy.Travel> travel = travel(places);
         List<SettingContract.Req> reqs = requests.stream().map(r -> new SettingContract.Req(r.id(), r.service(),
                 r.requestedBy(), r.requestedFor(), r.from(), r.to(), null)).toList();
-        return lane.ask(() -> policy.assign(reqs, bots, travel)).join();
+        List<FleetPolicy.Decision> out = lane.ask(() -> rule.assign(reqs, bots, travel)).join();
+        decisionNanos.add(System.nanoTime() - t0);
+        return out;
+    }
+
+    /**
+     * The robot as a rule weighs it: where its next piece of work can begin (the end of the leg under way, or where
+     * it stands) and when, and each request it holds with where and when it ends, in its plan's order.
+     */
+    private FleetPolicy.Robot weigh(Member m) {
+        ExecutiveSupervisor es = m.supervisor();
+        long now = now();
+        ExecutiveSupervisor.WorkStart start = es.workStart();
+        String startPlace = start.place() != null ? start.place() : nearestPlace(m);
+        double startSeconds = start.seconds();
+        List<FleetPolicy.Held> held = new ArrayList<>();
+        RequestManager.View view = es.requests();
+        for (Map.Entry<Long, kbh.memory.Eta> e : es.etas().entrySet()) {
+            Request r = view.get(e.getKey());
+            if (r != null && view.isOutstanding(r.id())) {
+                held.add(new FleetPolicy.Held(r.id(), r.requestedBy(), r.to(),
+                        Math.max(0, e.getValue().simMs() - now) / 1000.0));
+            }
+        }
+        return new FleetPolicy.Robot(m.name(), stopped.get(m.name()), startPlace, startSeconds, held);
     }
 
     /** Every leg between the places, learned where the fleet's memory drove it, else the straight line. */

@@ -21,10 +21,35 @@ public final class FleetPolicy {
      *
      * @param name the robot's name in the world file
      * @param stoppedWhy null when the robot is in service; else why it is stopped (braked, faulted)
-     * @param freePlace where it will have served what it holds (a place name)
-     * @param freeSeconds when, from now
+     * @param startPlace where its work begins: the place it stands at, or the stop it drives to
+     * @param startSeconds when, from now
+     * @param held what it holds, in its plan's order
      */
-    public record Robot(String name, String stoppedWhy, String freePlace, double freeSeconds) {
+    public record Robot(String name, String stoppedWhy, String startPlace, double startSeconds, List<Held> held) {
+        public Robot {
+            held = List.copyOf(held);
+        }
+
+        /** @return where it will have served all it holds */
+        public String freePlace() {
+            return held.isEmpty() ? startPlace : held.get(held.size() - 1).endPlace();
+        }
+
+        /** @return when it will have served all it holds, seconds from now */
+        public double freeSeconds() {
+            return held.stream().mapToDouble(Held::endSeconds).max().orElse(startSeconds);
+        }
+    }
+
+    /**
+     * A request a robot holds.
+     *
+     * @param id the request
+     * @param by who asked (the setting's priorities rank them)
+     * @param endPlace where its service ends
+     * @param endSeconds when, from now, by the robot's plan
+     */
+    public record Held(long id, String by, String endPlace, double endSeconds) {
     }
 
     /**
@@ -82,6 +107,11 @@ public final class FleetPolicy {
         return out;
     }
 
+    /** @return whether the robot has what the service needs (robot_equipment/2, service_needs/2) */
+    public boolean mayCarry(String robot, String service) {
+        return kb.holds("fleet_policy:may_carry(?, ?)", new Atom(robot), new Atom(service));
+    }
+
     /** @return whether the request under way on a robot that stops goes to another robot (else it stays) */
     public boolean handsOnWhenStopped(String service) {
         return kb.holds("fleet_policy:under_way_when_stopped(?, hand_on)", new Atom(service));
@@ -90,7 +120,14 @@ public final class FleetPolicy {
     private static Term term(Robot r) {
         Term state = r.stoppedWhy() == null ? new Atom("ready")
                 : new Compound("stopped", new Term[] {new Atom(r.stoppedWhy(), "string")});
-        return new Compound("robot", new Term[] {new Atom(r.name()), state,
-            new Atom(r.freePlace() == null ? "none" : r.freePlace()), new org.jpl7.Float(r.freeSeconds())});
+        Term start = new Compound("at", new Term[] {place(r.startPlace()), new org.jpl7.Float(r.startSeconds())});
+        Term held = org.jpl7.Util.termArrayToList(r.held().stream().map(h -> (Term) new Compound("held", new Term[] {
+            Terms.integer(h.id()), new Atom(h.by()), place(h.endPlace()), new org.jpl7.Float(h.endSeconds())}))
+                .toArray(Term[]::new));
+        return new Compound("robot", new Term[] {new Atom(r.name()), state, start, held});
+    }
+
+    private static Term place(String name) {
+        return new Atom(name == null ? "none" : name);
     }
 }

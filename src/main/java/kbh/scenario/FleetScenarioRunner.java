@@ -9,7 +9,9 @@ import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicLongArray;
 import kbh.controller.Controller;
+import kbh.fleet.Assigner;
 import kbh.fleet.Fleet;
+import kbh.fleet.PolicyAssigner;
 import kbh.memory.MemoryManager;
 import kbh.planner.FleetPolicy;
 import kbh.planner.KBPlanner;
@@ -41,6 +43,24 @@ public final class FleetScenarioRunner {
      */
     public static ScenarioResult run(ScenarioScript script, KBPlanner kb, Path worldFile, MemoryManager memory)
             throws InterruptedException {
+        return run(script, kb, worldFile, memory, PolicyAssigner::new).result();
+    }
+
+    /**
+     * A fleet run's result, and how long each of the fleet's decisions took (wall-clock nanoseconds).
+     *
+     * @param result the timeline and report
+     * @param decisionNanos each decision's wall-clock time, in the order made
+     */
+    public record Run(ScenarioResult result, List<Long> decisionNanos) {
+    }
+
+    /**
+     * @param rule the rule that names the robot of each request, made on the Policy-Base's fleet policy (the
+     *     fleet benchmark's baselines; a fleet otherwise runs the policy's own)
+     */
+    public static Run run(ScenarioScript script, KBPlanner kb, Path worldFile, MemoryManager memory,
+            java.util.function.Function<FleetPolicy, Assigner> rule) throws InterruptedException {
         if (script.contract() != kbh.planner.SettingFolder.Contract.REQUESTS) {
             throw new ScenarioFileException(script.file() + ": " + worldFile.getFileName() + " holds a fleet, and a"
                     + " fleet serves a setting of requests (the hospital's contract); this setting plans rounds");
@@ -61,7 +81,7 @@ public final class FleetScenarioRunner {
             members.add(new Fleet.Member(sim.start().name(), es, sim));
         }
         Timeline fleetLine = new Timeline();
-        Fleet fleet = new Fleet(members, lane, policy, fleetLine);
+        Fleet fleet = new Fleet(members, lane, policy, rule.apply(policy), fleetLine);
         FleetHri hri = new FleetHri(script.actions(), fleet, fleetLine);
         SimFloor floor = sims.get(0).floor();
         AtomicLongArray idleAt = new AtomicLongArray(members.size());
@@ -106,8 +126,9 @@ public final class FleetScenarioRunner {
                 .anyMatch(e -> e == null || e.status() == RequestManager.Status.REFUSED
                         || e.status() == RequestManager.Status.FAILED);
         RobotState first = members.get(0).supervisor().robot();
-        return new ScenarioResult(title, timeline(fleetLine, members), report, List.of(), world, first, !timedOut[0],
-                refused, List.of(), members.stream().map(Fleet.Member::name).toList());
+        return new Run(new ScenarioResult(title, timeline(fleetLine, members), report, List.of(), world, first,
+                !timedOut[0], refused, List.of(), members.stream().map(Fleet.Member::name).toList()),
+                fleet.decisionNanos());
     }
 
     /**

@@ -110,23 +110,29 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
     }
 
     /**
-     * Where and when the robot will have served every request it holds: the last visit ahead and its estimated
-     * arrival, seconds from now; where it stands when it holds none (a fleet's policy weighs robots by it).
+     * A place the robot will be at and when (a fleet's rule weighs robots by it).
      *
      * @param place a place of the world, or null when the robot has stood at none yet
      * @param seconds from now
      */
-    public record FreeAt(String place, double seconds) {
+    public record WorkStart(String place, double seconds) {
     }
 
-    /** @return where and when the robot is free: see {@link FreeAt} */
-    public FreeAt freeAt() {
-        List<Visit> ahead = visitsAhead();
-        if (ahead.isEmpty()) {
-            return new FreeAt(loop.position().from(), 0);
+    /**
+     * @return where the robot's next piece of work can begin and when: the end of the leg under way (a leg is
+     *     driven to its end before a new order starts) with its estimated arrival, or where it stands, now
+     */
+    public WorkStart workStart() {
+        EtaEstimator.Position at = loop.position();
+        Place target = currentTarget();
+        if (at.legStartMs() < 0 || target == null) {
+            return new WorkStart(at.from(), 0);
         }
-        long last = etas().values().stream().mapToLong(Eta::simMs).max().orElse(core.simMillis());
-        return new FreeAt(ahead.get(ahead.size() - 1).place(), Math.max(0, last - core.simMillis()) / 1000.0);
+        WorldModel world = core.controller().sim().model();
+        EtaEstimator eta = new EtaEstimator(memory.stm(), name -> world.findPlace(name).orElse(null),
+                kbh.sim.SimWorld.MAX_SPEED);
+        Map<Long, Eta> end = eta.estimate(at, List.of(new EtaEstimator.Stop(target.name(), List.of(-1L))));
+        return new WorkStart(target.name(), Math.max(0, end.get(-1L).simMs() - core.simMillis()) / 1000.0);
     }
 
     /**

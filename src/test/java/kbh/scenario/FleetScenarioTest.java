@@ -55,8 +55,8 @@ class FleetScenarioTest {
         assertEquals(List.of("r1", "r2"), first.robots());
         // Medicine travels in r1's locked drawer: every medicine request went to r1, and the policy says why.
         for (Timeline.Event e : first.events()) {
-            if (e.kind().word().equals("assigned") && e.text().contains("request 2 ")) {
-                assertEquals("Fleet: request 2 went to r1: r2 has no locked drawer; r1 reaches the start in about 67 s",
+            if (e.kind().word().equals("assigned") && e.text().contains("request 4 ")) {
+                assertEquals("Fleet: request 4 went to r1: r2 has no locked drawer; r1 reaches the start in about 23 s",
                         e.text());
             }
         }
