@@ -28,7 +28,8 @@ import picocli.CommandLine.Model.CommandSpec;
 /** {@code kbh bench}: measurements of KBH against the thesis's evaluation (section 5.4). */
 @Command(name = "bench", mixinStandardHelpOptions = true,
         description = "Benchmarks (thesis section 5.4).",
-        subcommands = {BenchCommand.Planner.class, SimBenchCommand.class, BenchCommand.Api.class, MemoryBenchCommand.class})
+        subcommands = {BenchCommand.Planner.class, SimBenchCommand.class, BenchCommand.Api.class, MemoryBenchCommand.class,
+            FleetBenchCommand.class})
 public final class BenchCommand {
 
     /** Runs the command alone, before it is registered in {@link Kbh}. */

@@ -99,10 +99,15 @@ final class GiveWay {
      *
      * @param blocker   the nearest laser point of the person in the robot's way
      * @param obstacles all laser points not on the map (people), planned around
+     * @param counted whether this one counts against the leg's {@link #MAX_TIMES} (a person; not a fleet's robot,
+     *     which drives on once it has passed)
      * @return the way to the refuge, or empty when there is no room (the robot keeps waiting)
      */
-    Optional<List<Point2>> start(PathPlanner planner, RobotState s, Point2 blocker, List<Point2> obstacles) {
-        times++;
+    Optional<List<Point2>> start(PathPlanner planner, RobotState s, Point2 blocker, List<Point2> obstacles,
+            boolean counted) {
+        if (counted) {
+            times++;
+        }
         held = 0;
         clear = 0;
         double d = Math.hypot(s.x() - blocker.x(), s.y() - blocker.y());

@@ -70,6 +70,18 @@ public final class Leg {
     /** The nearest laser point in the robot's lane ahead, of the last scan looked at; null when the lane is clear. */
     private Point2 blocker;
     private final GiveWay giveWay = new GiveWay();
+    /**
+     * Held by another robot of the fleet that this one does not give way to: this robot has the right of way (the
+     * other gives way), or the other drives no leg. It waits, and the wait is no stall.
+     */
+    private boolean waitingForRobot;
+    /** How long the robot has waited so for another robot; past ROBOT_PATIENCE it gives way all the same. */
+    private double robotWait;
+    /**
+     * Seconds a robot with the right of way waits for another before it too gives way: three robots in a corridor
+     * can hold each other in a ring that no right of way undoes, and one of them stepping aside does.
+     */
+    private static final double ROBOT_PATIENCE = 3 * GiveWay.AFTER;
     /** Whether the last drive step waited for someone in the lane ahead. */
     private boolean heldByObstacle;
     /** Steps taken to come to rest at the goal, or -1 while the robot is still on its way. */
@@ -92,6 +104,7 @@ public final class Leg {
      * @return UNREACHABLE when the map has no path, else null: tick the leg from now on
      */
     public NavResult begin() {
+        sim.setDriving(true);
         sim.resetClosestApproach();
         RobotState s = sim.robotState();
         lastX = s.x();
@@ -158,9 +171,14 @@ public final class Leg {
             return tick();
         } else {
             drive(s);
+            SimWorld.OtherRobot other = heldByObstacle ? robotAt(blocker) : null;
+            boolean forRobot = waitsForRobot(other);
+            robotWait = forRobot ? robotWait + SimWorld.DT : 0;
+            // A robot that stands is waited for as long as the leg may; one that drives, until patience runs out.
+            waitingForRobot = forRobot && (!other.driving() || robotWait < ROBOT_PATIENCE);
             if (giveWay.movingAside()) {
                 giveWay.reachedRefuge(s, SimWorld.DT);
-            } else if (giveWay.heldTooLong(s, heldByObstacle, SimWorld.DT)) {
+            } else if (!waitingForRobot && giveWay.heldTooLong(s, heldByObstacle, SimWorld.DT)) {
                 if (giveWay.exhausted()) {
                     sim.command(0, 0);
                     return result(NavOutcome.BLOCKED, String.format(Locale.ROOT,
@@ -168,7 +186,8 @@ public final class Leg {
                                     + " waiting for %.0f s, on the way to %s", GiveWay.MAX_TIMES, GiveWay.AFTER,
                             goalName));
                 }
-                giveWay.start(planner, s, blocker, List.copyOf(unmapped)).ifPresent(p -> {
+                // Giving way to a robot of the fleet is not counted against the leg: it drives on once passed.
+                giveWay.start(planner, s, blocker, List.copyOf(unmapped), other == null).ifPresent(p -> {
                     setWaypoints(p);
                     next = 0;
                 });
@@ -187,6 +206,32 @@ public final class Leg {
         }
         activeTime += SimWorld.DT;
         return null;
+    }
+
+    /** @return the other robot of the fleet whose body this laser point lies on, or null (a person, or none) */
+    private SimWorld.OtherRobot robotAt(Point2 p) {
+        if (p == null) {
+            return null;
+        }
+        for (SimWorld.OtherRobot o : sim.otherRobots()) {
+            if (Math.hypot(o.state().x() - p.x(), o.state().y() - p.y()) < SimWorld.ROBOT_RADIUS + 0.15) {
+                return o;
+            }
+        }
+        return null;
+    }
+
+    /**
+     * Between two robots that drive one gives way, or both would step aside and meet again: the robot first in the
+     * world file keeps the right of way and waits while the other gives way. Nobody gives way to a robot that
+     * drives no leg (it stands at a place, at its start, or braked): stepping aside would not move it; the detours
+     * go round it, and where none does the robot waits for it to drive off.
+     */
+    private boolean waitsForRobot(SimWorld.OtherRobot other) {
+        if (other == null) {
+            return false;
+        }
+        return !other.driving() || sim.rank() < other.rank();
     }
 
     /** The goal lies behind the robot and close: it drove over it. */
@@ -311,9 +356,10 @@ public final class Leg {
     private String stallReason(RobotState s) {
         contactTime = sim.inContact() ? contactTime + SimWorld.DT : 0;
         if (obstacleWait > 0) {
-            // Waiting for a person to pass is not a stall, unless it lasts too long.
+            // Waiting for a person to pass is not a stall, unless it lasts too long; waiting for a robot that gives
+            // way, or that stands on the goal, lasts as long as the leg may.
             noProgress = 0;
-            return obstacleWait > OBSTACLE_PATIENCE
+            return obstacleWait > OBSTACLE_PATIENCE && !waitingForRobot
                     ? String.format(Locale.ROOT, "an obstacle stood in the way for %.0f s;", OBSTACLE_PATIENCE) : null;
         }
         if (Math.hypot(s.x() - anchorX, s.y() - anchorY) > PROGRESS_STEP) {
@@ -367,6 +413,7 @@ public final class Leg {
     }
 
     private NavResult result(NavOutcome outcome, String reason) {
+        sim.setDriving(false);
         controller.clearRoute();
         RobotState f = sim.robotState();
         trajectory.add(new Point2(f.x(), f.y()));

@@ -90,6 +90,23 @@ public final class SimFloor {
         return List.copyOf(robots);
     }
 
+    int rankOf(SimWorld robot) {
+        return robots.indexOf(robot);
+    }
+
+    List<SimWorld.OtherRobot> othersThan(SimWorld robot) {
+        if (robots.size() == 1) {
+            return List.of();
+        }
+        List<SimWorld.OtherRobot> out = new ArrayList<>(robots.size() - 1);
+        for (int i = 0; i < robots.size(); i++) {
+            if (robots.get(i) != robot) {
+                out.add(new SimWorld.OtherRobot(i, robots.get(i).robotState(), robots.get(i).driving()));
+            }
+        }
+        return out;
+    }
+
     List<RobotStart> starts() {
         return starts;
     }

@@ -53,6 +53,7 @@ public final class SimWorld {
     private final Fixture robotFixture;
     private volatile Command command = new Command(0, 0);
     private volatile boolean emergencyStop;
+    private volatile boolean driving;
     private double v;
     private double w;
     private volatile RobotState state;
@@ -94,6 +95,35 @@ public final class SimWorld {
     /** @return the floor this robot drives on, with the other robots of its fleet */
     public SimFloor floor() {
         return floor;
+    }
+
+    /**
+     * Another robot of the floor as this one sees it.
+     *
+     * @param rank its place in the world file's order (0 first): the first has the right of way
+     * @param state its pose and speed after the last step
+     * @param driving whether it drives a leg now (else it stands: at a place, at its start, braked)
+     */
+    public record OtherRobot(int rank, RobotState state, boolean driving) {
+    }
+
+    /** The Controller's leg says it drives (thread-safe): the fleet's other robots see it. */
+    public void setDriving(boolean on) {
+        driving = on;
+    }
+
+    boolean driving() {
+        return driving;
+    }
+
+    /** @return this robot's place in the world file's order, 0 first */
+    public int rank() {
+        return floor.rankOf(this);
+    }
+
+    /** @return every other robot of the floor (none for a lone robot) */
+    public List<OtherRobot> otherRobots() {
+        return floor.othersThan(this);
     }
 
     /** @return the robot's name and start pose in the world file */
