@@ -1,8 +1,5 @@
 package kbh.bench;
 
-import java.io.IOException;
-import java.nio.file.Files;
-import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.LinkedHashMap;
@@ -15,21 +12,19 @@ import kbh.fleet.Assigner;
 import kbh.fleet.CostOnlyAssigner;
 import kbh.fleet.PolicyAssigner;
 import kbh.fleet.RoundRobinAssigner;
-import kbh.memory.MemoryManager;
 import kbh.planner.FleetPolicy;
 import kbh.planner.KBPlanner;
-import kbh.planner.Terms;
-import kbh.scenario.FleetScenarioRunner;
-import kbh.scenario.ScenarioScript;
+import kbh.planner.hospital.HospitalPlanner;
+import kbh.planner.hospital.HospitalUser;
 import kbh.util.EventKind;
 import kbh.util.KbhHome;
 import kbh.util.Timeline;
 
 /**
- * The fleet benchmark (issue 25): a generated hospital shift served by fleets of 1, 2 and 4 robots under three
- * assignment rules (the Policy-Base's fleet policy, a cost-only rule in the manner of Open-RMF's bidding, and
- * round robin), each run a real fleet scenario on the hospital's floor. It reports throughput, each user
- * category's wait from request to service start, and how long the fleet's decisions took.
+ * The fleet benchmark (issue 25): a generated hospital shift to be served by fleets of 1, 2 and 4 robots under
+ * three assignment rules (the Policy-Base's fleet policy, a cost-only rule in the manner of Open-RMF's bidding,
+ * and round robin), and the row each run gives: throughput, each user category's wait from request to service
+ * start, and how long the fleet's decisions took. {@code kbh bench fleet} runs each as a fleet scenario.
  */
 public final class FleetBenchmark {
     /**
@@ -53,13 +48,14 @@ public final class FleetBenchmark {
      * @param robots the fleet's size
      * @param requests requests in the shift
      * @param completed requests completed
+     * @param refused requests the door refused (the access policy's quota of requests a user may have waiting)
      * @param perHour completed requests per simulated hour, until the last completion
      * @param waitSeconds per category: {p50, p95} of the wait from request to service start, simulated seconds
      * @param decisionMedianMs the fleet's decisions, median wall-clock milliseconds
      * @param decisionP95Ms the same, 95th percentile
      * @param wallSeconds the run's wall-clock time
      */
-    public record Row(String rule, int robots, int requests, int completed, double perHour,
+    public record Row(String rule, int robots, int requests, int completed, int refused, double perHour,
             Map<String, double[]> waitSeconds, double decisionMedianMs, double decisionP95Ms, double wallSeconds) {
     }
 
@@ -85,44 +81,22 @@ public final class FleetBenchmark {
         return rules;
     }
 
-    /** Runs the shift on every fleet size under every rule; {@code each} hears each row as it is measured. */
-    public static List<Row> run(Shift shift, List<Integer> sizes, Path dir, java.util.function.Consumer<Row> each)
-            throws IOException, InterruptedException {
-        KBPlanner kb = new KBPlanner(KbhHome.policyBase("hospital"), KBPlanner.DEFAULT_TIME_LIMIT);
-        Map<String, Integer> ranks = ranks(kb);
-        Path scenario = dir.resolve("shift.scenario");
-        Generated g = shiftScenario(kb, shift);
-        Files.writeString(scenario, g.text());
-        List<Row> rows = new ArrayList<>();
-        for (int n : sizes) {
-            Path world = dir.resolve("hospital-" + n + "-robots.world");
-            Files.writeString(world, fleetWorld(n));
-            for (Map.Entry<String, Function<FleetPolicy, Assigner>> rule : rules().entrySet()) {
-                ScenarioScript script = ScenarioScript.read(scenario);
-                long t0 = System.nanoTime();
-                FleetScenarioRunner.Run run;
-                try (MemoryManager memory = MemoryManager.empty()) {
-                    run = FleetScenarioRunner.run(script, kb, world, memory, rule.getValue());
-                }
-                double wall = (System.nanoTime() - t0) / 1e9;
-                Row row = row(rule.getKey(), n, shift.requests(), run, g.requesters(), ranks, wall);
-                rows.add(row);
-                each.accept(row);
-            }
-        }
-        return rows;
-    }
-
     /**
-     * @param requesters who asks each request, in the scenario's order: the fleet numbers them so, from 1
+     * One row from a fleet run.
+     *
+     * @param events the run's timeline
+     * @param report the run's final report (a refused request is one line)
+     * @param decisionNanos each decision's wall-clock time
+     * @param askedBy who asked each request, by id
+     * @param ranks each user's rank, by id ({@link #ranks})
      */
-    private static Row row(String rule, int robots, int requests, FleetScenarioRunner.Run run, List<String> requesters,
-            Map<String, Integer> ranks, double wall) {
+    public static Row row(String rule, int robots, int requests, List<Timeline.Event> events, List<String> report,
+            List<Long> decisionNanos, Map<Long, String> askedBy, Map<String, Integer> ranks, double wall) {
         Map<Long, Long> asked = new HashMap<>();
         Map<Long, Long> started = new HashMap<>();
         long lastDone = 0;
         int completed = 0;
-        for (Timeline.Event e : run.result().events()) {
+        for (Timeline.Event e : events) {
             if (e.kind() == EventKind.ASSIGNED) {
                 asked.putIfAbsent(e.requestId(), e.simMillis());
             } else if (e.kind() == EventKind.SERVICE_STARTED) {
@@ -132,61 +106,51 @@ public final class FleetBenchmark {
                 lastDone = Math.max(lastDone, e.simMillis());
             }
         }
+        // Refused at the fleet (the quota) or at a robot's door (a duplicate): each is a line of the report.
+        int refused = (int) report.stream().filter(l -> l.contains("): refused (")).count();
         Map<String, List<Double>> waits = new LinkedHashMap<>();
         for (String c : List.of("doctor", "emergency", "nurse", "vip", "patient")) {
             waits.put(c, new ArrayList<>());
         }
         for (Map.Entry<Long, Long> s : started.entrySet()) {
             Long a = asked.get(s.getKey());
-            int i = (int) (long) s.getKey() - 1;
-            Integer rank = i >= 0 && i < requesters.size() ? ranks.get(requesters.get(i)) : null;
+            String who = askedBy.get(s.getKey());
+            Integer rank = who == null ? null : ranks.get(who);
             if (a != null && rank != null) {
                 waits.get(CATEGORY.get(rank)).add((s.getValue() - a) / 1000.0);
             }
         }
         Map<String, double[]> summary = new LinkedHashMap<>();
         waits.forEach((c, w) -> summary.put(c, new double[] {percentile(w, 50), percentile(w, 95)}));
-        List<Double> ms = run.decisionNanos().stream().map(n -> n / 1e6).toList();
+        List<Double> ms = decisionNanos.stream().map(n -> n / 1e6).toList();
         double hours = lastDone / 3_600_000.0;
-        return new Row(rule, robots, requests, completed, hours > 0 ? completed / hours : 0, summary,
+        return new Row(rule, robots, requests, completed, refused, hours > 0 ? completed / hours : 0, summary,
                 percentile(ms, 50), percentile(ms, 95), wall);
     }
 
     /** @return each user's rank (user_priority_policy:user_rank/2), by id */
-    private static Map<String, Integer> ranks(KBPlanner kb) {
+    public static Map<String, Integer> ranks(KBPlanner kb) {
+        HospitalPlanner hospital = new HospitalPlanner(kb);
         Map<String, Integer> out = new HashMap<>();
-        for (var t : Terms.list(kb.once("findall(U-K, (user_facts:user(U, _, _, _, _),"
-                + " user_priority_policy:user_rank(U, K)), L)").get("L"))) {
-            out.put(Terms.text(t.arg(1)), t.arg(2).intValue());
+        for (HospitalUser u : hospital.users()) {
+            out.put(u.id(), hospital.rank(u.id()));
         }
         return out;
     }
 
-    /**
-     * A generated shift.
-     *
-     * @param text the scenario file
-     * @param requesters who asks each request, in the file's order
-     */
-    record Generated(String text, List<String> requesters) {
-    }
-
     /** @return the shift as a scenario file: the robots start, then the requests at random times, seeded */
-    static Generated shiftScenario(KBPlanner kb, Shift shift) {
+    public static String shiftScenario(KBPlanner kb, Shift shift) {
         Random rnd = new Random(shift.seed());
+        HospitalPlanner hospital = new HospitalPlanner(kb);
         List<String[]> users = new ArrayList<>();
         List<String> patients = new ArrayList<>();
-        for (var t : Terms.list(kb.once("findall(U-C, user_facts:user(U, _, C, _, _), L)").get("L"))) {
-            String id = Terms.text(t.arg(1));
-            users.add(new String[] {id, Terms.text(t.arg(2))});
-            if (Terms.text(t.arg(2)).equals("patient")) {
-                patients.add(id);
-            }
-        }
         Map<String, List<String>> may = new HashMap<>();
-        for (String[] u : users) {
-            may.put(u[0], Terms.strings(kb.once("findall(S, service_execution_policy:may_request(?, S), L)",
-                    Terms.atom(u[0])).get("L")));
+        for (HospitalUser u : hospital.users()) {
+            users.add(new String[] {u.id(), u.category()});
+            if (u.category().equals("patient")) {
+                patients.add(u.id());
+            }
+            may.put(u.id(), hospital.mayRequest(u.id()));
         }
         List<Long> times = new ArrayList<>();
         for (int i = 0; i < shift.requests(); i++) {
@@ -198,10 +162,8 @@ public final class FleetBenchmark {
                 .append("scenario hospital\n")
                 .append("time-limit ").append(Timeline.clock((long) (shift.hours() * 4 * 3_600_000) + 3_600_000))
                 .append('\n').append("at 00:00:01 start\n");
-        List<String> requesters = new ArrayList<>();
         for (long t : times) {
             String[] u = users.get(rnd.nextInt(users.size()));
-            requesters.add(u[0]);
             List<String> services = may.get(u[0]);
             String service = services.get(rnd.nextInt(services.size()));
             String forWhom = u[1].equals("patient") && !service.equals("deliverMedicine") ? u[0]
@@ -214,11 +176,11 @@ public final class FleetBenchmark {
             b.append(String.format(Locale.ROOT, "at %s request %s %s %s %s %s%n", Timeline.clock(t), u[0], service,
                     forWhom, from, to));
         }
-        return new Generated(b.toString(), requesters);
+        return b.toString();
     }
 
     /** @return the hospital's floor with n robots, r1 to rn, at the first n docks */
-    static String fleetWorld(int n) {
+    public static String fleetWorld(int n) {
         if (n < 1 || n > DOCKS.size()) {
             throw new IllegalArgumentException("a fleet of 1 to " + DOCKS.size() + " robots, not " + n);
         }

@@ -9,6 +9,15 @@ import java.util.Locale;
 import java.util.concurrent.Callable;
 import kbh.bench.CsvFile;
 import kbh.bench.FleetBenchmark;
+import java.util.Map;
+import java.util.function.Function;
+import kbh.fleet.Assigner;
+import kbh.memory.MemoryManager;
+import kbh.planner.FleetPolicy;
+import kbh.planner.KBPlanner;
+import kbh.scenario.FleetScenarioRunner;
+import kbh.scenario.ScenarioScript;
+import kbh.util.KbhHome;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
@@ -63,16 +72,17 @@ public final class FleetBenchCommand implements Callable<Integer> {
         FleetBenchmark.Shift shift = new FleetBenchmark.Shift(n, h, seed);
         pw.printf(Locale.ROOT, "kbh bench fleet: %d requests over %.2f simulated h (seed %d), robots %s%n", n, h, seed,
                 robots);
-        pw.printf("%-12s %6s %9s %8s  %-60s %15s %7s%n", "rule", "robots", "done", "per h",
+        pw.printf("%-12s %6s %9s %7s %8s  %-60s %15s %7s%n", "rule", "robots", "done", "refused", "per h",
                 "wait p50/p95 s: doctor | emergency | nurse | vip | patient", "decide ms p50/95", "wall s");
         pw.flush();
         Path dir = keep != null ? Files.createDirectories(keep) : Files.createTempDirectory("kbh-bench-fleet");
         List<List<String>> csv = new ArrayList<>();
         try {
-            FleetBenchmark.run(shift, robots, dir, row -> {
+            run(shift, robots, dir, row -> {
                 StringBuilder waits = new StringBuilder();
                 List<String> line = new ArrayList<>(List.of(row.rule(), String.valueOf(row.robots()),
-                        String.valueOf(row.requests()), String.valueOf(row.completed()), f1(row.perHour())));
+                        String.valueOf(row.requests()), String.valueOf(row.completed()), String.valueOf(row.refused()),
+                        f1(row.perHour())));
                 for (String c : CATEGORIES) {
                     double[] w = row.waitSeconds().get(c);
                     waits.append(waits.length() == 0 ? "" : " | ").append(f0(w[0])).append('/').append(f0(w[1]));
@@ -81,15 +91,16 @@ public final class FleetBenchCommand implements Callable<Integer> {
                 }
                 line.addAll(List.of(f1(row.decisionMedianMs()), f1(row.decisionP95Ms()), f1(row.wallSeconds())));
                 csv.add(line);
-                pw.printf(Locale.ROOT, "%-12s %6d %4d/%-4d %8.1f  %-60s %7.1f/%-7.1f %7.1f%n", row.rule(), row.robots(),
-                        row.completed(), row.requests(), row.perHour(), waits, row.decisionMedianMs(),
+                pw.printf(Locale.ROOT, "%-12s %6d %4d/%-4d %7d %8.1f  %-60s %7.1f/%-7.1f %7.1f%n", row.rule(),
+                        row.robots(), row.completed(), row.requests(), row.refused(), row.perHour(), waits, row.decisionMedianMs(),
                         row.decisionP95Ms(), row.wallSeconds());
                 pw.flush();
             });
         } finally {
             deleteUnlessKept(dir);
         }
-        List<String> header = new ArrayList<>(List.of("rule", "robots", "requests", "completed", "completed_per_hour"));
+        List<String> header = new ArrayList<>(List.of("rule", "robots", "requests", "completed", "refused",
+                "completed_per_hour"));
         for (String c : CATEGORIES) {
             header.add(c + "_wait_p50_s");
             header.add(c + "_wait_p95_s");
@@ -99,6 +110,34 @@ public final class FleetBenchCommand implements Callable<Integer> {
         CsvFile.write(out.resolve("fleet.csv"), header, csv);
         pw.println("wrote " + out.resolve("fleet.csv"));
         return ExitCodes.OK;
+    }
+
+    /** Runs the shift on every fleet size under every rule, each a fleet scenario; {@code each} hears each row. */
+    static List<FleetBenchmark.Row> run(FleetBenchmark.Shift shift, List<Integer> sizes, Path dir,
+            java.util.function.Consumer<FleetBenchmark.Row> each) throws java.io.IOException, InterruptedException {
+        KBPlanner kb = new KBPlanner(KbhHome.policyBase("hospital"), KBPlanner.DEFAULT_TIME_LIMIT);
+        Map<String, Integer> ranks = FleetBenchmark.ranks(kb);
+        Path scenario = dir.resolve("shift.scenario");
+        Files.writeString(scenario, FleetBenchmark.shiftScenario(kb, shift));
+        List<FleetBenchmark.Row> rows = new ArrayList<>();
+        for (int n : sizes) {
+            Path world = dir.resolve("hospital-" + n + "-robots.world");
+            Files.writeString(world, FleetBenchmark.fleetWorld(n));
+            for (Map.Entry<String, Function<FleetPolicy, Assigner>> rule : FleetBenchmark.rules().entrySet()) {
+                ScenarioScript script = ScenarioScript.read(scenario);
+                long t0 = System.nanoTime();
+                FleetScenarioRunner.Run run;
+                try (MemoryManager memory = MemoryManager.empty()) {
+                    run = FleetScenarioRunner.run(script, kb, world, memory, rule.getValue());
+                }
+                double wall = (System.nanoTime() - t0) / 1e9;
+                FleetBenchmark.Row row = FleetBenchmark.row(rule.getKey(), n, shift.requests(), run.result().events(),
+                        run.result().report(), run.decisionNanos(), run.askedBy(), ranks, wall);
+                rows.add(row);
+                each.accept(row);
+            }
+        }
+        return rows;
     }
 
     private void deleteUnlessKept(Path dir) throws java.io.IOException {

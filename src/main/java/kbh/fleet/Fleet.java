@@ -49,6 +49,8 @@ public final class Fleet {
     /** Requests no robot may take now, with the policy's sentence. */
     private final Map<Long, Request> waiting = new LinkedHashMap<>();
     private final Map<Long, String> decisions = new LinkedHashMap<>();
+    /** Who asked each request the fleet took (the quota counts a user's requests over every robot). */
+    private final Map<Long, String> askedBy = new LinkedHashMap<>();
     /** Robots that are stopped, and why; changes heard from their timelines, applied at the next settle. */
     private final Map<String, String> stopped = new LinkedHashMap<>();
     private final Map<String, String> heardStopped = new ConcurrentHashMap<>();
@@ -101,6 +103,11 @@ public final class Fleet {
         return java.util.Collections.unmodifiableMap(decisions);
     }
 
+    /** @return who asked each request the fleet took, by id */
+    public Map<Long, String> askedBy() {
+        return java.util.Collections.unmodifiableMap(askedBy);
+    }
+
     /** @return how long each decision took, wall-clock nanoseconds, in the order made */
     public List<Long> decisionNanos() {
         return List.copyOf(decisionNanos);
@@ -118,9 +125,14 @@ public final class Fleet {
      * @return the door's answer; a request no robot may take now is accepted and waits
      */
     public Ack submit(RequestForm typed) {
+        Ack overQuota = quota(typed.requestedBy());
+        if (overQuota != null) {
+            return overQuota; // no id, as at a lone robot's door
+        }
         long id = nextId++;
         RequestForm form = new RequestForm(id, typed.requestedBy(), typed.service(), typed.requestedFor(),
                 typed.from(), typed.to(), typed.item());
+        askedBy.put(id, typed.requestedBy());
         String service = robots.get(0).supervisor().setting().serviceNamed(typed.service());
         Request r = new Request(id, service == null ? typed.service() : service, form.requestedBy(),
                 form.requestedFor(), form.from(), form.to(), form.item());
@@ -134,6 +146,24 @@ public final class Fleet {
             return Ack.refused(Ack.Kind.POLICY, why, null, null);
         }
         return place(r, d.get(0));
+    }
+
+    /**
+     * The access policy's quota over the whole fleet: a user's requests still to be served, on every robot and
+     * waiting, count (each robot's door takes the fleet's requests with their ids, as handed in already).
+     *
+     * @return the refusal, or null when the user may ask
+     */
+    private Ack quota(String user) {
+        long mine = askedBy.entrySet().stream().filter(e -> e.getValue().equals(user))
+                .filter(e -> waiting.containsKey(e.getKey()) || outstanding(e.getKey())).count();
+        kbh.supervisor.Door.Refusal full = lane.ask(() -> robots.get(0).supervisor().door().quota(user, mine)).join();
+        return full == null ? null : Ack.refused(Ack.Kind.QUOTA, full.sentence(), full.rule(), null);
+    }
+
+    private boolean outstanding(long id) {
+        RequestManager.Entry e = entry(id);
+        return e != null && e.status().outstanding();
     }
 
     private long now() {

@@ -66,9 +66,9 @@ final class FleetHri {
         switch (a.verb()) {
             case "request" -> {
                 Ack ack = fleet.submit(new RequestForm(w.get(0), w.get(1), w.get(2), w.get(3), w.get(4)));
-                if (!ack.accepted()) {
-                    timeline.add(now, EventKind.REFUSED, "Request refused (" + a.where() + "): " + ack.message(),
-                            ack.requestId());
+                if (!ack.accepted() && ack.requestId() == 0) {
+                    // A refusal with an id is the robot's, on its timeline and in its report already.
+                    timeline.add(now, EventKind.REFUSED, "Request refused (" + a.where() + "): " + ack.message());
                     refused.add("request of " + a.where() + " (" + String.join(" ", w) + "): refused (" + ack.message()
                             + ")");
                 }

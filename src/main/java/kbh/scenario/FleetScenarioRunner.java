@@ -51,8 +51,9 @@ public final class FleetScenarioRunner {
      *
      * @param result the timeline and report
      * @param decisionNanos each decision's wall-clock time, in the order made
+     * @param askedBy who asked each request the fleet took, by id
      */
-    public record Run(ScenarioResult result, List<Long> decisionNanos) {
+    public record Run(ScenarioResult result, List<Long> decisionNanos, Map<Long, String> askedBy) {
     }
 
     /**
@@ -128,7 +129,7 @@ public final class FleetScenarioRunner {
         RobotState first = members.get(0).supervisor().robot();
         return new Run(new ScenarioResult(title, timeline(fleetLine, members), report, List.of(), world, first,
                 !timedOut[0], refused, List.of(), members.stream().map(Fleet.Member::name).toList()),
-                fleet.decisionNanos());
+                fleet.decisionNanos(), fleet.askedBy());
     }
 
     /**

@@ -78,7 +78,7 @@ public final class Door {
      * @return null when the user may have one more request outstanding (the access policy's max_outstanding/2 for
      *     their role), else why not
      */
-    Refusal quota(String user, long outstanding) {
+    public Refusal quota(String user, long outstanding) {
         if (access == null) {
             return null;
         }

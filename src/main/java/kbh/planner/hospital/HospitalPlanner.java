@@ -120,6 +120,18 @@ public final class HospitalPlanner {
         return out;
     }
 
+    /** @return the user's rank by the priority policy (user_priority_policy:user_rank/2), or -1 when unranked */
+    public int rank(String userId) {
+        Map<String, Term> r = kb.once("user_priority_policy:user_rank(?, K)", Terms.atom(userId));
+        return r == null ? -1 : r.get("K").intValue();
+    }
+
+    /** @return the services the user may request (service_execution_policy:may_request/2) */
+    public List<String> mayRequest(String userId) {
+        return Terms.strings(kb.once("findall(S, service_execution_policy:may_request(?, S), L)", Terms.atom(userId))
+                .get("L"));
+    }
+
     /** @return the location names the Policy-Base knows */
     public List<String> locations() {
         return Terms.strings(kb.once("findall(N, location_facts:location(N), L)").get("L"));
