@@ -253,7 +253,13 @@ public final class WorldRenderer {
     }
 
     private void drawRobotStart(Graphics2D g) {
-        RobotStart r = model.robot();
+        // A fleet's robots each under their name; the one robot of a world as its start.
+        for (RobotStart r : model.robots()) {
+            drawRobotStart(g, r, model.robots().size() == 1 ? "start" : r.name());
+        }
+    }
+
+    private void drawRobotStart(Graphics2D g, RobotStart r, String name) {
         double rad = 0.25 * scale;
         double x = px(r.x());
         double y = py(r.y());
@@ -262,7 +268,7 @@ public final class WorldRenderer {
         g.draw(new Ellipse2D.Double(x - rad, y - rad, 2 * rad, 2 * rad));
         g.draw(new Line2D.Double(x, y, x + 1.6 * rad * Math.cos(r.yaw()), y - 1.6 * rad * Math.sin(r.yaw())));
         g.setStroke(new BasicStroke(1f));
-        label(g, "start", x, y + rad, ROBOT);
+        label(g, name, x, y + rad, ROBOT);
     }
 
     private void drawPlaces(Graphics2D g) {
