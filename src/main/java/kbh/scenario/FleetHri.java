@@ -8,16 +8,19 @@ import kbh.fleet.Fleet;
 import kbh.supervisor.Ack;
 import kbh.supervisor.Door;
 import kbh.supervisor.RequestForm;
+import kbh.supervisor.RequestManager;
 import kbh.util.EventKind;
 import kbh.util.Timeline;
 
 /**
  * The scripted HRI panel of a fleet's scenario: each line is played after the physics step of its time, while
  * every robot's thread waits for the next step. A request goes to the fleet; start and schedule reach every
- * robot; brake, release and fault take a robot's name first (brake and release without one act on all).
+ * robot; brake, release and fault take a robot's name first (brake and release without one act on all); why
+ * says the fleet policy's words for each request held, then each robot's plan explained.
  */
 final class FleetHri {
-    private static final List<String> VERBS = List.of("request", "schedule", "start", "brake", "release", "fault");
+    private static final List<String> VERBS = List.of("request", "schedule", "start", "brake", "release", "fault",
+            "why");
 
     private final Deque<ScenarioAction> pending;
     private final Fleet fleet;
@@ -76,11 +79,29 @@ final class FleetHri {
             case "schedule" -> fleet.robots().forEach(m -> m.supervisor().schedule().join());
             case "start" -> fleet.robots().forEach(m -> m.supervisor().startService(Door.OPERATOR).join());
             case "fault" -> fleet.robot(w.get(0)).supervisor().fault(reason(w.subList(1, w.size()), "a scripted fault"));
+            case "why" -> why(now);
             case "brake" -> robots(w).forEach(m -> m.supervisor().brake(Door.OPERATOR, reason(rest(w), "stop requested"))
                     .join());
             case "release" -> robots(w).forEach(m -> m.supervisor().release(Door.OPERATOR, reason(rest(w), "released"))
                     .join());
             default -> throw new IllegalStateException("unplayed verb " + a.verb());
+        }
+    }
+
+    /**
+     * The console's why, on the timeline: for each request the fleet holds, the fleet policy's last sentence on
+     * it; then each robot's explanation of its own plan, by the setting's policies.
+     */
+    private void why(long now) {
+        fleet.decisions().forEach((id, words) -> {
+            RequestManager.Entry e = fleet.entry(id);
+            if (e == null || e.status().outstanding()) {
+                timeline.add(now, EventKind.WHY, "Why: " + words, id);
+            }
+        });
+        for (Fleet.Member m : fleet.robots()) {
+            m.supervisor().explain().join().forEach(line -> timeline.add(now, EventKind.WHY, "Why (" + m.name() + "): "
+                    + line));
         }
     }
 

@@ -132,15 +132,31 @@ class FleetScenarioTest {
         }
     }
 
+    /** why says the fleet policy's words for each request held, then each robot's plan as its policies explain it. */
+    @Test
+    void whySaysWhoHoldsEachRequestAndWhyThenEachRobotsPlan(@TempDir Path dir) throws Exception {
+        Path s = dir.resolve("why.scenario");
+        Files.writeString(s, "scenario hospital\nat 00:00:35 request p02 provideInfo p03 femaleWard maleWard\n"
+                + "at 00:00:35 request n01 deliverMedicine p02 nursesRoom femaleWard\nat 00:00:40 start\n"
+                + "at 00:01:00 request d01 guidePatient p03 doctorsRoom vipCabin\nat 00:01:01 why\n");
+        List<String> why = run(s).events().stream().filter(e -> e.kind().word().equals("why")).map(Timeline.Event::text)
+                .toList();
+        assertEquals(6, why.size(), why.toString());
+        assertEquals("Why: request 3 went to r2: r1 would reach it in about 29 s; r2 reaches the start in about 13 s",
+                why.get(2));
+        assertTrue(why.get(3).startsWith("Why (r1): request 2 (deliverMedicine by n01"), why.get(3));
+        assertTrue(why.get(5).startsWith("Why (r2): request 3 (guidePatient by d01"), why.get(5));
+    }
+
     @Test
     void aFleetScenarioNamesTheRobotOfAFaultAndPlaysOnlyWhatAFleetDoes(@TempDir Path dir) throws Exception {
         Path s = dir.resolve("bad.scenario");
         Files.writeString(s, "scenario hospital\nat 00:00:01 start\nat 00:00:05 fault r9 smoke\n");
         ScenarioFileException e = assertThrows(ScenarioFileException.class, () -> run(s));
         assertTrue(e.getMessage().endsWith(":3: fault names a robot of the fleet first (r1, r2)"), e.getMessage());
-        Files.writeString(s, "scenario hospital\nat 00:00:01 start\nat 00:00:05 why\n");
+        Files.writeString(s, "scenario hospital\nat 00:00:01 start\nat 00:00:05 stop\n");
         e = assertThrows(ScenarioFileException.class, () -> run(s));
-        assertTrue(e.getMessage().contains("a fleet's scenario plays request, schedule, start, brake, release, fault;"
-                + " 'why' is for one robot"), e.getMessage());
+        assertTrue(e.getMessage().contains("a fleet's scenario plays request, schedule, start, brake, release, fault,"
+                + " why; 'stop' is for one robot"), e.getMessage());
     }
 }
