@@ -113,11 +113,6 @@ public final class Fleet {
         return List.copyOf(decisionNanos);
     }
 
-    /** @return the requests that wait for a robot that may take them */
-    public List<Request> waiting() {
-        return List.copyOf(waiting.values());
-    }
-
     /**
      * A person's request: the fleet policy names the robot, whose door then takes it as a lone robot's would
      * (the access policy, the setting's intake) and plans it.
@@ -125,7 +120,13 @@ public final class Fleet {
      * @return the door's answer; a request no robot may take now is accepted and waits
      */
     public Ack submit(RequestForm typed) {
-        Ack overQuota = quota(typed.requestedBy());
+        Ack overQuota;
+        try {
+            overQuota = quota(typed.requestedBy());
+        } catch (java.util.concurrent.CompletionException e) {
+            return Ack.refused(Ack.Kind.POLICY, "the access policy did not answer: "
+                    + kbh.util.Failures.describe(e.getCause()), null, null);
+        }
         if (overQuota != null) {
             return overQuota; // no id, as at a lone robot's door
         }
