@@ -72,14 +72,19 @@ public final class FleetScenarioRunner {
         List<SimWorld> sims = SimFloor.fleet(world);
         PlannerLane lane = new PlannerLane();
         List<Fleet.Member> members = new ArrayList<>();
+        Map<String, TrajectoryRecorder> paths = new java.util.LinkedHashMap<>();
         for (SimWorld sim : sims) {
             // Each robot's setting sees the world with itself as the robot: it returns to its own start.
             ScenarioCast cast = ScenarioCast.of(script, kb, world.asSeenBy(sim.start()));
             startsAtTheStartPoint(sim, cast.setting(), worldFile);
-            ExecutiveSupervisor es = new ExecutiveSupervisor(cast.setting(), new Controller(sim), new Timeline(),
+            Controller controller = new Controller(sim);
+            ExecutiveSupervisor es = new ExecutiveSupervisor(cast.setting(), controller, new Timeline(),
                     memory, lane);
             es.confirmHandOvers(script.handOversConfirmed());
             members.add(new Fleet.Member(sim.start().name(), es, sim));
+            TrajectoryRecorder path = new TrajectoryRecorder();
+            controller.addStepObserver(path);
+            paths.put(sim.start().name(), path);
         }
         Timeline fleetLine = new Timeline();
         Fleet fleet = new Fleet(members, lane, policy, rule.apply(policy), fleetLine);
@@ -127,8 +132,10 @@ public final class FleetScenarioRunner {
                 .anyMatch(e -> e == null || e.status() == RequestManager.Status.REFUSED
                         || e.status() == RequestManager.Status.FAILED);
         RobotState first = members.get(0).supervisor().robot();
+        Map<String, List<kbh.world.Point2>> driven = new java.util.LinkedHashMap<>();
+        paths.forEach((name, path) -> driven.put(name, path.points()));
         return new Run(new ScenarioResult(title, timeline(fleetLine, members), report, List.of(), world, first,
-                !timedOut[0], refused, List.of(), members.stream().map(Fleet.Member::name).toList()),
+                !timedOut[0], refused, List.of(), driven),
                 fleet.decisionNanos(), fleet.askedBy());
     }
 

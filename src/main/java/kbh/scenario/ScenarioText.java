@@ -69,11 +69,18 @@ public final class ScenarioText {
      */
     public static java.util.List<String> drawPng(ScenarioResult r, Path png) throws IOException {
         java.util.List<String> legend = new java.util.ArrayList<>();
-        WorldRenderer w = new WorldRenderer(r.world()).withTrajectory(r.trajectory());
+        WorldRenderer w = new WorldRenderer(r.world());
+        if (r.robotPaths().isEmpty()) {
+            w = w.withTrajectory(r.trajectory());
+        }
+        int k = 0;
+        for (var path : r.robotPaths().entrySet()) {
+            w = w.withTrajectory(path.getValue(), FLEET_COLORS.get(k++ % FLEET_COLORS.size()));
+        }
         int n = 0;
         for (Timeline.Event e : r.events()) {
             if (MARKED.contains(e.kind())) {
-                Point2 at = positionAt(r, e.simMillis());
+                Point2 at = positionAt(r, e);
                 if (at != null) {
                     w = w.withMarker(at, (++n) + " " + e.clock());
                     legend.add(n + " " + e.clock() + " " + e.text());
@@ -84,8 +91,21 @@ public final class ScenarioText {
         return legend;
     }
 
-    private static Point2 positionAt(ScenarioResult r, long millis) {
-        int i = (int) Math.min(r.trajectory().size() - 1, millis / 500);
-        return i < 0 ? null : r.trajectory().get(i);
+    /** A fleet's robots' paths, in the world's order: green (as one robot's), blue, purple, brown. */
+    private static final java.util.List<java.awt.Color> FLEET_COLORS = java.util.List.of(new java.awt.Color(0, 150, 60),
+            new java.awt.Color(30, 90, 220), new java.awt.Color(150, 40, 170), new java.awt.Color(140, 90, 30));
+
+    /** @return where the robot the event is about stood at its time (a fleet's event names its robot first) */
+    private static Point2 positionAt(ScenarioResult r, Timeline.Event e) {
+        java.util.List<Point2> path = r.trajectory();
+        int colon = e.text().indexOf(": ");
+        if (!r.robotPaths().isEmpty()) {
+            path = colon < 0 ? null : r.robotPaths().get(e.text().substring(0, colon));
+        }
+        if (path == null) {
+            return null;
+        }
+        int i = (int) Math.min(path.size() - 1, e.simMillis() / 500);
+        return i < 0 ? null : path.get(i);
     }
 }
