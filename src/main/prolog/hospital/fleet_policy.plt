@@ -50,6 +50,19 @@ test(the_words_say_why_the_other_robot_was_passed_over,
 test(medicine_under_way_stays, [true(What == stay)]) :-
     fleet_policy:under_way_when_stopped(deliverMedicine, What).
 
+test(medicine_under_way_is_not_handed_on, [fail]) :-
+    % asked as Java asks it, with the answer given
+    fleet_policy:under_way_when_stopped(deliverMedicine, hand_on).
+
+test(free_after_the_latest_to_end_of_what_it_serves_first, R-Reach == r2-69) :-
+    % r1 holds a doctor's request ending at 300 s listed before a nurse's ending at 60 s: a regular patient's
+    % request waits for both, so r1 is free at 300 s (not 60 s); r2 at 60 s + 9 s.
+    travel(T),
+    fleet_policy:assignment([request(9, guidePatient, p05, p03, doctorsRoom, vipCabin, none)],
+        [robot(r1, ready, at(nursesRoom, 0), [held(5, d01, femaleWard, 300), held(6, n01, femaleWard, 60)]),
+         robot(r2, ready, at(westCorridorRight, 10), [held(7, d01, femaleWard, 60)])], T, Ds),
+    Ds = [decide(9, R, Reach, _)].
+
 test(a_guided_patient_is_handed_on, [true(What == hand_on)]) :-
     fleet_policy:under_way_when_stopped(guidePatient, What).
 

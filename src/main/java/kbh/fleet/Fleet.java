@@ -56,6 +56,8 @@ public final class Fleet {
     private final Map<String, String> heardStopped = new ConcurrentHashMap<>();
     private final Set<String> heardReleased = ConcurrentHashMap.newKeySet();
     private long nextId = 1;
+    /** Set when the run ends: robots that stop from then on are shutting down, and nothing is handed on. */
+    private volatile boolean ending;
 
     /**
      * @param robots the robots, in the world file's order, their supervisors not yet activated
@@ -101,6 +103,11 @@ public final class Fleet {
     /** @return the policy's last sentence for each request: who holds it and why */
     public Map<Long, String> decisions() {
         return java.util.Collections.unmodifiableMap(decisions);
+    }
+
+    /** The run is over: from now on the fleet decides nothing (its robots are being halted). */
+    public void end() {
+        ending = true;
     }
 
     /** @return who asked each request the fleet took, by id */
@@ -177,11 +184,22 @@ public final class Fleet {
      * for a robot are decided again whenever a robot stops or is released.
      */
     public void settle() {
+        if (ending) {
+            return;
+        }
         boolean changed = false;
         Map<Long, String> heldBy = new LinkedHashMap<>();
         List<Request> again = new ArrayList<>();
         for (Member m : robots) {
+            if (!m.supervisor().robotControllerRunning() && !heardStopped.containsKey(m.name())
+                    && !stopped.containsKey(m.name()) && m.sim().steps() > 0) {
+                heardStopped.put(m.name(), "its controller stopped");
+            }
+            boolean releasedNow = heardReleased.remove(m.name());
             String why = heardStopped.remove(m.name());
+            if (why != null && releasedNow && !stopped.containsKey(m.name())) {
+                continue; // braked and released within one step: nothing to hand on
+            }
             if (why != null && !stopped.containsKey(m.name())) {
                 stopped.put(m.name(), why);
                 changed = true;
@@ -190,7 +208,7 @@ public final class Fleet {
                     again.add(r);
                 }
             }
-            if (heardReleased.remove(m.name()) && heardStopped.get(m.name()) == null) {
+            if (releasedNow && why == null && m.supervisor().robotControllerRunning()) {
                 changed |= stopped.remove(m.name()) != null;
             }
         }
@@ -215,13 +233,36 @@ public final class Fleet {
             if (from == null) {
                 waiting.remove(r.id());
                 place(r, d);
-            } else if (d.robot() == null) {
+            } else if (d.robot() == null || d.robot().equals(from)) {
                 record(r.id(), EventKind.HANDED_ON, "Fleet: request " + r.id() + " stays with " + from + " until it"
                         + " is released; " + d.words(), d.words());
+            } else if (robot(d.robot()).supervisor().requests().entry(r.id()) != null) {
+                // That robot held it once and gave it away: its record keeps the id, so it cannot take it again.
+                record(r.id(), EventKind.HANDED_ON, "Fleet: request " + r.id() + " stays with " + from + " until it"
+                        + " is released; " + d.robot() + " held it before and cannot take it again", d.words());
             } else {
-                robot(from).supervisor().cancelAsOperator(r.id(), "the fleet, which hands it to " + d.robot()).join();
-                place(r, d);
+                handOn(r, from, d);
             }
+        }
+    }
+
+    /**
+     * Hands a stopped robot's request to another: accepted there first, then taken off the stopped robot, so that
+     * a refusal at the other robot's door leaves it where it was, and no moment finds it nowhere.
+     */
+    private void handOn(Request r, String from, FleetPolicy.Decision d) {
+        Ack ack = place(r, d);
+        if (!ack.accepted()) {
+            holder.put(r.id(), from);
+            record(r.id(), EventKind.HANDED_ON, "Fleet: request " + r.id() + " stays with " + from + ": " + d.robot()
+                    + " refused it (" + ack.message() + ")", d.words());
+            return;
+        }
+        kbh.supervisor.CancelResult c = robot(from).supervisor().cancelAsOperator(r.id(),
+                "the fleet, which hands it to " + d.robot()).join();
+        if (c != kbh.supervisor.CancelResult.CANCELLED) {
+            timeline.add(now(), EventKind.PLANNER_ERROR, "Fleet: request " + r.id() + " went to " + d.robot()
+                    + " but " + from + " could not give it up (" + c + ")", r.id());
         }
     }
 
@@ -233,6 +274,10 @@ public final class Fleet {
             boolean underWay = held.entry(r.id()).status() == RequestManager.Status.IN_SERVICE;
             if (!underWay || lane.ask(() -> policy.handsOnWhenStopped(r.service())).join()) {
                 out.add(r);
+            } else {
+                record(r.id(), EventKind.HANDED_ON, "Fleet: request " + r.id() + " stays with " + m.name() + " until it"
+                        + " is released: it is under way, and the fleet policy keeps a " + r.service() + " under way"
+                        + " with its robot (under_way_when_stopped/2)", decisions.get(r.id()));
             }
         }
         return out;
@@ -254,7 +299,14 @@ public final class Fleet {
         }
         holder.put(r.id(), d.robot());
         Ack ack = robot(d.robot()).supervisor().submit(form(r)).join();
-        if (!ack.accepted() && !first) {
+        if (!ack.accepted() && ack.requestId() == 0 && first && r.id() == nextId - 1) {
+            // The door refused it before it took an id (a malformed form, the access policy): as at a lone
+            // robot's door, it gets none, and the next request the number this one had.
+            holder.remove(r.id());
+            askedBy.remove(r.id());
+            decisions.remove(r.id());
+            nextId--;
+        } else if (!ack.accepted() && !first) {
             // Its door refused what another robot's took: said, and kept on record as that robot's refusal.
             timeline.add(now(), EventKind.REFUSED, "Fleet: " + d.robot()
                     + " refused request " + r.id() + ": " + ack.message(), r.id());

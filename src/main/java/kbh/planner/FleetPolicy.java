@@ -114,7 +114,8 @@ public final class FleetPolicy {
 
     /** @return whether the request under way on a robot that stops goes to another robot (else it stays) */
     public boolean handsOnWhenStopped(String service) {
-        return kb.holds("fleet_policy:under_way_when_stopped(?, hand_on)", new Atom(service));
+        // Asked with the answer open, so that a clause that answers stay is never passed over for a later one.
+        return kb.holds("fleet_policy:under_way_when_stopped(?, W), W == hand_on", new Atom(service));
     }
 
     private static Term term(Robot r) {

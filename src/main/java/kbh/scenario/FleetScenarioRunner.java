@@ -98,19 +98,29 @@ public final class FleetScenarioRunner {
         }
         CountDownLatch finished = new CountDownLatch(1);
         boolean[] timedOut = {false};
-        floor.addStepObserver(() -> hri.afterStep(Math.round(floor.time() * 1000)));
-        floor.addStepObserver(fleet::settle);
+        boolean[] failed = {false};
         floor.addStepObserver(() -> {
             if (finished.getCount() == 0) {
                 return;
             }
             long now = Math.round(floor.time() * 1000);
-            if (now >= script.timeLimitMillis()) {
+            String end = null;
+            try {
+                hri.afterStep(now);
+                fleet.settle();
+            } catch (RuntimeException e) {
+                // Not on a robot's thread: the run stops here, and says why.
+                end = "Scenario stopped: the fleet failed (" + kbh.util.Failures.describe(e) + ")";
+                failed[0] = true;
+                fleetLine.add(now, EventKind.FAULT, end);
+            }
+            if (end == null && now >= script.timeLimitMillis()) {
                 timedOut[0] = true;
                 fleetLine.add(now, EventKind.TIME_LIMIT, "Scenario time limit reached; stopping");
-            } else if (!hri.done() || !everyRobotDone(members, hri, idleAt, floor.steps())) {
+            } else if (end == null && (!hri.done() || !everyRobotDone(members, hri, idleAt, floor.steps()))) {
                 return;
             }
+            fleet.end();
             members.forEach(m -> m.supervisor().haltSimulation());
             finished.countDown();
         });
@@ -135,7 +145,7 @@ public final class FleetScenarioRunner {
         Map<String, List<kbh.world.Point2>> driven = new java.util.LinkedHashMap<>();
         paths.forEach((name, path) -> driven.put(name, path.points()));
         return new Run(new ScenarioResult(title, timeline(fleetLine, members), report, List.of(), world, first,
-                !timedOut[0], refused, List.of(), driven),
+                !timedOut[0] && !failed[0], refused, List.of(), driven),
                 fleet.decisionNanos(), fleet.askedBy());
     }
 

@@ -37,7 +37,7 @@ public final class SimFloor {
     private volatile List<PersonState> peopleStates = List.of();
     /** The robots still on the floor, and those of them that asked for the step to come. */
     private final List<SimWorld> present = new ArrayList<>();
-    private final List<SimWorld> asked = new ArrayList<>();
+    private final java.util.Set<SimWorld> asked = new java.util.LinkedHashSet<>();
 
     SimFloor(WorldModel model, boolean laserEnabled, List<RobotStart> starts) {
         this.model = model;
@@ -101,7 +101,7 @@ public final class SimFloor {
         List<SimWorld.OtherRobot> out = new ArrayList<>(robots.size() - 1);
         for (int i = 0; i < robots.size(); i++) {
             if (robots.get(i) != robot) {
-                out.add(new SimWorld.OtherRobot(i, robots.get(i).robotState(), robots.get(i).driving()));
+                out.add(new SimWorld.OtherRobot(i, robots.get(i).robotState(), robots.get(i).drivingAtStep()));
             }
         }
         return out;
@@ -184,15 +184,20 @@ public final class SimFloor {
         present.remove(robot);
         asked.remove(robot);
         robot.command(0, 0);
+        robot.setDriving(false); // the others see it stand from the next step
         if (!asked.isEmpty() && asked.containsAll(present)) {
             takeStep();
         }
     }
 
+    /** The step, then every waiting robot goes on, even when an observer failed (its thread says why). */
     private void takeStep() {
-        advance();
-        asked.clear();
-        notifyAll();
+        try {
+            advance();
+        } finally {
+            asked.clear();
+            notifyAll();
+        }
     }
 
     /** One physics step for every robot and walker, then the observers (the thread that took it). */

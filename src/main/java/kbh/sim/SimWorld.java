@@ -54,6 +54,8 @@ public final class SimWorld {
     private volatile Command command = new Command(0, 0);
     private volatile boolean emergencyStop;
     private volatile boolean driving;
+    /** Driving as of the last step, taken on the stepping thread (the fleet's others read this one). */
+    private volatile boolean drivingAtStep;
     private double v;
     private double w;
     private volatile RobotState state;
@@ -112,9 +114,11 @@ public final class SimWorld {
         driving = on;
     }
 
-    boolean driving() {
-        return driving;
+    /** @return whether it drove a leg at the last step: what the others see, the same whatever thread reads it */
+    boolean drivingAtStep() {
+        return drivingAtStep;
     }
+
 
     /** @return this robot's place in the world file's order, 0 first */
     public int rank() {
@@ -197,6 +201,7 @@ public final class SimWorld {
 
     /** After the physics step: contact, pose, and at the laser's rate the scan and clearance (stepping thread). */
     void sense(long steps, boolean laserEnabled) {
+        drivingAtStep = driving && !emergencyStop;
         contact = touching();
         publish();
         if (steps % LASER_EVERY == 0) {
@@ -257,9 +262,13 @@ public final class SimWorld {
 
     /** Starts a new closest-approach measurement (e.g. per navigation leg). */
     public void resetClosestApproach() {
-        closestWall = Double.POSITIVE_INFINITY;
-        closestPerson = Double.POSITIVE_INFINITY;
-        measureClearance();
+        // A fleet's robots begin legs on their own threads between two steps: JBox2D's queries share state, so
+        // one robot queries the world at a time (a lone robot's floor is never contended).
+        synchronized (floor) {
+            closestWall = Double.POSITIVE_INFINITY;
+            closestPerson = Double.POSITIVE_INFINITY;
+            measureClearance();
+        }
     }
 
     private void publish() {

@@ -80,8 +80,9 @@ class FleetScenarioTest {
         assertTrue(table.contains("00:02:30    Fleet: request 6 went to r2: r1 is stopped (a fault: drive motor"
                 + " overheated)"), table);
         assertTrue(table.contains("00:02:30    r1: Request 6 cancelled by the fleet, which hands it to r2"), table);
-        assertTrue(table.contains("00:02:30    Fleet: request 4 stays with r1 until it is released; no robot may take"
-                + " request 4 now: r1 is stopped (a fault: drive motor overheated); r2 has no locked drawer"), table);
+        assertTrue(table.contains("00:02:30    Fleet: request 4 stays with r1 until it is released: it is under way,"
+                + " and the fleet policy keeps a deliverMedicine under way with its robot (under_way_when_stopped/2)"),
+                table);
         assertEquals("r2", served.get(6L));
         assertEquals("r2", served.get(1L));
         assertEquals("r1", served.get(4L), "the medicine under way is served by r1 after its release");
