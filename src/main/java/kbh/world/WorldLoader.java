@@ -196,17 +196,20 @@ final class WorldLoader {
     }
 
     private void robot(WorldEntity e, double px, double py, double pyaw) {
-        // A second robot makes a fleet (kbh scenario on a fleet world); each needs a name of its own.
+        // A second robot makes a fleet (kbh scenario on a fleet world). Stage files often leave robots unnamed:
+        // one whose name is taken gets its number in the file ("pioneer2dx-2"), so the world still loads, and a
+        // one-robot command still drives the first.
+        String name = e.name();
         if (robots.stream().anyMatch(r -> r.name().equals(e.name()))) {
-            throw new WorldFileException(e.where(), "a second robot named '" + e.name() + "': give each robot of a"
-                    + " fleet its own name");
+            name = e.name() + "-" + (robots.size() + 1);
+            LOG.warn("{}: a second robot named {}, read as {}", e.where(), e.name(), name);
         }
         ignoreOthers(e, ROBOT_KEYS);
         // The sick laser is what SimWorld simulates; sonars, blocks and the rest are not.
         e.children().stream().filter(c -> !c.isA("sicklaser") && !c.isA("laser")).forEach(c -> ignored.add(c.type()));
         double[] p = pose(e, px, py, pyaw);
         double[] size = e.get("size").map(v -> v.asTuple(2)).orElse(new double[] {PIONEER_LENGTH, PIONEER_WIDTH});
-        robots.add(new RobotStart(e.name(), p[0], p[1], p[2], size[0], size[1]));
+        robots.add(new RobotStart(name, p[0], p[1], p[2], size[0], size[1]));
     }
 
     private void wall(WorldEntity e, double px, double py, double pyaw) {
