@@ -21,4 +21,9 @@ public interface Assigner {
      */
     List<FleetPolicy.Decision> assign(List<SettingContract.Req> requests, List<FleetPolicy.Robot> robots,
             List<FleetPolicy.Travel> travel);
+
+    /** @return the requests in the order they arrived (their ids): how a rule that knows no priorities takes them */
+    static List<SettingContract.Req> inArrivalOrder(List<SettingContract.Req> requests) {
+        return requests.stream().sorted(java.util.Comparator.comparingLong(SettingContract.Req::id)).toList();
+    }
 }

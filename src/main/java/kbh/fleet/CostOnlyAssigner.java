@@ -22,23 +22,21 @@ public record CostOnlyAssigner(FleetPolicy policy) implements Assigner {
     @Override
     public List<FleetPolicy.Decision> assign(List<SettingContract.Req> requests, List<FleetPolicy.Robot> robots,
             List<FleetPolicy.Travel> travel) {
-        Map<String, double[]> freeAt = new HashMap<>(); // robot -> {seconds}
+        Map<String, Double> freeAt = new HashMap<>(); // when each robot is free, seconds from now, and where
         Map<String, String> freePlace = new HashMap<>();
         for (FleetPolicy.Robot r : robots) {
-            freeAt.put(r.name(), new double[] {r.freeSeconds()});
+            freeAt.put(r.name(), r.freeSeconds());
             freePlace.put(r.name(), r.freePlace());
         }
-        List<SettingContract.Req> inArrivalOrder = new ArrayList<>(requests);
-        inArrivalOrder.sort(java.util.Comparator.comparingLong(SettingContract.Req::id));
         List<FleetPolicy.Decision> out = new ArrayList<>();
-        for (SettingContract.Req q : inArrivalOrder) {
+        for (SettingContract.Req q : Assigner.inArrivalOrder(requests)) {
             String best = null;
             double bestFinish = Double.POSITIVE_INFINITY;
             for (FleetPolicy.Robot r : robots) {
                 if (r.stoppedWhy() != null || !policy.mayCarry(r.name(), q.service())) {
                     continue;
                 }
-                double finish = freeAt.get(r.name())[0] + Travel.seconds(travel, freePlace.get(r.name()), q.from())
+                double finish = freeAt.get(r.name()) + Travel.seconds(travel, freePlace.get(r.name()), q.from())
                         + Travel.seconds(travel, q.from(), q.to());
                 if (finish < bestFinish) {
                     best = r.name();
@@ -49,7 +47,7 @@ public record CostOnlyAssigner(FleetPolicy policy) implements Assigner {
                 out.add(new FleetPolicy.Decision(q.id(), null, "no robot may take request " + q.id() + " now"));
                 continue;
             }
-            freeAt.get(best)[0] = bestFinish;
+            freeAt.put(best, bestFinish);
             freePlace.put(best, q.to());
             out.add(new FleetPolicy.Decision(q.id(), best, String.format(Locale.ROOT, "request %d went to %s: it"
                     + " finishes it first, in about %.0f s (cost only)", q.id(), best, bestFinish)));

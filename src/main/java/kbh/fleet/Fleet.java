@@ -138,12 +138,10 @@ public final class Fleet {
             return overQuota; // no id, as at a lone robot's door
         }
         long id = nextId++;
-        RequestForm form = new RequestForm(id, typed.requestedBy(), typed.service(), typed.requestedFor(),
-                typed.from(), typed.to(), typed.item());
         askedBy.put(id, typed.requestedBy());
         String service = robots.get(0).supervisor().setting().serviceNamed(typed.service());
-        Request r = new Request(id, service == null ? typed.service() : service, form.requestedBy(),
-                form.requestedFor(), form.from(), form.to(), form.item());
+        Request r = new Request(id, service == null ? typed.service() : service, typed.requestedBy(),
+                typed.requestedFor(), typed.from(), typed.to(), typed.item());
         List<FleetPolicy.Decision> d;
         try {
             d = decide(List.of(r));
@@ -365,9 +363,7 @@ public final class Fleet {
 
     /** Every leg between the places, learned where the fleet's memory drove it, else the straight line. */
     private List<FleetPolicy.Travel> travel(Set<String> names) {
-        ExecutiveSupervisor first = robots.get(0).supervisor();
-        EtaEstimator eta = new EtaEstimator(first.memory().stm(), n -> world.findPlace(n).orElse(null),
-                SimWorld.MAX_SPEED);
+        EtaEstimator eta = robots.get(0).supervisor().etaEstimator(); // the fleet shares one memory
         List<String> known = names.stream().filter(n -> n != null && world.findPlace(n).isPresent()).sorted().toList();
         List<FleetPolicy.Travel> out = new ArrayList<>();
         for (String a : known) {

@@ -25,10 +25,8 @@ public final class RoundRobinAssigner implements Assigner {
     @Override
     public List<FleetPolicy.Decision> assign(List<SettingContract.Req> requests, List<FleetPolicy.Robot> robots,
             List<FleetPolicy.Travel> travel) {
-        List<SettingContract.Req> inArrivalOrder = new ArrayList<>(requests);
-        inArrivalOrder.sort(java.util.Comparator.comparingLong(SettingContract.Req::id));
         List<FleetPolicy.Decision> out = new ArrayList<>();
-        for (SettingContract.Req q : inArrivalOrder) {
+        for (SettingContract.Req q : Assigner.inArrivalOrder(requests)) {
             String chosen = null;
             for (int k = 0; k < robots.size() && chosen == null; k++) {
                 FleetPolicy.Robot r = robots.get((next + k) % robots.size());

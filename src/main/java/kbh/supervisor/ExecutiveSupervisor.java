@@ -99,9 +99,7 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
      * each leg takes its learned duration, the straight-line estimate when the robot never drove it.
      */
     public Map<Long, Eta> etas() {
-        WorldModel world = core.controller().sim().model();
-        EtaEstimator eta = new EtaEstimator(memory.stm(), name -> world.findPlace(name).orElse(null),
-                kbh.sim.SimWorld.MAX_SPEED);
+        EtaEstimator eta = etaEstimator();
         List<EtaEstimator.Stop> stops = new java.util.ArrayList<>();
         for (Visit v : visitsAhead()) {
             stops.add(new EtaEstimator.Stop(v.place(), v.tasks().stream().map(t -> t.requestId()).distinct().toList()));
@@ -128,11 +126,14 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
         if (at.legStartMs() < 0 || target == null) {
             return new WorkStart(at.from(), 0);
         }
-        WorldModel world = core.controller().sim().model();
-        EtaEstimator eta = new EtaEstimator(memory.stm(), name -> world.findPlace(name).orElse(null),
-                kbh.sim.SimWorld.MAX_SPEED);
-        Map<Long, Eta> end = eta.estimate(at, List.of(new EtaEstimator.Stop(target.name(), List.of(-1L))));
+        Map<Long, Eta> end = etaEstimator().estimate(at, List.of(new EtaEstimator.Stop(target.name(), List.of(-1L))));
         return new WorkStart(target.name(), Math.max(0, end.get(-1L).simMs() - core.simMillis()) / 1000.0);
+    }
+
+    /** @return how long legs take for this robot: learned from its memory, else the straight line at top speed */
+    public EtaEstimator etaEstimator() {
+        WorldModel world = core.controller().sim().model();
+        return new EtaEstimator(memory.stm(), name -> world.findPlace(name).orElse(null), kbh.sim.SimWorld.MAX_SPEED);
     }
 
     /**
