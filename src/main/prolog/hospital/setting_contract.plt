@@ -5,6 +5,8 @@
 r(1, request(1, deliverMedicine, n01, p04, nursesRoom, maleWard, none)).
 r(2, request(2, guidePatient, d01, p03, femaleWard, vipCabin, none)).
 r(3, request(3, provideInfo, p02, p03, maleWard, nursesRoom, none)).
+r(4, request(4, guidePatient, p01, p01, receptionRoom, intensiveCareUnit, none)).
+r(5, request(5, provideInfo, p04, p04, maleWard, receptionRoom, none)).
 
 no_edb :- \+ service_request_facts:service_request(_, _, _, _, _, _).
 
@@ -60,6 +62,29 @@ test(medicine_taken_goes_back, [true(Steps = [step(nursesRoom, _, _)])]) :-
 
 test(nothing_on_board_nothing_to_do, Steps == []) :-
     r(1, R1), setting_contract:cancellation(R1, 0, Steps).
+
+
+% plan_entries/2 against plan/3: the entries in the order of their keys, their visits in turn (those of tasks
+% done left out), the parts joined, are plan/3's answer, for every order the requests come in.
+entries_plan(Requests, Done, plan(Order, Visits, Summary)) :-
+    setting_contract:plan_entries(Requests, entries(Es)),
+    findall(K-E, ( member(E, Es), E = entry(_, K, _, _) ), Keyed),
+    keysort(Keyed, Sorted),
+    findall(Id, member(_-entry(Id, _, _, _), Sorted), Order),
+    findall(V, ( member(_-entry(Id, _, Vs, _), Sorted),
+                 ( member(done(Id, N), Done) -> true ; N = 0 ),
+                 length(Skip, N), append(Skip, Left, Vs), member(V, Left) ), Visits),
+    findall(P, member(_-entry(_, _, _, P), Sorted), Parts),
+    ( Parts == [] -> Summary = "nothing to do" ; atomic_list_concat(Parts, ', ', Summary) ).
+
+test(entries_give_plan_3s_answer_in_every_arrival_order, [true(no_edb), forall(permutation([1, 2, 3, 4, 5], Ids))]) :-
+    findall(R, ( member(I, Ids), r(I, R) ), Rs),
+    setting_contract:plan(Rs, [done(3, 1)], Full),
+    entries_plan(Rs, [done(3, 1)], Kept),
+    Kept == Full.
+
+test(a_request_without_a_key_is_a_problem, A = problem(_)) :-
+    setting_contract:plan_entries([request(9, deliverMedicine, nobody, p04, nursesRoom, maleWard, none)], A).
 
 :- end_tests(setting_contract).
 

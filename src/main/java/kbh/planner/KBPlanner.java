@@ -240,6 +240,22 @@ public final class KBPlanner {
         return once("statistics(inferences, I)").get("I").longValue();
     }
 
+    /** Counts the changes of knowledge (a person's facts, who is absent): what an answer kept since is made under. */
+    private final java.util.concurrent.atomic.AtomicLong knowledgeVersion = new java.util.concurrent.atomic.AtomicLong();
+
+    /**
+     * Says that the Policy-Base's knowledge changed (facts a panel or a scenario replaced, not the memory's, which
+     * every planning call brings): answers kept from before are to be asked again. Every supervisor of a fleet sees it.
+     */
+    public void knowledgeChanged() {
+        knowledgeVersion.incrementAndGet();
+    }
+
+    /** @return the number of changes of knowledge so far ({@link #knowledgeChanged}) */
+    public long knowledgeVersion() {
+        return knowledgeVersion.get();
+    }
+
     /** @return how many EDB facts {@link #replaceFacts} wrote so far: the work of the scratch-pad EDB */
     public long factsWritten() {
         return factsWritten.sum();

@@ -78,6 +78,13 @@ public final class SettingContract {
     }
 
     /**
+     * A request's place in a plan kept as requests come and go (plan_entries/2): the plan of any set of entries is
+     * them in the order of their keys (integers compared in turn), their visits in that order, the parts joined.
+     */
+    public record PlanEntry(long id, List<Long> key, List<PlanVisit> visits, String part) {
+    }
+
+    /**
      * What became of a task on arrival.
      *
      * @param mechanism done, give_up, retry_later or abort_round (lib/kbh_outcomes.pl)
@@ -214,25 +221,83 @@ public final class SettingContract {
                     + " Summary), refused(Text) or problem(Text)");
         }
         try {
-            List<PlanVisit> visits = new ArrayList<>();
-            for (Term v : Terms.list(a.arg(2))) {
-                List<long[]> tasks = new ArrayList<>();
-                for (Term t : Terms.list(v.arg(2))) {
-                    tasks.add(new long[] {t.arg(1).longValue(), t.arg(2).longValue()});
-                }
-                if (!v.hasFunctor("visit", 2) || !v.arg(1).hasFunctor("place_id", 1) || tasks.isEmpty()) {
-                    throw new PolicyException("setting_contract:plan/3 gave the visit " + v + "; each must be"
-                            + " visit(place_id(Id), [task(RequestId, TaskIndex), ...]) with at least one task");
-                }
-                visits.add(new PlanVisit(v.arg(1).arg(1).longValue(), tasks));
-            }
-            return new Plan(Terms.list(a.arg(1)).stream().map(Term::longValue).toList(), visits,
+            return new Plan(Terms.list(a.arg(1)).stream().map(Term::longValue).toList(), visits(a.arg(2), "plan/3"),
                     Terms.text(a.arg(3)), null);
         } catch (org.jpl7.JPLException e) {
             // a term of another type where a number or a list belongs (JPL's "not an integer", ...)
             throw new PolicyException("setting_contract:plan/3 answered " + a + ", which is not a plan: "
                     + e.getMessage());
         }
+    }
+
+    /**
+     * @return each request's place in a plan kept as requests come and go, in one question for all of them; null
+     *     where the folder's plan has no such order (plan_entries/2 answers none), so that every change is planned
+     *     whole
+     */
+    public List<PlanEntry> planEntries(List<Req> requests) {
+        if (!keepsPlanEntries()) {
+            return null;
+        }
+        Term a = ask("plan_entries(?, A)", list(requests)).get("A");
+        if (a.hasFunctor("none", 0)) {
+            return null;
+        }
+        if (a.hasFunctor("problem", 1)) {
+            throw new PolicyException(Terms.text(a.arg(1)));
+        }
+        if (!a.hasFunctor("entries", 1)) {
+            throw new PolicyException("setting_contract:plan_entries/2 answered " + a + "; it must be"
+                    + " entries(Entries), none or problem(Text)");
+        }
+        try {
+            List<PlanEntry> out = new ArrayList<>();
+            for (Term e : Terms.list(a.arg(1))) {
+                if (!e.hasFunctor("entry", 4)) {
+                    throw new PolicyException("setting_contract:plan_entries/2 gave " + e + "; each must be"
+                            + " entry(Id, Key, Visits, Part), Key a list of integers");
+                }
+                out.add(new PlanEntry(e.arg(1).longValue(), Terms.list(e.arg(2)).stream().map(Term::longValue)
+                        .toList(), visits(e.arg(3), "plan_entries/2"), Terms.text(e.arg(4))));
+            }
+            return out;
+        } catch (org.jpl7.JPLException e) {
+            throw new PolicyException("setting_contract:plan_entries/2 answered " + a + ", which is not a list of"
+                    + " entries: " + e.getMessage());
+        }
+    }
+
+    /** @return whether the folder's contract answers plan_entries/2 (the office's plans rounds and does not) */
+    private boolean keepsPlanEntries() {
+        if (keepsEntries == null) {
+            keepsEntries = kb.holds("current_predicate(setting_contract:plan_entries/2)");
+        }
+        return keepsEntries;
+    }
+
+    private Boolean keepsEntries;
+
+    private static List<PlanVisit> visits(Term list, String predicate) {
+        List<PlanVisit> visits = new ArrayList<>();
+        for (Term v : Terms.list(list)) {
+            if (!v.hasFunctor("visit", 2) || !v.arg(1).hasFunctor("place_id", 1)) {
+                throw badVisit(v, predicate);
+            }
+            List<long[]> tasks = new ArrayList<>();
+            for (Term t : Terms.list(v.arg(2))) {
+                tasks.add(new long[] {t.arg(1).longValue(), t.arg(2).longValue()});
+            }
+            if (tasks.isEmpty()) {
+                throw badVisit(v, predicate);
+            }
+            visits.add(new PlanVisit(v.arg(1).arg(1).longValue(), tasks));
+        }
+        return visits;
+    }
+
+    private static PolicyException badVisit(Term v, String predicate) {
+        return new PolicyException("setting_contract:" + predicate + " gave the visit " + v + "; each must be"
+                + " visit(place_id(Id), [task(RequestId, TaskIndex), ...]) with at least one task");
     }
 
     /** @return the Policy-Base's explanation of the plan of the requests, each step with the requests it is about */

@@ -43,6 +43,9 @@ import kbh.world.WorldModel;
  */
 public final class PolicySetting implements Setting {
     private final SettingContract contract;
+    /** The plan kept as requests come and go (plan_entries/2), checked against plan/3. */
+    private final KeptPlan kept;
+    private final KBPlanner kb;
     private final WorldModel world;
     private final SettingFolder folder;
     private final TaskProcedureBase catalogue;
@@ -75,6 +78,8 @@ public final class PolicySetting implements Setting {
         this.world = world;
         this.folder = SettingFolder.read(kb.policyDir());
         this.contract = new SettingContract(kb);
+        this.kb = kb;
+        this.kept = new KeptPlan(contract, kb::knowledgeVersion);
         this.catalogue = new TaskProcedureBase(kb);
         this.access = AccessPolicy.ifPresent(kb);
         this.plansRounds = catalogue.replanning().equals("round");
@@ -119,7 +124,12 @@ public final class PolicySetting implements Setting {
     }
 
     @Override
-    public void reloadPeople() {
+    public void knowledgeChanged() {
+        kb.knowledgeChanged();
+        reloadPeople();
+    }
+
+    private void reloadPeople() {
         Map<String, String> names = new LinkedHashMap<>();
         Map<String, String> shorts = new LinkedHashMap<>();
         Map<String, String> longs = new LinkedHashMap<>();
@@ -323,7 +333,7 @@ public final class PolicySetting implements Setting {
                 done.put(r.id(), n);
             }
         }
-        SettingContract.Plan p = contract.plan(reqs(requests), done);
+        SettingContract.Plan p = kept.plan(reqs(requests), done);
         List<Long> ids = requests.stream().map(Request::id).toList();
         java.util.Set<Long> planned = new java.util.HashSet<>(ids);
         if (p.refusal() != null) {

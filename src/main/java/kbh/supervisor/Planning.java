@@ -218,7 +218,7 @@ final class Planning implements ServiceCoordinator.Plans {
     CompletableFuture<Void> changeKnowledge(Runnable change) {
         return core.onPlannerThread(() -> {
             change.run();
-            setting.reloadPeople();
+            setting.knowledgeChanged();
             explained = null; // the Policy-Base's knowledge changed: the next why asks it again
             return null;
         });

@@ -53,8 +53,11 @@ public interface Setting {
     /** @return the request form (the setting contract's form/1), as read at start-up: every front-end draws it */
     kbh.planner.FormLayout form();
 
-    /** Reads the people again from the Policy-Base, after its user or person facts changed (planner thread). */
-    void reloadPeople();
+    /**
+     * The Policy-Base's knowledge changed (a person's facts, who is absent): reads the people again, and plans made
+     * from answers kept before are made anew (planner thread).
+     */
+    void knowledgeChanged();
 
     /** @return the services a request may name, in the Task-Procedure Base's order, as read at start-up */
     List<String> services();
