@@ -13,6 +13,7 @@
             kbh_fact_text/5,        % +Text, +Name/Arity, -Canonical, -Key, -Error
             kbh_replace_facts_text/3, % +Module, +Name/Arity, +Texts
             kbh_reload_dir/2,       % +Dir, -Errors
+            kbh_requests/4,         % +Key, +Drop, +Add, -Requests
             kbh_call_with_time_limit/2 % +Seconds, :Goal
           ]).
 
@@ -214,6 +215,32 @@ kbh_reload_dir(Dir, Errors) :-
 :- use_module(lib/kbh_edb).
 :- meta_predicate kbh_call_with_time_limit(+, 0).
 :- meta_predicate kbh_with_facts(+, +, +, 0).
+
+%!  kbh_requests(+Key, +Drop, +Add, -Requests) is det.
+%
+%   The request list a setting-contract question carries, kept on this
+%   side between questions so that a thousand request terms do not cross
+%   JPL for every question when one request came or went: Requests is the
+%   list last kept under Key less the requests whose ids are in Drop, then
+%   Add; Drop = all keeps Add alone.  Java's RequestMirror says what
+%   changed.  Mechanism, not knowledge: the contract's predicates still
+%   get their requests as an argument.
+:- dynamic kept_requests/2.
+
+kbh_requests(Key, all, Add, Add) :- !,
+    retractall(kept_requests(Key, _)),
+    assertz(kept_requests(Key, Add)).
+kbh_requests(Key, [], [], Requests) :- !,
+    kept_requests(Key, Requests).
+kbh_requests(Key, Drop, Add, Requests) :-
+    kept_requests(Key, Old),
+    list_to_ord_set(Drop, Gone),
+    exclude(gone_(Gone), Old, Kept),
+    append(Kept, Add, Requests),
+    retractall(kept_requests(Key, _)),
+    assertz(kept_requests(Key, Requests)).
+
+gone_(Gone, Request) :- arg(1, Request, Id), ord_memberchk(Id, Gone).
 
 kbh_call_with_time_limit(Seconds, Goal) :-
     Seconds > 0,

@@ -19,6 +19,8 @@ public final class SettingContract {
     private static final Atom NONE = new Atom("none");
 
     private final KBPlanner kb;
+    /** The request list of the last question, kept on Prolog's side. */
+    private final RequestMirror mirror;
 
     /**
      * @param kb a loaded Policy-Base
@@ -26,6 +28,7 @@ public final class SettingContract {
      */
     public SettingContract(KBPlanner kb) {
         this.kb = kb;
+        this.mirror = new RequestMirror(kb);
         PolicyContract.check(kb, PolicyContract.forFolder(kb.policyDir()));
         PolicyContract.check(kb, PolicyContract.SETTING);
         // The folder's sample requests are nobody's: a policy asked outside a question's own requests sees none.
@@ -167,7 +170,7 @@ public final class SettingContract {
     public Intake intake(Req form, List<Req> outstanding) {
         Term t = term(form);
         Term f = new Compound("form", args(t));
-        Term a = ask("intake(?, ?, A)", f, list(outstanding)).get("A");
+        Term a = askAbout(outstanding, "intake(?, _Rs, A)", f).get("A");
         if (a.hasFunctor("malformed", 1)) {
             return new Intake(null, Terms.text(a.arg(1)), true, null, List.of());
         }
@@ -209,7 +212,7 @@ public final class SettingContract {
     public Plan plan(List<Req> requests, Map<Long, Integer> done) {
         List<Term> d = new ArrayList<>();
         done.forEach((id, n) -> d.add(new Compound("done", new Term[] {Terms.integer(id), Terms.integer(n)})));
-        Term a = ask("plan(?, ?, A)", list(requests), org.jpl7.Util.termArrayToList(d.toArray(Term[]::new))).get("A");
+        Term a = askAbout(requests, "plan(_Rs, ?, A)", org.jpl7.Util.termArrayToList(d.toArray(Term[]::new))).get("A");
         if (a.hasFunctor("problem", 1)) {
             throw new PolicyException(Terms.text(a.arg(1)));
         }
@@ -239,7 +242,7 @@ public final class SettingContract {
         if (!keepsPlanEntries()) {
             return null;
         }
-        Term a = ask("plan_entries(?, A)", list(requests)).get("A");
+        Term a = askAbout(requests, "plan_entries(_Rs, A)").get("A");
         if (a.hasFunctor("none", 0)) {
             return null;
         }
@@ -303,7 +306,7 @@ public final class SettingContract {
     /** @return the Policy-Base's explanation of the plan of the requests, each step with the requests it is about */
     public List<ExplanationStep> explanation(List<Req> requests) {
         List<ExplanationStep> out = new ArrayList<>();
-        for (Term s : Terms.list(ask("explanation(?, S)", list(requests)).get("S"))) {
+        for (Term s : Terms.list(askAbout(requests, "explanation(_Rs, S)").get("S"))) {
             out.add(new ExplanationStep(Terms.list(s.arg(1)).stream().map(Term::longValue).toList(),
                     Terms.text(s.arg(2))));
         }
@@ -312,7 +315,7 @@ public final class SettingContract {
 
     /** @return which of the requests the user may withdraw, in one question */
     public Set<Long> mayCancel(String user, List<Req> requests) {
-        return Terms.longs(ask("may_cancel(?, ?, Ids)", new Atom(user), list(requests)).get("Ids"));
+        return Terms.longs(askAbout(requests, "may_cancel(?, _Rs, Ids)", new Atom(user)).get("Ids"));
     }
 
     /**
@@ -324,8 +327,9 @@ public final class SettingContract {
             String detail, List<Req> round) {
         Term way = how == How.FAILED ? new Compound("failed", new Term[] {string(detail == null ? "" : detail)})
                 : new Atom(how == How.UNCONFIRMED ? "unconfirmed" : "arrived");
-        Term a = ask("arrival(?, ?, ?, ?, ?, ?, ?, ?, A)", term(r), Terms.integer(taskNo), Terms.integer(attempt),
-                new Atom(at), string(purpose), new Atom(String.valueOf(handOver)), way, list(round)).get("A");
+        Term a = askAbout(round, "arrival(?, ?, ?, ?, ?, ?, ?, _Rs, A)", term(r), Terms.integer(taskNo),
+                Terms.integer(attempt), new Atom(at), string(purpose), new Atom(String.valueOf(handOver)), way)
+                .get("A");
         if (a.hasFunctor("problem", 1)) {
             throw new PolicyException(Terms.text(a.arg(1)));
         }
@@ -341,7 +345,7 @@ public final class SettingContract {
 
     /** @return whether the new request may stop the leg the robot drives for the current one (preempts_leg/3) */
     public boolean preemptsLeg(Req next, Req current, List<Req> outstanding) {
-        return kb.holds(C + "preempts_leg(?, ?, ?)", term(next), term(current), list(outstanding));
+        return mirror.once(C + "preempts_leg(?, ?, _Rs)", outstanding, term(next), term(current)) != null;
     }
 
     /** @return the seconds the robot waits at a hand-over task for its confirmation, or -1 for no wait */
@@ -390,8 +394,16 @@ public final class SettingContract {
 
     // ---- terms
 
+    /** Asks a question about requests: {@code _Rs} in the goal is their list, which may travel in part. */
+    private Map<String, Term> askAbout(List<Req> about, String goal, Term... args) {
+        return answered(goal, mirror.once(C + goal, about, args));
+    }
+
     private Map<String, Term> ask(String goal, Term... args) {
-        Map<String, Term> r = kb.once(C + goal, args);
+        return answered(goal, kb.once(C + goal, args));
+    }
+
+    private Map<String, Term> answered(String goal, Map<String, Term> r) {
         if (r == null) {
             throw new PolicyException("setting_contract:" + goal.replaceAll("\\(.*", "") + " has no answer for "
                     + kb.policyDir() + " (src/main/prolog/README.md, \"The setting contract\")");
@@ -418,7 +430,7 @@ public final class SettingContract {
         return out;
     }
 
-    private static Term list(List<Req> rs) {
+    static Term list(List<Req> rs) {
         return org.jpl7.Util.termArrayToList(rs.stream().map(SettingContract::term).toArray(Term[]::new));
     }
 
