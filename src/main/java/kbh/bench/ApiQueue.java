@@ -15,8 +15,13 @@ import java.util.List;
 final class ApiQueue {
     /** Requests timed at each queue size: those posted while 10 to 29 (100 to 119, ...) were outstanding. */
     static final int SAMPLES = 20;
-    /** Times each read (GET /api/requests, /api/plan, /api/why) is asked with the queue full. */
-    static final int LIST_READS = 10;
+    /** Times each read (GET /api/requests, /api/plan, /api/why) is timed with the queue full. */
+    static final int LIST_READS = 20;
+    /**
+     * Reads of each kind asked first and not timed: the server's first answer of a kind compiles its code (a panel
+     * that polls every few seconds reads warm), and with 20 samples one cold read would be the p95.
+     */
+    static final int UNTIMED_READS = 2;
 
     /** POSTs to their 201 posted while this many requests were outstanding (or up to SAMPLES more). */
     record Point(int outstanding, int samples, double p50Ms, double p95Ms) {
@@ -72,6 +77,9 @@ final class ApiQueue {
         List<Read> reads = new ArrayList<>();
         int listed = -1;
         for (String path : READS) {
+            for (int i = 0; i < UNTIMED_READS; i++) {
+                s.expect(api.get(s, path, token), 200, "GET " + path);
+            }
             List<Double> ms = new ArrayList<>();
             for (int i = 0; i < LIST_READS; i++) {
                 long t0 = System.nanoTime();

@@ -52,6 +52,8 @@ public final class ApiReport {
             row(b, String.format(Locale.ROOT, "queue: POST to 201 at %,d outstanding, p95", p.outstanding()), p.p95Ms(),
                     "ms");
         }
+        b.append(String.format(Locale.ROOT, "(each GET read %d times with the queue full, after %d untimed)%n",
+                ApiQueue.LIST_READS, ApiQueue.UNTIMED_READS));
         for (ApiQueue.Read read : r.queue().reads()) {
             row(b, String.format(Locale.ROOT, "queue: GET %s with %,d outstanding, median", read.path(),
                     r.queue().listed()), read.medianMs(), "ms");

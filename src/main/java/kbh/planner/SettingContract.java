@@ -242,7 +242,8 @@ public final class SettingContract {
         if (!keepsPlanEntries()) {
             return null;
         }
-        Term a = askAbout(requests, "plan_entries(_Rs, A)").get("A");
+        // The few requests not planned yet: sent as they are, so the outstanding ones stay kept on Prolog's side.
+        Term a = ask("plan_entries(?, A)", list(requests)).get("A");
         if (a.hasFunctor("none", 0)) {
             return null;
         }

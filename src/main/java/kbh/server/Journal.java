@@ -99,7 +99,9 @@ final class Journal {
                     store.updateState(r.id(), was, REPLAYED, run, sim);
                     left.decrementAndGet();
                 } else {
-                    store.insertRequest(row(r, ACCEPTED, null), run, sim, keys.get(r.requestedBy()));
+                    // The audit log's line goes in the request's own transaction: one commit for both.
+                    store.insertRequest(row(r, ACCEPTED, null), run, sim, keys.get(r.requestedBy()),
+                            new Store.AuditLine(r.requestedBy(), "request", auditDetail(r)));
                     states.put(r.id(), ACCEPTED);
                 }
             }
@@ -127,10 +129,33 @@ final class Journal {
         }
     }
 
-    /** Called under the timeline's lock on the thread that records the event. */
+    /** @return the audit log's words for an accepted request */
+    static String auditDetail(Request r) {
+        return "request " + r.id() + ": " + r.service() + " for " + r.requestedFor();
+    }
+
+    /**
+     * Called under the timeline's lock on the thread that records the event: queued, and written with the events
+     * queued meanwhile in one transaction (at 180 requests a second, a commit per event was a third of the disk's
+     * time).
+     */
     private void event(Timeline.Event e) {
-        eventWriter.execute(() -> tryWrite(() -> store.appendEvent(run, e.simMillis(), e.kind().word(), e.requestId(),
-                e.text())));
+        unwritten.add(new Store.EventRow(e.simMillis(), e.kind().word(), e.requestId(), e.text()));
+        eventWriter.execute(this::writeEvents);
+    }
+
+    private final java.util.concurrent.ConcurrentLinkedQueue<Store.EventRow> unwritten =
+            new java.util.concurrent.ConcurrentLinkedQueue<>();
+
+    /** Writes every event queued so far, in order (the event writer's thread; a later call may find none). */
+    private void writeEvents() {
+        List<Store.EventRow> batch = new java.util.ArrayList<>();
+        for (Store.EventRow e; (e = unwritten.poll()) != null; ) {
+            batch.add(e);
+        }
+        if (!batch.isEmpty()) {
+            tryWrite(() -> store.appendEvents(run, batch));
+        }
     }
 
     /**

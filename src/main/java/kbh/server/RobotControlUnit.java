@@ -261,8 +261,7 @@ public final class RobotControlUnit implements AutoCloseable {
             };
             throw refused(s, "request", status, ack.message(), ack.rule());
         }
-        store.audit(s.user(), "request", "allowed", null, "request " + ack.requestId() + ": " + n.service() + " for "
-                + n.requestedFor());
+        // The audit log's line was written with the request, in its transaction (Journal).
         // The 201 says what was done: accepted (it may be scheduled already; GET /api/requests says so).
         return view(s, Journal.row(es.requests().get(ack.requestId()), Journal.ACCEPTED, null));
     }

@@ -375,6 +375,15 @@ class ServerApiTest {
                     && "category_may_request".equals(line.path("rule").asText());
         }
         assertTrue(found, "no refused line with its rule in " + a.raw());
+        long id = submit(nurse, "deliverMedicine", "p02", "drugStore", "femaleWard").body().get("id").asLong();
+        // An accepted request's line is written in the request's own transaction, with its resolved service.
+        String allowed = "request " + id + ": deliverMedicine for p02";
+        boolean logged = false;
+        for (JsonNode line : server.get("/api/audit?last=1000", manager).body()) {
+            logged |= "n01".equals(line.path("user").asText()) && "allowed".equals(line.path("outcome").asText())
+                    && "request".equals(line.path("action").asText()) && allowed.equals(line.path("detail").asText());
+        }
+        assertTrue(logged, "no allowed line '" + allowed + "'");
         assertEquals(403, server.get("/api/audit", nurse).status());
         assertEquals(400, server.get("/api/audit?last=-3", manager).status());
     }

@@ -203,17 +203,24 @@ public final class Store implements AutoCloseable {
 
     /** Records an accepted request and its first state, in one transaction. */
     public synchronized void insertRequest(RequestRow r, int run, long simMs) {
-        insertRequest(r, run, simMs, null);
+        insertRequest(r, run, simMs, null, null);
     }
 
     /** A client's Idempotency-Key and the hash of the body it came with. */
     public record Idempotency(String key, String bodyHash) {
     }
 
-    /** Records an accepted request, with the client's Idempotency-Key (or null), and its first state, in one transaction. */
-    public synchronized void insertRequest(RequestRow r, int run, long simMs, Idempotency key) {
+    /**
+     * Records an accepted request, with the client's Idempotency-Key (or null), its first state and the audit log's
+     * line of who asked for it (or null), in one transaction: one commit, and neither is written without the other.
+     */
+    public synchronized void insertRequest(RequestRow r, int run, long simMs, Idempotency key, AuditLine audit) {
         inTransaction(() -> {
             String at = now();
+            if (audit != null) {
+                update("INSERT INTO audit(at, user_id, action, outcome, rule, detail) VALUES (?, ?, ?, ?, ?, ?)", at,
+                        audit.user(), audit.action(), "allowed", null, audit.detail());
+            }
             update("INSERT INTO requests(id, service, requested_by, requested_for, from_place, to_place, item_category,"
                     + " item_confidential, item_urgent, state, reason, accepted_at, updated_at, idempotency_key,"
                     + " idempotency_hash) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)", r.id(), r.service(),
@@ -341,6 +348,23 @@ public final class Store implements AutoCloseable {
     public synchronized void appendEvent(int run, long simMs, String kind, long requestId, String text) {
         update("INSERT INTO events(run, sim_ms, kind, request_id, text) VALUES (?, ?, ?, ?, ?)", run, simMs, kind,
                 requestId == 0 ? null : requestId, text);
+    }
+
+    /** A timeline event to append. */
+    public record EventRow(long simMs, String kind, long requestId, String text) {
+    }
+
+    /** Appends events in order, in one transaction: one commit for what the timeline said meanwhile. */
+    public synchronized void appendEvents(int run, List<EventRow> events) {
+        inTransaction(() -> {
+            for (EventRow e : events) {
+                appendEvent(run, e.simMs(), e.kind(), e.requestId(), e.text());
+            }
+        });
+    }
+
+    /** An allowed action for the audit log, written with what it changed. */
+    public record AuditLine(String user, String action, String detail) {
     }
 
     /** One line of the audit log. */
