@@ -10,11 +10,12 @@ const COMMAND_BUTTONS = ['schedule', 'start', 'stop'];
 const session = { token: sessionStorage.getItem('kbh-token'), user: null, role: null, setting: null,
   form: null, may: new Set(), started: false };
 let events = null;
-let refreshTimer = null;
 let requestsShown = [];   // the last list of GET /api/requests, for the plan's lines and leaving the page
 let confirming = null;    // the request whose Cancel waits for a Yes or a No
 let rowsDrawn = null;     // what the rows of the requests show now, so that an unchanged list is not redrawn
 let planSpoken = null;    // the plan order last announced ("3,1,2"); null until the first plan after log-in
+/** The refresh asked for after an event, 150 ms on, so that a burst of events asks once. */
+let soon = null;
 
 async function call(method, path, body) {
   const headers = { 'Accept': 'application/json' };
@@ -71,7 +72,7 @@ function showLogin(message) {
 
 /** Empties what the last user saw, so that the next one to log in never sees it, even for a moment. */
 function clearPanel() {
-  clearInterval(refreshTimer);
+  clearTimeout(soon);
   requestsShown = [];
   rowsDrawn = null;
   confirming = null;
@@ -131,8 +132,7 @@ async function enter(me) {
   $('col-what').textContent = hasSlot('category') ? 'Object' : 'From → To';
   await Promise.all([drawWorld(), fillForm()]);
   follow();
-  refresh();
-  refreshTimer = setInterval(refresh, 2000);
+  refresh(); // then only when an event says something changed, or after this panel's own action: no polling
 }
 
 /** Shows only the controls of the actions the access policy lets this user take (GET /api/me's "may"). */
@@ -198,6 +198,8 @@ function follow() {
     if (e.kind === 'plan') notice(e);
     refreshSoon();
   });
+  // A connection made again after a break: what changed meanwhile may have been said before the events resume.
+  events.onopen = () => refreshSoon();
   events.onerror = () => {
     // EventSource reconnects by itself; a session that ended shows at the next call.
   };
@@ -221,7 +223,6 @@ function explainNotice(reasons) {
   }
 }
 
-let soon = null;
 function refreshSoon() {
   clearTimeout(soon);
   soon = setTimeout(refresh, 150);

@@ -119,9 +119,16 @@ class WebPanelTest {
         return r == null || r.isEmpty() ? 0 : Long.parseLong(r);
     }
 
-    /** Waits until the page has asked the server again this many times (each refresh redraws the lists). */
+    /**
+     * Has the page ask the server again this many times (each refresh redraws the lists) and waits for the answers:
+     * the panel asks only after an event or its own action, never on a timer, so a test that wants the lists read
+     * again asks for it.
+     */
     private static void awaitRefreshes(int more) {
         long from = refreshes();
+        for (int i = 0; i < more; i++) {
+            panel.js("return refresh()"); // WebDriver waits for the promise
+        }
         wait.until(d -> refreshes() >= from + more);
     }
 
@@ -174,6 +181,11 @@ class WebPanelTest {
                 + " window.kbhSaid.push(said.textContent)).observe(said, {childList: true, characterData: true,"
                 + " subtree: true})");
         wait.until(d -> id("state").getText().equals("Waiting for Start"));
+        // Nothing happens: the panel asks nothing (no polling) while the robot's poses keep coming on the stream.
+        wait.until(d -> refreshes() > 0);
+        long asked = refreshes();
+        awaitPoses(25);
+        assertEquals(asked, refreshes(), "the panel asked the server again with nothing changed");
         // Every field of the form is named by its label (a screen reader says it; a click on it focuses it).
         assertEquals(List.of(), panel.js("return [...document.querySelectorAll('#request-form input, #request-form"
                 + " select')].filter((f) => f.offsetParent && !f.labels.length).map((f) => f.id)"));
