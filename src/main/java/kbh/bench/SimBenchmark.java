@@ -4,6 +4,7 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
 import kbh.controller.Controller;
+import kbh.sim.SimMethod;
 import kbh.sim.SimWorld;
 import kbh.controller.NavOutcome;
 import kbh.world.Place;
@@ -35,7 +36,12 @@ public final class SimBenchmark {
      * for {@code simSeconds} of simulated time and times the stepping, planning included.
      */
     public static Result run(WorldModel world, double simSeconds, boolean laser) {
-        SimWorld sim = new SimWorld(world, laser);
+        return run(world, simSeconds, laser, SimMethod.FEW_BODIES);
+    }
+
+    /** The same tour with the floor's walkers and laser computed by {@code method} (the same run, another cost). */
+    public static Result run(WorldModel world, double simSeconds, boolean laser, SimMethod method) {
+        SimWorld sim = new SimWorld(world, laser, method);
         Controller controller = new Controller(sim);
         controller.addStepObserver(s -> {
             if (s.time() >= simSeconds) {

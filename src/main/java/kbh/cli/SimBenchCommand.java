@@ -16,6 +16,7 @@ import kbh.scenario.ScenarioResult;
 import kbh.scenario.ScenarioScript;
 import kbh.bench.CsvFile;
 import kbh.bench.SimBenchmark;
+import kbh.sim.SimMethod;
 import kbh.world.WorldModel;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -26,10 +27,13 @@ import picocli.CommandLine.Model.CommandSpec;
 @Command(name = "sim", mixinStandardHelpOptions = true,
         description = {"Real-time factor of the simulation on both bundled worlds, with and without the laser, "
                 + "while the Controller drives a tour of every place; and the wall time of a whole hospital scenario.",
+            "Each tour is timed by the floor's method and, interleaved in the same run, by the method before "
+                + "issue 28 (every walker a JBox2D body, every beam a World.raycast): the same tour, another cost.",
             "Writes sim.csv into --out."})
 public final class SimBenchCommand implements Callable<Integer> {
     private static final List<String> HEADER = List.of("what", "laser", "sim_seconds", "runs", "median_wall_seconds",
-            "median_real_time_factor");
+            "median_real_time_factor", "before_median_wall_seconds", "speed_up");
+    private static final String ROW = "%-32s %-6s %12.0f %12.3f %14.0f %14s %9s%n";
 
     @Spec
     CommandSpec spec;
@@ -57,7 +61,8 @@ public final class SimBenchCommand implements Callable<Integer> {
             return ExitCodes.BAD_INPUT;
         }
         List<List<String>> csv = new ArrayList<>();
-        pw.printf("%-32s %-6s %12s %12s %14s%n", "world / run", "laser", "simulated s", "median wall s", "x real time");
+        pw.printf("%-32s %-6s %12s %12s %14s %14s %9s%n", "world / run", "laser", "simulated s", "median wall s",
+                "x real time", "before: wall s", "speed-up");
         for (String name : List.of("hospital.world", "office.world")) {
             WorldModel world = WorldModel.load(KbhHome.worlds().resolve(name));
             for (boolean laser : new boolean[] {true, false}) {
@@ -82,9 +87,8 @@ public final class SimBenchCommand implements Callable<Integer> {
             sim = r.finalPose().time();
         }
         double med = median(wall);
-        pw.printf(Locale.ROOT, "%-32s %-6s %12.0f %12.3f %14.0f%n", "hospital scenario (whole run)", "on", sim, med,
-                sim / med);
-        csv.add(row("hospital scenario", true, sim, med));
+        pw.printf(Locale.ROOT, ROW, "hospital scenario (whole run)", "on", sim, med, sim / med, "", "");
+        csv.add(row("hospital scenario", true, sim, med, Double.NaN));
         Files.createDirectories(out);
         CsvFile.write(out.resolve("sim.csv"), HEADER, csv);
         pw.println("wrote " + out.resolve("sim.csv"));
@@ -92,25 +96,39 @@ public final class SimBenchCommand implements Callable<Integer> {
         return ExitCodes.OK;
     }
 
-    /** Times a tour of the world: one warm-up run (the JIT compiles the hot paths), then the median of --runs. */
+    /**
+     * Times a tour of the world by the floor's method and by the method before issue 28, runs interleaved so that
+     * both meet the same load: one warm-up run of each (the JIT compiles the hot paths), then the median of --runs.
+     */
     private void tour(PrintWriter pw, List<List<String>> csv, String what, WorldModel world, boolean laser) {
-        SimBenchmark.run(world, Math.min(60, seconds), laser);
+        SimBenchmark.run(world, Math.min(60, seconds), laser, SimMethod.FEW_BODIES);
+        SimBenchmark.run(world, Math.min(60, seconds), laser, SimMethod.ALL_BODIES);
         double[] wall = new double[runs];
+        double[] before = new double[runs];
         double sim = 0;
         for (int i = 0; i < runs; i++) {
-            SimBenchmark.Result r = SimBenchmark.run(world, seconds, laser);
+            SimBenchmark.Result r = SimBenchmark.run(world, seconds, laser, SimMethod.FEW_BODIES);
             wall[i] = r.wallSeconds();
             sim = r.simSeconds();
+            before[i] = SimBenchmark.run(world, seconds, laser, SimMethod.ALL_BODIES).wallSeconds();
         }
         double med = median(wall);
-        pw.printf(Locale.ROOT, "%-32s %-6s %12.0f %12.3f %14.0f%n", what, laser ? "on" : "off", sim, med, sim / med);
-        csv.add(row(what, laser, sim, med));
+        double medBefore = median(before);
+        pw.printf(Locale.ROOT, ROW, what, laser ? "on" : "off", sim, med, sim / med,
+                String.format(Locale.ROOT, "%.3f", medBefore), String.format(Locale.ROOT, "%.2fx", medBefore / med));
+        csv.add(row(what, laser, sim, med, medBefore));
     }
 
-    /** @return a row of sim.csv: seconds without decimals, the wall time with four, the factor with one */
-    private List<String> row(String what, boolean laser, double sim, double medianWall) {
+    /**
+     * @return a row of sim.csv: seconds without decimals, the wall times with four, the factor with one, the
+     *     speed-up over the method before issue 28 with two (both empty where it was not timed)
+     */
+    private List<String> row(String what, boolean laser, double sim, double medianWall, double beforeWall) {
+        boolean compared = !Double.isNaN(beforeWall);
         return List.of(what, String.valueOf(laser), String.format(Locale.ROOT, "%.0f", sim), String.valueOf(runs),
-                String.format(Locale.ROOT, "%.4f", medianWall), String.format(Locale.ROOT, "%.1f", sim / medianWall));
+                String.format(Locale.ROOT, "%.4f", medianWall), String.format(Locale.ROOT, "%.1f", sim / medianWall),
+                compared ? String.format(Locale.ROOT, "%.4f", beforeWall) : "",
+                compared ? String.format(Locale.ROOT, "%.2f", beforeWall / medianWall) : "");
     }
 
     private static double median(double[] xs) {

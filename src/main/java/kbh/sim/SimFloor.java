@@ -16,21 +16,31 @@ import org.jbox2d.dynamics.FixtureDef;
 import org.jbox2d.dynamics.World;
 
 /**
- * The floor every robot of a world drives on: one JBox2D world with the static walls, the walking people and a
- * body per robot, on one fixed-step clock. Each robot's thread asks for the next step through its own
- * {@link SimWorld}; the floor takes it when every robot still on the floor has asked, so a fleet's robots move in
- * lock step and a run is the same every time, whatever order their threads arrive in. A robot whose thread ends
- * {@link #leave}s, and the others step on without it.
+ * The floor every robot of a world drives on: one JBox2D world with the static walls, a body per robot and the
+ * walking people (each a body only while a robot is near it, {@link Walker}), on one fixed-step clock. Each
+ * robot's thread asks for the next step through its own {@link SimWorld}; the floor takes it when every robot still
+ * on the floor has asked, so a fleet's robots move in lock step and a run is the same every time, whatever order
+ * their threads arrive in. A robot whose thread ends {@link #leave}s, and the others step on without it.
  */
 public final class SimFloor {
     /** Wall-clock time a robot's thread waits for the others before it looks again whether one of them left. */
     private static final long WAIT_MILLIS = 100;
+    /**
+     * A walker gets a body when the gap between it and a robot is less than this, plus what both can close in
+     * {@link #EMBODY_STEPS} steps: JBox2D then makes their contact before they can touch (it needs the body a step
+     * ahead at most).
+     */
+    private static final double EMBODY_GAP = 0.5;
+    private static final int EMBODY_STEPS = 4;
+    /** The body goes once the gap is this much wider again, so that a walker at the edge is not made every step. */
+    private static final double RELEASE_GAP = 0.5;
 
     private final WorldModel model;
     private final World world = new World(new Vec2(0, 0));
     private final List<RobotStart> starts;
     private final List<SimWorld> robots = new ArrayList<>();
     private final List<Walker> walkers = new ArrayList<>();
+    private final SimMethod method;
     private final List<Runnable> stepObservers = new CopyOnWriteArrayList<>();
     private boolean laserEnabled;
     private volatile long steps;
@@ -39,9 +49,10 @@ public final class SimFloor {
     private final List<SimWorld> present = new ArrayList<>();
     private final java.util.Set<SimWorld> asked = new java.util.LinkedHashSet<>();
 
-    SimFloor(WorldModel model, boolean laserEnabled, List<RobotStart> starts) {
+    SimFloor(WorldModel model, boolean laserEnabled, List<RobotStart> starts, SimMethod method) {
         this.model = model;
         this.laserEnabled = laserEnabled;
+        this.method = method;
         this.starts = List.copyOf(starts);
         // Fixed creation order (file order: walls, robots, people) keeps runs bit-for-bit repeatable.
         Body walls = world.createBody(new BodyDef());
@@ -65,7 +76,11 @@ public final class SimFloor {
         }
         present.addAll(robots);
         for (PersonSpec p : model.people()) {
-            walkers.add(new Walker(world, p));
+            Walker w = new Walker(p);
+            if (method == SimMethod.ALL_BODIES) {
+                w.embody(world);
+            }
+            walkers.add(w);
         }
         publishPeople();
         for (SimWorld r : robots) {
@@ -78,7 +93,7 @@ public final class SimFloor {
      *     with the laser on
      */
     public static List<SimWorld> fleet(WorldModel model) {
-        SimFloor floor = new SimFloor(model, true, model.robots());
+        SimFloor floor = new SimFloor(model, true, model.robots(), SimMethod.FEW_BODIES);
         for (int i = 0; i < model.robots().size(); i++) {
             new SimWorld(floor, i); // registers itself
         }
@@ -105,6 +120,10 @@ public final class SimFloor {
             }
         }
         return out;
+    }
+
+    SimMethod method() {
+        return method;
     }
 
     List<RobotStart> starts() {
@@ -143,6 +162,11 @@ public final class SimFloor {
 
     List<PersonState> people() {
         return peopleStates;
+    }
+
+    /** @return the walkers themselves, for the robots' sensing on the stepping thread */
+    List<Walker> walkers() {
+        return walkers;
     }
 
     /** The robot asks for the next step; it returns once the floor took it. */
@@ -209,8 +233,15 @@ public final class SimFloor {
         for (Walker p : walkers) {
             Vec2 near = nearestRobot(p);
             p.prepare(t - SimWorld.DT, SimWorld.DT, near.x, near.y);
+            if (method == SimMethod.FEW_BODIES) {
+                placeInWorld(p, near);
+            }
         }
-        world.step((float) SimWorld.DT, 8, 3);
+        float h = (float) SimWorld.DT;
+        world.step(h, 8, 3);
+        for (Walker p : walkers) {
+            p.stepped(h);
+        }
         steps++;
         publishPeople();
         for (SimWorld r : robots) {
@@ -221,17 +252,30 @@ public final class SimFloor {
         }
     }
 
+    /** A walker near the robot becomes a body for the step to come; one well away from it walks on without. */
+    private void placeInWorld(Walker p, Vec2 robot) {
+        Vec2 at = p.position();
+        double gap = Math.hypot(robot.x - at.x, robot.y - at.y) - p.radius() - SimWorld.ROBOT_RADIUS;
+        double near = EMBODY_GAP + EMBODY_STEPS * SimWorld.DT * (p.speed() + SimWorld.MAX_SPEED);
+        if (gap < near) {
+            p.embody(world);
+        } else if (gap > near + RELEASE_GAP) {
+            p.disembody(world);
+        }
+    }
+
     /** The robot a walker yields to: the nearest one (the only one, but in a fleet). */
     private Vec2 nearestRobot(Walker p) {
         Vec2 best = robots.get(0).position();
         if (robots.size() == 1) {
             return best;
         }
-        PersonState at = p.snapshot();
+        double ax = p.position().x;
+        double ay = p.position().y;
         double bestD = Double.POSITIVE_INFINITY;
         for (SimWorld r : robots) {
             Vec2 q = r.position();
-            double d = Math.hypot(q.x - at.x(), q.y - at.y());
+            double d = Math.hypot(q.x - ax, q.y - ay);
             if (d < bestD) {
                 bestD = d;
                 best = q;

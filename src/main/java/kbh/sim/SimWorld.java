@@ -9,6 +9,8 @@ import org.jbox2d.collision.Distance;
 import org.jbox2d.collision.DistanceInput;
 import org.jbox2d.collision.DistanceOutput;
 import org.jbox2d.collision.shapes.CircleShape;
+import org.jbox2d.collision.shapes.Shape;
+import org.jbox2d.common.Transform;
 import org.jbox2d.common.Vec2;
 import org.jbox2d.dynamics.Body;
 import org.jbox2d.dynamics.BodyDef;
@@ -63,7 +65,7 @@ public final class SimWorld {
     private volatile boolean contact;
     private double closestWall = Double.POSITIVE_INFINITY;
     private double closestPerson = Double.POSITIVE_INFINITY;
-    private final NearestHit nearestHit = new NearestHit();
+    private final Ranger laser;
 
     /** Builds the world of one robot (the model's first) with the laser on. */
     public SimWorld(WorldModel model) {
@@ -71,7 +73,12 @@ public final class SimWorld {
     }
 
     public SimWorld(WorldModel model, boolean laserEnabled) {
-        this(new SimFloor(model, laserEnabled, List.of(model.robot())), 0);
+        this(model, laserEnabled, SimMethod.FEW_BODIES);
+    }
+
+    /** @param method how the floor finds contacts and laser hits: the run is the same either way, its cost not */
+    public SimWorld(WorldModel model, boolean laserEnabled, SimMethod method) {
+        this(new SimFloor(model, laserEnabled, List.of(model.robot()), method), 0);
     }
 
     /** The robot of a floor's fleet, made in file order: it makes its body and registers with the floor. */
@@ -91,6 +98,8 @@ public final class SimWorld {
         fd.density = 117f; // about Stage's 23 kg pioneer
         fd.friction = 0f;
         robotFixture = robot.createFixture(fd);
+        laser = floor.method() == SimMethod.ALL_BODIES ? new WorldRaycastLaser(robotFixture)
+                : new Laser(robotFixture);
         floor.register(this);
     }
 
@@ -291,32 +300,9 @@ public final class SimWorld {
     private void scan() {
         Vec2 p = robot.getPosition();
         double yaw = robot.getAngle();
-        double step = LASER_FOV / (LASER_BEAMS - 1);
-        double[] ranges = new double[LASER_BEAMS];
-        Vec2 from = new Vec2(p);
-        Vec2 to = new Vec2();
-        for (int i = 0; i < LASER_BEAMS; i++) {
-            double a = yaw - LASER_FOV / 2 + i * step;
-            to.set((float) (p.x + LASER_RANGE * Math.cos(a)), (float) (p.y + LASER_RANGE * Math.sin(a)));
-            nearestHit.fraction = 1f;
-            floor.world().raycast(nearestHit, from, to);
-            ranges[i] = nearestHit.fraction * LASER_RANGE;
-        }
-        scan = new LaserScan(time(), p.x, p.y, yaw, -LASER_FOV / 2, step, LASER_RANGE, ranges);
-    }
-
-    /** Keeps the nearest hit: returning the fraction clips the ray there. */
-    private final class NearestHit implements org.jbox2d.callbacks.RayCastCallback {
-        float fraction;
-
-        @Override
-        public float reportFixture(Fixture fixture, Vec2 point, Vec2 normal, float f) {
-            if (fixture == robotFixture) {
-                return -1f;
-            }
-            fraction = Math.min(fraction, f);
-            return f;
-        }
+        double[] ranges = laser.scan(floor.world(), p, yaw, floor.walkers());
+        scan = new LaserScan(time(), p.x, p.y, yaw, -LASER_FOV / 2, LASER_FOV / (LASER_BEAMS - 1), LASER_RANGE,
+                ranges);
     }
 
     private final DistanceInput distIn = new DistanceInput();
@@ -329,27 +315,40 @@ public final class SimWorld {
         AABB box = new AABB(new Vec2(p.x - r, p.y - r), new Vec2(p.x + r, p.y + r));
         List<Fixture> near = new ArrayList<>();
         floor.world().queryAABB(f -> {
-            if (f != robotFixture) {
+            // Walkers are measured below, bodied or not, so that a walker's gap is the same either way.
+            if (f != robotFixture && !(f.getBody().getUserData() instanceof Walker)) {
                 near.add(f);
             }
             return true;
         }, box);
         for (Fixture f : near) {
-            distIn.proxyA.set(robotFixture.getShape(), 0);
-            distIn.proxyB.set(f.getShape(), 0);
-            distIn.transformA.set(robot.getTransform());
-            distIn.transformB.set(f.getBody().getTransform());
-            distIn.useRadii = true;
-            Distance.SimplexCache cache = new Distance.SimplexCache();
-            distance.distance(distOut, cache, distIn);
-            double d = distOut.distance;
-            // A walker or another robot of the fleet is someone to keep clear of; the walls are static.
+            double d = gap(f.getShape(), f.getBody().getTransform());
+            // Another robot of the fleet is someone to keep clear of; the walls are static.
             if (f.getBody().getType() != BodyType.STATIC) {
                 closestPerson = Math.min(closestPerson, d);
             } else {
                 closestWall = Math.min(closestWall, d);
             }
         }
+        AABB walker = new AABB();
+        for (Walker w : floor.walkers()) {
+            w.shape().computeAABB(walker, w.transform(), 0);
+            if (AABB.testOverlap(walker, box)) {
+                closestPerson = Math.min(closestPerson, gap(w.shape(), w.transform()));
+            }
+        }
+    }
+
+    /** @return the gap between the robot's body and the shape, by JBox2D's distance (GJK), metres */
+    private double gap(Shape shape, Transform transform) {
+        distIn.proxyA.set(robotFixture.getShape(), 0);
+        distIn.proxyB.set(shape, 0);
+        distIn.transformA.set(robot.getTransform());
+        distIn.transformB.set(transform);
+        distIn.useRadii = true;
+        Distance.SimplexCache cache = new Distance.SimplexCache();
+        distance.distance(distOut, cache, distIn);
+        return distOut.distance;
     }
 
     private static double clamp(double x, double limit) {

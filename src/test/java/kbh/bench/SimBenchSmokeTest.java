@@ -26,10 +26,13 @@ class SimBenchSmokeTest {
         assertEquals(0, code, out.toString());
         List<String> rows = Files.readAllLines(dir.resolve("sim.csv"));
         assertEquals(8, rows.size(), String.join("\n", rows));
-        assertEquals("what,laser,sim_seconds,runs,median_wall_seconds,median_real_time_factor", rows.get(0));
-        assertTrue(rows.get(1).matches("hospital\\.world tour,true,5,1,\\d+\\.\\d{4},\\d+\\.\\d"), rows.get(1));
+        assertEquals("what,laser,sim_seconds,runs,median_wall_seconds,median_real_time_factor,"
+                + "before_median_wall_seconds,speed_up", rows.get(0));
+        // Every tour is timed by the method before issue 28 too; the scenario is not.
+        assertTrue(rows.get(1).matches("hospital\\.world tour,true,5,1,\\d+\\.\\d{4},\\d+\\.\\d,"
+                + "\\d+\\.\\d{4},\\d+\\.\\d{2}"), rows.get(1));
         assertTrue(rows.get(6).startsWith("\"hospital.world tour, 3 walkers\",true,5,1,"), rows.get(6));
-        assertTrue(rows.get(7).startsWith("hospital scenario,true,"), rows.get(7));
+        assertTrue(rows.get(7).matches("hospital scenario,true,\\d+,1,\\d+\\.\\d{4},\\d+\\.\\d,,"), rows.get(7));
     }
 
     @Test

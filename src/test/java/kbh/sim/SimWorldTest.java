@@ -4,7 +4,6 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import kbh.world.WorldModel;
 import org.junit.jupiter.api.Test;
@@ -16,9 +15,7 @@ class SimWorldTest {
     Path dir;
 
     private WorldModel world(String body) throws IOException {
-        Path w = dir.resolve("t.world");
-        Files.writeString(w, body);
-        return WorldModel.load(w);
+        return TestWorlds.load(dir, body);
     }
 
     private static void run(SimWorld sim, double seconds) {
