@@ -98,7 +98,8 @@ public final class SimBenchCommand implements Callable<Integer> {
 
     /**
      * Times a tour of the world by the floor's method and by the method before issue 28, runs interleaved so that
-     * both meet the same load: one warm-up run of each (the JIT compiles the hot paths), then the median of --runs.
+     * both meet the same load: one warm-up run of each (the JIT compiles the hot paths), then the median of --runs
+     * pairs.
      */
     private void tour(PrintWriter pw, List<List<String>> csv, String what, WorldModel world, boolean laser) {
         SimBenchmark.run(world, Math.min(60, seconds), laser, SimMethod.FEW_BODIES);
@@ -107,10 +108,14 @@ public final class SimBenchCommand implements Callable<Integer> {
         double[] before = new double[runs];
         double sim = 0;
         for (int i = 0; i < runs; i++) {
-            SimBenchmark.Result r = SimBenchmark.run(world, seconds, laser, SimMethod.FEW_BODIES);
-            wall[i] = r.wallSeconds();
-            sim = r.simSeconds();
-            before[i] = SimBenchmark.run(world, seconds, laser, SimMethod.ALL_BODIES).wallSeconds();
+            // Each method goes first in every other pair, so that neither always meets the JIT or the load first.
+            List<SimMethod> order = i % 2 == 0 ? List.of(SimMethod.FEW_BODIES, SimMethod.ALL_BODIES)
+                    : List.of(SimMethod.ALL_BODIES, SimMethod.FEW_BODIES);
+            for (SimMethod m : order) {
+                SimBenchmark.Result r = SimBenchmark.run(world, seconds, laser, m);
+                (m == SimMethod.FEW_BODIES ? wall : before)[i] = r.wallSeconds();
+                sim = r.simSeconds();
+            }
         }
         double med = median(wall);
         double medBefore = median(before);
