@@ -42,6 +42,7 @@ final class Laser implements Ranger {
     private final List<Target> targets = new ArrayList<>();
     private final List<Target> spare = new ArrayList<>();
     private final AABB reach = new AABB();
+    /** The box of the shape {@link #consider} looks at. */
     private final AABB box = new AABB();
     private final Vec2 origin = new Vec2();
 
@@ -92,22 +93,19 @@ final class Laser implements Ranger {
         world.queryAABB(f -> {
             // Walkers are asked below, bodied or not, so that a walker is seen the same either way.
             if (f != self && !(f.getBody().getUserData() instanceof Walker)) {
-                f.getShape().computeAABB(box, f.getBody().getTransform(), 0);
                 consider(f.getShape(), f.getBody().getTransform(), yaw);
             }
             return true;
         }, reach);
         for (Walker w : walkers) {
-            w.shape().computeAABB(box, w.transform(), 0);
-            if (AABB.testOverlap(box, reach)) {
-                consider(w.shape(), w.transform(), yaw);
-            }
+            consider(w.shape(), w.transform(), yaw);
         }
         targets.sort(Comparator.comparingDouble(t -> t.nearest));
     }
 
-    /** Adds the shape whose box is {@link #box} when it is within range and in the field of view. */
+    /** Adds the shape placed by {@code transform} when its box is within range and in the field of view. */
     private void consider(Shape shape, Transform transform, double yaw) {
+        shape.computeAABB(box, transform, 0);
         double dx = Math.max(0, Math.max(box.lowerBound.x - origin.x, origin.x - box.upperBound.x));
         double dy = Math.max(0, Math.max(box.lowerBound.y - origin.y, origin.y - box.upperBound.y));
         double nearest = Math.hypot(dx, dy);

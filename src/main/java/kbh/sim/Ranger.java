@@ -4,7 +4,7 @@ import java.util.List;
 import org.jbox2d.common.Vec2;
 import org.jbox2d.dynamics.World;
 
-/** A robot's 180-beam laser (Stage's sicklaser), as {@link SimMethod} says: {@link Laser}, {@link WorldRaycastLaser}. */
+/** A robot's 180-beam laser (Stage's sicklaser), as the floor's {@link SimMethod} computes it. */
 interface Ranger {
     /**
      * @param from the laser's origin, the robot's centre

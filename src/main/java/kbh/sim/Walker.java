@@ -30,11 +30,14 @@ final class Walker {
     private static final double YIELD_PATIENCE = 6;
     private final PersonSpec spec;
     private final CircleShape shape = new CircleShape();
-    /** Where the walker is (JBox2D's float sweep centre) and the velocity of the step to come. */
-    private final Vec2 position = new Vec2();
-    private final Vec2 velocity = new Vec2();
-    /** The walker's place as JBox2D's shape queries take it: at its position, never turned (as its body). */
+    /**
+     * Where the walker is, as JBox2D's shape queries take a place: its centre (the float sweep centre of its body)
+     * and no turn, as its body never turns.
+     */
     private final Transform transform = new Transform();
+    private final Vec2 position = transform.p;
+    /** The velocity of the step to come. */
+    private final Vec2 velocity = new Vec2();
     private Body body;
     private final int last;
     private int target = 1;
@@ -136,9 +139,8 @@ final class Walker {
         return position;
     }
 
-    /** @return where the walker's {@link #shape()} is, for JBox2D's ray casts and distances */
+    /** @return where the walker's {@link #shape()} is, for JBox2D's ray casts and distances: read it, do not keep it */
     Transform transform() {
-        transform.p.set(position);
         return transform;
     }
 
