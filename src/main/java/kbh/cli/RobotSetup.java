@@ -108,6 +108,14 @@ record RobotSetup(WorldModel world, String kind, KBPlanner kb, PolicySetting set
                     + String.join(", ", SettingFolder.bundledNames()) + ", or --world FILE)");
         }
         WorldModel model = WorldModel.load(file);
+        if (model.robots().size() > 1) {
+            // What is printed is what is done: the other robots are not on this floor at all.
+            org.slf4j.LoggerFactory.getLogger(RobotSetup.class).warn("{} holds {} robots ({}); this command drives"
+                    + " {} alone, the others are left out (a fleet runs in kbh scenario; kbh serve and kbh console"
+                    + " for a fleet are not built yet)", file.getFileName(), model.robots().size(),
+                    String.join(", ", model.robots().stream().map(r -> r.name()).toList()),
+                    model.robots().get(0).name());
+        }
         KBPlanner kb = kbOptions.load(folder.dir());
         beforeSetting.accept(kb);
         Controller controller = new Controller(new SimWorld(model));
