@@ -32,22 +32,38 @@ public final class MemoryFacts {
     }
 
     private final KBPlanner kb;
+    /** What each predicate was last given, so that one the new experience left as it was is not written again. */
+    private List<LegDuration> legsWritten;
+    private List<AbsenceRate> absencesWritten;
+    private List<RecentHandOver> recentWritten;
 
     public MemoryFacts(KBPlanner kb) {
         this.kb = kb;
     }
 
-    /** Replaces all three predicates (call it on the planner thread, between two planning calls). */
+    /**
+     * Replaces the predicates whose facts changed since the last call (call it on the planner thread, between two
+     * planning calls): a hand-over changes the recent hand-overs and perhaps an absence rate, not the legs.
+     */
     public void replace(List<LegDuration> legs, List<AbsenceRate> absences, List<RecentHandOver> recent) {
-        kb.replaceFacts(MODULE, "leg_duration", 4, legs.stream().map(l -> fact("leg_duration",
-                Terms.atom(l.from()), Terms.atom(l.to()), new org.jpl7.Float(l.meanSeconds()),
-                Terms.integer(l.count()))).toList());
-        kb.replaceFacts(MODULE, "absence_rate", 4, absences.stream().map(a -> fact("absence_rate",
-                Terms.atom(a.person()), Terms.integer(a.hourOfDay()), new org.jpl7.Float(a.rate()),
-                Terms.integer(a.count()))).toList());
-        kb.replaceFacts(MODULE, "recent_hand_over", 3, recent.stream().map(r -> fact("recent_hand_over",
-                Terms.atom(r.person()), Terms.integer(r.ago()), Terms.atom(r.present() ? "present" : "absent")))
-                .toList());
+        if (!legs.equals(legsWritten)) {
+            kb.replaceFacts(MODULE, "leg_duration", 4, legs.stream().map(l -> fact("leg_duration",
+                    Terms.atom(l.from()), Terms.atom(l.to()), new org.jpl7.Float(l.meanSeconds()),
+                    Terms.integer(l.count()))).toList());
+            legsWritten = List.copyOf(legs);
+        }
+        if (!absences.equals(absencesWritten)) {
+            kb.replaceFacts(MODULE, "absence_rate", 4, absences.stream().map(a -> fact("absence_rate",
+                    Terms.atom(a.person()), Terms.integer(a.hourOfDay()), new org.jpl7.Float(a.rate()),
+                    Terms.integer(a.count()))).toList());
+            absencesWritten = List.copyOf(absences);
+        }
+        if (!recent.equals(recentWritten)) {
+            kb.replaceFacts(MODULE, "recent_hand_over", 3, recent.stream().map(r -> fact("recent_hand_over",
+                    Terms.atom(r.person()), Terms.integer(r.ago()), Terms.atom(r.present() ? "present" : "absent")))
+                    .toList());
+            recentWritten = List.copyOf(recent);
+        }
     }
 
     private static Term fact(String name, Term... args) {
