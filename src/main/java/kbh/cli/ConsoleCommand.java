@@ -58,14 +58,19 @@ public final class ConsoleCommand implements Callable<Integer> {
         try (kbh.memory.MemoryManager memory = memoryOptions.open()) {
             RobotSetup robot;
             try {
-                robot = robotOptions.build(memory);
+                robot = robotOptions.buildRobotOrFleet(memory);
             } catch (RobotSetup.BadOption e) {
                 out.println("kbh: " + kbh.util.Printable.of(e.getMessage()));
                 return ExceptionExitCodes.INSTANCE.getExitCode(e);
             }
             try (ConsoleIo io = openIo()) {
                 // One console for every setting: its request form is the setting contract's form/1.
-                new SupervisorConsole(io, robot.supervisor()).run();
+                if (robot.fleet() != null) {
+                    RobotSetup.FleetParts f = robot.fleet();
+                    new kbh.hri.FleetConsole(io, f.fleet(), f.lane(), f.timeline()).run();
+                } else {
+                    new SupervisorConsole(io, robot.supervisor()).run();
+                }
             }
             return ExitCodes.OK;
         }

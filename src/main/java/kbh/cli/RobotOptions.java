@@ -33,7 +33,12 @@ public final class RobotOptions {
 
     /** @throws RobotSetup.BadOption naming what is wrong */
     RobotSetup build(kbh.memory.MemoryManager memory) {
-        return build(kb -> { }, memory);
+        return build(kb -> { }, memory, false);
+    }
+
+    /** @return the robot, or on a world of several robots the fleet of them all */
+    RobotSetup buildRobotOrFleet(kbh.memory.MemoryManager memory) {
+        return build(kb -> { }, memory, true);
     }
 
     /**
@@ -41,12 +46,21 @@ public final class RobotOptions {
      * @param memory the Memory Manager the robot learns from and writes to
      */
     RobotSetup build(Consumer<KBPlanner> beforeSetting, kbh.memory.MemoryManager memory) {
+        return build(beforeSetting, memory, false);
+    }
+
+    private RobotSetup build(Consumer<KBPlanner> beforeSetting, kbh.memory.MemoryManager memory, boolean fleet) {
         if (!handOvers.equals("immediate") && !handOvers.equals("confirmed")) {
             throw new RobotSetup.BadOption("--handovers must be immediate (done on arrival) or confirmed (the robot"
                     + " waits for received ID), not '" + kbh.util.Printable.inLine(handOvers) + "'");
         }
-        RobotSetup setup = RobotSetup.build(world, kind, kbOptions, speed, beforeSetting, memory);
-        setup.supervisor().confirmHandOvers(handOvers.equals("confirmed"));
+        RobotSetup setup = RobotSetup.build(world, kind, kbOptions, speed, beforeSetting, memory, fleet);
+        boolean confirmed = handOvers.equals("confirmed");
+        if (setup.fleet() == null) {
+            setup.supervisor().confirmHandOvers(confirmed);
+        } else {
+            setup.fleet().fleet().robots().forEach(m -> m.supervisor().confirmHandOvers(confirmed));
+        }
         return setup;
     }
 }

@@ -21,10 +21,15 @@ import kbh.world.WorldModel;
  *
  * @param kb the loaded Policy-Base
  * @param setting the setting's plug-in
- * @param supervisor a supervisor, not yet activated
+ * @param supervisor a supervisor, not yet activated (a fleet's: its first robot's)
+ * @param fleet the fleet, on a world of several robots where one was asked for; else null
  */
 record RobotSetup(WorldModel world, String kind, KBPlanner kb, PolicySetting setting,
-        ExecutiveSupervisor supervisor) {
+        ExecutiveSupervisor supervisor, FleetParts fleet) {
+
+    /** A fleet on one floor: its robots, the planner lane they share, the fleet's own timeline. */
+    record FleetParts(kbh.fleet.Fleet fleet, kbh.supervisor.PlannerLane lane, Timeline timeline) {
+    }
 
     /** A person's mistake in the options, said in one line. */
     static final class BadOption extends RuntimeException {
@@ -40,7 +45,7 @@ record RobotSetup(WorldModel world, String kind, KBPlanner kb, PolicySetting set
      * @throws BadOption naming what is wrong
      */
     static RobotSetup build(String world, String kind, KbOptions kbOptions, double speed) {
-        return build(world, kind, kbOptions, speed, kb -> { }, null);
+        return build(world, kind, kbOptions, speed, kb -> { }, null, false);
     }
 
     /**
@@ -90,9 +95,11 @@ record RobotSetup(WorldModel world, String kind, KBPlanner kb, PolicySetting set
      * @param beforeSetting what is done with the loaded Policy-Base before the setting reads it (a server
      *     puts its stored facts in place)
      * @param memory the Memory Manager (the caller closes it), or null for an empty one of the supervisor's own
+     * @param fleet whether a world of several robots runs them all as a fleet (the console's); else the first
+     *     alone, and a warning says so
      */
     static RobotSetup build(String world, String kind, KbOptions kbOptions, double speed,
-            java.util.function.Consumer<KBPlanner> beforeSetting, kbh.memory.MemoryManager memory) {
+            java.util.function.Consumer<KBPlanner> beforeSetting, kbh.memory.MemoryManager memory, boolean fleet) {
         if (!(speed > 0) || Double.isInfinite(speed)) { // NaN and infinity too
             throw new BadOption("--speed must be more than 0 (1 is real time, 10 is ten times faster)");
         }
@@ -108,11 +115,16 @@ record RobotSetup(WorldModel world, String kind, KBPlanner kb, PolicySetting set
                     + String.join(", ", SettingFolder.bundledNames()) + ", or --world FILE)");
         }
         WorldModel model = WorldModel.load(file);
+        if (fleet && model.robots().size() > 1) {
+            KBPlanner kb = kbOptions.load(folder.dir());
+            beforeSetting.accept(kb);
+            return fleet(model, kb, speed, memory == null ? kbh.memory.MemoryManager.empty() : memory);
+        }
         if (model.robots().size() > 1) {
             // What is printed is what is done: the other robots are not on this floor at all.
             org.slf4j.LoggerFactory.getLogger(RobotSetup.class).warn("{} holds {} robots ({}); this command drives"
-                    + " {} alone, the others are left out (a fleet runs in kbh scenario; kbh serve and kbh console"
-                    + " for a fleet are not built yet)", file.getFileName(), model.robots().size(),
+                    + " {} alone, the others are left out (a fleet runs in kbh scenario and kbh console; kbh serve"
+                    + " for a fleet is not built yet)", file.getFileName(), model.robots().size(),
                     String.join(", ", model.robots().stream().map(r -> r.name()).toList()),
                     model.robots().get(0).name());
         }
@@ -125,10 +137,40 @@ record RobotSetup(WorldModel world, String kind, KBPlanner kb, PolicySetting set
         String scenario = setting.name();
         if (memory == null) {
             return new RobotSetup(model, scenario, kb, setting, new ExecutiveSupervisor(setting, controller,
-                    new Timeline()));
+                    new Timeline()), null);
         }
         memory.teach(new kbh.planner.MemoryFacts(kb));
         return new RobotSetup(model, scenario, kb, setting, new ExecutiveSupervisor(setting, controller,
-                new Timeline(), memory));
+                new Timeline(), memory), null);
+    }
+
+    /**
+     * Every robot of the world on one floor, each with its own setting (the world as it sees it: it returns to its
+     * own start), Controller and supervisor, on one planner lane, under the Policy-Base's fleet policy.
+     */
+    private static RobotSetup fleet(WorldModel model, KBPlanner kb, double speed, kbh.memory.MemoryManager memory) {
+        kbh.planner.FleetPolicy policy;
+        try {
+            policy = new kbh.planner.FleetPolicy(kb);
+        } catch (kbh.planner.PolicyException e) {
+            throw new BadOption(model.source().getFileName() + " holds " + model.robots().size() + " robots, and "
+                    + e.getMessage());
+        }
+        memory.teach(new kbh.planner.MemoryFacts(kb));
+        kbh.supervisor.PlannerLane lane = new kbh.supervisor.PlannerLane();
+        List<kbh.fleet.Fleet.Member> members = new java.util.ArrayList<>();
+        PolicySetting firstSetting = null;
+        for (SimWorld sim : kbh.sim.SimFloor.fleet(model)) {
+            PolicySetting setting = new PolicySetting(kb, model.asSeenBy(sim.start()));
+            firstSetting = firstSetting == null ? setting : firstSetting;
+            Controller controller = new Controller(sim);
+            controller.setRealTimeFactor(speed);
+            members.add(new kbh.fleet.Fleet.Member(sim.start().name(), new ExecutiveSupervisor(setting, controller,
+                    new Timeline(), memory, lane), sim));
+        }
+        Timeline line = new Timeline();
+        kbh.fleet.Fleet f = new kbh.fleet.Fleet(members, lane, policy, new kbh.fleet.PolicyAssigner(policy), line);
+        return new RobotSetup(model, firstSetting.name(), kb, firstSetting, members.get(0).supervisor(),
+                new FleetParts(f, lane, line));
     }
 }

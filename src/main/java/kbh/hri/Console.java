@@ -86,6 +86,11 @@ public abstract class Console {
     /** Explains the plan; with a request id, that request's place in it. */
     protected abstract void why(Long requestId);
 
+    /** brake or release with words after it: a fleet's console takes a robot's name; one robot takes none. */
+    protected void robotCommand(String command, List<String> args) {
+        io.println(command + " takes no arguments: say just " + command);
+    }
+
     /** @return the lines of the status command */
     protected abstract List<String> statusLines();
 
@@ -231,6 +236,13 @@ public abstract class Console {
                     }
                 }
                 case "wait" -> waitFor(a);
+                case "brake", "release" -> {
+                    if (a.isEmpty()) {
+                        noArgs(l.command());
+                    } else {
+                        robotCommand(l.command(), a);
+                    }
+                }
                 case "why" -> {
                     Long id = a.size() == 1 ? number(a.get(0)) : null;
                     if (a.size() > 1 || (a.size() == 1 && (id == null || id < 1))) {

@@ -31,7 +31,9 @@ final class ConsoleHelp {
                         "in the office it sends the robot out on a round with the objects entered so far"),
                 new Entry("stop", "stop", "Stop Service: brake the robot where it is", "release lets it go on"),
                 new Entry("brake", "brake / release", "emergency brake on / off",
-                        "the robot stops at once and keeps its requests; release lets it go on"),
+                        "the robot stops at once and keeps its requests; release lets it go on; on a fleet's"
+                        + " console brake ROBOT [why] and release ROBOT act on one robot, and the fleet hands on"
+                        + " what another may serve"),
                 new Entry("status", "status", "what the robot does now, the order it serves the requests in, each request",
                         "the order is the one the robot drives: a task under way is finished first"),
                 new Entry("people", "people / places", "who may log in / where the robot can go",

@@ -46,6 +46,40 @@ final class RequestLine {
     record Read(Filled filled, String error) {
     }
 
+    /**
+     * @return the request line of a robot's own console: its words from the supervisor's setting and door, for
+     *     whoever is logged in when it is read
+     */
+    static RequestLine of(kbh.supervisor.ExecutiveSupervisor es, java.util.function.Supplier<String> user) {
+        return new RequestLine(es.setting().form(), new Words() {
+            @Override
+            public Map<String, String> services() {
+                Map<String, String> words = new LinkedHashMap<>();
+                for (String s : es.door().offered(user.get(), es.setting().services())) {
+                    String w = es.setting().consoleWord(s);
+                    words.put(w == null ? s : w, s);
+                }
+                return words;
+            }
+
+            @Override
+            public List<String> people() {
+                return new ArrayList<>(es.setting().people().keySet());
+            }
+
+            @Override
+            public List<String> receivers() {
+                List<String> requesters = es.setting().requesters();
+                return people().stream().filter(id -> !requesters.contains(id)).toList();
+            }
+
+            @Override
+            public List<String> places() {
+                return es.world().places().stream().map(kbh.world.Place::name).toList();
+            }
+        });
+    }
+
     private final FormLayout form;
     private final Words words;
 

@@ -43,33 +43,7 @@ public final class SupervisorConsole extends Console {
     public SupervisorConsole(ConsoleIo io, ExecutiveSupervisor es) {
         super(io, es.world());
         this.es = es;
-        this.line = new RequestLine(es.setting().form(), new RequestLine.Words() {
-            @Override
-            public Map<String, String> services() {
-                Map<String, String> words = new java.util.LinkedHashMap<>();
-                for (String s : es.door().offered(user, es.setting().services())) {
-                    String w = es.setting().consoleWord(s);
-                    words.put(w == null ? s : w, s);
-                }
-                return words;
-            }
-
-            @Override
-            public List<String> people() {
-                return new ArrayList<>(es.setting().people().keySet());
-            }
-
-            @Override
-            public List<String> receivers() {
-                List<String> requesters = es.setting().requesters();
-                return people().stream().filter(id -> !requesters.contains(id)).toList();
-            }
-
-            @Override
-            public List<String> places() {
-                return world.places().stream().map(Place::name).toList();
-            }
-        });
+        this.line = RequestLine.of(es, () -> user);
         this.progress = new ProgressLine(es.grid());
         es.timeline().onEvent(e -> {
             if (e.kind() == kbh.util.EventKind.LEG || e.kind() == kbh.util.EventKind.START) {
