@@ -99,14 +99,9 @@ final class Journal {
                     store.updateState(r.id(), was, REPLAYED, run, sim);
                     left.decrementAndGet();
                 } else {
-                    // The audit log's line goes in the request's own transaction: one commit for both, written
-                    // without waiting for the disk; the 201 waits for the group commit (awaitDurable).
+                    // The audit log's line goes in the request's own transaction: one commit for both.
                     store.insertRequest(row(r, ACCEPTED, null), run, sim, keys.get(r.requestedBy()),
-                            new Store.AuditLine(r.requestedBy(), "request", auditDetail(r)), false);
-                    synchronized (syncLock) {
-                        written++;
-                        writtenAs.put(r.id(), written);
-                    }
+                            new Store.AuditLine(r.requestedBy(), "request", auditDetail(r)));
                     states.put(r.id(), ACCEPTED);
                 }
             }
@@ -131,64 +126,6 @@ final class Journal {
                 } // a request refused at intake never got its 201: the audit log has it
             }
             default -> throw new IllegalStateException("unknown request status " + e.status());
-        }
-    }
-
-    // ---- group commit: each request is on the disk before its 201, one wait on the disk for those taken meanwhile
-
-    private final Object syncLock = new Object();
-    /** Acceptances written so far, and the last of them a sync took to the disk (guarded by syncLock). */
-    private long written;
-    private long synced;
-    private boolean syncing;
-    /** Each request written and not yet awaited, with its number among the writes. */
-    private final Map<Long, Long> writtenAs = new ConcurrentHashMap<>();
-
-    /**
-     * Returns once request id's acceptance is on the disk (the HTTP thread, before the 201): the first thread to
-     * find it not synced makes one sync for every acceptance written so far, the others wait for it.
-     *
-     * @throws kbh.server.store.StoreException when the disk refuses the sync
-     */
-    void awaitDurable(long id) {
-        Long mine = writtenAs.remove(id);
-        if (mine == null) {
-            return; // not written by this run's intake
-        }
-        while (true) {
-            long upTo;
-            synchronized (syncLock) {
-                while (syncing && synced < mine) {
-                    try {
-                        syncLock.wait();
-                    } catch (InterruptedException e) {
-                        Thread.currentThread().interrupt();
-                        throw new kbh.server.store.StoreException("interrupted while the request was written to"
-                                + " the disk");
-                    }
-                }
-                if (synced >= mine) {
-                    return;
-                }
-                syncing = true;
-                upTo = written;
-            }
-            kbh.server.store.StoreException failed = null;
-            try {
-                store.sync();
-            } catch (kbh.server.store.StoreException e) {
-                failed = e;
-            }
-            synchronized (syncLock) {
-                syncing = false;
-                if (failed == null) {
-                    synced = Math.max(synced, upTo);
-                }
-                syncLock.notifyAll();
-            }
-            if (failed != null) {
-                throw failed;
-            }
         }
     }
 

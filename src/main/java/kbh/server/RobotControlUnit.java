@@ -261,15 +261,6 @@ public final class RobotControlUnit implements AutoCloseable {
             };
             throw refused(s, "request", status, ack.message(), ack.rule());
         }
-        try {
-            journal.awaitDurable(ack.requestId());
-        } catch (StoreException e) {
-            // Accepted and planned, but not on the disk: it is withdrawn, so that what the 503 says is what is done.
-            await(es.cancelAsOperator(ack.requestId(), "its journal could not be written to the disk ("
-                    + e.sentence() + ")"), "withdraw the request the disk did not take");
-            throw new ApiException(503, e.sentence() + ", so the request was not taken (request " + ack.requestId()
-                    + " is withdrawn); send it again when GET /api/health says the store is ok");
-        }
         // The audit log's line was written with the request, in its transaction (Journal).
         // The 201 says what was done: accepted (it may be scheduled already; GET /api/requests says so).
         return view(s, Journal.row(es.requests().get(ack.requestId()), Journal.ACCEPTED, null));

@@ -215,57 +215,6 @@ public final class Store implements AutoCloseable {
      * line of who asked for it (or null), in one transaction: one commit, and neither is written without the other.
      */
     public synchronized void insertRequest(RequestRow r, int run, long simMs, Idempotency key, AuditLine audit) {
-        insertRequest(r, run, simMs, key, audit, true);
-    }
-
-    /**
-     * As {@link #insertRequest(RequestRow, int, long, Idempotency, AuditLine)}; with {@code synced} false the commit
-     * is written to the write-ahead log without waiting for the disk (SQLite's synchronous=NORMAL), and the request is
-     * durable only after the next {@link #sync()}: the journal's group commit, one wait on the disk for the requests
-     * accepted meanwhile.
-     */
-    public synchronized void insertRequest(RequestRow r, int run, long simMs, Idempotency key, AuditLine audit,
-            boolean synced) {
-        if (synced) {
-            insertRow(r, run, simMs, key, audit);
-            return;
-        }
-        synchronous("NORMAL");
-        try {
-            insertRow(r, run, simMs, key, audit);
-        } finally {
-            synchronous("FULL");
-        }
-    }
-
-    /**
-     * Makes every commit before it durable: a small commit of its own with synchronous=FULL, whose sync of the
-     * write-ahead log takes the earlier commits' frames to the disk with it.
-     *
-     * @throws StoreException when the disk refuses
-     */
-    public synchronized void sync() {
-        syncs++;
-        update("INSERT INTO settings(key, value) VALUES ('journal_synced', ?) ON CONFLICT(key) DO UPDATE SET value ="
-                + " excluded.value", String.valueOf(syncs));
-    }
-
-    private long syncs;
-
-    /** @return how many group commits {@link #sync()} made (tests count them) */
-    public synchronized long syncs() {
-        return syncs;
-    }
-
-    private void synchronous(String level) {
-        try (Statement s = db.createStatement()) {
-            s.execute("PRAGMA synchronous=" + level);
-        } catch (SQLException e) {
-            throw failed("written", e);
-        }
-    }
-
-    private void insertRow(RequestRow r, int run, long simMs, Idempotency key, AuditLine audit) {
         inTransaction(() -> {
             String at = now();
             if (audit != null) {
