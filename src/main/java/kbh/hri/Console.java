@@ -419,6 +419,24 @@ public abstract class Console {
 
     // ---- helpers for the scenarios
 
+    /** @return "at Nurses Room (x, y)" or "near Female Ward (x, y)": the nearest place, for status */
+    protected String whereIs(RobotState r) {
+        Place best = null;
+        double bestD = Double.MAX_VALUE;
+        for (Place p : world.places()) {
+            double d = Math.hypot(p.x() - r.x(), p.y() - r.y());
+            if (d < bestD) {
+                bestD = d;
+                best = p;
+            }
+        }
+        String xy = String.format(Locale.ROOT, "(%.1f, %.1f)", r.x(), r.y());
+        if (best == null) {
+            return xy;
+        }
+        return (bestD < 0.5 ? "at " : "near ") + best.label() + " " + xy;
+    }
+
     /** Prints a timeline event as it happens. */
     protected void printEvent(Timeline.Event e) {
         io.event("[" + e.clock() + "] " + e.text());

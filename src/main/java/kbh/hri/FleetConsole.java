@@ -2,7 +2,6 @@ package kbh.hri;
 
 import java.util.ArrayList;
 import java.util.List;
-import java.util.Locale;
 import java.util.Map;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.ConcurrentLinkedQueue;
@@ -11,7 +10,6 @@ import java.util.concurrent.TimeUnit;
 import java.util.concurrent.TimeoutException;
 import java.util.function.Supplier;
 import kbh.fleet.Fleet;
-import kbh.sim.RobotState;
 import kbh.sim.SimFloor;
 import kbh.supervisor.Ack;
 import kbh.supervisor.CancelResult;
@@ -24,7 +22,6 @@ import kbh.supervisor.RequestForm;
 import kbh.supervisor.RequestManager;
 import kbh.supervisor.SupervisorState;
 import kbh.util.Timeline;
-import kbh.world.Place;
 
 /**
  * The HRI Panel of a fleet: one console for every robot of the world, under one Policy-Base. A request goes to
@@ -317,20 +314,6 @@ public final class FleetConsole extends Console {
         return out;
     }
 
-    /** @return "at Nurses Room (x, y)" or "near Nurses Room (x, y)" */
-    private String whereIs(RobotState r) {
-        Place best = null;
-        double d = Double.MAX_VALUE;
-        for (Place p : world.places()) {
-            double dp = Math.hypot(p.x() - r.x(), p.y() - r.y());
-            if (dp < d) {
-                d = dp;
-                best = p;
-            }
-        }
-        String xy = String.format(Locale.ROOT, "(%.1f, %.1f)", r.x(), r.y());
-        return best == null ? "at " + xy : (d < 0.5 ? "at " : "near ") + best.label() + " " + xy;
-    }
 
     @Override
     protected String progress() {

@@ -5,8 +5,6 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import kbh.service.ExecutivePlan;
-import kbh.sim.RobotState;
-import kbh.world.Place;
 import kbh.service.Visit;
 import kbh.supervisor.Ack;
 import kbh.supervisor.CancelResult;
@@ -329,23 +327,6 @@ public final class SupervisorConsole extends Console {
                 e.reason() == null ? note : e.reason() + "; " + note);
     }
 
-    /** @return "at Nurses Room" or "near Female Ward, (x, y)" */
-    private String whereIs(RobotState r) {
-        Place best = null;
-        double bestD = Double.MAX_VALUE;
-        for (Place p : world.places()) {
-            double d = Math.hypot(p.x() - r.x(), p.y() - r.y());
-            if (d < bestD) {
-                bestD = d;
-                best = p;
-            }
-        }
-        String xy = String.format(Locale.ROOT, "(%.1f, %.1f)", r.x(), r.y());
-        if (best == null) {
-            return xy;
-        }
-        return (bestD < 0.5 ? "at " : "near ") + best.label() + " " + xy;
-    }
 
     private String visits(List<Visit> ahead) {
         List<String> parts = new ArrayList<>();
