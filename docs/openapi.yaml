@@ -796,6 +796,11 @@ paths:
         log-out, a new secret, a removed account (also by `kbh users` on the
         command line) or the token's expiry.
 
+        An event the caller may not see comes as `event: changed`, `id: N`,
+        `data: {}`: something happened that may change what the caller's
+        lists show (a plan about another person's request schedules theirs
+        too); the web panel, which does not poll, reads its lists again.
+
         Each panel has its own queue of 256 events; a panel that does not
         read loses the newest events past that (the others do not wait for
         it), and before the next event it gets `event: lost` with

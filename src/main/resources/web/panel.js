@@ -198,10 +198,14 @@ function follow() {
     if (e.kind === 'plan') notice(e);
     refreshSoon();
   });
+  // Something this user may not read about happened (a plan about another person's request may schedule theirs).
+  events.addEventListener('changed', () => refreshSoon());
   // A connection made again after a break: what changed meanwhile may have been said before the events resume.
   events.onopen = () => refreshSoon();
   events.onerror = () => {
-    // EventSource reconnects by itself; a session that ended shows at the next call.
+    // EventSource reconnects by itself; when it gives up (the server refused it: the session ended), the next
+    // call says so and shows the log-in, as the panel no longer polls.
+    if (events.readyState === EventSource.CLOSED) refresh();
   };
 }
 

@@ -109,13 +109,12 @@ public final class MemoryBenchCommand implements Callable<Integer> {
         try (MemoryManager memory = MemoryManager.open(file, MemoryManager.DEFAULT_RETENTION_DAYS,
                 java.time.LocalDate::now)) {
             Sampler.Timing sql = sampler.measure(() -> MemoryBenchmark.recallOnce(memory, "nursesRoom", "femaleWard"));
-            MemoryFacts facts = new MemoryFacts(kb);
             Sampler.Timing withPush = sampler.measure(() -> {
                 long t0 = System.nanoTime();
                 // beforePlanning reads the three aggregates itself: recalled once, as the planner thread does, not
-                // again beside it (the figure once counted them twice). A fresh teach always replaces the facts:
-                // the cost after a new experience.
-                memory.teach(facts);
+                // again beside it (the figure once counted them twice). A fresh teach, with a MemoryFacts that has
+                // written nothing yet, replaces every predicate: the cost after a new experience that changed them.
+                memory.teach(new MemoryFacts(kb));
                 memory.beforePlanning();
                 memory.stm().legDuration("nursesRoom", "femaleWard"); // and the one learned leg of an ETA
                 return System.nanoTime() - t0;

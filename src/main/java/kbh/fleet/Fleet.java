@@ -387,6 +387,27 @@ public final class Fleet {
         return best.name();
     }
 
+    /** @return the requests that wait for a robot that may take them, by id */
+    public Map<Long, Request> waiting() {
+        return java.util.Collections.unmodifiableMap(waiting);
+    }
+
+    /**
+     * Withdraws a request that waits for a robot (a robot's own requests are cancelled at its supervisor).
+     *
+     * @return false when the request does not wait
+     */
+    public boolean withdrawWaiting(long id, String by) {
+        if (waiting.remove(id) == null) {
+            return false;
+        }
+        holder.remove(id);
+        decisions.put(id, "request " + id + " was withdrawn by " + by + " while it waited for a robot");
+        timeline.add(now(), EventKind.CANCELLED, "Fleet: request " + id + " withdrawn by " + by + " while it waited"
+                + " for a robot", id);
+        return true;
+    }
+
     /** @return the request's entry at the robot that holds it, or null while it waits */
     public RequestManager.Entry entry(long id) {
         String name = holder.get(id);

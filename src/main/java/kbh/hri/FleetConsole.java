@@ -65,11 +65,12 @@ public final class FleetConsole extends Console {
         return fleet.robots().get(0).supervisor();
     }
 
-    /** After each physics step, on the stepping thread: what the console posted, then the fleet's hand-ons. */
+    /**
+     * After each physics step, on the stepping thread: the fleet's hand-ons first, so that what the console posts
+     * next is decided knowing every brake given before it (a brake is heard at once, applied at a settle), then
+     * what the console posted.
+     */
     private void afterStep() {
-        for (Runnable r; (r = onFloor.poll()) != null; ) {
-            r.run();
-        }
         try {
             fleet.settle();
         } catch (RuntimeException e) {
@@ -79,24 +80,33 @@ public final class FleetConsole extends Console {
                         + "); each robot keeps what it holds");
             }
         }
+        for (Runnable r; (r = onFloor.poll()) != null; ) {
+            r.run();
+        }
     }
 
     /** @return what the work answered, carried out on the floor's stepping thread after the next step */
     private <T> T onFloor(Supplier<T> work) {
         CompletableFuture<T> answer = new CompletableFuture<>();
-        onFloor.add(() -> {
+        Runnable job = () -> {
             try {
                 answer.complete(work.get());
             } catch (RuntimeException e) {
                 answer.completeExceptionally(e);
             }
-        });
+        };
+        onFloor.add(job);
         try {
-            return answer.get(ANSWER_MS, TimeUnit.MILLISECONDS);
-        } catch (TimeoutException e) {
-            throw new IllegalStateException("the fleet's floor took no step for " + ANSWER_MS / 1000 + " s"
-                    + (fleet.robots().stream().anyMatch(m -> m.supervisor().robotControllerRunning()) ? ""
-                            : ": no robot's controller runs"));
+            try {
+                return answer.get(ANSWER_MS, TimeUnit.MILLISECONDS);
+            } catch (TimeoutException e) {
+                if (onFloor.remove(job)) { // never begun: it will not be done later behind the person's back
+                    throw new IllegalStateException("the fleet's floor took no step for " + ANSWER_MS / 1000 + " s"
+                            + (fleet.robots().stream().anyMatch(m -> m.supervisor().robotControllerRunning())
+                                    ? "" : ": no robot's controller runs") + "; nothing was done");
+                }
+                return answer.get(); // begun on the stepping thread: its answer comes
+            }
         } catch (ExecutionException e) {
             throw e.getCause() instanceof RuntimeException r ? r : new IllegalStateException(e.getCause());
         } catch (InterruptedException e) {
@@ -143,6 +153,7 @@ public final class FleetConsole extends Console {
         RequestForm form = new RequestForm(0, user, slot.get("service"), slot.get("for"), slot.get("from"),
                 slot.get("to"), item);
         Taken t = onFloor(() -> {
+            fleet.settle(); // every brake given before this line is known to the fleet when it decides
             Ack ack = fleet.submit(form);
             long id = ack.requestId();
             return new Taken(ack, fleet.holders().get(id), fleet.decisions().get(id));
@@ -238,14 +249,21 @@ public final class FleetConsole extends Console {
                 .thenApply(v -> each.stream().anyMatch(CompletableFuture::join));
     }
 
+    /** A cancel on the stepping thread, so that no hand-on moves the request meanwhile; null: nobody has it. */
     @Override
     protected void cancel(long id) {
-        Fleet.Member m = holder(id);
-        if (m == null) {
+        CancelResult r = onFloor(() -> {
+            fleet.settle();
+            if (fleet.withdrawWaiting(id, who())) {
+                return CancelResult.CANCELLED;
+            }
+            Fleet.Member m = holderNow(id);
+            return m == null ? null : m.supervisor().cancel(id, who()).join();
+        });
+        if (r == null) {
             io.println("no robot of the fleet holds request " + id + "; status lists them");
             return;
         }
-        CancelResult r = m.supervisor().cancel(id, who()).join();
         switch (r) {
             case CANCELLED -> { } // the robot's timeline says it
             case UNKNOWN -> io.println("there is no request " + id + "; status lists them");
@@ -256,31 +274,35 @@ public final class FleetConsole extends Console {
         }
     }
 
+    /** What a confirmed hand-over came to, at the robot that holds the request (null: none holds it). */
+    private record Confirmed(String robot, Door.Answer<kbh.supervisor.HandOverResult> answer) {
+    }
+
     @Override
     protected void received(long id) {
-        Fleet.Member m = holder(id);
-        if (m == null) {
+        Confirmed c = onFloor(() -> {
+            Fleet.Member m = holderNow(id);
+            return m == null ? null : new Confirmed(m.name(), m.supervisor().confirmHandOver(actingUser(), id, who()));
+        });
+        if (c == null) {
             io.println("no robot of the fleet holds request " + id + "; status lists them");
-            return;
-        }
-        Door.Answer<kbh.supervisor.HandOverResult> a = m.supervisor().confirmHandOver(actingUser(), id, who());
-        if (!a.allowed()) {
-            io.println(a.refusal().sentence());
-        } else if (a.value() == kbh.supervisor.HandOverResult.NOT_AWAITED) {
-            io.println(m.name() + " is not waiting at a hand-over of request " + id);
+        } else if (!c.answer().allowed()) {
+            io.println(c.answer().refusal().sentence());
+        } else if (c.answer().value() == kbh.supervisor.HandOverResult.NOT_AWAITED) {
+            io.println(c.robot() + " is not waiting at a hand-over of request " + id);
         }
     }
 
-    /** @return the robot that holds a request now, or null */
-    private Fleet.Member holder(long id) {
-        String name = onFloor(() -> fleet.holders().get(id));
+    /** @return the robot that holds a request now, or null (stepping thread) */
+    private Fleet.Member holderNow(long id) {
+        String name = fleet.holders().get(id);
         return name == null ? null : fleet.robot(name);
     }
 
     @Override
     protected void why(Long id) {
-        Map<Long, String> decisions = onFloor(() -> Map.copyOf(fleet.decisions()));
-        Map<Long, String> held = onFloor(() -> Map.copyOf(fleet.holders()));
+        Map<Long, String> decisions = onFloor(() -> new java.util.TreeMap<>(fleet.decisions()));
+        Map<Long, String> held = onFloor(() -> new java.util.TreeMap<>(fleet.holders())); // null: waits for a robot
         decisions.entrySet().stream().sorted(Map.Entry.comparingByKey())
                 .filter(d -> id == null || d.getKey().equals(id))
                 .forEach(d -> io.println("  fleet: " + d.getValue()));
@@ -305,7 +327,12 @@ public final class FleetConsole extends Console {
                     + "; " + whereIs(es.robot()) + "; doing: " + es.activity());
         }
         Map<Long, String> held = onFloor(() -> new java.util.TreeMap<>(fleet.holders()));
+        Map<Long, String> said = onFloor(() -> new java.util.TreeMap<>(fleet.decisions()));
         held.forEach((id, robot) -> {
+            if (robot == null) {
+                out.add("  request " + id + ": waits for a robot (" + said.get(id) + ")");
+                return;
+            }
             RequestManager.Entry e = fleet.robot(robot).supervisor().requests().entry(id);
             if (e != null) {
                 out.add("  " + robot + ": " + fleet.robot(robot).supervisor().setting().words().report(e));
@@ -347,10 +374,19 @@ public final class FleetConsole extends Console {
         }
     }
 
-    /** @return whether every robot has nothing outstanding, or stands braked */
+    /** @return whether every robot has nothing outstanding, or stands braked (a request that waits, waits) */
     private boolean allDone() {
         return fleet.robots().stream().allMatch(m -> m.supervisor().state() == SupervisorState.BRAKED
                 || m.supervisor().requests().outstanding().isEmpty());
+    }
+
+    /** @return how many requests wait for a robot that may take them */
+    private int waitingCount() {
+        try {
+            return onFloor(() -> fleet.waiting().size());
+        } catch (IllegalStateException e) {
+            return 0; // the floor no longer steps: no robot runs to take them either
+        }
     }
 
     @Override
@@ -360,7 +396,8 @@ public final class FleetConsole extends Console {
 
     @Override
     protected String leftUndone() {
-        long left = fleet.robots().stream().mapToLong(m -> m.supervisor().requests().outstanding().size()).sum();
+        long left = fleet.robots().stream().mapToLong(m -> m.supervisor().requests().outstanding().size()).sum()
+                + waitingCount();
         return left == 0 ? null : left + " request(s) were not served when the console closed";
     }
 

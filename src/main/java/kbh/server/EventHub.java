@@ -198,16 +198,20 @@ public final class EventHub implements AutoCloseable {
         }
     }
 
-    /** @return the event as the client may see it, or null when it may not (or the decision failed: it loses it) */
+    /**
+     * @return the event as the client may see it; for one it may not see, a "changed" frame without its content (a
+     *     plan about another person's request may schedule this person's too: the panel, which does not poll, reads
+     *     its lists again); null when the decision failed (that client loses this event, the others do not)
+     */
     private Outbox.Frame frame(Client c, Numbered n) {
         try {
             if (mayShow.test(c.session(), n.event())) {
                 return new Outbox.Frame("event", ApiJson.MAPPER.writeValueAsString(n.event()), String.valueOf(n.seq()));
             }
+            return new Outbox.Frame("changed", "{}", String.valueOf(n.seq()));
         } catch (JsonProcessingException | RuntimeException e) {
-            // A decision that failed: that client loses this event, the others do not.
+            return null;
         }
-        return null;
     }
 
     @Override

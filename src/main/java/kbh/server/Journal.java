@@ -153,8 +153,16 @@ final class Journal {
         for (Store.EventRow e; (e = unwritten.poll()) != null; ) {
             batch.add(e);
         }
-        if (!batch.isEmpty()) {
-            tryWrite(() -> store.appendEvents(run, batch));
+        if (batch.isEmpty()) {
+            return;
+        }
+        try {
+            store.appendEvents(run, batch);
+            failing = false;
+        } catch (kbh.server.store.StoreException x) {
+            // A batch refused (a busy database, a full disk): each event is tried on its own, so that one failure
+            // loses what it loses alone, as when every event was its own commit.
+            batch.forEach(e -> tryWrite(() -> store.appendEvent(run, e.simMs(), e.kind(), e.requestId(), e.text())));
         }
     }
 

@@ -18,9 +18,11 @@ import kbh.planner.SettingContract.Req;
  * mechanism; what comes first stays the Policy-Base's.
  *
  * <p>The Policy-Base stays the judge, too: the first plan after each change of knowledge, and every plan of a few
- * requests, is also made whole by plan/3 and compared. Where the two differ (an overlay that orders requests by
- * something the key does not say) the kept plan is given up for this run, the log says why, and every plan is
- * made whole from then on.
+ * requests, is also made whole by plan/3 and compared. Where the two differ in a plan compared (an overlay that
+ * orders requests by something the key does not say) the kept plan is given up for this run, the log says why,
+ * and every plan is made whole from then on; a plan of more than {@link #ALWAYS_COMPARED} requests after the first
+ * agreement is not compared again until the knowledge changes. A request without an entry (a requester the
+ * knowledge no longer ranks, which plan/3 leaves out) has every plan made whole until the next change.
  */
 final class KeptPlan {
     /** Up to this many requests, every plan is made both ways: cheap, and it checks the keys all the time. */
@@ -45,6 +47,11 @@ final class KeptPlan {
     private boolean confirmed;
     /** Why the entries are not used any more, or null while they are. */
     private String givenUp;
+    /**
+     * Set when a request of the plan has no entry (no key: a request whose requester the knowledge no longer
+     * ranks, which plan/3 leaves out): until the knowledge changes again, every plan is made whole.
+     */
+    private boolean wholeUntilChange;
 
     /**
      * @param knowledge the Policy-Base's count of changes of knowledge ({@code KBPlanner#knowledgeVersion})
@@ -64,8 +71,9 @@ final class KeptPlan {
             entries.clear();
             madeUnder = now;
             confirmed = false;
+            wholeUntilChange = false;
         }
-        if (!ask(requests)) {
+        if (wholeUntilChange || !ask(requests)) {
             return contract.plan(requests, done);
         }
         Plan kept = fromEntries(requests, done);
@@ -98,7 +106,16 @@ final class KeptPlan {
         if (missing.isEmpty()) {
             return true;
         }
-        List<PlanEntry> given = contract.planEntries(missing);
+        List<PlanEntry> given;
+        try {
+            given = contract.planEntries(missing);
+        } catch (kbh.planner.PolicyException e) {
+            // plan/3 says what becomes of such a request (the hospital's leaves it out): it plans them all.
+            LOG.info("the kept plan has no entry for every request ({}); plans are made whole until the knowledge"
+                    + " changes", e.getMessage());
+            wholeUntilChange = true;
+            return false;
+        }
         if (given == null) {
             givenUp = "the Policy-Base's plan has no key (plan_entries/2 answers none)";
             return false;
@@ -109,8 +126,10 @@ final class KeptPlan {
         given.forEach(e -> entries.put(e.id(), e));
         for (Req r : missing) {
             if (!entries.containsKey(r.id())) {
-                throw new kbh.planner.PolicyException("setting_contract:plan_entries/2 gave no entry for request "
-                        + r.id());
+                LOG.info("setting_contract:plan_entries/2 gave no entry for request {}; plans are made whole until"
+                        + " the knowledge changes", r.id());
+                wholeUntilChange = true;
+                return false;
             }
         }
         return true;

@@ -51,6 +51,34 @@ class FleetConsoleTest {
         assertTrue(end.stream().anyMatch(l -> l.matches("  r\\d: request 2 .*: completed")), all);
     }
 
+    @Test
+    void aRequestNoRobotMayTakeWaitsIsListedAndCanBeWithdrawn() {
+        // Every robot braked: the medicine needs r1's locked drawer, and no ready robot has one.
+        List<String> lines = session("login n01", "brake", "request medicine p04 nursesRoom maleWard", "status", "why",
+                "cancel 1", "status", "quit");
+        String all = String.join("\n", lines);
+        assertTrue(lines.stream().anyMatch(l -> l.startsWith("request 1 accepted; it waits for a robot that may take"
+                + " it")), all);
+        List<String> waiting = after(lines, "kbh> status", 0);
+        assertTrue(waiting.stream().anyMatch(l -> l.startsWith("  request 1: waits for a robot")), all);
+        assertTrue(lines.stream().anyMatch(l -> l.contains("Fleet: request 1 withdrawn by n01 while it waited")), all);
+        List<String> after = after(lines, "kbh> status", 1);
+        assertTrue(after.stream().noneMatch(l -> l.contains("request 1")), all);
+        assertTrue(lines.stream().noneMatch(l -> l.contains("not served")), "quit asked about a withdrawn request: "
+                + all);
+    }
+
+    private static List<String> session(String... commands) {
+        ByteArrayOutputStream bytes = new ByteArrayOutputStream();
+        PrintStream out = new PrintStream(bytes, true, StandardCharsets.UTF_8);
+        int code = new CommandLine(new ConsoleCommand(new ByteArrayInputStream(String.join("\n", commands)
+                .getBytes(StandardCharsets.UTF_8)), out)).execute("--kind", "hospital", "--world",
+                "worlds/hospital-fleet.world", "--speed", "200");
+        String all = bytes.toString(StandardCharsets.UTF_8);
+        assertEquals(0, code, all);
+        return List.of(all.split("\\R"));
+    }
+
     /** @return the lines from the n-th (from 0) occurrence of a line on */
     private static List<String> after(List<String> lines, String line, int n) {
         int at = -1;

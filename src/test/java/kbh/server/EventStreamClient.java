@@ -48,10 +48,22 @@ final class EventStreamClient implements AutoCloseable {
         });
     }
 
+    /** The frame being read ("event", "changed", "lost", "pose"): only timeline events are collected. */
+    private String frame = "event";
+    /** How many "changed" frames came: events this session may not see, without their content. */
+    final java.util.concurrent.atomic.AtomicInteger changed = new java.util.concurrent.atomic.AtomicInteger();
+
     private void line(String l) {
-        if (l.startsWith(": connected")) {
+        if (l.startsWith("event:")) {
+            frame = l.substring(6).trim();
+            if (frame.equals("changed")) {
+                changed.incrementAndGet();
+            }
+        } else if (l.isEmpty()) {
+            frame = "event";
+        } else if (l.startsWith(": connected")) {
             connected.complete(null);
-        } else if (l.startsWith("data:")) {
+        } else if (l.startsWith("data:") && !frame.equals("changed")) {
             try {
                 events.add(TestServer.JSON.readTree(l.substring(5).trim()));
             } catch (java.io.IOException e) {

@@ -303,6 +303,8 @@ class ServerApiTest {
                 assertFalse(e.path("request").asLong() == id, "p02's panel saw p03's request: " + e);
                 assertFalse(e.get("kind").asText().equals("plan"), "a plan names every patient: " + e);
             }
+            // It is told that something changed, with nothing of what: its panel reads its own lists again.
+            assertTrue(bedside.changed.get() > 0, "p02's panel was not told that its lists may have changed");
         }
     }
 

@@ -109,6 +109,20 @@ class KeptPlanHospitalTest {
         }
     }
 
+    @Test
+    void aRequestWithoutAKeyHasThePlanMadeWholeAsPlan3MakesIt() {
+        KeptPlan kept = new KeptPlan(contract, kb::knowledgeVersion);
+        List<Req> many = new ArrayList<>(POOL.subList(0, 30));
+        kept.plan(many, Map.of());
+        // A requester the knowledge does not rank (a user removed while the request was outstanding).
+        many.add(new Req(9999, "provideInfo", "nobody", "p03", "maleWard", "nursesRoom", null));
+        assertSamePlan(contract.plan(many, Map.of()), kept.plan(many, Map.of()), "with a request plan/3 leaves out");
+        assertNull(kept.givenUp(), "the kept plan is not given up for the run");
+        many.remove(many.size() - 1);
+        kb.knowledgeChanged(); // the next change of knowledge asks the entries again
+        assertSamePlan(contract.plan(many, Map.of()), kept.plan(many, Map.of()), "after the change");
+    }
+
     private static void setDesignation(String patient, String designation) {
         kb.holds("retract(user_facts:user(?, N, patient, _, R)), assertz(user_facts:user(?, N, patient, ?, R))",
                 new org.jpl7.Atom(patient), new org.jpl7.Atom(patient), new org.jpl7.Atom(designation));

@@ -143,7 +143,18 @@ public final class RobotClient {
             }
             Thread t = new Thread(() -> {
                 try (Stream<String> lines = resp.body()) {
-                    lines.filter(l -> l.startsWith("data:")).forEach(l -> listener.accept(parse(l.substring(5).trim())));
+                    // Only the data of timeline events ("event: event"); a "changed" or "lost" frame says only
+                    // that something happened (the console's status asks the server when it is said).
+                    String[] name = {"event"};
+                    lines.forEach(l -> {
+                        if (l.startsWith("event:")) {
+                            name[0] = l.substring(6).trim();
+                        } else if (l.isEmpty()) {
+                            name[0] = "event";
+                        } else if (l.startsWith("data:") && name[0].equals("event")) {
+                            listener.accept(parse(l.substring(5).trim()));
+                        }
+                    });
                 } catch (UncheckedIOException e) {
                     // closed here, or the server went away: said below
                 }
