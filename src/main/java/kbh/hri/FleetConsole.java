@@ -17,7 +17,6 @@ import kbh.supervisor.Door;
 import kbh.supervisor.EmergencyBrake;
 import kbh.supervisor.ExecutiveSupervisor;
 import kbh.supervisor.PlannerLane;
-import kbh.supervisor.Request;
 import kbh.supervisor.RequestForm;
 import kbh.supervisor.RequestManager;
 import kbh.supervisor.SupervisorState;
@@ -147,11 +146,7 @@ public final class FleetConsole extends Console {
             io.println(read.error());
             return;
         }
-        Map<String, String> slot = read.filled().slots();
-        Request.Item item = slot.containsKey("category") ? new Request.Item(slot.get("category"),
-                read.filled().flag("confidential"), read.filled().flag("urgent")) : null;
-        RequestForm form = new RequestForm(0, user, slot.get("service"), slot.get("for"), slot.get("from"),
-                slot.get("to"), item);
+        RequestForm form = read.filled().form(user);
         Taken t = onFloor(() -> {
             fleet.settle(); // every brake given before this line is known to the fleet when it decides
             Ack ack = fleet.submit(form);

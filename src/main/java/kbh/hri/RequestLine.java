@@ -40,6 +40,17 @@ final class RequestLine {
         boolean flag(String slot) {
             return flags.getOrDefault(slot, false);
         }
+
+        /**
+         * @return the request form of the words as typed, for the door: it reads a service's word, a person's name
+         *     and a place's number, and gives a mistyped one its "did you mean", for every front-end alike
+         */
+        kbh.supervisor.RequestForm form(String user) {
+            kbh.supervisor.Request.Item item = slots.containsKey("category") ? new kbh.supervisor.Request.Item(
+                    slots.get("category"), flag("confidential"), flag("urgent")) : null;
+            return new kbh.supervisor.RequestForm(0, user, slots.get("service"), slots.get("for"), slots.get("from"),
+                    slots.get("to"), item);
+        }
     }
 
     /** The line read, or the sentence that says what is wrong with it. */

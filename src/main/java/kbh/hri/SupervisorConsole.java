@@ -77,13 +77,7 @@ public final class SupervisorConsole extends Console {
             io.println(read.error());
             return;
         }
-        // The words as typed: the door reads a service's word, a person's name and a place's number, and gives a
-        // mistyped one its "did you mean", for every front-end alike.
-        RequestLine.Filled f = read.filled();
-        Map<String, String> slot = f.slots();
-        Request.Item item = slot.containsKey("category")
-                ? new Request.Item(slot.get("category"), f.flag("confidential"), f.flag("urgent")) : null;
-        submit(new RequestForm(0, user, slot.get("service"), slot.get("for"), slot.get("from"), slot.get("to"), item));
+        submit(read.filled().form(user));
     }
 
     /** Hands a filled-in form to the supervisor and says what became of it. */
