@@ -298,6 +298,10 @@ public final class FleetConsole extends Console {
     protected void why(Long id) {
         Map<Long, String> decisions = onFloor(() -> new java.util.TreeMap<>(fleet.decisions()));
         Map<Long, String> held = onFloor(() -> new java.util.TreeMap<>(fleet.holders())); // null: waits for a robot
+        if (id != null && !decisions.containsKey(id)) {
+            io.println("there is no request " + id + "; status lists them"); // as the robot's own console says it
+            return;
+        }
         decisions.entrySet().stream().sorted(Map.Entry.comparingByKey())
                 .filter(d -> id == null || d.getKey().equals(id))
                 .forEach(d -> io.println("  fleet: " + d.getValue()));

@@ -21,7 +21,7 @@ class FleetConsoleTest {
     void statusListsEachRobotAndTheBrakeActsOnTheOneNamed() {
         String script = String.join("\n", "login n01", "status", "request medicine p04 nursesRoom maleWard",
                 "request guide p02 receptionRoom femaleWard", "start", "brake r2 checking its wheels", "status",
-                "brake r9", "release r2", "wait", "status", "quit", "quit");
+                "brake r9", "release r2", "why 42", "wait", "status", "quit", "quit");
         ByteArrayOutputStream bytes = new ByteArrayOutputStream();
         PrintStream out = new PrintStream(bytes, true, StandardCharsets.UTF_8);
         int code = new CommandLine(new ConsoleCommand(new ByteArrayInputStream(script.getBytes(StandardCharsets.UTF_8)),
@@ -46,6 +46,7 @@ class FleetConsoleTest {
         assertTrue(lines.contains("brake takes a robot of the fleet (r1, r2), or nothing for all of them; 'r9' is"
                 + " none"), all);
 
+        assertTrue(lines.contains("there is no request 42; status lists them"), all);
         List<String> end = after(lines, "kbh> status", 2);
         assertTrue(end.stream().anyMatch(l -> l.matches("  r1: request 1 .*: completed")), all);
         assertTrue(end.stream().anyMatch(l -> l.matches("  r\\d: request 2 .*: completed")), all);
