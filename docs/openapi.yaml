@@ -356,6 +356,68 @@ paths:
         '401':
           $ref: '#/components/responses/Unauthorized'
 
+  /api/robots:
+    get:
+      tags: [robot]
+      operationId: robots
+      summary: Every robot the server drives, in the world file's order
+      description: |
+        Any logged-in user. One robot for a lone robot's world; on a world
+        of several robots (a fleet, `kbh serve --world hospital-fleet`) each
+        with its name, as GET /api/robot gives the first.
+      responses:
+        '200':
+          description: The robots.
+          content:
+            application/json:
+              schema:
+                type: array
+                items: {$ref: '#/components/schemas/RobotView'}
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+
+  /api/robots/{name}/brake:
+    post:
+      tags: [robot]
+      operationId: brakeRobot
+      summary: Brake one robot of a fleet (a panel's per-robot brake)
+      description: |
+        Anyone logged in, as POST /api/robot/brake, which brakes every
+        robot. The fleet hands what the braked robot has not begun to
+        the others at its next step, as the fleet policy says (and the request
+        under way where under_way_when_stopped/2 says so). `done` is false when
+        the robot is braked already.
+      parameters:
+        - {name: name, in: path, required: true, schema: {type: string}, description: 'The robot, as GET /api/robots names it.'}
+      responses:
+        '200':
+          $ref: '#/components/responses/Command'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '404':
+          $ref: '#/components/responses/NotFound'
+
+  /api/robots/{name}/release:
+    post:
+      tags: [robot]
+      operationId: releaseRobot
+      summary: Release the brake of one robot of a fleet
+      description: |
+        Access policy action release. The robot takes requests again; those
+        that waited for a robot that may take them are decided again.
+        `done` is false when the robot is not braked.
+      parameters:
+        - {name: name, in: path, required: true, schema: {type: string}, description: 'The robot, as GET /api/robots names it.'}
+      responses:
+        '200':
+          $ref: '#/components/responses/Command'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '404':
+          $ref: '#/components/responses/NotFound'
+
   /api/robot/schedule:
     post:
       tags: [robot]
@@ -816,7 +878,10 @@ paths:
             1 adds SSE events named `pose` ten times a second (real time): the
             robot's x, y, yaw_deg (in (-180, 180]), simulated t, the supervisor's
             state, service_started (as in GET /api/robot), the target place, the route the current leg follows ([[x, y], ...]) and
-            the people walking ([[x, y], ...], no names). Other values: none.
+            the people walking ([[x, y], ...], no names); and `robots`: each robot
+            (one for a lone robot, every robot of a fleet, the first being the one
+            the fields above describe) with its name, t, x, y, yaw_deg, state,
+            service_started, target and route. Other values: none.
           schema: {type: string, enum: ['1']}
         - name: since
           in: query
@@ -1025,6 +1090,12 @@ components:
           description: |
             In GET /api/requests, for a request in the visits ahead: when the
             robot expects to have served it. Absent elsewhere.
+        robot:
+          type: string
+          description: |
+            A fleet's: the robot that holds the request (the one that served it,
+            once done); absent while it waits for a robot that may take it, and
+            on a lone robot's server.
 
     EtaView:
       type: object
@@ -1057,6 +1128,31 @@ components:
         etas:
           type: array
           description: The estimated time of arrival of every request in the visits ahead, in their order.
+          items: {$ref: '#/components/schemas/EtaView'}
+        robots:
+          type: array
+          description: |
+            A fleet's: each robot's own plan, in the world file's order (then
+            order, visits_ahead and etas above are theirs one robot after the
+            other, summary and refusal each robot's under its name). Absent on a
+            lone robot's server.
+          items: {$ref: '#/components/schemas/RobotPlanView'}
+
+    RobotPlanView:
+      type: object
+      required: [robot, order, summary, visits_ahead, etas]
+      properties:
+        robot: {type: string}
+        order:
+          type: array
+          items: {type: integer, format: int64}
+        summary: {type: string}
+        visits_ahead:
+          type: array
+          items: {$ref: '#/components/schemas/VisitView'}
+        refusal: {type: string}
+        etas:
+          type: array
           items: {$ref: '#/components/schemas/EtaView'}
 
     VisitView:
@@ -1109,6 +1205,7 @@ components:
         activity: {type: string, description: "What the robot does, said to people; \"serving another person's request\" when the caller may not see the request served (and serving is then absent)."}
         target: {type: string, description: The place driven to; absent when not driving.}
         serving: {type: integer, format: int64, description: The request served now; absent when none.}
+        name: {type: string, description: "The robot's name in the world file (r1, r2, ... in a fleet)."}
 
     CommandReply:
       type: object
@@ -1122,6 +1219,7 @@ components:
         state:
           type: string
           enum: [IDLE, IN_SERVICE, BRAKED]
+          description: "The robot's state; a fleet's, for a command to every robot: BRAKED when every robot is braked, IN_SERVICE when any serves, else IDLE."
 
     PersonView:
       type: object

@@ -260,3 +260,41 @@ function drawPose(p) {
     g.firstChild.classList.toggle('target', g.dataset.place === p.target);
   }
 }
+
+// ---- a fleet
+
+/** Each robot's colour, in the world file's order (told apart also by the name beside it, not by colour alone). */
+const FLEET_COLOURS = ['#0b5cad', '#b35900', '#1b7f3b', '#7a3fb0'];
+
+/**
+ * Draws every robot of a fleet's pose event: its body and heading, its name, its route ahead, and the request it
+ * serves as this user's list shows it (a request the user may not see is not named: the list does not hold it).
+ *
+ * @param serving the request each robot serves, by robot name, from the user's own list of requests
+ */
+function drawFleet(robots, serving) {
+  const fleet = $('fleet');
+  const one = robots.length < 2;
+  $('robot').style.display = one ? '' : 'none';
+  $('route').style.display = one ? '' : 'none';
+  $('trail').style.display = one ? '' : 'none'; // one trail would join the robots' paths into one line
+  if (one) {
+    fleet.replaceChildren();
+    return;
+  }
+  fleet.replaceChildren(...robots.flatMap((r, i) => {
+    const colour = FLEET_COLOURS[i % FLEET_COLOURS.length];
+    const route = svgEl('polyline', { class: 'route', stroke: colour, 'data-route': r.name,
+      points: (r.route.length ? [[r.x, r.y], ...r.route] : []).map(([x, y]) => x + ',' + -y).join(' ') });
+    const g = svgEl('g', { class: 'robot', 'data-robot': r.name, 'data-state': r.state, 'data-x': r.x, 'data-y': r.y });
+    const body = svgEl('g', { transform: `translate(${r.x} ${-r.y}) rotate(${-r.yaw_deg})` });
+    body.append(svgEl('circle', { r: 0.35, fill: colour }), svgEl('line', { x1: 0, y1: 0, x2: 0.5, y2: 0 }));
+    const name = svgEl('text', { x: r.x + 0.45, y: -r.y - 0.45, fill: colour });
+    const doing = serving.get(r.name);
+    name.textContent = r.name + (doing ? ' · request ' + doing : '') + (r.state === 'BRAKED' ? ' · braked' : '');
+    const title = svgEl('title');
+    title.textContent = name.textContent + (r.target ? ', driving to ' + r.target : '');
+    g.append(body, name, title);
+    return [route, g];
+  }));
+}

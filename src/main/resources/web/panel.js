@@ -154,8 +154,67 @@ async function drawWorld() {
 
 function pose(p) {
   drawPose(p);
-  showState(p.state, p.service_started);
+  const robots = p.robots || [p];
+  drawFleet(robots, servingByRobot());
+  showState(fleetState(robots), robots.some((r) => r.service_started));
   $('clock').textContent = clock(p.t);
+}
+
+/** @return one word for every robot: braked when all are, in service when any is, else idle (as the server says) */
+function fleetState(robots) {
+  if (robots.every((r) => r.state === 'BRAKED')) return 'BRAKED';
+  return robots.some((r) => r.state === 'IN_SERVICE') ? 'IN_SERVICE' : 'IDLE';
+}
+
+/** @return the request each robot serves now, by robot name, as far as this user's list shows it */
+function servingByRobot() {
+  const m = new Map();
+  for (const q of requestsShown) if (q.robot && q.state === 'in_service') m.set(q.robot, q.id);
+  return m;
+}
+
+// ---- a fleet's robots, each with a brake of its own
+
+function showRobots(robots) {
+  session.fleet = robots.length > 1;
+  $('robots-card').hidden = !session.fleet;
+  $('col-robot').hidden = !session.fleet;
+  if (!session.fleet) return;
+  const list = $('robots');
+  const drawn = JSON.stringify(robots.map((r) => [r.name, r.state, r.activity]));
+  if (list.dataset.drawn === drawn) return; // redrawn under a pointer, a button loses its click
+  list.dataset.drawn = drawn;
+  list.replaceChildren(...robots.map((r) => {
+    const li = document.createElement('li');
+    li.dataset.robot = r.name;
+    li.dataset.state = r.state;
+    const name = document.createElement('span');
+    name.className = 'name';
+    name.textContent = r.name;
+    const state = document.createElement('span');
+    state.className = 'state ' + r.state;
+    state.textContent = stateWords(r.state, r.service_started);
+    const doing = document.createElement('span');
+    doing.className = 'doing';
+    doing.textContent = r.activity || '';
+    li.append(name, state, doing);
+    if (r.state !== 'BRAKED') {
+      li.appendChild(button('Brake ' + r.name, 'brake-' + r.name, 'Brake ' + r.name + ' only; the fleet hands on'
+        + ' what it holds', () => robotCommand(r.name, 'brake')));
+    } else if (session.may.has('release')) {
+      li.appendChild(button('Release ' + r.name, 'release-' + r.name, 'Release the brake of ' + r.name,
+        () => robotCommand(r.name, 'release')));
+    }
+    return li;
+  }));
+}
+
+async function robotCommand(name, what) {
+  const r = await call('POST', '/api/robots/' + encodeURIComponent(name) + '/' + what);
+  const el = $('robots-said');
+  el.textContent = r.status === 200 ? r.json.message : sentence(r);
+  el.className = r.status === 200 && r.json.done ? 'said' : 'error';
+  refresh();
 }
 
 function clock(t) {
@@ -237,14 +296,17 @@ function refreshSoon() {
 async function refresh() {
   if (!session.user) return;
   const planned = session.may.has('see_plan'); // the plan names every patient: not asked for who may not see it
-  const [requests, plan, why, robot] = await Promise.all([call('GET', '/api/requests'),
-    planned ? call('GET', '/api/plan') : null, planned ? call('GET', '/api/why') : null, call('GET', '/api/robot')]);
+  const [requests, plan, why, robots] = await Promise.all([call('GET', '/api/requests'),
+    planned ? call('GET', '/api/plan') : null, planned ? call('GET', '/api/why') : null, call('GET', '/api/robots')]);
   if (!session.user) return; // logged out while the answers came
+  if (robots.status === 200) showRobots(robots.json);
   if (requests.status === 200) showRequests(requests.json);
   if (plan) showPlan(plan, why);
-  if (robot.status === 200) {
-    showState(robot.json.state, robot.json.service_started);
-    $('doing').textContent = robot.json.activity || '';
+  if (robots.status === 200) {
+    const all = robots.json;
+    showState(fleetState(all), all.some((r) => r.service_started));
+    $('doing').textContent = all.length > 1 ? all.map((r) => r.name + ': ' + (r.activity || '')).join('; ')
+      : all[0].activity || '';
   }
   $('plan').dataset.refreshes = Number($('plan').dataset.refreshes || 0) + 1; // tests wait on it, not on a clock
 }
@@ -255,7 +317,7 @@ function showRequests(list) {
     confirming = null; // served, cancelled elsewhere, or no longer ours to cancel: nothing left to confirm
   }
   // Rows drawn anew under a pointer lose its click: draw them only when something in them changed.
-  const drawn = JSON.stringify(list) + '|' + confirming;
+  const drawn = JSON.stringify(list) + '|' + confirming + '|' + session.fleet;
   if (drawn === rowsDrawn) return;
   rowsDrawn = drawn;
   const focused = document.activeElement && document.activeElement.dataset.key;
@@ -272,6 +334,7 @@ function requestRow(q) {
   tr.dataset.state = q.state;
   const cells = [q.id, q.service, q.requested_by, q.requested_for, itemOrRoute(q),
     q.state.replace('_', ' ') + (q.reason ? ' (' + q.reason + ')' : '')];
+  if (session.fleet) cells.push(q.robot || (OPEN.has(q.state) ? 'waits for a robot' : '—'));
   cells.forEach((text, i) => {
     const td = document.createElement('td');
     td.textContent = text;
@@ -352,18 +415,20 @@ function showPlan(plan, why) {
     return;
   }
   const order = plan.json.order;
+  const robotOf = new Map();
+  for (const r of plan.json.robots || []) for (const id of r.order) robotOf.set(id, r.robot);
   const reasons = reasonsOf(why);
   $('plan-none').textContent = order.length ? '' : 'Nothing is planned.';
   explainNotice(reasons);
   announcePlan(order);
-  for (const id of order) list.appendChild(planStep(id, reasons.get(id) || []));
+  for (const id of order) list.appendChild(planStep(id, reasons.get(id) || [], robotOf.get(id)));
 }
 
-function planStep(id, lines) {
+function planStep(id, lines, robot) {
   const li = document.createElement('li');
   li.dataset.id = id;
   const name = document.createElement('strong');
-  name.textContent = 'request ' + id;
+  name.textContent = 'request ' + id + (robot ? ' (' + robot + ')' : '');
   li.appendChild(name);
   const q = requestsShown.find((r) => r.id === id);
   if (q) {

@@ -43,6 +43,14 @@ public final class RobotOptions {
 
     /**
      * @param beforeSetting what is done with the loaded Policy-Base before the setting reads it
+     * @return a lone robot, or on a world of several robots the fleet
+     */
+    RobotSetup buildRobotOrFleet(Consumer<KBPlanner> beforeSetting, kbh.memory.MemoryManager memory) {
+        return build(beforeSetting, memory, true);
+    }
+
+    /**
+     * @param beforeSetting what is done with the loaded Policy-Base before the setting reads it
      * @param memory the Memory Manager the robot learns from and writes to
      */
     RobotSetup build(Consumer<KBPlanner> beforeSetting, kbh.memory.MemoryManager memory) {

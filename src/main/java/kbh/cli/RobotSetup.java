@@ -123,8 +123,8 @@ record RobotSetup(WorldModel world, String kind, KBPlanner kb, PolicySetting set
         if (model.robots().size() > 1) {
             // What is printed is what is done: the other robots are not on this floor at all.
             org.slf4j.LoggerFactory.getLogger(RobotSetup.class).warn("{} holds {} robots ({}); this command drives"
-                    + " {} alone, the others are left out (a fleet runs in kbh scenario and kbh console; kbh serve"
-                    + " for a fleet is not built yet)", file.getFileName(), model.robots().size(),
+                    + " {} alone, the others are left out (a fleet runs in kbh scenario, kbh console and kbh"
+                    + " serve)", file.getFileName(), model.robots().size(),
                     String.join(", ", model.robots().stream().map(r -> r.name()).toList()),
                     model.robots().get(0).name());
         }

@@ -126,7 +126,7 @@ public final class ServeCommand implements Callable<Integer> {
             // The Long-Term Memory is the data folder's own database: the same file, its own connection.
             List<String> factsSaid = new ArrayList<>();
             FactsAdmin[] facts = new FactsAdmin[1];
-            RobotSetup robot = robotOptions.build(kb -> {
+            RobotSetup robot = robotOptions.buildRobotOrFleet(kb -> {
                 facts[0] = new FactsAdmin(new StoredFacts(kb), store);
                 factsSaid.addAll(facts[0].applyAtStart(factsAtStart));
             }, memory);
@@ -144,14 +144,19 @@ public final class ServeCommand implements Callable<Integer> {
             int run = store.startRun(robot.kind(), robot.world().source().toString());
             Accounts accounts = new Accounts(store, access::role, Duration.ofMinutes(sessionMinutes),
                     Clock.systemUTC());
-            try (RobotControlUnit unit = new RobotControlUnit(robot.supervisor(), robot.world(), access, store,
-                    accounts, run)) {
+            RobotSetup.FleetParts f = robot.fleet();
+            try (RobotControlUnit unit = f == null ? new RobotControlUnit(robot.supervisor(), robot.world(), access,
+                    store, accounts, run) : new RobotControlUnit(f.fleet(), f.lane(), f.timeline(), robot.world(), access,
+                    store, accounts, run)) {
                 unit.start();
                 try (KbhServer server = listen(unit, store, facts[0])) {
                     running = server;
                     firstManager(store); // only once it listens: a secret printed for a server that never ran is noise
                     factsSaid.forEach(line -> out.println("kbh serve: " + line));
-                    out.println("kbh serve: the " + robot.kind() + " robot at http://" + bind + ":" + server.port()
+                    out.println("kbh serve: the " + robot.kind() + (f == null ? " robot" : " fleet of "
+                            + f.fleet().robots().size() + " robots (" + String.join(", ", f.fleet().robots().stream()
+                                    .map(kbh.fleet.Fleet.Member::name).toList()) + ")") + " at http://" + bind + ":"
+                            + server.port()
                             + "/ (data folder " + data.toAbsolutePath().normalize() + ", start " + run
                             + "); Ctrl-C stops it");
                     out.println("listening on port " + server.port());
@@ -193,9 +198,10 @@ public final class ServeCommand implements Callable<Integer> {
     private int waitForEnd(RobotControlUnit unit) {
         try {
             while (!stopped.await(200, TimeUnit.MILLISECONDS)) {
-                if (!unit.supervisor().robotControllerRunning()) {
-                    out.println("kbh serve: the robot controller thread stopped; the server stops too (the journal"
-                            + " keeps every outstanding request for the next start)");
+                if (!unit.robotControllerRunning()) {
+                    out.println("kbh serve: the robot controller thread" + (unit.isFleet() ? "s of every robot"
+                            : "") + " stopped; the server stops too (the journal keeps every outstanding request for"
+                            + " the next start)");
                     return ExitCodes.REJECTED;
                 }
             }

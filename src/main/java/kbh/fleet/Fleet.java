@@ -137,7 +137,9 @@ public final class Fleet {
         if (overQuota != null) {
             return overQuota; // no id, as at a lone robot's door
         }
-        long id = nextId++;
+        // A request given with its id (the server's journal after a restart) keeps it; a new one takes the next.
+        long id = typed.id() != 0 ? typed.id() : nextId;
+        nextId = Math.max(nextId, id + 1);
         askedBy.put(id, typed.requestedBy());
         String service = robots.get(0).supervisor().setting().serviceNamed(typed.service());
         Request r = new Request(id, service == null ? typed.service() : service, typed.requestedBy(),
@@ -151,7 +153,52 @@ public final class Fleet {
             timeline.add(now(), EventKind.PLANNER_ERROR, "Fleet: request " + id + " refused: " + why, id);
             return Ack.refused(Ack.Kind.POLICY, why, null, null);
         }
-        return place(r, d.get(0));
+        try {
+            return place(r, d.get(0));
+        } catch (RuntimeException e) {
+            // Its robot's journal could not record it (a full disk): taken nowhere, so the fleet forgets it too.
+            holder.remove(id);
+            waiting.remove(id);
+            askedBy.remove(id);
+            decisions.remove(id);
+            throw e;
+        }
+    }
+
+    /** The next new request takes this id or a later one (a server's journal numbers on from its last request). */
+    public void numberFrom(long first) {
+        nextId = Math.max(nextId, first);
+    }
+
+    /** Told of the requests the fleet keeps itself: those that wait for a robot (a server journals them). */
+    public interface Listener {
+        /** A request waits for a robot that may take it (it was accepted, or its robot stopped). */
+        void waits(Request r);
+
+        /** A request that waited was withdrawn. */
+        void withdrawn(long id, String by);
+
+        /** A request that waited could not be taken by the robot it went to, and fails (why: a sentence). */
+        void failed(long id, String why);
+    }
+
+    private Listener listener = new Listener() {
+        @Override
+        public void waits(Request r) {
+        }
+
+        @Override
+        public void withdrawn(long id, String by) {
+        }
+
+        @Override
+        public void failed(long id, String why) {
+        }
+    };
+
+    /** @param l told of waiting requests, on the stepping thread, before the fleet's answer goes out */
+    public void listen(Listener l) {
+        listener = l;
     }
 
     /**
@@ -230,7 +277,10 @@ public final class Fleet {
             String from = heldBy.get(r.id());
             if (from == null) {
                 waiting.remove(r.id());
-                place(r, d);
+                Ack ack = place(r, d);
+                if (!ack.accepted() && d.robot() != null) {
+                    refusedAfterWaiting(r, d.robot(), ack);
+                }
             } else if (d.robot() == null || d.robot().equals(from)) {
                 record(r.id(), EventKind.HANDED_ON, "Fleet: request " + r.id() + " stays with " + from + " until it"
                         + " is released; " + d.words(), d.words());
@@ -286,11 +336,25 @@ public final class Fleet {
         timeline.add(now(), kind, text, id);
     }
 
+    /**
+     * A request that waited was refused by the door of the robot it went to (the setting's intake found it the
+     * same as one that robot holds, say): it fails with that door's reason, said on the timeline and to the
+     * listener, so that the request accepted while it waited is not left nowhere.
+     */
+    private void refusedAfterWaiting(Request r, String robot, Ack ack) {
+        holder.remove(r.id());
+        String why = robot + " refused it when it was taken from the waiting list: " + ack.message();
+        decisions.put(r.id(), "request " + r.id() + " failed: " + why);
+        timeline.add(now(), EventKind.REFUSED, "Fleet: request " + r.id() + " failed: " + why, r.id());
+        listener.failed(r.id(), why);
+    }
+
     /** The request goes where the decision says: to a robot's door, or to wait for one. */
     private Ack place(Request r, FleetPolicy.Decision d) {
         boolean first = holder.get(r.id()) == null; // a new request, or one that waited for a robot
         record(r.id(), first ? EventKind.ASSIGNED : EventKind.HANDED_ON, "Fleet: " + d.words(), d.words());
         if (d.robot() == null) {
+            listener.waits(r); // first: a request its journal could not record is not kept waiting either
             holder.put(r.id(), null);
             waiting.put(r.id(), r);
             return Ack.accepted(r.id(), "request " + r.id() + " accepted; it waits for a robot", null);
@@ -393,19 +457,27 @@ public final class Fleet {
     }
 
     /**
-     * Withdraws a request that waits for a robot (a robot's own requests are cancelled at its supervisor).
+     * Withdraws a request that waits for a robot, if the setting's cancellation policy lets the user, as a robot's
+     * door asks it of the requests it holds (a robot's own requests are cancelled at its supervisor).
      *
-     * @return false when the request does not wait
+     * @return UNKNOWN when the request does not wait
      */
-    public boolean withdrawWaiting(long id, String by) {
-        if (waiting.remove(id) == null) {
-            return false;
+    public kbh.supervisor.CancelResult withdrawWaiting(long id, String by) {
+        Request r = waiting.get(id);
+        if (r == null) {
+            return kbh.supervisor.CancelResult.UNKNOWN;
         }
+        kbh.supervisor.Setting setting = robots.get(0).supervisor().setting();
+        if (!lane.ask(() -> setting.mayCancel(by, r, List.copyOf(waiting.values()))).join()) {
+            return kbh.supervisor.CancelResult.NOT_ALLOWED;
+        }
+        listener.withdrawn(id, by);
+        waiting.remove(id);
         holder.remove(id);
         decisions.put(id, "request " + id + " was withdrawn by " + by + " while it waited for a robot");
         timeline.add(now(), EventKind.CANCELLED, "Fleet: request " + id + " withdrawn by " + by + " while it waited"
                 + " for a robot", id);
-        return true;
+        return kbh.supervisor.CancelResult.CANCELLED;
     }
 
     /** @return the request's entry at the robot that holds it, or null while it waits */

@@ -4,10 +4,6 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 import java.util.concurrent.CompletableFuture;
-import java.util.concurrent.ConcurrentLinkedQueue;
-import java.util.concurrent.ExecutionException;
-import java.util.concurrent.TimeUnit;
-import java.util.concurrent.TimeoutException;
 import java.util.function.Supplier;
 import kbh.fleet.Fleet;
 import kbh.sim.SimFloor;
@@ -30,17 +26,13 @@ import kbh.util.Timeline;
  * the console posts it, and the step after it is carried out answers.
  */
 public final class FleetConsole extends Console {
-    /** How long the console waits for the floor to carry out what it posted: far above one step. */
-    private static final long ANSWER_MS = 30_000;
     private static final long POLL_MS = 5;
 
     private final Fleet fleet;
     private final PlannerLane lane;
     private final SimFloor floor;
     private final RequestLine line;
-    private final ConcurrentLinkedQueue<Runnable> onFloor = new ConcurrentLinkedQueue<>();
-    /** Set once a settle failed, so that a failing fleet is said once, not every step. */
-    private volatile boolean settleFailed;
+    private final kbh.fleet.FloorDesk desk;
 
     /**
      * @param fleet the fleet, its supervisors not yet activated
@@ -57,61 +49,16 @@ public final class FleetConsole extends Console {
         for (Fleet.Member m : fleet.robots()) {
             m.supervisor().timeline().onEvent(e -> io.event("[" + e.clock() + "] " + m.name() + ": " + e.text()));
         }
-        floor.addStepObserver(this::afterStep);
+        desk = new kbh.fleet.FloorDesk(fleet, e -> io.event("[" + clock() + "] the fleet could not hand on requests ("
+                + kbh.util.Failures.describe(e) + "); each robot keeps what it holds"));
     }
 
     private ExecutiveSupervisor first() {
         return fleet.robots().get(0).supervisor();
     }
 
-    /**
-     * After each physics step, on the stepping thread: the fleet's hand-ons first, so that what the console posts
-     * next is decided knowing every brake given before it (a brake is heard at once, applied at a settle), then
-     * what the console posted.
-     */
-    private void afterStep() {
-        try {
-            fleet.settle();
-        } catch (RuntimeException e) {
-            if (!settleFailed) {
-                settleFailed = true;
-                io.event("[" + clock() + "] the fleet could not hand on requests (" + kbh.util.Failures.describe(e)
-                        + "); each robot keeps what it holds");
-            }
-        }
-        for (Runnable r; (r = onFloor.poll()) != null; ) {
-            r.run();
-        }
-    }
-
-    /** @return what the work answered, carried out on the floor's stepping thread after the next step */
     private <T> T onFloor(Supplier<T> work) {
-        CompletableFuture<T> answer = new CompletableFuture<>();
-        Runnable job = () -> {
-            try {
-                answer.complete(work.get());
-            } catch (RuntimeException e) {
-                answer.completeExceptionally(e);
-            }
-        };
-        onFloor.add(job);
-        try {
-            try {
-                return answer.get(ANSWER_MS, TimeUnit.MILLISECONDS);
-            } catch (TimeoutException e) {
-                if (onFloor.remove(job)) { // never begun: it will not be done later behind the person's back
-                    throw new IllegalStateException("the fleet's floor took no step for " + ANSWER_MS / 1000 + " s"
-                            + (fleet.robots().stream().anyMatch(m -> m.supervisor().robotControllerRunning())
-                                    ? "" : ": no robot's controller runs") + "; nothing was done");
-                }
-                return answer.get(); // begun on the stepping thread: its answer comes
-            }
-        } catch (ExecutionException e) {
-            throw e.getCause() instanceof RuntimeException r ? r : new IllegalStateException(e.getCause());
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-            throw new IllegalStateException("interrupted while the fleet worked");
-        }
+        return desk.onFloor(work);
     }
 
     @Override
@@ -249,8 +196,8 @@ public final class FleetConsole extends Console {
     protected void cancel(long id) {
         CancelResult r = onFloor(() -> {
             fleet.settle();
-            if (fleet.withdrawWaiting(id, who())) {
-                return CancelResult.CANCELLED;
+            if (fleet.waiting().containsKey(id)) {
+                return fleet.withdrawWaiting(id, who());
             }
             Fleet.Member m = holderNow(id);
             return m == null ? null : m.supervisor().cancel(id, who()).join();

@@ -21,6 +21,9 @@ import kbh.util.Timeline;
  * supervisor's acknowledgement (and so the API's 201) goes out; each change of
  * its state follows. After a restart the requests not yet completed, failed
  * or cancelled are handed to the new supervisor again, with their ids, once.
+ * A fleet's requests are journalled at the robot that holds them: a hand-on
+ * moves the row to the new robot, and one that waits for a robot is written
+ * when the fleet keeps it.
  */
 final class Journal {
     /** The states a client sees, in the order a request goes through them. */
@@ -37,9 +40,14 @@ final class Journal {
     private final int run;
     /** True while writes fail, so that a full disk gives one log line, not one per event. */
     private volatile boolean failing;
-    private final ExecutiveSupervisor es;
+    /** The floor's simulated time, milliseconds: every robot of a fleet shares one clock. */
+    private final java.util.function.LongSupplier simMillis;
     /** The state of every request of this run and of the replayed ones: what GET /api/requests says. */
     private final Map<Long, String> states = new ConcurrentHashMap<>();
+    /** Which robot of a fleet holds each request this run, by id: only its changes are journalled. */
+    private final Map<Long, String> holders = new ConcurrentHashMap<>();
+    /** The requests a fleet keeps waiting for a robot that may take them: journalled, held by no robot. */
+    private final Map<Long, Request> waiting = new ConcurrentHashMap<>();
     /** Requests handed to the supervisor again after a restart: their rows exist already. */
     private final Set<Long> replaying = ConcurrentHashMap.newKeySet();
     /** Requests of the last run still to hand to the supervisor again (GET /api/health's replaying). */
@@ -57,16 +65,72 @@ final class Journal {
         return t;
     });
 
-    Journal(Store store, int run, ExecutiveSupervisor es) {
+    /**
+     * @param timeline every event to journal: a lone robot's, or a fleet's merged with its robots'
+     * @param simMillis the floor's simulated time
+     */
+    Journal(Store store, int run, Timeline timeline, java.util.function.LongSupplier simMillis) {
         this.store = store;
         this.run = run;
-        this.es = es;
+        this.simMillis = simMillis;
         for (Store.RequestRow r : store.requests()) {
             states.put(r.id(), r.state());
         }
-        es.numberRequestsFrom(store.maxRequestId() + 1);
-        es.onRequestChange(this::changed);
-        es.timeline().onEvent(this::event);
+        timeline.onEvent(this::event);
+    }
+
+    /** @return the id the next new request takes: one after the largest the data folder ever gave */
+    long firstNewId() {
+        return store.maxRequestId() + 1;
+    }
+
+    /**
+     * Journals what a robot's request manager accepts and every change after.
+     *
+     * @param robot its name in a fleet, or null for a lone robot
+     */
+    void watch(String robot, ExecutiveSupervisor es) {
+        es.onRequestChange(e -> changed(robot, e));
+    }
+
+    /** Journals the requests a fleet keeps waiting for a robot, which no robot's request manager holds. */
+    void watch(kbh.fleet.Fleet fleet) {
+        fleet.listen(new kbh.fleet.Fleet.Listener() {
+            @Override
+            public void waits(Request r) {
+                Journal.this.waits(r);
+            }
+
+            @Override
+            public void withdrawn(long id, String by) {
+                waiting.remove(id);
+                store.updateState(id, "cancelled", "withdrawn by " + by + " while it waited for a robot", run,
+                        simMillis.getAsLong());
+                states.put(id, "cancelled");
+            }
+
+            @Override
+            public void failed(long id, String why) {
+                waiting.remove(id);
+                tryWrite(() -> store.updateState(id, "failed", why, run, simMillis.getAsLong()));
+                states.put(id, "failed");
+            }
+        });
+    }
+
+    /** @return the robot of a fleet that holds a request this run, or null (a lone robot's, or one that waits) */
+    String holder(long id) {
+        return holders.get(id);
+    }
+
+    /** @return the requests that wait for a robot of the fleet, by id */
+    List<Request> waitingRequests() {
+        return waiting.values().stream().sorted(java.util.Comparator.comparingLong(Request::id)).toList();
+    }
+
+    /** @return a request that waits for a robot of the fleet, or null */
+    Request waiting(long id) {
+        return waiting.get(id);
     }
 
     /** @return the state a client sees of a request, or null for one the journal does not have */
@@ -87,24 +151,17 @@ final class Journal {
      * Called under the request manager's lock, on the thread that changes the request: the planner thread, or the
      * robot controller thread when its work puts a request in service.
      */
-    private void changed(RequestManager.Entry e) {
+    private void changed(String robot, RequestManager.Entry e) {
         Request r = e.request();
-        long sim = Math.round(es.robot().time() * 1000);
+        long sim = simMillis.getAsLong();
+        String holder = holders.get(r.id());
+        if (holder != null && !holder.equals(robot) && e.status() != RequestManager.Status.ACCEPTED) {
+            // A robot the fleet took it from (its give-up, after the new robot accepted it), or one whose door
+            // refused a hand-on: the request's journal follows the robot that holds it, the last to accept it.
+            return;
+        }
         switch (e.status()) {
-            case ACCEPTED -> {
-                if (replaying.remove(r.id())) {
-                    // States only move forwards: a scheduled or in-service request stays so; the restart is
-                    // recorded as its own row (the state it had, this run) and as the timeline's restarted event.
-                    String was = states.getOrDefault(r.id(), ACCEPTED);
-                    store.updateState(r.id(), was, REPLAYED, run, sim);
-                    left.decrementAndGet();
-                } else {
-                    // The audit log's line goes in the request's own transaction: one commit for both.
-                    store.insertRequest(row(r, ACCEPTED, null), run, sim, keys.get(r.requestedBy()),
-                            new Store.AuditLine(r.requestedBy(), "request", auditDetail(r)));
-                    states.put(r.id(), ACCEPTED);
-                }
-            }
+            case ACCEPTED -> accepted(robot, r, sim);
             case SCHEDULED, IN_SERVICE -> advance(r.id(), e.status().word(), sim);
             case CANCELLED -> { // not written, not done: the request manager undoes the cancel, the 503 says why
                 store.updateState(r.id(), "cancelled", e.reason(), run, sim);
@@ -127,6 +184,46 @@ final class Journal {
             }
             default -> throw new IllegalStateException("unknown request status " + e.status());
         }
+    }
+
+    private void accepted(String robot, Request r, long sim) {
+        if (replaying.remove(r.id())) {
+            // States only move forwards: a scheduled or in-service request stays so; the restart is recorded as its
+            // own row (the state it had, this run) and as the timeline's restarted event.
+            store.handOn(r.id(), robot, states.getOrDefault(r.id(), ACCEPTED), REPLAYED, run, sim);
+            left.decrementAndGet();
+        } else if (states.containsKey(r.id())) {
+            // A fleet's request taken by another robot (a hand-on), or by a robot at last (it waited for one): it
+            // begins again there.
+            String from = holders.get(r.id());
+            store.handOn(r.id(), robot, ACCEPTED, "taken by " + robot + (from == null ? " (it waited for a robot)"
+                    : " from " + from), run, sim);
+            states.put(r.id(), ACCEPTED);
+            waiting.remove(r.id());
+        } else {
+            // The audit log's line goes in the request's own transaction: one commit for both.
+            store.insertRequest(row(r, ACCEPTED, null, robot), run, sim, keys.get(r.requestedBy()),
+                    new Store.AuditLine(r.requestedBy(), "request", auditDetail(r)));
+            states.put(r.id(), ACCEPTED);
+        }
+        if (robot != null) {
+            holders.put(r.id(), robot);
+        }
+    }
+
+    /** A fleet's request that no robot may take now: journalled before the fleet's answer, held by none. */
+    private void waits(Request r) {
+        long sim = simMillis.getAsLong();
+        if (replaying.remove(r.id())) {
+            store.handOn(r.id(), null, states.getOrDefault(r.id(), ACCEPTED), REPLAYED, run, sim);
+            left.decrementAndGet();
+        } else if (!states.containsKey(r.id())) {
+            store.insertRequest(row(r, ACCEPTED, null, null), run, sim, keys.get(r.requestedBy()),
+                    new Store.AuditLine(r.requestedBy(), "request", auditDetail(r)));
+            states.put(r.id(), ACCEPTED);
+        }
+        holders.remove(r.id());
+        waiting.put(r.id(), r);
     }
 
     /** @return the audit log's words for an accepted request */
@@ -210,7 +307,7 @@ final class Journal {
      * Hands the requests that were outstanding when the server stopped to the new supervisor, in id order, one at
      * a time (the API serves meanwhile; a request posted now gets the next id after the journal's).
      */
-    void replay(List<Long> ids) {
+    void replay(List<Long> ids, java.util.function.Function<RequestForm, Ack> submit) {
         java.util.Set<Long> wanted = new java.util.HashSet<>(ids);
         for (Store.RequestRow r : store.outstanding()) {
             if (!wanted.contains(r.id())) {
@@ -221,8 +318,8 @@ final class Journal {
                     : new Request.Item(r.itemCategory(), Boolean.TRUE.equals(r.itemConfidential()),
                             Boolean.TRUE.equals(r.itemUrgent()));
             // As it was posted: an object's from and to are the setting's to fill in (its start, the receiver's room).
-            Ack ack = es.submit(new RequestForm(r.id(), r.requestedBy(), r.service(), r.requestedFor(),
-                    item == null ? r.from() : null, item == null ? r.to() : null, item)).join();
+            Ack ack = submit.apply(new RequestForm(r.id(), r.requestedBy(), r.service(), r.requestedFor(),
+                    item == null ? r.from() : null, item == null ? r.to() : null, item));
             if (ack.kind() == Ack.Kind.UNAVAILABLE) { // the server stops: what is left stays for the next start
                 replaying.remove(r.id());
                 break;
@@ -247,10 +344,10 @@ final class Journal {
         }
     }
 
-    static Store.RequestRow row(Request r, String state, String reason) {
+    static Store.RequestRow row(Request r, String state, String reason, String robot) {
         Request.Item i = r.item();
         return new Store.RequestRow(r.id(), r.service(), r.requestedBy(), r.requestedFor(), r.from(), r.to(),
                 i == null ? null : i.category(), i == null ? null : i.confidential(), i == null ? null : i.urgent(),
-                state, reason);
+                state, reason, robot);
     }
 }

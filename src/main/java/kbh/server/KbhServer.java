@@ -126,6 +126,11 @@ public final class KbhServer implements AutoCloseable {
         r.get("/api/plan", ctx -> ctx.json(unit.plan(session(ctx))));
         r.get("/api/why", ctx -> ctx.json(unit.why(session(ctx))));
         r.get("/api/robot", ctx -> ctx.json(unit.robot(session(ctx))));
+        r.get("/api/robots", ctx -> ctx.json(unit.robots(session(ctx))));
+        for (String command : List.of("brake", "release")) { // one robot of a fleet; /api/robot/brake is every robot
+            r.post("/api/robots/{name}/" + command, ctx -> ctx.json(unit.command(session(ctx), command,
+                    ctx.pathParam("name"))));
+        }
         for (String command : List.of("schedule", "reschedule", "start", "stop", "release")) {
             r.post("/api/robot/" + command, ctx -> ctx.json(unit.command(session(ctx), command)));
         }

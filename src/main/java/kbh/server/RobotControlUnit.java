@@ -37,7 +37,16 @@ public final class RobotControlUnit implements AutoCloseable {
     static final Duration ANSWER_TIME = Duration.ofSeconds(30);
     private static final org.slf4j.Logger LOG = org.slf4j.LoggerFactory.getLogger(RobotControlUnit.class);
 
+    /** The first robot's supervisor: its door and setting speak for the one Policy-Base of every robot. */
     private final ExecutiveSupervisor es;
+    /** Every robot this unit drives, in the world file's order: one, or a fleet's. */
+    private final List<Robot> robots;
+    /** The fleet, its floor desk and planner lane; all null for a lone robot. */
+    private final kbh.fleet.Fleet fleet;
+    private final kbh.fleet.FloorDesk desk;
+    private final kbh.supervisor.PlannerLane lane;
+    /** What panels and the journal see: the lone robot's timeline, or the fleet's merged with its robots'. */
+    private final Timeline timeline;
     private final WorldModel world;
     private final AccessPolicy access;
     private final Store store;
@@ -47,22 +56,84 @@ public final class RobotControlUnit implements AutoCloseable {
     private final EventHub events;
     private final FailedLoginAudit failedLogins;
 
+    /** A robot of this unit: its name in the world file and its supervisor. */
+    private record Robot(String name, ExecutiveSupervisor es) {
+    }
+
     /**
+     * A lone robot.
+     *
      * @param es a supervisor not yet activated
      * @param run this start's number in the data folder (1 for the first)
      */
     public RobotControlUnit(ExecutiveSupervisor es, WorldModel world, AccessPolicy access, Store store,
             Accounts accounts, int run) {
-        this.es = es;
+        this(List.of(new Robot(world.robots().get(0).name(), es)), null, null, es.timeline(), world, access, store,
+                accounts, run);
+    }
+
+    /**
+     * A fleet: every request goes through the fleet policy to a robot's door; the panels see every robot.
+     *
+     * @param fleet the fleet, its supervisors not yet activated
+     * @param lane the planner lane its supervisors share
+     * @param fleetLine the fleet's own timeline, where its decisions are said
+     */
+    public RobotControlUnit(kbh.fleet.Fleet fleet, kbh.supervisor.PlannerLane lane, Timeline fleetLine,
+            WorldModel world, AccessPolicy access, Store store, Accounts accounts, int run) {
+        this(fleet.robots().stream().map(m -> new Robot(m.name(), m.supervisor())).toList(), fleet, lane,
+                merged(fleet, fleetLine), world, access, store, accounts, run);
+    }
+
+    private RobotControlUnit(List<Robot> robots, kbh.fleet.Fleet fleet, kbh.supervisor.PlannerLane lane,
+            Timeline timeline, WorldModel world, AccessPolicy access, Store store, Accounts accounts, int run) {
+        this.es = robots.get(0).es();
+        this.robots = robots;
+        this.fleet = fleet;
+        this.lane = lane;
+        this.timeline = timeline;
         this.world = world;
         this.access = access;
         this.store = store;
         this.accounts = accounts;
         this.run = run;
-        this.journal = new Journal(store, run, es);
-        this.events = new EventHub(es.timeline(), this::mayShow, this::pose,
-                s -> accounts.session(s.token()) != null);
+        this.journal = new Journal(store, run, timeline, this::simMillis);
+        for (Robot r : robots) {
+            journal.watch(fleet == null ? null : r.name(), r.es());
+        }
+        if (fleet == null) {
+            es.numberRequestsFrom(journal.firstNewId());
+            this.desk = null;
+        } else {
+            journal.watch(fleet);
+            fleet.numberFrom(journal.firstNewId());
+            this.desk = new kbh.fleet.FloorDesk(fleet, e -> timeline.add(simMillis(), kbh.util.EventKind.PLANNER_ERROR,
+                    "Fleet: it could not hand on requests (" + kbh.util.Failures.describe(e) + "); each robot keeps"
+                    + " what it holds"));
+        }
+        this.events = new EventHub(timeline, this::mayShow, this::pose, s -> accounts.session(s.token()) != null);
         this.failedLogins = new FailedLoginAudit(store, java.time.Clock.systemUTC());
+    }
+
+    /** One timeline of the fleet's decisions and every robot's events, each under its robot's name. */
+    private static Timeline merged(kbh.fleet.Fleet fleet, Timeline fleetLine) {
+        Timeline all = new Timeline();
+        fleetLine.onEvent(e -> all.add(e.simMillis(), e.kind(), e.text(), e.requestId()));
+        for (kbh.fleet.Fleet.Member m : fleet.robots()) {
+            m.supervisor().timeline().onEvent(e -> all.add(e.simMillis(), e.kind(), m.name() + ": " + e.text(),
+                    e.requestId()));
+        }
+        return all;
+    }
+
+    /** @return whether this unit drives a fleet */
+    public boolean isFleet() {
+        return fleet != null;
+    }
+
+    /** @return whether a robot's controller still runs (a fleet goes on while one does) */
+    public boolean robotControllerRunning() {
+        return robots.stream().anyMatch(r -> r.es().robotControllerRunning());
     }
 
     /**
@@ -72,22 +143,23 @@ public final class RobotControlUnit implements AutoCloseable {
      * nobody waits for it to brake or to post.
      */
     public void start() {
-        es.activate();
+        robots.forEach(r -> r.es().activate());
         List<Long> again = journal.outstandingAtStart();
         if (run > 1) {
-            es.timeline().add(simMillis(), kbh.util.EventKind.RESTARTED, "Server restarted (start " + run + " on this data folder):"
-                    + " the robot starts again from its start point, " + es.setting().startPoint().label()
+            timeline.add(simMillis(), kbh.util.EventKind.RESTARTED, "Server restarted (start " + run + " on this data folder):"
+                    + (fleet == null ? " the robot starts again from its start point, "
+                    + es.setting().startPoint().label() : " each robot starts again from its own start point")
                     + (again.isEmpty() ? "; no request was outstanding"
                             : "; " + again.size() + " outstanding request(s) to plan again: " + ids(again)));
         }
         Thread replay = new Thread(() -> {
             try {
                 if (!again.isEmpty()) {
-                    journal.replay(again);
-                    es.schedule().join();
+                    journal.replay(again, this::take);
+                    robots.forEach(r -> r.es().schedule().join());
                 }
                 if (!es.plansRounds() && "true".equals(store.setting("service_started"))) {
-                    es.startService().join();
+                    robots.forEach(r -> r.es().startService().join());
                 }
             } catch (RuntimeException e) {
                 org.slf4j.LoggerFactory.getLogger(RobotControlUnit.class).error("planning the last run's requests"
@@ -114,9 +186,36 @@ public final class RobotControlUnit implements AutoCloseable {
         return accounts;
     }
 
-    /** @return the supervisor, for the server's own use (tests, benchmarks) */
+    /** @return the supervisor, for the server's own use (tests, benchmarks); a fleet's first robot's */
     public ExecutiveSupervisor supervisor() {
         return es;
+    }
+
+    /**
+     * Takes a request: a lone robot's door, or the fleet, which names the robot whose door takes it (on the floor's
+     * stepping thread, as the fleet decides everything). Waits for the answer.
+     */
+    private Ack take(RequestForm form) {
+        if (fleet == null) {
+            return es.submit(form).join();
+        }
+        return onFloor(() -> fleet.submit(form), "take the request");
+    }
+
+    /** @return the work's answer, done on the fleet's floor; a floor that takes no step is a 503 */
+    private <T> T onFloor(java.util.function.Supplier<T> work, String what) {
+        try {
+            return desk.onFloor(work);
+        } catch (StoreException | ApiException e) {
+            throw e;
+        } catch (java.util.concurrent.CompletionException e) {
+            if (e.getCause() instanceof StoreException se) {
+                throw se;
+            }
+            throw failed(what, e.getCause() == null ? e : e.getCause());
+        } catch (RuntimeException e) {
+            throw failed(what, e);
+        }
     }
 
     // ---- sessions
@@ -244,9 +343,9 @@ public final class RobotControlUnit implements AutoCloseable {
         Request.Item item = n.item() == null ? null : new Request.Item(n.item().category(),
                 Boolean.TRUE.equals(n.item().confidential()), Boolean.TRUE.equals(n.item().urgent()));
         Ack ack;
+        RequestForm form = new RequestForm(0, s.user(), n.service(), n.requestedFor(), n.from(), n.to(), item);
         try {
-            ack = await(es.submit(new RequestForm(0, s.user(), n.service(), n.requestedFor(), n.from(), n.to(),
-                    item)), "take the request");
+            ack = fleet == null ? await(es.submit(form), "take the request") : take(form);
         } catch (StoreException e) { // the journal could not commit it: the request manager took it back
             throw new ApiException(503, e.sentence() + ", so the request was not taken and nothing was planned; send"
                     + " it again when GET /api/health says the store is ok");
@@ -263,13 +362,42 @@ public final class RobotControlUnit implements AutoCloseable {
         }
         // The audit log's line was written with the request, in its transaction (Journal).
         // The 201 says what was done: accepted (it may be scheduled already; GET /api/requests says so).
-        return view(s, Journal.row(es.requests().get(ack.requestId()), Journal.ACCEPTED, null));
+        return view(s, Journal.row(request(ack.requestId()), Journal.ACCEPTED, null, journal.holder(ack.requestId())));
+    }
+
+    /** @return a request this run took, at the robot that holds it, or waiting for one; null when none has it */
+    private Request request(long id) {
+        String holder = journal.holder(id);
+        for (Robot r : robots) {
+            if (holder == null || holder.equals(r.name())) {
+                Request found = r.es().requests().get(id);
+                if (found != null) {
+                    return found;
+                }
+            }
+        }
+        return journal.waiting(id);
+    }
+
+    /** @return the robot that holds a request, or null (a lone robot's unit has no fleet to ask) */
+    private Robot holderOf(long id) {
+        String name = journal.holder(id);
+        return robots.stream().filter(r -> r.name().equals(name)).findFirst().orElse(null);
     }
 
     /** @return every request the caller may see, with its state, by id */
     public List<Views.RequestView> requests(Accounts.Session s) {
-        java.util.Set<Long> cancellable = await(es.cancellableBy(s.user()), "ask the cancellation policy");
-        java.util.Map<Long, kbh.memory.Eta> etas = es.etas();
+        java.util.Set<Long> cancellable = new java.util.HashSet<>();
+        java.util.Map<Long, kbh.memory.Eta> etas = new java.util.HashMap<>();
+        for (Robot robot : robots) {
+            cancellable.addAll(await(robot.es().cancellableBy(s.user()), "ask the cancellation policy"));
+            etas.putAll(robot.es().etas());
+        }
+        List<Request> waiting = journal.waitingRequests();
+        if (!waiting.isEmpty()) { // the fleet's, held by no robot: the same cancellation policy decides
+            cancellable.addAll(await(lane.ask(() -> es.setting().cancellable(s.user(), waiting)),
+                    "ask the cancellation policy"));
+        }
         List<Views.RequestView> out = new ArrayList<>();
         List<Store.RequestRow> rows = store.requests();
         // Who may see which: one question of the access policy for the whole list.
@@ -292,16 +420,23 @@ public final class RobotControlUnit implements AutoCloseable {
 
     private static Views.RequestView withMayCancel(Views.RequestView v, boolean may, kbh.memory.Eta eta) {
         return new Views.RequestView(v.id(), v.service(), v.requestedBy(), v.requestedFor(), v.from(), v.to(),
-                v.item(), v.state(), v.reason(), may, eta == null ? null : Views.EtaView.of(v.id(), eta));
+                v.item(), v.state(), v.reason(), may, eta == null ? null : Views.EtaView.of(v.id(), eta), v.robot());
     }
 
     /** Withdraws a request, if the Policy-Base's cancellation policy lets the caller. */
     public Views.RequestView cancel(Accounts.Session s, long id) {
-        Request r = es.requests().get(id);
+        Request r = request(id);
         if (r == null || !maySee(s.user(), r.requestedBy(), r.requestedFor())) {
             throw new ApiException(404, "there is no request " + id + " that you may see");
         }
-        CancelResult c = await(es.cancel(id, s.user()), "cancel");
+        CancelResult c = fleet == null ? await(es.cancel(id, s.user()), "cancel") : onFloor(() -> {
+            // On the stepping thread, so that no hand-on moves the request meanwhile.
+            if (fleet.waiting().containsKey(id)) {
+                return fleet.withdrawWaiting(id, s.user());
+            }
+            Robot holder = holderOf(id);
+            return holder == null ? CancelResult.UNKNOWN : holder.es().cancel(id, s.user()).join();
+        }, "cancel");
         switch (c) {
             case CANCELLED -> store.audit(s.user(), "cancel", "allowed", null, "request " + id);
             case NOT_OUTSTANDING -> throw refused(s, "cancel", 409, "request " + id + " is "
@@ -310,7 +445,7 @@ public final class RobotControlUnit implements AutoCloseable {
                     + r.requestedBy() + " (rule may_cancel/2 of the Policy-Base)", "may_cancel/2");
             default -> throw new ApiException(404, "there is no request " + id);
         }
-        return view(s, withState(Journal.row(r, journal.state(id), null), journal.state(id)));
+        return view(s, Journal.row(r, journal.state(id), null, journal.holder(id)));
     }
 
     /**
@@ -318,18 +453,23 @@ public final class RobotControlUnit implements AutoCloseable {
      * (the access policy's see/2: the people it is by and for, the staff) may confirm it.
      */
     public Views.RequestView received(Accounts.Session s, long id) {
-        Request r = es.requests().get(id);
+        Request r = request(id);
         if (r == null || !maySee(s.user(), r.requestedBy(), r.requestedFor())) {
             throw new ApiException(404, "there is no request " + id + " that you may see");
         }
-        kbh.supervisor.HandOverResult done = allowed(s, "received", es.confirmHandOver(s.user(), id, s.user()));
+        kbh.supervisor.Door.Answer<kbh.supervisor.HandOverResult> answer = fleet == null
+                ? es.confirmHandOver(s.user(), id, s.user()) : onFloor(() -> {
+                    Robot holder = holderOf(id);
+                    return (holder == null ? es : holder.es()).confirmHandOver(s.user(), id, s.user());
+                }, "confirm the hand-over");
+        kbh.supervisor.HandOverResult done = allowed(s, "received", answer);
         if (done != kbh.supervisor.HandOverResult.CONFIRMED) {
             throw refused(s, "received", 409, "the robot is not waiting at a hand-over of request " + id
                     + (es.confirmsHandOvers() ? "" : " (this server takes hand-overs as done on arrival;"
                     + " kbh serve --handovers confirmed makes it wait)"), null);
         }
         store.audit(s.user(), "received", "allowed", null, "request " + id);
-        return view(s, withState(Journal.row(r, journal.state(id), null), journal.state(id)));
+        return view(s, Journal.row(r, journal.state(id), null, journal.holder(id)));
     }
 
     // ---- the plan and the robot
@@ -337,34 +477,71 @@ public final class RobotControlUnit implements AutoCloseable {
     /** @return the plan in force, for who may see it */
     public Views.PlanView plan(Accounts.Session s) {
         check(s, "see the plan", access.decide(s.user(), "see_plan"));
-        ExecutivePlan p = es.currentPlan();
+        if (fleet == null) {
+            Views.RobotPlanView p = planOf(robots.get(0));
+            return new Views.PlanView(p.order(), p.summary(), p.visitsAhead(), p.refusal(), p.etas(), null);
+        }
+        // A fleet: each robot's plan, and robot by robot the order of all (what each serves first comes first).
+        List<Views.RobotPlanView> each = robots.stream().map(this::planOf).toList();
+        List<Long> order = each.stream().flatMap(p -> p.order().stream()).toList();
+        List<Views.VisitView> ahead = each.stream().flatMap(p -> p.visitsAhead().stream()).toList();
+        List<Views.EtaView> etas = each.stream().flatMap(p -> p.etas().stream()).toList();
+        String summary = String.join("; ", each.stream().map(p -> p.robot() + ": " + p.summary()).toList());
+        List<String> refused = each.stream().filter(p -> p.refusal() != null).map(p -> p.robot() + ": " + p.refusal())
+                .toList();
+        return new Views.PlanView(order, summary, ahead, refused.isEmpty() ? null : String.join("; ", refused), etas,
+                each);
+    }
+
+    private Views.RobotPlanView planOf(Robot r) {
+        ExecutivePlan p = r.es().currentPlan();
         List<Views.VisitView> ahead = new ArrayList<>();
-        for (Visit v : es.visitsAhead()) {
+        for (Visit v : r.es().visitsAhead()) {
             ahead.add(new Views.VisitView(v.place(), v.tasks().stream().map(t -> t.requestId()).distinct().toList()));
         }
         List<Views.EtaView> etas = new ArrayList<>();
-        es.etas().forEach((id, eta) -> etas.add(Views.EtaView.of(id, eta)));
-        return new Views.PlanView(p.order(), p.summary(), ahead, p.refusal(), etas);
+        r.es().etas().forEach((id, eta) -> etas.add(Views.EtaView.of(id, eta)));
+        return new Views.RobotPlanView(r.name(), p.order(), p.summary(), ahead, p.refusal(), etas);
     }
 
     /** @return the Policy-Base's explanation of the plan, one line a step, and the lines about each planned request */
     public Views.WhyView why(Accounts.Session s) {
         check(s, "ask why", access.decide(s.user(), "see_plan"));
-        List<kbh.planner.ExplanationStep> steps = await(es.explanation(), "explain the plan");
-        java.util.function.LongFunction<List<String>> lines = kbh.planner.ExplanationStep.index(steps);
-        RequestManager.View all = es.requests();
-        List<Request> planned = es.currentPlan().order().stream().map(all::get).filter(java.util.Objects::nonNull)
-                .toList();
+        // A fleet: the fleet policy's words for each request first, then each robot's plan explained.
+        java.util.Map<Long, String> decided = fleet == null ? java.util.Map.of()
+                : onFloor(() -> new java.util.TreeMap<>(fleet.decisions()), "explain the fleet's decisions");
+        List<String> text = new ArrayList<>();
+        java.util.Map<Long, List<String>> linesOf = new java.util.HashMap<>();
+        List<Request> planned = new ArrayList<>();
+        for (Robot robot : robots) {
+            List<kbh.planner.ExplanationStep> steps = await(robot.es().explanation(), "explain the plan");
+            java.util.function.LongFunction<List<String>> lines = kbh.planner.ExplanationStep.index(steps);
+            String who = fleet == null ? "" : robot.name() + ": ";
+            steps.forEach(step -> text.add(who + step.text()));
+            RequestManager.View all = robot.es().requests();
+            for (long id : robot.es().currentPlan().order()) {
+                Request r = all.get(id);
+                if (r != null) {
+                    planned.add(r);
+                    List<String> about = new ArrayList<>();
+                    if (decided.containsKey(id)) {
+                        about.add(decided.get(id));
+                    }
+                    lines.apply(id).forEach(line -> about.add(who + line));
+                    linesOf.put(id, about);
+                }
+            }
+        }
         // Who may see which: one question of the access policy for every planned request.
         List<Boolean> visible = access.maySee(s.user(), planned.stream().map(r -> new String[] {r.requestedBy(),
                 r.requestedFor()}).toList());
         List<Views.WhyAbout> about = new ArrayList<>();
         for (int i = 0; i < planned.size(); i++) {
             if (visible.get(i)) {
-                about.add(new Views.WhyAbout(planned.get(i).id(), lines.apply(planned.get(i).id())));
+                about.add(new Views.WhyAbout(planned.get(i).id(), linesOf.get(planned.get(i).id())));
             }
         }
-        return new Views.WhyView(steps.stream().map(kbh.planner.ExplanationStep::text).toList(), about);
+        return new Views.WhyView(text, about);
     }
 
     /**
@@ -372,27 +549,65 @@ public final class RobotControlUnit implements AutoCloseable {
      * through its one door, as the logged-in user; a refusal of the access policy is a 403.
      */
     public Views.CommandReply command(Accounts.Session s, String command) {
+        if (fleet == null) {
+            return audited(s, command, commandTo(s, command, es));
+        }
+        // A fleet: every robot, in the world file's order; the door's refusal (the same for each) stops at the first.
+        List<String> said = new ArrayList<>();
+        boolean done = false;
+        for (Robot r : robots) {
+            Views.CommandReply one = commandTo(s, command, r.es());
+            said.add(r.name() + ": " + one.message());
+            done |= one.done();
+        }
+        return audited(s, command, new Views.CommandReply(command, done, String.join("; ", said), fleetState()));
+    }
+
+    /** brake or release one robot of a fleet (a panel's per-robot brake); the fleet hands on what it may. */
+    public Views.CommandReply command(Accounts.Session s, String command, String robotName) {
+        Robot r = robots.stream().filter(x -> x.name().equals(robotName)).findFirst().orElseThrow(() ->
+                new ApiException(404, "there is no robot '" + kbh.util.Printable.inLine(robotName) + "'; the robots"
+                        + " are " + String.join(", ", robots.stream().map(Robot::name).toList())));
+        if (!command.equals("brake") && !command.equals("release")) {
+            throw new ApiException(404, "a robot of its own takes brake or release; the fleet's other commands are"
+                    + " POST /api/robot/" + kbh.util.Printable.inLine(command));
+        }
+        Views.CommandReply one = commandTo(s, command, r.es());
+        return audited(s, command, new Views.CommandReply(command, one.done(), r.name() + ": " + one.message(),
+                one.state()));
+    }
+
+    /** @return a fleet's state in one word: BRAKED when every robot is, IN_SERVICE when any serves, else IDLE */
+    private String fleetState() {
+        List<kbh.supervisor.SupervisorState> each = robots.stream().map(r -> r.es().state()).toList();
+        if (each.stream().allMatch(x -> x == kbh.supervisor.SupervisorState.BRAKED)) {
+            return kbh.supervisor.SupervisorState.BRAKED.name();
+        }
+        return each.contains(kbh.supervisor.SupervisorState.IN_SERVICE) ? kbh.supervisor.SupervisorState.IN_SERVICE
+                .name() : kbh.supervisor.SupervisorState.IDLE.name();
+    }
+
+    private Views.CommandReply commandTo(Accounts.Session s, String command, ExecutiveSupervisor es) {
         String u = s.user();
-        Views.CommandReply reply = switch (command) {
-            case "schedule" -> planned(command, allowed(s, command, await(es.schedule(u), command)));
-            case "reschedule" -> planned(command, allowed(s, command, await(es.reschedule(u), command)));
+        return switch (command) {
+            case "schedule" -> planned(es, command, allowed(s, command, await(es.schedule(u), command)));
+            case "reschedule" -> planned(es, command, allowed(s, command, await(es.reschedule(u), command)));
             case "start" -> {
                 String why = allowed(s, command, await(es.startService(u), command));
                 if (why == null) {
                     store.putSetting("service_started", "true");
                 }
-                yield reply(command, why == null, why == null ? "started" : "not started: " + why);
+                yield reply(es, command, why == null, why == null ? "started" : "not started: " + why);
             }
-            case "stop" -> braked(command, allowed(s, command, await(es.stopService(u), command)), "stopped");
-            case "brake" -> braked(command, allowed(s, command, await(es.brake(u, PANEL), command)),
+            case "stop" -> braked(es, command, allowed(s, command, await(es.stopService(u), command)), "stopped");
+            case "brake" -> braked(es, command, allowed(s, command, await(es.brake(u, PANEL), command)),
                     "braked");
             case "release" -> {
                 boolean done = allowed(s, command, await(es.release(u, PANEL), command));
-                yield reply(command, done, done ? "released" : "the robot is not braked");
+                yield reply(es, command, done, done ? "released" : "the robot is not braked");
             }
             default -> throw new ApiException(404, "no command " + command);
         };
-        return audited(s, command, reply);
     }
 
     /**
@@ -420,16 +635,16 @@ public final class RobotControlUnit implements AutoCloseable {
         return a.value();
     }
 
-    private Views.CommandReply reply(String command, boolean done, String message) {
+    private static Views.CommandReply reply(ExecutiveSupervisor es, String command, boolean done, String message) {
         return new Views.CommandReply(command, done, message, es.state().name());
     }
 
-    private Views.CommandReply planned(String command, ExecutivePlan p) {
-        return reply(command, p.valid(), p.valid() ? p.summary() : "not planned: " + p.refusal());
+    private static Views.CommandReply planned(ExecutiveSupervisor es, String command, ExecutivePlan p) {
+        return reply(es, command, p.valid(), p.valid() ? p.summary() : "not planned: " + p.refusal());
     }
 
-    private Views.CommandReply braked(String command, boolean done, String word) {
-        return reply(command, done, done ? word : "the robot is already braked");
+    private static Views.CommandReply braked(ExecutiveSupervisor es, String command, boolean done, String word) {
+        return reply(es, command, done, done ? word : "the robot is already braked");
     }
 
     /**
@@ -437,6 +652,16 @@ public final class RobotControlUnit implements AutoCloseable {
      *     request (a patient's panel does not say that the robot brings another patient's medicine)
      */
     public Views.RobotView robot(Accounts.Session s) {
+        return robotView(s, robots.get(0));
+    }
+
+    /** @return every robot this unit drives, in the world file's order (one for a lone robot) */
+    public List<Views.RobotView> robots(Accounts.Session s) {
+        return robots.stream().map(r -> robotView(s, r)).toList();
+    }
+
+    private Views.RobotView robotView(Accounts.Session s, Robot robot) {
+        ExecutiveSupervisor es = robot.es();
         RobotState r = es.robot();
         Place target = es.currentTarget();
         Long serving = es.servingRequest();
@@ -445,7 +670,7 @@ public final class RobotControlUnit implements AutoCloseable {
         return new Views.RobotView(es.state().name(), es.serviceStarted(), round(r.x()), round(r.y()),
                 round(Angles.degrees(r.yaw())), round(r.time()), Timeline.clock(Math.round(r.time() * 1000)),
                 shown ? es.activity() : "serving another person's request",
-                target == null ? null : target.name(), serving == null || !shown ? null : serving);
+                target == null ? null : target.name(), serving == null || !shown ? null : serving, robot.name());
     }
 
     /** @return the people the caller may see (a patient: only themselves) */
@@ -471,9 +696,20 @@ public final class RobotControlUnit implements AutoCloseable {
 
     /** @return the robot's pose, the route it follows, its target and the people walking: one "pose" event */
     private java.util.Map<String, Object> pose() {
+        java.util.Map<String, Object> m = poseOf(robots.get(0));
+        m.put("people", es.people().stream().map(p -> List.of(round(p.x()), round(p.y())))
+                .toList()); // positions only: a map names nobody
+        // Every robot, the first too, under its name: a fleet's map draws each (the fields above are the first's).
+        m.put("robots", robots.stream().map(RobotControlUnit::poseOf).toList());
+        return m;
+    }
+
+    private static java.util.Map<String, Object> poseOf(Robot robot) {
+        ExecutiveSupervisor es = robot.es();
         RobotState r = es.robot();
         Place target = es.currentTarget();
         java.util.Map<String, Object> m = new java.util.LinkedHashMap<>();
+        m.put("name", robot.name());
         m.put("t", round(r.time()));
         m.put("x", round(r.x()));
         m.put("y", round(r.y()));
@@ -482,8 +718,6 @@ public final class RobotControlUnit implements AutoCloseable {
         m.put("service_started", es.serviceStarted()); // with the state, what a panel's badge says in words
         m.put("target", target == null ? null : target.name());
         m.put("route", es.route().stream().map(p -> List.of(round(p.x()), round(p.y()))).toList());
-        m.put("people", es.people().stream().map(p -> List.of(round(p.x()), round(p.y())))
-                .toList()); // positions only: a map names nobody
         return m;
     }
 
@@ -519,6 +753,10 @@ public final class RobotControlUnit implements AutoCloseable {
     /** Changes the Policy-Base's facts between two planning calls, and waits until it is done. */
     public void changeKnowledge(Runnable change, String what) {
         await(es.changeKnowledge(change), what);
+        // A fleet's robots share the one Policy-Base: each of the others' settings reads the new knowledge too.
+        for (Robot r : robots.subList(1, robots.size())) {
+            await(r.es().changeKnowledge(() -> { }), what);
+        }
     }
 
     /** @throws ApiException 403 unless the caller manages users */
@@ -539,7 +777,13 @@ public final class RobotControlUnit implements AutoCloseable {
     @Override
     public void close() {
         events.close();
-        es.shutdown();
+        if (fleet != null) {
+            fleet.end(); // robots that stop from now on are shutting down: nothing is handed on
+        }
+        robots.forEach(r -> r.es().shutdown());
+        if (lane != null) {
+            lane.shutdown();
+        }
         journal.close();
     }
 
@@ -558,14 +802,18 @@ public final class RobotControlUnit implements AutoCloseable {
             if (c instanceof StoreException || c instanceof ApiException) {
                 throw (RuntimeException) c;
             }
-            // A library's words (a NullPointerException's) are the log's, not the person's.
-            LOG.error("the Executive Supervisor could not {}: {}", what, kbh.util.Failures.describe(c));
-            throw new ApiException(503, "the Executive Supervisor could not " + what + " (" + c.getClass()
-                    .getSimpleName() + "); nothing was changed by this call; the server's log has the details");
+            throw failed(what, c);
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
             throw new ApiException(503, "interrupted while the Executive Supervisor worked");
         }
+    }
+
+    /** A library's words (a NullPointerException's) are the log's, not the person's. */
+    private static ApiException failed(String what, Throwable c) {
+        LOG.error("the Executive Supervisor could not {}: {}", what, kbh.util.Failures.describe(c));
+        return new ApiException(503, "the Executive Supervisor could not " + what + " (" + c.getClass()
+                .getSimpleName() + "); nothing was changed by this call; the server's log has the details");
     }
 
     // ---- access
@@ -590,7 +838,7 @@ public final class RobotControlUnit implements AutoCloseable {
         if (e.requestId() == 0) {
             return access.decide(s.user(), "see_event", e.kind().word()).allowed();
         }
-        Request r = es.requests().get(e.requestId());
+        Request r = request(e.requestId());
         if (r == null || !maySee(s.user(), r.requestedBy(), r.requestedFor())) {
             return false;
         }
@@ -606,12 +854,18 @@ public final class RobotControlUnit implements AutoCloseable {
             item = new Views.Item(hidden ? "confidential" : r.itemCategory(), r.itemConfidential(), r.itemUrgent());
         }
         return new Views.RequestView(r.id(), r.service(), r.requestedBy(), r.requestedFor(), r.from(), r.to(), item,
-                r.state(), r.reason(), null, null);
+                r.state(), r.reason(), null, null, fleet == null ? null : holderOr(r));
+    }
+
+    /** @return the robot that holds the request this run, else the one the journal names (null: it waits) */
+    private String holderOr(Store.RequestRow r) {
+        String now = journal.holder(r.id());
+        return now != null || journal.waiting(r.id()) != null ? now : r.robot();
     }
 
     private static Store.RequestRow withState(Store.RequestRow r, String state) {
         return new Store.RequestRow(r.id(), r.service(), r.requestedBy(), r.requestedFor(), r.from(), r.to(),
-                r.itemCategory(), r.itemConfidential(), r.itemUrgent(), state, r.reason());
+                r.itemCategory(), r.itemConfidential(), r.itemUrgent(), state, r.reason(), r.robot());
     }
 
     private long simMillis() {

@@ -51,7 +51,7 @@ public final class Views {
     /** A request as the caller may see it. */
     @JsonInclude(JsonInclude.Include.NON_NULL)
     public record RequestView(long id, String service, String requestedBy, String requestedFor, String from,
-            String to, Item item, String state, String reason, Boolean mayCancel, EtaView eta) {
+            String to, Item item, String state, String reason, Boolean mayCancel, EtaView eta, String robot) {
     }
 
     /**
@@ -71,7 +71,12 @@ public final class Views {
     /** The plan in force: the request ids in the order they are served, and the visits still ahead. */
     @JsonInclude(JsonInclude.Include.NON_NULL)
     public record PlanView(List<Long> order, String summary, List<VisitView> visitsAhead, String refusal,
-            List<EtaView> etas) {
+            List<EtaView> etas, List<RobotPlanView> robots) {
+    }
+
+    /** One robot's plan in a fleet: what it holds, in the order it serves it. */
+    public record RobotPlanView(String robot, List<Long> order, String summary, List<VisitView> visitsAhead,
+            String refusal, List<EtaView> etas) {
     }
 
     /** One visit of the plan: a place and the requests served there. */
@@ -81,7 +86,7 @@ public final class Views {
     /** The robot: the supervisor's state, its pose in simulated time, and what it does. */
     @JsonInclude(JsonInclude.Include.NON_NULL)
     public record RobotView(String state, boolean serviceStarted, double x, double y, double yawDeg, double t,
-            String clock, String activity, String target, Long serving) {
+            String clock, String activity, String target, Long serving, String name) {
     }
 
     /** A person who may be served or log in. */

@@ -218,7 +218,7 @@ class OpenApiContractTest {
             }
         }
         assertTrue(wrong.isEmpty(), String.join("\n", wrong));
-        assertEquals(14 * 3, checked, "the plain GETs of the document");
+        assertEquals(15 * 3, checked, "the plain GETs of the document");
     }
 
     // ---- (c) the fixed contract
@@ -505,6 +505,30 @@ class OpenApiContractTest {
     }
 
     @Test
+    @Order(13)
+    void aRobotBrakedByItsNameAnswersAsDocumented() throws Exception {
+        // A lone robot answers by its name in the world file (hospital.world's "kbh") as a fleet's robot does.
+        for (String[] c : new String[][] {{"brake", "patient", "200"}, {"release", "patient", "403"},
+                {"release", "nurse", "200"}}) {
+            String template = "/api/robots/{name}/" + c[0];
+            TestServer.Reply r = call("POST", template, "/api/robots/kbh/" + c[0], c[1].equals("nurse") ? nurse
+                    : patient, null);
+            assertEquals(Integer.parseInt(c[2]), r.status(), c[1] + " " + c[0] + ": " + r.raw());
+            assertNoProblems(conforms(op("POST", template), r));
+            if (r.status() == 200) {
+                assertEquals("kbh: " + (c[0].equals("brake") ? "braked" : "released"), r.body().path("message")
+                        .asText(), r.raw());
+            }
+        }
+        for (String command : List.of("brake", "release")) {
+            TestServer.Reply r = call("POST", "/api/robots/{name}/" + command, "/api/robots/nobody/" + command, nurse,
+                    null);
+            assertEquals(404, r.status(), r.raw());
+            assertTrue(r.body().path("error").asText().contains("the robots are kbh"), r.raw());
+        }
+    }
+
+    @Test
     @Order(11)
     void storedFactsAnswerAsDocumented() throws Exception {
         TestServer.Reply all = call("GET", "/api/facts", "/api/facts", manager, null);
@@ -758,7 +782,7 @@ class OpenApiContractTest {
 
     private static String concrete(String template) {
         return template.replace("/api/users/{id}", "/api/users/n01").replace("{id}", "1")
-                .replace("{module}/{name}/{key}", "user_facts/user/p01");
+                .replace("{module}/{name}/{key}", "user_facts/user/p01").replace("{name}", "kbh");
     }
 
     private static JsonNode resolve(JsonNode n) {

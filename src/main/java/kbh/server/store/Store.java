@@ -195,10 +195,14 @@ public final class Store implements AutoCloseable {
 
     // ---- requests
 
-    /** A request as the journal keeps it; the item fields are null outside the office. */
+    /**
+     * A request as the journal keeps it; the item fields are null outside the office; robot is the robot of the
+     * fleet that holds or held it last (null while it waits for one, and for requests of a lone robot's journal
+     * before the fleet's).
+     */
     public record RequestRow(long id, String service, String requestedBy, String requestedFor, String from,
             String to, String itemCategory, Boolean itemConfidential, Boolean itemUrgent, String state,
-            String reason) {
+            String reason, String robot) {
     }
 
     /** Records an accepted request and its first state, in one transaction. */
@@ -223,10 +227,10 @@ public final class Store implements AutoCloseable {
             }
             update("INSERT INTO requests(id, service, requested_by, requested_for, from_place, to_place, item_category,"
                     + " item_confidential, item_urgent, state, reason, accepted_at, updated_at, idempotency_key,"
-                    + " idempotency_hash) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)", r.id(), r.service(),
-                    r.requestedBy(), r.requestedFor(), r.from(), r.to(), r.itemCategory(), flag(r.itemConfidential()),
-                    flag(r.itemUrgent()), r.state(), r.reason(), at, at, key == null ? null : key.key(),
-                    key == null ? null : key.bodyHash());
+                    + " idempotency_hash, robot) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)", r.id(),
+                    r.service(), r.requestedBy(), r.requestedFor(), r.from(), r.to(), r.itemCategory(),
+                    flag(r.itemConfidential()), flag(r.itemUrgent()), r.state(), r.reason(), at, at,
+                    key == null ? null : key.key(), key == null ? null : key.bodyHash(), r.robot());
             update("INSERT INTO request_states(request_id, state, reason, run, sim_ms, at) VALUES (?, ?, ?, ?, ?, ?)",
                     r.id(), r.state(), r.reason(), run, simMs, at);
         });
@@ -242,16 +246,30 @@ public final class Store implements AutoCloseable {
         });
     }
 
+    /**
+     * Records that another robot of the fleet holds a request now (a hand-on, or a request that waited for a
+     * robot), with its state there and the change, in one transaction.
+     */
+    public synchronized void handOn(long id, String robot, String state, String reason, int run, long simMs) {
+        inTransaction(() -> {
+            String at = now();
+            update("UPDATE requests SET robot = ?, state = ?, reason = ?, updated_at = ? WHERE id = ?", robot, state,
+                    reason, at, id);
+            update("INSERT INTO request_states(request_id, state, reason, run, sim_ms, at) VALUES (?, ?, ?, ?, ?, ?)",
+                    id, state, reason, run, simMs, at);
+        });
+    }
+
     /** @return every request, by id */
     public synchronized List<RequestRow> requests() {
         return requests("SELECT id, service, requested_by, requested_for, from_place, to_place, item_category,"
-                + " item_confidential, item_urgent, state, reason FROM requests ORDER BY id");
+                + " item_confidential, item_urgent, state, reason, robot FROM requests ORDER BY id");
     }
 
     /** @return the requests not completed, failed nor cancelled, by id */
     public synchronized List<RequestRow> outstanding() {
         return requests("SELECT id, service, requested_by, requested_for, from_place, to_place, item_category,"
-                + " item_confidential, item_urgent, state, reason FROM requests"
+                + " item_confidential, item_urgent, state, reason, robot FROM requests"
                 + " WHERE state NOT IN ('completed', 'failed', 'cancelled') ORDER BY id");
     }
 
@@ -269,7 +287,7 @@ public final class Store implements AutoCloseable {
     /** @return the request, or null */
     public synchronized RequestRow request(long id) {
         List<RequestRow> r = query("SELECT id, service, requested_by, requested_for, from_place, to_place,"
-                + " item_category, item_confidential, item_urgent, state, reason FROM requests WHERE id = ?",
+                + " item_category, item_confidential, item_urgent, state, reason, robot FROM requests WHERE id = ?",
                 Store::requestRow, id);
         return r.isEmpty() ? null : r.get(0);
     }
@@ -285,7 +303,8 @@ public final class Store implements AutoCloseable {
 
     private static RequestRow requestRow(ResultSet rs) throws SQLException {
         return new RequestRow(rs.getLong(1), rs.getString(2), rs.getString(3), rs.getString(4), rs.getString(5),
-                rs.getString(6), rs.getString(7), bool(rs, 8), bool(rs, 9), rs.getString(10), rs.getString(11));
+                rs.getString(6), rs.getString(7), bool(rs, 8), bool(rs, 9), rs.getString(10), rs.getString(11),
+                rs.getString(12));
     }
 
     private static Boolean bool(ResultSet rs, int col) throws SQLException {
