@@ -154,7 +154,7 @@ public final class Fleet {
             return Ack.refused(Ack.Kind.POLICY, why, null, null);
         }
         try {
-            return place(r, d.get(0));
+            return place(r, d.get(0), true);
         } catch (RuntimeException e) {
             // Its robot's journal could not record it (a full disk): taken nowhere, so the fleet forgets it too.
             holder.remove(id);
@@ -277,7 +277,7 @@ public final class Fleet {
             String from = heldBy.get(r.id());
             if (from == null) {
                 waiting.remove(r.id());
-                Ack ack = place(r, d);
+                Ack ack = place(r, d, false);
                 if (!ack.accepted() && d.robot() != null) {
                     refusedAfterWaiting(r, d.robot(), ack);
                 }
@@ -299,7 +299,7 @@ public final class Fleet {
      * a refusal at the other robot's door leaves it where it was, and no moment finds it nowhere.
      */
     private void handOn(Request r, String from, FleetPolicy.Decision d) {
-        Ack ack = place(r, d);
+        Ack ack = place(r, d, false);
         if (!ack.accepted()) {
             holder.put(r.id(), from);
             record(r.id(), EventKind.HANDED_ON, "Fleet: request " + r.id() + " stays with " + from + ": " + d.robot()
@@ -349,31 +349,77 @@ public final class Fleet {
         listener.failed(r.id(), why);
     }
 
-    /** The request goes where the decision says: to a robot's door, or to wait for one. */
-    private Ack place(Request r, FleetPolicy.Decision d) {
+    /**
+     * The request goes where the decision says: to a robot's door, or to wait for one. A new request that waits is
+     * first weighed by a robot's door without being taken (the same Policy-Base's answer as if a robot took it).
+     *
+     * @param isNew a request just asked for (not one handed on, nor one that waited)
+     */
+    private Ack place(Request r, FleetPolicy.Decision d, boolean isNew) {
         boolean first = holder.get(r.id()) == null; // a new request, or one that waited for a robot
-        record(r.id(), first ? EventKind.ASSIGNED : EventKind.HANDED_ON, "Fleet: " + d.words(), d.words());
         if (d.robot() == null) {
+            if (isNew) {
+                Ack weighed = robots.get(0).supervisor().checkOnly(form(r), othersOutstanding(r.id(), null)).join();
+                if (!weighed.accepted()) {
+                    return refusedAtTheDoor(r, null, weighed);
+                }
+            }
+            record(r.id(), first ? EventKind.ASSIGNED : EventKind.HANDED_ON, "Fleet: " + d.words(), d.words());
             listener.waits(r); // first: a request its journal could not record is not kept waiting either
             holder.put(r.id(), null);
             waiting.put(r.id(), r);
             return Ack.accepted(r.id(), "request " + r.id() + " accepted; it waits for a robot", null);
         }
+        record(r.id(), first ? EventKind.ASSIGNED : EventKind.HANDED_ON, "Fleet: " + d.words(), d.words());
         holder.put(r.id(), d.robot());
-        Ack ack = robot(d.robot()).supervisor().submit(form(r)).join();
-        if (!ack.accepted() && ack.requestId() == 0 && first && r.id() == nextId - 1) {
-            // The door refused it before it took an id (a malformed form, the access policy): as at a lone
-            // robot's door, it gets none, and the next request the number this one had.
-            holder.remove(r.id());
-            askedBy.remove(r.id());
-            decisions.remove(r.id());
-            nextId--;
-        } else if (!ack.accepted() && !first) {
+        Ack ack = robot(d.robot()).supervisor().submit(form(r), othersOutstanding(r.id(), d.robot())).join();
+        if (!ack.accepted() && isNew) {
+            return refusedAtTheDoor(r, d.robot(), ack);
+        }
+        if (!ack.accepted() && !first) {
             // Its door refused what another robot's took: said, and kept on record as that robot's refusal.
             timeline.add(now(), EventKind.REFUSED, "Fleet: " + d.robot()
                     + " refused request " + r.id() + ": " + ack.message(), r.id());
         }
         return ack;
+    }
+
+    /**
+     * A new request the door refused. Refused before it took an id (a malformed form, the access policy): as at a
+     * lone robot's door, it gets none, and the next request the number this one had. Refused by the Policy-Base
+     * with its id: it keeps the number, and the refusal is said where the robot's door would say it.
+     *
+     * @param robot the robot whose door took it, or null when it was only weighed (it would have waited)
+     */
+    private Ack refusedAtTheDoor(Request r, String robot, Ack ack) {
+        if (ack.requestId() == 0) {
+            holder.remove(r.id());
+            askedBy.remove(r.id());
+            decisions.remove(r.id());
+            if (r.id() == nextId - 1) {
+                nextId--;
+            }
+        } else if (robot == null) { // (a robot's refusal stays on record as that robot's, as its timeline says)
+            holder.remove(r.id());
+            decisions.put(r.id(), "request " + r.id() + " refused: " + ack.message());
+            timeline.add(now(), EventKind.REFUSED, "Fleet: request " + r.id() + " refused: " + ack.message(), r.id());
+        }
+        return ack;
+    }
+
+    /**
+     * @return what the other robots hold outstanding and what waits for a robot, but this request itself (on the
+     *     robot it is handed on from, it is outstanding until the new robot has it)
+     */
+    private List<Request> othersOutstanding(long id, String to) {
+        List<Request> out = new ArrayList<>();
+        for (Member m : robots) {
+            if (!m.name().equals(to)) {
+                m.supervisor().requests().outstanding().stream().filter(x -> x.id() != id).forEach(out::add);
+            }
+        }
+        waiting.values().stream().filter(x -> x.id() != id).forEach(out::add);
+        return out;
     }
 
     private static RequestForm form(Request r) {

@@ -221,8 +221,28 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
 
     /** Request Service: a person's request goes to the HRI panel thread, then to the planner at once. */
     public CompletableFuture<Ack> submit(RequestForm form) {
-        return core.onHriThread(() -> planning.submit(form), Ack.refused(Ack.Kind.UNAVAILABLE,
+        return submit(form, List.of());
+    }
+
+    /**
+     * A fleet's request for this robot: the setting's intake checks it against this robot's outstanding requests
+     * and the fleet's others, so that what a lone robot refuses (the same request twice) the fleet refuses too.
+     *
+     * @param fleetOutstanding the other robots' outstanding requests and those that wait for a robot
+     */
+    public CompletableFuture<Ack> submit(RequestForm form, List<Request> fleetOutstanding) {
+        return core.onHriThread(() -> planning.submit(form, fleetOutstanding), Ack.refused(Ack.Kind.UNAVAILABLE,
                 "the Executive Supervisor shut down before the request was taken", null, null));
+    }
+
+    /**
+     * The door's answer to a fleet's request that no robot may take now, without taking it: the refusal this door
+     * would give, or accepted (nothing is recorded or planned), so that a request that waits was weighed as one that
+     * a robot takes.
+     */
+    public CompletableFuture<Ack> checkOnly(RequestForm form, List<Request> fleetOutstanding) {
+        return core.onHriThread(() -> planning.checkOnly(form, fleetOutstanding), Ack.refused(Ack.Kind.UNAVAILABLE,
+                "the Executive Supervisor shut down before the request was weighed", null, null));
     }
 
     /** @return the one door every front-end's request and robot command passes, with the acting user */

@@ -232,8 +232,12 @@ final class Planning implements ServiceCoordinator.Plans {
         });
     }
 
-    CompletableFuture<Ack> submit(RequestForm form) {
-        return core.onPlannerThread(() -> desk.accept(form));
+    CompletableFuture<Ack> submit(RequestForm form, List<Request> fleetOutstanding) {
+        return core.onPlannerThread(() -> desk.accept(form, fleetOutstanding));
+    }
+
+    CompletableFuture<Ack> checkOnly(RequestForm form, List<Request> fleetOutstanding) {
+        return core.onPlannerThread(() -> desk.checkOnly(form, fleetOutstanding));
     }
 
     /**

@@ -24,22 +24,83 @@ final class RequestDesk {
      * The door's intake, the same for every front-end: the form's fields, the service its word names, the access
      * policy for the acting user (who requests), then the setting's intake against the Policy-Base, once each.
      *
+     * @param fleetOutstanding a fleet's other outstanding requests, which the setting's intake weighs with this
+     *     robot's (empty for a lone robot)
      * @return accepted with its id and the plan that holds it, or refused with why (planner thread)
      */
-    Ack accept(RequestForm typed) {
+    Ack accept(RequestForm typed, List<Request> fleetOutstanding) {
+        Checked c = check(typed, fleetOutstanding);
+        if (c.refused() != null) {
+            return c.refused();
+        }
+        long id = c.id();
+        if (c.policyRefusal() != null) {
+            return refuse(c.request(), id, c.policyRefusal());
+        }
+        Request r = c.request();
+        try {
+            p.requests().accept(r);
+        } catch (RuntimeException e) {
+            p.services().remove(id); // the journal refused it (a full disk): not taken, not planned
+            throw e;
+        }
+        p.memory().recorder().opened(id, r.service(), r.requestedBy(), r.requestedFor(), p.core().simMillis());
+        String text = p.setting().words().received(r);
+        if (text != null) {
+            p.core().timeline().add(p.core().simMillis(), kbh.util.EventKind.REQUEST, text, id);
+        }
+        p.putInForce(c.plan());
+        p.publish();
+        if (p.core().serviceStarted() && p.replanning().acceptanceChangesTheDrive()) {
+            // What is printed is what is done: either the robot turns now, or it drives the leg under way first.
+            String summary = preempts(id) ? p.inForce().summary() : p.summaryFromHere();
+            p.core().timeline().add(p.core().simMillis(), kbh.util.EventKind.PLAN, Planning.RESCHEDULED + summary, id);
+            p.shown(p.inForce().summary());
+        }
+        return Ack.accepted(id, "request " + id + " accepted", p.inForce());
+    }
+
+    /**
+     * The door's checks alone, for a fleet's request that no robot may take now: the answer this door would give,
+     * but nothing is accepted, recorded or planned (planner thread).
+     *
+     * @return accepted (not taken) with the form's id, or the refusal this door would give
+     */
+    Ack checkOnly(RequestForm typed, List<Request> fleetOutstanding) {
+        Checked c = check(typed, fleetOutstanding);
+        if (c.refused() != null) {
+            return c.refused();
+        }
+        p.services().remove(c.id());
+        return c.policyRefusal() != null ? Ack.refused(c.request() == null ? 0 : c.id(), c.policyRefusal(), p.inForce())
+                : Ack.accepted(c.id(), "request " + c.id() + " may be taken", p.inForce());
+    }
+
+    /**
+     * What the door's checks made of a form: a refusal that records nothing (a form it cannot read, the access
+     * policy, the quota), or the request, with the Policy-Base's refusal of it or the trial plan that holds it.
+     */
+    private record Checked(Ack refused, long id, Request request, String policyRefusal, ExecutivePlan plan) {
+        static Checked refused(Ack a) {
+            return new Checked(a, 0, null, null, null);
+        }
+    }
+
+    private Checked check(RequestForm typed, List<Request> fleetOutstanding) {
         String missing = typed.missingField();
         if (missing != null) {
-            return Ack.refused(Ack.Kind.MALFORMED, "the request has no '" + missing + "'", null, p.inForce());
+            return Checked.refused(Ack.refused(Ack.Kind.MALFORMED, "the request has no '" + missing + "'", null,
+                    p.inForce()));
         }
         String unreadable = FormText.problem(typed); // before any of it reaches Prolog
         if (unreadable != null) {
-            return Ack.refused(Ack.Kind.MALFORMED, unreadable, null, p.inForce());
+            return Checked.refused(Ack.refused(Ack.Kind.MALFORMED, unreadable, null, p.inForce()));
         }
         String service = p.setting().serviceNamed(typed.service());
         if (service == null) {
-            return Ack.refused(Ack.Kind.POLICY, "unknown service '" + kbh.util.Printable.inLine(typed.service())
-                    + "': " + serviceGuess(typed.service()) + "provides "
-                    + String.join(", ", p.setting().services()), null, p.inForce());
+            return Checked.refused(Ack.refused(Ack.Kind.POLICY, "unknown service '"
+                    + kbh.util.Printable.inLine(typed.service()) + "': " + serviceGuess(typed.service()) + "provides "
+                    + String.join(", ", p.setting().services()), null, p.inForce()));
         }
         // A person may be named by id or by name, in any case, at every front-end.
         String named = p.setting().personId(typed.requestedFor());
@@ -47,14 +108,15 @@ final class RequestDesk {
         String person = personGuess(forId);
         if (person != null) {
             // A typo gets the nearest ids; a name nobody is like goes on, and the Policy-Base refuses it with its reason.
-            return Ack.refused(Ack.Kind.POLICY, "nobody is '" + kbh.util.Printable.inLine(typed.requestedFor())
-                    + "'; did you mean " + person + "?", null, p.inForce());
+            return Checked.refused(Ack.refused(Ack.Kind.POLICY, "nobody is '"
+                    + kbh.util.Printable.inLine(typed.requestedFor()) + "'; did you mean " + person + "?", null,
+                    p.inForce()));
         }
         RequestForm form = new RequestForm(typed.id(), typed.requestedBy(), service, forId, typed.from(), typed.to(),
                 typed.item());
         Door.Refusal denied = p.door().request(form.requestedBy(), service, form.requestedFor());
         if (denied != null) {
-            return Ack.refused(Ack.Kind.ACCESS, denied.sentence(), denied.rule(), p.inForce());
+            return Checked.refused(Ack.refused(Ack.Kind.ACCESS, denied.sentence(), denied.rule(), p.inForce()));
         }
         // A form with an id is handed in again after a restart (or is an office case's numbered object, entered by
         // the operator): it was taken once already, so it does not count against the quota a second time.
@@ -63,53 +125,39 @@ final class RequestDesk {
                     .count();
             Door.Refusal full = p.door().quota(form.requestedBy(), mine);
             if (full != null) {
-                return Ack.refused(Ack.Kind.QUOTA, full.sentence(), full.rule(), p.inForce());
+                return Checked.refused(Ack.refused(Ack.Kind.QUOTA, full.sentence(), full.rule(), p.inForce()));
             }
         }
         long id = form.id() > 0 ? form.id() : p.requests().nextId();
         if (p.requests().get(id) != null) {
-            return Ack.refused(Ack.Kind.MALFORMED, "request id " + id + " is taken by another request", null, p.inForce());
+            return Checked.refused(Ack.refused(Ack.Kind.MALFORMED, "request id " + id + " is taken by another request",
+                    null, p.inForce()));
         }
         try {
-            Setting.Intake in = p.setting().intake(form, id, p.requests().outstanding());
+            List<Request> outstanding = p.requests().outstanding();
+            if (!fleetOutstanding.isEmpty()) {
+                outstanding = new java.util.ArrayList<>(outstanding);
+                outstanding.addAll(fleetOutstanding);
+            }
+            Setting.Intake in = p.setting().intake(form, id, outstanding);
             if (in.malformed()) {
-                return Ack.refused(Ack.Kind.MALFORMED, in.refusal(), null, p.inForce());
+                return Checked.refused(Ack.refused(Ack.Kind.MALFORMED, in.refusal(), null, p.inForce()));
             }
             if (in.refusal() != null) {
-                return refuse(in.request(), id, in.refusal());
+                return new Checked(null, id, in.request(), in.refusal(), null);
             }
             Request r = in.request();
             p.services().put(id, p.setting().service(r));
             // Planned before it is accepted: a request the planner cannot plan is refused, the plan in force stays.
             List<Request> trial = p.waiting();
             trial.add(r);
-            ExecutivePlan plan = p.plan(trial);
-            try {
-                p.requests().accept(r);
-            } catch (RuntimeException e) {
-                p.services().remove(id); // the journal refused it (a full disk): not taken, not planned
-                throw e;
-            }
-            p.memory().recorder().opened(id, r.service(), r.requestedBy(), r.requestedFor(), p.core().simMillis());
-            String text = p.setting().words().received(r);
-            if (text != null) {
-                p.core().timeline().add(p.core().simMillis(), kbh.util.EventKind.REQUEST, text, id);
-            }
-            p.putInForce(plan);
-            p.publish();
-            if (p.core().serviceStarted() && p.replanning().acceptanceChangesTheDrive()) {
-                // What is printed is what is done: either the robot turns now, or it drives the leg under way first.
-                String summary = preempts(id) ? p.inForce().summary() : p.summaryFromHere();
-                p.core().timeline().add(p.core().simMillis(), kbh.util.EventKind.PLAN, Planning.RESCHEDULED + summary, id);
-                p.shown(p.inForce().summary());
-            }
-            return Ack.accepted(id, "request " + id + " accepted", p.inForce());
+            return new Checked(null, id, r, null, p.plan(trial));
         } catch (PlannerTimeoutException | PolicyException e) {
             // The new request is not accepted; the plan in force stays.
             p.services().remove(id);
             Request r = new Request(id, form.service(), form.requestedBy(), form.requestedFor(), form.from(), form.to(),
                     form.item());
-            return refuse(r, id, e.getMessage());
+            return new Checked(null, id, r, e.getMessage(), null);
         }
     }
 

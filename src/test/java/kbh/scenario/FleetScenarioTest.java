@@ -90,6 +90,35 @@ class FleetScenarioTest {
                 + " completed"), r.report().toString());
     }
 
+    /**
+     * One Policy-Base, one answer: the same request twice is refused by a lone robot's intake, and so by the fleet's,
+     * also when round robin sends the second to the other robot, and also when it would wait for a robot.
+     */
+    @Test
+    void theSameRequestTwiceIsRefusedWhicheverRobotOrNoneWouldTakeIt(@TempDir Path dir) throws Exception {
+        Path s = dir.resolve("twice.scenario");
+        Files.writeString(s, "scenario hospital\nworld " + KbhHome.worlds().resolve("hospital-fleet.world") + "\n"
+                + "at 00:00:05 request n01 provideInfo p02 femaleWard maleWard\n"
+                + "at 00:00:06 request n01 provideInfo p02 femaleWard maleWard\n"
+                + "at 00:00:10 brake r1 checking the drawer\n"
+                + "at 00:00:20 request n01 deliverMedicine p02 nursesRoom femaleWard\n"
+                + "at 00:00:21 request n01 deliverMedicine p02 nursesRoom femaleWard\n"
+                + "at 00:00:30 start\n");
+        ScenarioScript script = ScenarioScript.read(s);
+        ScenarioResult r;
+        try (MemoryManager memory = MemoryManager.empty()) {
+            r = FleetScenarioRunner.run(script, KB, KbhHome.worlds().resolve("hospital-fleet.world"), memory,
+                    kbh.fleet.RoundRobinAssigner::new).result();
+        }
+        String table = ScenarioText.table(r);
+        assertTrue(table.contains("r1: Service request 1 of nurse A. Mim received"), table);
+        assertTrue(table.contains("r2: Request 2 refused: request 1, still outstanding, asks for this already"), table);
+        // The medicine waits for r1 (braked); the same medicine again is refused at once, with the door's words.
+        assertTrue(table.contains("Fleet: no robot may take request 3 now"), table);
+        assertTrue(table.contains("Fleet: request 4 refused: request 3, still outstanding, asks for this already"),
+                table);
+    }
+
     @Test
     void aRequestNoRobotMayTakeWaitsAndGoesOutWhenTheRobotIsReleased(@TempDir Path dir) throws Exception {
         Path s = dir.resolve("waits.scenario");

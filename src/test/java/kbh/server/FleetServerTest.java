@@ -77,8 +77,8 @@ class FleetServerTest {
                 assertEquals("taken by r1 from r2", infoNow.get("reason").asText(), infoNow.toString());
             }
 
-            // With r1 braked too, a new medicine waits for a robot with a locked drawer, journalled; so does the
-            // same medicine again, which no robot's door has seen yet.
+            // With r1 braked too, a new medicine waits for a robot with a locked drawer, journalled. The same
+            // medicine as one r1 holds is refused at once, with the words of r1's door, as a lone robot refuses it.
             assertEquals(200, server.post("/api/robots/r1/brake", nurse, null).status());
             // (The fleet applies a brake before it takes the next request: no wait is needed.)
             TestServer.Reply waits = server.post("/api/requests", nurse, OTHER_MEDICINE);
@@ -87,17 +87,23 @@ class FleetServerTest {
             assertTrue(waits.body().path("robot").isMissingNode(), "no robot may take it now: " + waits.raw());
             assertEquals(List.of(waiting + "|accepted|null"), rows(data, "SELECT id || '|' || state || '|' ||"
                     + " COALESCE(robot, 'null') FROM requests WHERE id = " + waiting));
-            TestServer.Reply again = server.post("/api/requests", nurse, MEDICINE);
-            assertEquals(201, again.status(), again.raw());
-            long twice = again.body().get("id").asLong();
-            // Released, r1 takes the one, and its door refuses the other as the same as request `medicine`: it
-            // fails with that reason, not left accepted by nobody.
+            TestServer.Reply twice = server.post("/api/requests", nurse, MEDICINE);
+            assertEquals(422, twice.status(), twice.raw());
+            assertTrue(twice.body().get("error").asText().startsWith("request " + medicine + ", still outstanding,"
+                    + " asks for this already"), twice.raw());
+            // A medicine for p03 waits too; p03 leaves the stored facts meanwhile, so that r1's door refuses it when
+            // it is released: it fails with that reason, not left accepted by nobody.
+            TestServer.Reply gone = server.post("/api/requests", nurse, MEDICINE.replace("p02", "p03"));
+            assertEquals(201, gone.status(), gone.raw());
+            long leaves = gone.body().get("id").asLong();
+            assertEquals(204, server.delete("/api/facts/user_facts/user/p03", manager).status());
+            // Released, r1 takes the one, and its door refuses the other.
             assertEquals(200, server.post("/api/robots/r1/release", nurse, null).status());
             JsonNode taken = awaitRequest(server, nurse, waiting, q -> "r1".equals(q.path("robot").asText(null)));
             assertEquals("taken by r1 (it waited for a robot)", taken.get("reason").asText(), taken.toString());
-            JsonNode failed = awaitRequest(server, nurse, twice, q -> q.get("state").asText().equals("failed"));
+            JsonNode failed = awaitRequest(server, nurse, leaves, q -> q.get("state").asText().equals("failed"));
             assertTrue(failed.get("reason").asText().startsWith("r1 refused it when it was taken from the waiting"
-                    + " list: request " + medicine + ", still outstanding, asks for this already"), failed.toString());
+                    + " list: "), failed.toString());
 
             assertEquals(404, server.post("/api/robots/r9/brake", nurse, null).status());
             TestServer.Reply all = server.post("/api/robot/brake", nurse, null);
@@ -122,7 +128,11 @@ class FleetServerTest {
             assertEquals("r1", requestIn(list, medicine).get("robot").asText(), list.toString());
             TestServer.Reply next = server.post("/api/requests", nurse, INFO.replace("p02", "p03"));
             assertEquals(201, next.status(), next.raw());
-            assertEquals(list.size() + 1, next.body().get("id").asLong(), "ids go on after the last run's");
+            long last = 0;
+            for (JsonNode q : list) {
+                last = Math.max(last, q.get("id").asLong());
+            }
+            assertEquals(last + 1, next.body().get("id").asLong(), "ids go on after the last run's");
         }
     }
 
