@@ -44,7 +44,8 @@ public final class KbhServer implements AutoCloseable {
         this.unit = unit;
         this.users = users;
         this.facts = facts;
-        this.brake = new BrakeLane(token -> unit.command(unit.session(token), "brake"));
+        this.brake = new BrakeLane((token, robot) -> robot == null ? unit.command(unit.session(token), "brake")
+                : unit.command(unit.session(token), "brake", robot));
         FrontDoor front = new FrontDoor(brake);
         this.app = Javalin.create(config -> {
             // Jetty's own handler first: the brake's lane, bodies read without a thread, a limit on busy handlers.
@@ -127,10 +128,10 @@ public final class KbhServer implements AutoCloseable {
         r.get("/api/why", ctx -> ctx.json(unit.why(session(ctx))));
         r.get("/api/robot", ctx -> ctx.json(unit.robot(session(ctx))));
         r.get("/api/robots", ctx -> ctx.json(unit.robots(session(ctx))));
-        for (String command : List.of("brake", "release")) { // one robot of a fleet; /api/robot/brake is every robot
-            r.post("/api/robots/{name}/" + command, ctx -> ctx.json(unit.command(session(ctx), command,
-                    ctx.pathParam("name"))));
-        }
+        // One robot of a fleet (/api/robot/brake is every robot); its brake is taken by the brake's lane first.
+        r.post("/api/robots/{name}/brake", ctx -> ctx.json(unit.command(session(ctx), "brake", ctx.pathParam("name"))));
+        r.post("/api/robots/{name}/release", ctx -> ctx.json(unit.command(session(ctx), "release",
+                ctx.pathParam("name"))));
         for (String command : List.of("schedule", "reschedule", "start", "stop", "release")) {
             r.post("/api/robot/" + command, ctx -> ctx.json(unit.command(session(ctx), command)));
         }
