@@ -169,7 +169,11 @@ public final class RemoteConsole extends Console {
         }
         JsonNode r = server.post("/api/requests", body);
         JsonNode item = r.path("item");
-        io.println("request " + r.get("id").asText() + " accepted: " + RequestLine.accepted(new kbh.supervisor.Request(
+        // A fleet's server says which robot took it (none while it waits for one that may).
+        String robot = !fleet() ? "" : r.hasNonNull("robot") ? " (" + r.get("robot").asText() + ")"
+                : " (it waits for a robot that may take it)";
+        io.println("request " + r.get("id").asText() + " accepted" + robot + ": " + RequestLine.accepted(
+                new kbh.supervisor.Request(
                 r.get("id").asLong(), r.get("service").asText(), r.path("requested_by").asText(),
                 r.get("requested_for").asText(), r.path("from").asText(null), r.path("to").asText(null),
                 item.isObject() ? new kbh.supervisor.Request.Item(item.path("category").asText(),
@@ -215,6 +219,31 @@ public final class RemoteConsole extends Console {
                         server.post("/api/robot/release", null).path("done").asBoolean());
             }
         };
+    }
+
+    /** brake ROBOT and release ROBOT, on a fleet's server: that robot alone (the server's sentence says what). */
+    @Override
+    protected void robotCommand(String command, List<String> args) {
+        String reason = String.join(" ", args.subList(1, args.size()));
+        if (!reason.isEmpty()) {
+            io.println("the server records who braked, not why: '" + kbh.util.Printable.inLine(reason) + "' is not"
+                    + " sent");
+        }
+        try {
+            io.println(server.post("/api/robots/" + java.net.URLEncoder.encode(args.get(0),
+                    java.nio.charset.StandardCharsets.UTF_8) + "/" + command, null).path("message").asText());
+        } catch (RemoteException e) {
+            io.println(e.getMessage()); // the server's sentence: no such robot, or the access policy's refusal
+        }
+    }
+
+    /** @return the server's robots: one, or every robot of a fleet (none before the log-in) */
+    private JsonNode robots() {
+        return user == null ? RobotClient.array() : server.get("/api/robots");
+    }
+
+    private boolean fleet() {
+        return robots().size() > 1;
     }
 
     @Override
@@ -265,6 +294,14 @@ public final class RemoteConsole extends Console {
         if (user == null) {
             return out;
         }
+        JsonNode all = robots();
+        if (all.size() > 1) {
+            for (JsonNode each : all) {
+                out.add("  " + each.path("name").asText() + ": state " + each.path("state").asText() + "; at ("
+                        + String.format(Locale.ROOT, "%.1f, %.1f", each.path("x").asDouble(), each.path("y")
+                                .asDouble()) + "); doing: " + each.path("activity").asText(""));
+            }
+        }
         try {
             out.add("  plan: " + server.get("/api/plan").path("summary").asText());
         } catch (RemoteException e) {
@@ -275,7 +312,8 @@ public final class RemoteConsole extends Console {
                     + q.get("service").asText() + " for " + q.get("requested_for").asText()
                     + (q.hasNonNull("from") ? ", " + q.get("from").asText() + " -> " + q.get("to").asText() : "")
                     + "): " + q.get("state").asText().replace('_', ' ')
-                    + (q.hasNonNull("reason") ? " (" + q.get("reason").asText() + ")" : ""));
+                    + (q.hasNonNull("reason") ? " (" + q.get("reason").asText() + ")" : "")
+                    + (q.hasNonNull("robot") ? ", " + q.get("robot").asText() : ""));
         }
         return out;
     }
@@ -290,6 +328,13 @@ public final class RemoteConsole extends Console {
 
     @Override
     protected String progress() {
+        JsonNode all = robots();
+        if (all.size() > 1) {
+            List<String> each = new ArrayList<>();
+            all.forEach(x -> each.add(x.path("name").asText() + (x.path("state").asText().equals("BRAKED")
+                    ? " BRAKED" : "") + " " + x.path("activity").asText("")));
+            return String.join("; ", each);
+        }
         JsonNode r = robot();
         String doing = r.path("activity").asText("");
         return r.path("state").asText().equals("BRAKED") ? "BRAKED (say release): " + doing : doing;

@@ -136,6 +136,29 @@ class FleetServerTest {
         }
     }
 
+    /** console --connect on a fleet's server: which robot took a request, each robot in status, one robot braked. */
+    @Test
+    void theRemoteConsoleNamesTheRobots() throws Exception {
+        try (TestServer server = serve(Files.createTempDirectory("kbh-fleet-remote"))) {
+            server.addAndLogin(server.manager(), "n01", "nurse-secret-1");
+            java.io.ByteArrayOutputStream out = new java.io.ByteArrayOutputStream();
+            kbh.cli.ConsoleCommand c = new kbh.cli.ConsoleCommand(new java.io.ByteArrayInputStream(("login n01\n"
+                    + "nurse-secret-1\nrequest medicine p02 nursesRoom femaleWard\nbrake r2\nbrake r9\nstatus\nquit\n")
+                    .getBytes(java.nio.charset.StandardCharsets.UTF_8)), new java.io.PrintStream(out, true,
+                    java.nio.charset.StandardCharsets.UTF_8));
+            int code = new picocli.CommandLine(c).execute("--connect", "http://127.0.0.1:" + server.port);
+            String said = out.toString(java.nio.charset.StandardCharsets.UTF_8);
+            assertEquals(0, code, said);
+            assertTrue(said.contains("request 1 accepted (r1): "), said);
+            assertTrue(said.contains("r2: braked"), said);
+            assertTrue(said.contains("there is no robot 'r9'; the robots are r1, r2"), said);
+            assertTrue(said.matches("(?s).*\\n  r1: state [A-Z_]+; at \\(.*"), said);
+            assertTrue(said.matches("(?s).*\\n  r2: state BRAKED; at \\(.*"), said);
+            assertTrue(said.contains("request 1 (n01: deliverMedicine for p02, nursesRoom -> femaleWard): accepted,"
+                    + " r1"), said);
+        }
+    }
+
     /** @return whether every request not failed is held by a robot */
     private static boolean allHeld(JsonNode list) {
         for (JsonNode q : list) {

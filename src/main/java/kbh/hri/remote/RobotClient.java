@@ -36,6 +36,11 @@ public final class RobotClient {
         return base;
     }
 
+    /** @return a new empty array */
+    public static com.fasterxml.jackson.databind.node.ArrayNode array() {
+        return JSON.createArrayNode();
+    }
+
     /** @return the new object node, for a request body */
     public static ObjectNode object() {
         return JSON.createObjectNode();
