@@ -90,15 +90,21 @@ class FleetScenarioTest {
                 + " completed"), r.report().toString());
     }
 
+    /** @return a scenario file of these lines on hospital-fleet.world */
+    private static Path fleetScenario(Path dir, String name, String lines) throws java.io.IOException {
+        Path s = dir.resolve(name + ".scenario");
+        Files.writeString(s, "scenario hospital\nworld " + KbhHome.worlds().resolve("hospital-fleet.world") + "\n"
+                + lines);
+        return s;
+    }
+
     /**
      * One Policy-Base, one answer: the same request twice is refused by a lone robot's intake, and so by the fleet's,
      * also when round robin sends the second to the other robot, and also when it would wait for a robot.
      */
     @Test
     void theSameRequestTwiceIsRefusedWhicheverRobotOrNoneWouldTakeIt(@TempDir Path dir) throws Exception {
-        Path s = dir.resolve("twice.scenario");
-        Files.writeString(s, "scenario hospital\nworld " + KbhHome.worlds().resolve("hospital-fleet.world") + "\n"
-                + "at 00:00:05 request n01 provideInfo p02 femaleWard maleWard\n"
+        Path s = fleetScenario(dir, "twice", "at 00:00:05 request n01 provideInfo p02 femaleWard maleWard\n"
                 + "at 00:00:06 request n01 provideInfo p02 femaleWard maleWard\n"
                 + "at 00:00:10 brake r1 checking the drawer\n"
                 + "at 00:00:20 request n01 deliverMedicine p02 nursesRoom femaleWard\n"
@@ -121,9 +127,7 @@ class FleetScenarioTest {
 
     @Test
     void aRequestNoRobotMayTakeWaitsAndGoesOutWhenTheRobotIsReleased(@TempDir Path dir) throws Exception {
-        Path s = dir.resolve("waits.scenario");
-        Files.writeString(s, "scenario hospital\nworld " + KbhHome.worlds().resolve("hospital-fleet.world") + "\n"
-                + "at 00:00:05 start\n"
+        Path s = fleetScenario(dir, "waits", "at 00:00:05 start\n"
                 + "at 00:00:10 brake r1 checking the drawer\n"
                 + "at 00:00:20 request n01 deliverMedicine p02 nursesRoom femaleWard\n"
                 + "at 00:00:30 release r1 drawer checked\n");

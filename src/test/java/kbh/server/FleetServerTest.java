@@ -6,9 +6,6 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import com.fasterxml.jackson.databind.JsonNode;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.sql.Connection;
-import java.sql.DriverManager;
-import java.sql.ResultSet;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.function.Predicate;
@@ -85,7 +82,7 @@ class FleetServerTest {
             assertEquals(201, waits.status(), waits.raw());
             long waiting = waits.body().get("id").asLong();
             assertTrue(waits.body().path("robot").isMissingNode(), "no robot may take it now: " + waits.raw());
-            assertEquals(List.of(waiting + "|accepted|null"), rows(data, "SELECT id || '|' || state || '|' ||"
+            assertEquals(List.of(waiting + "|accepted|null"), JournalRows.column(data, "SELECT id || '|' || state || '|' ||"
                     + " COALESCE(robot, 'null') FROM requests WHERE id = " + waiting));
             TestServer.Reply twice = server.post("/api/requests", nurse, MEDICINE);
             assertEquals(422, twice.status(), twice.raw());
@@ -217,14 +214,4 @@ class FleetServerTest {
         throw new AssertionError("request " + id + " did not get there: " + q);
     }
 
-    private static List<String> rows(Path data, String sql) throws Exception {
-        List<String> out = new ArrayList<>();
-        try (Connection c = DriverManager.getConnection("jdbc:sqlite:" + data.resolve("kbh.sqlite"));
-                ResultSet rs = c.createStatement().executeQuery(sql)) {
-            while (rs.next()) {
-                out.add(rs.getString(1));
-            }
-        }
-        return out;
-    }
 }

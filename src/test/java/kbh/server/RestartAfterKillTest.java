@@ -115,14 +115,7 @@ class RestartAfterKillTest {
     }
 
     private static List<Long> journalIds(Path data, String sql) throws Exception {
-        List<Long> out = new ArrayList<>();
-        try (Connection c = DriverManager.getConnection("jdbc:sqlite:" + data.resolve("kbh.sqlite"));
-                ResultSet rs = c.createStatement().executeQuery(sql)) {
-            while (rs.next()) {
-                out.add(rs.getLong(1));
-            }
-        }
-        return out;
+        return JournalRows.column(data, sql).stream().map(Long::valueOf).toList();
     }
 
     @Test
