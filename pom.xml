@@ -91,6 +91,17 @@
       <version>13.13.0</version>
     </dependency>
     <dependency>
+      <!-- The store on PostgreSQL (kbh serve with a postgresql:// URL, docs/postgresql.md): Flyway's support for it. -->
+      <groupId>org.flywaydb</groupId>
+      <artifactId>flyway-database-postgresql</artifactId>
+      <version>13.13.0</version>
+    </dependency>
+    <dependency>
+      <groupId>org.postgresql</groupId>
+      <artifactId>postgresql</artifactId>
+      <version>42.7.15</version>
+    </dependency>
+    <dependency>
       <!-- CSV facts files (kbh plan with a .csv file) and the CSV files the benchmarks write. -->
       <groupId>org.apache.commons</groupId>
       <artifactId>commons-csv</artifactId>
