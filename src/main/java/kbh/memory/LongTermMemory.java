@@ -11,7 +11,6 @@ import java.time.LocalDate;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.atomic.AtomicInteger;
-import org.flywaydb.core.Flyway;
 import org.flywaydb.core.api.FlywayException;
 
 /**
@@ -82,18 +81,13 @@ public final class LongTermMemory implements AutoCloseable {
     private static final String[] SCHEMAS = {"/db/migration/V3__memory.sql", "/db/migration/V5__memory_totals.sql"};
 
     private static String schemaSql(String schema) throws java.io.IOException {
-        try (java.io.InputStream in = LongTermMemory.class.getResourceAsStream(schema)) {
-            if (in == null) {
-                throw new MemoryException("KBH's memory schema " + schema + " is missing from the jar");
-            }
-            return new String(in.readAllBytes(), java.nio.charset.StandardCharsets.UTF_8).replaceAll("--[^\n]*", "");
-        }
+        return Migrations.sqliteText(schema).replaceAll("--[^\n]*", "");
     }
 
     private static void migrate(String url, String what) {
         try {
-            Flyway.configure().dataSource(url, null, null).locations("classpath:db/migration").load().migrate();
-        } catch (FlywayException e) {
+            Migrations.migrate(url, null, null, Migrations.Dialect.SQLITE);
+        } catch (FlywayException | SQLException e) {
             String m = String.valueOf(e.getMessage());
             throw new MemoryException("cannot bring the memory " + what + " up to date: "
                     + (m.contains("\n") ? m.substring(0, m.indexOf('\n')) : m));

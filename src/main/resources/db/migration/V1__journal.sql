@@ -8,11 +8,11 @@ CREATE TABLE users (
     secret_hash   TEXT NOT NULL,          -- bcrypt, never the secret
     created_at    TEXT NOT NULL,
     failed_logins INTEGER NOT NULL DEFAULT 0,
-    locked_until  INTEGER NOT NULL DEFAULT 0 -- epoch millis; 0 = not locked
+    locked_until  ${int64} NOT NULL DEFAULT 0 -- epoch millis; 0 = not locked
 );
 
 CREATE TABLE requests (
-    id                 INTEGER PRIMARY KEY,
+    id                 ${int64} PRIMARY KEY,
     service            TEXT NOT NULL,
     requested_by       TEXT NOT NULL,
     requested_for      TEXT NOT NULL,
@@ -28,26 +28,26 @@ CREATE TABLE requests (
 );
 
 CREATE TABLE request_states (
-    seq        INTEGER PRIMARY KEY AUTOINCREMENT,
-    request_id INTEGER NOT NULL REFERENCES requests(id),
+    seq        ${serial},
+    request_id ${int64} NOT NULL REFERENCES requests(id),
     state      TEXT NOT NULL,
     reason     TEXT,
     run        INTEGER NOT NULL,
-    sim_ms     INTEGER NOT NULL,
+    sim_ms     ${int64} NOT NULL,
     at         TEXT NOT NULL
 );
 
 CREATE TABLE events (
-    seq        INTEGER PRIMARY KEY AUTOINCREMENT,
+    seq        ${serial},
     run        INTEGER NOT NULL,           -- which start of the server; simulated time restarts each run
-    sim_ms     INTEGER NOT NULL,
+    sim_ms     ${int64} NOT NULL,
     kind       TEXT NOT NULL,
-    request_id INTEGER,
+    request_id ${int64},
     text       TEXT NOT NULL
 );
 
 CREATE TABLE audit (
-    seq     INTEGER PRIMARY KEY AUTOINCREMENT,
+    seq     ${serial},
     at      TEXT NOT NULL,
     user_id TEXT,
     action  TEXT NOT NULL,
@@ -57,7 +57,7 @@ CREATE TABLE audit (
 );
 
 CREATE TABLE runs (
-    run        INTEGER PRIMARY KEY AUTOINCREMENT,
+    run        ${serial},
     started_at TEXT NOT NULL,
     setting    TEXT NOT NULL,
     world      TEXT NOT NULL

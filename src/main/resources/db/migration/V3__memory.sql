@@ -6,29 +6,29 @@
 -- stored, used only to prune records older than the retention limit.
 
 CREATE TABLE experiences (
-    id            INTEGER PRIMARY KEY AUTOINCREMENT,
+    id            ${serial},
     shift         INTEGER NOT NULL,        -- which run of the robot on this memory, from 1
-    request_id    INTEGER NOT NULL,
+    request_id    ${int64} NOT NULL,
     service       TEXT NOT NULL,
     requested_by  TEXT NOT NULL,
     requested_for TEXT NOT NULL,
     outcome       TEXT NOT NULL,           -- completed, failed, cancelled, outstanding (the shift ended first)
     reason        TEXT,
-    sim_start_ms  INTEGER NOT NULL,        -- when the request was accepted
-    sim_end_ms    INTEGER NOT NULL,
+    sim_start_ms  ${int64} NOT NULL,        -- when the request was accepted
+    sim_end_ms    ${int64} NOT NULL,
     stored_on     TEXT NOT NULL            -- yyyy-mm-dd, wall clock, for retention only
 );
 CREATE INDEX experiences_stored_on ON experiences(stored_on);
 
 CREATE TABLE experience_legs (
-    experience_id INTEGER NOT NULL REFERENCES experiences(id) ON DELETE CASCADE,
+    experience_id ${int64} NOT NULL REFERENCES experiences(id) ON DELETE CASCADE,
     seq           INTEGER NOT NULL,
     from_place    TEXT,                    -- NULL when the robot set off from no named place
     to_place      TEXT NOT NULL,
-    planned_m     REAL,                    -- the planned path's length; NULL when no path was found
-    driven_m      REAL NOT NULL,
-    sim_start_ms  INTEGER NOT NULL,
-    sim_end_ms    INTEGER NOT NULL,
+    planned_m     ${float64},                    -- the planned path's length; NULL when no path was found
+    driven_m      ${float64} NOT NULL,
+    sim_start_ms  ${int64} NOT NULL,
+    sim_end_ms    ${int64} NOT NULL,
     outcome       TEXT NOT NULL,           -- arrived, blocked, unreachable, aborted
     counted       INTEGER NOT NULL DEFAULT 1 -- 0 for the copy of a leg another experience of the shift holds
                                            -- (an office visit serves several requests): learning counts it once
@@ -37,29 +37,29 @@ CREATE INDEX experience_legs_route ON experience_legs(from_place, to_place, outc
 CREATE INDEX experience_legs_start ON experience_legs(sim_start_ms);
 
 CREATE TABLE experience_hand_overs (
-    experience_id INTEGER NOT NULL REFERENCES experiences(id) ON DELETE CASCADE,
+    experience_id ${int64} NOT NULL REFERENCES experiences(id) ON DELETE CASCADE,
     seq           INTEGER NOT NULL,
     receiver      TEXT NOT NULL,
     present       INTEGER NOT NULL,        -- 1 present, 0 absent
-    sim_ms        INTEGER NOT NULL,
+    sim_ms        ${int64} NOT NULL,
     hour_of_day   INTEGER NOT NULL         -- of the simulated clock
 );
 CREATE INDEX experience_hand_overs_receiver ON experience_hand_overs(receiver);
 
 CREATE TABLE experience_brakes (
-    experience_id INTEGER NOT NULL REFERENCES experiences(id) ON DELETE CASCADE,
-    sim_ms        INTEGER NOT NULL,
+    experience_id ${int64} NOT NULL REFERENCES experiences(id) ON DELETE CASCADE,
+    sim_ms        ${int64} NOT NULL,
     reason        TEXT NOT NULL
 );
 
 CREATE TABLE experience_cancellations (
-    experience_id INTEGER NOT NULL REFERENCES experiences(id) ON DELETE CASCADE,
-    sim_ms        INTEGER NOT NULL,
+    experience_id ${int64} NOT NULL REFERENCES experiences(id) ON DELETE CASCADE,
+    sim_ms        ${int64} NOT NULL,
     by_user       TEXT NOT NULL
 );
 
 CREATE TABLE experience_replans (
-    experience_id INTEGER NOT NULL REFERENCES experiences(id) ON DELETE CASCADE,
-    sim_ms        INTEGER NOT NULL,
+    experience_id ${int64} NOT NULL REFERENCES experiences(id) ON DELETE CASCADE,
+    sim_ms        ${int64} NOT NULL,
     why           TEXT NOT NULL
 );

@@ -6,7 +6,7 @@
 CREATE TABLE leg_totals (
     from_place TEXT NOT NULL,
     to_place   TEXT NOT NULL,
-    total_ms   INTEGER NOT NULL,           -- the summed durations of the counted legs the robot arrived at
+    total_ms   ${int64} NOT NULL,           -- the summed durations of the counted legs the robot arrived at
     legs       INTEGER NOT NULL,
     PRIMARY KEY (from_place, to_place)
 );
@@ -22,8 +22,8 @@ CREATE TABLE absence_totals (
 CREATE TABLE recent_hand_overs (           -- each receiver's last 10 hand-over attempts
     receiver      TEXT NOT NULL,
     shift         INTEGER NOT NULL,
-    sim_ms        INTEGER NOT NULL,
-    experience_id INTEGER NOT NULL,
+    sim_ms        ${int64} NOT NULL,
+    experience_id ${int64} NOT NULL,
     seq           INTEGER NOT NULL,
     present       INTEGER NOT NULL
 );
@@ -36,4 +36,4 @@ INSERT INTO absence_totals SELECT receiver, hour_of_day, SUM(1 - present), COUNT
 INSERT INTO recent_hand_overs SELECT receiver, shift, sim_ms, experience_id, seq, present FROM (SELECT h.receiver,
     e.shift, h.sim_ms, h.experience_id, h.seq, h.present, ROW_NUMBER() OVER (PARTITION BY h.receiver ORDER BY
     e.shift DESC, h.sim_ms DESC, e.id DESC, h.seq DESC) AS ago FROM experience_hand_overs h JOIN experiences e
-    ON e.id = h.experience_id) WHERE ago <= 10;
+    ON e.id = h.experience_id)${derived_table_alias} WHERE ago <= 10;

@@ -12,7 +12,7 @@ import java.sql.Statement;
 import java.time.Instant;
 import java.util.ArrayList;
 import java.util.List;
-import org.flywaydb.core.Flyway;
+import kbh.memory.Migrations;
 import org.flywaydb.core.api.FlywayException;
 
 /**
@@ -58,8 +58,8 @@ public final class Store implements AutoCloseable {
         }
         String url = "jdbc:sqlite:" + file;
         try {
-            Flyway.configure().dataSource(url, null, null).locations("classpath:db/migration").load().migrate();
-        } catch (FlywayException e) {
+            Migrations.migrate(url, null, null, Migrations.Dialect.SQLITE);
+        } catch (FlywayException | SQLException e) {
             if (made) {
                 forgetEmpty(file); // a file this start made and could not fill is no database to refuse next time
             }
