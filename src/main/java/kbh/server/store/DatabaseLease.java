@@ -66,7 +66,7 @@ public final class DatabaseLease implements AutoCloseable {
                 boolean sameLock = h[0].equals(lock.previousToken()); // its holder locked the file this one locks now
                 if (!sameLock && age < STALE.toMillis()) {
                     throw new StoreException("another kbh serve (process " + h[1] + ") serves the database "
-                            + store.file() + " and renewed its hold " + Math.max(0, age / 1000) + " s ago, though"
+                            + store.where() + " and renewed its hold " + Math.max(0, age / 1000) + " s ago, though"
                             + " kbh.lock was deleted under it; stop that server (or wait " + STALE.toSeconds()
                             + " s if it is gone), or give this one another --data DIR");
                 }

@@ -16,23 +16,35 @@ import kbh.memory.Migrations;
 import org.flywaydb.core.api.FlywayException;
 
 /**
- * The server's data folder: one SQLite file, its schema brought up to date by
- * Flyway's migrations ({@code db/migration}), so that an older folder opens
- * in a newer KBH. One connection, every method synchronized: SQLite writes one
- * transaction at a time anyway, and each write is committed when the method
- * returns (a request is on disk before its 201 is sent).
+ * The server's journal: the data folder's SQLite file, or a PostgreSQL database that many processes share
+ * (docs/postgresql.md). Its schema is brought up to date by Flyway's migrations ({@code db/migration}, the same
+ * files for both), so that an older folder opens in a newer KBH. One connection, every method synchronized: SQLite
+ * writes one transaction at a time anyway, and each write is committed when the method returns (a request is on
+ * disk before its 201 is sent).
  */
 public final class Store implements AutoCloseable {
     /** The database file inside the data folder. */
     public static final String FILE = "kbh.sqlite";
+    /** The namespace of the store's advisory locks on PostgreSQL ("kbh"), apart from Flyway's and others'. */
+    private static final int LOCKS = 0x6b6268;
 
     private final Path file;
-    private final Connection db;
+    /** The file, or the PostgreSQL URL without its password: what messages name. */
+    private final String where;
+    /** Where a PostgreSQL store is; null for SQLite. */
+    private final PostgresUrl postgres;
+    private Connection db;
+    /** On PostgreSQL, set when a failure lost the connection (a restarted server): the next call opens another. */
+    private boolean lost;
+    /** True while {@link #inTransaction} runs: a lost connection is not replaced in the middle of one. */
+    private boolean transaction;
     /** Why the last write failed, until a write is committed again (read by the health check on other threads). */
     private volatile String writeFailure;
 
-    private Store(Path file, Connection db) {
+    private Store(Path file, String where, PostgresUrl postgres, Connection db) {
         this.file = file;
+        this.where = where;
+        this.postgres = postgres;
         this.db = db;
     }
 
@@ -74,9 +86,36 @@ public final class Store implements AutoCloseable {
                 s.execute("PRAGMA foreign_keys=ON");
                 s.execute("PRAGMA busy_timeout=5000"); // kbh users may write while the server runs
             }
-            return new Store(file, c);
+            return new Store(file, file.toString(), null, c);
         } catch (SQLException e) {
             throw new StoreException("cannot open the database " + file + ": " + e.getMessage());
+        }
+    }
+
+    /**
+     * Opens a PostgreSQL store, {@code postgresql://USER:PASSWORD@HOST:PORT/DATABASE} (or the same after
+     * {@code jdbc:}), and migrates its schema. The database and its user must exist; the user must own the database
+     * (or its schema {@code public}), since the migrations make the tables.
+     *
+     * @throws StoreException saying what a store URL looks like, or naming HOST:PORT and why it cannot be used
+     */
+    public static Store open(String url) {
+        PostgresUrl pg = PostgresUrl.parse(url);
+        Connection c = PostgresConnection.open(pg); // first: its refusal says why in words, Flyway's would not
+        try {
+            Migrations.migrate(pg.jdbc(), pg.user(), pg.password(), Migrations.Dialect.POSTGRESQL);
+        } catch (FlywayException | SQLException e) {
+            closeQuietly(c);
+            throw new StoreException("cannot bring the PostgreSQL store " + pg + " up to date: " + firstLine(e));
+        }
+        return new Store(null, pg.toString(), pg, c);
+    }
+
+    private static void closeQuietly(Connection c) {
+        try {
+            c.close();
+        } catch (SQLException e) {
+            // a connection that cannot even close is gone already
         }
     }
 
@@ -109,9 +148,14 @@ public final class Store implements AutoCloseable {
         return nl < 0 ? m : m.substring(0, nl);
     }
 
-    /** @return the database file */
+    /** @return the database file; null for a PostgreSQL store */
     public Path file() {
         return file;
+    }
+
+    /** @return the database file, or the PostgreSQL store's URL without its password: what messages name */
+    public String where() {
+        return where;
     }
 
     // ---- users
@@ -122,11 +166,9 @@ public final class Store implements AutoCloseable {
 
     /** @return false when the id is taken */
     public synchronized boolean addUser(String id, String secretHash) {
-        if (user(id) != null) {
-            return false;
-        }
-        update("INSERT INTO users(id, secret_hash, created_at) VALUES (?, ?, ?)", id, secretHash, now());
-        return true;
+        // One statement: two processes on one PostgreSQL store that add the same id get one true and one false.
+        return update("INSERT INTO users(id, secret_hash, created_at) VALUES (?, ?, ?) ON CONFLICT(id) DO NOTHING", id,
+                secretHash, now()) == 1;
     }
 
     /** @return false when there is no such user */
@@ -313,9 +355,13 @@ public final class Store implements AutoCloseable {
     public synchronized void importFacts(String kind, List<FactRow> facts) {
         inTransaction(() -> {
             int position = 0;
+            // SQLite keeps its own statement (it deletes the old row, so the rowid order of ties in position is
+            // as before); PostgreSQL has no INSERT OR REPLACE and updates the row in place.
+            String insert = postgres == null ? "INSERT OR REPLACE INTO facts(kind, key, text, position) VALUES (?, ?, ?, ?)"
+                    : "INSERT INTO facts(kind, key, text, position) VALUES (?, ?, ?, ?) ON CONFLICT(kind, key)"
+                    + " DO UPDATE SET text = excluded.text, position = excluded.position";
             for (FactRow f : facts) {
-                update("INSERT OR REPLACE INTO facts(kind, key, text, position) VALUES (?, ?, ?, ?)", kind, f.key(),
-                        f.text(), position++);
+                update(insert, kind, f.key(), f.text(), position++);
             }
         });
     }
@@ -389,8 +435,9 @@ public final class Store implements AutoCloseable {
 
     /** @return the number of this start of the server, 1 for the first */
     public synchronized int startRun(String setting, String world) {
-        update("INSERT INTO runs(started_at, setting, world) VALUES (?, ?, ?)", now(), setting, world);
-        return query("SELECT MAX(run) FROM runs", rs -> rs.getInt(1)).get(0);
+        // The row's own number, not MAX(run): processes sharing a PostgreSQL store may start at the same moment.
+        return returning("INSERT INTO runs(started_at, setting, world) VALUES (?, ?, ?) RETURNING run",
+                rs -> rs.getInt(1), now(), setting, world).get(0);
     }
 
     /** @return a setting of the data folder, or null */
@@ -407,10 +454,15 @@ public final class Store implements AutoCloseable {
 
     /**
      * Reads a setting and stores what the change makes of it (null removes it), in one transaction: of two
-     * servers that swap at once, the second's write is refused by SQLite and it fails.
+     * servers that swap at once, the second's write is refused by SQLite and it fails; on PostgreSQL the second
+     * waits for the first and reads what it wrote.
      */
     public synchronized void swapSetting(String key, java.util.function.UnaryOperator<String> change) {
         inTransaction(() -> {
+            if (postgres != null) {
+                // READ COMMITTED would let both read the old value; a lock on the key, held to the commit, cannot.
+                query("SELECT pg_advisory_xact_lock(?, hashtext(?))", rs -> null, LOCKS, key);
+            }
             String next = change.apply(setting(key));
             if (next == null) {
                 update("DELETE FROM settings WHERE key = ?", key);
@@ -476,19 +528,33 @@ public final class Store implements AutoCloseable {
     }
 
     private PreparedStatement prepare(String sql, Object... args) throws SQLException {
-        PreparedStatement ps = db.prepareStatement(sql);
+        PreparedStatement ps = connection().prepareStatement(sql);
         for (int i = 0; i < args.length; i++) {
             ps.setObject(i + 1, args[i]);
         }
         return ps;
     }
 
+    /**
+     * @return the connection; on PostgreSQL a new one when the last was lost, but never inside a transaction (its
+     *     statements must all go to the connection that began it)
+     */
+    private Connection connection() throws SQLException {
+        if (lost && !transaction) {
+            closeQuietly(db);
+            db = PostgresConnection.connect(postgres);
+            lost = false;
+        }
+        return db;
+    }
+
     private void inTransaction(Runnable work) {
         try {
-            db.setAutoCommit(false);
+            connection().setAutoCommit(false);
         } catch (SQLException e) {
             throw failed("written", e);
         }
+        transaction = true;
         try {
             work.run();
             db.commit();
@@ -501,6 +567,7 @@ public final class Store implements AutoCloseable {
             rollbackQuietly();
             throw e;
         } finally {
+            transaction = false;
             try {
                 db.setAutoCommit(true);
             } catch (SQLException e) {
@@ -522,6 +589,15 @@ public final class Store implements AutoCloseable {
      * neither (the database's path and SQLite's codes are the server's business), and the health check the same.
      */
     private StoreException failed(String how, SQLException e) {
+        if (postgres != null) {
+            lost |= PostgresConnection.lost(e);
+            String sentence = "the server's database could not be " + how + " (" + PostgresConnection.why(e) + ")";
+            if (how.equals("written")) {
+                writeFailure = sentence;
+            }
+            return new StoreException("the PostgreSQL store " + where + " could not be " + how + ": " + e.getMessage()
+                    + " (SQLSTATE " + e.getSQLState() + ")", sentence);
+        }
         String why = switch (e.getErrorCode() & 0xff) { // sqlite-jdbc's vendor code is SQLite's (extended) result code
             case 13 -> "the disk is full"; // SQLITE_FULL
             case 8 -> "its files are read-only"; // SQLITE_READONLY

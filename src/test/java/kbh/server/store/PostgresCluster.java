@@ -201,6 +201,16 @@ public final class PostgresCluster implements AutoCloseable {
         return DriverManager.getConnection(jdbcUrl(database), ROLE, password);
     }
 
+    /** Restarts the server, as an operator's restart would: every open connection is cut. */
+    public void restart() {
+        try {
+            run(List.of(bin.resolve("pg_ctl").toString(), "-D", data.toString(), "-m", "fast", "-w", "-t", "60",
+                    "restart")); // with the options it was started with (postmaster.opts)
+        } catch (IOException e) {
+            throw new IllegalStateException("could not restart the tests' PostgreSQL: " + e.getMessage(), e);
+        }
+    }
+
     private void stop() {
         if (data != null && Files.exists(data.resolve("postmaster.pid"))) {
             try {
