@@ -148,6 +148,11 @@ public final class Store implements AutoCloseable {
         return nl < 0 ? m : m.substring(0, nl);
     }
 
+    /** @return true for a PostgreSQL store, false for a data folder's SQLite file */
+    boolean onPostgresql() {
+        return postgres != null;
+    }
+
     /** @return the database file; null for a PostgreSQL store */
     public Path file() {
         return file;
@@ -284,17 +289,20 @@ public final class Store implements AutoCloseable {
         });
     }
 
+    /** The columns {@link #requestRow} reads, in its order. */
+    static final String REQUEST_COLUMNS = "id, service, requested_by, requested_for, from_place, to_place,"
+            + " item_category, item_confidential, item_urgent, state, reason";
+    /** The states a request ends in. */
+    static final String FINISHED = "('completed', 'failed', 'cancelled')";
+
     /** @return every request, by id */
     public synchronized List<RequestRow> requests() {
-        return requests("SELECT id, service, requested_by, requested_for, from_place, to_place, item_category,"
-                + " item_confidential, item_urgent, state, reason FROM requests ORDER BY id");
+        return requests("SELECT " + REQUEST_COLUMNS + " FROM requests ORDER BY id");
     }
 
     /** @return the requests not completed, failed nor cancelled, by id */
     public synchronized List<RequestRow> outstanding() {
-        return requests("SELECT id, service, requested_by, requested_for, from_place, to_place, item_category,"
-                + " item_confidential, item_urgent, state, reason FROM requests"
-                + " WHERE state NOT IN ('completed', 'failed', 'cancelled') ORDER BY id");
+        return requests("SELECT " + REQUEST_COLUMNS + " FROM requests WHERE state NOT IN " + FINISHED + " ORDER BY id");
     }
 
     /** A request a user made with an Idempotency-Key: its id and the hash of the body it came with. */
@@ -310,9 +318,7 @@ public final class Store implements AutoCloseable {
 
     /** @return the request, or null */
     public synchronized RequestRow request(long id) {
-        List<RequestRow> r = query("SELECT id, service, requested_by, requested_for, from_place, to_place,"
-                + " item_category, item_confidential, item_urgent, state, reason FROM requests WHERE id = ?",
-                Store::requestRow, id);
+        List<RequestRow> r = query("SELECT " + REQUEST_COLUMNS + " FROM requests WHERE id = ?", Store::requestRow, id);
         return r.isEmpty() ? null : r.get(0);
     }
 
@@ -325,7 +331,7 @@ public final class Store implements AutoCloseable {
         return query(sql, Store::requestRow);
     }
 
-    private static RequestRow requestRow(ResultSet rs) throws SQLException {
+    static RequestRow requestRow(ResultSet rs) throws SQLException {
         return new RequestRow(rs.getLong(1), rs.getString(2), rs.getString(3), rs.getString(4), rs.getString(5),
                 rs.getString(6), rs.getString(7), bool(rs, 8), bool(rs, 9), rs.getString(10), rs.getString(11));
     }
@@ -483,11 +489,12 @@ public final class Store implements AutoCloseable {
 
     // ---- JDBC plumbing
 
-    private interface Row<T> {
+    /** Reads one row of a result (for the store's own classes too: the {@link RequestPool}). */
+    interface Row<T> {
         T read(ResultSet rs) throws SQLException;
     }
 
-    private <T> List<T> query(String sql, Row<T> row, Object... args) {
+    <T> List<T> query(String sql, Row<T> row, Object... args) {
         try (PreparedStatement ps = prepare(sql, args); ResultSet rs = ps.executeQuery()) {
             List<T> out = new ArrayList<>();
             while (rs.next()) {
@@ -500,7 +507,7 @@ public final class Store implements AutoCloseable {
     }
 
     /** A write that answers rows (UPDATE ... RETURNING): it fails, and clears a failure, as a write does. */
-    private <T> List<T> returning(String sql, Row<T> row, Object... args) {
+    <T> List<T> returning(String sql, Row<T> row, Object... args) {
         try (PreparedStatement ps = prepare(sql, args); ResultSet rs = ps.executeQuery()) {
             List<T> out = new ArrayList<>();
             while (rs.next()) {
@@ -515,7 +522,7 @@ public final class Store implements AutoCloseable {
         }
     }
 
-    private int update(String sql, Object... args) {
+    int update(String sql, Object... args) {
         try (PreparedStatement ps = prepare(sql, args)) {
             int n = ps.executeUpdate();
             if (db.getAutoCommit()) {

@@ -48,12 +48,13 @@ class MigrationsOnPostgresqlTest {
         assertEquals("integer NO", types.get("facts.position"), "V2 is the same text on both");
         assertEquals("text NO", types.get("requests.service"));
         assertEquals("text NO", types.get("requests.robot"), "V6");
+        assertEquals("timestamp with time zone NO", types.get("requests.lease_until"), "V7");
         try (Connection c = pg.connect(db); Statement s = c.createStatement();
                 ResultSet rs = s.executeQuery("SELECT COUNT(*), SUM(CASE WHEN success THEN 1 ELSE 0 END)"
                         + " FROM flyway_schema_history WHERE version IS NOT NULL")) {
             rs.next();
             assertEquals(rs.getInt(1), rs.getInt(2), "every migration succeeded");
-            assertEquals(6, rs.getInt(1), "V1..V6, applied once though migrated twice");
+            assertEquals(7, rs.getInt(1), "V1..V7, applied once though migrated twice");
         }
     }
 }

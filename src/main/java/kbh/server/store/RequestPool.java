@@ -1,0 +1,115 @@
+package kbh.server.store;
+
+import java.sql.ResultSet;
+import java.sql.SQLException;
+import java.time.Instant;
+import java.time.OffsetDateTime;
+import java.util.Comparator;
+import java.util.List;
+
+/**
+ * The outstanding requests of a PostgreSQL store as a pool that robot processes serve from (issue 25): a robot
+ * claims requests nobody holds, each with a lease (its name, and until when), renews the leases while it serves
+ * them, and finishes each; a lease not renewed runs out, and the request is another robot's to claim. Claims take
+ * rows with {@code SELECT … FOR UPDATE SKIP LOCKED}, so robots claiming at once never wait for each other nor get
+ * the same request; every time is the database's clock ({@code now()}), so the robots' clocks need not agree.
+ *
+ * <p>A robot's name must be one live process's: a process that restarts under the same name calls
+ * {@link #release} first, since its predecessor's claims are no one's now. The pool works on the store's own
+ * connection (each process, or each test thread, opens its own store).
+ */
+public final class RequestPool {
+    /** When a lease runs out: now, by the database's clock, and the lease's length given in milliseconds. */
+    private static final String UNTIL = "now() + ? * interval '1 millisecond'";
+
+    private final Store store;
+
+    /**
+     * @throws IllegalArgumentException for a SQLite store: one process serves a data folder, and SQLite has no
+     *     {@code SKIP LOCKED}
+     */
+    public RequestPool(Store store) {
+        if (!store.onPostgresql()) {
+            throw new IllegalArgumentException("the pool of requests is PostgreSQL's; " + store.where()
+                    + " is a SQLite data folder, which one kbh serve serves alone");
+        }
+        this.store = store;
+    }
+
+    /** A claimed request and until when, by the database's clock, its lease runs unless renewed. */
+    public record Claimed(Store.RequestRow request, Instant leaseUntil) {
+    }
+
+    /**
+     * Claims up to {@code limit} outstanding requests that nobody holds or whose lease ran out, oldest first, each
+     * with a lease of {@code leaseMillis} for the robot, in one transaction.
+     *
+     * @return what was claimed, by id; fewer than the limit (or none) when others hold the rest
+     */
+    public List<Claimed> claim(String robot, long leaseMillis, int limit) {
+        // The subquery locks the rows it picks and passes over rows other claims have locked; the outer UPDATE
+        // gives them the lease before the lock is let go, at the commit of this one statement.
+        String sql = "UPDATE requests SET lease_robot = ?, lease_until = " + UNTIL + " WHERE id IN (SELECT id FROM"
+                + " requests WHERE state NOT IN " + Store.FINISHED + " AND (lease_until IS NULL OR lease_until <= now())"
+                + " ORDER BY id LIMIT ? FOR UPDATE SKIP LOCKED) RETURNING " + Store.REQUEST_COLUMNS + ", lease_until";
+        synchronized (store) {
+            List<Claimed> got = store.returning(sql, RequestPool::claimed, robot, leaseMillis, limit);
+            return got.stream().sorted(Comparator.comparingLong(c -> c.request().id())).toList();
+        }
+    }
+
+    private static Claimed claimed(ResultSet rs) throws SQLException {
+        return new Claimed(Store.requestRow(rs), rs.getObject(12, OffsetDateTime.class).toInstant());
+    }
+
+    /**
+     * Extends by {@code leaseMillis}, from now, every lease the robot still holds. A lease that ran out is still the
+     * robot's until another robot claims it: renewing it late is no harm, since no one else serves it meanwhile.
+     *
+     * @return the ids of the requests the robot holds, by id: one it served and finds missing was taken by another
+     *     robot or cancelled, and the robot stops serving it
+     */
+    public List<Long> renew(String robot, long leaseMillis) {
+        synchronized (store) {
+            return store.returning("UPDATE requests SET lease_until = " + UNTIL + " WHERE lease_robot = ? AND state"
+                    + " NOT IN " + Store.FINISHED + " RETURNING id", rs -> rs.getLong(1), leaseMillis, robot)
+                    .stream().sorted().toList();
+        }
+    }
+
+    /**
+     * Ends a request the robot served, with its last state, only while the robot still holds its lease; the state
+     * change is journalled as {@link Store#updateState} journals one, in the same statement.
+     *
+     * @param state completed, failed or cancelled
+     * @return false when another robot took the request (its lease ran out), or it was finished or cancelled
+     *     already: the robot's work on it is not recorded, so no request is finished twice
+     */
+    public boolean finish(long id, String robot, String state, String reason, int run, long simMs) {
+        if (!List.of("completed", "failed", "cancelled").contains(state)) {
+            throw new IllegalArgumentException("a request is finished completed, failed or cancelled, not " + state);
+        }
+        String at = Instant.now().toString(); // the journal's times are the server's, as updateState writes them
+        // One statement: the state changes and its history row is written only if the lease is still this robot's.
+        String sql = "WITH done AS (UPDATE requests SET state = ?, reason = ?, updated_at = ?, lease_until = NULL"
+                + " WHERE id = ? AND lease_robot = ? AND state NOT IN " + Store.FINISHED + " RETURNING id)"
+                + " INSERT INTO request_states(request_id, state, reason, run, sim_ms, at)"
+                + " SELECT id, ?, ?, ?, ?, ? FROM done";
+        synchronized (store) {
+            return store.update(sql, state, reason, at, id, robot, state, reason, run, simMs, at) == 1;
+        }
+    }
+
+    /**
+     * Returns to the pool at once every unfinished request the robot holds: for a robot process that starts again
+     * under its name (its predecessor died holding them) or stops cleanly.
+     *
+     * @return how many were returned
+     */
+    public int release(String robot) {
+        synchronized (store) {
+            return store.update("UPDATE requests SET lease_robot = NULL, lease_until = NULL WHERE lease_robot = ?"
+                    + " AND state NOT IN " + Store.FINISHED, robot);
+        }
+    }
+}
