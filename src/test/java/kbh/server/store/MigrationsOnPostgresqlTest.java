@@ -8,23 +8,13 @@ import java.sql.Statement;
 import java.util.HashMap;
 import java.util.Map;
 import kbh.memory.Migrations;
-import org.junit.jupiter.api.AfterAll;
-import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.AutoClose;
 import org.junit.jupiter.api.Test;
 
 /** The same migration files make the schema on PostgreSQL, with its own types where SQLite's words mean more. */
 class MigrationsOnPostgresqlTest {
-    private static PostgresCluster pg;
-
-    @BeforeAll
-    static void start() {
-        pg = new PostgresCluster();
-    }
-
-    @AfterAll
-    static void stop() {
-        pg.close();
-    }
+    @AutoClose
+    private static final PostgresCluster pg = new PostgresCluster(); // one cluster a class; a database a test
 
     @Test
     void theMigrationsMakeEveryTableWith64BitIdsAndMilliseconds() throws Exception {

@@ -230,10 +230,28 @@ public final class PostgresCluster implements AutoCloseable {
             // the JVM is already shutting down, or the hook was never added: stop() ran either way
         }
         if (folder != null) {
+            delete(folder);
+        }
+    }
+
+    /**
+     * Deletes the folder. The server's last processes may still be removing their files just after pg_ctl
+     * returns, and a walk that meets a file gone fails: a few tries, a moment apart.
+     */
+    private static void delete(Path folder) {
+        for (int attempt = 0; attempt < 20 && Files.exists(folder); attempt++) {
             try (Stream<Path> all = Files.walk(folder)) {
                 all.sorted(Comparator.reverseOrder()).forEach(p -> p.toFile().delete());
-            } catch (IOException e) {
-                // a temporary folder left behind is the OS's to clean
+            } catch (IOException | java.io.UncheckedIOException e) {
+                // tried again below
+            }
+            if (Files.exists(folder)) {
+                try {
+                    Thread.sleep(100);
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                    return; // a temporary folder left behind is the OS's to clean
+                }
             }
         }
     }

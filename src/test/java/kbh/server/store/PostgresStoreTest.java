@@ -15,23 +15,13 @@ import java.util.concurrent.Callable;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
-import org.junit.jupiter.api.AfterAll;
-import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.AutoClose;
 import org.junit.jupiter.api.Test;
 
 /** What only a PostgreSQL store does: say why it cannot be used, be shared by several stores, outlive a restart. */
 class PostgresStoreTest {
-    private static PostgresCluster pg;
-
-    @BeforeAll
-    static void start() {
-        pg = new PostgresCluster();
-    }
-
-    @AfterAll
-    static void stop() {
-        pg.close();
-    }
+    @AutoClose
+    private static final PostgresCluster pg = new PostgresCluster(); // one cluster a class; a database a test
 
     private static String refusal(String url) {
         StoreException e = assertThrows(StoreException.class, () -> Store.open(url));

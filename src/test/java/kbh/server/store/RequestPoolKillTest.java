@@ -11,7 +11,6 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.TimeUnit;
 import kbh.server.store.RequestPool.Claimed;
-import kbh.server.store.Store.RequestRow;
 import org.junit.jupiter.api.Test;
 
 /**
@@ -24,12 +23,8 @@ class RequestPoolKillTest {
     @Test
     void whatAKilledProcessHeldIsServedByAnotherRobotWhenItsLeasesRunOut() throws Exception {
         try (PostgresCluster pg = new PostgresCluster()) {
-            String url = pg.newDatabase();
+            String url = RequestPoolTest.withRequests(pg, 3);
             try (Store store = Store.open(url)) {
-                for (long id = 1; id <= 3; id++) {
-                    store.insertRequest(new RequestRow(id, "provideInfo", "p02", "p03", "femaleWard", "maleWard", null,
-                            null, null, "accepted", null), 1, 0);
-                }
                 Process r1 = new ProcessBuilder(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
                         "-cp", System.getProperty("java.class.path"), PoolRobotProcess.class.getName(), url, "r1",
                         String.valueOf(LEASE)).redirectErrorStream(true).start();

@@ -22,8 +22,7 @@ import java.util.concurrent.atomic.AtomicInteger;
 import java.util.function.Supplier;
 import kbh.server.store.RequestPool.Claimed;
 import kbh.server.store.Store.RequestRow;
-import org.junit.jupiter.api.AfterAll;
-import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.AutoClose;
 import org.junit.jupiter.api.Test;
 
 /**
@@ -34,20 +33,16 @@ import org.junit.jupiter.api.Test;
 class RequestPoolTest {
     private static final long LEASE = 300;
     private static final Duration PATIENCE = Duration.ofSeconds(10);
-    private static PostgresCluster pg;
-
-    @BeforeAll
-    static void start() {
-        pg = new PostgresCluster();
-    }
-
-    @AfterAll
-    static void stop() {
-        pg.close();
-    }
+    @AutoClose
+    private static final PostgresCluster pg = new PostgresCluster(); // one cluster a class; a database a test
 
     /** A new database with {@code n} accepted requests, ids 1 to n. */
     private static String withRequests(int n) {
+        return withRequests(pg, n);
+    }
+
+    /** A new database of the cluster with {@code n} accepted requests, ids 1 to n. */
+    static String withRequests(PostgresCluster pg, int n) {
         String url = pg.newDatabase();
         try (Store s = Store.open(url)) {
             for (long id = 1; id <= n; id++) {
@@ -116,12 +111,21 @@ class RequestPoolTest {
         }
     }
 
+    /** Two robots, each with its own store, as two processes have. */
+    private interface TwoRobots {
+        void run(Store a, RequestPool ra, RequestPool rb) throws Exception;
+    }
+
+    private static void twoRobots(int requests, TwoRobots test) throws Exception {
+        String url = withRequests(requests);
+        try (Store a = Store.open(url); Store b = Store.open(url)) {
+            test.run(a, new RequestPool(a), new RequestPool(b));
+        }
+    }
+
     @Test
     void aLeaseNotRenewedRunsOutAndAnotherRobotServesTheRequest() throws Exception {
-        String url = withRequests(1);
-        try (Store a = Store.open(url); Store b = Store.open(url)) {
-            RequestPool ra = new RequestPool(a);
-            RequestPool rb = new RequestPool(b);
+        twoRobots(1, (a, ra, rb) -> {
             List<Claimed> first = ra.claim("r1", LEASE, 5);
             assertEquals(List.of(1L), ids(first));
             assertEquals(List.of(), rb.claim("r2", LEASE, 5), "held");
@@ -138,15 +142,12 @@ class RequestPoolTest {
             assertFalse(rb.finish(1, "r2", "completed", null, 1, 901), "a request is finished once");
             assertEquals("completed", a.request(1).state());
             assertEquals(List.of(), rb.claim("r2", LEASE, 5), "a finished request is nobody's to claim");
-        }
+        });
     }
 
     @Test
     void aRenewedLeaseIsKeptAndAReleasedOneIsFreeAtOnce() throws Exception {
-        String url = withRequests(2);
-        try (Store a = Store.open(url); Store b = Store.open(url)) {
-            RequestPool ra = new RequestPool(a);
-            RequestPool rb = new RequestPool(b);
+        twoRobots(2, (a, ra, rb) -> {
             assertEquals(List.of(1L, 2L), ids(ra.claim("r1", LEASE, 5)));
             long until = System.nanoTime() + 3 * LEASE * 1_000_000;
             while (System.nanoTime() < until) { // three leases long, renewed at a third of one
@@ -160,7 +161,7 @@ class RequestPoolTest {
             assertEquals(1, ra.release("r1"), "r1 starts again under its name");
             assertEquals(List.of(1L), ids(rb.claim("r2", LEASE, 5)), "free at once, not after the lease");
             assertThrows(IllegalArgumentException.class, () -> rb.finish(1, "r2", "scheduled", null, 1, 0));
-        }
+        });
     }
 
     @Test

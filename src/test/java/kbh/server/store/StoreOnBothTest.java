@@ -22,8 +22,7 @@ import kbh.server.store.Store.FactRow;
 import kbh.server.store.Store.Idempotency;
 import kbh.server.store.Store.Keyed;
 import kbh.server.store.Store.RequestRow;
-import org.junit.jupiter.api.AfterAll;
-import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.AutoClose;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 
@@ -32,17 +31,8 @@ import org.junit.jupiter.params.provider.ValueSource;
  * cluster: the same calls give the same answers. Each test gets a new, empty store.
  */
 class StoreOnBothTest {
-    private static PostgresCluster pg;
-
-    @BeforeAll
-    static void start() {
-        pg = new PostgresCluster();
-    }
-
-    @AfterAll
-    static void stop() {
-        pg.close();
-    }
+    @AutoClose
+    private static final PostgresCluster pg = new PostgresCluster(); // one cluster a class; a database a test
 
     /** A new, empty store, and a way to look at its tables beside it (events have no reader in the Store). */
     private record Opened(Store store, String jdbc, String user, String password) implements AutoCloseable {
