@@ -374,6 +374,20 @@ public final class Store implements AutoCloseable {
 
     /** @return true when the fact replaced one of the same key; false when it was added at the end */
     public synchronized boolean putFact(String kind, String key, String text) {
+        if (postgres == null) {
+            return putFactNow(kind, key, text);
+        }
+        // Another process may put a fact of the kind at the same moment: one at a time, or both would take the same
+        // position, or both insert the same new key.
+        boolean[] replaced = new boolean[1];
+        inTransaction(() -> {
+            lockOnPostgresql("facts " + kind);
+            replaced[0] = putFactNow(kind, key, text);
+        });
+        return replaced[0];
+    }
+
+    private boolean putFactNow(String kind, String key, String text) {
         if (update("UPDATE facts SET text = ? WHERE kind = ? AND key = ?", text, kind, key) == 1) {
             return true;
         }
@@ -467,7 +481,7 @@ public final class Store implements AutoCloseable {
         inTransaction(() -> {
             if (postgres != null) {
                 // READ COMMITTED would let both read the old value; a lock on the key, held to the commit, cannot.
-                query("SELECT pg_advisory_xact_lock(?, hashtext(?))", rs -> null, LOCKS, key);
+                lockOnPostgresql("setting " + key);
             }
             String next = change.apply(setting(key));
             if (next == null) {
@@ -476,6 +490,11 @@ public final class Store implements AutoCloseable {
                 putSetting(key, next);
             }
         });
+    }
+
+    /** Inside a transaction on PostgreSQL: waits for, then holds to the commit, the store's lock of that name. */
+    private void lockOnPostgresql(String name) {
+        query("SELECT pg_advisory_xact_lock(?, hashtext(?))", rs -> null, LOCKS, name);
     }
 
     @Override

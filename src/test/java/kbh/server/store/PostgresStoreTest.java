@@ -70,7 +70,7 @@ class PostgresStoreTest {
     }
 
     @Test
-    void storesSharingADatabaseNeitherLoseASwapNorShareARunNumber() throws Exception {
+    void storesSharingADatabaseNeitherLoseASwapNorShareARunNumberNorAFactsPlace() throws Exception {
         String url = pg.newDatabase();
         int stores = 4;
         int swaps = 25;
@@ -88,6 +88,7 @@ class PostgresStoreTest {
                         s.swapSetting("counter", v -> String.valueOf(v == null ? 1 : Integer.parseInt(v) + 1));
                         mine.add(s.startRun("hospital", "hospital.world"));
                         s.addUser("u" + k, "h"); // the same ids from every store at once: one add wins each
+                        s.putFact("user_facts:user/5", "u" + k, "user(u" + k + ")"); // and one insert, the rest replace
                     }
                     return mine;
                 }));
@@ -99,6 +100,12 @@ class PostgresStoreTest {
             assertEquals(String.valueOf(stores * swaps), open.get(0).setting("counter"), "no swap was lost");
             assertEquals(stores * swaps, numbers.size(), "every start has its own run number");
             assertEquals(swaps, open.get(0).users().size());
+            Store first = open.get(0);
+            assertEquals(swaps, first.facts("user_facts:user/5").size(), "one fact a key");
+            synchronized (first) {
+                assertEquals(List.of((long) swaps), first.query("SELECT COUNT(DISTINCT position) FROM facts",
+                        rs -> rs.getLong(1)), "each at a place of its own");
+            }
         } finally {
             pool.shutdownNow();
             open.forEach(Store::close);
