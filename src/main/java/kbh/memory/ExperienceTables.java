@@ -12,7 +12,9 @@ import java.util.List;
 /**
  * The SQL of the Long-Term Memory: writing, reading and erasing experiences (callers hold the memory's lock).
  * Recall reads kept aggregates (V5__memory_totals.sql), updated in the transaction that archives an experience and
- * rebuilt in the one that erases experiences: a few rows a route, receiver and hour, whatever is stored.
+ * rebuilt in the one that erases experiences: a few rows a route, receiver and hour, whatever is stored. The same
+ * SQL serves SQLite and PostgreSQL, but for the few words they spell differently; PostgreSQL's {@code rowid} columns
+ * and {@code mentions} function are made by V8__memory_on_postgresql.sql.
  */
 final class ExperienceTables {
     /** How many of each receiver's last hand-over attempts are kept for recall (as V5__memory_totals.sql says). */
@@ -34,15 +36,22 @@ final class ExperienceTables {
         "INSERT INTO recent_hand_overs SELECT receiver, shift, sim_ms, experience_id, seq, present FROM (SELECT"
             + " h.receiver, e.shift, h.sim_ms, h.experience_id, h.seq, h.present, ROW_NUMBER() OVER (PARTITION BY"
             + " h.receiver ORDER BY e.shift DESC, h.sim_ms DESC, e.id DESC, h.seq DESC) AS ago FROM"
-            + " experience_hand_overs h JOIN experiences e ON e.id = h.experience_id) WHERE ago <= " + KEPT_RECENT,
+            + " experience_hand_overs h JOIN experiences e ON e.id = h.experience_id) AS ranked WHERE ago <= "
+            + KEPT_RECENT, // named: PostgreSQL 15 wants a subquery in FROM named, SQLite takes the name too
     };
     private static final String[] CHILDREN = {"experience_legs", "experience_hand_overs", "experience_brakes",
         "experience_cancellations", "experience_replans"};
 
     private final Connection db;
+    /** False for SQLite. */
+    private final boolean postgres;
+    /** "Is the same as", NULL as NULL: SQLite's IS, which PostgreSQL spells out. */
+    private final String same;
 
-    ExperienceTables(Connection db) {
+    ExperienceTables(Connection db, boolean postgres) {
         this.db = db;
+        this.postgres = postgres;
+        this.same = postgres ? "IS NOT DISTINCT FROM" : "IS";
     }
 
     int queryInt(String sql, Object... args) {
@@ -52,28 +61,24 @@ final class ExperienceTables {
     void insert(Experience e, LocalDate storedOn) {
         try {
             db.setAutoCommit(false);
-            long id;
-            try (PreparedStatement ps = LongTermMemory.prepare(db, "INSERT INTO experiences(shift, request_id, service,"
-                    + " requested_by, requested_for, outcome, reason, sim_start_ms, sim_end_ms, stored_on)"
-                    + " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)", e.shift(), e.requestId(), e.service(), e.requestedBy(),
-                    e.requestedFor(), e.outcome(), e.reason(), e.simStartMs(), e.simEndMs(), storedOn.toString())) {
-                ps.executeUpdate();
-            }
-            try (Statement s = db.createStatement(); ResultSet rs = s.executeQuery("SELECT last_insert_rowid()")) {
-                id = rs.getLong(1);
-            }
+            lockTotals();
+            String insert = "INSERT INTO experiences(shift, request_id, service, requested_by, requested_for, outcome,"
+                    + " reason, sim_start_ms, sim_end_ms, stored_on) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)";
+            Object[] values = {e.shift(), e.requestId(), e.service(), e.requestedBy(), e.requestedFor(), e.outcome(),
+                e.reason(), e.simStartMs(), e.simEndMs(), storedOn.toString()};
+            long id = postgres ? returnedId(insert + " RETURNING id", values) : insertedRowid(insert, values);
             int seq = 0;
             for (Experience.Leg l : e.legs()) {
                 boolean copy = queryInt("SELECT COUNT(*) FROM experience_legs l JOIN experiences e ON e.id = l.experience_id"
-                        + " WHERE e.shift = ? AND l.sim_start_ms = ? AND l.from_place IS ? AND l.to_place = ?"
+                        + " WHERE e.shift = ? AND l.sim_start_ms = ? AND l.from_place " + same + " ? AND l.to_place = ?"
                         + " AND l.counted = 1", e.shift(), l.simStartMs(), l.from(), l.to()) > 0;
                 update("INSERT INTO experience_legs VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)", id, ++seq, l.from(), l.to(),
                         Double.isNaN(l.plannedMetres()) ? null : l.plannedMetres(), l.drivenMetres(), l.simStartMs(),
                         l.simEndMs(), l.outcome(), copy ? 0 : 1);
                 if (!copy && l.from() != null && l.outcome().equals("arrived")) {
                     update("INSERT INTO leg_totals VALUES (?, ?, ?, 1) ON CONFLICT(from_place, to_place) DO UPDATE"
-                            + " SET total_ms = total_ms + excluded.total_ms, legs = legs + 1", l.from(), l.to(),
-                            l.simEndMs() - l.simStartMs());
+                            + " SET total_ms = leg_totals.total_ms + excluded.total_ms, legs = leg_totals.legs + 1",
+                            l.from(), l.to(), l.simEndMs() - l.simStartMs());
                 }
             }
             seq = 0;
@@ -81,8 +86,8 @@ final class ExperienceTables {
                 update("INSERT INTO experience_hand_overs VALUES (?, ?, ?, ?, ?, ?)", id, ++seq, h.receiver(),
                         h.present() ? 1 : 0, h.simMs(), h.hourOfDay());
                 update("INSERT INTO absence_totals VALUES (?, ?, ?, 1) ON CONFLICT(receiver, hour_of_day) DO UPDATE"
-                        + " SET absent = absent + excluded.absent, attempts = attempts + 1", h.receiver(),
-                        h.hourOfDay(), h.present() ? 0 : 1);
+                        + " SET absent = absence_totals.absent + excluded.absent, attempts = absence_totals.attempts + 1",
+                        h.receiver(), h.hourOfDay(), h.present() ? 0 : 1);
                 update("INSERT INTO recent_hand_overs VALUES (?, ?, ?, ?, ?, ?)", h.receiver(), e.shift(), h.simMs(), id,
                         seq, h.present() ? 1 : 0);
                 update("DELETE FROM recent_hand_overs WHERE receiver = ? AND rowid NOT IN (SELECT rowid FROM"
@@ -96,10 +101,45 @@ final class ExperienceTables {
         } catch (SQLException ex) {
             rollback();
             throw new MemoryException("cannot store an experience (" + ex.getMessage() + ")");
+        } catch (RuntimeException ex) {
+            rollback(); // a read inside failed: what was written must not be committed by autoCommit() below
+            throw ex;
         } finally {
             autoCommit();
         }
     }
+
+    private long returnedId(String insert, Object[] values) throws SQLException {
+        try (PreparedStatement ps = LongTermMemory.prepare(db, insert, values); ResultSet rs = ps.executeQuery()) {
+            rs.next();
+            return rs.getLong(1);
+        }
+    }
+
+    private long insertedRowid(String insert, Object[] values) throws SQLException {
+        try (PreparedStatement ps = LongTermMemory.prepare(db, insert, values)) {
+            ps.executeUpdate();
+        }
+        try (Statement s = db.createStatement(); ResultSet rs = s.executeQuery("SELECT last_insert_rowid()")) {
+            return rs.getLong(1);
+        }
+    }
+
+    /**
+     * On PostgreSQL, where processes share the memory: the kept totals are updated by archiving and rebuilt by
+     * erasing, so those transactions go one at a time (a rebuild would miss an archive that commits meanwhile).
+     */
+    private void lockTotals() throws SQLException {
+        if (postgres) {
+            try (PreparedStatement ps = LongTermMemory.prepare(db,
+                    "SELECT pg_advisory_xact_lock(?, hashtext('memory totals'))", LOCKS)) {
+                ps.execute();
+            }
+        }
+    }
+
+    /** The namespace of the memory's advisory locks on PostgreSQL ("kbm"), apart from the store's and Flyway's. */
+    private static final int LOCKS = 0x6b626d;
 
     private void notes(String table, long id, List<Experience.Note> notes) throws SQLException {
         for (Experience.Note n : notes) {
@@ -137,11 +177,11 @@ final class ExperienceTables {
     List<Recall.RecentHandOver> recentHandOvers(int perPerson) {
         String from = perPerson <= KEPT_RECENT ? "recent_hand_overs"
                 : "(SELECT h.receiver, e.shift, h.sim_ms, h.experience_id, h.seq, h.present FROM experience_hand_overs h"
-                + " JOIN experiences e ON e.id = h.experience_id)";
+                + " JOIN experiences e ON e.id = h.experience_id) AS hand_overs";
         return LongTermMemory.rows(db, rs -> new Recall.RecentHandOver(rs.getString(1), rs.getInt(2),
                 rs.getInt(3) == 1),
                 "SELECT receiver, ago, present FROM (SELECT receiver, present, ROW_NUMBER() OVER (PARTITION BY"
-                + " receiver ORDER BY " + LATEST_FIRST + ") AS ago FROM " + from + ") WHERE ago <= ?"
+                + " receiver ORDER BY " + LATEST_FIRST + ") AS ago FROM " + from + ") AS ranked WHERE ago <= ?"
                 + " ORDER BY receiver, ago", perPerson);
     }
 
@@ -183,7 +223,9 @@ final class ExperienceTables {
     int forgetPerson(String person) {
         // Free text (a reason, an event) names the person as a word: see PersonMentions.
         return inTransaction(() -> {
-            PersonMentions.register(db);
+            if (!postgres) {
+                PersonMentions.register(db); // PostgreSQL's is in the database (V8__memory_on_postgresql.sql)
+            }
             int n = update("DELETE FROM experiences WHERE requested_by = ? OR requested_for = ? OR mentions(reason, ?) = 1"
                     + " OR id IN (SELECT experience_id FROM experience_hand_overs WHERE receiver = ?)"
                     + " OR id IN (SELECT experience_id FROM experience_cancellations WHERE mentions(by_user, ?) = 1)"
@@ -206,7 +248,8 @@ final class ExperienceTables {
     }
 
     private boolean hasTable(String name) {
-        return queryInt("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = ?", name) == 1;
+        return queryInt(postgres ? "SELECT COUNT(*) FROM information_schema.tables WHERE table_schema = current_schema()"
+                + " AND table_name = ?" : "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = ?", name) == 1;
     }
 
     int forgetBefore(LocalDate date) {
@@ -220,6 +263,7 @@ final class ExperienceTables {
     private int inTransaction(Work w) {
         try {
             db.setAutoCommit(false);
+            lockTotals();
             int n = w.run();
             for (String t : CHILDREN) {
                 // ON DELETE CASCADE does it when foreign keys are on; this keeps a file opened without them clean too.
@@ -230,11 +274,11 @@ final class ExperienceTables {
                     + " FROM experience_legs o JOIN experiences eo ON eo.id = o.experience_id"
                     + " JOIN experiences el ON el.id = experience_legs.experience_id WHERE eo.shift = el.shift"
                     + " AND o.sim_start_ms = experience_legs.sim_start_ms AND o.to_place = experience_legs.to_place"
-                    + " AND o.from_place IS experience_legs.from_place) AND NOT EXISTS (SELECT 1 FROM experience_legs o"
+                    + " AND o.from_place " + same + " experience_legs.from_place) AND NOT EXISTS (SELECT 1 FROM experience_legs o"
                     + " JOIN experiences eo ON eo.id = o.experience_id JOIN experiences el"
                     + " ON el.id = experience_legs.experience_id WHERE eo.shift = el.shift AND o.counted = 1"
                     + " AND o.sim_start_ms = experience_legs.sim_start_ms AND o.to_place = experience_legs.to_place"
-                    + " AND o.from_place IS experience_legs.from_place)");
+                    + " AND o.from_place " + same + " experience_legs.from_place)");
             for (String sql : REBUILD_TOTALS) {
                 update(sql);
             }
@@ -243,6 +287,9 @@ final class ExperienceTables {
         } catch (SQLException e) {
             rollback();
             throw new MemoryException("cannot erase from the memory (" + e.getMessage() + ")");
+        } catch (RuntimeException e) {
+            rollback(); // as in insert
+            throw e;
         } finally {
             autoCommit();
         }

@@ -25,10 +25,10 @@ public final class LongTermMemory implements AutoCloseable {
     private final Connection db;
     private final ExperienceTables tables;
 
-    private LongTermMemory(String where, Connection db) {
+    private LongTermMemory(String where, Connection db, boolean postgres) {
         this.where = where;
         this.db = db;
-        this.tables = new ExperienceTables(db);
+        this.tables = new ExperienceTables(db, postgres);
     }
 
     /**
@@ -46,10 +46,36 @@ public final class LongTermMemory implements AutoCloseable {
                 s.execute("PRAGMA foreign_keys=ON");
                 s.execute("PRAGMA busy_timeout=5000"); // the server's store writes to the same file
             }
-            return new LongTermMemory(file.toString(), c);
+            return new LongTermMemory(file.toString(), c, false);
         } catch (SQLException e) {
             throw new MemoryException("cannot open the memory " + file + ": " + e.getMessage());
         }
+    }
+
+    /**
+     * Opens the memory in a PostgreSQL database (a {@code kbh serve} store's, which robot processes share), and
+     * brings its schema up to date.
+     *
+     * @param jdbcUrl the driver's URL, {@code jdbc:postgresql://HOST:PORT/DATABASE}
+     * @param where the database as messages name it, without the password
+     * @throws MemoryException naming the database when it cannot be opened or migrated
+     */
+    public static LongTermMemory onPostgresql(String jdbcUrl, String user, String password, String where) {
+        try {
+            Migrations.migrate(jdbcUrl, user, password, Migrations.Dialect.POSTGRESQL);
+        } catch (FlywayException | SQLException e) {
+            throw new MemoryException("cannot bring the memory " + where + " up to date: " + firstLine(e));
+        }
+        try {
+            return new LongTermMemory(where, DriverManager.getConnection(jdbcUrl, user, password), true);
+        } catch (SQLException e) {
+            throw new MemoryException("cannot open the memory " + where + ": " + firstLine(e));
+        }
+    }
+
+    private static String firstLine(Exception e) {
+        String m = String.valueOf(e.getMessage());
+        return m.contains("\n") ? m.substring(0, m.indexOf('\n')) : m;
     }
 
     /**
@@ -71,7 +97,7 @@ public final class LongTermMemory implements AutoCloseable {
                     }
                 }
             }
-            return new LongTermMemory("(in memory)", c);
+            return new LongTermMemory("(in memory)", c, false);
         } catch (SQLException | java.io.IOException e) {
             throw new MemoryException("cannot make an in-memory memory: " + e.getMessage());
         }
@@ -88,9 +114,7 @@ public final class LongTermMemory implements AutoCloseable {
         try {
             Migrations.migrate(url, null, null, Migrations.Dialect.SQLITE);
         } catch (FlywayException | SQLException e) {
-            String m = String.valueOf(e.getMessage());
-            throw new MemoryException("cannot bring the memory " + what + " up to date: "
-                    + (m.contains("\n") ? m.substring(0, m.indexOf('\n')) : m));
+            throw new MemoryException("cannot bring the memory " + what + " up to date: " + firstLine(e));
         }
     }
 

@@ -40,7 +40,14 @@ public final class MemoryManager implements AutoCloseable {
      * @throws MemoryException naming the file
      */
     public static MemoryManager open(Path file, int retentionDays, Supplier<LocalDate> today) {
-        LongTermMemory ltm = LongTermMemory.open(file);
+        return open(LongTermMemory.open(file), retentionDays, today);
+    }
+
+    /**
+     * Takes an open Long-Term Memory (one on PostgreSQL: {@link LongTermMemory#onPostgresql}) and prunes what is
+     * older than the retention limit; closing the manager closes it.
+     */
+    public static MemoryManager open(LongTermMemory ltm, int retentionDays, Supplier<LocalDate> today) {
         try {
             int pruned = ltm.prune(retentionDays, today.get());
             return new MemoryManager(ltm, today, pruned);

@@ -106,7 +106,7 @@ class MigrationsBeforePostgresqlTest {
             }
         }
         Map<String, Integer> after = sums(data);
-        assertEquals(7, after.size(), "V6 and V7 applied");
+        assertEquals(8, after.size(), "V6 to V8 applied");
         assertEquals(before.get("2"), after.get("2"));
         assertEquals(before.get("4"), after.get("4"));
         for (String v : new String[] {"1", "3", "5"}) {
