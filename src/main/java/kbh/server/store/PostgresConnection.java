@@ -48,6 +48,7 @@ final class PostgresConnection {
             case "53300" -> at + " has no connection left (max_connections)";
             case "57P03" -> at + " is starting up or shutting down";
             case "08004" -> at + " asks for a password and the URL gives none";
+            case "08P01" -> at + " answered, but not as a PostgreSQL server does (is that its port?)";
             default -> state.startsWith("08") || state.equals("null") ? unreachable(at, e) : at + " refused: "
                     + serverWords(e);
         };

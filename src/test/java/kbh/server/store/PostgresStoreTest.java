@@ -7,6 +7,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.net.InetAddress;
 import java.net.ServerSocket;
+import java.nio.charset.StandardCharsets;
 import java.util.ArrayList;
 import java.util.HashSet;
 import java.util.List;
@@ -50,6 +51,21 @@ class PostgresStoreTest {
         assertEquals("the store postgresql://kbh:***@127.0.0.1:5432 is not a PostgreSQL URL: it names no database"
                 + " after the host (…@HOST:PORT/DATABASE); write it as postgresql://USER:PASSWORD@HOST:PORT/DATABASE",
                 refusal("postgresql://kbh:" + pw + "@127.0.0.1:5432"));
+        assertEquals("cannot use the PostgreSQL store postgresql://kbh@no-such-host.invalid:5432/kbh: no host of that"
+                + " name is known", refusal("postgresql://kbh:" + pw + "@no-such-host.invalid/kbh"));
+        try (ServerSocket web = new ServerSocket(0, 1, InetAddress.getLoopbackAddress())) { // not PostgreSQL
+            Thread answer = new Thread(() -> {
+                try (java.net.Socket c = web.accept()) {
+                    c.getOutputStream().write("HTTP/1.1 400 Bad Request\r\n\r\n".getBytes(StandardCharsets.US_ASCII));
+                } catch (java.io.IOException e) {
+                    // the test says what the store made of it
+                }
+            });
+            answer.start();
+            assertTrue(refusal("postgresql://kbh:" + pw + "@127.0.0.1:" + web.getLocalPort() + "/kbh").endsWith(
+                    " answered, but not as a PostgreSQL server does (is that its port?)"));
+            answer.join(5_000);
+        }
         assertTrue(refusal("mysql://kbh:" + pw + "@127.0.0.1/kbh").contains("it does not begin with postgresql://"));
         assertTrue(refusal("postgresql://127.0.0.1/kbh").contains("it names no user"));
     }

@@ -74,7 +74,8 @@ class RequestPoolTest {
     void robotsClaimingAtOnceNeverGetTheSameRequest() throws Exception {
         String url = withRequests(200);
         int robots = 4;
-        CyclicBarrier together = new CyclicBarrier(robots);
+        long[] started = new long[1];
+        CyclicBarrier together = new CyclicBarrier(robots, () -> started[0] = System.nanoTime());
         ExecutorService threads = Executors.newFixedThreadPool(robots);
         List<Future<List<Long>>> got = new ArrayList<>();
         for (int r = 0; r < robots; r++) {
@@ -99,7 +100,9 @@ class RequestPoolTest {
             claimers += mine.isEmpty() ? 0 : 1;
             all.addAll(mine);
         }
+        long ms = (System.nanoTime() - started[0]) / 1_000_000;
         threads.shutdownNow();
+        System.out.println("RequestPoolTest: " + robots + " robots claimed 200 requests, 3 a claim, in " + ms + " ms");
         assertEquals(200, all.size(), "no request claimed twice");
         assertEquals(200, new HashSet<>(all).size(), "and every one claimed");
         assertTrue(claimers > 1, "the robots shared the work, they did not take turns: " + claimers);
