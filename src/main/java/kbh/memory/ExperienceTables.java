@@ -39,6 +39,8 @@ final class ExperienceTables {
             + " experience_hand_overs h JOIN experiences e ON e.id = h.experience_id) AS ranked WHERE ago <= "
             + KEPT_RECENT, // named: PostgreSQL 15 wants a subquery in FROM named, SQLite takes the name too
     };
+    /** The namespace of the memory's advisory locks on PostgreSQL ("kbm"), apart from the store's and Flyway's. */
+    private static final int LOCKS = 0x6b626d;
     private static final String[] CHILDREN = {"experience_legs", "experience_hand_overs", "experience_brakes",
         "experience_cancellations", "experience_replans"};
 
@@ -86,7 +88,8 @@ final class ExperienceTables {
                 update("INSERT INTO experience_hand_overs VALUES (?, ?, ?, ?, ?, ?)", id, ++seq, h.receiver(),
                         h.present() ? 1 : 0, h.simMs(), h.hourOfDay());
                 update("INSERT INTO absence_totals VALUES (?, ?, ?, 1) ON CONFLICT(receiver, hour_of_day) DO UPDATE"
-                        + " SET absent = absence_totals.absent + excluded.absent, attempts = absence_totals.attempts + 1",
+                        + " SET absent = absence_totals.absent + excluded.absent,"
+                        + " attempts = absence_totals.attempts + 1",
                         h.receiver(), h.hourOfDay(), h.present() ? 0 : 1);
                 update("INSERT INTO recent_hand_overs VALUES (?, ?, ?, ?, ?, ?)", h.receiver(), e.shift(), h.simMs(), id,
                         seq, h.present() ? 1 : 0);
@@ -137,9 +140,6 @@ final class ExperienceTables {
             }
         }
     }
-
-    /** The namespace of the memory's advisory locks on PostgreSQL ("kbm"), apart from the store's and Flyway's. */
-    private static final int LOCKS = 0x6b626d;
 
     private void notes(String table, long id, List<Experience.Note> notes) throws SQLException {
         for (Experience.Note n : notes) {
@@ -248,8 +248,11 @@ final class ExperienceTables {
     }
 
     private boolean hasTable(String name) {
-        return queryInt(postgres ? "SELECT COUNT(*) FROM information_schema.tables WHERE table_schema = current_schema()"
-                + " AND table_name = ?" : "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = ?", name) == 1;
+        String sql = postgres
+                ? "SELECT COUNT(*) FROM information_schema.tables WHERE table_schema = current_schema()"
+                        + " AND table_name = ?"
+                : "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = ?";
+        return queryInt(sql, name) == 1;
     }
 
     int forgetBefore(LocalDate date) {
@@ -274,7 +277,8 @@ final class ExperienceTables {
                     + " FROM experience_legs o JOIN experiences eo ON eo.id = o.experience_id"
                     + " JOIN experiences el ON el.id = experience_legs.experience_id WHERE eo.shift = el.shift"
                     + " AND o.sim_start_ms = experience_legs.sim_start_ms AND o.to_place = experience_legs.to_place"
-                    + " AND o.from_place " + same + " experience_legs.from_place) AND NOT EXISTS (SELECT 1 FROM experience_legs o"
+                    + " AND o.from_place " + same + " experience_legs.from_place)"
+                    + " AND NOT EXISTS (SELECT 1 FROM experience_legs o"
                     + " JOIN experiences eo ON eo.id = o.experience_id JOIN experiences el"
                     + " ON el.id = experience_legs.experience_id WHERE eo.shift = el.shift AND o.counted = 1"
                     + " AND o.sim_start_ms = experience_legs.sim_start_ms AND o.to_place = experience_legs.to_place"

@@ -71,7 +71,7 @@ final class PostgresConnection {
         return at + " cannot be reached (the network failed: SQLSTATE " + e.getSQLState() + ")";
     }
 
-    /** PostgreSQL's own sentence when the server sent one; else only the error's code (the driver's words are Java's). */
+    /** PostgreSQL's own sentence when the server sent one; else the error's code (the driver's words are Java's). */
     private static String serverWords(SQLException e) {
         if (e instanceof PSQLException p && p.getServerErrorMessage() != null
                 && p.getServerErrorMessage().getMessage() != null) {
@@ -97,7 +97,8 @@ final class PostgresConnection {
             case "25006" -> "the database is read-only";
             case "40001", "40P01" -> "another process changed the same rows at the same time";
             case "42501" -> "the database's user may not change it";
-            default -> s.startsWith("53") ? "the database server is out of resources" : "the database reported an error";
+            default -> s.startsWith("53") ? "the database server is out of resources"
+                    : "the database reported an error";
         };
     }
 }

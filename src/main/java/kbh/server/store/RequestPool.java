@@ -50,8 +50,9 @@ public final class RequestPool {
         // The subquery locks the rows it picks and passes over rows other claims have locked; the outer UPDATE
         // gives them the lease before the lock is let go, at the commit of this one statement.
         String sql = "UPDATE requests SET lease_robot = ?, lease_until = " + UNTIL + " WHERE id IN (SELECT id FROM"
-                + " requests WHERE state NOT IN " + Store.FINISHED + " AND (lease_until IS NULL OR lease_until <= now())"
-                + " ORDER BY id LIMIT ? FOR UPDATE SKIP LOCKED) RETURNING " + Store.REQUEST_COLUMNS + ", lease_until";
+                + " requests WHERE state NOT IN " + Store.FINISHED
+                + " AND (lease_until IS NULL OR lease_until <= now()) ORDER BY id LIMIT ? FOR UPDATE SKIP LOCKED)"
+                + " RETURNING " + Store.REQUEST_COLUMNS + ", lease_until";
         synchronized (store) {
             List<Claimed> got = store.returning(sql, RequestPool::claimed, robot, leaseMillis, limit);
             return got.stream().sorted(Comparator.comparingLong(c -> c.request().id())).toList();

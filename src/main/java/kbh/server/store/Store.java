@@ -363,7 +363,8 @@ public final class Store implements AutoCloseable {
             int position = 0;
             // SQLite keeps its own statement (it deletes the old row, so the rowid order of ties in position is
             // as before); PostgreSQL has no INSERT OR REPLACE and updates the row in place.
-            String insert = postgres == null ? "INSERT OR REPLACE INTO facts(kind, key, text, position) VALUES (?, ?, ?, ?)"
+            String insert = postgres == null
+                    ? "INSERT OR REPLACE INTO facts(kind, key, text, position) VALUES (?, ?, ?, ?)"
                     : "INSERT INTO facts(kind, key, text, position) VALUES (?, ?, ?, ?) ON CONFLICT(kind, key)"
                     + " DO UPDATE SET text = excluded.text, position = excluded.position";
             for (FactRow f : facts) {

@@ -57,11 +57,12 @@ class MigrationsBeforePostgresqlTest {
         String url = "jdbc:sqlite:" + data.resolve(Store.FILE);
         Flyway.configure().dataSource(url, null, null).locations("classpath:" + BEFORE).load().migrate();
         try (Connection c = DriverManager.getConnection(url); Statement s = c.createStatement()) {
-            s.execute("INSERT INTO users(id, secret_hash, created_at) VALUES ('manager', 'hash', '2026-12-01T00:00:00Z')");
+            s.execute("INSERT INTO users(id, secret_hash, created_at) VALUES ('manager', 'hash', '2026-12-01')");
             s.execute("INSERT INTO requests(id, service, requested_by, requested_for, from_place, to_place, state,"
                     + " accepted_at, updated_at) VALUES (7, 'deliverMedicine', 'n01', 'p02', 'nursesRoom',"
                     + " 'femaleWard', 'scheduled', 't', 't')");
-            s.execute("INSERT INTO request_states(request_id, state, run, sim_ms, at) VALUES (7, 'accepted', 1, 10, 't')");
+            s.execute("INSERT INTO request_states(request_id, state, run, sim_ms, at)"
+                    + " VALUES (7, 'accepted', 1, 10, 't')");
             s.execute("INSERT INTO facts VALUES ('user_facts:user/5', 'n01', 'user(n01,nurse,a,b,c)', 0)");
             s.execute("INSERT INTO settings VALUES ('known users', 'n01')");
             s.execute("INSERT INTO runs(started_at, setting, world) VALUES ('t', 'hospital', 'hospital.world')");

@@ -94,7 +94,8 @@ public final class PostgresCluster implements AutoCloseable {
     }
 
     private static void giveToPostgres(Path folder) throws IOException {
-        UserPrincipal postgres = folder.getFileSystem().getUserPrincipalLookupService().lookupPrincipalByName("postgres");
+        UserPrincipal postgres = folder.getFileSystem().getUserPrincipalLookupService()
+                .lookupPrincipalByName("postgres");
         Files.setOwner(folder, postgres);
         Files.setOwner(folder.resolve("pw"), postgres);
     }

@@ -85,7 +85,8 @@ class RequestPoolTest {
                 try (Store s = Store.open(url)) {
                     RequestPool pool = new RequestPool(s);
                     together.await();
-                    for (List<Claimed> c = pool.claim(robot, 60_000, 3); !c.isEmpty(); c = pool.claim(robot, 60_000, 3)) {
+                    for (List<Claimed> c = pool.claim(robot, 60_000, 3); !c.isEmpty();
+                            c = pool.claim(robot, 60_000, 3)) {
                         c.forEach(x -> assertEquals(robot, leaseRobot(s, x.request().id())));
                         mine.addAll(ids(c));
                     }
