@@ -18,7 +18,11 @@ import org.junit.jupiter.api.Test;
  * robot serves them once their leases run out, each once.
  */
 class RequestPoolKillTest {
-    private static final long LEASE = 300;
+    /**
+     * Longer than RequestPoolTest's: r1 renews from another JVM, and a machine busy with other tests may stall it
+     * for a few hundred milliseconds; the issue asks for the requests back within 5 s.
+     */
+    private static final long LEASE = 1000;
 
     @Test
     void whatAKilledProcessHeldIsServedByAnotherRobotWhenItsLeasesRunOut() throws Exception {
@@ -37,8 +41,8 @@ class RequestPoolKillTest {
                     } while (line != null && !line.startsWith("claimed "));
                     assertEquals("claimed 1,2,3", line);
                     RequestPool r2 = new RequestPool(store);
-                    long renewed = System.nanoTime() + 3 * LEASE * 1_000_000;
-                    while (System.nanoTime() < renewed) { // three leases long: r1 renews, so r2 gets nothing
+                    long renewed = System.nanoTime() + 2 * LEASE * 1_000_000;
+                    while (System.nanoTime() < renewed) { // two leases long: r1 renews, so r2 gets nothing
                         assertEquals(List.of(), r2.claim("r2", LEASE, 10), "r1 is alive and renewing");
                         Thread.sleep(50);
                     }

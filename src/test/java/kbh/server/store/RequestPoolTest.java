@@ -85,8 +85,8 @@ class RequestPoolTest {
                 try (Store s = Store.open(url)) {
                     RequestPool pool = new RequestPool(s);
                     together.await();
-                    for (List<Claimed> c = pool.claim(robot, 60_000, 3); !c.isEmpty();
-                            c = pool.claim(robot, 60_000, 3)) {
+                    for (List<Claimed> c = pool.claim(robot, 60_000, 2); !c.isEmpty();
+                            c = pool.claim(robot, 60_000, 2)) {
                         c.forEach(x -> assertEquals(robot, leaseRobot(s, x.request().id())));
                         mine.addAll(ids(c));
                     }
@@ -103,7 +103,7 @@ class RequestPoolTest {
         }
         long ms = (System.nanoTime() - started[0]) / 1_000_000;
         threads.shutdownNow();
-        System.out.println("RequestPoolTest: " + robots + " robots claimed 200 requests, 3 a claim, in " + ms + " ms");
+        System.out.println("RequestPoolTest: " + robots + " robots claimed 200 requests, 2 a claim, in " + ms + " ms");
         assertEquals(200, all.size(), "no request claimed twice");
         assertEquals(200, new HashSet<>(all).size(), "and every one claimed");
         assertTrue(claimers > 1, "the robots shared the work, they did not take turns: " + claimers);
@@ -227,8 +227,9 @@ class RequestPoolTest {
             String robot = "r" + r;
             Random rnd = new Random(seeds.nextLong());
             boolean mortal = r < robots - 1; // one robot always lives, so the work gets done
+            int fatedTurn = r == 0 ? 5 + rnd.nextInt(35) : -1; // one surely dies holding requests
             runs.add(threads.submit(() -> {
-                serve(url, robot, rnd, mortal, run);
+                serve(url, robot, rnd, mortal, fatedTurn, run);
                 return null;
             }));
         }
@@ -243,6 +244,7 @@ class RequestPoolTest {
             }
             run.orphans().forEach((id, dead) -> assertFalse(dead.equals(run.finishedBy().get(id)),
                     "request " + id + " was finished by another robot than " + dead + ", who died holding it"));
+            assertFalse(run.orphans().isEmpty(), "r0 died holding requests");
             long slowest = run.takenOverAfter().values().stream().mapToLong(Long::longValue).max().orElse(0);
             assertTrue(slowest < 5_000, "an orphan waited " + slowest + " ms");
             System.out.println("RequestPoolTest: " + run.orphans().size() + " requests held by robots that died were"
@@ -255,16 +257,22 @@ class RequestPoolTest {
         System.out.println("RequestPoolTest: robots that died or stalled " + run.died());
     }
 
-    private static void serve(String url, String robot, Random rnd, boolean mortal, Run run)
+    /**
+     * One robot's loop: renew, claim, finish one now and then; a mortal robot may die (for good, or a stall after
+     * which it tries to finish what it held) at any turn, and one with a fated turn dies for good at the first turn
+     * from then on that it holds something.
+     */
+    private static void serve(String url, String robot, Random rnd, boolean mortal, int fatedTurn, Run run)
             throws InterruptedException {
         try (Store s = Store.open(url)) {
             RequestPool pool = new RequestPool(s);
             List<Long> held = new ArrayList<>();
             long deadline = System.nanoTime() + PATIENCE.multipliedBy(3).toNanos();
-            while (run.unfinished() && System.nanoTime() < deadline) {
-                if (mortal && rnd.nextInt(60) == 0) {
+            for (int turn = 0; run.unfinished() && System.nanoTime() < deadline; turn++) {
+                boolean fated = fatedTurn >= 0 && turn >= fatedTurn && !held.isEmpty();
+                if (fated || mortal && rnd.nextInt(60) == 0) {
                     run.died().add(robot);
-                    if (rnd.nextBoolean()) {
+                    if (fated || rnd.nextBoolean()) {
                         long now = System.nanoTime();
                         for (long id : held) {
                             run.orphans().put(id, robot);
