@@ -60,7 +60,8 @@ public final class RequestPool {
     }
 
     private static Claimed claimed(ResultSet rs) throws SQLException {
-        return new Claimed(Store.requestRow(rs), rs.getObject(12, OffsetDateTime.class).toInstant());
+        // By name: the request's columns come first, as many as Store.REQUEST_COLUMNS has.
+        return new Claimed(Store.requestRow(rs), rs.getObject("lease_until", OffsetDateTime.class).toInstant());
     }
 
     /**

@@ -30,10 +30,8 @@ class MemoryOnBothTest {
     private static List<String> workload(LongTermMemory m, Store journal) {
         List<String> said = new ArrayList<>();
         Random rnd = new Random(25);
-        journal.insertRequest(new Store.RequestRow(1, "provideInfo", "p01", "p02", "femaleWard", "maleWard", null,
-                null, null, "accepted", null), 1, 0);
-        journal.insertRequest(new Store.RequestRow(2, "provideInfo", "p010", "p02", "femaleWard", "maleWard", null,
-                null, null, "accepted", null), 1, 0);
+        journal.insertRequest(TestRequests.accepted(1, "provideInfo", "p01", null, null, null), 1, 0);
+        journal.insertRequest(TestRequests.accepted(2, "provideInfo", "p010", null, null, null), 1, 0);
         journal.appendEvent(1, 5, "note", 0, "p01 was absent");
         journal.appendEvent(1, 6, "note", 0, "p010 was absent");
         for (int i = 0; i < 80; i++) {

@@ -21,7 +21,6 @@ import java.util.concurrent.Future;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.function.Supplier;
 import kbh.server.store.RequestPool.Claimed;
-import kbh.server.store.Store.RequestRow;
 import org.junit.jupiter.api.AutoClose;
 import org.junit.jupiter.api.Test;
 
@@ -46,8 +45,7 @@ class RequestPoolTest {
         String url = pg.newDatabase();
         try (Store s = Store.open(url)) {
             for (long id = 1; id <= n; id++) {
-                s.insertRequest(new RequestRow(id, "provideInfo", "p02", "p03", "femaleWard", "maleWard", null, null,
-                        null, "accepted", null), 1, id);
+                s.insertRequest(TestRequests.accepted(id, "provideInfo", "p02", null, null, null), 1, id);
             }
         }
         return url;

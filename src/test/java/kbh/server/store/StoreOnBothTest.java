@@ -103,8 +103,8 @@ class StoreOnBothTest {
     }
 
     private static RequestRow request(long id, Boolean confidential, Boolean urgent) {
-        return new RequestRow(id, "deliverObject", "n01", "p02", "nursesRoom", "femaleWard",
-                confidential == null ? null : "letter", confidential, urgent, "accepted", null);
+        return TestRequests.accepted(id, "deliverObject", "n01", confidential == null ? null : "letter", confidential,
+                urgent);
     }
 
     @ParameterizedTest
