@@ -94,8 +94,13 @@ public final class PostgresCluster implements AutoCloseable {
     }
 
     private static void giveToPostgres(Path folder) throws IOException {
-        UserPrincipal postgres = folder.getFileSystem().getUserPrincipalLookupService()
-                .lookupPrincipalByName("postgres");
+        UserPrincipal postgres;
+        try {
+            postgres = folder.getFileSystem().getUserPrincipalLookupService().lookupPrincipalByName("postgres");
+        } catch (java.nio.file.attribute.UserPrincipalNotFoundException e) {
+            throw new IOException("this machine has no user postgres to run initdb as; Debian's postgresql makes"
+                    + " it (apt-get install postgresql)");
+        }
         Files.setOwner(folder, postgres);
         Files.setOwner(folder.resolve("pw"), postgres);
     }
