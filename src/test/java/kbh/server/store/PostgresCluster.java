@@ -39,7 +39,8 @@ public final class PostgresCluster implements AutoCloseable {
     private final int port;
     private final String superPassword = UUID.randomUUID().toString();
     private final String password = UUID.randomUUID().toString();
-    private final Thread stopAtExit = new Thread(this::stop, "postgres-cluster-stop");
+    /** Stops the server and deletes the folder of a cluster nobody closed, when the test JVM ends. */
+    private final Thread stopAtExit = new Thread(this::close, "postgres-cluster-stop");
     private int databases;
 
     /** Makes and starts the cluster, with the role {@value #ROLE} and its database {@code kbh}. */

@@ -27,7 +27,7 @@ class RequestPoolKillTest {
     @Test
     void whatAKilledProcessHeldIsServedByAnotherRobotWhenItsLeasesRunOut() throws Exception {
         try (PostgresCluster pg = new PostgresCluster()) {
-            String url = RequestPoolTest.withRequests(pg, 3);
+            String url = TestRequests.database(pg, 3);
             try (Store store = Store.open(url)) {
                 Process r1 = new ProcessBuilder(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
                         "-cp", System.getProperty("java.class.path"), PoolRobotProcess.class.getName(), url, "r1",

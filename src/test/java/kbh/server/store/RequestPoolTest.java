@@ -37,18 +37,7 @@ class RequestPoolTest {
 
     /** A new database with {@code n} accepted requests, ids 1 to n. */
     private static String withRequests(int n) {
-        return withRequests(pg, n);
-    }
-
-    /** A new database of the cluster with {@code n} accepted requests, ids 1 to n. */
-    static String withRequests(PostgresCluster pg, int n) {
-        String url = pg.newDatabase();
-        try (Store s = Store.open(url)) {
-            for (long id = 1; id <= n; id++) {
-                s.insertRequest(TestRequests.accepted(id, "provideInfo", "p02", null, null, null), 1, id);
-            }
-        }
-        return url;
+        return TestRequests.database(pg, n);
     }
 
     private static List<Long> ids(List<Claimed> claimed) {

@@ -12,4 +12,18 @@ final class TestRequests {
         return new RequestRow(id, service, by, "p02", "femaleWard", "maleWard", item, confidential, urgent, "accepted",
                 null);
     }
+
+    /**
+     * @return the URL of a new database of the cluster holding {@code n} accepted requests, ids 1 to n (here, not in
+     *     a test class: using one would start its cluster)
+     */
+    static String database(PostgresCluster pg, int n) {
+        String url = pg.newDatabase();
+        try (Store s = Store.open(url)) {
+            for (long id = 1; id <= n; id++) {
+                s.insertRequest(accepted(id, "provideInfo", "p02", null, null, null), 1, id);
+            }
+        }
+        return url;
+    }
 }
