@@ -11,7 +11,6 @@ import java.time.LocalDate;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.atomic.AtomicInteger;
-import org.flywaydb.core.Flyway;
 import org.flywaydb.core.api.FlywayException;
 
 /**
@@ -26,10 +25,10 @@ public final class LongTermMemory implements AutoCloseable {
     private final Connection db;
     private final ExperienceTables tables;
 
-    private LongTermMemory(String where, Connection db) {
+    private LongTermMemory(String where, Connection db, boolean postgres) {
         this.where = where;
         this.db = db;
-        this.tables = new ExperienceTables(db);
+        this.tables = new ExperienceTables(db, postgres);
     }
 
     /**
@@ -47,10 +46,36 @@ public final class LongTermMemory implements AutoCloseable {
                 s.execute("PRAGMA foreign_keys=ON");
                 s.execute("PRAGMA busy_timeout=5000"); // the server's store writes to the same file
             }
-            return new LongTermMemory(file.toString(), c);
+            return new LongTermMemory(file.toString(), c, false);
         } catch (SQLException e) {
             throw new MemoryException("cannot open the memory " + file + ": " + e.getMessage());
         }
+    }
+
+    /**
+     * Opens the memory in a PostgreSQL database (a {@code kbh serve} store's, which robot processes share), and
+     * brings its schema up to date.
+     *
+     * @param jdbcUrl the driver's URL, {@code jdbc:postgresql://HOST:PORT/DATABASE}
+     * @param where the database as messages name it, without the password
+     * @throws MemoryException naming the database when it cannot be opened or migrated
+     */
+    public static LongTermMemory onPostgresql(String jdbcUrl, String user, String password, String where) {
+        try {
+            Migrations.migrate(jdbcUrl, user, password, Migrations.Dialect.POSTGRESQL);
+        } catch (FlywayException | SQLException e) {
+            throw new MemoryException("cannot bring the memory " + where + " up to date: " + firstLine(e));
+        }
+        try {
+            return new LongTermMemory(where, DriverManager.getConnection(jdbcUrl, user, password), true);
+        } catch (SQLException e) {
+            throw new MemoryException("cannot open the memory " + where + ": " + firstLine(e));
+        }
+    }
+
+    private static String firstLine(Exception e) {
+        String m = String.valueOf(e.getMessage());
+        return m.contains("\n") ? m.substring(0, m.indexOf('\n')) : m;
     }
 
     /**
@@ -72,7 +97,7 @@ public final class LongTermMemory implements AutoCloseable {
                     }
                 }
             }
-            return new LongTermMemory("(in memory)", c);
+            return new LongTermMemory("(in memory)", c, false);
         } catch (SQLException | java.io.IOException e) {
             throw new MemoryException("cannot make an in-memory memory: " + e.getMessage());
         }
@@ -82,21 +107,14 @@ public final class LongTermMemory implements AutoCloseable {
     private static final String[] SCHEMAS = {"/db/migration/V3__memory.sql", "/db/migration/V5__memory_totals.sql"};
 
     private static String schemaSql(String schema) throws java.io.IOException {
-        try (java.io.InputStream in = LongTermMemory.class.getResourceAsStream(schema)) {
-            if (in == null) {
-                throw new MemoryException("KBH's memory schema " + schema + " is missing from the jar");
-            }
-            return new String(in.readAllBytes(), java.nio.charset.StandardCharsets.UTF_8).replaceAll("--[^\n]*", "");
-        }
+        return Migrations.sqliteText(schema).replaceAll("--[^\n]*", "");
     }
 
     private static void migrate(String url, String what) {
         try {
-            Flyway.configure().dataSource(url, null, null).locations("classpath:db/migration").load().migrate();
-        } catch (FlywayException e) {
-            String m = String.valueOf(e.getMessage());
-            throw new MemoryException("cannot bring the memory " + what + " up to date: "
-                    + (m.contains("\n") ? m.substring(0, m.indexOf('\n')) : m));
+            Migrations.migrate(url, null, null, Migrations.Dialect.SQLITE);
+        } catch (FlywayException | SQLException e) {
+            throw new MemoryException("cannot bring the memory " + what + " up to date: " + firstLine(e));
         }
     }
 

@@ -12,27 +12,39 @@ import java.sql.Statement;
 import java.time.Instant;
 import java.util.ArrayList;
 import java.util.List;
-import org.flywaydb.core.Flyway;
+import kbh.memory.Migrations;
 import org.flywaydb.core.api.FlywayException;
 
 /**
- * The server's data folder: one SQLite file, its schema brought up to date by
- * Flyway's migrations ({@code db/migration}), so that an older folder opens
- * in a newer KBH. One connection, every method synchronized: SQLite writes one
- * transaction at a time anyway, and each write is committed when the method
- * returns (a request is on disk before its 201 is sent).
+ * The server's journal: the data folder's SQLite file, or a PostgreSQL database that many processes share
+ * (docs/postgresql.md). Its schema is brought up to date by Flyway's migrations ({@code db/migration}, the same
+ * files for both), so that an older folder opens in a newer KBH. One connection, every method synchronized: SQLite
+ * writes one transaction at a time anyway, and each write is committed when the method returns (a request is on
+ * disk before its 201 is sent).
  */
 public final class Store implements AutoCloseable {
     /** The database file inside the data folder. */
     public static final String FILE = "kbh.sqlite";
+    /** The namespace of the store's advisory locks on PostgreSQL ("kbh"), apart from Flyway's and others'. */
+    private static final int LOCKS = 0x6b6268;
 
     private final Path file;
-    private final Connection db;
+    /** The file, or the PostgreSQL URL without its password: what messages name. */
+    private final String where;
+    /** Where a PostgreSQL store is; null for SQLite. */
+    private final PostgresUrl postgres;
+    private Connection db;
+    /** On PostgreSQL, set when a failure lost the connection (a restarted server): the next call opens another. */
+    private boolean lost;
+    /** True while {@link #inTransaction} runs: a lost connection is not replaced in the middle of one. */
+    private boolean transaction;
     /** Why the last write failed, until a write is committed again (read by the health check on other threads). */
     private volatile String writeFailure;
 
-    private Store(Path file, Connection db) {
+    private Store(Path file, String where, PostgresUrl postgres, Connection db) {
         this.file = file;
+        this.where = where;
+        this.postgres = postgres;
         this.db = db;
     }
 
@@ -58,8 +70,8 @@ public final class Store implements AutoCloseable {
         }
         String url = "jdbc:sqlite:" + file;
         try {
-            Flyway.configure().dataSource(url, null, null).locations("classpath:db/migration").load().migrate();
-        } catch (FlywayException e) {
+            Migrations.migrate(url, null, null, Migrations.Dialect.SQLITE);
+        } catch (FlywayException | SQLException e) {
             if (made) {
                 forgetEmpty(file); // a file this start made and could not fill is no database to refuse next time
             }
@@ -74,9 +86,36 @@ public final class Store implements AutoCloseable {
                 s.execute("PRAGMA foreign_keys=ON");
                 s.execute("PRAGMA busy_timeout=5000"); // kbh users may write while the server runs
             }
-            return new Store(file, c);
+            return new Store(file, file.toString(), null, c);
         } catch (SQLException e) {
             throw new StoreException("cannot open the database " + file + ": " + e.getMessage());
+        }
+    }
+
+    /**
+     * Opens a PostgreSQL store, {@code postgresql://USER:PASSWORD@HOST:PORT/DATABASE} (or the same after
+     * {@code jdbc:}), and migrates its schema. The database and its user must exist; the user must own the database
+     * (or its schema {@code public}), since the migrations make the tables.
+     *
+     * @throws StoreException saying what a store URL looks like, or naming HOST:PORT and why it cannot be used
+     */
+    public static Store open(String url) {
+        PostgresUrl pg = PostgresUrl.parse(url);
+        Connection c = PostgresConnection.open(pg); // first: its refusal says why in words, Flyway's would not
+        try {
+            Migrations.migrate(pg.jdbc(), pg.user(), pg.password(), Migrations.Dialect.POSTGRESQL);
+        } catch (FlywayException | SQLException e) {
+            closeQuietly(c);
+            throw new StoreException("cannot bring the PostgreSQL store " + pg + " up to date: " + firstLine(e));
+        }
+        return new Store(null, pg.toString(), pg, c);
+    }
+
+    private static void closeQuietly(Connection c) {
+        try {
+            c.close();
+        } catch (SQLException e) {
+            // a connection that cannot even close is gone already
         }
     }
 
@@ -109,9 +148,19 @@ public final class Store implements AutoCloseable {
         return nl < 0 ? m : m.substring(0, nl);
     }
 
-    /** @return the database file */
+    /** @return true for a PostgreSQL store, false for a data folder's SQLite file */
+    boolean onPostgresql() {
+        return postgres != null;
+    }
+
+    /** @return the database file; null for a PostgreSQL store */
     public Path file() {
         return file;
+    }
+
+    /** @return the database file, or the PostgreSQL store's URL without its password: what messages name */
+    public String where() {
+        return where;
     }
 
     // ---- users
@@ -122,11 +171,9 @@ public final class Store implements AutoCloseable {
 
     /** @return false when the id is taken */
     public synchronized boolean addUser(String id, String secretHash) {
-        if (user(id) != null) {
-            return false;
-        }
-        update("INSERT INTO users(id, secret_hash, created_at) VALUES (?, ?, ?)", id, secretHash, now());
-        return true;
+        // One statement: two processes on one PostgreSQL store that add the same id get one true and one false.
+        return update("INSERT INTO users(id, secret_hash, created_at) VALUES (?, ?, ?) ON CONFLICT(id) DO NOTHING", id,
+                secretHash, now()) == 1;
     }
 
     /** @return false when there is no such user */
@@ -260,17 +307,20 @@ public final class Store implements AutoCloseable {
         });
     }
 
+    /** The columns {@link #requestRow} reads, in its order. */
+    static final String REQUEST_COLUMNS = "id, service, requested_by, requested_for, from_place, to_place,"
+            + " item_category, item_confidential, item_urgent, state, reason, robot";
+    /** The states a request ends in. */
+    static final String FINISHED = "('completed', 'failed', 'cancelled')";
+
     /** @return every request, by id */
     public synchronized List<RequestRow> requests() {
-        return requests("SELECT id, service, requested_by, requested_for, from_place, to_place, item_category,"
-                + " item_confidential, item_urgent, state, reason, robot FROM requests ORDER BY id");
+        return requests("SELECT " + REQUEST_COLUMNS + " FROM requests ORDER BY id");
     }
 
     /** @return the requests not completed, failed nor cancelled, by id */
     public synchronized List<RequestRow> outstanding() {
-        return requests("SELECT id, service, requested_by, requested_for, from_place, to_place, item_category,"
-                + " item_confidential, item_urgent, state, reason, robot FROM requests"
-                + " WHERE state NOT IN ('completed', 'failed', 'cancelled') ORDER BY id");
+        return requests("SELECT " + REQUEST_COLUMNS + " FROM requests WHERE state NOT IN " + FINISHED + " ORDER BY id");
     }
 
     /** A request a user made with an Idempotency-Key: its id and the hash of the body it came with. */
@@ -286,9 +336,7 @@ public final class Store implements AutoCloseable {
 
     /** @return the request, or null */
     public synchronized RequestRow request(long id) {
-        List<RequestRow> r = query("SELECT id, service, requested_by, requested_for, from_place, to_place,"
-                + " item_category, item_confidential, item_urgent, state, reason, robot FROM requests WHERE id = ?",
-                Store::requestRow, id);
+        List<RequestRow> r = query("SELECT " + REQUEST_COLUMNS + " FROM requests WHERE id = ?", Store::requestRow, id);
         return r.isEmpty() ? null : r.get(0);
     }
 
@@ -301,7 +349,7 @@ public final class Store implements AutoCloseable {
         return query(sql, Store::requestRow);
     }
 
-    private static RequestRow requestRow(ResultSet rs) throws SQLException {
+    static RequestRow requestRow(ResultSet rs) throws SQLException {
         return new RequestRow(rs.getLong(1), rs.getString(2), rs.getString(3), rs.getString(4), rs.getString(5),
                 rs.getString(6), rs.getString(7), bool(rs, 8), bool(rs, 9), rs.getString(10), rs.getString(11),
                 rs.getString(12));
@@ -332,15 +380,34 @@ public final class Store implements AutoCloseable {
     public synchronized void importFacts(String kind, List<FactRow> facts) {
         inTransaction(() -> {
             int position = 0;
+            // SQLite keeps its own statement (it deletes the old row, so the rowid order of ties in position is
+            // as before); PostgreSQL has no INSERT OR REPLACE and updates the row in place.
+            String insert = postgres == null
+                    ? "INSERT OR REPLACE INTO facts(kind, key, text, position) VALUES (?, ?, ?, ?)"
+                    : "INSERT INTO facts(kind, key, text, position) VALUES (?, ?, ?, ?) ON CONFLICT(kind, key)"
+                    + " DO UPDATE SET text = excluded.text, position = excluded.position";
             for (FactRow f : facts) {
-                update("INSERT OR REPLACE INTO facts(kind, key, text, position) VALUES (?, ?, ?, ?)", kind, f.key(),
-                        f.text(), position++);
+                update(insert, kind, f.key(), f.text(), position++);
             }
         });
     }
 
     /** @return true when the fact replaced one of the same key; false when it was added at the end */
     public synchronized boolean putFact(String kind, String key, String text) {
+        if (postgres == null) {
+            return putFactNow(kind, key, text);
+        }
+        // Another process may put a fact of the kind at the same moment: one at a time, or both would take the same
+        // position, or both insert the same new key.
+        boolean[] replaced = new boolean[1];
+        inTransaction(() -> {
+            lockOnPostgresql("facts " + kind);
+            replaced[0] = putFactNow(kind, key, text);
+        });
+        return replaced[0];
+    }
+
+    private boolean putFactNow(String kind, String key, String text) {
         if (update("UPDATE facts SET text = ? WHERE kind = ? AND key = ?", text, kind, key) == 1) {
             return true;
         }
@@ -408,8 +475,9 @@ public final class Store implements AutoCloseable {
 
     /** @return the number of this start of the server, 1 for the first */
     public synchronized int startRun(String setting, String world) {
-        update("INSERT INTO runs(started_at, setting, world) VALUES (?, ?, ?)", now(), setting, world);
-        return query("SELECT MAX(run) FROM runs", rs -> rs.getInt(1)).get(0);
+        // The row's own number, not MAX(run): processes sharing a PostgreSQL store may start at the same moment.
+        return returning("INSERT INTO runs(started_at, setting, world) VALUES (?, ?, ?) RETURNING run",
+                rs -> rs.getInt(1), now(), setting, world).get(0);
     }
 
     /** @return a setting of the data folder, or null */
@@ -426,10 +494,15 @@ public final class Store implements AutoCloseable {
 
     /**
      * Reads a setting and stores what the change makes of it (null removes it), in one transaction: of two
-     * servers that swap at once, the second's write is refused by SQLite and it fails.
+     * servers that swap at once, the second's write is refused by SQLite and it fails; on PostgreSQL the second
+     * waits for the first and reads what it wrote.
      */
     public synchronized void swapSetting(String key, java.util.function.UnaryOperator<String> change) {
         inTransaction(() -> {
+            if (postgres != null) {
+                // READ COMMITTED would let both read the old value; a lock on the key, held to the commit, cannot.
+                lockOnPostgresql("setting " + key);
+            }
             String next = change.apply(setting(key));
             if (next == null) {
                 update("DELETE FROM settings WHERE key = ?", key);
@@ -437,6 +510,11 @@ public final class Store implements AutoCloseable {
                 putSetting(key, next);
             }
         });
+    }
+
+    /** Inside a transaction on PostgreSQL: waits for, then holds to the commit, the store's lock of that name. */
+    private void lockOnPostgresql(String name) {
+        query("SELECT pg_advisory_xact_lock(?, hashtext(?))", rs -> null, LOCKS, name);
     }
 
     @Override
@@ -450,11 +528,12 @@ public final class Store implements AutoCloseable {
 
     // ---- JDBC plumbing
 
-    private interface Row<T> {
+    /** Reads one row of a result (for the store's own classes too: the {@link RequestPool}). */
+    interface Row<T> {
         T read(ResultSet rs) throws SQLException;
     }
 
-    private <T> List<T> query(String sql, Row<T> row, Object... args) {
+    <T> List<T> query(String sql, Row<T> row, Object... args) {
         try (PreparedStatement ps = prepare(sql, args); ResultSet rs = ps.executeQuery()) {
             List<T> out = new ArrayList<>();
             while (rs.next()) {
@@ -467,7 +546,7 @@ public final class Store implements AutoCloseable {
     }
 
     /** A write that answers rows (UPDATE ... RETURNING): it fails, and clears a failure, as a write does. */
-    private <T> List<T> returning(String sql, Row<T> row, Object... args) {
+    <T> List<T> returning(String sql, Row<T> row, Object... args) {
         try (PreparedStatement ps = prepare(sql, args); ResultSet rs = ps.executeQuery()) {
             List<T> out = new ArrayList<>();
             while (rs.next()) {
@@ -482,7 +561,7 @@ public final class Store implements AutoCloseable {
         }
     }
 
-    private int update(String sql, Object... args) {
+    int update(String sql, Object... args) {
         try (PreparedStatement ps = prepare(sql, args)) {
             int n = ps.executeUpdate();
             if (db.getAutoCommit()) {
@@ -495,19 +574,33 @@ public final class Store implements AutoCloseable {
     }
 
     private PreparedStatement prepare(String sql, Object... args) throws SQLException {
-        PreparedStatement ps = db.prepareStatement(sql);
+        PreparedStatement ps = connection().prepareStatement(sql);
         for (int i = 0; i < args.length; i++) {
             ps.setObject(i + 1, args[i]);
         }
         return ps;
     }
 
+    /**
+     * @return the connection; on PostgreSQL a new one when the last was lost, but never inside a transaction (its
+     *     statements must all go to the connection that began it)
+     */
+    private Connection connection() throws SQLException {
+        if (lost && !transaction) {
+            closeQuietly(db);
+            db = PostgresConnection.connect(postgres);
+            lost = false;
+        }
+        return db;
+    }
+
     private void inTransaction(Runnable work) {
         try {
-            db.setAutoCommit(false);
+            connection().setAutoCommit(false);
         } catch (SQLException e) {
             throw failed("written", e);
         }
+        transaction = true;
         try {
             work.run();
             db.commit();
@@ -520,6 +613,7 @@ public final class Store implements AutoCloseable {
             rollbackQuietly();
             throw e;
         } finally {
+            transaction = false;
             try {
                 db.setAutoCommit(true);
             } catch (SQLException e) {
@@ -541,6 +635,15 @@ public final class Store implements AutoCloseable {
      * neither (the database's path and SQLite's codes are the server's business), and the health check the same.
      */
     private StoreException failed(String how, SQLException e) {
+        if (postgres != null) {
+            lost |= PostgresConnection.lost(e);
+            String sentence = "the server's database could not be " + how + " (" + PostgresConnection.why(e) + ")";
+            if (how.equals("written")) {
+                writeFailure = sentence;
+            }
+            return new StoreException("the PostgreSQL store " + where + " could not be " + how + ": " + e.getMessage()
+                    + " (SQLSTATE " + e.getSQLState() + ")", sentence);
+        }
         String why = switch (e.getErrorCode() & 0xff) { // sqlite-jdbc's vendor code is SQLite's (extended) result code
             case 13 -> "the disk is full"; // SQLITE_FULL
             case 8 -> "its files are read-only"; // SQLITE_READONLY
