@@ -21,6 +21,11 @@ public final class RobotOptions {
                 + " that world).")
     String kind;
 
+    @Option(names = "--robot", paramLabel = "NAME",
+            description = "On a world of several robots, run this one of them alone (kbh serve --store: one robot"
+                + " per process, the robots sharing one database).")
+    String robot;
+
     @Option(names = "--speed", paramLabel = "X", defaultValue = "1",
             description = "Simulated seconds per real second (default: ${DEFAULT-VALUE}, real time).")
     double speed;
@@ -62,7 +67,8 @@ public final class RobotOptions {
             throw new RobotSetup.BadOption("--handovers must be immediate (done on arrival) or confirmed (the robot"
                     + " waits for received ID), not '" + kbh.util.Printable.inLine(handOvers) + "'");
         }
-        RobotSetup setup = RobotSetup.build(world, kind, kbOptions, speed, beforeSetting, memory, fleet);
+        RobotSetup setup = RobotSetup.build(world, kind, kbOptions, speed, beforeSetting, memory,
+                fleet && robot == null, robot);
         boolean confirmed = handOvers.equals("confirmed");
         if (setup.fleet() == null) {
             setup.supervisor().confirmHandOvers(confirmed);

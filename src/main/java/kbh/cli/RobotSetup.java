@@ -45,7 +45,7 @@ record RobotSetup(WorldModel world, String kind, KBPlanner kb, PolicySetting set
      * @throws BadOption naming what is wrong
      */
     static RobotSetup build(String world, String kind, KbOptions kbOptions, double speed) {
-        return build(world, kind, kbOptions, speed, kb -> { }, null, false);
+        return build(world, kind, kbOptions, speed, kb -> { }, null, false, null);
     }
 
     /**
@@ -97,9 +97,11 @@ record RobotSetup(WorldModel world, String kind, KBPlanner kb, PolicySetting set
      * @param memory the Memory Manager (the caller closes it), or null for an empty one of the supervisor's own
      * @param fleet whether a world of several robots runs them all as a fleet (the console's); else the first
      *     alone, and a warning says so
+     * @param only the robot of the world to run alone, by name, or null
      */
     static RobotSetup build(String world, String kind, KbOptions kbOptions, double speed,
-            java.util.function.Consumer<KBPlanner> beforeSetting, kbh.memory.MemoryManager memory, boolean fleet) {
+            java.util.function.Consumer<KBPlanner> beforeSetting, kbh.memory.MemoryManager memory, boolean fleet,
+            String only) {
         if (!(speed > 0) || Double.isInfinite(speed)) { // NaN and infinity too
             throw new BadOption("--speed must be more than 0 (1 is real time, 10 is ten times faster)");
         }
@@ -114,7 +116,14 @@ record RobotSetup(WorldModel world, String kind, KBPlanner kb, PolicySetting set
             throw new BadOption("no world file " + file + " (say --world SETTING, one of "
                     + String.join(", ", SettingFolder.bundledNames()) + ", or --world FILE)");
         }
-        WorldModel model = WorldModel.load(file);
+        WorldModel loaded = WorldModel.load(file);
+        WorldModel model = loaded;
+        if (only != null) {
+            model = loaded.asSeenBy(loaded.robots().stream().filter(r -> r.name().equals(only)).findFirst()
+                    .orElseThrow(() -> new BadOption(file.getFileName() + " has no robot '" + kbh.util.Printable
+                            .inLine(only) + "'; its robots are " + String.join(", ", loaded.robots().stream()
+                                    .map(r -> r.name()).toList()))));
+        }
         if (fleet && model.robots().size() > 1) {
             KBPlanner kb = kbOptions.load(folder.dir());
             beforeSetting.accept(kb);

@@ -40,6 +40,13 @@ public final class ServeCommand implements Callable<Integer> {
             description = "The data folder: users, requests, events, audit (default: ${DEFAULT-VALUE}).")
     Path data;
 
+    @Option(names = "--store", paramLabel = "postgresql://USER:PASSWORD@HOST:PORT/DB",
+            description = {"A PostgreSQL database that the robots of a fleet share, one kbh serve --robot NAME each"
+                    + " (instead of --data): the journal, accounts, facts and memory are the database's, and each"
+                    + " robot claims the requests it serves with a lease, which returns them to the others if the"
+                    + " process dies (docs/postgresql.md)."})
+    String storeUrl;
+
     @Option(names = "--port", paramLabel = "N", defaultValue = "8080",
             description = "TCP port; 0 picks a free one (default: ${DEFAULT-VALUE}).")
     int port;
@@ -119,11 +126,44 @@ public final class ServeCommand implements Callable<Integer> {
         if (retentionDays < 1) {
             return bad("--retention-days must be at least 1, not " + retentionDays);
         }
-        try (FolderLock lock = FolderLock.take(data); Store store = Store.open(data);
-                kbh.server.store.DatabaseLease lease = kbh.server.store.DatabaseLease.claim(store, lock);
-                kbh.memory.MemoryManager memory = kbh.memory.MemoryManager.open(store.file(), retentionDays,
-                        java.time.LocalDate::now)) {
-            // The Long-Term Memory is the data folder's own database: the same file, its own connection.
+        try {
+            if (storeUrl != null) {
+                return onSharedStore();
+            }
+            try (FolderLock lock = FolderLock.take(data); Store store = Store.open(data);
+                    kbh.server.store.DatabaseLease lease = kbh.server.store.DatabaseLease.claim(store, lock);
+                    kbh.memory.MemoryManager memory = kbh.memory.MemoryManager.open(store.file(), retentionDays,
+                            java.time.LocalDate::now)) {
+                // The Long-Term Memory is the data folder's own database: the same file, its own connection.
+                return serve(store, memory, null, "data folder " + data.toAbsolutePath().normalize());
+            }
+        } catch (RobotSetup.BadOption | StoreException | kbh.memory.MemoryException e) {
+            out.println("kbh: " + kbh.util.Printable.of(e.getMessage()));
+            return ExceptionExitCodes.INSTANCE.getExitCode(e);
+        } finally {
+            closed.countDown();
+        }
+    }
+
+    /**
+     * One robot of a fleet on a PostgreSQL database that its robot processes share: the journal, the accounts, the
+     * facts and the memory are the database's; requests go into its pool, and this robot claims what it serves.
+     */
+    private int onSharedStore() {
+        if (robotOptions.robot == null) {
+            return bad("--store serves one robot per process: say which with --robot NAME (a robot of the world;"
+                    + " each of the others in a kbh serve of its own on the same --store)");
+        }
+        kbh.server.store.PostgresUrl pg = kbh.server.store.PostgresUrl.parse(storeUrl);
+        try (Store store = Store.open(storeUrl); kbh.memory.MemoryManager memory = kbh.memory.MemoryManager.open(
+                kbh.memory.LongTermMemory.onPostgresql(pg.jdbc(), pg.user(), pg.password(), pg.toString()),
+                retentionDays, java.time.LocalDate::now)) {
+            return serve(store, memory, new kbh.server.store.RequestPool(store), "store " + store.where());
+        }
+    }
+
+    private int serve(Store store, kbh.memory.MemoryManager memory, kbh.server.store.RequestPool pool, String where) {
+        {
             List<String> factsSaid = new ArrayList<>();
             FactsAdmin[] facts = new FactsAdmin[1];
             RobotSetup robot = robotOptions.buildRobotOrFleet(kb -> {
@@ -132,8 +172,9 @@ public final class ServeCommand implements Callable<Integer> {
             }, memory);
             String held = store.setting("setting");
             if (held != null && !held.equals(robot.kind())) {
-                return bad("the data folder " + data + " holds the " + held + "'s requests; serve the " + held
-                        + " world from it, or give --data another folder");
+                return bad("the " + where + " holds the " + held + "'s requests; serve the " + held
+                        + " world from it, or give " + (pool == null ? "--data another folder" : "--store another"
+                                + " database"));
             }
             store.putSetting("setting", robot.kind());
             AccessPolicy access = new AccessPolicy(robot.kb());
@@ -145,31 +186,27 @@ public final class ServeCommand implements Callable<Integer> {
             Accounts accounts = new Accounts(store, access::role, Duration.ofMinutes(sessionMinutes),
                     Clock.systemUTC());
             RobotSetup.FleetParts f = robot.fleet();
-            try (RobotControlUnit unit = f == null ? new RobotControlUnit(robot.supervisor(), robot.world(), access,
-                    store, accounts, run) : new RobotControlUnit(f.fleet(), f.lane(), f.timeline(), robot.world(), access,
-                    store, accounts, run)) {
+            try (RobotControlUnit unit = pool != null ? new RobotControlUnit(robot.supervisor(), robot.world(), access,
+                    store, accounts, run, pool) : f == null ? new RobotControlUnit(robot.supervisor(), robot.world(),
+                    access, store, accounts, run) : new RobotControlUnit(f.fleet(), f.lane(), f.timeline(),
+                    robot.world(), access, store, accounts, run)) {
                 unit.start();
                 try (KbhServer server = listen(unit, store, facts[0])) {
                     running = server;
                     firstManager(store); // only once it listens: a secret printed for a server that never ran is noise
                     factsSaid.forEach(line -> out.println("kbh serve: " + line));
-                    out.println("kbh serve: the " + robot.kind() + (f == null ? " robot" : " fleet of "
+                    out.println("kbh serve: the " + robot.kind() + (pool != null ? " robot " + robotOptions.robot
+                            + " of a fleet" : f == null ? " robot" : " fleet of "
                             + f.fleet().robots().size() + " robots (" + String.join(", ", f.fleet().robots().stream()
                                     .map(kbh.fleet.Fleet.Member::name).toList()) + ")") + " at http://" + bind + ":"
                             + server.port()
-                            + "/ (data folder " + data.toAbsolutePath().normalize() + ", start " + run
-                            + "); Ctrl-C stops it");
+                            + "/ (" + where + ", start " + run + "); Ctrl-C stops it");
                     out.println("listening on port " + server.port());
                     out.flush();
                     Runtime.getRuntime().addShutdownHook(new Thread(this::stopAndWait, "kbh-serve-stop"));
                     return waitForEnd(unit);
                 }
             }
-        } catch (RobotSetup.BadOption | StoreException | kbh.memory.MemoryException e) {
-            out.println("kbh: " + kbh.util.Printable.of(e.getMessage()));
-            return ExceptionExitCodes.INSTANCE.getExitCode(e);
-        } finally {
-            closed.countDown();
         }
     }
 
@@ -218,7 +255,9 @@ public final class ServeCommand implements Callable<Integer> {
             return;
         }
         String secret = Secrets.generate();
-        store.addUser("manager", Secrets.hash(secret));
+        if (!store.addUser("manager", Secrets.hash(secret))) {
+            return; // another robot's process on the same database made it first, and showed its secret
+        }
         store.audit(null, "add user", "allowed", null, "manager, at the first start");
         out.println("kbh serve: made the account 'manager' with the one-time secret " + secret);
         out.println("  It is shown only now. Log in with it, then set your own: kbh users passwd manager --data "

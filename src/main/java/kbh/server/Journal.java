@@ -118,6 +118,24 @@ final class Journal {
         });
     }
 
+    /** The shared database's pool of requests (kbh serve --store): null for a data folder of this process's own. */
+    private volatile kbh.server.store.RequestPool pool;
+    /** Requests this robot let go (another robot holds their lease now): their local cancel is not journalled. */
+    private final Set<Long> letGo = ConcurrentHashMap.newKeySet();
+
+    /**
+     * Journals this robot's requests in a pool that robot processes share: a request it takes was journalled by
+     * the process that accepted it, and it ends only while the robot holds its lease.
+     */
+    void pooled(kbh.server.store.RequestPool pool) {
+        this.pool = pool;
+    }
+
+    /** The robot gives up a request whose lease another robot holds: its cancel here is not the request's end. */
+    void letGo(long id) {
+        letGo.add(id);
+    }
+
     /** @return the robot of a fleet that holds a request this run, or null (a lone robot's, or one that waits) */
     String holder(long id) {
         return holders.get(id);
@@ -143,6 +161,11 @@ final class Journal {
         keys.put(user, key);
     }
 
+    /** @return the Idempotency-Key of the request the user is posting now, or null */
+    Store.Idempotency key(String user) {
+        return keys.get(user);
+    }
+
     void forgetKey(String user) {
         keys.remove(user);
     }
@@ -154,6 +177,10 @@ final class Journal {
     private void changed(String robot, RequestManager.Entry e) {
         Request r = e.request();
         long sim = simMillis.getAsLong();
+        if (pool != null) {
+            pooledChange(robot, e, sim);
+            return;
+        }
         String holder = holders.get(r.id());
         if (holder != null && !holder.equals(robot) && e.status() != RequestManager.Status.ACCEPTED) {
             // A robot the fleet took it from (its give-up, after the new robot accepted it), or one whose door
@@ -182,6 +209,34 @@ final class Journal {
                     states.put(r.id(), "failed");
                 } // a request refused at intake never got its 201: the audit log has it
             }
+            default -> throw new IllegalStateException("unknown request status " + e.status());
+        }
+    }
+
+    /** A change of a request of the shared pool, at this robot (kbh serve --store). */
+    private void pooledChange(String robot, RequestManager.Entry e, long sim) {
+        long id = e.request().id();
+        switch (e.status()) {
+            case ACCEPTED -> {
+                store.handOn(id, robot, ACCEPTED, "taken by " + robot, run, sim);
+                states.put(id, ACCEPTED);
+                holders.put(id, robot);
+            }
+            case SCHEDULED, IN_SERVICE -> tryWrite(() -> store.updateState(id, e.status().word(), null, run, sim));
+            case COMPLETED, FAILED, CANCELLED -> {
+                if (letGo.remove(id)) {
+                    return; // another robot serves it now
+                }
+                String state = e.status().name().toLowerCase(java.util.Locale.ROOT);
+                states.put(id, state);
+                tryWrite(() -> {
+                    if (!pool.finish(id, robot, state, e.reason(), run, sim)) {
+                        LOG.warn("request {} was {} here, but {} no longer holds its lease: another robot serves"
+                                + " it, and this end is not recorded", id, state, robot);
+                    }
+                });
+            }
+            case REFUSED -> { } // a request this robot's door refused when it claimed it: the claims say so
             default -> throw new IllegalStateException("unknown request status " + e.status());
         }
     }

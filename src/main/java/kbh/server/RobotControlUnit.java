@@ -45,6 +45,9 @@ public final class RobotControlUnit implements AutoCloseable {
     private final kbh.fleet.Fleet fleet;
     private final kbh.fleet.FloorDesk desk;
     private final kbh.supervisor.PlannerLane lane;
+    /** The pool of requests robot processes share (kbh serve --store): null for a data folder of its own. */
+    private final kbh.server.store.RequestPool pool;
+    private final PoolClaims claims;
     /** What panels and the journal see: the lone robot's timeline, or the fleet's merged with its robots'. */
     private final Timeline timeline;
     private final WorldModel world;
@@ -69,7 +72,19 @@ public final class RobotControlUnit implements AutoCloseable {
     public RobotControlUnit(ExecutiveSupervisor es, WorldModel world, AccessPolicy access, Store store,
             Accounts accounts, int run) {
         this(List.of(new Robot(world.robots().get(0).name(), es)), null, null, es.timeline(), world, access, store,
-                accounts, run);
+                accounts, run, null);
+    }
+
+    /**
+     * One robot of a fleet whose processes share a database (kbh serve --store postgresql://... --robot NAME): any
+     * process takes a request into the shared pool, and each robot claims what it serves, with a lease.
+     *
+     * @param es a supervisor not yet activated, of the world's robot of this name
+     */
+    public RobotControlUnit(ExecutiveSupervisor es, WorldModel world, AccessPolicy access, Store store,
+            Accounts accounts, int run, kbh.server.store.RequestPool pool) {
+        this(List.of(new Robot(world.robots().get(0).name(), es)), null, null, es.timeline(), world, access, store,
+                accounts, run, pool);
     }
 
     /**
@@ -82,11 +97,12 @@ public final class RobotControlUnit implements AutoCloseable {
     public RobotControlUnit(kbh.fleet.Fleet fleet, kbh.supervisor.PlannerLane lane, Timeline fleetLine,
             WorldModel world, AccessPolicy access, Store store, Accounts accounts, int run) {
         this(fleet.robots().stream().map(m -> new Robot(m.name(), m.supervisor())).toList(), fleet, lane,
-                merged(fleet, fleetLine), world, access, store, accounts, run);
+                merged(fleet, fleetLine), world, access, store, accounts, run, null);
     }
 
     private RobotControlUnit(List<Robot> robots, kbh.fleet.Fleet fleet, kbh.supervisor.PlannerLane lane,
-            Timeline timeline, WorldModel world, AccessPolicy access, Store store, Accounts accounts, int run) {
+            Timeline timeline, WorldModel world, AccessPolicy access, Store store, Accounts accounts, int run,
+            kbh.server.store.RequestPool pool) {
         this.es = robots.get(0).es();
         this.robots = robots;
         this.fleet = fleet;
@@ -98,10 +114,19 @@ public final class RobotControlUnit implements AutoCloseable {
         this.accounts = accounts;
         this.run = run;
         this.journal = new Journal(store, run, timeline, this::simMillis);
+        this.pool = pool;
         for (Robot r : robots) {
-            journal.watch(fleet == null ? null : r.name(), r.es());
+            journal.watch(fleet == null && pool == null ? null : r.name(), r.es());
         }
-        if (fleet == null) {
+        if (pool != null) {
+            journal.pooled(pool);
+            this.claims = new PoolClaims(pool, robots.get(0).name(), es, journal, run);
+        } else {
+            this.claims = null;
+        }
+        if (pool != null) {
+            this.desk = null; // ids come from the shared database
+        } else if (fleet == null) {
             es.numberRequestsFrom(journal.firstNewId());
             this.desk = null;
         } else {
@@ -144,6 +169,14 @@ public final class RobotControlUnit implements AutoCloseable {
      */
     public void start() {
         robots.forEach(r -> r.es().activate());
+        if (claims != null) {
+            // The pool is the journal of every robot: nothing to replay; what this robot held before goes back.
+            claims.start();
+            if (!es.plansRounds() && "true".equals(store.setting("service_started"))) {
+                es.startService().join();
+            }
+            return;
+        }
         List<Long> again = journal.outstandingAtStart();
         if (run > 1) {
             timeline.add(simMillis(), kbh.util.EventKind.RESTARTED, "Server restarted (start " + run + " on this data folder):"
@@ -344,6 +377,9 @@ public final class RobotControlUnit implements AutoCloseable {
                 Boolean.TRUE.equals(n.item().confidential()), Boolean.TRUE.equals(n.item().urgent()));
         Ack ack;
         RequestForm form = new RequestForm(0, s.user(), n.service(), n.requestedFor(), n.from(), n.to(), item);
+        if (pool != null) {
+            return intoThePool(s, form);
+        }
         try {
             ack = fleet == null ? await(es.submit(form), "take the request") : take(form);
         } catch (StoreException e) { // the journal could not commit it: the request manager took it back
@@ -351,18 +387,65 @@ public final class RobotControlUnit implements AutoCloseable {
                     + " it again when GET /api/health says the store is ok");
         }
         if (!ack.accepted()) {
-            int status = switch (ack.kind()) {
-                case MALFORMED -> 400;
-                case ACCESS -> 403;
-                case UNAVAILABLE -> 503;
-                case QUOTA -> 429;
-                default -> 422;
-            };
-            throw refused(s, "request", status, ack.message(), ack.rule());
+            throw refused(s, "request", status(ack), ack.message(), ack.rule());
         }
         // The audit log's line was written with the request, in its transaction (Journal).
         // The 201 says what was done: accepted (it may be scheduled already; GET /api/requests says so).
         return view(s, Journal.row(request(ack.requestId()), Journal.ACCEPTED, null, journal.holder(ack.requestId())));
+    }
+
+    private static int status(Ack ack) {
+        return switch (ack.kind()) {
+            case MALFORMED -> 400;
+            case ACCESS -> 403;
+            case UNAVAILABLE -> 503;
+            case QUOTA -> 429;
+            default -> 422;
+        };
+    }
+
+    /** A process's posts into the shared pool are weighed one at a time: each sees the one before it. */
+    private final Object poolIntake = new Object();
+
+    /**
+     * A request into the pool that robot processes share: this robot's door weighs it against every outstanding
+     * request of the database (the quota over every robot, the setting's intake), and the database numbers and
+     * journals it, unclaimed; whichever robot has room claims it.
+     */
+    private Views.RequestView intoThePool(Accounts.Session s, RequestForm form) {
+        synchronized (poolIntake) {
+            java.util.Set<Long> here = new java.util.HashSet<>();
+            es.requests().outstanding().forEach(r -> here.add(r.id()));
+            List<Request> others = store.outstanding().stream().filter(r -> !here.contains(r.id()))
+                    .map(RobotControlUnit::request).toList();
+            long mine = others.stream().filter(r -> r.requestedBy().equals(s.user())).count()
+                    + es.requests().outstanding().stream().filter(r -> r.requestedBy().equals(s.user())).count();
+            kbh.supervisor.Door.Refusal full = es.door().quota(s.user(), mine);
+            if (full != null) {
+                throw refused(s, "request", 429, full.sentence(), full.rule());
+            }
+            Ack weighed = await(es.checkOnly(form, others), "take the request");
+            if (!weighed.accepted()) {
+                throw refused(s, "request", status(weighed), weighed.message(), weighed.rule());
+            }
+            kbh.supervisor.Setting setting = es.setting();
+            String service = setting.serviceNamed(form.service());
+            String named = setting.personId(form.requestedFor());
+            String forId = named != null ? named : form.requestedFor();
+            Request.Item i = form.item();
+            Store.RequestRow row = new Store.RequestRow(0, service, s.user(), forId, form.from(), form.to(),
+                    i == null ? null : i.category(), i == null ? null : i.confidential(), i == null ? null
+                            : i.urgent(), Journal.ACCEPTED, null, null);
+            long id = store.insertNewRequest(row, run, simMillis(), journal.key(s.user()), new Store.AuditLine(
+                    s.user(), "request", "request ?: " + service + " for " + forId));
+            return view(s, store.request(id));
+        }
+    }
+
+    private static Request request(Store.RequestRow r) {
+        return new Request(r.id(), r.service(), r.requestedBy(), r.requestedFor(), r.from(), r.to(),
+                r.itemCategory() == null ? null : new Request.Item(r.itemCategory(),
+                        Boolean.TRUE.equals(r.itemConfidential()), Boolean.TRUE.equals(r.itemUrgent())));
     }
 
     /** @return a request this run took, at the robot that holds it, or waiting for one; null when none has it */
@@ -406,7 +489,7 @@ public final class RobotControlUnit implements AutoCloseable {
         for (int i = 0; i < rows.size(); i++) {
             Store.RequestRow r = rows.get(i);
             if (visible.get(i)) {
-                String live = journal.state(r.id());
+                String live = pool == null ? journal.state(r.id()) : null; // the pool's rows are every robot's
                 Views.RequestView v = view(s, live == null ? r : withState(r, live));
                 out.add(OPEN_STATES.contains(v.state()) ? withMayCancel(v, cancellable.contains(v.id()),
                         etas.get(v.id())) : v);
@@ -425,6 +508,15 @@ public final class RobotControlUnit implements AutoCloseable {
 
     /** Withdraws a request, if the Policy-Base's cancellation policy lets the caller. */
     public Views.RequestView cancel(Accounts.Session s, long id) {
+        if (pool != null && request(id) == null) {
+            Store.RequestRow row = store.request(id);
+            if (row == null || !maySee(s.user(), row.requestedBy(), row.requestedFor())) {
+                throw new ApiException(404, "there is no request " + id + " that you may see");
+            }
+            throw refused(s, "cancel", 409, "request " + id + " is " + row.state() + (row.robot() == null ? ""
+                    : " at " + row.robot()) + "; only the robot that holds it can withdraw it: ask at its server",
+                    null);
+        }
         Request r = request(id);
         if (r == null || !maySee(s.user(), r.requestedBy(), r.requestedFor())) {
             throw new ApiException(404, "there is no request " + id + " that you may see");
@@ -777,6 +869,9 @@ public final class RobotControlUnit implements AutoCloseable {
     @Override
     public void close() {
         events.close();
+        if (claims != null) {
+            claims.close(); // what this robot holds unfinished goes back to the pool for the others
+        }
         if (fleet != null) {
             fleet.end(); // robots that stop from now on are shutting down: nothing is handed on
         }
@@ -854,7 +949,7 @@ public final class RobotControlUnit implements AutoCloseable {
             item = new Views.Item(hidden ? "confidential" : r.itemCategory(), r.itemConfidential(), r.itemUrgent());
         }
         return new Views.RequestView(r.id(), r.service(), r.requestedBy(), r.requestedFor(), r.from(), r.to(), item,
-                r.state(), r.reason(), null, null, fleet == null ? null : holderOr(r));
+                r.state(), r.reason(), null, null, pool != null ? r.robot() : fleet == null ? null : holderOr(r));
     }
 
     /** @return the robot that holds the request this run, else the one the journal names (null: it waits) */

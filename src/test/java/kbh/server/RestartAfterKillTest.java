@@ -4,9 +4,6 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import com.fasterxml.jackson.databind.JsonNode;
-import java.io.BufferedReader;
-import java.io.InputStreamReader;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.sql.Connection;
@@ -18,10 +15,7 @@ import java.util.HashSet;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
-import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.TimeUnit;
-import java.util.regex.Matcher;
-import java.util.regex.Pattern;
 import org.junit.jupiter.api.Test;
 
 /**
@@ -31,72 +25,13 @@ import org.junit.jupiter.api.Test;
  * again, and is served; the completed ones stay history.
  */
 class RestartAfterKillTest {
-    /** A kbh serve child process, its port and what it printed. */
-    private static final class Child implements AutoCloseable {
-        final Process process;
-        final int port;
-        final String secret;
-        final StringBuilder output = new StringBuilder();
-
-        Child(Path data) throws Exception {
-            List<String> cmd = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java")
-                    .toString(), "-cp", System.getProperty("java.class.path"),
-                    "-Dkbh.home=" + System.getProperty("kbh.home", "."), "kbh.cli.Kbh", "serve", "--data",
-                    data.toString(), "--port", "0", "--speed", "20"));
-            process = new ProcessBuilder(cmd).redirectErrorStream(true).start();
-            BufferedReader out = new BufferedReader(new InputStreamReader(process.getInputStream(),
-                    StandardCharsets.UTF_8));
-            CompletableFuture<Integer> listening = new CompletableFuture<>();
-            Thread reader = new Thread(() -> {
-                try {
-                    String line;
-                    while ((line = out.readLine()) != null) {
-                        synchronized (output) {
-                            output.append(line).append('\n');
-                        }
-                        Matcher m = Pattern.compile("listening on port (\\d+)").matcher(line);
-                        if (m.find()) {
-                            listening.complete(Integer.parseInt(m.group(1)));
-                        }
-                    }
-                } catch (java.io.IOException e) {
-                    // the process was killed
-                }
-                listening.completeExceptionally(new IllegalStateException("kbh serve ended: " + output));
-            }, "child-output");
-            reader.setDaemon(true);
-            reader.start();
-            port = listening.get(60, TimeUnit.SECONDS);
-            Matcher s;
-            synchronized (output) {
-                s = Pattern.compile("one-time secret (\\S+)").matcher(output);
-            }
-            secret = s.find() ? s.group(1) : null;
-        }
-
-        @Override
-        public void close() throws Exception {
-            process.destroyForcibly().waitFor(10, TimeUnit.SECONDS);
-        }
+    private static ServeChild child(Path data) throws Exception {
+        return new ServeChild(List.of("--data", data.toString(), "--port", "0", "--speed", "20"));
     }
 
-    /** The same HTTP helpers as the in-process server, on the child's port. */
     private static TestServer.Reply call(int port, String method, String path, String token, String body)
             throws Exception {
-        var b = java.net.http.HttpRequest.newBuilder(java.net.URI.create("http://127.0.0.1:" + port + path))
-                .timeout(java.time.Duration.ofSeconds(30));
-        if (token != null) {
-            b.header("Authorization", "Bearer " + token);
-        }
-        if (body != null) {
-            b.header("Content-Type", "application/json"); // a log-in must say it is JSON
-        }
-        b.method(method, body == null ? java.net.http.HttpRequest.BodyPublishers.noBody()
-                : java.net.http.HttpRequest.BodyPublishers.ofString(body));
-        var resp = java.net.http.HttpClient.newHttpClient().send(b.build(),
-                java.net.http.HttpResponse.BodyHandlers.ofString());
-        return new TestServer.Reply(resp.statusCode(), resp.body().isEmpty() ? null
-                : TestServer.JSON.readTree(resp.body()), resp.body());
+        return ServeChild.call(port, method, path, token, body);
     }
 
     private static String login(int port, String user, String secret) throws Exception {
@@ -123,7 +58,7 @@ class RestartAfterKillTest {
         Path data = Files.createTempDirectory("kbh-restart-test");
         List<Long> ids = new ArrayList<>();
         Set<Long> outstandingAtKill = new HashSet<>();
-        try (Child first = new Child(data)) {
+        try (ServeChild first = child(data)) {
             String manager = login(first.port, "manager", first.secret);
             assertEquals(201, call(first.port, "POST", "/api/users", manager,
                     "{\"user\":\"n01\",\"secret\":\"nurse-secret-1\"}").status());
@@ -156,7 +91,7 @@ class RestartAfterKillTest {
         }
         assertTrue(!outstandingAtKill.isEmpty(), "the kill came too late: nothing was outstanding");
 
-        try (Child second = new Child(data)) {
+        try (ServeChild second = child(data)) {
             assertEquals(null, second.secret, "a second start must not make another manager");
             String nurse = login(second.port, "n01", "nurse-secret-1");
             // The last run's requests are planned again in the background: wait until health says it is over.

@@ -47,10 +47,21 @@ public final class RequestPool {
      * @return what was claimed, by id; fewer than the limit (or none) when others hold the rest
      */
     public List<Claimed> claim(String robot, long leaseMillis, int limit) {
+        return claim(robot, leaseMillis, limit, java.util.Set.of());
+    }
+
+    /**
+     * As {@link #claim(String, long, int)}, passing over some requests: those the robot gave up once (another robot
+     * took them over while it still ran), which its supervisor cannot take again under the same id.
+     */
+    public List<Claimed> claim(String robot, long leaseMillis, int limit, java.util.Set<Long> notThese) {
+        // Ids are numbers: written into the statement, they need no array type that SQLite and the driver differ on.
+        String except = notThese.isEmpty() ? "" : " AND id NOT IN (" + String.join(", ", notThese.stream()
+                .sorted().map(String::valueOf).toList()) + ")";
         // The subquery locks the rows it picks and passes over rows other claims have locked; the outer UPDATE
         // gives them the lease before the lock is let go, at the commit of this one statement.
         String sql = "UPDATE requests SET lease_robot = ?, lease_until = " + UNTIL + " WHERE id IN (SELECT id FROM"
-                + " requests WHERE state NOT IN " + Store.FINISHED
+                + " requests WHERE state NOT IN " + Store.FINISHED + except
                 + " AND (lease_until IS NULL OR lease_until <= now()) ORDER BY id LIMIT ? FOR UPDATE SKIP LOCKED)"
                 + " RETURNING " + Store.REQUEST_COLUMNS + ", lease_until";
         synchronized (store) {
@@ -99,6 +110,14 @@ public final class RequestPool {
                 + " SELECT id, ?, ?, ?, ?, ? FROM done";
         synchronized (store) {
             return store.update(sql, state, reason, at, id, robot, state, reason, run, simMs, at) == 1;
+        }
+    }
+
+    /** Returns one request the robot holds to the pool at once. @return false when the robot did not hold it */
+    public boolean unclaim(long id, String robot) {
+        synchronized (store) {
+            return store.update("UPDATE requests SET lease_robot = NULL, lease_until = NULL WHERE id = ? AND"
+                    + " lease_robot = ?", id, robot) == 1;
         }
     }
 

@@ -266,21 +266,47 @@ public final class Store implements AutoCloseable {
      * line of who asked for it (or null), in one transaction: one commit, and neither is written without the other.
      */
     public synchronized void insertRequest(RequestRow r, int run, long simMs, Idempotency key, AuditLine audit) {
+        inTransaction(() -> insertRows(r, run, simMs, key, audit));
+    }
+
+    private void insertRows(RequestRow r, int run, long simMs, Idempotency key, AuditLine audit) {
+        String at = now();
+        if (audit != null) {
+            update("INSERT INTO audit(at, user_id, action, outcome, rule, detail) VALUES (?, ?, ?, ?, ?, ?)", at,
+                    audit.user(), audit.action(), "allowed", null, audit.detail());
+        }
+        update("INSERT INTO requests(id, service, requested_by, requested_for, from_place, to_place, item_category,"
+                + " item_confidential, item_urgent, state, reason, accepted_at, updated_at, idempotency_key,"
+                + " idempotency_hash, robot) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)", r.id(),
+                r.service(), r.requestedBy(), r.requestedFor(), r.from(), r.to(), r.itemCategory(),
+                flag(r.itemConfidential()), flag(r.itemUrgent()), r.state(), r.reason(), at, at,
+                key == null ? null : key.key(), key == null ? null : key.bodyHash(), r.robot());
+        update("INSERT INTO request_states(request_id, state, reason, run, sim_ms, at) VALUES (?, ?, ?, ?, ?, ?)",
+                r.id(), r.state(), r.reason(), run, simMs, at);
+    }
+
+    /**
+     * Records a new request into the pool of a shared database, numbered by the database: the next id after the
+     * largest ever given, taken under a lock of the table, so that two processes never give one id twice. Its row,
+     * first state, Idempotency-Key and audit line are written in one transaction, as {@link #insertRequest} does.
+     *
+     * @param r the request; its id is not read
+     * @return the id it was given
+     */
+    public synchronized long insertNewRequest(RequestRow r, int run, long simMs, Idempotency key, AuditLine audit) {
+        long[] id = new long[1];
         inTransaction(() -> {
-            String at = now();
-            if (audit != null) {
-                update("INSERT INTO audit(at, user_id, action, outcome, rule, detail) VALUES (?, ?, ?, ?, ?, ?)", at,
-                        audit.user(), audit.action(), "allowed", null, audit.detail());
+            if (onPostgresql()) {
+                // Readers go on; a second writer of a new id waits for this commit.
+                update("LOCK TABLE requests IN SHARE ROW EXCLUSIVE MODE");
             }
-            update("INSERT INTO requests(id, service, requested_by, requested_for, from_place, to_place, item_category,"
-                    + " item_confidential, item_urgent, state, reason, accepted_at, updated_at, idempotency_key,"
-                    + " idempotency_hash, robot) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)", r.id(),
-                    r.service(), r.requestedBy(), r.requestedFor(), r.from(), r.to(), r.itemCategory(),
-                    flag(r.itemConfidential()), flag(r.itemUrgent()), r.state(), r.reason(), at, at,
-                    key == null ? null : key.key(), key == null ? null : key.bodyHash(), r.robot());
-            update("INSERT INTO request_states(request_id, state, reason, run, sim_ms, at) VALUES (?, ?, ?, ?, ?, ?)",
-                    r.id(), r.state(), r.reason(), run, simMs, at);
+            id[0] = query("SELECT COALESCE(MAX(id), 0) + 1 FROM requests", rs -> rs.getLong(1)).get(0);
+            RequestRow numbered = new RequestRow(id[0], r.service(), r.requestedBy(), r.requestedFor(), r.from(),
+                    r.to(), r.itemCategory(), r.itemConfidential(), r.itemUrgent(), r.state(), r.reason(), r.robot());
+            insertRows(numbered, run, simMs, key, audit == null ? null : new AuditLine(audit.user(), audit.action(),
+                    audit.detail().replace("request ?", "request " + id[0])));
         });
+        return id[0];
     }
 
     /** Records a request's new state and the change, in one transaction. */

@@ -1,0 +1,242 @@
+package kbh.server;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.sql.Connection;
+import java.sql.ResultSet;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import java.util.Random;
+import java.util.Set;
+import java.util.TreeMap;
+import java.util.TreeSet;
+import kbh.server.store.PostgresCluster;
+import org.junit.jupiter.api.Test;
+
+/**
+ * Issue 25's test of many processes: three {@code kbh serve --store postgresql://... --robot rN} processes, one
+ * robot each, share one PostgreSQL database (a cluster of the test's own) while a client posts requests to
+ * whichever is up; the processes are killed with SIGKILL at random moments, 20 times, and started again (a robot
+ * started again under its name returns what its predecessor held to the pool at once); then r3 is killed while it
+ * holds requests and stays down, so that what it held goes back only when its leases run out, and r1 and r2 serve
+ * it. Every request that got its 201 is completed, exactly once.
+ */
+class FleetOnPostgresqlTest {
+    private static final int KILLS = 20;
+    private static final int REQUESTS = 30;
+    private static final List<String> PLACES = List.of("femaleWard", "maleWard", "receptionRoom", "dinningRoom",
+            "doctorsRoom", "vipCabin", "drugStore", "supportRoom", "diagnosticLab", "intensiveCareUnit");
+
+    /** A robot's process, as the client knows it: its child (null while it starts again) and the nurse's token. */
+    private static final class Robot {
+        final String name;
+        volatile ServeChild child;
+        volatile String token;
+
+        Robot(String name) {
+            this.name = name;
+        }
+    }
+
+    @Test
+    void everyAcceptedRequestIsCompletedOnceWhileProcessesAreKilled() throws Exception {
+        Random random = new Random(25);
+        Path world = Files.createTempFile("kbh-fleet-3", ".world");
+        Files.writeString(world, kbh.bench.FleetBenchmark.fleetWorld(3));
+        try (PostgresCluster pg = new PostgresCluster()) {
+            String url = pg.newDatabase();
+            String db = url.substring(url.lastIndexOf('/') + 1);
+            List<Robot> robots = List.of(new Robot("r1"), new Robot("r2"), new Robot("r3"));
+            List<ServeChild> started = new ArrayList<>();
+            String secret = null;
+            for (Robot r : robots) { // one after another: the first makes the manager and says its secret
+                r.child = start(url, r.name, world);
+                started.add(r.child);
+                secret = secret != null ? secret : r.child.secret;
+            }
+            try {
+                ServeChild first = robots.get(0).child;
+                String manager = first.call("POST", "/api/login", null, "{\"user\":\"manager\",\"secret\":\"" + secret
+                        + "\"}").body().get("token").asText();
+                assertEquals(201, first.call("POST", "/api/users", manager, "{\"user\":\"n01\",\"secret\":"
+                        + "\"nurse-secret-1\"}").status());
+                for (Robot r : robots) {
+                    logIn(r);
+                    assertEquals(200, r.child.call("POST", "/api/robot/start", r.token, null).status());
+                }
+                Set<Long> accepted = new TreeSet<>();
+                int kills = 0;
+                int posted = 0;
+                while (kills < KILLS || posted < REQUESTS) {
+                    // Between two kills, a request or two to a robot that is up (the same key again if the answer
+                    // was lost: the database has it or not).
+                    for (int i = 0; i < 1 + random.nextInt(2) && posted < REQUESTS; i++) {
+                        Long id = post(robots, random, "k-" + posted);
+                        if (id != null) {
+                            accepted.add(id);
+                        }
+                        posted++;
+                    }
+                    if (kills < KILLS) {
+                        Thread.sleep(200 + random.nextInt(1200)); // the robots drive meanwhile
+                        Robot victim = robots.get(random.nextInt(robots.size()));
+                        victim.child.kill();
+                        kills++;
+                        victim.child = start(url, victim.name, world);
+                        started.add(victim.child);
+                        logIn(victim);
+                    }
+                }
+                // Last, r3 is killed while it holds requests and is not started again: what it held goes back to the
+                // pool only when its leases run out, and r1 and r2 serve it.
+                Robot last = robots.get(2);
+                List<Long> held = List.of();
+                long until = System.nanoTime() + 120_000_000_000L;
+                while (held.isEmpty() && System.nanoTime() < until) {
+                    Long id = post(robots, random, "k-last-" + posted++);
+                    if (id != null) {
+                        accepted.add(id);
+                    }
+                    held = heldBy(pg, db, last.name);
+                }
+                assertTrue(!held.isEmpty(), "r3 never held a request to be killed with");
+                last.child.kill();
+                kills++;
+                robots = List.of(robots.get(0), robots.get(1));
+                assertTrue(accepted.size() >= REQUESTS / 2, "too few requests were taken: " + accepted);
+                Map<Long, Integer> completions = awaitCompleted(pg, db, accepted);
+                Map<Long, Integer> notOnce = new TreeMap<>();
+                completions.forEach((id, n) -> {
+                    if (n != 1) {
+                        notOnce.put(id, n);
+                    }
+                });
+                assertTrue(notOnce.isEmpty(), "requests completed other than once (id=times): " + notOnce);
+                assertEquals(accepted, completions.keySet(), "the requests that got a 201");
+                assertEquals(KILLS + 1, kills);
+                for (long id : held) {
+                    List<String> takers = reasons(pg, db, id);
+                    assertTrue(takers.get(takers.size() - 1).matches("taken by r[12]"), "request " + id + ", held by"
+                            + " r3 when it was killed, was not served by r1 or r2: " + takers);
+                }
+                // The kills hit robots at work: requests were taken again after the robot that held them died.
+                int takenAgain = 0;
+                try (Connection c = pg.connect(db); ResultSet rs = c.createStatement().executeQuery("SELECT COUNT(*)"
+                        + " FROM (SELECT request_id FROM request_states WHERE reason LIKE 'taken by %' GROUP BY"
+                        + " request_id HAVING COUNT(*) > 1) AS again")) {
+                    rs.next();
+                    takenAgain = rs.getInt(1);
+                }
+                System.out.println("FleetOnPostgresqlTest: " + kills + " kills, " + accepted.size() + " requests"
+                        + " taken, each completed once; " + takenAgain + " taken again after their robot was killed");
+                assertTrue(takenAgain > 0, "no kill found a robot holding a request: the test tested nothing");
+            } finally {
+                for (ServeChild c : started) {
+                    c.kill();
+                }
+            }
+        }
+    }
+
+    /** @return the unfinished requests a robot holds a lease of, by id */
+    private static List<Long> heldBy(PostgresCluster pg, String db, String robot) throws Exception {
+        List<Long> out = new ArrayList<>();
+        try (Connection c = pg.connect(db); var ps = c.prepareStatement("SELECT id FROM requests WHERE lease_robot = ?"
+                + " AND state NOT IN ('completed', 'failed', 'cancelled') ORDER BY id")) {
+            ps.setString(1, robot);
+            try (ResultSet rs = ps.executeQuery()) {
+                while (rs.next()) {
+                    out.add(rs.getLong(1));
+                }
+            }
+        }
+        return out;
+    }
+
+    /** @return the reasons of a request's "taken by" state rows, in order */
+    private static List<String> reasons(PostgresCluster pg, String db, long id) throws Exception {
+        List<String> out = new ArrayList<>();
+        try (Connection c = pg.connect(db); var ps = c.prepareStatement("SELECT reason FROM request_states WHERE"
+                + " request_id = ? AND reason LIKE 'taken by %' ORDER BY seq")) {
+            ps.setLong(1, id);
+            try (ResultSet rs = ps.executeQuery()) {
+                while (rs.next()) {
+                    out.add(rs.getString(1));
+                }
+            }
+        }
+        return out;
+    }
+
+    private static ServeChild start(String url, String robot, Path world) throws Exception {
+        return new ServeChild(List.of("--store", url, "--robot", robot, "--world", world.toString(), "--kind",
+                "hospital", "--port", "0", "--speed", "20"));
+    }
+
+    private static void logIn(Robot r) throws Exception {
+        r.token = r.child.call("POST", "/api/login", null, "{\"user\":\"n01\",\"secret\":\"nurse-secret-1\"}")
+                .body().get("token").asText();
+    }
+
+    /**
+     * Posts one information request for a random patient between two random places, with an Idempotency-Key, to a
+     * random robot's process; if that process does not answer, the same key goes to another.
+     *
+     * @return the request's id if it was taken (201), else null (the same request outstanding already: 422)
+     */
+    private static Long post(List<Robot> robots, Random random, String key) throws Exception {
+        String from = PLACES.get(random.nextInt(PLACES.size()));
+        String to = PLACES.get((PLACES.indexOf(from) + 1 + random.nextInt(PLACES.size() - 1)) % PLACES.size());
+        String body = "{\"service\":\"provideInfo\",\"for\":\"p0" + (1 + random.nextInt(5)) + "\",\"from\":\"" + from
+                + "\",\"to\":\"" + to + "\"}";
+        for (int attempt = 0; attempt < 10; attempt++) {
+            ServeChild c = robots.get(random.nextInt(robots.size())).child;
+            Robot r = robots.stream().filter(x -> x.child == c).findFirst().orElseThrow();
+            var req = java.net.http.HttpRequest.newBuilder(java.net.URI.create("http://127.0.0.1:" + c.port
+                    + "/api/requests")).timeout(java.time.Duration.ofSeconds(30))
+                    .header("Authorization", "Bearer " + r.token).header("Content-Type", "application/json")
+                    .header("Idempotency-Key", key).POST(java.net.http.HttpRequest.BodyPublishers.ofString(body))
+                    .build();
+            try {
+                var resp = java.net.http.HttpClient.newHttpClient().send(req,
+                        java.net.http.HttpResponse.BodyHandlers.ofString());
+                if (resp.statusCode() == 201) {
+                    return TestServer.JSON.readTree(resp.body()).get("id").asLong();
+                }
+                assertTrue(resp.statusCode() == 422 && resp.body().contains("asks for this already"), "POST " + body
+                        + ": " + resp.statusCode() + " " + resp.body());
+                return null;
+            } catch (java.io.IOException e) {
+                Thread.sleep(200); // killed while it answered: the same key to another robot
+            }
+        }
+        throw new AssertionError("no robot's process took " + body);
+    }
+
+    /** @return how often each request was completed, once every one is (three minutes at most) */
+    private static Map<Long, Integer> awaitCompleted(PostgresCluster pg, String db, Set<Long> ids) throws Exception {
+        long deadline = System.nanoTime() + 240_000_000_000L;
+        Map<Long, Integer> done = new TreeMap<>();
+        while (System.nanoTime() < deadline) {
+            done.clear();
+            try (Connection c = pg.connect(db); ResultSet rs = c.createStatement().executeQuery("SELECT request_id,"
+                    + " COUNT(*) FROM request_states WHERE state = 'completed' GROUP BY request_id")) {
+                while (rs.next()) {
+                    if (ids.contains(rs.getLong(1))) {
+                        done.put(rs.getLong(1), rs.getInt(2));
+                    }
+                }
+            }
+            if (done.keySet().containsAll(ids)) {
+                return done;
+            }
+            Thread.sleep(500);
+        }
+        throw new AssertionError("not completed in time: " + new TreeSet<>(ids).stream().filter(i -> !done
+                .containsKey(i)).toList() + " of " + ids);
+    }
+}
