@@ -105,6 +105,7 @@ class FleetOnPostgresqlTest {
                 }
                 assertTrue(!held.isEmpty(), "r3 never held a request to be killed with");
                 last.child.kill();
+                java.time.Instant killedAt = java.time.Instant.now();
                 kills++;
                 robots = List.of(robots.get(0), robots.get(1));
                 assertTrue(accepted.size() >= REQUESTS / 2, "too few requests were taken: " + accepted);
@@ -119,6 +120,10 @@ class FleetOnPostgresqlTest {
                 assertEquals(accepted, completions.keySet(), "the requests that got a 201");
                 assertEquals(KILLS + 1, kills);
                 for (long id : held) {
+                    // Measured, not asserted (no test times anything): how long its lease kept it from the others.
+                    System.out.println("FleetOnPostgresqlTest: request " + id + " of the killed r3 taken again "
+                            + java.time.Duration.between(killedAt, java.time.Instant.parse(lastTakenAt(pg, db, id)))
+                            .toMillis() + " ms after the kill");
                     List<String> takers = reasons(pg, db, id);
                     assertTrue(takers.get(takers.size() - 1).matches("taken by r[12]"), "request " + id + ", held by"
                             + " r3 when it was killed, was not served by r1 or r2: " + takers);
@@ -155,6 +160,18 @@ class FleetOnPostgresqlTest {
             }
         }
         return out;
+    }
+
+    /** @return when the request was last taken by a robot, as the journal wrote it */
+    private static String lastTakenAt(PostgresCluster pg, String db, long id) throws Exception {
+        try (Connection c = pg.connect(db); var ps = c.prepareStatement("SELECT at FROM request_states WHERE"
+                + " request_id = ? AND reason LIKE 'taken by %' ORDER BY seq DESC LIMIT 1")) {
+            ps.setLong(1, id);
+            try (ResultSet rs = ps.executeQuery()) {
+                rs.next();
+                return rs.getString(1);
+            }
+        }
     }
 
     /** @return the reasons of a request's "taken by" state rows, in order */
