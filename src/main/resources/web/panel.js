@@ -178,10 +178,12 @@ function servingByRobot() {
 function showRobots(robots) {
   session.fleet = robots.length > 1;
   $('robots-card').hidden = !session.fleet;
-  $('col-robot').hidden = !session.fleet;
+  // A robot of a fleet on a shared database lists itself alone, and its requests say which robot holds them.
+  $('col-robot').hidden = !session.fleet && !requestsShown.some((q) => q.robot);
   if (!session.fleet) return;
   const list = $('robots');
-  const drawn = JSON.stringify(robots.map((r) => [r.name, r.state, r.activity]));
+  const drawn = JSON.stringify([session.user, session.may.has('release'),
+    robots.map((r) => [r.name, r.state, r.service_started, r.activity])]);
   if (list.dataset.drawn === drawn) return; // redrawn under a pointer, a button loses its click
   list.dataset.drawn = drawn;
   list.replaceChildren(...robots.map((r) => {
@@ -317,7 +319,7 @@ function showRequests(list) {
     confirming = null; // served, cancelled elsewhere, or no longer ours to cancel: nothing left to confirm
   }
   // Rows drawn anew under a pointer lose its click: draw them only when something in them changed.
-  const drawn = JSON.stringify(list) + '|' + confirming + '|' + session.fleet;
+  const drawn = JSON.stringify(list) + '|' + confirming + '|' + $('col-robot').hidden;
   if (drawn === rowsDrawn) return;
   rowsDrawn = drawn;
   const focused = document.activeElement && document.activeElement.dataset.key;
@@ -334,7 +336,7 @@ function requestRow(q) {
   tr.dataset.state = q.state;
   const cells = [q.id, q.service, q.requested_by, q.requested_for, itemOrRoute(q),
     q.state.replace('_', ' ') + (q.reason ? ' (' + q.reason + ')' : '')];
-  if (session.fleet) cells.push(q.robot || (OPEN.has(q.state) ? 'waits for a robot' : '—'));
+  if (!$('col-robot').hidden) cells.push(q.robot || (OPEN.has(q.state) ? 'waits for a robot' : '—'));
   cells.forEach((text, i) => {
     const td = document.createElement('td');
     td.textContent = text;

@@ -187,7 +187,7 @@ public final class ServeCommand implements Callable<Integer> {
                     Clock.systemUTC());
             RobotSetup.FleetParts f = robot.fleet();
             try (RobotControlUnit unit = pool != null ? new RobotControlUnit(robot.supervisor(), robot.world(), access,
-                    store, accounts, run, pool) : f == null ? new RobotControlUnit(robot.supervisor(), robot.world(),
+                    store, accounts, run, pool, fleetPolicy(robot)) : f == null ? new RobotControlUnit(robot.supervisor(), robot.world(),
                     access, store, accounts, run) : new RobotControlUnit(f.fleet(), f.lane(), f.timeline(),
                     robot.world(), access, store, accounts, run)) {
                 unit.start();
@@ -207,6 +207,16 @@ public final class ServeCommand implements Callable<Integer> {
                     return waitForEnd(unit);
                 }
             }
+        }
+    }
+
+    /** @return the Policy-Base's fleet policy, which robots on a shared database decide by */
+    private static kbh.planner.FleetPolicy fleetPolicy(RobotSetup robot) {
+        try {
+            return new kbh.planner.FleetPolicy(robot.kb());
+        } catch (kbh.planner.PolicyException e) {
+            throw new RobotSetup.BadOption("a robot of a fleet on a shared --store needs its fleet policy, and "
+                    + e.getMessage());
         }
     }
 

@@ -129,7 +129,9 @@ public final class Fleet {
     public Ack submit(RequestForm typed) {
         Ack overQuota;
         try {
-            overQuota = quota(typed.requestedBy());
+            // A form with an id was taken once already (a server's replay after a restart): as at a lone robot's
+            // door, it does not count against the quota a second time.
+            overQuota = typed.id() != 0 ? null : quota(typed.requestedBy());
         } catch (java.util.concurrent.CompletionException e) {
             return Ack.refused(Ack.Kind.POLICY, "the access policy did not answer: "
                     + kbh.util.Failures.describe(e.getCause()), null, null);
@@ -277,7 +279,17 @@ public final class Fleet {
             String from = heldBy.get(r.id());
             if (from == null) {
                 waiting.remove(r.id());
-                Ack ack = place(r, d, false);
+                Ack ack;
+                try {
+                    ack = place(r, d, false);
+                } catch (RuntimeException e) {
+                    // Its robot's journal could not take it: it waits on, to be decided again at the next change.
+                    holder.put(r.id(), null);
+                    waiting.put(r.id(), r);
+                    timeline.add(now(), EventKind.PLANNER_ERROR, "Fleet: request " + r.id() + " waits on: "
+                            + d.robot() + " could not take it (" + kbh.util.Failures.describe(e) + ")", r.id());
+                    continue;
+                }
                 if (!ack.accepted() && d.robot() != null) {
                     refusedAfterWaiting(r, d.robot(), ack);
                 }
@@ -359,7 +371,8 @@ public final class Fleet {
         boolean first = holder.get(r.id()) == null; // a new request, or one that waited for a robot
         if (d.robot() == null) {
             if (isNew) {
-                Ack weighed = robots.get(0).supervisor().checkOnly(form(r), othersOutstanding(r.id(), null)).join();
+                Ack weighed = robots.get(0).supervisor().checkOnly(form(r), othersOutstanding(r.id(),
+                        robots.get(0).name())).join(); // that door weighs its own requests itself
                 if (!weighed.accepted()) {
                     return refusedAtTheDoor(r, null, weighed);
                 }
@@ -454,10 +467,19 @@ public final class Fleet {
      * it stands) and when, and each request it holds with where and when it ends, in its plan's order.
      */
     private FleetPolicy.Robot weigh(Member m) {
-        ExecutiveSupervisor es = m.supervisor();
-        long now = now();
+        return weigh(m.name(), stopped.get(m.name()), m.supervisor(), world);
+    }
+
+    /**
+     * A robot as a fleet rule weighs it (also a robot of a fleet whose processes share a database, which publishes
+     * itself so), its times in seconds from now.
+     *
+     * @param stoppedWhy why it takes no requests now, or null
+     */
+    public static FleetPolicy.Robot weigh(String name, String stoppedWhy, ExecutiveSupervisor es, WorldModel world) {
+        long now = Math.round(es.robot().time() * 1000);
         ExecutiveSupervisor.WorkStart start = es.workStart();
-        String startPlace = start.place() != null ? start.place() : nearestPlace(m);
+        String startPlace = start.place() != null ? start.place() : nearestPlace(es.robot(), world);
         double startSeconds = start.seconds();
         List<FleetPolicy.Held> held = new ArrayList<>();
         RequestManager.View view = es.requests();
@@ -468,7 +490,7 @@ public final class Fleet {
                         Math.max(0, e.getValue().simMs() - now) / 1000.0));
             }
         }
-        return new FleetPolicy.Robot(m.name(), stopped.get(m.name()), startPlace, startSeconds, held);
+        return new FleetPolicy.Robot(name, stoppedWhy, startPlace, startSeconds, held);
     }
 
     /** Every leg between the places, learned where the fleet's memory drove it, else the straight line. */
@@ -486,8 +508,7 @@ public final class Fleet {
         return out;
     }
 
-    private String nearestPlace(Member m) {
-        var s = m.sim().robotState();
+    private static String nearestPlace(kbh.sim.RobotState s, WorldModel world) {
         Place best = null;
         for (Place p : world.places()) {
             if (best == null || Math.hypot(p.x() - s.x(), p.y() - s.y()) < Math.hypot(best.x() - s.x(), best.y() - s.y())) {

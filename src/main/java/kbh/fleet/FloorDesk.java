@@ -15,6 +15,13 @@ import java.util.function.Supplier;
  * caller waits for the answer.
  */
 public final class FloorDesk {
+    /** The floor took no step in time to carry out what was posted: its sentence says so, for a person. */
+    public static final class NoStep extends IllegalStateException {
+        NoStep(String message) {
+            super(message);
+        }
+    }
+
     /** How long a caller waits for the floor to carry out what it posted: far above one step. */
     static final long ANSWER_MS = 30_000;
 
@@ -41,6 +48,7 @@ public final class FloorDesk {
     private void afterStep() {
         try {
             fleet.settle();
+            failed = false; // a settle that works again: the next failure is said again
         } catch (RuntimeException e) {
             if (!failed) {
                 failed = true;
@@ -61,8 +69,8 @@ public final class FloorDesk {
         Runnable queued = () -> {
             try {
                 answer.complete(job.get());
-            } catch (RuntimeException e) {
-                answer.completeExceptionally(e);
+            } catch (RuntimeException | Error e) {
+                answer.completeExceptionally(e); // the caller hears of it; the stepping robot goes on
             }
         };
         work.add(queued);
@@ -71,13 +79,21 @@ public final class FloorDesk {
                 return answer.get(ANSWER_MS, TimeUnit.MILLISECONDS);
             } catch (TimeoutException e) {
                 if (work.remove(queued)) { // never begun: it will not be done later behind the person's back
-                    throw new IllegalStateException("the fleet's floor took no step for " + ANSWER_MS / 1000 + " s"
+                    throw new NoStep("the fleet's floor took no step for " + ANSWER_MS / 1000 + " s"
                             + (fleet.robots().stream().anyMatch(m -> m.supervisor().robotControllerRunning())
                                     ? "" : ": no robot's controller runs") + "; nothing was done");
                 }
-                return answer.get(); // begun on the stepping thread: its answer comes
+                try {
+                    return answer.get(ANSWER_MS, TimeUnit.MILLISECONDS); // begun on the stepping thread: it answers
+                } catch (TimeoutException stuck) {
+                    throw new NoStep("the fleet's floor began this but did not finish it within " + ANSWER_MS / 500
+                            + " s; it may still be done");
+                }
             }
         } catch (ExecutionException e) {
+            if (e.getCause() instanceof Error err) {
+                throw err;
+            }
             throw e.getCause() instanceof RuntimeException r ? r : new IllegalStateException(e.getCause());
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();

@@ -53,8 +53,7 @@ final class BrakeLane implements AutoCloseable {
     void serve(Request request, Response response, Callback callback) {
         String token = bearer(request.getHeaders().get(HttpHeader.AUTHORIZATION));
         java.util.regex.Matcher one = ONE.matcher(Request.getPathInContext(request));
-        String robot = one.matches() ? java.net.URLDecoder.decode(one.group(1), java.nio.charset.StandardCharsets.UTF_8)
-                : null;
+        String robot = one.matches() ? one.group(1) : null; // Jetty gives the path decoded
         try {
             threads.execute(() -> write(response, callback, answer(token, robot)));
         } catch (RejectedExecutionException e) { // the server is closing

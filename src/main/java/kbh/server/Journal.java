@@ -217,12 +217,19 @@ final class Journal {
     private void pooledChange(String robot, RequestManager.Entry e, long sim) {
         long id = e.request().id();
         switch (e.status()) {
-            case ACCEPTED -> {
-                store.handOn(id, robot, ACCEPTED, "taken by " + robot, run, sim);
+            case ACCEPTED -> { // before the claim's answer: a failed write undoes the accept, and the claim is let go
+                if (!pool.advance(id, robot, ACCEPTED, "taken by " + robot, robot, run, sim)) {
+                    throw new kbh.server.store.StoreException(robot + " no longer holds request " + id);
+                }
                 states.put(id, ACCEPTED);
                 holders.put(id, robot);
             }
-            case SCHEDULED, IN_SERVICE -> tryWrite(() -> store.updateState(id, e.status().word(), null, run, sim));
+            case SCHEDULED, IN_SERVICE -> tryWrite(() -> {
+                if (!pool.advance(id, robot, e.status().word(), null, null, run, sim)) {
+                    LOG.warn("request {} is {} here, but {} no longer holds its lease: not recorded", id,
+                            e.status().word(), robot);
+                }
+            });
             case COMPLETED, FAILED, CANCELLED -> {
                 if (letGo.remove(id)) {
                     return; // another robot serves it now

@@ -26,6 +26,8 @@ final class PoolClaims implements AutoCloseable {
     private static final org.slf4j.Logger LOG = org.slf4j.LoggerFactory.getLogger(PoolClaims.class);
 
     private final RequestPool pool;
+    private final PoolFleet fleet;
+    private final Store store;
     private final String robot;
     private final ExecutiveSupervisor es;
     private final Journal journal;
@@ -33,8 +35,11 @@ final class PoolClaims implements AutoCloseable {
     private final Thread thread;
     private volatile boolean stopping;
 
-    PoolClaims(RequestPool pool, String robot, ExecutiveSupervisor es, Journal journal, int run) {
+    PoolClaims(RequestPool pool, PoolFleet fleet, Store store, String robot, ExecutiveSupervisor es, Journal journal,
+            int run) {
         this.pool = pool;
+        this.fleet = fleet;
+        this.store = store;
         this.robot = robot;
         this.es = es;
         this.journal = journal;
@@ -68,57 +73,133 @@ final class PoolClaims implements AutoCloseable {
         }
     }
 
-    /** One round: renew, let go of what was taken over, claim up to {@link #HOLDS}. */
+    /**
+     * One round: renew the leases, let go of what was taken over, say where the robot stands; braked, hand on what
+     * it has not begun; else take what another process's fleet policy reserved for it, then claim up to
+     * {@link #HOLDS} of what it may carry.
+     */
     private void once() {
         Set<Long> held = new HashSet<>(pool.renew(robot, LEASE_MS));
         List<Request> mine = es.requests().outstanding();
         for (Request r : mine) {
             if (!held.contains(r.id())) {
                 // Its lease ran out and another robot claimed it (or it was cancelled elsewhere): stop serving it.
-                journal.letGo(r.id());
-                es.cancelAsOperator(r.id(), "another robot serves it now (its lease here ran out)").join();
+                giveUp(r, "another robot serves it now (its lease here ran out)");
             }
         }
-        int room = HOLDS - (int) mine.stream().filter(r -> held.contains(r.id())).count();
-        if (room <= 0 || stopping) {
+        String stoppedWhy = es.state() == kbh.supervisor.SupervisorState.BRAKED ? "braked" : null;
+        if (stoppedWhy != null) {
+            // As one process's fleet does at a stop: what another robot in service may carry goes back to the pool
+            // (and the request under way where under_way_when_stopped/2 says so); the rest stays with this robot
+            // until it is released.
+            List<String> others = pool.robots(LEASE_MS).stream().filter(o -> !o.name().equals(robot)
+                    && o.stoppedWhy() == null).map(RequestPool.Reported::name).toList();
+            for (Request r : mine) {
+                boolean underWay = es.requests().entry(r.id()).status() == kbh.supervisor.RequestManager.Status.IN_SERVICE;
+                if (held.contains(r.id()) && (!underWay || fleet.handsOnWhenStopped(r))
+                        && others.stream().anyMatch(o -> fleet.mayCarry(o, r))) {
+                    giveUp(r, "handed on: " + robot + " is braked");
+                    pool.unclaim(r.id(), robot);
+                }
+            }
+        }
+        fleet.report(robot, stoppedWhy);
+        if (stoppedWhy != null || stopping) {
+            return; // a braked robot claims nothing
+        }
+        for (long id : held) {
+            Store.RequestRow reserved = es.requests().get(id) == null ? store.request(id) : null;
+            if (reserved != null) { // the fleet policy named this robot when another process took it in
+                take(reserved);
+            } else if (!es.requests().isOutstanding(id)) {
+                // Leased here but not served here (a hand-over to the supervisor failed, or it ended here while
+                // the database did not record it): back to the pool, so that no lease is renewed for nothing.
+                pool.unclaim(id, robot);
+            }
+        }
+        int room = HOLDS - (int) es.requests().outstanding().stream().filter(r -> held.contains(r.id())).count();
+        if (room <= 0) {
             return;
         }
-        for (RequestPool.Claimed c : pool.claim(robot, LEASE_MS, room, givenUp)) {
-            if (es.requests().get(c.request().id()) != null) {
+        Set<Long> passOver = new HashSet<>(givenUp);
+        passOver.addAll(cannotCarry);
+        for (RequestPool.Claimed c : pool.claim(robot, LEASE_MS, room, passOver)) {
+            Store.RequestRow r = c.request();
+            if (es.requests().get(r.id()) != null) {
                 // This robot held it, let it go, and its record keeps the id: another robot must serve it.
-                givenUp.add(c.request().id());
-                pool.unclaim(c.request().id(), robot);
+                givenUp.add(r.id());
+                pool.unclaim(r.id(), robot);
+            } else if (!fleet.mayCarry(robot, request(r))) {
+                cannotCarry.add(r.id()); // the fleet policy's equipment: medicine only in a locked drawer
+                pool.unclaim(r.id(), robot);
             } else {
-                take(c.request());
+                take(r);
             }
         }
+    }
+
+    /** This robot stops serving a request another robot serves now; its cancel here is not the request's end. */
+    private void giveUp(Request r, String why) {
+        journal.letGo(r.id());
+        es.cancelAsOperator(r.id(), why).join();
+    }
+
+    /** Requests this robot may not carry (fleet_policy:may_carry/2): the pool leaves them to the others. */
+    private final Set<Long> cannotCarry = java.util.concurrent.ConcurrentHashMap.newKeySet();
+
+    private static Request request(Store.RequestRow r) {
+        return new Request(r.id(), r.service(), r.requestedBy(), r.requestedFor(), r.from(), r.to(),
+                r.itemCategory() == null ? null : new Request.Item(r.itemCategory(),
+                        Boolean.TRUE.equals(r.itemConfidential()), Boolean.TRUE.equals(r.itemUrgent())));
     }
 
     /** Requests this robot let go and cannot take again under their ids: the pool leaves them to the others. */
     private final Set<Long> givenUp = java.util.concurrent.ConcurrentHashMap.newKeySet();
 
-    /** Hands a claimed request to the supervisor, as it was posted; one its door refuses fails with the reason. */
+    /**
+     * Hands a claimed request to the supervisor, as it was posted, weighed with the pool's other outstanding
+     * requests as at intake; one its door refuses fails with the reason; one it could not be handed goes back.
+     */
     private void take(Store.RequestRow r) {
         Request.Item item = r.itemCategory() == null ? null : new Request.Item(r.itemCategory(),
                 Boolean.TRUE.equals(r.itemConfidential()), Boolean.TRUE.equals(r.itemUrgent()));
-        Ack ack = es.submit(new RequestForm(r.id(), r.requestedBy(), r.service(), r.requestedFor(),
-                item == null ? r.from() : null, item == null ? r.to() : null, item)).join();
+        java.util.Set<Long> here = new HashSet<>();
+        es.requests().outstanding().forEach(x -> here.add(x.id()));
+        List<Request> others = store.outstanding().stream().filter(x -> x.id() != r.id() && !here.contains(x.id()))
+                .map(PoolClaims::request).toList();
+        Ack ack;
+        try {
+            ack = es.submit(new RequestForm(r.id(), r.requestedBy(), r.service(), r.requestedFor(),
+                    item == null ? r.from() : null, item == null ? r.to() : null, item), others).join();
+        } catch (RuntimeException e) {
+            pool.unclaim(r.id(), robot); // not taken (the journal could not write it): the pool keeps it
+            throw e;
+        }
         if (!ack.accepted() && ack.kind() != Ack.Kind.UNAVAILABLE) {
             pool.finish(r.id(), robot, "failed", robot + " could not take it: " + ack.message(), run,
                     Math.round(es.robot().time() * 1000));
         }
     }
 
-    /** Stops claiming and returns what the robot holds unfinished to the pool, for the others to serve now. */
+    /** Stops renewing and claiming (the robot may still finish the work under way; its leases run on a while). */
     @Override
     public void close() {
         stopping = true;
         thread.interrupt();
         try {
             thread.join(5_000);
-            pool.release(robot);
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
+        }
+    }
+
+    /**
+     * Returns what the robot holds unfinished to the pool, for the others to serve now: once the robot has stopped,
+     * so that no request is served here and there at once.
+     */
+    void release() {
+        try {
+            pool.release(robot);
         } catch (RuntimeException e) {
             LOG.warn("could not return {}'s requests to the pool ({}); their leases run out", robot,
                     kbh.util.Failures.describe(e));

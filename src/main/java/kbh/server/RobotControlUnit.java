@@ -48,6 +48,7 @@ public final class RobotControlUnit implements AutoCloseable {
     /** The pool of requests robot processes share (kbh serve --store): null for a data folder of its own. */
     private final kbh.server.store.RequestPool pool;
     private final PoolClaims claims;
+    private final PoolFleet poolFleet;
     /** What panels and the journal see: the lone robot's timeline, or the fleet's merged with its robots'. */
     private final Timeline timeline;
     private final WorldModel world;
@@ -72,7 +73,7 @@ public final class RobotControlUnit implements AutoCloseable {
     public RobotControlUnit(ExecutiveSupervisor es, WorldModel world, AccessPolicy access, Store store,
             Accounts accounts, int run) {
         this(List.of(new Robot(world.robots().get(0).name(), es)), null, null, es.timeline(), world, access, store,
-                accounts, run, null);
+                accounts, run, null, null);
     }
 
     /**
@@ -82,9 +83,9 @@ public final class RobotControlUnit implements AutoCloseable {
      * @param es a supervisor not yet activated, of the world's robot of this name
      */
     public RobotControlUnit(ExecutiveSupervisor es, WorldModel world, AccessPolicy access, Store store,
-            Accounts accounts, int run, kbh.server.store.RequestPool pool) {
+            Accounts accounts, int run, kbh.server.store.RequestPool pool, kbh.planner.FleetPolicy policy) {
         this(List.of(new Robot(world.robots().get(0).name(), es)), null, null, es.timeline(), world, access, store,
-                accounts, run, pool);
+                accounts, run, pool, new PoolFleet(pool, policy, es, world));
     }
 
     /**
@@ -97,12 +98,12 @@ public final class RobotControlUnit implements AutoCloseable {
     public RobotControlUnit(kbh.fleet.Fleet fleet, kbh.supervisor.PlannerLane lane, Timeline fleetLine,
             WorldModel world, AccessPolicy access, Store store, Accounts accounts, int run) {
         this(fleet.robots().stream().map(m -> new Robot(m.name(), m.supervisor())).toList(), fleet, lane,
-                merged(fleet, fleetLine), world, access, store, accounts, run, null);
+                merged(fleet, fleetLine), world, access, store, accounts, run, null, null);
     }
 
     private RobotControlUnit(List<Robot> robots, kbh.fleet.Fleet fleet, kbh.supervisor.PlannerLane lane,
             Timeline timeline, WorldModel world, AccessPolicy access, Store store, Accounts accounts, int run,
-            kbh.server.store.RequestPool pool) {
+            kbh.server.store.RequestPool pool, PoolFleet poolFleet) {
         this.es = robots.get(0).es();
         this.robots = robots;
         this.fleet = fleet;
@@ -115,12 +116,13 @@ public final class RobotControlUnit implements AutoCloseable {
         this.run = run;
         this.journal = new Journal(store, run, timeline, this::simMillis);
         this.pool = pool;
+        this.poolFleet = poolFleet;
         for (Robot r : robots) {
             journal.watch(fleet == null && pool == null ? null : r.name(), r.es());
         }
         if (pool != null) {
             journal.pooled(pool);
-            this.claims = new PoolClaims(pool, robots.get(0).name(), es, journal, run);
+            this.claims = new PoolClaims(pool, poolFleet, store, robots.get(0).name(), es, journal, run);
         } else {
             this.claims = null;
         }
@@ -241,6 +243,8 @@ public final class RobotControlUnit implements AutoCloseable {
             return desk.onFloor(work);
         } catch (StoreException | ApiException e) {
             throw e;
+        } catch (kbh.fleet.FloorDesk.NoStep e) {
+            throw new ApiException(503, e.getMessage()); // the desk's own sentence: the floor took no step
         } catch (java.util.concurrent.CompletionException e) {
             if (e.getCause() instanceof StoreException se) {
                 throw se;
@@ -424,7 +428,10 @@ public final class RobotControlUnit implements AutoCloseable {
             if (full != null) {
                 throw refused(s, "request", 429, full.sentence(), full.rule());
             }
-            Ack weighed = await(es.checkOnly(form, others), "take the request");
+            // Weighed under the id it will likely get (the database's next): the setting's duplicate rule compares ids.
+            RequestForm numbered = new RequestForm(store.maxRequestId() + 1, form.requestedBy(), form.service(),
+                    form.requestedFor(), form.from(), form.to(), form.item());
+            Ack weighed = await(es.checkOnly(numbered, others), "take the request");
             if (!weighed.accepted()) {
                 throw refused(s, "request", status(weighed), weighed.message(), weighed.rule());
             }
@@ -433,11 +440,15 @@ public final class RobotControlUnit implements AutoCloseable {
             String named = setting.personId(form.requestedFor());
             String forId = named != null ? named : form.requestedFor();
             Request.Item i = form.item();
-            Store.RequestRow row = new Store.RequestRow(0, service, s.user(), forId, form.from(), form.to(),
-                    i == null ? null : i.category(), i == null ? null : i.confidential(), i == null ? null
-                            : i.urgent(), Journal.ACCEPTED, null, null);
-            long id = store.insertNewRequest(row, run, simMillis(), journal.key(s.user()), new Store.AuditLine(
-                    s.user(), "request", "request ?: " + service + " for " + forId));
+            // Numbered by the database, and decided by the fleet policy with that number, under its lock.
+            long id = store.insertNewRequest(n -> {
+                kbh.planner.FleetPolicy.Decision d = poolFleet.decide(n, service, s.user(), forId, form.from(),
+                        form.to());
+                return new Store.RequestRow(n, service, s.user(), forId, form.from(), form.to(),
+                        i == null ? null : i.category(), i == null ? null : i.confidential(), i == null ? null
+                                : i.urgent(), Journal.ACCEPTED, d.words(), d.robot());
+            }, run, simMillis(), journal.key(s.user()), new Store.AuditLine(s.user(), "request", "request ?: "
+                    + service + " for " + forId), PoolClaims.LEASE_MS);
             return view(s, store.request(id));
         }
     }
@@ -647,6 +658,17 @@ public final class RobotControlUnit implements AutoCloseable {
         // A fleet: every robot, in the world file's order; the door's refusal (the same for each) stops at the first.
         List<String> said = new ArrayList<>();
         boolean done = false;
+        if (command.equals("brake")) {
+            // STOP: every robot's brake is given before any is waited for, so that no robot waits for another's.
+            List<CompletableFuture<kbh.supervisor.Door.Answer<Boolean>>> each = robots.stream()
+                    .map(r -> r.es().brake(s.user(), PANEL)).toList();
+            for (int i = 0; i < robots.size(); i++) {
+                boolean braked = allowed(s, command, await(each.get(i), command));
+                said.add(robots.get(i).name() + ": " + (braked ? "braked" : "the robot is already braked"));
+                done |= braked;
+            }
+            return audited(s, command, new Views.CommandReply(command, done, String.join("; ", said), fleetState()));
+        }
         for (Robot r : robots) {
             Views.CommandReply one = commandTo(s, command, r.es());
             said.add(r.name() + ": " + one.message());
@@ -870,12 +892,15 @@ public final class RobotControlUnit implements AutoCloseable {
     public void close() {
         events.close();
         if (claims != null) {
-            claims.close(); // what this robot holds unfinished goes back to the pool for the others
+            claims.close(); // no more claims; what it holds goes back to the pool once the robot has stopped
         }
         if (fleet != null) {
             fleet.end(); // robots that stop from now on are shutting down: nothing is handed on
         }
         robots.forEach(r -> r.es().shutdown());
+        if (claims != null) {
+            claims.release(); // the robot has stopped: the others may serve what it held unfinished now
+        }
         if (lane != null) {
             lane.shutdown();
         }

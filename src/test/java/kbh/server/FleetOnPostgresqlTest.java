@@ -147,39 +147,103 @@ class FleetOnPostgresqlTest {
         }
     }
 
-    /** @return the unfinished requests a robot holds a lease of, by id */
-    private static List<Long> heldBy(PostgresCluster pg, String db, String robot) throws Exception {
-        List<Long> out = new ArrayList<>();
-        try (Connection c = pg.connect(db); var ps = c.prepareStatement("SELECT id FROM requests WHERE lease_robot = ?"
-                + " AND state NOT IN ('completed', 'failed', 'cancelled') ORDER BY id")) {
-            ps.setString(1, robot);
-            try (ResultSet rs = ps.executeQuery()) {
-                while (rs.next()) {
-                    out.add(rs.getLong(1));
-                }
+    /**
+     * The fleet policy decides across processes: a medicine posted at r2's process is reserved for r1 (the only
+     * locked drawer), in the policy's words; with r1 braked a new request goes to r2 and says why; the medicine
+     * stays with the braked r1, which no other robot may stand in for.
+     */
+    @Test
+    void theFleetPolicyNamesTheRobotAcrossProcesses() throws Exception {
+        try (PostgresCluster pg = new PostgresCluster()) {
+            String url = pg.newDatabase();
+            String db = url.substring(url.lastIndexOf('/') + 1);
+            Path world = kbh.util.KbhHome.worlds().resolve("hospital-fleet.world");
+            // --speed 1 and no Start Service: the robots take requests and stand, so nothing ends under the test.
+            Robot r1 = new Robot("r1");
+            Robot r2 = new Robot("r2");
+            r1.child = start(url, "r1", world, "1");
+            r2.child = start(url, "r2", world, "1");
+            try {
+                String manager = r1.child.call("POST", "/api/login", null, "{\"user\":\"manager\",\"secret\":\""
+                        + r1.child.secret + "\"}").body().get("token").asText();
+                assertEquals(201, r1.child.call("POST", "/api/users", manager, "{\"user\":\"n01\",\"secret\":"
+                        + "\"nurse-secret-1\"}").status());
+                logIn(r1);
+                logIn(r2);
+                await(() -> pool(pg, db, "SELECT COUNT(*) FROM fleet_robots").equals("2"), "both robots report");
+                TestServer.Reply medicine = r2.child.call("POST", "/api/requests", r2.token, "{\"service\":"
+                        + "\"deliverMedicine\",\"for\":\"p02\",\"from\":\"nursesRoom\",\"to\":\"femaleWard\"}");
+                assertEquals(201, medicine.status(), medicine.raw());
+                long m = medicine.body().get("id").asLong();
+                assertEquals("r1", medicine.body().path("robot").asText(), medicine.raw());
+                assertTrue(medicine.body().path("reason").asText().startsWith("request " + m + " went to r1: r2 has"
+                        + " no locked drawer"), medicine.raw());
+                await(() -> reasons(pg, db, m).contains("taken by r1"), "r1 takes the medicine reserved for it");
+
+                assertEquals(200, r1.child.call("POST", "/api/robot/brake", r1.token, null).status());
+                await(() -> "braked".equals(pool(pg, db, "SELECT stopped_why FROM fleet_robots WHERE name = 'r1'")),
+                        "r1 reports that it is braked");
+                TestServer.Reply info = r1.child.call("POST", "/api/requests", r1.token, "{\"service\":\"provideInfo\","
+                        + "\"for\":\"p03\",\"from\":\"femaleWard\",\"to\":\"maleWard\"}");
+                assertEquals(201, info.status(), info.raw());
+                long i = info.body().get("id").asLong();
+                assertEquals("r2", info.body().path("robot").asText(), info.raw());
+                assertTrue(info.body().path("reason").asText().contains("r1 is stopped (braked)"), info.raw());
+                await(() -> reasons(pg, db, i).contains("taken by r2"), "r2 takes the information request");
+                // r2 has claimed since r1 braked: the medicine is still r1's, never r2's.
+                assertEquals(List.of("taken by r1"), reasons(pg, db, m));
+                assertEquals("r1", pool(pg, db, "SELECT lease_robot FROM requests WHERE id = " + m));
+            } finally {
+                r1.child.kill();
+                r2.child.kill();
             }
         }
-        return out;
+    }
+
+    /** @return the first column of the query's first row, as text, or null */
+    private static String pool(PostgresCluster pg, String db, String sql) throws Exception {
+        try (Connection c = pg.connect(db); ResultSet rs = c.createStatement().executeQuery(sql)) {
+            return rs.next() ? rs.getString(1) : null;
+        }
+    }
+
+    private interface Check {
+        boolean holds() throws Exception;
+    }
+
+    /** Waits (a minute at most) until the check holds: the robots' processes renew and claim every 0.4 s. */
+    private static void await(Check check, String what) throws Exception {
+        long deadline = System.nanoTime() + 60_000_000_000L;
+        while (!check.holds()) {
+            assertTrue(System.nanoTime() < deadline, "did not happen: " + what);
+            Thread.sleep(100);
+        }
+    }
+
+    /** @return the unfinished requests a robot holds a lease of, by id */
+    private static List<Long> heldBy(PostgresCluster pg, String db, String robot) throws Exception {
+        return column(pg, db, "SELECT id FROM requests WHERE lease_robot = ? AND state NOT IN ('completed', 'failed',"
+                + " 'cancelled') ORDER BY id", robot).stream().map(Long::valueOf).toList();
     }
 
     /** @return when the request was last taken by a robot, as the journal wrote it */
     private static String lastTakenAt(PostgresCluster pg, String db, long id) throws Exception {
-        try (Connection c = pg.connect(db); var ps = c.prepareStatement("SELECT at FROM request_states WHERE"
-                + " request_id = ? AND reason LIKE 'taken by %' ORDER BY seq DESC LIMIT 1")) {
-            ps.setLong(1, id);
-            try (ResultSet rs = ps.executeQuery()) {
-                rs.next();
-                return rs.getString(1);
-            }
-        }
+        List<String> at = column(pg, db, "SELECT at FROM request_states WHERE request_id = ? AND reason LIKE"
+                + " 'taken by %' ORDER BY seq", id);
+        return at.get(at.size() - 1);
     }
 
     /** @return the reasons of a request's "taken by" state rows, in order */
     private static List<String> reasons(PostgresCluster pg, String db, long id) throws Exception {
+        return column(pg, db, "SELECT reason FROM request_states WHERE request_id = ? AND reason LIKE 'taken by %'"
+                + " ORDER BY seq", id);
+    }
+
+    /** @return the first column of the rows of a query with one parameter, as text */
+    private static List<String> column(PostgresCluster pg, String db, String sql, Object arg) throws Exception {
         List<String> out = new ArrayList<>();
-        try (Connection c = pg.connect(db); var ps = c.prepareStatement("SELECT reason FROM request_states WHERE"
-                + " request_id = ? AND reason LIKE 'taken by %' ORDER BY seq")) {
-            ps.setLong(1, id);
+        try (Connection c = pg.connect(db); var ps = c.prepareStatement(sql)) {
+            ps.setObject(1, arg);
             try (ResultSet rs = ps.executeQuery()) {
                 while (rs.next()) {
                     out.add(rs.getString(1));
@@ -190,8 +254,12 @@ class FleetOnPostgresqlTest {
     }
 
     private static ServeChild start(String url, String robot, Path world) throws Exception {
+        return start(url, robot, world, "20");
+    }
+
+    private static ServeChild start(String url, String robot, Path world, String speed) throws Exception {
         return new ServeChild(List.of("--store", url, "--robot", robot, "--world", world.toString(), "--kind",
-                "hospital", "--port", "0", "--speed", "20"));
+                "hospital", "--port", "0", "--speed", speed));
     }
 
     private static void logIn(Robot r) throws Exception {

@@ -54,6 +54,7 @@ class FleetServerTest {
             assertEquals(201, i.status(), i.raw());
             info = i.body().get("id").asLong();
             String infoRobot = i.body().get("robot").asText();
+            assertEquals("r2", infoRobot, "r2 reaches the Female Ward first: " + i.raw());
 
             // why gives the fleet policy's words first, then the robot's own plan.
             JsonNode why = server.get("/api/why", nurse).body();
@@ -70,9 +71,7 @@ class FleetServerTest {
                     + " with r2");
             JsonNode infoNow = awaitRequest(server, nurse, info, q -> "r1".equals(q.path("robot").asText(null)));
             assertEquals("accepted", infoNow.get("state").asText(), infoNow.toString());
-            if (infoRobot.equals("r2")) {
-                assertEquals("taken by r1 from r2", infoNow.get("reason").asText(), infoNow.toString());
-            }
+            assertEquals("taken by r1 from r2", infoNow.get("reason").asText(), infoNow.toString());
 
             // With r1 braked too, a new medicine waits for a robot with a locked drawer, journalled. The same
             // medicine as one r1 holds is refused at once, with the words of r1's door, as a lone robot refuses it.
@@ -116,6 +115,7 @@ class FleetServerTest {
                     && System.nanoTime() < deadline) {
                 Thread.sleep(50); // the last run's requests are handed to the fleet one by one
             }
+            assertEquals(0, server.get("/api/health", null).body().path("replaying").asInt(-1), "the replay ended");
             JsonNode list = server.get("/api/requests", nurse).body();
             while (!allHeld(list) && System.nanoTime() < deadline) {
                 Thread.sleep(50);

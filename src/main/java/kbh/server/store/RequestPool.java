@@ -113,6 +113,56 @@ public final class RequestPool {
         }
     }
 
+    /**
+     * Records a state the robot's work reached (taken, scheduled, in service), only while the robot holds the lease
+     * and the request is not finished, in one statement as {@link #finish} does: a robot that lost the lease (a
+     * stall) cannot bring back a request another robot finished.
+     *
+     * @param takenBy the robot, for the row's robot column when it takes the request; null to leave it
+     * @return false when the robot no longer holds the lease, or the request is finished
+     */
+    public boolean advance(long id, String robot, String state, String reason, String takenBy, int run, long simMs) {
+        String at = Instant.now().toString();
+        String sql = "WITH done AS (UPDATE requests SET state = ?, reason = ?, updated_at = ?, robot = COALESCE(?,"
+                + " robot) WHERE id = ? AND lease_robot = ? AND state NOT IN " + Store.FINISHED + " RETURNING id)"
+                + " INSERT INTO request_states(request_id, state, reason, run, sim_ms, at)"
+                + " SELECT id, ?, ?, ?, ?, ? FROM done";
+        synchronized (store) {
+            return store.update(sql, state, reason, at, takenBy, id, robot, state, reason, run, simMs, at) == 1;
+        }
+    }
+
+    /**
+     * Says where a robot stands for the fleet policy: what it holds, and from when it is free, seconds from now.
+     *
+     * @param held a line "id|by|end place|seconds" for each request it holds, in its plan's order
+     */
+    public void report(String robot, String stoppedWhy, String startPlace, double startSeconds, List<String> held) {
+        synchronized (store) {
+            store.update("INSERT INTO fleet_robots(name, stopped_why, start_place, start_seconds, held, seen_at)"
+                    + " VALUES (?, ?, ?, ?, ?, now()) ON CONFLICT(name) DO UPDATE SET stopped_why = excluded.stopped_why,"
+                    + " start_place = excluded.start_place, start_seconds = excluded.start_seconds,"
+                    + " held = excluded.held, seen_at = excluded.seen_at", robot, stoppedWhy, startPlace, startSeconds,
+                    String.join("\n", held));
+        }
+    }
+
+    /** A robot as it last reported, and how many seconds ago (its times were counted from then). */
+    public record Reported(String name, String stoppedWhy, String startPlace, double startSeconds, List<String> held,
+            double ageSeconds) {
+    }
+
+    /** @return the robots that reported within the lease (a process that stopped renewing is gone), by name */
+    public List<Reported> robots(long leaseMillis) {
+        synchronized (store) {
+            return store.query("SELECT name, stopped_why, start_place, start_seconds, held, EXTRACT(EPOCH FROM now() -"
+                    + " seen_at) FROM fleet_robots WHERE seen_at > now() - ? * interval '1 millisecond' ORDER BY name",
+                    rs -> new Reported(rs.getString(1), rs.getString(2), rs.getString(3), rs.getDouble(4),
+                            rs.getString(5).isEmpty() ? List.of() : List.of(rs.getString(5).split("\n")),
+                            rs.getDouble(6)), leaseMillis);
+        }
+    }
+
     /** Returns one request the robot holds to the pool at once. @return false when the robot did not hold it */
     public boolean unclaim(long id, String robot) {
         synchronized (store) {

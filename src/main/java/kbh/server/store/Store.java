@@ -290,10 +290,13 @@ public final class Store implements AutoCloseable {
      * largest ever given, taken under a lock of the table, so that two processes never give one id twice. Its row,
      * first state, Idempotency-Key and audit line are written in one transaction, as {@link #insertRequest} does.
      *
-     * @param r the request; its id is not read
+     * @param rowFor the request, given its id (a fleet policy's decision names it): the id in the row is not read;
+     *     its robot, when it names one, is reserved the request: it gets the lease, as if it had claimed it, for
+     *     {@code leaseMillis} (PostgreSQL only); asked while the table is locked
      * @return the id it was given
      */
-    public synchronized long insertNewRequest(RequestRow r, int run, long simMs, Idempotency key, AuditLine audit) {
+    public synchronized long insertNewRequest(java.util.function.LongFunction<RequestRow> rowFor, int run, long simMs,
+            Idempotency key, AuditLine audit, long leaseMillis) {
         long[] id = new long[1];
         inTransaction(() -> {
             if (onPostgresql()) {
@@ -301,10 +304,15 @@ public final class Store implements AutoCloseable {
                 update("LOCK TABLE requests IN SHARE ROW EXCLUSIVE MODE");
             }
             id[0] = query("SELECT COALESCE(MAX(id), 0) + 1 FROM requests", rs -> rs.getLong(1)).get(0);
+            RequestRow r = rowFor.apply(id[0]);
             RequestRow numbered = new RequestRow(id[0], r.service(), r.requestedBy(), r.requestedFor(), r.from(),
                     r.to(), r.itemCategory(), r.itemConfidential(), r.itemUrgent(), r.state(), r.reason(), r.robot());
             insertRows(numbered, run, simMs, key, audit == null ? null : new AuditLine(audit.user(), audit.action(),
                     audit.detail().replace("request ?", "request " + id[0])));
+            if (r.robot() != null && onPostgresql()) {
+                update("UPDATE requests SET lease_robot = robot, lease_until = now() + ? * interval '1 millisecond'"
+                        + " WHERE id = ?", leaseMillis, id[0]);
+            }
         });
         return id[0];
     }
