@@ -213,8 +213,10 @@ class RequestPoolTest {
         for (int r = 0; r < robots; r++) {
             String robot = "r" + r;
             Random rnd = new Random(seeds.nextLong());
-            boolean mortal = r < robots - 1; // one robot always lives, so the work gets done
-            int fatedTurn = r == 0 ? 5 + rnd.nextInt(35) : -1; // one surely dies holding requests
+            // One robot always lives, so the work gets done; r0 surely dies holding requests, at its fated turn and
+            // not before (dying earlier, it might hold none, and the test would have nobody's orphans to check).
+            boolean mortal = r > 0 && r < robots - 1;
+            int fatedTurn = r == 0 ? 5 + rnd.nextInt(35) : -1;
             runs.add(threads.submit(() -> {
                 serve(url, robot, rnd, mortal, fatedTurn, run);
                 return null;
