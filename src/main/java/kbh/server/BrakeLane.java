@@ -52,6 +52,11 @@ final class BrakeLane implements AutoCloseable {
     /** Serves the brake on the lane's threads; the caller's thread returns at once. */
     void serve(Request request, Response response, Callback callback) {
         String token = bearer(request.getHeaders().get(HttpHeader.AUTHORIZATION));
+        if (request.getLength() != 0) {
+            // The lane reads no body: the connection cannot be used again, and the client is told so, or its next
+            // request on it would meet a closed socket.
+            response.getHeaders().put(HttpHeader.CONNECTION, "close");
+        }
         java.util.regex.Matcher one = ONE.matcher(Request.getPathInContext(request));
         String robot = one.matches() ? one.group(1) : null; // Jetty gives the path decoded
         try {
