@@ -108,6 +108,9 @@ final class PoolClaims implements AutoCloseable {
             return; // a braked robot claims nothing
         }
         for (long id : held) {
+            if (pending.contains(id)) {
+                continue; // being handed to the supervisor now
+            }
             Store.RequestRow reserved = es.requests().get(id) == null ? store.request(id) : null;
             if (reserved != null) { // the fleet policy named this robot when another process took it in
                 take(reserved);
@@ -117,7 +120,8 @@ final class PoolClaims implements AutoCloseable {
                 pool.unclaim(id, robot);
             }
         }
-        int room = HOLDS - (int) es.requests().outstanding().stream().filter(r -> held.contains(r.id())).count();
+        int room = HOLDS - pending.size()
+                - (int) es.requests().outstanding().stream().filter(r -> held.contains(r.id())).count();
         if (room <= 0) {
             return;
         }
@@ -125,7 +129,7 @@ final class PoolClaims implements AutoCloseable {
         passOver.addAll(cannotCarry);
         for (RequestPool.Claimed c : pool.claim(robot, LEASE_MS, room, passOver)) {
             Store.RequestRow r = c.request();
-            if (es.requests().get(r.id()) != null) {
+            if (es.requests().get(r.id()) != null || pending.contains(r.id())) {
                 // This robot held it, let it go, and its record keeps the id: another robot must serve it.
                 givenUp.add(r.id());
                 pool.unclaim(r.id(), robot);
@@ -141,7 +145,7 @@ final class PoolClaims implements AutoCloseable {
     /** This robot stops serving a request another robot serves now; its cancel here is not the request's end. */
     private void giveUp(Request r, String why) {
         journal.letGo(r.id());
-        es.cancelAsOperator(r.id(), why).join();
+        es.cancelAsOperator(r.id(), why); // not waited for, as a hand-over is not: the leases come first
     }
 
     /** Requests this robot may not carry (fleet_policy:may_carry/2): the pool leaves them to the others. */
@@ -167,19 +171,30 @@ final class PoolClaims implements AutoCloseable {
         es.requests().outstanding().forEach(x -> here.add(x.id()));
         List<Request> others = store.outstanding().stream().filter(x -> x.id() != r.id() && !here.contains(x.id()))
                 .map(PoolClaims::request).toList();
-        Ack ack;
-        try {
-            ack = es.submit(new RequestForm(r.id(), r.requestedBy(), r.service(), r.requestedFor(),
-                    item == null ? r.from() : null, item == null ? r.to() : null, item), others).join();
-        } catch (RuntimeException e) {
-            pool.unclaim(r.id(), robot); // not taken (the journal could not write it): the pool keeps it
-            throw e;
-        }
-        if (!ack.accepted() && ack.kind() != Ack.Kind.UNAVAILABLE) {
-            pool.finish(r.id(), robot, "failed", robot + " could not take it: " + ack.message(), run,
-                    Math.round(es.robot().time() * 1000));
-        }
+        // Not waited for: a plan that takes long must not keep this thread from renewing the leases.
+        pending.add(r.id());
+        es.submit(new RequestForm(r.id(), r.requestedBy(), r.service(), r.requestedFor(),
+                item == null ? r.from() : null, item == null ? r.to() : null, item), others).whenComplete((ack, e) -> {
+                    try {
+                        if (e != null) {
+                            pool.unclaim(r.id(), robot); // not taken (the journal could not write it): the pool keeps it
+                            LOG.warn("{} could not take request {} ({}); it goes back to the pool", robot, r.id(),
+                                    kbh.util.Failures.describe(e));
+                        } else if (!ack.accepted() && ack.kind() != Ack.Kind.UNAVAILABLE) {
+                            pool.finish(r.id(), robot, "failed", robot + " could not take it: " + ack.message(), run,
+                                    Math.round(es.robot().time() * 1000));
+                        }
+                    } catch (RuntimeException x) {
+                        LOG.warn("the pool did not answer for request {} ({}); its lease runs out", r.id(),
+                                kbh.util.Failures.describe(x));
+                    } finally {
+                        pending.remove(r.id());
+                    }
+                });
     }
+
+    /** Claimed requests being handed to the supervisor now (its planner thread answers later). */
+    private final Set<Long> pending = java.util.concurrent.ConcurrentHashMap.newKeySet();
 
     /** Stops renewing and claiming (the robot may still finish the work under way; its leases run on a while). */
     @Override
