@@ -1078,7 +1078,7 @@ components:
         state:
           type: string
           enum: [accepted, scheduled, in_service, completed, failed, cancelled]
-        reason: {type: string, description: 'Why it failed or was cancelled, when known.'}
+        reason: {type: string, description: "Why it failed or was cancelled, when known; a fleet's request: in its 201 the fleet policy's sentence about it (\"request 7 went to r1: r2 has no locked drawer; ...\"), later the robot that took it (\"taken by r1 from r2\")."}
         may_cancel:
           type: boolean
           description: |

@@ -58,7 +58,7 @@ final class BrakeLane implements AutoCloseable {
             response.getHeaders().put(HttpHeader.CONNECTION, "close");
         }
         java.util.regex.Matcher one = ONE.matcher(Request.getPathInContext(request));
-        String robot = one.matches() ? one.group(1) : null; // Jetty gives the path decoded
+        String robot = one.matches() ? decoded(one.group(1)) : null;
         try {
             threads.execute(() -> write(response, callback, answer(token, robot)));
         } catch (RejectedExecutionException e) { // the server is closing
@@ -89,6 +89,15 @@ final class BrakeLane implements AutoCloseable {
         response.setStatus(a.status());
         response.getHeaders().put(HttpHeader.CONTENT_TYPE, "application/json");
         response.write(true, ByteBuffer.wrap(body), callback);
+    }
+
+    /** @return a path segment as the API's router reads it (%20 a space); one that does not decode, as it came */
+    private static String decoded(String segment) {
+        try {
+            return java.net.URLDecoder.decode(segment.replace("+", "%2B"), java.nio.charset.StandardCharsets.UTF_8);
+        } catch (IllegalArgumentException e) {
+            return segment; // no robot has such a name: the 404 names it as sent
+        }
     }
 
     private static String bearer(String h) {

@@ -376,12 +376,7 @@ final class Journal {
                 continue; // posted after this start: not the last run's
             }
             replaying.add(r.id());
-            Request.Item item = r.itemCategory() == null ? null
-                    : new Request.Item(r.itemCategory(), Boolean.TRUE.equals(r.itemConfidential()),
-                            Boolean.TRUE.equals(r.itemUrgent()));
-            // As it was posted: an object's from and to are the setting's to fill in (its start, the receiver's room).
-            Ack ack = submit.apply(new RequestForm(r.id(), r.requestedBy(), r.service(), r.requestedFor(),
-                    item == null ? r.from() : null, item == null ? r.to() : null, item));
+            Ack ack = submit.apply(asPosted(r));
             if (ack.kind() == Ack.Kind.UNAVAILABLE) { // the server stops: what is left stays for the next start
                 replaying.remove(r.id());
                 break;
@@ -404,6 +399,26 @@ final class Journal {
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
         }
+    }
+
+    /** @return the request of a journal's row */
+    static Request request(Store.RequestRow r) {
+        return new Request(r.id(), r.service(), r.requestedBy(), r.requestedFor(), r.from(), r.to(), item(r));
+    }
+
+    /**
+     * @return the form of a journal's row as it was posted, with its id, to be taken again (after a restart, or from
+     *     a shared pool): an object's from and to are the setting's to fill in (its start, the receiver's room)
+     */
+    static RequestForm asPosted(Store.RequestRow r) {
+        Request.Item item = item(r);
+        return new RequestForm(r.id(), r.requestedBy(), r.service(), r.requestedFor(), item == null ? r.from() : null,
+                item == null ? r.to() : null, item);
+    }
+
+    private static Request.Item item(Store.RequestRow r) {
+        return r.itemCategory() == null ? null : new Request.Item(r.itemCategory(),
+                Boolean.TRUE.equals(r.itemConfidential()), Boolean.TRUE.equals(r.itemUrgent()));
     }
 
     static Store.RequestRow row(Request r, String state, String reason, String robot) {

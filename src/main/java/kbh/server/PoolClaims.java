@@ -8,7 +8,6 @@ import kbh.server.store.Store;
 import kbh.supervisor.Ack;
 import kbh.supervisor.ExecutiveSupervisor;
 import kbh.supervisor.Request;
-import kbh.supervisor.RequestForm;
 
 /**
  * A robot's side of the pool of requests that robot processes share (kbh serve --store postgresql://...): a thread
@@ -133,7 +132,7 @@ final class PoolClaims implements AutoCloseable {
                 // This robot held it, let it go, and its record keeps the id: another robot must serve it.
                 givenUp.add(r.id());
                 pool.unclaim(r.id(), robot);
-            } else if (!fleet.mayCarry(robot, request(r))) {
+            } else if (!fleet.mayCarry(robot, Journal.request(r))) {
                 cannotCarry.add(r.id()); // the fleet policy's equipment: medicine only in a locked drawer
                 pool.unclaim(r.id(), robot);
             } else {
@@ -151,11 +150,6 @@ final class PoolClaims implements AutoCloseable {
     /** Requests this robot may not carry (fleet_policy:may_carry/2): the pool leaves them to the others. */
     private final Set<Long> cannotCarry = java.util.concurrent.ConcurrentHashMap.newKeySet();
 
-    private static Request request(Store.RequestRow r) {
-        return new Request(r.id(), r.service(), r.requestedBy(), r.requestedFor(), r.from(), r.to(),
-                r.itemCategory() == null ? null : new Request.Item(r.itemCategory(),
-                        Boolean.TRUE.equals(r.itemConfidential()), Boolean.TRUE.equals(r.itemUrgent())));
-    }
 
     /** Requests this robot let go and cannot take again under their ids: the pool leaves them to the others. */
     private final Set<Long> givenUp = java.util.concurrent.ConcurrentHashMap.newKeySet();
@@ -165,16 +159,10 @@ final class PoolClaims implements AutoCloseable {
      * requests as at intake; one its door refuses fails with the reason; one it could not be handed goes back.
      */
     private void take(Store.RequestRow r) {
-        Request.Item item = r.itemCategory() == null ? null : new Request.Item(r.itemCategory(),
-                Boolean.TRUE.equals(r.itemConfidential()), Boolean.TRUE.equals(r.itemUrgent()));
-        java.util.Set<Long> here = new HashSet<>();
-        es.requests().outstanding().forEach(x -> here.add(x.id()));
-        List<Request> others = store.outstanding().stream().filter(x -> x.id() != r.id() && !here.contains(x.id()))
-                .map(PoolClaims::request).toList();
+        List<Request> others = othersInPool(store, es, r.id());
         // Not waited for: a plan that takes long must not keep this thread from renewing the leases.
         pending.add(r.id());
-        es.submit(new RequestForm(r.id(), r.requestedBy(), r.service(), r.requestedFor(),
-                item == null ? r.from() : null, item == null ? r.to() : null, item), others).whenComplete((ack, e) -> {
+        es.submit(Journal.asPosted(r), others).whenComplete((ack, e) -> {
                     try {
                         if (e != null) {
                             pool.unclaim(r.id(), robot); // not taken (the journal could not write it): the pool keeps it
@@ -191,6 +179,17 @@ final class PoolClaims implements AutoCloseable {
                         pending.remove(r.id());
                     }
                 });
+    }
+
+    /**
+     * @return the pool's outstanding requests that this robot's supervisor does not hold (its door weighs its own)
+     *     but the one of this id: what a request is weighed against besides them
+     */
+    static List<Request> othersInPool(Store store, ExecutiveSupervisor es, long except) {
+        Set<Long> here = new HashSet<>();
+        es.requests().outstanding().forEach(x -> here.add(x.id()));
+        return store.outstanding().stream().filter(x -> x.id() != except && !here.contains(x.id()))
+                .map(Journal::request).toList();
     }
 
     /** Claimed requests being handed to the supervisor now (its planner thread answers later). */

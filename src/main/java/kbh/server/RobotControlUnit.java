@@ -384,8 +384,13 @@ public final class RobotControlUnit implements AutoCloseable {
         if (pool != null) {
             return intoThePool(s, form);
         }
+        String[] words = new String[1]; // a fleet's: the fleet policy's sentence about it, as the console says it
         try {
-            ack = fleet == null ? await(es.submit(form), "take the request") : take(form);
+            ack = fleet == null ? await(es.submit(form), "take the request") : onFloor(() -> {
+                Ack a = fleet.submit(form);
+                words[0] = a.accepted() ? fleet.decisions().get(a.requestId()) : null;
+                return a;
+            }, "take the request");
         } catch (StoreException e) { // the journal could not commit it: the request manager took it back
             throw new ApiException(503, e.sentence() + ", so the request was not taken and nothing was planned; send"
                     + " it again when GET /api/health says the store is ok");
@@ -395,7 +400,8 @@ public final class RobotControlUnit implements AutoCloseable {
         }
         // The audit log's line was written with the request, in its transaction (Journal).
         // The 201 says what was done: accepted (it may be scheduled already; GET /api/requests says so).
-        return view(s, Journal.row(request(ack.requestId()), Journal.ACCEPTED, null, journal.holder(ack.requestId())));
+        return view(s, Journal.row(request(ack.requestId()), Journal.ACCEPTED, words[0],
+                journal.holder(ack.requestId())));
     }
 
     private static int status(Ack ack) {
@@ -418,10 +424,7 @@ public final class RobotControlUnit implements AutoCloseable {
      */
     private Views.RequestView intoThePool(Accounts.Session s, RequestForm form) {
         synchronized (poolIntake) {
-            java.util.Set<Long> here = new java.util.HashSet<>();
-            es.requests().outstanding().forEach(r -> here.add(r.id()));
-            List<Request> others = store.outstanding().stream().filter(r -> !here.contains(r.id()))
-                    .map(RobotControlUnit::request).toList();
+            List<Request> others = PoolClaims.othersInPool(store, es, 0);
             long mine = others.stream().filter(r -> r.requestedBy().equals(s.user())).count()
                     + es.requests().outstanding().stream().filter(r -> r.requestedBy().equals(s.user())).count();
             kbh.supervisor.Door.Refusal full = es.door().quota(s.user(), mine);
@@ -453,11 +456,6 @@ public final class RobotControlUnit implements AutoCloseable {
         }
     }
 
-    private static Request request(Store.RequestRow r) {
-        return new Request(r.id(), r.service(), r.requestedBy(), r.requestedFor(), r.from(), r.to(),
-                r.itemCategory() == null ? null : new Request.Item(r.itemCategory(),
-                        Boolean.TRUE.equals(r.itemConfidential()), Boolean.TRUE.equals(r.itemUrgent())));
-    }
 
     /** @return a request this run took, at the robot that holds it, or waiting for one; null when none has it */
     private Request request(long id) {

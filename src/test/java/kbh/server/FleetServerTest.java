@@ -50,6 +50,9 @@ class FleetServerTest {
             assertEquals(201, m.status(), m.raw());
             assertEquals("r1", m.body().get("robot").asText(), "only r1 has the locked drawer: " + m.raw());
             medicine = m.body().get("id").asLong();
+            // The 201 says the fleet policy's sentence, as the fleet console says it beside "accepted by r1".
+            assertTrue(m.body().path("reason").asText().startsWith("request " + medicine + " went to r1: r2 has no"
+                    + " locked drawer"), m.raw());
             TestServer.Reply i = server.post("/api/requests", nurse, INFO);
             assertEquals(201, i.status(), i.raw());
             info = i.body().get("id").asLong();
