@@ -222,7 +222,8 @@ class ExecutiveSupervisorTest {
             if (a.accepted()) {
                 accepted++;
                 assertEquals(1, starts.getOrDefault(a.requestId(), 0), "request " + a.requestId() + " served once");
-                assertEquals(RequestManager.Status.COMPLETED, statusOf(a.requestId()));
+                assertEquals(RequestManager.Status.COMPLETED, statusOf(a.requestId()), "request " + a.requestId()
+                        + ": " + es.requests().entry(a.requestId()).reason());
             } else {
                 assertNotNull(a.message());
                 // The same few requests are asked again and again: while one is outstanding, its repeats are
