@@ -3,6 +3,7 @@ package kbh.cli;
 import java.io.PrintWriter;
 import java.util.List;
 import kbh.planner.PolicyLoadException;
+import kbh.planner.PrologEngine;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -19,6 +20,13 @@ public final class Kbh {
             BenchCommand.class, CheckCommand.class, DoctorCommand.class,
             CommandLine.HelpCommand.class);
 
+    /**
+     * The one-shot commands that always ask the Policy-Base: SWI-Prolog starts on its own thread while picocli
+     * parses their command line (a user waits for these; a server or a console starts once).
+     */
+    private static final java.util.Set<String> STARTS_PROLOG_EARLY = java.util.Set.of("plan", "scenario", "check",
+            "diff");
+
     @Option(names = "--debug", scope = ScopeType.INHERIT, description = "Print stack traces of errors.")
     boolean debug;
 
@@ -30,6 +38,10 @@ public final class Kbh {
             System.setProperty("org.slf4j.simpleLogger.defaultLogLevel", "debug");
             System.setProperty("org.slf4j.simpleLogger.log.io.javalin", "info");
             System.setProperty("org.slf4j.simpleLogger.log.org.eclipse.jetty", "info");
+        }
+        if (args.length > 0 && STARTS_PROLOG_EARLY.contains(args[0])
+                && java.util.Collections.disjoint(java.util.Arrays.asList(args), List.of("-h", "--help", "-V", "--version"))) {
+            PrologEngine.startEarly();
         }
         int code;
         try {

@@ -88,7 +88,13 @@ public final class KBPlanner {
         return timeLimit;
     }
 
-    private Void load() {
+    /**
+     * Loads KBH's own Prolog (the loader and the Java side's goals), the same for every Policy-Base; loaded once
+     * (use_module of a loaded file is a no-op). Runs on the Prolog thread.
+     *
+     * @throws PolicyLoadException when a support file is missing
+     */
+    static void loadSupportFiles() {
         Path support = KbhHome.get().resolve("src/main/prolog");
         for (String f : List.of("kbh_java.pl", "kbh_loader.pl")) {
             Path p = support.resolve(f);
@@ -98,6 +104,10 @@ public final class KBPlanner {
             }
             new Query("use_module(?)", new Term[] {new Atom(p.toString())}).hasSolution();
         }
+    }
+
+    private Void load() {
+        loadSupportFiles();
         // A rule that writes (a KBA's write/1 while debugging) goes to standard error: KBH's
         // standard output is the command's answer, JSON under --json.
         new Query("set_stream(user_error, alias(user_output))").hasSolution();

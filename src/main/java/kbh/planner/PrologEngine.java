@@ -26,7 +26,8 @@ public final class PrologEngine {
     static final long PROLOG_STACK_BYTES = 64L * 1024 * 1024;
 
     private final ExecutorService prologThread;
-    private final String version;
+    /** SWI-Prolog's start on the Prolog thread: its version, or the failure that every caller then meets. */
+    private final Future<String> started;
 
     private PrologEngine() {
         prologThread = Executors.newSingleThreadExecutor(r -> {
@@ -36,23 +37,53 @@ public final class PrologEngine {
             t.setDaemon(true);
             return t;
         });
-        version = submit(PrologEngine::initOnPrologThread);
+        started = prologThread.submit(PrologEngine::initOnPrologThread);
     }
 
     /**
-     * @return the process's engine, starting SWI-Prolog on first use
-     * @throws PrologUnavailableException when SWI-Prolog or JPL cannot be loaded
+     * Starts SWI-Prolog on its thread and returns at once. A one-shot command calls this before its command line
+     * is parsed, so that JPL's start (about 70 ms) runs on the second core while picocli builds its model (about
+     * 100 ms); {@link #get()} then waits for whatever is left of it (docs/performance.md, "Start-up").
      */
-    public static synchronized PrologEngine get() {
+    public static synchronized void startEarly() {
+        if (instance == null) {
+            instance = new PrologEngine();
+            // KBH's support files (half of them SWI-Prolog's XSB dialect, about 28 ms) do not depend on the
+            // Policy-Base either. A failure here is met again, and reported, where the Policy-Base loads.
+            instance.prologThread.submit(() -> {
+                try {
+                    KBPlanner.loadSupportFiles();
+                } catch (RuntimeException | LinkageError e) {
+                    LOG.debug("support files not loaded early: {}", e.toString());
+                }
+            });
+        }
+    }
+
+    /** Starts SWI-Prolog when nothing has yet. */
+    private static synchronized PrologEngine started() {
         if (instance == null) {
             instance = new PrologEngine();
         }
         return instance;
     }
 
-    /** @return SWI-Prolog's version as "9.0.4" */
+    /**
+     * @return the process's engine, started: SWI-Prolog is started on first use
+     * @throws PrologUnavailableException when SWI-Prolog or JPL cannot be loaded
+     */
+    public static PrologEngine get() {
+        PrologEngine engine = started();
+        engine.version();
+        return engine;
+    }
+
+    /**
+     * @return SWI-Prolog's version as "9.0.4", once it has started
+     * @throws PrologUnavailableException when SWI-Prolog or JPL could not be loaded
+     */
     public String version() {
-        return version;
+        return await(started);
     }
 
     /**
@@ -75,7 +106,10 @@ public final class PrologEngine {
                 throw new IllegalStateException(e);
             }
         }
-        Future<T> f = prologThread.submit(work);
+        return await(prologThread.submit(work));
+    }
+
+    private static <T> T await(Future<T> f) {
         try {
             return f.get();
         } catch (InterruptedException e) {

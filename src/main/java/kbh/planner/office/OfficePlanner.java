@@ -43,35 +43,30 @@ public final class OfficePlanner {
      *     the robot drives
      */
     public List<Visit> visits() {
+        Map<String, Term> r = kb.once("(delivery_execution_policy:delivery_visits(V) -> true ; V = []), " + VISIT_OBJECTS);
+        return visitsOf(r.get("V"), r.get("IdLists"));
+    }
+
+    /**
+     * The object ids of every visit, asked in the same goal as the visits (its variables named apart from the
+     * plan goal's): one question, not one per person (a plan of 900 receivers asked 900 times, 0.1 s of a cold
+     * start; docs/performance.md, "Start-up").
+     */
+    private static final String VISIT_OBJECTS = "findall(Ids, (member(visit(_, Ps), V), findall(I, (member(Q, Ps),"
+            + " delivery_execution_policy:objects_for(Q, Is), member(I, Is)), Ids)), IdLists)";
+
+    private static List<Visit> visitsOf(Term visits, Term ids) {
         List<Visit> out = new ArrayList<>();
-        Map<String, Term> r = kb.once("delivery_execution_policy:delivery_visits(V)");
-        if (r == null) {
-            return out;
-        }
-        for (Term v : Terms.list(r.get("V"))) {
-            List<Long> ids = new ArrayList<>();
-            for (String person : Terms.strings(v.arg(2))) {
-                ids.addAll(objectsFor(person));
+        List<Term> idLists = Terms.list(ids);
+        List<Term> vs = Terms.list(visits);
+        for (int i = 0; i < vs.size(); i++) {
+            List<Long> objectIds = new ArrayList<>();
+            for (Term t : Terms.list(idLists.get(i))) {
+                objectIds.add(t.longValue());
             }
-            out.add(new Visit(v.arg(1).longValue(), Terms.strings(v.arg(2)), ids));
+            out.add(new Visit(vs.get(i).arg(1).longValue(), Terms.strings(vs.get(i).arg(2)), objectIds));
         }
         return out;
-    }
-
-    /** @return why a room is visited more than once, one sentence per such room (visit_notes/1) */
-    public List<String> visitNotes() {
-        Map<String, Term> r = kb.once("delivery_execution_policy:visit_notes(L)");
-        return r == null ? List.of() : Terms.strings(r.get("L"));
-    }
-
-    /** @return the ids of the EDB's objects for a person, ascending */
-    public List<Long> objectsFor(String person) {
-        List<Long> ids = new ArrayList<>();
-        for (Term t : Terms.list(kb.once("delivery_execution_policy:objects_for(?, Ids)", Terms.atom(person))
-                .get("Ids"))) {
-            ids.add(t.longValue());
-        }
-        return ids;
     }
 
     /** @return the Policy-Base's explanation of the plan of the EDB's objects, one line per step */
@@ -139,18 +134,20 @@ public final class OfficePlanner {
         if (refusal != null) {
             return DeliveryPlan.refused(refusal, confidential);
         }
-        Map<String, Term> persons = kb.once("plan_obj_delivery:delivery_list(P)");
-        Map<String, Term> rooms = kb.once("plan_obj_delivery:delivery_location(L)");
-        if (persons == null || rooms == null) {
+        // The whole plan in one goal: each crossing into Prolog costs a hand-over between threads.
+        Map<String, Term> r = kb.once("plan_obj_delivery:delivery_list(P), plan_obj_delivery:delivery_location(L),"
+                + " (delivery_execution_policy:delivery_visits(V) -> true ; V = []), " + VISIT_OBJECTS + ","
+                + " delivery_execution_policy:visit_notes(N)");
+        if (r == null) {
             return DeliveryPlan.refused(
                     "The Policy-Base found no delivery plan for this request.", confidential);
         }
         List<Long> locations = new ArrayList<>();
-        for (Term t : Terms.list(rooms.get("L"))) {
+        for (Term t : Terms.list(r.get("L"))) {
             locations.add(t.longValue());
         }
-        lastGoodPlan = new DeliveryPlan(true, Terms.strings(persons.get("P")), locations, visits(),
-                visitNotes(), null, confidential);
+        lastGoodPlan = new DeliveryPlan(true, Terms.strings(r.get("P")), locations, visitsOf(r.get("V"), r.get("IdLists")),
+                Terms.strings(r.get("N")), null, confidential);
         return lastGoodPlan;
     }
 
