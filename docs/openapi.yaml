@@ -364,7 +364,11 @@ paths:
       description: |
         Any logged-in user. One robot for a lone robot's world; on a world
         of several robots (a fleet, `kbh serve --world hospital-fleet`) each
-        with its name, as GET /api/robot gives the first.
+        with its name, as GET /api/robot gives the first. On a database that
+        robot processes share (`kbh serve --store postgresql://... --robot r1`)
+        this process's robot first, then every other robot whose process
+        reported within the lease (3 s), as that process last wrote it
+        (every 0.4 s).
       responses:
         '200':
           description: The robots.
@@ -386,7 +390,10 @@ paths:
         robot. The fleet hands what the braked robot has not begun to
         the others at its next step, as the fleet policy says (and the request
         under way where under_way_when_stopped/2 says so). `done` is false when
-        the robot is braked already.
+        the robot is braked already. On a shared database a robot of another
+        process is braked by that process at its next round (within about
+        0.4 s), and `message` is its answer ("r2: braked"); `done` is false,
+        and `message` says so, when no answer came within 3 s.
       parameters:
         - {name: name, in: path, required: true, schema: {type: string}, description: 'The robot, as GET /api/robots names it.'}
       responses:
@@ -492,7 +499,12 @@ paths:
         Any logged-in user (rule anyone_may_brake); when the robot is braked
         already, `done` is false. Served on its own path ahead of every
         other request (two threads of its own; no body is read), so that
-        slow or busy clients do not delay it.
+        slow or busy clients do not delay it. A fleet brakes every robot; on a
+        database that robot processes share, this process's robot at once,
+        then every other robot that reported within the lease, through its
+        process (at its next round, about 0.4 s), and `message` gives each
+        robot's answer ("r1: braked; r2: braked"); POST /api/robot/release
+        likewise releases every robot.
       responses:
         '200':
           $ref: '#/components/responses/Command'

@@ -32,10 +32,23 @@ final class PoolClaims implements AutoCloseable {
     private final Journal journal;
     private final int run;
     private final Thread thread;
+    private final Panel panel;
     private volatile boolean stopping;
+    /** The fleet's robots as they last reported, this one too: what this process's panels show of the others. */
+    private volatile List<RequestPool.Reported> seen = List.of();
+
+    /** What a panel of any process shows of this robot, and does to it. */
+    interface Panel {
+        /** @return the robot as a panel shows it, with everything it does (the reader hides what a user may not see) */
+        String view();
+
+        /** Carries out a brake or a release asked at another process's panel, as that user. @return the answer */
+        String carryOut(String command, String user);
+    }
 
     PoolClaims(RequestPool pool, PoolFleet fleet, Store store, String robot, ExecutiveSupervisor es, Journal journal,
-            int run) {
+            int run, Panel panel) {
+        this.panel = panel;
         this.pool = pool;
         this.fleet = fleet;
         this.store = store;
@@ -78,7 +91,19 @@ final class PoolClaims implements AutoCloseable {
      * {@link #HOLDS} of what it may carry.
      */
     private void once() {
+        for (RequestPool.Asked a : pool.asked(robot)) {
+            // First, so that a brake asked elsewhere is this round's: what the robot holds is handed on below.
+            String answer;
+            try {
+                answer = panel.carryOut(a.command(), a.user());
+            } catch (RuntimeException e) {
+                answer = robot + ": not done (" + kbh.util.Failures.describe(e) + ")";
+            }
+            pool.answer(a.seq(), answer);
+        }
         Set<Long> held = new HashSet<>(pool.renew(robot, LEASE_MS));
+        List<RequestPool.Reported> fleetNow = pool.robots(LEASE_MS);
+        seen = fleetNow;
         List<Request> mine = es.requests().outstanding();
         for (Request r : mine) {
             if (!held.contains(r.id())) {
@@ -91,7 +116,7 @@ final class PoolClaims implements AutoCloseable {
             // As one process's fleet does at a stop: what another robot in service may carry goes back to the pool
             // (and the request under way where under_way_when_stopped/2 says so); the rest stays with this robot
             // until it is released.
-            List<String> others = pool.robots(LEASE_MS).stream().filter(o -> !o.name().equals(robot)
+            List<String> others = fleetNow.stream().filter(o -> !o.name().equals(robot)
                     && o.stoppedWhy() == null).map(RequestPool.Reported::name).toList();
             for (Request r : mine) {
                 boolean underWay = es.requests().entry(r.id()).status() == kbh.supervisor.RequestManager.Status.IN_SERVICE;
@@ -102,7 +127,7 @@ final class PoolClaims implements AutoCloseable {
                 }
             }
         }
-        fleet.report(robot, stoppedWhy);
+        fleet.report(robot, stoppedWhy, panel.view());
         if (stoppedWhy != null || stopping) {
             return; // a braked robot claims nothing
         }
@@ -190,6 +215,11 @@ final class PoolClaims implements AutoCloseable {
         es.requests().outstanding().forEach(x -> here.add(x.id()));
         return store.outstanding().stream().filter(x -> x.id() != except && !here.contains(x.id()))
                 .map(Journal::request).toList();
+    }
+
+    /** @return the other robots of the fleet as they last reported (within the lease), by name */
+    List<RequestPool.Reported> others() {
+        return seen.stream().filter(r -> !r.name().equals(robot)).toList();
     }
 
     /** Claimed requests being handed to the supervisor now (its planner thread answers later). */

@@ -31,11 +31,16 @@ final class PoolFleet {
         this.world = world;
     }
 
-    /** Says where this robot stands and what it holds, for the other processes' decisions. */
-    void report(String name, String stoppedWhy) {
+    /**
+     * Says where this robot stands and what it holds, for the other processes' decisions, and what their panels
+     * show of it.
+     *
+     * @param view the robot as a panel shows it (JSON)
+     */
+    void report(String name, String stoppedWhy, String view) {
         FleetPolicy.Robot me = kbh.fleet.Fleet.weigh(name, stoppedWhy, es, world);
         pool.report(name, stoppedWhy, me.startPlace(), me.startSeconds(), me.held().stream().map(h -> h.id() + "|"
-                + h.by() + "|" + h.endPlace() + "|" + h.endSeconds()).toList());
+                + h.by() + "|" + h.endPlace() + "|" + h.endSeconds()).toList(), view);
     }
 
     /** @return the fleet policy's decision about a new request, with every robot as it last reported */

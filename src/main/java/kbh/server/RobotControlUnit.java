@@ -48,6 +48,8 @@ public final class RobotControlUnit implements AutoCloseable {
     /** The pool of requests robot processes share (kbh serve --store): null for a data folder of its own. */
     private final kbh.server.store.RequestPool pool;
     private final PoolClaims claims;
+    /** The other processes' robots on this process's panels (a shared database's fleet); else null. */
+    private final PoolPanels others;
     private final PoolFleet poolFleet;
     /** What panels and the journal see: the lone robot's timeline, or the fleet's merged with its robots'. */
     private final Timeline timeline;
@@ -122,9 +124,22 @@ public final class RobotControlUnit implements AutoCloseable {
         }
         if (pool != null) {
             journal.pooled(pool);
-            this.claims = new PoolClaims(pool, poolFleet, store, robots.get(0).name(), es, journal, run);
+            this.claims = new PoolClaims(pool, poolFleet, store, robots.get(0).name(), es, journal, run,
+                    new PoolClaims.Panel() {
+                        @Override
+                        public String view() {
+                            return PoolPanels.written(robotView(null, robots.get(0)), poseOf(robots.get(0)));
+                        }
+
+                        @Override
+                        public String carryOut(String command, String user) {
+                            return carriedOut(command, user);
+                        }
+                    });
+            this.others = new PoolPanels(pool, claims);
         } else {
             this.claims = null;
+            this.others = null;
         }
         if (pool != null) {
             this.desk = null; // ids come from the shared database
@@ -650,6 +665,9 @@ public final class RobotControlUnit implements AutoCloseable {
      * through its one door, as the logged-in user; a refusal of the access policy is a 403.
      */
     public Views.CommandReply command(Accounts.Session s, String command) {
+        if (others != null && (command.equals("brake") || command.equals("release"))) {
+            return audited(s, command, acrossProcesses(s, command));
+        }
         if (fleet == null) {
             return audited(s, command, commandTo(s, command, es));
         }
@@ -677,16 +695,85 @@ public final class RobotControlUnit implements AutoCloseable {
 
     /** brake or release one robot of a fleet (a panel's per-robot brake); the fleet hands on what it may. */
     public Views.CommandReply command(Accounts.Session s, String command, String robotName) {
-        Robot r = robots.stream().filter(x -> x.name().equals(robotName)).findFirst().orElseThrow(() ->
-                new ApiException(404, "there is no robot '" + kbh.util.Printable.inLine(robotName) + "'; the robots"
-                        + " are " + String.join(", ", robots.stream().map(Robot::name).toList())));
         if (!command.equals("brake") && !command.equals("release")) {
             throw new ApiException(404, "a robot of its own takes brake or release; the fleet's other commands are"
                     + " POST /api/robot/" + kbh.util.Printable.inLine(command));
         }
+        List<String> names = new ArrayList<>(robots.stream().map(Robot::name).toList());
+        if (others != null) {
+            List<String> elsewhere = others.others();
+            if (elsewhere.contains(robotName)) {
+                return audited(s, command, inAnotherProcess(s, command, robotName));
+            }
+            names.addAll(elsewhere);
+        }
+        Robot r = robots.stream().filter(x -> x.name().equals(robotName)).findFirst().orElseThrow(() ->
+                new ApiException(404, "there is no robot '" + kbh.util.Printable.inLine(robotName) + "'; the robots"
+                        + " are " + String.join(", ", names)));
         Views.CommandReply one = commandTo(s, command, r.es());
         return audited(s, command, new Views.CommandReply(command, one.done(), r.name() + ": " + one.message(),
                 one.state()));
+    }
+
+    /**
+     * STOP (or its release) on a shared database's fleet: this process's robot at once, then every other robot that
+     * reported within the lease, through its process, whose answers are awaited together.
+     */
+    private Views.CommandReply acrossProcesses(Accounts.Session s, String command) {
+        Views.CommandReply own = commandTo(s, command, es); // a refusal of the access policy is a 403 here
+        List<String> said = new ArrayList<>(List.of(robots.get(0).name() + ": " + own.message()));
+        boolean done = own.done();
+        try {
+            for (java.util.Map.Entry<String, String> a : others.askAll(command, s.user()).entrySet()) {
+                said.add(a.getValue() == null ? unanswered(a.getKey(), command) : a.getValue());
+                done |= a.getValue() != null && carriedOut(a.getValue());
+            }
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            said.add("the other robots' answers were not awaited (the server is stopping)");
+        }
+        return new Views.CommandReply(command, done, String.join("; ", said), es.state().name());
+    }
+
+    /** A brake or release of a robot whose process is another: asked through the database, its answer awaited. */
+    private Views.CommandReply inAnotherProcess(Accounts.Session s, String command, String robotName) {
+        kbh.supervisor.Door.Refusal no = es.door().command(s.user(), command);
+        if (no != null) { // the same Policy-Base would refuse it there: not asked
+            throw refused(s, command, 403, no.sentence(), no.rule());
+        }
+        String answer;
+        try {
+            answer = others.ask(robotName, command, s.user());
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            answer = null;
+        }
+        return new Views.CommandReply(command, answer != null && carriedOut(answer),
+                answer == null ? unanswered(robotName, command) : answer, es.state().name());
+    }
+
+    private static String unanswered(String robot, String command) {
+        return robot + ": asked to " + command + " through the shared database; its process has not answered within "
+                + PoolPanels.ANSWER_WAIT_MS / 1000 + " s (it does at its next round, if it still runs)";
+    }
+
+    private static boolean carriedOut(String answer) {
+        return answer.endsWith(": braked") || answer.endsWith(": released");
+    }
+
+    /** Carries out a brake or release that a panel of another process asked of this robot, as that user. */
+    private String carriedOut(String command, String user) {
+        String name = robots.get(0).name();
+        if (!command.equals("brake") && !command.equals("release")) {
+            return name + ": not done: no command " + command;
+        }
+        boolean brake = command.equals("brake");
+        kbh.supervisor.Door.Answer<Boolean> a = await(brake ? es.brake(user, PANEL) : es.release(user, PANEL), command);
+        if (!a.allowed()) {
+            return name + ": not done: " + a.refusal().sentence();
+        }
+        return name + ": " + (brake ? (a.value() ? "braked" : "the robot is already braked")
+                : (a.value() ? "released" : "the robot is not braked"));
     }
 
     /** @return a fleet's state in one word: BRAKED when every robot is, IN_SERVICE when any serves, else IDLE */
@@ -767,9 +854,19 @@ public final class RobotControlUnit implements AutoCloseable {
         return robotView(s, robots.get(0));
     }
 
-    /** @return every robot this unit drives, in the world file's order (one for a lone robot) */
+    /**
+     * @return every robot this unit drives, in the world file's order (one for a lone robot); on a shared database,
+     *     this process's robot, then the others as their processes last wrote them
+     */
     public List<Views.RobotView> robots(Accounts.Session s) {
-        return robots.stream().map(r -> robotView(s, r)).toList();
+        List<Views.RobotView> out = new ArrayList<>(robots.stream().map(r -> robotView(s, r)).toList());
+        if (others != null) {
+            out.addAll(others.views(id -> {
+                Store.RequestRow row = store.request(id);
+                return row != null && maySee(s.user(), row.requestedBy(), row.requestedFor());
+            }));
+        }
+        return out;
     }
 
     private Views.RobotView robotView(Accounts.Session s, Robot robot) {
@@ -778,7 +875,8 @@ public final class RobotControlUnit implements AutoCloseable {
         Place target = es.currentTarget();
         Long serving = es.servingRequest();
         Request served = serving == null ? null : es.requests().get(serving);
-        boolean shown = served == null || maySee(s.user(), served.requestedBy(), served.requestedFor());
+        // No session: the view other processes read, which hide what their caller may not see.
+        boolean shown = s == null || served == null || maySee(s.user(), served.requestedBy(), served.requestedFor());
         return new Views.RobotView(es.state().name(), es.serviceStarted(), round(r.x()), round(r.y()),
                 round(Angles.degrees(r.yaw())), round(r.time()), Timeline.clock(Math.round(r.time() * 1000)),
                 shown ? es.activity() : "serving another person's request",
@@ -812,7 +910,11 @@ public final class RobotControlUnit implements AutoCloseable {
         m.put("people", es.people().stream().map(p -> List.of(round(p.x()), round(p.y())))
                 .toList()); // positions only: a map names nobody
         // Every robot, the first too, under its name: a fleet's map draws each (the fields above are the first's).
-        m.put("robots", robots.stream().map(RobotControlUnit::poseOf).toList());
+        List<java.util.Map<String, Object>> each = new ArrayList<>(robots.stream().map(RobotControlUnit::poseOf).toList());
+        if (others != null) {
+            each.addAll(others.poses()); // the other processes' robots, as each last wrote itself
+        }
+        m.put("robots", each);
         return m;
     }
 

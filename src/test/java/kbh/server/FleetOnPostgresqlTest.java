@@ -1,6 +1,7 @@
 package kbh.server;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.nio.file.Files;
@@ -157,19 +158,10 @@ class FleetOnPostgresqlTest {
         try (PostgresCluster pg = new PostgresCluster()) {
             String url = pg.newDatabase();
             String db = url.substring(url.lastIndexOf('/') + 1);
-            Path world = kbh.util.KbhHome.worlds().resolve("hospital-fleet.world");
-            // --speed 1 and no Start Service: the robots take requests and stand, so nothing ends under the test.
             Robot r1 = new Robot("r1");
             Robot r2 = new Robot("r2");
-            r1.child = start(url, "r1", world, "1");
-            r2.child = start(url, "r2", world, "1");
             try {
-                String manager = r1.child.call("POST", "/api/login", null, "{\"user\":\"manager\",\"secret\":\""
-                        + r1.child.secret + "\"}").body().get("token").asText();
-                assertEquals(201, r1.child.call("POST", "/api/users", manager, "{\"user\":\"n01\",\"secret\":"
-                        + "\"nurse-secret-1\"}").status());
-                logIn(r1);
-                logIn(r2);
+                standingWithANurse(url, r1, r2);
                 await(() -> pool(pg, db, "SELECT COUNT(*) FROM fleet_robots").equals("2"), "both robots report");
                 TestServer.Reply medicine = r2.child.call("POST", "/api/requests", r2.token, "{\"service\":"
                         + "\"deliverMedicine\",\"for\":\"p02\",\"from\":\"nursesRoom\",\"to\":\"femaleWard\"}");
@@ -180,7 +172,8 @@ class FleetOnPostgresqlTest {
                         + " no locked drawer"), medicine.raw());
                 await(() -> reasons(pg, db, m).contains("taken by r1"), "r1 takes the medicine reserved for it");
 
-                assertEquals(200, r1.child.call("POST", "/api/robot/brake", r1.token, null).status());
+                // r1 alone: STOP (POST /api/robot/brake) would brake r2 too, through its process.
+                assertEquals(200, r1.child.call("POST", "/api/robots/r1/brake", r1.token, null).status());
                 await(() -> "braked".equals(pool(pg, db, "SELECT stopped_why FROM fleet_robots WHERE name = 'r1'")),
                         "r1 reports that it is braked");
                 TestServer.Reply info = r1.child.call("POST", "/api/requests", r1.token, "{\"service\":\"provideInfo\","
@@ -194,10 +187,121 @@ class FleetOnPostgresqlTest {
                 assertEquals(List.of("taken by r1"), reasons(pg, db, m));
                 assertEquals("r1", pool(pg, db, "SELECT lease_robot FROM requests WHERE id = " + m));
             } finally {
-                r1.child.kill();
-                r2.child.kill();
+                for (Robot r : List.of(r1, r2)) {
+                    if (r.child != null) {
+                        r.child.kill();
+                    }
+                }
             }
         }
+    }
+
+    /**
+     * Any process's panels show and brake the whole fleet: r1's server lists r2 where r2's own server puts it,
+     * brakes r2 through r2's process (r2's server then says so), and a STOP at r2's server brakes both; r1's
+     * release releases both; a pose event at r1's server carries both robots.
+     */
+    @Test
+    void anyProcessShowsAndBrakesTheWholeFleet() throws Exception {
+        try (PostgresCluster pg = new PostgresCluster()) {
+            String url = pg.newDatabase();
+            Robot r1 = new Robot("r1");
+            Robot r2 = new Robot("r2");
+            try {
+                standingWithANurse(url, r1, r2);
+                await(() -> names(r1).equals(List.of("r1", "r2")) && names(r2).equals(List.of("r2", "r1")),
+                        "each server lists its own robot, then the other process's");
+                com.fasterxml.jackson.databind.JsonNode seen = robot(r1, "r2");
+                com.fasterxml.jackson.databind.JsonNode own = robot(r2, "r2");
+                assertEquals(own.get("x").asDouble(), seen.get("x").asDouble(), 0.01, seen + " / " + own);
+                assertEquals(own.get("y").asDouble(), seen.get("y").asDouble(), 0.01, seen + " / " + own);
+
+                TestServer.Reply brake = r1.child.call("POST", "/api/robots/r2/brake", r1.token, null);
+                assertEquals(200, brake.status(), brake.raw());
+                assertEquals("r2: braked", brake.body().get("message").asText(), brake.raw());
+                assertTrue(brake.body().get("done").asBoolean(), brake.raw());
+                assertEquals("BRAKED", robot(r2, "r2").get("state").asText(), "r2's own server");
+                assertNotEquals("BRAKED", robot(r1, "r1").get("state").asText(), "only r2 was braked");
+
+                TestServer.Reply stop = r2.child.call("POST", "/api/robot/brake", r2.token, null);
+                assertEquals(200, stop.status(), stop.raw());
+                assertEquals("r2: the robot is already braked; r1: braked", stop.body().get("message").asText(),
+                        stop.raw());
+                assertEquals("BRAKED", robot(r1, "r1").get("state").asText(), "STOP at r2's server braked r1");
+
+                TestServer.Reply release = r1.child.call("POST", "/api/robot/release", r1.token, null);
+                assertEquals(200, release.status(), release.raw());
+                assertEquals("r1: released; r2: released", release.body().get("message").asText(), release.raw());
+                assertNotEquals("BRAKED", robot(r2, "r2").get("state").asText());
+
+                TestServer.Reply unknown = r1.child.call("POST", "/api/robots/r9/brake", r1.token, null);
+                assertEquals(404, unknown.status(), unknown.raw());
+                assertTrue(unknown.raw().contains("the robots are r1, r2"), unknown.raw());
+
+                com.fasterxml.jackson.databind.JsonNode pose = firstPose(r1);
+                List<String> drawn = new ArrayList<>();
+                pose.get("robots").forEach(r -> drawn.add(r.get("name").asText()));
+                assertEquals(List.of("r1", "r2"), drawn, pose.toString());
+            } finally {
+                for (Robot r : List.of(r1, r2)) {
+                    if (r.child != null) {
+                        r.child.kill();
+                    }
+                }
+            }
+        }
+    }
+
+    /** @return the first pose event of a process's event stream (the web panel's map reads them, ten a second) */
+    private static com.fasterxml.jackson.databind.JsonNode firstPose(Robot at) throws Exception {
+        var req = java.net.http.HttpRequest.newBuilder(java.net.URI.create("http://127.0.0.1:" + at.child.port
+                + "/api/events?token=" + at.token + "&pose=1")).header("Accept", "text/event-stream").build();
+        var resp = java.net.http.HttpClient.newHttpClient().sendAsync(req,
+                java.net.http.HttpResponse.BodyHandlers.ofLines()).get(30, java.util.concurrent.TimeUnit.SECONDS);
+        try (java.util.stream.Stream<String> lines = resp.body()) {
+            boolean pose = false;
+            for (String line : (Iterable<String>) lines::iterator) {
+                if (line.startsWith("event:")) {
+                    pose = line.substring(6).trim().equals("pose");
+                } else if (pose && line.startsWith("data:")) {
+                    return TestServer.JSON.readTree(line.substring(5));
+                }
+            }
+        }
+        throw new AssertionError("the event stream ended without a pose event");
+    }
+
+    /**
+     * Starts r1's and r2's processes on the hospital's fleet world, --speed 1 and no Start Service (the robots take
+     * requests and stand, so nothing ends under the test), adds the nurse n01 and logs her in at both.
+     */
+    private static void standingWithANurse(String url, Robot r1, Robot r2) throws Exception {
+        Path world = kbh.util.KbhHome.worlds().resolve("hospital-fleet.world");
+        r1.child = start(url, "r1", world, "1");
+        r2.child = start(url, "r2", world, "1");
+        String manager = r1.child.call("POST", "/api/login", null, "{\"user\":\"manager\",\"secret\":\""
+                + r1.child.secret + "\"}").body().get("token").asText();
+        assertEquals(201, r1.child.call("POST", "/api/users", manager, "{\"user\":\"n01\",\"secret\":"
+                + "\"nurse-secret-1\"}").status());
+        logIn(r1);
+        logIn(r2);
+    }
+
+    /** @return the robots a process's server lists, in its order */
+    private static List<String> names(Robot at) throws Exception {
+        List<String> out = new ArrayList<>();
+        at.child.call("GET", "/api/robots", at.token, null).body().forEach(r -> out.add(r.get("name").asText()));
+        return out;
+    }
+
+    /** @return one robot as a process's server lists it */
+    private static com.fasterxml.jackson.databind.JsonNode robot(Robot at, String name) throws Exception {
+        for (com.fasterxml.jackson.databind.JsonNode r : at.child.call("GET", "/api/robots", at.token, null).body()) {
+            if (r.get("name").asText().equals(name)) {
+                return r;
+            }
+        }
+        throw new AssertionError(at.name + "'s server does not list " + name);
     }
 
     /** @return the first column of the query's first row, as text, or null */

@@ -133,33 +133,72 @@ public final class RequestPool {
     }
 
     /**
-     * Says where a robot stands for the fleet policy: what it holds, and from when it is free, seconds from now.
+     * Says where a robot stands for the fleet policy: what it holds, and from when it is free, seconds from now; and
+     * what the panels of every process show of it.
      *
      * @param held a line "id|by|end place|seconds" for each request it holds, in its plan's order
+     * @param view the robot as a panel shows it (JSON), or null
      */
-    public void report(String robot, String stoppedWhy, String startPlace, double startSeconds, List<String> held) {
+    public void report(String robot, String stoppedWhy, String startPlace, double startSeconds, List<String> held,
+            String view) {
         synchronized (store) {
-            store.update("INSERT INTO fleet_robots(name, stopped_why, start_place, start_seconds, held, seen_at)"
-                    + " VALUES (?, ?, ?, ?, ?, now()) ON CONFLICT(name) DO UPDATE SET stopped_why = excluded.stopped_why,"
-                    + " start_place = excluded.start_place, start_seconds = excluded.start_seconds,"
-                    + " held = excluded.held, seen_at = excluded.seen_at", robot, stoppedWhy, startPlace, startSeconds,
-                    String.join("\n", held));
+            store.update("INSERT INTO fleet_robots(name, stopped_why, start_place, start_seconds, held, view, seen_at)"
+                    + " VALUES (?, ?, ?, ?, ?, ?, now()) ON CONFLICT(name) DO UPDATE SET stopped_why ="
+                    + " excluded.stopped_why, start_place = excluded.start_place, start_seconds = excluded.start_seconds,"
+                    + " held = excluded.held, view = excluded.view, seen_at = excluded.seen_at", robot, stoppedWhy,
+                    startPlace, startSeconds, String.join("\n", held), view);
         }
     }
 
-    /** A robot as it last reported, and how many seconds ago (its times were counted from then). */
+    /** A robot as it last reported, and how many seconds ago (its times were counted from then); view may be null. */
     public record Reported(String name, String stoppedWhy, String startPlace, double startSeconds, List<String> held,
-            double ageSeconds) {
+            double ageSeconds, String view) {
     }
 
     /** @return the robots that reported within the lease (a process that stopped renewing is gone), by name */
     public List<Reported> robots(long leaseMillis) {
         synchronized (store) {
             return store.query("SELECT name, stopped_why, start_place, start_seconds, held, EXTRACT(EPOCH FROM now() -"
-                    + " seen_at) FROM fleet_robots WHERE seen_at > now() - ? * interval '1 millisecond' ORDER BY name",
+                    + " seen_at), view FROM fleet_robots WHERE seen_at > now() - ? * interval '1 millisecond'"
+                    + " ORDER BY name",
                     rs -> new Reported(rs.getString(1), rs.getString(2), rs.getString(3), rs.getDouble(4),
                             rs.getString(5).isEmpty() ? List.of() : List.of(rs.getString(5).split("\n")),
-                            rs.getDouble(6)), leaseMillis);
+                            rs.getDouble(6), rs.getString(7)), leaseMillis);
+        }
+    }
+
+    /** A brake or release asked of a robot at another process's panel, not yet carried out. */
+    public record Asked(long seq, String command, String user) {
+    }
+
+    /** Asks a robot's process to carry out a command for a user. @return the command's number, for its answer */
+    public long ask(String robot, String command, String user) {
+        synchronized (store) {
+            return store.query("INSERT INTO fleet_commands(robot, command, user_id, asked_at) VALUES (?, ?, ?, now())"
+                    + " RETURNING seq", rs -> rs.getLong(1), robot, command, user).get(0);
+        }
+    }
+
+    /** @return what was asked of the robot and not yet answered, oldest first */
+    public List<Asked> asked(String robot) {
+        synchronized (store) {
+            return store.query("SELECT seq, command, user_id FROM fleet_commands WHERE robot = ? AND answer IS NULL"
+                    + " ORDER BY seq", rs -> new Asked(rs.getLong(1), rs.getString(2), rs.getString(3)), robot);
+        }
+    }
+
+    /** The robot's process says what became of a command. */
+    public void answer(long seq, String answer) {
+        synchronized (store) {
+            store.update("UPDATE fleet_commands SET answer = ? WHERE seq = ?", answer, seq);
+        }
+    }
+
+    /** @return the answer to a command, or null while its robot's process has not carried it out */
+    public String answerOf(long seq) {
+        synchronized (store) {
+            List<String> a = store.query("SELECT answer FROM fleet_commands WHERE seq = ?", rs -> rs.getString(1), seq);
+            return a.isEmpty() ? null : a.get(0);
         }
     }
 

@@ -107,7 +107,7 @@ class MigrationsBeforePostgresqlTest {
             }
         }
         Map<String, Integer> after = sums(data);
-        assertEquals(9, after.size(), "V6 to V9 applied");
+        assertEquals(10, after.size(), "V6 to V10 applied");
         assertEquals(before.get("2"), after.get("2"));
         assertEquals(before.get("4"), after.get("4"));
         for (String v : new String[] {"1", "3", "5"}) {

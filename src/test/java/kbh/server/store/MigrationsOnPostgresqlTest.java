@@ -44,7 +44,7 @@ class MigrationsOnPostgresqlTest {
                         + " FROM flyway_schema_history WHERE version IS NOT NULL")) {
             rs.next();
             assertEquals(rs.getInt(1), rs.getInt(2), "every migration succeeded");
-            assertEquals(9, rs.getInt(1), "V1..V9, applied once though migrated twice");
+            assertEquals(10, rs.getInt(1), "V1..V10, applied once though migrated twice");
         }
     }
 }

@@ -281,7 +281,10 @@ class RequestPoolTest {
                 List<Long> claimed = ids(pool.claim(robot, LEASE, 1 + rnd.nextInt(3)));
                 run.claimed(claimed);
                 held.addAll(claimed);
-                if (!held.isEmpty() && rnd.nextInt(3) > 0) {
+                // Past its fated turn the fated robot finishes nothing: it dies holding what it claims next (finishing
+                // at every turn, it could reach the end of the work holding nothing, and leave no orphans to check).
+                boolean keeps = fatedTurn >= 0 && turn >= fatedTurn;
+                if (!held.isEmpty() && !keeps && rnd.nextInt(3) > 0) {
                     long id = held.remove(rnd.nextInt(held.size()));
                     run.finished(pool.finish(id, robot, "completed", null, 1, id), id, robot);
                 } else if (held.isEmpty()) {
