@@ -246,7 +246,10 @@ paths:
         Decided by the Policy-Base's may_cancel/2 (403 names it). 404 for a
         request the caller may not see, and for one that is not in this
         run's supervisor (e.g. one finished before a restart). A body, if any,
-        is ignored.
+        is ignored. On a database that robot processes share, any process
+        withdraws any request: one no robot holds in the database, one another
+        process's robot holds through that process (asked through the
+        database; its cancellation policy decides, and its answer is the reply).
       parameters:
         - $ref: '#/components/parameters/RequestId'
       responses:
@@ -267,7 +270,14 @@ paths:
         '404':
           $ref: '#/components/responses/NotFound'
         '409':
-          description: The request is no longer outstanding (completed, failed or cancelled).
+          description: The request is no longer outstanding (completed, failed or cancelled); on a shared database
+            also a request being handed to its robot, or taken by one as it was withdrawn (ask again).
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/ErrorView'}
+        '503':
+          description: On a shared database, the process of the robot that holds the request did not answer within
+            3 s; the request is not withdrawn and the question is no longer asked.
           content:
             application/json:
               schema: {$ref: '#/components/schemas/ErrorView'}

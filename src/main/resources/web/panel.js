@@ -178,7 +178,8 @@ function servingByRobot() {
 function showRobots(robots) {
   session.fleet = robots.length > 1;
   $('robots-card').hidden = !session.fleet;
-  // A robot of a fleet on a shared database lists itself alone, and its requests say which robot holds them.
+  // A robot of a shared database whose process has not yet heard of the others lists itself alone; its requests say
+  // which robot holds them.
   $('col-robot').hidden = !session.fleet && !requestsShown.some((q) => q.robot);
   if (!session.fleet) return;
   const list = $('robots');

@@ -42,7 +42,11 @@ final class PoolClaims implements AutoCloseable {
         /** @return the robot as a panel shows it, with everything it does (the reader hides what a user may not see) */
         String view();
 
-        /** Carries out a brake or a release asked at another process's panel, as that user. @return the answer */
+        /**
+         * Carries out a brake, a release or a cancel ("cancel ID") asked at another process's panel, as that user.
+         *
+         * @return the answer
+         */
         String carryOut(String command, String user);
     }
 
@@ -93,6 +97,9 @@ final class PoolClaims implements AutoCloseable {
     private void once() {
         for (RequestPool.Asked a : pool.asked(robot)) {
             // First, so that a brake asked elsewhere is this round's: what the robot holds is handed on below.
+            if (!pool.take(a.seq())) {
+                continue; // its asker stopped waiting and withdrew it
+            }
             String answer;
             try {
                 answer = panel.carryOut(a.command(), a.user());

@@ -80,12 +80,14 @@ final class PoolPanels {
     }
 
     /**
-     * Asks another process's robot to brake or release, as the user, and waits for its answer.
+     * Asks another process's robot to carry out a command, as the user, and waits for its answer. A brake not
+     * answered in time stays asked (the robot brakes at its next round); any other command is withdrawn then, unless
+     * the robot's process took it meanwhile (its answer is then awaited as long again).
      *
-     * @return the answer ("r2: braked"), or null when none came within {@link #ANSWER_WAIT_MS}
+     * @return the answer ("r2: braked"), or null when none came in time
      */
     String ask(String robot, String command, String user) throws InterruptedException {
-        return answers(List.of(pool.ask(robot, command, user))).get(0);
+        return answers(List.of(pool.ask(robot, command, user)), !command.equals("brake")).get(0);
     }
 
     /** Asks every other robot at once, then waits for their answers together. @return by robot, null where none */
@@ -95,7 +97,7 @@ final class PoolPanels {
         for (String r : robots) {
             asked.add(pool.ask(r, command, user));
         }
-        List<String> answers = answers(asked);
+        List<String> answers = answers(asked, !command.equals("brake"));
         Map<String, String> out = new java.util.LinkedHashMap<>();
         for (int i = 0; i < robots.size(); i++) {
             out.put(robots.get(i), answers.get(i));
@@ -103,13 +105,35 @@ final class PoolPanels {
         return out;
     }
 
-    private List<String> answers(List<Long> asked) throws InterruptedException {
-        long deadline = System.nanoTime() + ANSWER_WAIT_MS * 1_000_000;
+    private List<String> answers(List<Long> asked, boolean withdrawUnanswered) throws InterruptedException {
         String[] answers = new String[asked.size()];
-        int open = asked.size();
+        boolean[] given = new boolean[asked.size()]; // answered, or withdrawn: nothing more to wait for
+        int open = await(asked, answers, given, ANSWER_WAIT_MS);
+        if (open > 0 && withdrawUnanswered) {
+            for (int i = 0; i < given.length; i++) {
+                if (!given[i] && pool.withdraw(asked.get(i))) {
+                    given[i] = true;
+                    open--;
+                }
+            }
+            if (open > 0) {
+                await(asked, answers, given, ANSWER_WAIT_MS); // taken before it was withdrawn: its answer comes
+            }
+        }
+        return java.util.Arrays.asList(answers);
+    }
+
+    /** Polls the answers until all came or the time is up. @return how many did not come */
+    private int await(List<Long> asked, String[] answers, boolean[] given, long ms) throws InterruptedException {
+        long deadline = System.nanoTime() + ms * 1_000_000;
+        int open = 0;
+        for (boolean g : given) {
+            open += g ? 0 : 1;
+        }
         while (open > 0) {
             for (int i = 0; i < answers.length; i++) {
-                if (answers[i] == null && (answers[i] = pool.answerOf(asked.get(i))) != null) {
+                if (!given[i] && (answers[i] = pool.answerOf(asked.get(i))) != null) {
+                    given[i] = true;
                     open--;
                 }
             }
@@ -118,6 +142,6 @@ final class PoolPanels {
             }
             Thread.sleep(50);
         }
-        return java.util.Arrays.asList(answers);
+        return open;
     }
 }

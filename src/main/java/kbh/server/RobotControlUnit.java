@@ -537,9 +537,7 @@ public final class RobotControlUnit implements AutoCloseable {
             if (row == null || !maySee(s.user(), row.requestedBy(), row.requestedFor())) {
                 throw new ApiException(404, "there is no request " + id + " that you may see");
             }
-            throw refused(s, "cancel", 409, "request " + id + " is " + row.state() + (row.robot() == null ? ""
-                    : " at " + row.robot()) + "; only the robot that holds it can withdraw it: ask at its server",
-                    null);
+            return cancelElsewhere(s, row);
         }
         Request r = request(id);
         if (r == null || !maySee(s.user(), r.requestedBy(), r.requestedFor())) {
@@ -562,6 +560,56 @@ public final class RobotControlUnit implements AutoCloseable {
             default -> throw new ApiException(404, "there is no request " + id);
         }
         return view(s, Journal.row(r, journal.state(id), null, journal.holder(id)));
+    }
+
+    /**
+     * Withdraws a request of a shared database that this process's robot does not hold: one no robot holds is
+     * withdrawn in the database, as the cancellation policy here says; one another process's robot holds is withdrawn
+     * by that process, asked through the database, as its cancellation policy (the same Policy-Base) says.
+     */
+    private Views.RequestView cancelElsewhere(Accounts.Session s, Store.RequestRow row) {
+        long id = row.id();
+        String holder = pool.holder(id);
+        String me = robots.get(0).name();
+        CancelResult c;
+        if (!OPEN_STATES.contains(row.state())) {
+            c = CancelResult.NOT_OUTSTANDING;
+        } else if (holder == null || !holder.equals(me) && !others.others().contains(holder)) {
+            // Nobody serves it (in the pool, or its robot's process is gone): the policy here decides.
+            Request r = Journal.request(row);
+            boolean may = await(es.mayCancel(s.user(), r), "ask the cancellation policy");
+            if (may && !pool.cancelUnheld(id, "cancelled by " + s.user(), run, simMillis())) {
+                throw refused(s, "cancel", 409, "request " + id + " was taken by a robot meanwhile; ask again", null);
+            }
+            c = may ? CancelResult.CANCELLED : CancelResult.NOT_ALLOWED;
+        } else {
+            String answer = null;
+            if (!holder.equals(me)) {
+                try {
+                    answer = others.ask(holder, "cancel " + id, s.user());
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                }
+                if (answer == null) {
+                    throw new ApiException(503, unanswered(holder, "cancel request " + id));
+                }
+            }
+            if (answer == null || answer.equals(CancelResult.UNKNOWN.name())) { // being handed to its robot
+                throw refused(s, "cancel", 409, "request " + id + " is being handed to " + holder + "; ask again in a"
+                        + " moment", null);
+            }
+            c = CancelResult.valueOf(answer);
+        }
+        switch (c) {
+            case CANCELLED -> store.audit(s.user(), "cancel", "allowed", null, "request " + id + " at " + (holder == null
+                    ? "the pool" : holder));
+            case NOT_OUTSTANDING -> throw refused(s, "cancel", 409, "request " + id + " is " + store.request(id).state()
+                    + "; only an outstanding request can be cancelled", null);
+            case NOT_ALLOWED -> throw refused(s, "cancel", 403, s.user() + " may not withdraw request " + id + " of "
+                    + row.requestedBy() + " (rule may_cancel/2 of the Policy-Base)", "may_cancel/2");
+            default -> throw new ApiException(404, "there is no request " + id);
+        }
+        return view(s, store.request(id));
     }
 
     /**
@@ -754,16 +802,27 @@ public final class RobotControlUnit implements AutoCloseable {
 
     private static String unanswered(String robot, String command) {
         return robot + ": asked to " + command + " through the shared database; its process has not answered within "
-                + PoolPanels.ANSWER_WAIT_MS / 1000 + " s (it does at its next round, if it still runs)";
+                + PoolPanels.ANSWER_WAIT_MS / 1000 + " s" + (command.equals("brake")
+                        ? " (it brakes at its next round, if it still runs)" : "; not done, and no longer asked");
     }
 
     private static boolean carriedOut(String answer) {
         return answer.endsWith(": braked") || answer.endsWith(": released");
     }
 
-    /** Carries out a brake or release that a panel of another process asked of this robot, as that user. */
+    /**
+     * Carries out a brake, a release or a cancel that a panel of another process asked of this robot, as that user.
+     *
+     * @return "r2: braked" and the like; for "cancel ID" the {@link CancelResult}'s name
+     */
     private String carriedOut(String command, String user) {
         String name = robots.get(0).name();
+        if (command.matches("cancel [0-9]{1,18}")) {
+            long id = Long.parseLong(command.substring("cancel ".length()));
+            // Not yet in the supervisor (reserved for this robot, being handed over): the asker says to ask again.
+            return es.requests().get(id) == null ? CancelResult.UNKNOWN.name() : await(es.cancel(id, user), "cancel")
+                    .name();
+        }
         if (!command.equals("brake") && !command.equals("release")) {
             return name + ": not done: no command " + command;
         }

@@ -377,6 +377,14 @@ public final class ExecutiveSupervisor implements EmergencyBrake {
         return planning.cancellableBy(userId);
     }
 
+    /**
+     * @return whether the user may withdraw a request this robot does not hold (one of a fleet's, held by no robot
+     *     or by another robot's process), by the same cancellation policy
+     */
+    public CompletableFuture<Boolean> mayCancel(String userId, Request other) {
+        return planning.mayCancel(userId, other);
+    }
+
     /** The operator at the Executive Supervisor's front-end withdraws a request; no user policy applies. */
     public CompletableFuture<CancelResult> cancelAsOperator(long requestId, String why) {
         return planning.cancel(requestId, why, false);

@@ -232,6 +232,10 @@ final class Planning implements ServiceCoordinator.Plans {
         });
     }
 
+    CompletableFuture<Boolean> mayCancel(String user, Request other) {
+        return core.onPlannerThread(() -> setting.cancellable(user, List.of(other)).contains(other.id()));
+    }
+
     CompletableFuture<Ack> submit(RequestForm form, List<Request> fleetOutstanding) {
         return core.onPlannerThread(() -> desk.accept(form, fleetOutstanding));
     }

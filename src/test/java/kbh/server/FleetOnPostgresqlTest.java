@@ -151,7 +151,9 @@ class FleetOnPostgresqlTest {
     /**
      * The fleet policy decides across processes: a medicine posted at r2's process is reserved for r1 (the only
      * locked drawer), in the policy's words; with r1 braked a new request goes to r2 and says why; the medicine
-     * stays with the braked r1, which no other robot may stand in for.
+     * stays with the braked r1, which no other robot may stand in for. Then any process withdraws any request: one
+     * r2 holds at r1's server, one no robot may take at r2's server, the braked r1's at r2's server; and a cancel
+     * asked of a process that does not answer (SIGSTOP) is a 503 that withdrew nothing.
      */
     @Test
     void theFleetPolicyNamesTheRobotAcrossProcesses() throws Exception {
@@ -186,6 +188,40 @@ class FleetOnPostgresqlTest {
                 // r2 has claimed since r1 braked: the medicine is still r1's, never r2's.
                 assertEquals(List.of("taken by r1"), reasons(pg, db, m));
                 assertEquals("r1", pool(pg, db, "SELECT lease_robot FROM requests WHERE id = " + m));
+
+                // Any process withdraws any request: r2's at r1's server, through r2's process...
+                cancelled(r1, i);
+                await(() -> "cancelled".equals(pool(pg, db, "SELECT state FROM requests WHERE id = " + i)),
+                        "r2's journal records the cancel asked at r1's server");
+                // ...one no robot may take now (r1 is braked, r2 has no drawer) in the database, at r2's server...
+                TestServer.Reply unheld = r2.child.call("POST", "/api/requests", r2.token, "{\"service\":"
+                        + "\"deliverMedicine\",\"for\":\"p01\",\"from\":\"nursesRoom\",\"to\":\"maleWard\"}");
+                assertEquals(201, unheld.status(), unheld.raw());
+                long u = unheld.body().get("id").asLong();
+                assertTrue(unheld.body().path("reason").asText().startsWith("no robot may take request " + u),
+                        unheld.raw());
+                cancelled(r2, u);
+                assertEquals("cancelled by n01", pool(pg, db, "SELECT reason FROM requests WHERE id = " + u));
+                // ...and the medicine the braked r1 holds, at r2's server, through r1's process.
+                cancelled(r2, m);
+                await(() -> "cancelled".equals(pool(pg, db, "SELECT state FROM requests WHERE id = " + m)),
+                        "r1's journal records the cancel asked at r2's server");
+
+                // A process that does not answer (stopped by SIGSTOP): a 503, and the request is not withdrawn.
+                TestServer.Reply more = r1.child.call("POST", "/api/requests", r1.token, "{\"service\":"
+                        + "\"provideInfo\",\"for\":\"p01\",\"from\":\"maleWard\",\"to\":\"femaleWard\"}");
+                assertEquals(201, more.status(), more.raw());
+                long k = more.body().get("id").asLong();
+                await(() -> reasons(pg, db, k).contains("taken by r2"), "r2 takes the new information request");
+                signal("STOP", r2.child);
+                try {
+                    TestServer.Reply silent = r1.child.call("POST", "/api/requests/" + k + "/cancel", r1.token, null);
+                    assertEquals(503, silent.status(), silent.raw());
+                    assertTrue(silent.raw().contains("not done, and no longer asked"), silent.raw());
+                } finally {
+                    signal("CONT", r2.child);
+                }
+                assertNotEquals("cancelled", pool(pg, db, "SELECT state FROM requests WHERE id = " + k));
             } finally {
                 for (Robot r : List.of(r1, r2)) {
                     if (r.child != null) {
@@ -285,6 +321,18 @@ class FleetOnPostgresqlTest {
                 + "\"nurse-secret-1\"}").status());
         logIn(r1);
         logIn(r2);
+    }
+
+    /** Sends a signal (STOP, CONT) to a robot's process. */
+    private static void signal(String name, ServeChild child) throws Exception {
+        assertEquals(0, new ProcessBuilder("kill", "-" + name, Long.toString(child.process.pid())).start().waitFor());
+    }
+
+    /** Withdraws a request at a process's server, which answers 200 with the request cancelled. */
+    private static void cancelled(Robot at, long id) throws Exception {
+        TestServer.Reply c = at.child.call("POST", "/api/requests/" + id + "/cancel", at.token, null);
+        assertEquals(200, c.status(), "cancel " + id + " at " + at.name + "'s server: " + c.raw());
+        assertEquals("cancelled", c.body().get("state").asText(), c.raw());
     }
 
     /** @return the robots a process's server lists, in its order */

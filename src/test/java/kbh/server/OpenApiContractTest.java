@@ -59,7 +59,8 @@ class OpenApiContractTest {
     private static final Map<String, Set<Integer>> SEEN = new TreeMap<>();
     /** Statuses this test cannot bring about, and the test that does (it fills a real disk). */
     private static final Map<String, Set<Integer>> SEEN_ELSEWHERE = Map.of(
-            "GET /api/health", Set.of(503)); // StoreUnderAttackTest.onAFullDiskNoRequestIsTakenTheBrakeWorksAndHealthSaysSo
+            "GET /api/health", Set.of(503), // StoreUnderAttackTest.onAFullDiskNoRequestIsTakenTheBrakeWorksAndHealthSaysSo
+            "POST /api/requests/{id}/cancel", Set.of(503)); // FleetOnPostgresqlTest.theFleetPolicyNamesTheRobot...
 
     @BeforeAll
     static void start() throws Exception {

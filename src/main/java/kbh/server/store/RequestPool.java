@@ -187,6 +187,28 @@ public final class RequestPool {
         }
     }
 
+    /**
+     * The robot's process takes a command to carry it out, so that its asker can no longer withdraw it.
+     *
+     * @return false when the asker withdrew it already (it waited too long for an answer)
+     */
+    public boolean take(long seq) {
+        synchronized (store) {
+            return store.update("UPDATE fleet_commands SET answer = '' WHERE seq = ? AND answer IS NULL", seq) == 1;
+        }
+    }
+
+    /**
+     * The asker withdraws a command it no longer waits for. @return false when the robot's process took it already
+     * (its answer follows)
+     */
+    public boolean withdraw(long seq) {
+        synchronized (store) {
+            return store.update("UPDATE fleet_commands SET answer = 'withdrawn' WHERE seq = ? AND answer IS NULL",
+                    seq) == 1;
+        }
+    }
+
     /** The robot's process says what became of a command. */
     public void answer(long seq, String answer) {
         synchronized (store) {
@@ -198,7 +220,32 @@ public final class RequestPool {
     public String answerOf(long seq) {
         synchronized (store) {
             List<String> a = store.query("SELECT answer FROM fleet_commands WHERE seq = ?", rs -> rs.getString(1), seq);
-            return a.isEmpty() ? null : a.get(0);
+            return a.isEmpty() || a.get(0) == null || a.get(0).isEmpty() ? null : a.get(0);
+        }
+    }
+
+    /** @return the robot whose lease on the request runs now (it serves it, or it was reserved for it), or null */
+    public String holder(long id) {
+        synchronized (store) {
+            List<String> h = store.query("SELECT lease_robot FROM requests WHERE id = ? AND lease_robot IS NOT NULL"
+                    + " AND lease_until > now() AND state NOT IN " + Store.FINISHED, rs -> rs.getString(1), id);
+            return h.isEmpty() ? null : h.get(0);
+        }
+    }
+
+    /**
+     * Withdraws a request no robot holds (no lease, or one that ran out), journalled as {@link #finish} journals.
+     *
+     * @return false when a robot holds it now, or it ended
+     */
+    public boolean cancelUnheld(long id, String reason, int run, long simMs) {
+        String at = Instant.now().toString();
+        String sql = "WITH done AS (UPDATE requests SET state = 'cancelled', reason = ?, updated_at = ?, lease_robot ="
+                + " NULL, lease_until = NULL WHERE id = ? AND (lease_robot IS NULL OR lease_until <= now()) AND state"
+                + " NOT IN " + Store.FINISHED + " RETURNING id) INSERT INTO request_states(request_id, state, reason,"
+                + " run, sim_ms, at) SELECT id, 'cancelled', ?, ?, ?, ? FROM done";
+        synchronized (store) {
+            return store.update(sql, reason, at, id, reason, run, simMs, at) == 1;
         }
     }
 
