@@ -322,7 +322,11 @@ paths:
       tags: [robot]
       operationId: plan
       summary: The plan in force and the visits still ahead
-      description: Access policy action see_plan (staff only in the hospital).
+      description: |
+        Access policy action see_plan (staff only in the hospital). A fleet
+        gives each robot's plan in `robots`; on a database that robot
+        processes share, the other processes' robots' plans as each last
+        wrote it (every 0.4 s).
       responses:
         '200':
           description: The plan.
@@ -339,7 +343,10 @@ paths:
       tags: [robot]
       operationId: why
       summary: The Policy-Base's explanation of the plan, one line a step
-      description: Access policy action see_plan.
+      description: |
+        Access policy action see_plan. In a fleet each line names its robot
+        ("r2: ..."); on a shared database the other processes' robots'
+        explanations are as each last wrote them.
       responses:
         '200':
           description: The explanation.

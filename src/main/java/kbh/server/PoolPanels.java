@@ -26,13 +26,32 @@ final class PoolPanels {
         this.claims = claims;
     }
 
-    /** @return the robot as every process's panels read it: its view (all it does) and its pose event's part */
-    static String written(Views.RobotView view, Map<String, Object> pose) {
+    /**
+     * @return the robot as every process's panels read it: its view (all it does), its pose event's part, its plan
+     *     and the explanation of its plan (the reader hides what its caller may not see)
+     */
+    static String written(Views.RobotView view, Map<String, Object> pose, Views.RobotPlanView plan,
+            List<kbh.planner.ExplanationStep> why) {
         try {
-            return ApiJson.MAPPER.writeValueAsString(Map.of("view", view, "pose", pose));
+            return ApiJson.MAPPER.writeValueAsString(Map.of("view", view, "pose", pose, "plan", plan, "why", why));
         } catch (JsonProcessingException e) {
             throw new IllegalStateException("a robot's view could not be written as JSON", e);
         }
+    }
+
+    /** Another process's robot's plan and its explanation, as last written. */
+    record Explained(Views.RobotPlanView plan, List<kbh.planner.ExplanationStep> why) {
+    }
+
+    /** @return the other robots' plans with their explanations, as last written, in name order */
+    List<Explained> plans() {
+        List<Explained> out = new ArrayList<>();
+        for (JsonNode n : written()) {
+            out.add(new Explained(ApiJson.MAPPER.convertValue(n.get("plan"), Views.RobotPlanView.class),
+                    ApiJson.MAPPER.convertValue(n.get("why"), new com.fasterxml.jackson.core.type.TypeReference<
+                            List<kbh.planner.ExplanationStep>>() { })));
+        }
+        return out;
     }
 
     /** @return the names of the other robots that reported within the lease, in name order */

@@ -50,6 +50,9 @@ public final class RobotControlUnit implements AutoCloseable {
     private final PoolClaims claims;
     /** The other processes' robots on this process's panels (a shared database's fleet); else null. */
     private final PoolPanels others;
+    /** The plan whose explanation was last asked for the other processes' panels, and that explanation. */
+    private volatile String explainedFor = "";
+    private volatile List<kbh.planner.ExplanationStep> explained = List.of();
     private final PoolFleet poolFleet;
     /** What panels and the journal see: the lone robot's timeline, or the fleet's merged with its robots'. */
     private final Timeline timeline;
@@ -128,7 +131,7 @@ public final class RobotControlUnit implements AutoCloseable {
                     new PoolClaims.Panel() {
                         @Override
                         public String view() {
-                            return PoolPanels.written(robotView(null, robots.get(0)), poseOf(robots.get(0)));
+                            return writtenView();
                         }
 
                         @Override
@@ -638,15 +641,34 @@ public final class RobotControlUnit implements AutoCloseable {
 
     // ---- the plan and the robot
 
+    /**
+     * @return this robot as the other processes of a shared database show it: written with its report, so without
+     *     waiting for the planner thread (the explanation of a new plan is asked, and written at a later round)
+     */
+    private String writtenView() {
+        Robot me = robots.get(0);
+        Views.RobotPlanView plan = planOf(me);
+        String key = plan.order() + "|" + plan.summary() + "|" + plan.refusal();
+        if (!key.equals(explainedFor)) {
+            explainedFor = key;
+            me.es().explanation().thenAccept(steps -> explained = steps);
+        }
+        return PoolPanels.written(robotView(null, me), poseOf(me), plan, explained);
+    }
+
     /** @return the plan in force, for who may see it */
     public Views.PlanView plan(Accounts.Session s) {
         check(s, "see the plan", access.decide(s.user(), "see_plan"));
-        if (fleet == null) {
+        if (fleet == null && others == null) {
             Views.RobotPlanView p = planOf(robots.get(0));
             return new Views.PlanView(p.order(), p.summary(), p.visitsAhead(), p.refusal(), p.etas(), null);
         }
-        // A fleet: each robot's plan, and robot by robot the order of all (what each serves first comes first).
-        List<Views.RobotPlanView> each = robots.stream().map(this::planOf).toList();
+        // A fleet: each robot's plan, and robot by robot the order of all (what each serves first comes first); on a
+        // shared database the other processes' robots' as they last wrote them.
+        List<Views.RobotPlanView> each = new ArrayList<>(robots.stream().map(this::planOf).toList());
+        if (others != null) {
+            others.plans().forEach(p -> each.add(p.plan()));
+        }
         List<Long> order = each.stream().flatMap(p -> p.order().stream()).toList();
         List<Views.VisitView> ahead = each.stream().flatMap(p -> p.visitsAhead().stream()).toList();
         List<Views.EtaView> etas = each.stream().flatMap(p -> p.etas().stream()).toList();
@@ -680,7 +702,7 @@ public final class RobotControlUnit implements AutoCloseable {
         for (Robot robot : robots) {
             List<kbh.planner.ExplanationStep> steps = await(robot.es().explanation(), "explain the plan");
             java.util.function.LongFunction<List<String>> lines = kbh.planner.ExplanationStep.index(steps);
-            String who = fleet == null ? "" : robot.name() + ": ";
+            String who = fleet == null && others == null ? "" : robot.name() + ": ";
             steps.forEach(step -> text.add(who + step.text()));
             RequestManager.View all = robot.es().requests();
             for (long id : robot.es().currentPlan().order()) {
@@ -693,6 +715,20 @@ public final class RobotControlUnit implements AutoCloseable {
                     }
                     lines.apply(id).forEach(line -> about.add(who + line));
                     linesOf.put(id, about);
+                }
+            }
+        }
+        if (others != null) { // the other processes' robots, as each last wrote its plan and why
+            for (PoolPanels.Explained e : others.plans()) {
+                String who = e.plan().robot() + ": ";
+                e.why().forEach(step -> text.add(who + step.text()));
+                java.util.function.LongFunction<List<String>> lines = kbh.planner.ExplanationStep.index(e.why());
+                for (long id : e.plan().order()) {
+                    Store.RequestRow row = store.request(id);
+                    if (row != null) {
+                        planned.add(Journal.request(row));
+                        linesOf.put(id, lines.apply(id).stream().map(line -> who + line).toList());
+                    }
                 }
             }
         }

@@ -189,6 +189,12 @@ class FleetOnPostgresqlTest {
                 assertEquals(List.of("taken by r1"), reasons(pg, db, m));
                 assertEquals("r1", pool(pg, db, "SELECT lease_robot FROM requests WHERE id = " + m));
 
+                // Any process shows every robot's plan and why: r2's, with the information request, at r1's server.
+                await(() -> planOrder(r1, "r2").contains(i), "r1's server shows r2's plan with request " + i);
+                assertEquals(List.of("r1", "r2"), planRobots(r1));
+                await(() -> whyAbout(r1, i).stream().anyMatch(line -> line.startsWith("r2: ")),
+                        "r1's server explains r2's plan of request " + i);
+
                 // Any process withdraws any request: r2's at r1's server, through r2's process...
                 cancelled(r1, i);
                 await(() -> "cancelled".equals(pool(pg, db, "SELECT state FROM requests WHERE id = " + i)),
@@ -321,6 +327,38 @@ class FleetOnPostgresqlTest {
                 + "\"nurse-secret-1\"}").status());
         logIn(r1);
         logIn(r2);
+    }
+
+    /** @return the order of one robot's plan, as a process's server gives the fleet's plan */
+    private static List<Long> planOrder(Robot at, String robot) throws Exception {
+        List<Long> out = new ArrayList<>();
+        for (com.fasterxml.jackson.databind.JsonNode p : at.child.call("GET", "/api/plan", at.token, null).body()
+                .path("robots")) {
+            if (p.get("robot").asText().equals(robot)) {
+                p.get("order").forEach(id -> out.add(id.asLong()));
+            }
+        }
+        return out;
+    }
+
+    /** @return the robots whose plans a process's server gives, in its order */
+    private static List<String> planRobots(Robot at) throws Exception {
+        List<String> out = new ArrayList<>();
+        at.child.call("GET", "/api/plan", at.token, null).body().path("robots").forEach(p -> out.add(p.get("robot")
+                .asText()));
+        return out;
+    }
+
+    /** @return the lines of a process's why about one request */
+    private static List<String> whyAbout(Robot at, long id) throws Exception {
+        List<String> out = new ArrayList<>();
+        for (com.fasterxml.jackson.databind.JsonNode a : at.child.call("GET", "/api/why", at.token, null).body()
+                .path("about")) {
+            if (a.get("request").asLong() == id) {
+                a.get("lines").forEach(line -> out.add(line.asText()));
+            }
+        }
+        return out;
     }
 
     /** Sends a signal (STOP, CONT) to a robot's process. */
