@@ -29,7 +29,7 @@ import picocli.CommandLine.Model.CommandSpec;
 @Command(name = "bench", mixinStandardHelpOptions = true,
         description = "Benchmarks (thesis section 5.4).",
         subcommands = {BenchCommand.Planner.class, SimBenchCommand.class, BenchCommand.Api.class, MemoryBenchCommand.class,
-            FleetBenchCommand.class})
+            FleetBenchCommand.class, CallsBenchCommand.class})
 public final class BenchCommand {
 
     /** Runs the command alone, before it is registered in {@link Kbh}. */
