@@ -1,6 +1,7 @@
 package kbh.fleet;
 
 import java.util.ArrayList;
+import java.util.HashMap;
 import java.util.HashSet;
 import java.util.LinkedHashMap;
 import java.util.List;
@@ -51,6 +52,8 @@ public final class Fleet {
     private final Map<Long, String> decisions = new LinkedHashMap<>();
     /** Who asked each request the fleet took (the quota counts a user's requests over every robot). */
     private final Map<Long, String> askedBy = new LinkedHashMap<>();
+    /** Every request as it was posted, by id: what a robot's door takes when the fleet hands it on. */
+    private final Map<Long, RequestForm> posted = new HashMap<>();
     /** Robots that are stopped, and why; changes heard from their timelines, applied at the next settle. */
     private final Map<String, String> stopped = new LinkedHashMap<>();
     private final Map<String, String> heardStopped = new ConcurrentHashMap<>();
@@ -127,44 +130,82 @@ public final class Fleet {
      * @return the door's answer; a request no robot may take now is accepted and waits
      */
     public Ack submit(RequestForm typed) {
-        Ack overQuota;
-        try {
-            // A form with an id was taken once already (a server's replay after a restart): as at a lone robot's
-            // door, it does not count against the quota a second time.
-            overQuota = typed.id() != 0 ? null : quota(typed.requestedBy());
-        } catch (java.util.concurrent.CompletionException e) {
-            return Ack.refused(Ack.Kind.POLICY, "the access policy did not answer: "
-                    + kbh.util.Failures.describe(e.getCause()), null, null);
+        return submitAll(List.of(typed)).get(0);
+    }
+
+    /**
+     * Requests that arrive together (an office's start sends what the secretary entered at once): the fleet policy
+     * decides them in one question, so that what it gives one robot counts when it decides the next (an office's
+     * objects for one room go on one robot). Each is then taken as {@link #submit} takes one.
+     *
+     * @return the door's answer to each, in the order given
+     */
+    public List<Ack> submitAll(List<RequestForm> forms) {
+        Ack[] out = new Ack[forms.size()];
+        List<Request> taken = new ArrayList<>();
+        List<Integer> at = new ArrayList<>();
+        for (int i = 0; i < forms.size(); i++) {
+            RequestForm typed = forms.get(i);
+            Ack overQuota;
+            try {
+                // A form with an id was taken once already (a server's replay after a restart): as at a lone robot's
+                // door, it does not count against the quota a second time.
+                overQuota = typed.id() != 0 ? null : quota(typed.requestedBy());
+            } catch (java.util.concurrent.CompletionException e) {
+                out[i] = Ack.refused(Ack.Kind.POLICY, "the access policy did not answer: "
+                        + kbh.util.Failures.describe(e.getCause()), null, null);
+                continue;
+            }
+            if (overQuota != null) {
+                out[i] = overQuota; // no id, as at a lone robot's door
+                continue;
+            }
+            // A request given with its id (the server's journal after a restart) keeps it; a new one takes the next.
+            long id = typed.id() != 0 ? typed.id() : nextId;
+            nextId = Math.max(nextId, id + 1);
+            askedBy.put(id, typed.requestedBy());
+            posted.put(id, typed);
+            String service = robots.get(0).supervisor().setting().serviceNamed(typed.service());
+            taken.add(new Request(id, service == null ? typed.service() : service, typed.requestedBy(),
+                    typed.requestedFor(), typed.from(), typed.to(), typed.item()));
+            at.add(i);
         }
-        if (overQuota != null) {
-            return overQuota; // no id, as at a lone robot's door
+        if (taken.isEmpty()) {
+            return java.util.Arrays.asList(out);
         }
-        // A request given with its id (the server's journal after a restart) keeps it; a new one takes the next.
-        long id = typed.id() != 0 ? typed.id() : nextId;
-        nextId = Math.max(nextId, id + 1);
-        askedBy.put(id, typed.requestedBy());
-        String service = robots.get(0).supervisor().setting().serviceNamed(typed.service());
-        Request r = new Request(id, service == null ? typed.service() : service, typed.requestedBy(),
-                typed.requestedFor(), typed.from(), typed.to(), typed.item());
-        List<FleetPolicy.Decision> d;
+        Map<Long, FleetPolicy.Decision> decided = new HashMap<>();
         try {
-            d = decide(List.of(r));
+            decide(taken).forEach(d -> decided.put(d.requestId(), d));
         } catch (java.util.concurrent.CompletionException e) {
-            // A fleet policy that fails to answer refuses the request with its reason; no robot moves for it.
+            // A fleet policy that fails to answer refuses the requests with its reason; no robot moves for them.
             String why = "the fleet policy did not answer: " + kbh.util.Failures.describe(e.getCause());
-            timeline.add(now(), EventKind.PLANNER_ERROR, "Fleet: request " + id + " refused: " + why, id);
-            return Ack.refused(Ack.Kind.POLICY, why, null, null);
+            for (int k = 0; k < taken.size(); k++) {
+                long id = taken.get(k).id();
+                timeline.add(now(), EventKind.PLANNER_ERROR, "Fleet: request " + id + " refused: " + why, id);
+                out[at.get(k)] = Ack.refused(Ack.Kind.POLICY, why, null, null);
+            }
+            return java.util.Arrays.asList(out);
         }
-        try {
-            return place(r, d.get(0), true);
-        } catch (RuntimeException e) {
-            // Its robot's journal could not record it (a full disk): taken nowhere, so the fleet forgets it too.
-            holder.remove(id);
-            waiting.remove(id);
-            askedBy.remove(id);
-            decisions.remove(id);
-            throw e;
+        for (int k = 0; k < taken.size(); k++) {
+            Request r = taken.get(k);
+            FleetPolicy.Decision d = decided.get(r.id());
+            if (d == null) {
+                throw new kbh.planner.PolicyException("fleet_policy:assignment/4 decided nothing about request "
+                        + r.id());
+            }
+            try {
+                out[at.get(k)] = place(r, d, true);
+            } catch (RuntimeException e) {
+                // Its robot's journal could not record it (a full disk): taken nowhere, so the fleet forgets it too.
+                holder.remove(r.id());
+                waiting.remove(r.id());
+                askedBy.remove(r.id());
+                posted.remove(r.id());
+                decisions.remove(r.id());
+                throw e;
+            }
         }
+        return java.util.Arrays.asList(out);
     }
 
     /** The next new request takes this id or a later one (a server's journal numbers on from its last request). */
@@ -330,8 +371,12 @@ public final class Fleet {
     private List<Request> movable(Member m) {
         List<Request> out = new ArrayList<>();
         RequestManager.View held = m.supervisor().requests();
+        // Where the setting plans rounds (the office), what a robot out on a round carries is loaded on it: under way.
+        Set<Long> loaded = m.supervisor().plansRounds() && m.supervisor().roundUnderWay()
+                ? new HashSet<>(m.supervisor().roundRequests()) : Set.of();
         for (Request r : held.outstanding()) {
-            boolean underWay = held.entry(r.id()).status() == RequestManager.Status.IN_SERVICE;
+            boolean underWay = held.entry(r.id()).status() == RequestManager.Status.IN_SERVICE
+                    || loaded.contains(r.id());
             if (!underWay || lane.ask(() -> policy.handsOnWhenStopped(r.service())).join()) {
                 out.add(r);
             } else {
@@ -435,8 +480,15 @@ public final class Fleet {
         return out;
     }
 
-    private static RequestForm form(Request r) {
-        return new RequestForm(r.id(), r.requestedBy(), r.service(), r.requestedFor(), r.from(), r.to(), r.item());
+    /**
+     * @return the request as it was posted, with its id: what a robot's door takes (a robot's own record of it may
+     *     carry what its intake added, such as the office's start point and room, which a door refuses in a form)
+     */
+    private RequestForm form(Request r) {
+        RequestForm p = posted.get(r.id());
+        return p != null ? new RequestForm(r.id(), p.requestedBy(), p.service(), p.requestedFor(), p.from(), p.to(),
+                p.item()) : new RequestForm(r.id(), r.requestedBy(), r.service(), r.requestedFor(), r.from(), r.to(),
+                r.item());
     }
 
     /** Asks the rule, on the planner lane, about these requests with the robots as they are now. */
@@ -453,10 +505,15 @@ public final class Fleet {
         for (Request r : requests) {
             places.add(r.from());
             places.add(r.to());
+            if (r.from() == null || r.to() == null) {
+                // Where it goes is the policy's to say (an office's object goes to its receiver's room): every leg.
+                world.places().forEach(p -> places.add(p.name()));
+            }
         }
         List<FleetPolicy.Travel> travel = travel(places);
         List<SettingContract.Req> reqs = requests.stream().map(r -> new SettingContract.Req(r.id(), r.service(),
-                r.requestedBy(), r.requestedFor(), r.from(), r.to(), null)).toList();
+                r.requestedBy(), r.requestedFor(), r.from(), r.to(), r.item() == null ? null
+                : new SettingContract.Item(r.item().category(), r.item().confidential(), r.item().urgent()))).toList();
         List<FleetPolicy.Decision> out = lane.ask(() -> rule.assign(reqs, bots, travel)).join();
         decisionNanos.add(System.nanoTime() - t0);
         return out;

@@ -7,6 +7,7 @@ import java.util.List;
 import kbh.fleet.Fleet;
 import kbh.supervisor.Ack;
 import kbh.supervisor.Door;
+import kbh.supervisor.ExecutiveSupervisor;
 import kbh.supervisor.RequestForm;
 import kbh.supervisor.RequestManager;
 import kbh.util.EventKind;
@@ -19,16 +20,21 @@ import kbh.util.Timeline;
  * says the fleet policy's words for each request held, then each robot's plan explained.
  */
 final class FleetHri {
-    private static final List<String> VERBS = List.of("request", "schedule", "start", "brake", "release", "fault",
-            "why");
+    private static final List<String> VERBS = List.of("request", "object", "schedule", "start", "brake", "release",
+            "fault", "why");
 
     private final Deque<ScenarioAction> pending;
     private final Fleet fleet;
     private final Timeline timeline;
     private final List<String> refused = new ArrayList<>();
+    /** Where the setting plans rounds (the office): what the secretary entered, sent at each start; else null. */
+    private final SecretaryDesk desk;
 
-    /** @throws ScenarioFileException naming the line of a verb a fleet does not play, or of an unknown robot */
-    FleetHri(List<ScenarioAction> actions, Fleet fleet, Timeline timeline) {
+    /**
+     * @param desk the secretary's desk where the setting plans rounds (the office), else null
+     * @throws ScenarioFileException naming the line of a verb a fleet does not play, or of an unknown robot
+     */
+    FleetHri(List<ScenarioAction> actions, Fleet fleet, Timeline timeline, SecretaryDesk desk) {
         for (ScenarioAction a : actions) {
             if (!VERBS.contains(a.verb())) {
                 throw new ScenarioFileException(a.where() + ": a fleet's scenario plays " + String.join(", ", VERBS)
@@ -39,9 +45,11 @@ final class FleetHri {
                         + String.join(", ", fleet.robots().stream().map(Fleet.Member::name).toList()) + ")");
             }
         }
-        this.pending = new ArrayDeque<>(actions);
+        // An object line is the desk's (it waits there for a start), not a line played at its time.
+        this.pending = new ArrayDeque<>(actions.stream().filter(a -> !a.verb().equals("object")).toList());
         this.fleet = fleet;
         this.timeline = timeline;
+        this.desk = desk;
     }
 
     boolean done() {
@@ -77,7 +85,13 @@ final class FleetHri {
                 }
             }
             case "schedule" -> fleet.robots().forEach(m -> m.supervisor().schedule().join());
-            case "start" -> fleet.robots().forEach(m -> m.supervisor().startService(Door.OPERATOR).join());
+            case "start" -> {
+                if (desk != null) {
+                    startRounds(a, now);
+                } else {
+                    fleet.robots().forEach(m -> m.supervisor().startService(Door.OPERATOR).join());
+                }
+            }
             case "fault" -> fleet.robot(w.get(0)).supervisor().fault(reason(w.subList(1, w.size()), "a scripted fault"));
             case "why" -> why(now);
             case "brake" -> robots(w).forEach(m -> m.supervisor().brake(Door.OPERATOR, reason(rest(w), "stop requested"))
@@ -85,6 +99,70 @@ final class FleetHri {
             case "release" -> robots(w).forEach(m -> m.supervisor().release(Door.OPERATOR, reason(rest(w), "released"))
                     .join());
             default -> throw new IllegalStateException("unplayed verb " + a.verb());
+        }
+    }
+
+    /**
+     * A start where the setting plans rounds (the office): what the secretary entered by now goes to the fleet in
+     * one decision, every object weighed first by a robot's door as a lone robot's start weighs them (an object
+     * the Policy-Base refuses refuses the whole request, and nothing moves); then every robot at its start plans
+     * the round of what it carries and goes; a robot out on a round keeps what it was given for its next start.
+     */
+    private void startRounds(ScenarioAction a, long now) {
+        List<RequestForm> sent = desk.send(now);
+        if (!sent.isEmpty()) {
+            ExecutiveSupervisor door = fleet.robots().get(0).supervisor();
+            List<String> no = new ArrayList<>();
+            for (RequestForm f : sent) {
+                Ack weighed = door.checkOnly(f, List.of()).join();
+                if (!weighed.accepted()) {
+                    String what = "object " + f.id() + " (" + f.item().category() + " for " + f.requestedFor() + ")";
+                    timeline.add(now, EventKind.REFUSED, "Refused " + what + ": " + weighed.message(), f.id());
+                    refused.add(what + ": refused (" + weighed.message() + ")");
+                    no.add(what);
+                }
+            }
+            timeline.add(now, EventKind.REQUEST, "The secretary requests the delivery of " + sent.size()
+                    + " object(s)");
+            if (!no.isEmpty()) {
+                timeline.add(now, EventKind.REFUSED, ExecutiveSupervisor.REFUSED_BEFORE_MOVING + "the request holds "
+                        + String.join(", ", no) + ", which the Policy-Base refuses; no robot moved");
+                return;
+            }
+            List<Ack> acks = fleet.submitAll(sent);
+            for (int i = 0; i < acks.size(); i++) {
+                if (!acks.get(i).accepted() && acks.get(i).requestId() == 0) {
+                    timeline.add(now, EventKind.REFUSED, "Object " + sent.get(i).id() + " refused (" + a.where()
+                            + "): " + acks.get(i).message());
+                    refused.add("object " + sent.get(i).id() + ": refused (" + acks.get(i).message() + ")");
+                }
+            }
+        }
+        boolean anyStarted = false;
+        for (Fleet.Member m : fleet.robots()) {
+            ExecutiveSupervisor es = m.supervisor();
+            if (es.requests().outstanding().isEmpty()) {
+                es.startService().join(); // nothing to carry: it stays at its start, in service (nothing to say)
+                continue;
+            }
+            anyStarted = true;
+            if (es.roundUnderWay()) {
+                // The office robot plans at its start point only: what it was given waits for its next start.
+                timeline.add(now, EventKind.REFUSED, "Start refused for " + m.name() + " (" + a.where() + "): it is"
+                        + " out on a round; what it was given goes out with the next start");
+                continue;
+            }
+            if (!es.schedule().join().valid()) {
+                continue; // its refusal is on its own timeline
+            }
+            String why = es.startService().join(); // the operator's start, as the lone office's scenario gives it
+            if (why != null) {
+                timeline.add(now, EventKind.REFUSED, "Start refused for " + m.name() + " (" + a.where() + "): " + why);
+            }
+        }
+        if (!anyStarted && sent.isEmpty()) {
+            timeline.add(now, EventKind.REFUSED, "Start refused (" + a.where() + "): no robot carries anything, and"
+                    + " nothing waits on the secretary's desk");
         }
     }
 

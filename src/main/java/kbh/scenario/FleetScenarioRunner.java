@@ -62,10 +62,6 @@ public final class FleetScenarioRunner {
      */
     public static Run run(ScenarioScript script, KBPlanner kb, Path worldFile, MemoryManager memory,
             java.util.function.Function<FleetPolicy, Assigner> rule) throws InterruptedException {
-        if (script.contract() != kbh.planner.SettingFolder.Contract.REQUESTS) {
-            throw new ScenarioFileException(script.file() + ": " + worldFile.getFileName() + " holds a fleet, and a"
-                    + " fleet serves a setting of requests (the hospital's contract); this setting plans rounds");
-        }
         memory.teach(new MemoryFacts(kb));
         WorldModel world = Worlds.withWalkers(WorldModel.load(worldFile), script.walkers());
         FleetPolicy policy = new FleetPolicy(kb);
@@ -73,9 +69,13 @@ public final class FleetScenarioRunner {
         PlannerLane lane = new PlannerLane();
         List<Fleet.Member> members = new ArrayList<>();
         Map<String, TrajectoryRecorder> paths = new java.util.LinkedHashMap<>();
+        SecretaryDesk desk = null; // the office's one desk: each cast reads the same script's objects onto its own
         for (SimWorld sim : sims) {
             // Each robot's setting sees the world with itself as the robot: it returns to its own start.
             ScenarioCast cast = ScenarioCast.of(script, kb, world.asSeenBy(sim.start()));
+            if (desk == null && cast.setting().plansRounds()) {
+                desk = cast.desk();
+            }
             startsAtTheStartPoint(sim, cast.setting(), worldFile);
             Controller controller = new Controller(sim);
             ExecutiveSupervisor es = new ExecutiveSupervisor(cast.setting(), controller, new Timeline(),
@@ -88,7 +88,7 @@ public final class FleetScenarioRunner {
         }
         Timeline fleetLine = new Timeline();
         Fleet fleet = new Fleet(members, lane, policy, rule.apply(policy), fleetLine);
-        FleetHri hri = new FleetHri(script.actions(), fleet, fleetLine);
+        FleetHri hri = new FleetHri(script.actions(), fleet, fleetLine, desk);
         SimFloor floor = sims.get(0).floor();
         AtomicLongArray idleAt = new AtomicLongArray(members.size());
         for (int i = 0; i < members.size(); i++) {

@@ -120,7 +120,7 @@ public final class PolicySetting implements Setting {
         }
         Place named = world.findPlace(s.place()).orElseThrow(() -> new IllegalArgumentException("the Policy-Base's"
                 + " start point (" + s.place() + ") is not a place of the world " + world.source().getFileName()));
-        return s.inFrontOf() ? StartPoint.inFrontOf(named, world) : named;
+        return s.inFrontOf() ? StartPoint.inFrontOf(named, world) : StartPoint.at(named, world);
     }
 
     @Override

@@ -10,7 +10,9 @@ import kbh.world.WorldModel;
  * robot_start_location/1, e.g. nursesRoom) and the world puts the robot in
  * front of it (thesis 5.3.4: "it returns to the start location
  * i.e., in front of Nurses Room"), so the start point is the robot's start
- * pose, labelled after that location.
+ * pose, labelled after that location. Where it says at (the office's secretary's desk), the start point is the
+ * place itself, or, for a robot of a fleet parked beside it (another robot stands at it), that robot's start pose,
+ * labelled "beside" the place.
  */
 final class StartPoint {
     /** How far the robot's start pose may lie from the named location to count as "in front of" it, metres. */
@@ -36,5 +38,19 @@ final class StartPoint {
             return named;
         }
         return new Place(named.name(), named.id(), "in front of " + named.label(), robot.x(), robot.y(), robot.yaw());
+    }
+
+    /**
+     * @param named the Policy-Base's start place, where the robot starts (the office's desk)
+     * @return the place; or the robot's start pose labelled "beside" it when the world parks the robot within
+     *     {@link #BESIDE} of it but not on it (a fleet's second robot at the secretary's desk)
+     */
+    static Place at(Place named, WorldModel world) {
+        RobotStart robot = world.robot();
+        double d = Math.hypot(robot.x() - named.x(), robot.y() - named.y());
+        if (d < 1e-6 || d > BESIDE) {
+            return named;
+        }
+        return new Place(named.name(), named.id(), "beside " + named.label(), robot.x(), robot.y(), robot.yaw());
     }
 }
