@@ -1,5 +1,7 @@
 package kbh.fleet;
 
+import java.util.ArrayList;
+import java.util.List;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.ConcurrentLinkedQueue;
 import java.util.concurrent.ExecutionException;
@@ -46,6 +48,13 @@ public final class FloorDesk {
      * decided knowing every brake given before it (a brake is heard at once, applied at a settle), then the work.
      */
     private void afterStep() {
+        // What was posted by now, taken before the settle: work posted during it waits for the next step, so that a
+        // brake heard before the work was posted is always applied before the work runs (the settle may otherwise
+        // have passed a robot before its brake was heard, and the work then run at once).
+        List<Runnable> posted = new ArrayList<>();
+        for (Runnable r; (r = work.poll()) != null; ) {
+            posted.add(r);
+        }
         try {
             fleet.settle();
             failed = false; // a settle that works again: the next failure is said again
@@ -55,9 +64,7 @@ public final class FloorDesk {
                 settleFailed.accept(e);
             }
         }
-        for (Runnable r; (r = work.poll()) != null; ) {
-            r.run();
-        }
+        posted.forEach(Runnable::run);
     }
 
     /**

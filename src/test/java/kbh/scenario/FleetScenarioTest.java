@@ -190,7 +190,7 @@ class FleetScenarioTest {
         assertTrue(e.getMessage().endsWith(":3: fault names a robot of the fleet first (r1, r2)"), e.getMessage());
         Files.writeString(s, "scenario hospital\nat 00:00:01 start\nat 00:00:05 stop\n");
         e = assertThrows(ScenarioFileException.class, () -> run(s));
-        assertTrue(e.getMessage().contains("a fleet's scenario plays request, schedule, start, brake, release, fault,"
+        assertTrue(e.getMessage().contains("a fleet's scenario plays request, object, schedule, start, brake, release, fault,"
                 + " why; 'stop' is for one robot"), e.getMessage());
     }
 }
