@@ -44,4 +44,10 @@ test(the_words_of_a_room_already_visited, W == "object 1 went to r1: r1 goes to 
     memberchk(decide(1, r1, S, P), Ds),
     fleet_policy:decision_words(decide(1, r1, S, P), W).
 
+test(a_room_a_robot_holds_an_object_for, R == r2) :-
+    % r2 holds object 9 for Room 8410 already: park's report goes with it, though r2 carries more.
+    decisions([robot(r1, ready, at(secretaryDesk, 0), []),
+               robot(r2, ready, at(secretaryDesk, 0), [held(9, secretary, '8410', 0)])], Ds),
+    memberchk(decide(3, R, _, _), Ds).
+
 :- end_tests(fleet_policy).

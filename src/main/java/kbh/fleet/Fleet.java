@@ -540,11 +540,19 @@ public final class Fleet {
         double startSeconds = start.seconds();
         List<FleetPolicy.Held> held = new ArrayList<>();
         RequestManager.View view = es.requests();
-        for (Map.Entry<Long, kbh.memory.Eta> e : es.etas().entrySet()) {
+        Map<Long, kbh.memory.Eta> etas = es.etas();
+        for (Map.Entry<Long, kbh.memory.Eta> e : etas.entrySet()) {
             Request r = view.get(e.getKey());
             if (r != null && view.isOutstanding(r.id())) {
                 held.add(new FleetPolicy.Held(r.id(), r.requestedBy(), r.to(),
                         Math.max(0, e.getValue().simMs() - now) / 1000.0));
+            }
+        }
+        // What it holds and has not planned yet (an office robot plans at its start): it ends no sooner than the
+        // robot's work begins.
+        for (Request r : view.outstanding()) {
+            if (!etas.containsKey(r.id())) {
+                held.add(new FleetPolicy.Held(r.id(), r.requestedBy(), r.to(), startSeconds));
             }
         }
         return new FleetPolicy.Robot(name, stoppedWhy, startPlace, startSeconds, held);
