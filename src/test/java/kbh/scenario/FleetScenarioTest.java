@@ -24,10 +24,7 @@ class FleetScenarioTest {
     private static final KBPlanner KB = new KBPlanner(KbhHome.policyBase("hospital"), KBPlanner.DEFAULT_TIME_LIMIT);
 
     private static ScenarioResult run(Path scenario) throws InterruptedException {
-        ScenarioScript script = ScenarioScript.read(scenario);
-        try (MemoryManager memory = MemoryManager.empty()) {
-            return FleetScenarioRunner.run(script, KB, KbhHome.worlds().resolve("hospital-fleet.world"), memory);
-        }
+        return FleetRuns.run(scenario, KB, "hospital-fleet.world");
     }
 
     private static ScenarioResult bundled() throws InterruptedException {

@@ -7,7 +7,6 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
-import kbh.memory.MemoryManager;
 import kbh.planner.KBPlanner;
 import kbh.util.KbhHome;
 import kbh.util.Timeline;
@@ -23,10 +22,7 @@ class OfficeFleetScenarioTest {
     private static final KBPlanner KB = new KBPlanner(KbhHome.policyBase("office"), KBPlanner.DEFAULT_TIME_LIMIT);
 
     private static ScenarioResult run(Path scenario) throws InterruptedException {
-        ScenarioScript script = ScenarioScript.read(scenario);
-        try (MemoryManager memory = MemoryManager.empty()) {
-            return FleetScenarioRunner.run(script, KB, KbhHome.worlds().resolve("office-fleet.world"), memory);
-        }
+        return FleetRuns.run(scenario, KB, "office-fleet.world");
     }
 
     private static List<String> lines(ScenarioResult r) {
