@@ -28,7 +28,7 @@ class DoctorCommandTest {
     void namesWhatAPolicyBaseLacks(@org.junit.jupiter.api.io.TempDir java.nio.file.Path dir) throws java.io.IOException {
         java.nio.file.Path kb = kbh.testing.PolicyBaseCopy.without("office", dir,
                 java.util.Set.of("delivery_execution_policy.P", "explain_plan.P", "task_procedure_base.P",
-                        "access_policy.P", "setting_contract.P")); // both import from delivery_execution_policy
+                        "access_policy.P", "setting_contract.P", "fleet_policy.P")); // they import from the others
         CliRunner r = CliRunner.run("doctor", "--kb", kb.toString());
         assertEquals(3, r.code(), r.out());
         assertTrue(r.out().contains("lacks 36 predicates (delivery_execution_policy:delivery_visits/1"), r.out());
