@@ -3,6 +3,7 @@ package kbh.server;
 import java.util.HashSet;
 import java.util.List;
 import java.util.Set;
+import kbh.planner.FleetPolicy;
 import kbh.server.store.RequestPool;
 import kbh.server.store.Store;
 import kbh.supervisor.Ack;
@@ -129,8 +130,7 @@ final class PoolClaims implements AutoCloseable {
                 boolean underWay = es.requests().entry(r.id()).status() == kbh.supervisor.RequestManager.Status.IN_SERVICE;
                 if (held.contains(r.id()) && (!underWay || fleet.handsOnWhenStopped(r))
                         && others.stream().anyMatch(o -> fleet.mayCarry(o, r))) {
-                    giveUp(r, "handed on: " + robot + " is braked");
-                    pool.unclaim(r.id(), robot);
+                    handOn(r, stoppedWhy);
                 }
             }
         }
@@ -170,6 +170,31 @@ final class PoolClaims implements AutoCloseable {
             } else {
                 take(r);
             }
+        }
+    }
+
+    /**
+     * Hands a request this braked robot holds to the robot the fleet policy names, with every robot as it last
+     * reported (this one stopped), as one process's fleet re-decides at a stop; the policy's words are the request's
+     * reason. Where the policy names none (or cannot answer), back to the pool, for any robot that may carry it.
+     */
+    private void handOn(Request r, String stoppedWhy) {
+        FleetPolicy.Decision d = null;
+        try {
+            fleet.report(robot, stoppedWhy, panel.view()); // the policy weighs this robot stopped
+            d = fleet.decide(r.id(), r.service(), r.requestedBy(), r.requestedFor(), r.from(), r.to());
+        } catch (RuntimeException e) {
+            LOG.warn("the fleet policy did not answer for request {} ({}); it goes back to the pool", r.id(),
+                    kbh.util.Failures.describe(e));
+        }
+        long simMs = Math.round(es.robot().time() * 1000);
+        // Accepted again, with the policy's words, while this robot still holds the lease; the other takes it from
+        // there.
+        boolean named = d != null && d.robot() != null && !d.robot().equals(robot)
+                && pool.advance(r.id(), robot, Journal.ACCEPTED, d.words(), null, run, simMs);
+        giveUp(r, "handed on: " + robot + " is braked");
+        if (!named || !pool.reserve(r.id(), robot, d.robot(), LEASE_MS)) {
+            pool.unclaim(r.id(), robot);
         }
     }
 

@@ -228,6 +228,25 @@ class FleetOnPostgresqlTest {
                     signal("CONT", r2.child);
                 }
                 assertNotEquals("cancelled", pool(pg, db, "SELECT state FROM requests WHERE id = " + k));
+
+                // A braked robot's request goes where the fleet policy says, with its words, across processes.
+                assertEquals(200, r1.child.call("POST", "/api/robots/r1/release", r1.token, null).status());
+                await(() -> pool(pg, db, "SELECT stopped_why FROM fleet_robots WHERE name = 'r1'") == null,
+                        "r1 reports that it is released");
+                TestServer.Reply guide = r2.child.call("POST", "/api/requests", r2.token, "{\"service\":"
+                        + "\"provideInfo\",\"for\":\"p02\",\"from\":\"receptionRoom\",\"to\":\"dinningRoom\"}");
+                assertEquals(201, guide.status(), guide.raw());
+                long g = guide.body().get("id").asLong();
+                String first = guide.body().get("robot").asText();
+                String other = first.equals("r1") ? "r2" : "r1";
+                Robot at = first.equals("r1") ? r1 : r2;
+                await(() -> reasons(pg, db, g).contains("taken by " + first), first + " takes request " + g);
+                assertEquals(200, at.child.call("POST", "/api/robots/" + first + "/brake", at.token, null).status());
+                await(() -> column(pg, db, "SELECT reason FROM request_states WHERE request_id = ? ORDER BY seq", g)
+                        .stream().anyMatch(x -> x != null && x.startsWith("request " + g + " went to " + other + ": "
+                                + first + " is stopped (braked")), "the fleet policy hands request " + g + " to "
+                        + other + ", in its words");
+                await(() -> reasons(pg, db, g).contains("taken by " + other), other + " takes it");
             } finally {
                 for (Robot r : List.of(r1, r2)) {
                     if (r.child != null) {

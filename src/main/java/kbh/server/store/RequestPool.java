@@ -249,6 +249,19 @@ public final class RequestPool {
         }
     }
 
+    /**
+     * Hands a request the robot holds to another robot at once, as the fleet policy named it: the other robot gets
+     * the lease, as if it had claimed it, and takes it at its next round.
+     *
+     * @return false when the robot did not hold it (or it ended)
+     */
+    public boolean reserve(long id, String robot, String forRobot, long leaseMillis) {
+        synchronized (store) {
+            return store.update("UPDATE requests SET lease_robot = ?, lease_until = " + UNTIL + " WHERE id = ? AND"
+                    + " lease_robot = ? AND state NOT IN " + Store.FINISHED, forRobot, leaseMillis, id, robot) == 1;
+        }
+    }
+
     /** Returns one request the robot holds to the pool at once. @return false when the robot did not hold it */
     public boolean unclaim(long id, String robot) {
         synchronized (store) {
