@@ -167,7 +167,7 @@ final class PoolClaims implements AutoCloseable {
             } else if (!fleet.mayCarry(robot, Journal.request(r))) {
                 cannotCarry.add(r.id()); // the fleet policy's equipment: medicine only in a locked drawer
                 pool.unclaim(r.id(), robot);
-            } else {
+            } else if (!namedElsewhere(Journal.request(r))) {
                 take(r);
             }
         }
@@ -187,15 +187,41 @@ final class PoolClaims implements AutoCloseable {
             LOG.warn("the fleet policy did not answer for request {} ({}); it goes back to the pool", r.id(),
                     kbh.util.Failures.describe(e));
         }
-        long simMs = Math.round(es.robot().time() * 1000);
-        // Accepted again, with the policy's words, while this robot still holds the lease; the other takes it from
-        // there.
-        boolean named = d != null && d.robot() != null && !d.robot().equals(robot)
-                && pool.advance(r.id(), robot, Journal.ACCEPTED, d.words(), null, run, simMs);
         giveUp(r, "handed on: " + robot + " is braked");
-        if (!named || !pool.reserve(r.id(), robot, d.robot(), LEASE_MS)) {
+        if (!reservedFor(r.id(), d)) {
             pool.unclaim(r.id(), robot);
         }
+    }
+
+    /**
+     * A request claimed from the pool (a dead process's, whose lease ran out, or one that no robot could take when it
+     * came): the fleet policy decides it again with every robot as it last reported, and one it gives another robot
+     * is reserved for that robot, with the policy's words.
+     *
+     * @return true when it went to another robot; false when this robot is to take it (it was named, or the policy
+     *     did not answer)
+     */
+    private boolean namedElsewhere(Request r) {
+        FleetPolicy.Decision d;
+        try {
+            d = fleet.decide(r.id(), r.service(), r.requestedBy(), r.requestedFor(), r.from(), r.to());
+        } catch (RuntimeException e) {
+            return false; // the claim stands: a robot that may carry it serves it
+        }
+        return reservedFor(r.id(), d);
+    }
+
+    /**
+     * Gives the robot the policy named (another than this one) the lease of a request this robot holds, with the
+     * policy's words as its state, accepted again: that robot takes it at its next round.
+     *
+     * @return false when the decision names no other robot, or this robot no longer holds the request
+     */
+    private boolean reservedFor(long id, FleetPolicy.Decision d) {
+        long simMs = Math.round(es.robot().time() * 1000);
+        return d != null && d.robot() != null && !d.robot().equals(robot)
+                && pool.advance(id, robot, Journal.ACCEPTED, d.words(), null, run, simMs)
+                && pool.reserve(id, robot, d.robot(), LEASE_MS);
     }
 
     /** This robot stops serving a request another robot serves now; its cancel here is not the request's end. */
