@@ -50,4 +50,16 @@ test(a_room_a_robot_holds_an_object_for, R == r2) :-
                robot(r2, ready, at(secretaryDesk, 0), [held(9, secretary, '8410', 0)])], Ds),
     memberchk(decide(3, R, _, _), Ds).
 
+test(a_robot_at_the_desk_before_one_out_on_a_round,
+     W == "object 3 went to r2: r1 is out on a round; r2 reaches the receiver's room in about 22 s") :-
+    % r1 is out with an object for Room 8410: park's report goes with r2, which can leave now.
+    decisions([robot(r1, out, at('8408', 5), [held(9, secretary, '8410', 5)]),
+               robot(r2, ready, at(secretaryDesk, 0), [])], Ds),
+    memberchk(decide(3, r2, S, P), Ds),
+    fleet_policy:decision_words(decide(3, r2, S, P), W).
+
+test(confidential_mail_waits_for_the_drawer_out_on_a_round, R == r1) :-
+    decisions([robot(r1, out, at('8408', 5), []), robot(r2, ready, at(secretaryDesk, 0), [])], Ds),
+    memberchk(decide(2, R, _, _), Ds).
+
 :- end_tests(fleet_policy).

@@ -555,7 +555,8 @@ public final class Fleet {
                 held.add(new FleetPolicy.Held(r.id(), r.requestedBy(), r.to(), startSeconds));
             }
         }
-        return new FleetPolicy.Robot(name, stoppedWhy, startPlace, startSeconds, held);
+        return new FleetPolicy.Robot(name, stoppedWhy, es.plansRounds() && es.roundUnderWay(), startPlace,
+                startSeconds, held);
     }
 
     /** Every leg between the places, learned where the fleet's memory drove it, else the straight line. */

@@ -21,11 +21,14 @@ public final class FleetPolicy {
      *
      * @param name the robot's name in the world file
      * @param stoppedWhy null when the robot is in service; else why it is stopped (braked, faulted)
+     * @param out whether it is out on a round (where the setting plans rounds: what it takes now waits for its
+     *     next start)
      * @param startPlace where its work begins: the place it stands at, or the stop it drives to
      * @param startSeconds when, from now
      * @param held what it holds, in its plan's order
      */
-    public record Robot(String name, String stoppedWhy, String startPlace, double startSeconds, List<Held> held) {
+    public record Robot(String name, String stoppedWhy, boolean out, String startPlace, double startSeconds,
+            List<Held> held) {
         public Robot {
             held = List.copyOf(held);
         }
@@ -119,8 +122,9 @@ public final class FleetPolicy {
     }
 
     private static Term term(Robot r) {
-        Term state = r.stoppedWhy() == null ? new Atom("ready")
-                : new Compound("stopped", new Term[] {new Atom(r.stoppedWhy(), "string")});
+        // ready, out (on a round) or stopped(Why): a fleet policy that plans no rounds never meets out.
+        Term state = r.stoppedWhy() != null ? new Compound("stopped", new Term[] {new Atom(r.stoppedWhy(), "string")})
+                : new Atom(r.out() ? "out" : "ready");
         Term start = new Compound("at", new Term[] {place(r.startPlace()), new org.jpl7.Float(r.startSeconds())});
         Term held = org.jpl7.Util.termArrayToList(r.held().stream().map(h -> (Term) new Compound("held", new Term[] {
             Terms.integer(h.id()), new Atom(h.by()), place(h.endPlace()), new org.jpl7.Float(h.endSeconds())}))

@@ -56,7 +56,8 @@ final class PoolFleet {
                 places.add(f[2]);
             }
             places.add(r.startPlace());
-            robots.add(new FleetPolicy.Robot(r.name(), r.stoppedWhy(), r.startPlace(),
+            // Never out on a round: the office's rounds run in one process, not from a shared pool.
+            robots.add(new FleetPolicy.Robot(r.name(), r.stoppedWhy(), false, r.startPlace(),
                     Math.max(0, r.startSeconds() - r.ageSeconds()), held));
         }
         List<FleetPolicy.Travel> travel = new ArrayList<>();

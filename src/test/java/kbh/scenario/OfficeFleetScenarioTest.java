@@ -61,6 +61,23 @@ class OfficeFleetScenarioTest {
         assertEquals(first.events(), run(KbhHome.worlds().resolve("scenarios/office-fleet.scenario")).events());
     }
 
+    /**
+     * A start while a robot is out on a round sends what the desk holds with a robot at the desk, even to the room the
+     * robot out goes to (it would take it only at its next start).
+     */
+    @Test
+    void aRobotAtTheDeskTakesWhatASecondStartSends(@TempDir Path dir) throws Exception {
+        Path s = dir.resolve("second-start.scenario");
+        Files.writeString(s, "scenario office\nat 00:00:02 object 1 Mail lee 1 0\nat 00:00:05 start\n"
+                + "at 00:00:10 object 2 Report kim 0 0\nat 00:00:12 start\n");
+        ScenarioResult r = run(s);
+        String table = ScenarioText.table(r);
+        assertTrue(r.completed(), table);
+        assertTrue(lines(r).contains("Fleet: object 2 went to r2: r1 is out on a round; r2 reaches the receiver's room"
+                + " in about 28 s"), table);
+        assertTrue(r.report().contains("r2: object 2 (Report for kim, regular): delivered"), table);
+    }
+
     /** As at one robot's start: an object the Policy-Base refuses refuses the whole request, and no robot moves. */
     @Test
     void anObjectThePolicyBaseRefusesKeepsEveryRobotAtTheDesk(@TempDir Path dir) throws Exception {
