@@ -152,12 +152,20 @@ async function drawWorld() {
   if (r.status === 200) drawFloor(r.json);
 }
 
+/** The robots and their states as the last pose event gave them, to see when one changed. */
+let robotsPosed = '';
+
 function pose(p) {
   drawPose(p);
   const robots = p.robots || [p];
   drawFleet(robots, servingByRobot());
   showState(fleetState(robots), robots.some((r) => r.service_started));
   $('clock').textContent = clock(p.t);
+  // A robot that came, went or changed state without an event on this stream (another process's robot, on a shared
+  // database): the lists are read again. Poses alone ask for nothing.
+  const posed = JSON.stringify(robots.map((r) => [r.name, r.state, r.service_started]));
+  if (robotsPosed && posed !== robotsPosed) refreshSoon();
+  robotsPosed = posed;
 }
 
 /** @return one word for every robot: braked when all are, in service when any is, else idle (as the server says) */
