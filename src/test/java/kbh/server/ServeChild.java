@@ -15,14 +15,14 @@ import java.util.regex.Pattern;
  * A real {@code kbh serve} in a JVM of its own (this test JVM's class path), which a test can kill with SIGKILL:
  * its port, its one-time manager secret if it printed one, and what it printed.
  */
-final class ServeChild implements AutoCloseable {
-    final Process process;
-    final int port;
-    final String secret;
+public final class ServeChild implements AutoCloseable {
+    public final Process process;
+    public final int port;
+    public final String secret;
     private final StringBuilder output = new StringBuilder();
 
     /** Starts {@code kbh serve ARGS} and waits until it listens (a minute at most). */
-    ServeChild(List<String> serveArgs) throws Exception {
+    public ServeChild(List<String> serveArgs) throws Exception {
         List<String> cmd = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java")
                 .toString(), "-cp", System.getProperty("java.class.path"),
                 "-Dkbh.home=" + System.getProperty("kbh.home", "."), "kbh.cli.Kbh", "serve"));
@@ -63,7 +63,7 @@ final class ServeChild implements AutoCloseable {
     }
 
     /** The same HTTP helpers as the in-process server, on the child's port. */
-    TestServer.Reply call(String method, String path, String token, String body) throws Exception {
+    public TestServer.Reply call(String method, String path, String token, String body) throws Exception {
         return call(port, method, path, token, body);
     }
 
@@ -85,7 +85,7 @@ final class ServeChild implements AutoCloseable {
     }
 
     /** SIGKILL: the process gets no chance to close anything. */
-    void kill() throws InterruptedException {
+    public void kill() throws InterruptedException {
         process.destroyForcibly().waitFor(10, TimeUnit.SECONDS);
     }
 

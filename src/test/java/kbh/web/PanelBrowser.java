@@ -26,12 +26,18 @@ final class PanelBrowser implements AutoCloseable {
 
     final WebDriver browser;
     final WebDriverWait wait;
-    private final TestServer server;
+    /** The panel's address: a test server's, or a child process's. */
+    private final java.net.URI home;
 
     PanelBrowser(TestServer server) {
+        this(server.uri("/"));
+    }
+
+    /** @param home the web panel's address, e.g. http://127.0.0.1:PORT/ of a kbh serve in a process of its own */
+    PanelBrowser(java.net.URI home) {
         assertTrue(Files.isExecutable(CHROMIUM) && Files.isExecutable(DRIVER), "the web panel's test needs Debian's"
                 + " chromium and chromium-driver: apt-get install chromium chromium-driver (./kbh test does)");
-        this.server = server;
+        this.home = home;
         ChromeOptions options = new ChromeOptions();
         options.setBinary(CHROMIUM.toFile());
         options.addArguments("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
@@ -97,7 +103,7 @@ final class PanelBrowser implements AutoCloseable {
     }
 
     void logIn(String user, String secret) {
-        browser.get(server.uri("/").toString());
+        browser.get(home.toString());
         wait.until(d -> id("login-user").isDisplayed());
         id("login-user").clear();
         id("login-user").sendKeys(user);
