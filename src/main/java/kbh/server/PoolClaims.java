@@ -34,6 +34,9 @@ final class PoolClaims implements AutoCloseable {
     private final int run;
     private final Thread thread;
     private final Panel panel;
+    /** How many rounds between two clean-ups of this robot's answered commands (about a minute). */
+    private static final int FORGET_EVERY = 150;
+    private int rounds;
     private volatile boolean stopping;
     /** The fleet's robots as they last reported, this one too: what this process's panels show of the others. */
     private volatile List<RequestPool.Reported> seen = List.of();
@@ -108,6 +111,9 @@ final class PoolClaims implements AutoCloseable {
                 answer = robot + ": not done (" + kbh.util.Failures.describe(e) + ")";
             }
             pool.answer(a.seq(), answer);
+        }
+        if (++rounds % FORGET_EVERY == 0) {
+            pool.forgetAnswered(robot);
         }
         Set<Long> held = new HashSet<>(pool.renew(robot, LEASE_MS));
         List<RequestPool.Reported> fleetNow = pool.robots(LEASE_MS);

@@ -216,6 +216,17 @@ public final class RequestPool {
         }
     }
 
+    /**
+     * Forgets the robot's commands answered (or withdrawn) over a minute ago: their askers read the answers within
+     * seconds, and the audit log keeps who asked what.
+     */
+    public void forgetAnswered(String robot) {
+        synchronized (store) {
+            store.update("DELETE FROM fleet_commands WHERE robot = ? AND answer IS NOT NULL AND answer <> '' AND"
+                    + " asked_at < now() - interval '1 minute'", robot);
+        }
+    }
+
     /** @return the answer to a command, or null while its robot's process has not carried it out */
     public String answerOf(long seq) {
         synchronized (store) {

@@ -155,6 +155,35 @@ class RequestPoolTest {
         });
     }
 
+    /**
+     * A brake, release or cancel asked of another process's robot (fleet_commands): taken once by its robot, withdrawn
+     * by its asker only before that, answered once, and forgotten a minute after its answer (an unanswered one stays).
+     */
+    @Test
+    void aCommandIsTakenOrWithdrawnOnceAndForgottenAfterItsAnswer() throws Exception {
+        twoRobots(1, (a, ra, rb) -> {
+            long brake = rb.ask("r1", "brake", "n01");
+            long cancel = rb.ask("r1", "cancel 1", "n01");
+            assertEquals(List.of(brake, cancel), ra.asked("r1").stream().map(RequestPool.Asked::seq).toList());
+            assertEquals(List.of(), ra.asked("r2"));
+            assertTrue(rb.withdraw(cancel), "its asker stopped waiting before r1 took it");
+            assertTrue(ra.take(brake));
+            assertFalse(rb.withdraw(brake), "taken: its answer comes");
+            assertFalse(ra.take(cancel), "withdrawn: not carried out");
+            assertEquals(null, rb.answerOf(brake), "taken, not answered yet");
+            ra.answer(brake, "r1: braked");
+            assertEquals("r1: braked", rb.answerOf(brake));
+            assertEquals(List.of(), ra.asked("r1"));
+            ra.forgetAnswered("r1");
+            assertEquals("r1: braked", rb.answerOf(brake), "answered just now: kept for its asker");
+            long release = rb.ask("r1", "release", "n01");
+            a.update("UPDATE fleet_commands SET asked_at = now() - interval '2 minutes'");
+            ra.forgetAnswered("r1");
+            assertEquals(List.of(release), a.query("SELECT seq FROM fleet_commands ORDER BY seq", rs -> rs.getLong(1)),
+                    "the answered and the withdrawn forgotten, the unanswered kept");
+        });
+    }
+
     @Test
     void aSqliteDataFolderHasNoPool() throws Exception {
         try (Store s = Store.open(Files.createTempDirectory("kbh-no-pool"))) {
