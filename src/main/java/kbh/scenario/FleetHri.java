@@ -16,8 +16,9 @@ import kbh.util.Timeline;
 /**
  * The scripted HRI panel of a fleet's scenario: each line is played after the physics step of its time, while
  * every robot's thread waits for the next step. A request goes to the fleet; start and schedule reach every
- * robot; brake, release and fault take a robot's name first (brake and release without one act on all); why
- * says the fleet policy's words for each request held, then each robot's plan explained.
+ * robot (where the setting plans rounds, a start sends the secretary's desk to the fleet first); brake, release
+ * and fault take a robot's name first (brake and release without one act on all); why says the fleet policy's
+ * words for each request held, then each robot's plan explained.
  */
 final class FleetHri {
     private static final List<String> VERBS = List.of("request", "object", "schedule", "start", "brake", "release",

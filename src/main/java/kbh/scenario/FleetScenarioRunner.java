@@ -38,8 +38,8 @@ public final class FleetScenarioRunner {
 
     /**
      * @param memory the memory the robots learn from and write to (the fleet's one); the caller closes it
-     * @throws ScenarioFileException when the scenario's setting plans rounds of objects (the office): a fleet
-     *     serves requests
+     * @throws ScenarioFileException naming the line of a verb a fleet does not play, or a robot that does not start
+     *     at the Policy-Base's start point
      */
     public static ScenarioResult run(ScenarioScript script, KBPlanner kb, Path worldFile, MemoryManager memory)
             throws InterruptedException {

@@ -964,6 +964,7 @@ public final class RobotControlUnit implements AutoCloseable {
         return out;
     }
 
+    /** @param s the caller, whose view hides a request it may not see; null for everything (other processes') */
     private Views.RobotView robotView(Accounts.Session s, Robot robot) {
         ExecutiveSupervisor es = robot.es();
         RobotState r = es.robot();
