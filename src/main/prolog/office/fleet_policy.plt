@@ -62,4 +62,12 @@ test(confidential_mail_waits_for_the_drawer_out_on_a_round, R == r1) :-
     decisions([robot(r1, out, at('8408', 5), []), robot(r2, ready, at(secretaryDesk, 0), [])], Ds),
     memberchk(decide(2, R, _, _), Ds).
 
+test(a_receiver_without_a_room_is_said_so,
+     W == "object 7 went to r1: r2 carries as many (0), and r1 comes first in the world file; the receiver has no room in the person facts") :-
+    travel(T),
+    fleet_policy:assignment([request(7, deliverObject, secretary, nobody, none, none, item('Mail', false, false))],
+                            [robot(r1, ready, at(secretaryDesk, 0), []), robot(r2, ready, at(secretaryDesk, 0), [])],
+                            T, [D]),
+    fleet_policy:decision_words(D, W).
+
 :- end_tests(fleet_policy).

@@ -105,39 +105,16 @@ final class FleetHri {
 
     /**
      * A start where the setting plans rounds (the office): what the secretary entered by now goes to the fleet in
-     * one decision, every object weighed first by a robot's door as a lone robot's start weighs them (an object
-     * the Policy-Base refuses refuses the whole request, and nothing moves); then every robot at its start plans
-     * the round of what it carries and goes; a robot out on a round keeps what it was given for its next start.
+     * one decision, and each object to its robot's door, as a lone robot's start sends them: an object the
+     * Policy-Base refuses refuses the whole request, so no robot moves, and the objects taken wait with their robots
+     * for the next start. Then every robot at its start plans the round of what it carries and goes; a robot out on
+     * a round keeps what it was given for its next start.
      */
     private void startRounds(ScenarioAction a, long now) {
         List<RequestForm> sent = desk.send(now);
-        if (!sent.isEmpty()) {
-            ExecutiveSupervisor door = fleet.robots().get(0).supervisor();
-            List<String> no = new ArrayList<>();
-            for (RequestForm f : sent) {
-                Ack weighed = door.checkOnly(f, List.of()).join();
-                if (!weighed.accepted()) {
-                    String what = "object " + f.id() + " (" + f.item().category() + " for " + f.requestedFor() + ")";
-                    timeline.add(now, EventKind.REFUSED, "Refused " + what + ": " + weighed.message(), f.id());
-                    refused.add(what + ": refused (" + weighed.message() + ")");
-                    no.add(what);
-                }
-            }
-            timeline.add(now, EventKind.REQUEST, "The secretary requests the delivery of " + sent.size()
-                    + " object(s)");
-            if (!no.isEmpty()) {
-                timeline.add(now, EventKind.REFUSED, ExecutiveSupervisor.REFUSED_BEFORE_MOVING + "the request holds "
-                        + String.join(", ", no) + ", which the Policy-Base refuses; no robot moved");
-                return;
-            }
-            List<Ack> acks = fleet.submitAll(sent);
-            for (int i = 0; i < acks.size(); i++) {
-                if (!acks.get(i).accepted() && acks.get(i).requestId() == 0) {
-                    timeline.add(now, EventKind.REFUSED, "Object " + sent.get(i).id() + " refused (" + a.where()
-                            + "): " + acks.get(i).message());
-                    refused.add("object " + sent.get(i).id() + ": refused (" + acks.get(i).message() + ")");
-                }
-            }
+        if (!sent.isEmpty()
+                && SecretaryDesk.said(sent, fleet.submitAll(sent), now, timeline, refused, "no robot moved") != null) {
+            return;
         }
         boolean anyStarted = false;
         for (Fleet.Member m : fleet.robots()) {

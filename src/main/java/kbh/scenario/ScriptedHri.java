@@ -161,22 +161,13 @@ final class ScriptedHri implements StepObserver {
         }
         List<RequestForm> sent = desk.send(now);
         if (!sent.isEmpty()) {
-            List<String> refused = new ArrayList<>();
+            List<Ack> acks = new ArrayList<>();
             for (RequestForm f : sent) {
-                Ack ack = supervisor.submit(f).join();
-                if (!ack.accepted()) {
-                    String what = "object " + f.id() + " (" + f.item().category() + " for " + f.requestedFor() + ")";
-                    timeline.add(now, kbh.util.EventKind.REFUSED, "Refused " + what + ": " + ack.message(), f.id());
-                    refusedAtTheHriPanel.add(what + ": refused (" + ack.message() + ")");
-                    refused.add(what);
-                }
+                acks.add(supervisor.submit(f).join());
             }
-            timeline.add(now, kbh.util.EventKind.REQUEST, "The secretary requests the delivery of " + sent.size() + " object(s)");
-            if (!refused.isEmpty()) {
-                // As kbh plan office: a request with an object the Policy-Base refuses is refused as a whole.
-                refusal = "the request holds " + String.join(", ", refused) + ", which the Policy-Base refuses;"
-                        + " the robot did not move";
-                timeline.add(now, kbh.util.EventKind.REFUSED, ExecutiveSupervisor.REFUSED_BEFORE_MOVING + refusal);
+            String whole = SecretaryDesk.said(sent, acks, now, timeline, refusedAtTheHriPanel, "the robot did not move");
+            if (whole != null) {
+                refusal = whole;
                 return;
             }
         }

@@ -78,17 +78,21 @@ class OfficeFleetScenarioTest {
         assertTrue(r.report().contains("r2: object 2 (Report for kim, regular): delivered"), table);
     }
 
-    /** As at one robot's start: an object the Policy-Base refuses refuses the whole request, and no robot moves. */
+    /**
+     * As at one robot's start: an object the Policy-Base refuses refuses the whole request and no robot moves; the
+     * object taken waits with its robot and goes out at the next start (nothing the desk sent is lost).
+     */
     @Test
     void anObjectThePolicyBaseRefusesKeepsEveryRobotAtTheDesk(@TempDir Path dir) throws Exception {
         Path s = dir.resolve("refused.scenario");
         Files.writeString(s, "scenario office\nat 00:00:02 object 1 Mail kim 0 0\nat 00:00:02 object 2 Letter park 0 0\n"
-                + "at 00:00:05 start\n");
+                + "at 00:00:05 start\nat 00:00:30 start\n");
         ScenarioResult r = run(s);
+        String table = ScenarioText.table(r);
         List<String> said = lines(r);
         assertTrue(said.contains("Request refused before the robot moves: the request holds object 2 (Letter for park),"
-                + " which the Policy-Base refuses; no robot moved"), ScenarioText.table(r));
-        assertFalse(said.stream().anyMatch(l -> l.startsWith("Fleet: object") || l.contains("Going to")),
-                ScenarioText.table(r));
+                + " which the Policy-Base refuses; no robot moved"), table);
+        assertFalse(r.events().stream().anyMatch(e -> e.simMillis() < 30_000 && e.text().contains("Going to")), table);
+        assertTrue(r.report().contains("r1: object 1 (Mail for kim, regular): delivered"), table);
     }
 }
