@@ -561,7 +561,15 @@ public final class Fleet {
 
     /** Every leg between the places, learned where the fleet's memory drove it, else the straight line. */
     private List<FleetPolicy.Travel> travel(Set<String> names) {
-        EtaEstimator eta = robots.get(0).supervisor().etaEstimator(); // the fleet shares one memory
+        return travel(names, world, robots.get(0).supervisor().etaEstimator()); // the fleet shares one memory
+    }
+
+    /**
+     * @return every leg between the places of the world among names (others and null left out), learned where the
+     *     memory drove it, else the straight line: what a fleet rule weighs (also a shared database's fleet's)
+     */
+    public static List<FleetPolicy.Travel> travel(java.util.Collection<String> names, WorldModel world,
+            EtaEstimator eta) {
         List<String> known = names.stream().filter(n -> n != null && world.findPlace(n).isPresent()).sorted().toList();
         List<FleetPolicy.Travel> out = new ArrayList<>();
         for (String a : known) {

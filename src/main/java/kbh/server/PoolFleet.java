@@ -60,16 +60,7 @@ final class PoolFleet {
             robots.add(new FleetPolicy.Robot(r.name(), r.stoppedWhy(), false, r.startPlace(),
                     Math.max(0, r.startSeconds() - r.ageSeconds()), held));
         }
-        List<FleetPolicy.Travel> travel = new ArrayList<>();
-        List<String> known = places.stream().filter(p -> p != null && world.findPlace(p).isPresent()).sorted()
-                .toList();
-        for (String a : known) {
-            for (String b : known) {
-                if (!a.equals(b)) {
-                    travel.add(new FleetPolicy.Travel(a, b, es.etaEstimator().legSeconds(a, b)));
-                }
-            }
-        }
+        List<FleetPolicy.Travel> travel = kbh.fleet.Fleet.travel(places, world, es.etaEstimator());
         return policy.assign(List.of(new SettingContract.Req(id, service, by, forId, from, to, null)), robots, travel)
                 .get(0);
     }
