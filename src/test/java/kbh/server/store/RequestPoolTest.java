@@ -243,13 +243,19 @@ class RequestPoolTest {
             String robot = "r" + r;
             Random rnd = new Random(seeds.nextLong());
             // One robot always lives, so the work gets done; r0 surely dies holding requests, at its fated turn and
-            // not before (dying earlier, it might hold none, and the test would have nobody's orphans to check).
+            // not before (dying earlier, it might hold none, and the test would have nobody's orphans to check). It
+            // serves alone until then: with the others beside it, on two cores, they could finish every request
+            // before r0 reached its turn (seen in a full run).
             boolean mortal = r > 0 && r < robots - 1;
             int fatedTurn = r == 0 ? 5 + rnd.nextInt(35) : -1;
-            runs.add(threads.submit(() -> {
+            Future<?> f = threads.submit(() -> {
                 serve(url, robot, rnd, mortal, fatedTurn, run);
                 return null;
-            }));
+            });
+            if (r == 0) {
+                f.get();
+            }
+            runs.add(f);
         }
         for (Future<?> f : runs) {
             f.get();
@@ -310,8 +316,7 @@ class RequestPoolTest {
                 List<Long> claimed = ids(pool.claim(robot, LEASE, 1 + rnd.nextInt(3)));
                 run.claimed(claimed);
                 held.addAll(claimed);
-                // Past its fated turn the fated robot finishes nothing: it dies holding what it claims next (finishing
-                // at every turn, it could reach the end of the work holding nothing, and leave no orphans to check).
+                // Past its fated turn the fated robot finishes nothing: it dies holding what it claims next.
                 boolean keeps = fatedTurn >= 0 && turn >= fatedTurn;
                 if (!held.isEmpty() && !keeps && rnd.nextInt(3) > 0) {
                     long id = held.remove(rnd.nextInt(held.size()));
